@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(mot VERSION 0.1.0 LANGUAGES CXX)
+
+# MoT: Math of Tasks. One library target `mot`, its tests, benchmarks, examples and the `mot` command.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Release: -O2, never -march=native (Eigen's alignment must match Debian's prebuilt libraries).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(MOT_BUILD_TESTS "Build the test suite" ON)
+option(MOT_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(MOT_BUILD_EXAMPLES "Build the examples" ON)
+option(MOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(MOT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco 2.2.2 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+
+# The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
+file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(mot ${MOT_SOURCES})
+add_library(mot::mot ALIAS mot)
+target_include_directories(mot PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
+target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+add_subdirectory(apps)
+if(MOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MOT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(MOT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# Installation: `find_package(mot)` gives mot::mot to a downstream project.
+include(CMakePackageConfigHelpers)
+install(TARGETS mot EXPORT motTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/mot DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT motTargets NAMESPACE mot:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)
+configure_package_config_file(cmake/motConfig.cmake.in ${PROJECT_BINARY_DIR}/motConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/motConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/motConfig.cmake ${PROJECT_BINARY_DIR}/motConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)

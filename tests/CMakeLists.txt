@@ -1,0 +1,45 @@
+# Tests: one GoogleTest binary per folder (tests/<area>/*.cpp -> test_<area>), discovered by ctest.
+# Folders mirror src/. Tests read the robot models in place at ../shared/models.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(ALGLIB REQUIRED)  # independent QP solver, tests only
+
+set(MOT_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/models" CACHE PATH "Robot models used by the tests")
+
+add_library(mot_test_common STATIC common/test_utils.cpp)
+target_include_directories(mot_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ALGLIB_INCLUDE_DIRS})
+target_link_libraries(mot_test_common PUBLIC mot GTest::gtest ${ALGLIB_LIB})
+target_compile_definitions(mot_test_common PUBLIC MOT_MODELS_DIR="${MOT_MODELS_DIR}"
+  MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+function(mot_add_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target test_${folder})
+  add_executable(${target} ${sources} ${ARGN})
+  target_link_libraries(${target} PRIVATE mot_test_common GTest::gtest_main)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900 LABELS ${folder})
+endfunction()
+
+file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(child ${children})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND NOT child MATCHES "^(common|no_alloc|consumer)$")
+    mot_add_test_folder(${child})
+  endif()
+endforeach()
+
+# Allocation tests replace malloc/operator new in their binary; sanitizers own malloc, so these run in the
+# plain (Release) configuration only.
+if(NOT MOT_SANITIZE)
+  mot_add_test_folder(no_alloc common/alloc_counter.cpp)
+endif()
+
+# A downstream project finds the installed MoT with find_package(mot) and builds against it.
+add_test(NAME consumer.find_package
+  COMMAND ${CMAKE_COMMAND} -DMOT_BINARY_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DMOT_MODELS_DIR=${MOT_MODELS_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS consumer)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(mot_consumer LANGUAGES CXX)
+find_package(mot REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE mot::mot)

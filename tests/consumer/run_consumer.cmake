@@ -1,0 +1,23 @@
+# Installs the MoT build tree into a temporary prefix, then configures, builds and runs a downstream project
+# that uses find_package(mot).
+set(prefix ${MOT_BINARY_DIR}/consumer-test/prefix)
+set(build ${MOT_BINARY_DIR}/consumer-test/build)
+file(REMOVE_RECURSE ${MOT_BINARY_DIR}/consumer-test)
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${MOT_BINARY_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc)
+  message(FATAL_ERROR "cmake --install failed: ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${build} -DCMAKE_PREFIX_PATH=${prefix}
+                        -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "configuring the consumer project failed: ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${build} RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "building the consumer project failed: ${rc}")
+endif()
+execute_process(COMMAND ${build}/consumer ${MOT_MODELS_DIR}/panda/panda.urdf RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "consumer printed: ${out}")
+if(rc OR NOT out MATCHES "nv=9")
+  message(FATAL_ERROR "the consumer program failed (${rc}): ${out}")
+endif()
