@@ -30,7 +30,7 @@ find_package(tinyxml2 REQUIRED)
 
 # The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(mot ${MOT_SOURCES})
+add_library(mot SHARED ${MOT_SOURCES})
 add_library(mot::mot ALIAS mot)
 target_include_directories(mot PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -2,7 +2,7 @@
 # Installs MoT's Debian 12 packages when any is missing; safe to rerun (does nothing when all are there).
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config libeigen3-dev libmujoco-dev liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev
+      libqhull-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev
       pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do

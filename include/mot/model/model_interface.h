@@ -174,6 +174,7 @@ class ModelInterface {
   Srdf srdf_;
 
  private:
+  void checkUpdated(const char* what) const;
   void checkLink(int link, const char* what) const;
   void checkMatrix(const Eigen::Ref<Eigen::MatrixXd>& M, int rows, int cols, const char* what) const;
   void checkVector(const Eigen::Ref<const Eigen::VectorXd>& x, int size, const char* what) const;

@@ -1,0 +1,83 @@
+#pragma once
+// The MuJoCo backend of ModelInterface (Debian's libmujoco 2.2.2).
+//
+// URDF files are not given to MuJoCo's own URDF importer: that importer fuses links attached by fixed
+// joints, needs the mesh files, drops velocity limits and adds a free joint on its own. Instead the URDF
+// is read with urdfdom and written as MJCF with one body per link (fixed-joint links included, so every
+// link is a frame), inertials exactly as written (rotated into the link frame), no geometry, no MuJoCo
+// joint limits (MoT's constraints own the limits). MJCF files are loaded as they are.
+//
+// Conventions are those of ModelInterface; the floating base is MuJoCo's free joint:
+//   q = [p (world) ; quaternion w x y z], v = [ṗ (world) ; ω (base frame)].
+// Mimic joints (e.g. Panda's second finger) are independent degrees of freedom here.
+// Lazy dynamics: update() runs kinematics and the CoM pass; the velocity pass (for J̇v, h, momentum) and the
+// composite-inertia pass (for M and A_G) run on the first query that needs them.
+#include <memory>
+#include <string>
+
+#include "mot/model/model_interface.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace mot::model::mujoco {
+
+class MujocoModel final : public ModelInterface {
+ public:
+  /// Loads a URDF (floating base if the file has a `floating` joint or options.floating_base is set).
+  static std::unique_ptr<MujocoModel> fromUrdf(const std::string& path, const LoadOptions& options = {});
+  /// Loads an MJCF file; a free joint on the first body is the floating base.
+  static std::unique_ptr<MujocoModel> fromMjcf(const std::string& path, const LoadOptions& options = {});
+  /// Loads MJCF text (tests, generated models).
+  static std::unique_ptr<MujocoModel> fromMjcfString(const std::string& xml, const LoadOptions& options = {});
+  ~MujocoModel() override;
+
+  /// The underlying MuJoCo model and data (for benchmarks and advanced users; do not resize).
+  const mjModel_* mujocoModel() const { return m_; }
+  mjData_* mujocoData() const { return d_; }
+  /// The MJCF text MoT generated from the URDF (empty for MJCF input).
+  const std::string& generatedMjcf() const { return mjcf_; }
+
+  /// Number of MuJoCo warnings seen by this process (tests assert it does not change).
+  static std::size_t warningCount();
+  /// Text of the last MuJoCo warning.
+  static std::string lastWarning();
+
+ private:
+  MujocoModel(mjModel_* m, std::string mjcf, const LoadOptions& options);
+  static std::unique_ptr<MujocoModel> fromMjcfText(const std::string& xml, const std::string& origin,
+                                                   std::string generated, const LoadOptions& options);
+
+  void doUpdate() override;
+  void doPose(int link, Eigen::Isometry3d& world_T_link) const override;
+  void doPointJacobian(int link, const Eigen::Vector3d& point_world, Eigen::Ref<Eigen::MatrixXd> J) const override;
+  void doJdotTimesV(int link, Eigen::Ref<Vector6d> jdot_v) const override;
+  void doCOM(Eigen::Ref<Eigen::Vector3d> com) const override;
+  void doCOMJacobian(Eigen::Ref<Eigen::MatrixXd> J) const override;
+  void doCOMJdotTimesV(Eigen::Ref<Eigen::Vector3d> jdot_v) const override;
+  void doInertiaMatrix(Eigen::Ref<Eigen::MatrixXd> M) const override;
+  void doNonlinearTerms(Eigen::Ref<Eigen::VectorXd> h) const override;
+  void doCentroidalMomentumMatrix(Eigen::Ref<Eigen::MatrixXd> A) const override;
+  void doNeutral(Eigen::Ref<Eigen::VectorXd> q) const override;
+  void doIntegrate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v, double dt,
+                   Eigen::Ref<Eigen::VectorXd> q_out) const override;
+  void doDifference(const Eigen::Ref<const Eigen::VectorXd>& q1, const Eigen::Ref<const Eigen::VectorXd>& q0,
+                    Eigen::Ref<Eigen::VectorXd> v_out) const override;
+
+  void build(const LoadOptions& options);
+  void ensureVelocityPass() const;
+  void ensureCompositeInertia() const;
+  /// Classical acceleration (zero joint acceleration, no gravity) of a world point fixed to body b.
+  Vector6d pointAcceleration(int body, const double* point) const;
+
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  mjModel_* m_ = nullptr;
+  mjData_* d_ = nullptr;
+  std::string mjcf_;
+  mutable bool velocity_done_ = false, crb_done_ = false, bias_done_ = false;
+  mutable RowMatrix jacp_, jacr_, mass_matrix_;  // MuJoCo's row-major outputs
+  mutable Eigen::Matrix<double, 6, Eigen::Dynamic> cacc_;  // [α ; a] per body, at the c-frame point
+  mutable Eigen::VectorXd bias_;
+};
+
+}  // namespace mot::model::mujoco

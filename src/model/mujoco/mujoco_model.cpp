@@ -1,0 +1,418 @@
+#include "mot/model/mujoco/mujoco_model.h"
+
+#include <mujoco/mujoco.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "../urdf_description.h"
+
+namespace mot::model::mujoco {
+
+namespace {
+
+std::atomic<std::size_t> g_warnings{0};
+std::mutex g_warning_mutex;
+std::string g_last_warning;
+
+void onWarning(const char* message) {
+  {
+    std::lock_guard<std::mutex> lock(g_warning_mutex);
+    g_last_warning = message;
+  }
+  ++g_warnings;
+  std::cerr << "MuJoCo warning: " << message << "\n";
+}
+
+// MuJoCo's default error handler calls exit(); MoT turns errors into exceptions (MuJoCo's own Python
+// bindings do the same). MoT validates inputs first, so this is the last line of defence.
+void onError(const char* message) { throw std::runtime_error(std::string("MuJoCo error: ") + message); }
+
+void installHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!mju_user_warning) mju_user_warning = onWarning;
+    if (!mju_user_error) mju_user_error = onError;
+  });
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+class MjcfWriter {
+ public:
+  MjcfWriter(const detail::UrdfDescription& urdf, const LoadOptions& options, const std::string& origin)
+      : urdf_(urdf), options_(options), origin_(origin) {
+    out_ << std::setprecision(17);
+  }
+
+  std::string write() {
+    out_ << "<mujoco model=\"" << xmlEscape(urdf_.name) << "\">\n"
+         << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+         << "  <option gravity=\"0 0 -9.81\"/>\n"
+         << "  <worldbody>\n";
+    const detail::UrdfLink& root = urdf_.links[0];
+    if (root.name == "world") {
+      // The URDF's "world" link is MuJoCo's world body; its children hang from it.
+      if (options_.floating_base && root.children.size() != 1)
+        throw std::invalid_argument("URDF " + origin_ + ": floating_base needs exactly one link attached to 'world'");
+      for (int child : root.children) writeBody(child, 2, options_.floating_base);
+    } else {
+      writeBody(0, 2, options_.floating_base);
+    }
+    out_ << "  </worldbody>\n</mujoco>\n";
+    return out_.str();
+  }
+
+ private:
+  void writeBody(int index, int indent, bool add_free_joint) {
+    const detail::UrdfLink& link = urdf_.links[static_cast<std::size_t>(index)];
+    const std::string pad(static_cast<std::size_t>(indent), ' ');
+    const Eigen::Vector3d p = link.parent_T_joint.translation();
+    const Eigen::Quaterniond r(link.parent_T_joint.linear());
+    out_ << pad << "<body name=\"" << xmlEscape(link.name) << "\" pos=\"" << p.x() << ' ' << p.y() << ' ' << p.z()
+         << "\" quat=\"" << r.w() << ' ' << r.x() << ' ' << r.y() << ' ' << r.z() << "\">\n";
+    if (link.mass > 0) {
+      const Eigen::Matrix3d& I = link.inertia;
+      out_ << pad << "  <inertial pos=\"" << link.com.x() << ' ' << link.com.y() << ' ' << link.com.z()
+           << "\" mass=\"" << link.mass << "\" fullinertia=\"" << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' '
+           << I(0, 1) << ' ' << I(0, 2) << ' ' << I(1, 2) << "\"/>\n";
+    }
+    const bool is_top = link.parent < 0 || urdf_.links[static_cast<std::size_t>(link.parent)].name == "world";
+    const std::string joint = xmlEscape(link.joint_name);
+    switch (link.joint_type) {
+      case detail::JointType::Fixed:
+        if (add_free_joint) out_ << pad << "  <freejoint name=\"" << (joint.empty() ? "floating_base" : joint) << "\"/>\n";
+        break;
+      case detail::JointType::Floating:
+        if (!is_top)
+          throw std::invalid_argument("URDF " + origin_ + ": floating joint '" + link.joint_name +
+                                      "' must attach a link to the root; MoT supports one floating base");
+        out_ << pad << "  <freejoint name=\"" << joint << "\"/>\n";
+        break;
+      case detail::JointType::Revolute:
+      case detail::JointType::Continuous:
+      case detail::JointType::Prismatic: {
+        if (add_free_joint)
+          throw std::invalid_argument("URDF " + origin_ + ": floating_base requested but the root link '" + link.name +
+                                      "' is attached by a moving joint");
+        const char* type = link.joint_type == detail::JointType::Prismatic ? "slide" : "hinge";
+        out_ << pad << "  <joint name=\"" << joint << "\" type=\"" << type << "\" axis=\"" << link.axis.x() << ' '
+             << link.axis.y() << ' ' << link.axis.z() << "\" limited=\"false\"/>\n";
+        break;
+      }
+    }
+    for (int child : link.children) writeBody(child, indent + 2, false);
+    out_ << pad << "</body>\n";
+  }
+
+  const detail::UrdfDescription& urdf_;
+  const LoadOptions& options_;
+  std::string origin_;
+  std::ostringstream out_;
+};
+
+// MuJoCo's mju_mulInertVec (not exported by 2.2.2): 10-vector spatial inertia [Ixx Iyy Izz Ixy Ixz Iyz m·c m]
+// times a motion vector [ω ; v], giving a momentum [angular ; linear].
+void mulInertVec(double res[6], const double i[10], const double v[6]) {
+  res[0] = i[0] * v[0] + i[3] * v[1] + i[4] * v[2] - i[8] * v[4] + i[7] * v[5];
+  res[1] = i[3] * v[0] + i[1] * v[1] + i[5] * v[2] + i[8] * v[3] - i[6] * v[5];
+  res[2] = i[4] * v[0] + i[5] * v[1] + i[2] * v[2] - i[7] * v[3] + i[6] * v[4];
+  res[3] = i[8] * v[1] - i[7] * v[2] + i[9] * v[3];
+  res[4] = i[6] * v[2] - i[8] * v[0] + i[9] * v[4];
+  res[5] = i[7] * v[0] - i[6] * v[1] + i[9] * v[5];
+}
+
+std::string readFile(const std::string& path, const char* what) {
+  if (!std::filesystem::exists(path)) throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(std::string(what) + " file '" + path + "' cannot be read");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+}  // namespace
+
+std::unique_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, const LoadOptions& options) {
+  const std::string text = readFile(path, "URDF");
+  const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
+  std::string mjcf = MjcfWriter(urdf, options, "'" + path + "'").write();
+  auto model = fromMjcfText(mjcf, "'" + path + "' (as MJCF)", mjcf, options);
+
+  // Limits from the URDF, by joint name (MuJoCo keeps no velocity limits).
+  for (const auto& link : urdf.links) {
+    if (link.joint_type == detail::JointType::Fixed || link.joint_type == detail::JointType::Floating) continue;
+    const int iq = model->jointIndexQ(link.joint_name), iv = model->jointIndexV(link.joint_name);
+    if (link.has_limits) {
+      if (link.joint_type != detail::JointType::Continuous && link.lower <= link.upper &&
+          !(link.lower == 0 && link.upper == 0)) {
+        model->q_min_[iq] = link.lower;
+        model->q_max_[iq] = link.upper;
+      }
+      if (link.velocity > 0) model->v_max_[iv] = link.velocity;
+      if (link.effort > 0) model->effort_max_[iv] = link.effort;
+    }
+  }
+  return model;
+}
+
+std::unique_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, const LoadOptions& options) {
+  return fromMjcfText(readFile(path, "MJCF"), "'" + path + "'", "", options);
+}
+
+std::unique_ptr<MujocoModel> MujocoModel::fromMjcfString(const std::string& xml, const LoadOptions& options) {
+  return fromMjcfText(xml, "<MJCF string>", "", options);
+}
+
+std::unique_ptr<MujocoModel> MujocoModel::fromMjcfText(const std::string& xml, const std::string& origin,
+                                                       std::string generated, const LoadOptions& options) {
+  installHandlers();
+  auto vfs = std::make_unique<mjVFS>();  // large struct: keep it off the stack
+  mj_defaultVFS(vfs.get());
+  const char* name = "mot_model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot create a virtual file for " + origin);
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::invalid_argument("cannot load model " + origin + ": " + error);
+  return std::unique_ptr<MujocoModel>(new MujocoModel(m, std::move(generated), options));
+}
+
+MujocoModel::MujocoModel(mjModel* m, std::string mjcf, const LoadOptions& options) : m_(m), mjcf_(std::move(mjcf)) {
+  d_ = mj_makeData(m_);
+  try {
+    if (!d_) throw std::runtime_error("MuJoCo: cannot allocate mjData");
+    build(options);
+  } catch (...) {
+    if (d_) mj_deleteData(d_);
+    mj_deleteModel(m_);
+    throw;
+  }
+}
+
+void MujocoModel::build(const LoadOptions& options) {
+  std::vector<std::string> links, joints;
+  std::vector<int> qidx, vidx;
+  for (int b = 0; b < m_->nbody; ++b) {
+    const char* n = mj_id2name(m_, mjOBJ_BODY, b);
+    links.emplace_back(n ? n : ("body" + std::to_string(b)));
+  }
+  bool floating = false;
+  for (int j = 0; j < m_->njnt; ++j) {
+    const char* n = mj_id2name(m_, mjOBJ_JOINT, j);
+    joints.emplace_back(n ? n : ("joint" + std::to_string(j)));
+    qidx.push_back(m_->jnt_qposadr[j]);
+    vidx.push_back(m_->jnt_dofadr[j]);
+    if (m_->jnt_type[j] == mjJNT_FREE) {
+      if (j != 0)
+        throw std::invalid_argument("model '" + joints.back() +
+                                    "': MoT supports one floating base, as the first joint (free joint on the first body)");
+      floating = true;
+    }
+  }
+  double mass = 0;
+  for (int b = 0; b < m_->nbody; ++b) mass += m_->body_mass[b];
+  initialize(m_->names ? std::string(m_->names) : "", floating, m_->nq, m_->nv, std::move(links), std::move(joints),
+             std::move(qidx), std::move(vidx), mass, Eigen::Vector3d(m_->opt.gravity[0], m_->opt.gravity[1], m_->opt.gravity[2]));
+  // MJCF limits (URDF limits are set by fromUrdf); the floating base carries no actuator.
+  for (int j = 0; j < m_->njnt; ++j) {
+    if (m_->jnt_type[j] == mjJNT_FREE) {
+      effort_max_.segment<6>(m_->jnt_dofadr[j]).setZero();
+    } else if (m_->jnt_limited[j] && (m_->jnt_type[j] == mjJNT_HINGE || m_->jnt_type[j] == mjJNT_SLIDE)) {
+      q_min_[m_->jnt_qposadr[j]] = m_->jnt_range[2 * j];
+      q_max_[m_->jnt_qposadr[j]] = m_->jnt_range[2 * j + 1];
+    }
+  }
+  if (!options.srdf_path.empty()) {
+    srdf_ = parseSrdfFile(options.srdf_path);
+    // Chains and group links must name links of this model: a typo here would silently empty a group.
+    auto check = [&](const std::string& link, const std::string& group) {
+      try {
+        linkId(link);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("SRDF '" + options.srdf_path + "', group '" + group + "': " + e.what());
+      }
+    };
+    for (const auto& g : srdf_.groups) {
+      for (const auto& l : g.links) check(l, g.name);
+      for (const auto& c : g.chains) check(c.base_link, g.name), check(c.tip_link, g.name);
+    }
+  }
+  jacp_.setZero(3, m_->nv);
+  jacr_.setZero(3, m_->nv);
+  mass_matrix_.setZero(m_->nv, m_->nv);
+  cacc_.setZero(6, m_->nbody);
+  bias_.setZero(m_->nv);
+  // A valid state from the start: the neutral configuration, at rest.
+  Eigen::VectorXd q0(m_->nq);
+  doNeutral(q0);
+  setJointPosition(q0);
+  update();
+}
+
+MujocoModel::~MujocoModel() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+std::size_t MujocoModel::warningCount() { return g_warnings.load(); }
+
+std::string MujocoModel::lastWarning() {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  return g_last_warning;
+}
+
+void MujocoModel::doUpdate() {
+  Eigen::Map<Eigen::VectorXd>(d_->qpos, m_->nq) = getJointPosition();
+  Eigen::Map<Eigen::VectorXd>(d_->qvel, m_->nv) = getJointVelocity();
+  mj_kinematics(m_, d_);
+  mj_comPos(m_, d_);
+  velocity_done_ = crb_done_ = bias_done_ = false;
+}
+
+void MujocoModel::ensureVelocityPass() const {
+  if (velocity_done_) return;
+  mj_comVel(m_, d_);
+  // c-frame accelerations at zero joint acceleration and without gravity (as mj_rne, minus gravity and q̈).
+  cacc_.col(0).setZero();
+  for (int b = 1; b < m_->nbody; ++b) {
+    cacc_.col(b) = cacc_.col(m_->body_parentid[b]);
+    for (int k = 0; k < m_->body_dofnum[b]; ++k) {
+      const int dof = m_->body_dofadr[b] + k;
+      cacc_.col(b) += Eigen::Map<const Vector6d>(d_->cdof_dot + 6 * dof) * d_->qvel[dof];
+    }
+  }
+  velocity_done_ = true;
+}
+
+void MujocoModel::ensureCompositeInertia() const {
+  if (crb_done_) return;
+  mj_crb(m_, d_);
+  crb_done_ = true;
+}
+
+Vector6d MujocoModel::pointAcceleration(int body, const double* point) const {
+  using V3 = Eigen::Vector3d;
+  const V3 r = Eigen::Map<const V3>(point) - Eigen::Map<const V3>(d_->subtree_com + 3 * m_->body_rootid[body]);
+  const V3 omega = Eigen::Map<const V3>(d_->cvel + 6 * body);
+  const V3 v = Eigen::Map<const V3>(d_->cvel + 6 * body + 3) + omega.cross(r);
+  const V3 alpha = cacc_.col(body).head<3>();
+  Vector6d out;
+  out.head<3>() = cacc_.col(body).tail<3>() + alpha.cross(r) + omega.cross(v);
+  out.tail<3>() = alpha;
+  return out;
+}
+
+void MujocoModel::doPose(int link, Eigen::Isometry3d& world_T_link) const {
+  world_T_link.setIdentity();
+  world_T_link.translation() = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * link);
+  world_T_link.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * link);
+}
+
+void MujocoModel::doPointJacobian(int link, const Eigen::Vector3d& point_world, Eigen::Ref<Eigen::MatrixXd> J) const {
+  mj_jac(m_, d_, jacp_.data(), jacr_.data(), point_world.data(), link);
+  J.topRows<3>() = jacp_;
+  J.bottomRows<3>() = jacr_;
+}
+
+void MujocoModel::doJdotTimesV(int link, Eigen::Ref<Vector6d> jdot_v) const {
+  ensureVelocityPass();
+  jdot_v = pointAcceleration(link, d_->xpos + 3 * link);
+}
+
+void MujocoModel::doCOM(Eigen::Ref<Eigen::Vector3d> com) const { com = Eigen::Map<const Eigen::Vector3d>(d_->subtree_com); }
+
+void MujocoModel::doCOMJacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
+  mj_jacSubtreeCom(m_, d_, jacp_.data(), 0);
+  J = jacp_;
+}
+
+void MujocoModel::doCOMJdotTimesV(Eigen::Ref<Eigen::Vector3d> jdot_v) const {
+  ensureVelocityPass();
+  jdot_v.setZero();
+  for (int b = 1; b < m_->nbody; ++b)
+    if (m_->body_mass[b] > 0) jdot_v += m_->body_mass[b] * pointAcceleration(b, d_->xipos + 3 * b).head<3>();
+  jdot_v /= getMass();
+}
+
+void MujocoModel::doInertiaMatrix(Eigen::Ref<Eigen::MatrixXd> M) const {
+  ensureCompositeInertia();
+  mj_fullM(m_, mass_matrix_.data(), d_->qM);
+  M = mass_matrix_;
+}
+
+void MujocoModel::doNonlinearTerms(Eigen::Ref<Eigen::VectorXd> h) const {
+  if (!bias_done_) {
+    ensureVelocityPass();
+    mj_rne(m_, d_, 0, bias_.data());
+    bias_done_ = true;
+  }
+  h = bias_;
+}
+
+void MujocoModel::doCentroidalMomentumMatrix(Eigen::Ref<Eigen::MatrixXd> A) const {
+  // Column j: the composite inertia of the subtree that dof j moves, times the dof's motion axis (both
+  // about the c-frame point of its tree), then the angular part moved to the CoM: k_c = k_o + (o − c) × p.
+  ensureCompositeInertia();
+  const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(d_->subtree_com);
+  for (int dof = 0; dof < m_->nv; ++dof) {
+    const int body = m_->dof_bodyid[dof];
+    double h[6];
+    mulInertVec(h, d_->crb + 10 * body, d_->cdof + 6 * dof);
+    const Eigen::Vector3d p(h[3], h[4], h[5]);
+    const Eigen::Vector3d o = Eigen::Map<const Eigen::Vector3d>(d_->subtree_com + 3 * m_->body_rootid[body]);
+    A.col(dof).head<3>() = p;
+    A.col(dof).tail<3>() = Eigen::Vector3d(h[0], h[1], h[2]) + (o - c).cross(p);
+  }
+}
+
+void MujocoModel::doNeutral(Eigen::Ref<Eigen::VectorXd> q) const { q = Eigen::Map<const Eigen::VectorXd>(m_->qpos0, m_->nq); }
+
+void MujocoModel::doIntegrate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+                              double dt, Eigen::Ref<Eigen::VectorXd> q_out) const {
+  q_out = q;
+  mj_integratePos(m_, q_out.data(), v.data(), dt);
+  for (int j = 0; j < m_->njnt; ++j) {
+    if (m_->jnt_type[j] == mjJNT_FREE) q_out.segment<4>(m_->jnt_qposadr[j] + 3).normalize();
+    if (m_->jnt_type[j] == mjJNT_BALL) q_out.segment<4>(m_->jnt_qposadr[j]).normalize();
+  }
+}
+
+void MujocoModel::doDifference(const Eigen::Ref<const Eigen::VectorXd>& q1, const Eigen::Ref<const Eigen::VectorXd>& q0,
+                               Eigen::Ref<Eigen::VectorXd> v_out) const {
+  mj_differentiatePos(m_, v_out.data(), 1.0, q0.data(), q1.data());
+}
+
+}  // namespace mot::model::mujoco
+
+namespace mot::model {
+
+std::unique_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".xml" || ext == ".mjcf") return mujoco::MujocoModel::fromMjcf(path, options);
+  return mujoco::MujocoModel::fromUrdf(path, options);
+}
+
+}  // namespace mot::model

@@ -1,0 +1,41 @@
+#pragma once
+// A URDF read with urdfdom into a plain tree, in the file's joint order, with the limits MoT needs
+// (position, velocity and effort: MuJoCo's own URDF import drops velocity limits). Backend-agnostic: a
+// backend turns it into its own model (the MuJoCo backend writes MJCF from it).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace mot::model::detail {
+
+enum class JointType { Fixed, Revolute, Continuous, Prismatic, Floating };
+
+struct UrdfLink {
+  std::string name;
+  int parent = -1;                  ///< index of the parent link, −1 for the root
+  std::vector<int> children;        ///< in the file's joint order
+  // joint from the parent (unused for the root)
+  std::string joint_name;
+  JointType joint_type = JointType::Fixed;
+  Eigen::Isometry3d parent_T_joint = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double lower = 0, upper = 0, velocity = 0, effort = 0;
+  bool has_limits = false;
+  // inertial, expressed in the link frame
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the CoM, link-frame axes
+};
+
+struct UrdfDescription {
+  std::string name;
+  std::vector<UrdfLink> links;  ///< links[0] is the root
+};
+
+/// Reads a URDF file; throws std::invalid_argument naming the file (and the line, for malformed XML).
+UrdfDescription readUrdf(const std::string& path);
+/// Reads URDF text; `origin` names it in messages.
+UrdfDescription readUrdfString(const std::string& text, const std::string& origin);
+
+}  // namespace mot::model::detail
