@@ -1,0 +1,130 @@
+// Bad input gives a clear exception naming the culprit, and leaves the model usable.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "common/test_utils.h"
+#include "model/model_fixture.h"
+
+namespace {
+
+using mot::model::mujoco::MujocoModel;
+using mot::testing::modelPath;
+
+class ErrorsTest : public mot::testing::ModelTest {};
+
+template <class F>
+std::string messageOf(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST_F(ErrorsTest, MissingFile) {
+  EXPECT_THROW(MujocoModel::fromUrdf("/nonexistent/robot.urdf"), std::invalid_argument);
+  EXPECT_NE(messageOf([] { MujocoModel::fromUrdf("/nonexistent/robot.urdf"); }).find("/nonexistent/robot.urdf"), std::string::npos);
+  EXPECT_NE(messageOf([] { MujocoModel::fromMjcf("/nonexistent/robot.xml"); }).find("does not exist"), std::string::npos);
+  mot::model::LoadOptions options;
+  options.srdf_path = "/nonexistent/robot.srdf";
+  EXPECT_NE(messageOf([&] { MujocoModel::fromUrdf(modelPath("coman/coman.urdf"), options); }).find("/nonexistent/robot.srdf"),
+            std::string::npos);
+}
+
+TEST_F(ErrorsTest, MalformedXml) {
+  const std::string path = writeTemp("malformed.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  const std::string message = messageOf([&] { MujocoModel::fromUrdf(path); });
+  EXPECT_NE(message.find("malformed XML"), std::string::npos) << message;
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("line"), std::string::npos) << message;
+  // Well-formed XML that is not a valid URDF (a joint to a missing link).
+  const std::string bad = writeTemp("bad.urdf",
+                                    "<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/>"
+                                    "<child link=\"missing\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>");
+  EXPECT_THROW(MujocoModel::fromUrdf(bad), std::invalid_argument);
+  // Malformed MJCF: MuJoCo's message is passed on.
+  const std::string mjcf_message = messageOf([] { MujocoModel::fromMjcfString("<mujoco><worldbody><body></mujoco>"); });
+  EXPECT_NE(mjcf_message.find("cannot load model"), std::string::npos) << mjcf_message;
+  // Malformed SRDF names its file and line.
+  const std::string srdf = writeTemp("bad.srdf", "<robot name=\"coman\">\n<group name=\"g\">\n</robot>");
+  mot::model::LoadOptions options;
+  options.srdf_path = srdf;
+  const std::string srdf_message = messageOf([&] { MujocoModel::fromUrdf(modelPath("coman/coman.urdf"), options); });
+  EXPECT_NE(srdf_message.find(srdf), std::string::npos) << srdf_message;
+}
+
+TEST_F(ErrorsTest, UnknownLinkSuggestsClosestNames) {
+  auto model = MujocoModel::fromUrdf(modelPath("coman/coman.urdf"));
+  const std::string message = messageOf([&] { model->linkId("l_sol"); });
+  EXPECT_NE(message.find("unknown link 'l_sol'"), std::string::npos) << message;
+  EXPECT_NE(message.find("'l_sole'"), std::string::npos) << message;
+  EXPECT_NE(messageOf([&] { model->jointIndexQ("LKneeSagg"); }).find("'LKneeSag'"), std::string::npos);
+  // An SRDF chain naming an unknown link is rejected with the group's name.
+  const std::string srdf = writeTemp("typo.srdf", "<robot name=\"coman\"><group name=\"leg\"><chain base_link=\"Waist\" tip_link=\"l_sol\"/></group></robot>");
+  mot::model::LoadOptions options;
+  options.srdf_path = srdf;
+  const std::string srdf_message = messageOf([&] { MujocoModel::fromUrdf(modelPath("coman/coman.urdf"), options); });
+  EXPECT_NE(srdf_message.find("group 'leg'"), std::string::npos) << srdf_message;
+  EXPECT_NE(srdf_message.find("'l_sole'"), std::string::npos) << srdf_message;
+}
+
+TEST_F(ErrorsTest, WrongVectorSize) {
+  auto model = MujocoModel::fromUrdf(modelPath("coman/coman_floating_base.urdf"));
+  const std::string message = messageOf([&] { model->setJointPosition(Eigen::VectorXd::Zero(35)); });
+  EXPECT_NE(message.find("expected size 36"), std::string::npos) << message;
+  EXPECT_THROW(model->setJointVelocity(Eigen::VectorXd::Zero(36)), std::invalid_argument);
+  Eigen::MatrixXd wrong(6, 34);
+  EXPECT_THROW(model->getJacobian(model->linkId("l_sole"), wrong), std::invalid_argument);
+  Eigen::VectorXd q1(36);
+  EXPECT_THROW(model->integrate(Eigen::VectorXd::Zero(36), Eigen::VectorXd::Zero(34), 0.1, q1), std::invalid_argument);
+}
+
+TEST_F(ErrorsTest, NanOrInfInStateDoesNotPoisonLaterCalls) {
+  auto model = MujocoModel::fromUrdf(modelPath("coman/coman_floating_base.urdf"));
+  std::mt19937 rng(5);
+  const Eigen::VectorXd q = mot::testing::randomConfiguration(*model, rng);
+  model->setJointPosition(q);
+  model->update();
+  const Eigen::Isometry3d before = model->getPose("l_sole");
+
+  Eigen::VectorXd bad = q;
+  bad[10] = std::numeric_limits<double>::quiet_NaN();
+  const std::string message = messageOf([&] { model->setJointPosition(bad); });
+  EXPECT_NE(message.find("element 10 is NaN"), std::string::npos) << message;
+  bad[10] = std::numeric_limits<double>::infinity();
+  EXPECT_NE(messageOf([&] { model->setJointPosition(bad); }).find("infinite"), std::string::npos);
+  Eigen::VectorXd bad_v = Eigen::VectorXd::Zero(model->nv());
+  bad_v[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(model->setJointVelocity(bad_v), std::invalid_argument);
+  Eigen::VectorXd zero_quaternion = q;
+  zero_quaternion.segment<4>(3).setZero();
+  EXPECT_NE(messageOf([&] { model->setJointPosition(zero_quaternion); }).find("quaternion"), std::string::npos);
+
+  // The state is the last good one: queries still work and give what they gave.
+  EXPECT_EQ(model->getJointPosition(), q);
+  EXPECT_NO_THROW(model->update());
+  EXPECT_TRUE(model->getPose("l_sole").isApprox(before, 1e-15));
+}
+
+TEST_F(ErrorsTest, QueryBeforeUpdateIsRefused) {
+  auto model = MujocoModel::fromUrdf(modelPath("panda/panda.urdf"));
+  Eigen::VectorXd q(model->nq());
+  model->neutral(q);
+  q[0] = 0.3;
+  model->setJointPosition(q);
+  const std::string message = messageOf([&] { model->getPose("panda_hand"); });
+  EXPECT_NE(message.find("update()"), std::string::npos) << message;
+  model->update();
+  EXPECT_NO_THROW(model->getPose("panda_hand"));
+}
+
+}  // namespace
