@@ -6,7 +6,7 @@ find_package(ALGLIB REQUIRED)  # independent QP solver, tests only
 
 set(MOT_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/models" CACHE PATH "Robot models used by the tests")
 
-add_library(mot_test_common STATIC common/test_utils.cpp common/finite_difference.cpp)
+add_library(mot_test_common STATIC common/test_utils.cpp common/finite_difference.cpp common/qp_reference.cpp common/squat_problem.cpp)
 target_include_directories(mot_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ALGLIB_INCLUDE_DIRS})
 target_link_libraries(mot_test_common PUBLIC mot mujoco::mujoco tinyxml2::tinyxml2 GTest::gtest ${ALGLIB_LIB})
 target_compile_definitions(mot_test_common PUBLIC MOT_MODELS_DIR="${MOT_MODELS_DIR}"
@@ -32,6 +32,12 @@ foreach(child ${children})
   endif()
 endforeach()
 
+# test_io runs the `mot` command: it needs the binary's path, and the binary built before it.
+if(TARGET test_io)
+  target_compile_definitions(test_io PRIVATE MOT_APP="$<TARGET_FILE:mot_app>")
+  add_dependencies(test_io mot_app)
+endif()
+
 # Allocation tests replace malloc/operator new in their binary; sanitizers own malloc, so these run in the
 # plain (Release) configuration only.
 if(NOT MOT_SANITIZE)
@@ -39,7 +45,11 @@ if(NOT MOT_SANITIZE)
 endif()
 
 # A downstream project finds the installed MoT with find_package(mot) and builds against it.
+set(consumer_flags "")
+if(MOT_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")  # libmot is instrumented: so must its user be
+endif()
 add_test(NAME consumer.find_package
-  COMMAND ${CMAKE_COMMAND} -DMOT_BINARY_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  COMMAND ${CMAKE_COMMAND} -DMOT_BINARY_DIR=${PROJECT_BINARY_DIR} "-DCONSUMER_CXX_FLAGS=${consumer_flags}" -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DMOT_MODELS_DIR=${MOT_MODELS_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS consumer)

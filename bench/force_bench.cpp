@@ -1,0 +1,45 @@
+// The two-rocks contact-force problem (COMAN, 2 contacts, friction cones + wrench limits), solved
+// repeatedly: stack update + iHQP solve per cycle. Target ≤ 5 µs.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "mot/constraints/aggregated.h"
+#include "mot/constraints/force/friction_cones.h"
+#include "mot/constraints/force/wrench_limits.h"
+#include "mot/force/contacts.h"
+#include "mot/model/model_interface.h"
+#include "mot/solvers/ihqp.h"
+#include "mot/stack/auto_stack.h"
+#include "mot/tasks/force/com.h"
+
+namespace {
+
+void BM_TwoRocks_UpdateSolve(benchmark::State& state) {
+  auto model = mot::model::loadModel(std::string(MOT_MODELS_DIR) + "/coman/coman_floating_base.urdf");
+  Eigen::VectorXd q(model->nq());
+  model->neutral(q);
+  q[model->jointIndexQ("LAnkLat")] = M_PI / 4;
+  q[model->jointIndexQ("RAnkLat")] = -M_PI / 4;
+  model->setJointPosition(q);
+  model->update();
+  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
+  auto com = std::make_shared<mot::tasks::force::Com>(contacts);
+  auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
+      contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
+  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(contacts, 300.0);
+  mot::stack::AutoStack stack(com << (cones + limits));
+  stack.update();
+  mot::solvers::IhqpOptions options;
+  options.regularization = 1e-12;
+  mot::solvers::Ihqp solver(stack.problem(), options);
+  Eigen::VectorXd x(contacts.n());
+  for (auto _ : state) {
+    stack.update();
+    benchmark::DoNotOptimize(solver.solve(stack.problem(), x));
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_TwoRocks_UpdateSolve)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace

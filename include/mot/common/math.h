@@ -1,0 +1,21 @@
+#pragma once
+// Small geometric helpers used across MoT (header-only, allocation-free).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace mot {
+
+/// [v]×, the matrix of the cross product: skew(v) * w = v × w.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+/// Rotation vector of R: angle in [0, π] times the unit axis.
+inline Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace mot

@@ -1,0 +1,80 @@
+#pragma once
+// Constraint: linear inequalities on the variable x (size n), of two kinds, either or both:
+//
+//     bounds:        lower ≤ x ≤ upper            (size n; ±∞ marks a free side)
+//     general rows:  lA ≤ A x ≤ uA                (A: m x n; lA = uA for an equality)
+//
+// For velocity constraints x = v (rad/s or m/s), and a constraint on a position over one control period dt
+// uses a first-order prediction q(t+dt) ≈ q ⊕ v·dt (see each header).
+//
+// Like tasks, sizes are fixed in the constructor and update() never allocates. The user updates the model
+// first; AutoStack::update() updates each constraint exactly once per cycle (children first).
+// An inactive constraint keeps its size, with every side at ±∞ (and A = 0): it no longer restricts x.
+#include <Eigen/Core>
+#include <concepts>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mot/tasks/task.h"
+
+namespace mot::constraints {
+
+class Constraint {
+ public:
+  using Ptr = std::shared_ptr<Constraint>;
+
+  /// `n` variables, `rows` general rows (0 for a pure bound), bounds on x when `has_bounds`.
+  /// Everything starts unbounded (±∞, A = 0).
+  Constraint(std::string name, int n, int rows, bool has_bounds);
+  virtual ~Constraint() = default;
+  Constraint(const Constraint&) = delete;
+  Constraint& operator=(const Constraint&) = delete;
+
+  const std::string& name() const { return name_; }
+  int n() const { return n_; }
+  /// Number of general rows (A).
+  int rows() const { return static_cast<int>(A_.rows()); }
+  bool hasBounds() const { return lower_.size() > 0; }
+
+  /// Updates this constraint and, first, everything it is built from. Call after model.update().
+  void update();
+  /// Recomputes this node only (children assumed up to date): AutoStack calls it once per cycle.
+  void updateNode();
+  virtual const std::vector<Ptr>& childConstraints() const;
+  virtual const std::vector<tasks::Task::Ptr>& childTasks() const;
+
+  const Eigen::MatrixXd& A() const { return A_; }
+  const Eigen::VectorXd& lowerA() const { return lA_; }
+  const Eigen::VectorXd& upperA() const { return uA_; }
+  /// Size n, or empty when the constraint has no bounds.
+  const Eigen::VectorXd& lowerBound() const { return lower_; }
+  const Eigen::VectorXd& upperBound() const { return upper_; }
+
+  void setActive(bool active) { active_ = active; }
+  bool isActive() const { return active_; }
+
+  /// Largest violation of the last update's constraint by x (0 when satisfied). No allocation.
+  double violation(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+
+ protected:
+  /// Fills A_, lA_, uA_ and/or lower_, upper_ (never resizes them).
+  virtual void computeConstraint() = 0;
+
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd lA_, uA_;
+  Eigen::VectorXd lower_, upper_;
+
+ private:
+  void deactivate();
+
+  std::string name_;
+  int n_ = 0;
+  bool active_ = true;
+};
+
+/// Anything that converts to Constraint::Ptr.
+template <class T>
+concept ConstraintPointer = std::convertible_to<const T&, Constraint::Ptr>;
+
+}  // namespace mot::constraints

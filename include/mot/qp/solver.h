@@ -1,0 +1,118 @@
+#pragma once
+// Dense convex QP by the Goldfarb–Idnani dual active-set method.
+//
+//   min_x  ½ xᵀ(H + εI)x + gᵀx   s.t.  l ≤ x ≤ u,   lA ≤ A x ≤ uA
+//
+// H is n x n symmetric positive semi-definite (only its lower triangle is read); ε is
+// Settings::regularization (default 1e-10), added to the diagonal at every solve. A is m x n.
+// Every row and bound is two-sided, ±infinity marks a missing side, lower = upper makes an equality.
+// l and u may be empty (no bounds).
+//
+// Multipliers are returned in the convention
+//   (H + εI) x + g + Aᵀ y + z = 0,
+//   y_i ≥ 0 only where row i is at its upper side, y_i ≤ 0 only where it is at its lower side
+//   (free sign on equalities), and likewise z for the bounds.
+//
+// Method: Goldfarb & Idnani (1983). The Cholesky factor H = LLᵀ gives J = L⁻ᵀ; the active normals N are
+// kept as JᵀN = Q[R; 0] with J ← JQ updated by Givens rotations when a row enters or leaves, so an
+// iteration costs O(n²) plus O(mn) to find the most violated row. Equalities enter first; an equality
+// linearly dependent on earlier ones is skipped if consistent and makes the problem Infeasible if not.
+// Warm start re-enters the previous active rows (same n and m) as a block, drops those whose
+// multipliers come out negative, and continues the dual iterations from there: the answer is the same
+// as a cold start, usually in far fewer iterations.
+//
+// Statuses (mot::solvers::Status): Optimal; Infeasible (l > u, contradictory equalities, or the dual
+// becomes unbounded); IterationLimit (Settings::max_iterations active-set changes); NumericalFailure
+// (H + εI not positive definite); InvalidProblem (mismatched sizes, NaN). On anything but Optimal the
+// previous solution, multipliers and active set are kept. solve() never throws.
+//
+// Memory: resize(n, m) (or the first solve) allocates for up to n variables and m rows; later solves
+// with n' ≤ n, m' ≤ m do not touch the heap. Inputs are Eigen::Ref, so blocks of bigger matrices pass
+// without copies.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "mot/qp/settings.h"
+#include "mot/solvers/problem.h"
+
+namespace mot::qp {
+
+using mot::solvers::Status;
+
+/// Which side of a bound or row is in the active set.
+enum class Activity : std::int8_t { Inactive = 0, Lower = 1, Upper = 2, Equality = 3 };
+
+class Solver {
+ public:
+  Solver() = default;
+  explicit Solver(int n, int m, const Settings& settings = {});
+
+  /// Reserves room for up to n variables and m general rows; forgets the warm start.
+  void resize(int n, int m);
+  Settings& settings() { return settings_; }
+  const Settings& settings() const { return settings_; }
+  /// The next solve starts cold (once).
+  void resetWarmStart() { have_warm_ = false; }
+
+  Status solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+               const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& lA,
+               const Eigen::Ref<const Eigen::VectorXd>& uA, const Eigen::Ref<const Eigen::VectorXd>& l,
+               const Eigen::Ref<const Eigen::VectorXd>& u);
+  /// Bounds only.
+  Status solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+               const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
+
+  /// Results of the last Optimal solve (sizes n and m of that solve).
+  Eigen::Ref<const Eigen::VectorXd> solution() const { return x_out_.head(n_out_); }
+  Eigen::Ref<const Eigen::VectorXd> rowMultipliers() const { return y_out_.head(m_out_); }    ///< y
+  Eigen::Ref<const Eigen::VectorXd> boundMultipliers() const { return z_out_.head(n_out_); }  ///< z
+  double objective() const { return objective_; }  ///< ½xᵀ(H+εI)x + gᵀx at the solution
+  const Activity* rowActivity() const { return activity_.data() + n_cap_; }  ///< m entries
+  const Activity* boundActivity() const { return activity_.data(); }         ///< n entries
+  int activeCount() const { return active_out_; }
+  /// Iterations (active-set changes) of the last solve, whatever its status.
+  int iterations() const { return iterations_; }
+  Status status() const { return status_; }
+
+ private:
+  // Constraint id: 2·j + side, j < n_cap_ a bound, j ≥ n_cap_ a row j − n_cap_; side 0 = lower/equality,
+  // side 1 = upper. Side s stands for σ aᵀx ≥ σ b with σ = +1 (lower) or −1 (upper).
+  struct Data;
+  Status run(const Data& data);
+  bool prepareFactor(const Data& data);
+  void computeD(const Data& data, int id);
+  double normalDot(const Data& data, int id, const Eigen::Ref<const Eigen::VectorXd>& v) const;
+  void addNormalTo(const Data& data, int id, double alpha, Eigen::Ref<Eigen::VectorXd> v) const;
+  double rhs(const Data& data, int id) const;
+  bool addActive(int id);
+  void removeActive(int position);
+  void primalDualFromFactor(const Data& data);
+  void refine(const Data& data);
+  void multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const;
+  void storeResults(const Data& data);
+
+  Settings settings_;
+  int n_cap_ = 0, m_cap_ = 0;
+  int n_ = 0, m_ = 0;        // sizes of the current solve
+  int q_ = 0, me_ = 0;       // active rows, of which the first me_ are equalities
+  Eigen::MatrixXd L_, J_, R_, At_;  // At_ = Aᵀ, so that a row is a contiguous column
+  Eigen::VectorXd x_, d_, z_, r_, u_, work_, xold_, uold_, s_;
+  std::vector<int> active_, active_old_, warm_, skipped_;
+  std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality
+  std::vector<std::int8_t> excluded_;
+  double r_norm_ = 1.0;
+
+  // Outputs and warm start.
+  Eigen::VectorXd x_out_, y_out_, z_out_;
+  std::vector<Activity> activity_;
+  int n_out_ = 0, m_out_ = 0, active_out_ = 0;
+  double objective_ = 0.0;
+  int iterations_ = 0;
+  Status status_ = Status::InvalidProblem;
+  bool have_warm_ = false;
+  int warm_n_ = -1, warm_m_ = -1, warm_bounds_ = -1;
+  int warm_count_ = 0;
+};
+
+}  // namespace mot::qp

@@ -1,0 +1,78 @@
+#pragma once
+// eHQP: the equality-only hierarchy by the classical recursion (eq. (8) of Mingo Hoffman et al.,
+// "Robot control for dummies", and OpenSoT), highest priority first:
+//
+//   x_i = x_{i−1} + (Ã_i P_{i−1})^# (b̃_i − Ã_i x_{i−1}),    P_i = P_{i−1} − (Ã_i P_{i−1})^# (Ã_i P_{i−1}),
+//   Ã_i = W_i^{1/2} A_i,  b̃_i = W_i^{1/2} b_i,  x_0 = 0,  P_0 = I.
+//
+// The projector is kept as an orthonormal basis, P_i = Z_i Z_iᵀ, so (Ã_i P)^# = Z (Ã_i Z)^#. The
+// pseudo-inverse is a truncated, optionally damped one, from a rank-revealing QR of (Ã_i Z)ᵀ followed
+// by a QR of the triangular factor (no normal equations, no SVD):
+//   * truncation: directions whose QR pivot is below EhqpOptions::rank_tolerance (1e-9) times
+//     ‖W_i^{1/2}‖‖A_i‖_F (the level's own scale, before projection) are treated as singular — they
+//     are neither used nor frozen, so a task repeating a higher one has rank 0 in the recursion;
+//   * damping: EhqpOptions::damping = μ (default 0) replaces the least-squares step of a level by
+//     argmin ‖Ã_i Z y − r‖² + μ²‖y‖² over the retained directions; μ = 0 gives the exact
+//     minimum-norm solution (e.g. rows [1 1 1; 0 1 1], b = (6, 5) → (1, 2.5, 2.5)).
+// A level's freedom is frozen only along its retained directions, so lower levels keep everything else.
+//
+// Inequality constraints, bounds and the linear terms c_i are ignored (that is what iHQP is for).
+// Equality constraints —
+// rows with lower = upper, global or local to any level — are honoured as one extra level above all
+// tasks (unweighted, same recursion).
+//
+// Statuses: Optimal; InvalidProblem (shape differs from init(), NaN, W not PSD); NumericalFailure if
+// the result is not finite. On failure x and solution() keep the last good solution.
+// Memory: init(problem) sizes every workspace; solve() does not allocate afterwards.
+#include <Eigen/Core>
+#include <vector>
+
+#include "mot/qp/pivoted_qr.h"
+#include "mot/solvers/problem.h"
+
+namespace mot::solvers {
+
+namespace detail {
+class WeightRoot;
+}
+
+struct EhqpOptions {
+  double rank_tolerance = 1e-9;  ///< truncation: pivots ≤ tol·‖W^{1/2}‖‖A_i‖_F are zero
+  double damping = 0.0;          ///< μ of the damped least-squares step (0 = exact pseudo-inverse)
+};
+
+class Ehqp {
+ public:
+  Ehqp();
+  explicit Ehqp(const Problem& problem, const EhqpOptions& options = {});
+  ~Ehqp();
+  Ehqp(Ehqp&&) noexcept;
+  Ehqp& operator=(Ehqp&&) noexcept;
+
+  void init(const Problem& problem);
+  Status solve(const Problem& problem, Eigen::VectorXd& x);
+
+  const Eigen::VectorXd& solution() const { return solution_; }
+  EhqpOptions& options() { return options_; }
+  const EhqpOptions& options() const { return options_; }
+  /// Free dimension left after each task level in the last solve.
+  const std::vector<int>& freedom() const { return freedom_; }
+
+ private:
+  // One level of the recursion with M = Ã Z (r × k) and target t = b̃ − Ã x̄.
+  void step(int r, double scale);
+  bool shapeMatches(const Problem& problem) const;
+
+  EhqpOptions options_;
+  int n_ = 0, k_ = 0, rows_cap_ = 0, equality_cap_ = 0;
+  bool identity_ = true;
+  std::vector<int> level_rows_, level_constraint_rows_;
+  int global_rows_ = 0;
+  std::vector<detail::WeightRoot> weights_;
+  qp::PivotedQr qr_, qr_ls_;
+  Eigen::MatrixXd Z_, M_, T_, S_, AZ_;
+  Eigen::VectorXd xbar_, t_, tw_, rhs_, y_, work_, solution_;
+  std::vector<int> freedom_;
+};
+
+}  // namespace mot::solvers

@@ -1,0 +1,109 @@
+#pragma once
+// iHQP: a cascade of QPs with inequality constraints (eq. (9) of Mingo Hoffman et al., "Robot control
+// for dummies", and OpenSoT), highest priority first. Level i solves
+//
+//   x_i* = argmin_x  ½‖A_i x − b_i‖²_{W_i} + c_iᵀx + ½λ‖x‖²
+//          s.t.  lC_j ≤ C_j x ≤ uC_j   for j ≤ i   (local constraints of this level and the ones above)
+//                lC_g ≤ C_g x ≤ uC_g               (global constraints)
+//                l ≤ x ≤ u                          (bounds)
+//                A_j x = A_j x_j*      for j < i   (every higher level stays at its optimum)
+//
+// λ = IhqpOptions::regularization (one value for the whole solver, default 1e-8) makes every level
+// strictly convex, so x_i* is unique and the minimum-norm choice among a level's optima.
+//
+// The higher-level equalities are not added as rows. The set {x : A_j x = A_j x_j*, j < i} is the
+// affine space x_{i−1}* + range(Z_{i−1}), Z an orthonormal basis of the null space of the stacked
+// W_j^{1/2} A_j; level i is solved in the reduced variable y (x = x_{i−1}* + Z y):
+//
+//   min_y ½ yᵀ(MᵀM + λI)y + (Mᵀe + Zᵀc + λZᵀx_{i−1}*)ᵀy,   M = W^{1/2} A_i Z,  e = W^{1/2}(A_i x_{i−1}* − b_i)
+//   s.t.  lC − C x_{i−1}* ≤ C Z y ≤ uC − C x_{i−1}*,   l − x_{i−1}* ≤ Z y ≤ u − x_{i−1}*  (rows once Z ≠ I)
+//
+// then Z_i = Z_{i−1} N_i with N_i an orthonormal null-space basis of M, from a rank-revealing QR of Mᵀ
+// (PivotedQr; pivots ≤ IhqpOptions::rank_tolerance · ‖W^{1/2}‖‖A_i‖_F count as zero). Why this avoids spurious
+// infeasibility: a rank-deficient A_j, or A_j repeating rows of a level above, only contributes its
+// numerically independent directions to the basis, so the fixed part never has dependent (and,
+// through rounding, contradictory) equality rows; and the constraints that blocked level j are still
+// satisfied by x_{i−1}*, so each level's QP is feasible whenever the constraints are. Each level's QP is
+// also smaller (k_i = n − rank of the levels above), which is where most of the speed comes from.
+// Inequality constraints stay rows at every level; their activity may change between levels.
+//
+// Statuses: Optimal; Infeasible (the constraints of some level, with the higher optima, are
+// empty — failedLevel() tells which); IterationLimit and NumericalFailure from a level's QP;
+// InvalidProblem (sizes differ from init(), NaN, W not PSD). On anything but Optimal, x and
+// solution() keep the last good solution.
+//
+// Memory: init(problem) sizes every workspace (one qp::Solver per level, so each level warm-starts
+// from its own previous active set); solve() does not allocate afterwards.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "mot/qp/pivoted_qr.h"
+#include "mot/qp/solver.h"
+#include "mot/solvers/problem.h"
+
+namespace mot::solvers {
+
+namespace detail {
+class WeightRoot;
+}
+
+struct IhqpOptions {
+  double regularization = 1e-8;   ///< λ in ½λ‖x‖², every level
+  double rank_tolerance = 1e-9;   ///< rank decision: pivots ≤ tol·‖W^{1/2}‖‖A_i‖_F are zero
+  /// Each level's QP (warm start, iteration cap, tolerances). Its ε is 0 here: λ already makes every
+  /// level definite, and an extra ε would shift ill-conditioned levels' optima by O(ε/λ).
+  qp::Settings qp = noExtraRegularization();
+
+  static qp::Settings noExtraRegularization() {
+    qp::Settings s;
+    s.regularization = 0.0;
+    return s;
+  }
+};
+
+class Ihqp {
+ public:
+  Ihqp();
+  explicit Ihqp(const Problem& problem, const IhqpOptions& options = {});
+  ~Ihqp();
+  Ihqp(Ihqp&&) noexcept;
+  Ihqp& operator=(Ihqp&&) noexcept;
+
+  /// Sizes every workspace for this problem's shape (n, rows of every level and constraint block).
+  void init(const Problem& problem);
+  /// One control cycle. x is resized to n only if it has another size.
+  Status solve(const Problem& problem, Eigen::VectorXd& x);
+
+  const Eigen::VectorXd& solution() const { return solution_; }
+  IhqpOptions& options() { return options_; }
+  const IhqpOptions& options() const { return options_; }
+  /// Active-set iterations of the last solve, summed over levels.
+  int iterations() const { return iterations_; }
+  /// The level whose QP failed in the last solve, −1 if none.
+  int failedLevel() const { return failed_level_; }
+  /// The reduced dimension left after each level (n − rank of the levels up to it), last solve.
+  const std::vector<int>& freedom() const { return freedom_; }
+  /// The QP of a level (its multipliers, active set, iterations).
+  const qp::Solver& levelSolver(int level) const { return qps_[level]; }
+
+ private:
+  bool shapeMatches(const Problem& problem) const;
+  bool dataValid(const Problem& problem) const;
+
+  IhqpOptions options_;
+  int n_ = 0;
+  std::vector<int> level_rows_, level_constraint_rows_;
+  int global_rows_ = 0, max_level_rows_ = 0, total_constraint_rows_ = 0;
+  bool bounds_ = false;
+
+  std::vector<qp::Solver> qps_;
+  std::vector<detail::WeightRoot> weights_;
+  qp::PivotedQr qr_;
+  Eigen::MatrixXd Z_, AZ_, M_, H_, C_, T_;
+  Eigen::VectorXd xbar_, e_, ew_, g_, lo_, hi_, lb_, ub_, work_, solution_;
+  std::vector<int> freedom_;
+  int iterations_ = 0, failed_level_ = -1;
+};
+
+}  // namespace mot::solvers

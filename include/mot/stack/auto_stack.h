@@ -1,0 +1,66 @@
+#pragma once
+// AutoStack: a Stack turned into the solver's mot::solvers::Problem, refilled every cycle without allocation.
+//
+//     level i:  A_i, b_i, W_i, c_i      ← the level's task
+//               lC_i ≤ C_i x ≤ uC_i     ← the level's local constraints: general rows, then each bound as n
+//                                         identity rows (ordered as added)
+//     global:   lC_g ≤ C_g x ≤ uC_g     ← the general rows of the global constraints
+//               lower ≤ x ≤ upper       ← the intersection of the global constraints' bounds (empty if none)
+//
+// update() is the one place where the cycle's order is fixed: every task and constraint reachable from the
+// stack is updated exactly once (a task shared by two levels, or by a level and a TaskToConstraint, is
+// updated once), children before the composites built from them, tasks before constraints; then the
+// Problem is filled. The user updates the model before calling it:
+//
+//     model.setJointPosition(q); model.update();
+//     auto_stack.update();
+//     solver.solve(auto_stack.problem(), v);
+//     model.integrate(q, v, dt, q);
+//
+// The same AutoStack goes to any hierarchical solver (eHQP, iHQP) built for problem()'s sizes.
+#include <memory>
+#include <vector>
+
+#include "mot/solvers/problem.h"
+#include "mot/stack/stack.h"
+
+namespace mot::stack {
+
+class AutoStack {
+ public:
+  using Ptr = std::shared_ptr<AutoStack>;
+
+  /// Sizes the Problem; throws std::invalid_argument when tasks/constraints disagree on n or the stack is empty.
+  explicit AutoStack(Stack stack);
+  template <StackOperand S>
+    requires(!std::same_as<S, Stack>)
+  explicit AutoStack(const S& s) : AutoStack(toStack(s)) {}
+
+  /// Updates every task and constraint once, then refills problem(). No allocation.
+  void update();
+
+  const solvers::Problem& problem() const { return problem_; }
+  const Stack& stack() const { return stack_; }
+  int n() const { return problem_.n; }
+  int levels() const { return static_cast<int>(problem_.levels.size()); }
+
+  /// Every task and constraint, in update order (each once).
+  const std::vector<tasks::Task*>& tasksInUpdateOrder() const { return tasks_; }
+  const std::vector<constraints::Constraint*>& constraintsInUpdateOrder() const { return constraints_; }
+
+  /// Cost of level i's task at x (½ ‖A x − b‖²_W + cᵀx, with the last update's data).
+  double computeCost(int level, const Eigen::Ref<const Eigen::VectorXd>& x) const;
+  /// Largest violation at x of every constraint (local and global) and bound, last update's data.
+  double constraintViolation(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+
+ private:
+  void fill();
+
+  Stack stack_;
+  solvers::Problem problem_;
+  std::vector<tasks::Task*> tasks_;
+  std::vector<constraints::Constraint*> constraints_;
+  std::vector<constraints::Constraint*> global_bounds_;  // global constraints that have bounds
+};
+
+}  // namespace mot::stack

@@ -1,0 +1,118 @@
+#pragma once
+// Task: one objective of the hierarchy, a weighted linear least-squares term in the variable x (size n):
+//
+//     cost(x) = ½ ‖A x − b‖²_W  (+ cᵀ x when the task has a linear term)        A: r x n, b: r, W: r x r
+//
+// Convention for velocity tasks (x = v, the joint velocity of the model, rad/s or m/s, see
+// mot/model/model_interface.h): references are PER SECOND, not per sample,
+//
+//     b = ẋ_ref + λ e        e = x_ref − x_actual (the task's error), λ in 1/s (the gain),
+//
+// so that, with the task solved exactly, the error decays as ė = −λ e whatever the control period dt.
+// Integrate with model.integrate(q, v, dt); λ·dt ≤ 1 keeps the discrete loop monotone (λ = 1/dt is deadbeat).
+//
+// The base class does the bookkeeping for every task (weight, gain storage, active flag, joint masks, cost);
+// a derived task only fills A_ and b_ (and c_) in computeAB(). Sizes are fixed in the constructor: update()
+// never resizes and never allocates.
+//
+// Order of a control cycle: the user owns the model and calls model.update() first; then task.update() (or,
+// for a whole hierarchy, AutoStack::update(), which updates every task and constraint exactly once).
+#include <Eigen/Core>
+#include <concepts>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mot::tasks {
+
+class Task {
+ public:
+  using Ptr = std::shared_ptr<Task>;
+
+  /// A task of `rows` rows on `n` variables, weight identity, gain 1/s, active, every variable enabled.
+  Task(std::string name, int rows, int n, bool has_linear_term = false);
+  virtual ~Task() = default;
+  Task(const Task&) = delete;
+  Task& operator=(const Task&) = delete;
+
+  const std::string& name() const { return name_; }
+  int rows() const { return static_cast<int>(A_.rows()); }
+  int n() const { return static_cast<int>(A_.cols()); }
+
+  /// Updates the task and, first, every task it is built from (Aggregated, SubTask): call after model.update().
+  void update();
+  /// Recomputes this node only, assuming the tasks it is built from are up to date. AutoStack calls it once
+  /// per task per cycle, children first; a user holding a single task calls update().
+  void updateNode();
+  /// The tasks this one is built from (empty for a leaf).
+  virtual const std::vector<Ptr>& children() const;
+
+  const Eigen::MatrixXd& A() const { return A_; }
+  const Eigen::VectorXd& b() const { return b_; }
+  /// Weight used in the cost (r x r, symmetric positive semi-definite).
+  const Eigen::MatrixXd& W() const { return W_; }
+  /// Linear term (size n), or an empty vector when the task has none.
+  const Eigen::VectorXd& c() const { return c_; }
+  bool hasLinearTerm() const { return c_.size() > 0; }
+
+  /// W = w·I (w ≥ 0).
+  void setWeight(double w);
+  /// W = M (r x r, symmetric positive semi-definite; checked: throws std::invalid_argument).
+  void setWeight(const Eigen::Ref<const Eigen::MatrixXd>& M);
+  /// The weight the user set (equal to W() for a leaf task; see Aggregated for composites).
+  const Eigen::MatrixXd& userWeight() const { return W_user_; }
+
+  /// Gain λ (1/s for velocity tasks; ≥ 0).
+  double lambda() const { return lambda_; }
+  void setLambda(double lambda);
+
+  /// An inactive task keeps its size but has A = 0, b = 0, c = 0: it no longer acts on the solution.
+  void setActive(bool active) { active_ = active; }
+  bool isActive() const { return active_; }
+
+  /// mask[i] = false zeroes column i of A (and c[i]): the task no longer uses variable i. Size n.
+  void setActiveJointsMask(const std::vector<bool>& mask);
+  const std::vector<bool>& activeJointsMask() const { return mask_; }
+
+  /// ½ ‖A x − b‖²_W + cᵀx with the A, b of the last update (no allocation).
+  double computeCost(const Eigen::Ref<const Eigen::VectorXd>& x) const;
+
+ protected:
+  /// Fills A_ (r x n) and b_ (r), and c_ (n) when the task has a linear term. Never resize them.
+  virtual void computeAB() = 0;
+  /// For composites (Aggregated, SubTask): W_ = S·inner·S with S = W_user^½ (so a scalar user weight w gives
+  /// w·inner, and a diagonal one scales rows). Allocation-free.
+  void composeWeight(const Eigen::MatrixXd& inner);
+  /// Factor applied to the children's linear terms: w for a scalar user weight w, 1 for a matrix weight.
+  double linearScale() const { return user_weight_scalar_ ? user_weight_value_ : 1.0; }
+  /// Composites set this so that setWeight() does not overwrite W_ (they compose it in computeAB()).
+  bool composite_ = false;
+
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_;
+  Eigen::MatrixXd W_;       ///< effective weight (what the cost and the solver use)
+  Eigen::MatrixXd W_user_;  ///< weight set by the user
+  Eigen::VectorXd c_;
+  double lambda_ = 1.0;
+
+ private:
+  void applyMask();
+  void setUserWeight(const Eigen::Ref<const Eigen::MatrixXd>& M, bool scalar, double value);
+
+  std::string name_;
+  bool active_ = true;
+  bool masked_ = false;
+  std::vector<bool> mask_;
+  mutable Eigen::VectorXd residual_, weighted_residual_;  // scratch for computeCost
+  bool user_weight_scalar_ = true;
+  double user_weight_value_ = 1.0;
+  Eigen::MatrixXd weight_sqrt_, weight_scratch_;  // S = W_user^½ and S·inner, for composites
+};
+
+}  // namespace mot::tasks
+
+namespace mot::tasks {
+/// Anything that converts to Task::Ptr (std::shared_ptr of any task type): what the operators accept.
+template <class T>
+concept TaskPointer = std::convertible_to<const T&, Task::Ptr>;
+}  // namespace mot::tasks

@@ -1,0 +1,72 @@
+#pragma once
+// Cartesian: pose of a point of a link (the "distal" link) relative to a base frame (the world, or any link).
+//
+//     A = J                              6 x nv, rows [linear ; angular], expressed in the base frame
+//     b = ξ_ref + λ e                    e = [ p_ref − p ;  log(R_ref Rᵀ) ]                      (6)
+//
+//  - p (m): position of the point `offset` (link frame) of the distal link, in the base frame;
+//    R: orientation of the distal link in the base frame. (p_ref, R_ref) is the reference pose.
+//  - Orientation error: the rotation vector log(R_ref Rᵀ) (angle-axis, |·| = angle ≤ π, rad, base frame):
+//    the rotation that takes R to R_ref, so that ω = λ e_o makes it decay exponentially along the geodesic;
+//    unlike a quaternion-vector error it is exact for large angles.
+//  - ξ_ref: feed-forward twist [ṗ_ref (m/s) ; ω_ref (rad/s)] in the base frame (kept until changed).
+//  - λ in 1/s (see mot/tasks/task.h). Default λ = 1.
+//  - Body-frame option: the rows (A, b, ξ_ref) are expressed in the distal link's frame instead:
+//    A = blkdiag(Rᵀ, Rᵀ) J,  b = ξ_ref + λ blkdiag(Rᵀ, Rᵀ) e.  Useful with `%` (e.g. only the link's z axis).
+// With a base link, J is the relative Jacobian (ModelInterface::getRelativeJacobian): moving the base link
+// (e.g. the floating base) does not change the relative pose rows.
+// The reference starts at the current pose: update the model before constructing the task.
+#include <string_view>
+
+#include "mot/model/model_interface.h"
+#include "mot/tasks/task.h"
+
+namespace mot::tasks::velocity {
+
+class Cartesian : public Task {
+ public:
+  using Ptr = std::shared_ptr<Cartesian>;
+
+  /// `base_link` = "world" for the world frame (whether or not the model has a link of that name).
+  /// Names resolved here (unknown names throw std::invalid_argument with suggestions).
+  Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
+            std::string_view base_link = "world");
+
+  /// Reference pose of the point frame (position of the point, orientation of the link) in the base frame.
+  void setReference(const Eigen::Isometry3d& base_T_ref);
+  /// ... and feed-forward twist (base frame, or link frame in body-frame mode), m/s and rad/s.
+  void setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist_ref);
+  const Eigen::Isometry3d& reference() const { return reference_; }
+  const model::Vector6d& referenceTwist() const { return twist_ref_; }
+  /// Reference = current pose, feed-forward twist = 0 (reads the model as last updated).
+  void resetReference();
+
+  /// Point on the distal link (link frame, m) whose position is controlled. Default: the link origin.
+  void setOffset(const Eigen::Vector3d& offset);
+  const Eigen::Vector3d& offset() const { return offset_; }
+  void setBodyFrame(bool body_frame) { body_frame_ = body_frame; }
+  bool isBodyFrame() const { return body_frame_; }
+
+  /// Pose of the point frame in the base frame and the error e (base frame), at the last update.
+  const Eigen::Isometry3d& actualPose() const { return pose_; }
+  const model::Vector6d& error() const { return error_; }
+  int distalLink() const { return distal_; }
+  /// -1 for the world.
+  int baseLink() const { return base_; }
+
+ protected:
+  void computeAB() override;
+
+ private:
+  void readPose(Eigen::Isometry3d& pose) const;
+
+  const model::ModelInterface& model_;
+  int distal_ = -1, base_ = -1;
+  Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
+  bool body_frame_ = false;
+  Eigen::Isometry3d reference_ = Eigen::Isometry3d::Identity(), pose_ = Eigen::Isometry3d::Identity();
+  model::Vector6d twist_ref_ = model::Vector6d::Zero(), error_ = model::Vector6d::Zero();
+  Eigen::MatrixXd J_;  // 6 x nv
+};
+
+}  // namespace mot::tasks::velocity

@@ -1,0 +1,38 @@
+#pragma once
+// CoM: position of the centre of mass in the world frame.
+//
+//     A = J_com                  3 x nv (world frame)
+//     b = ċ_ref + λ (c_ref − c)  m/s;  c, c_ref in m (world), ċ_ref the feed-forward CoM velocity, λ in 1/s
+//
+// The reference starts at the current CoM: update the model before constructing the task.
+#include "mot/model/model_interface.h"
+#include "mot/tasks/task.h"
+
+namespace mot::tasks::velocity {
+
+class Com : public Task {
+ public:
+  using Ptr = std::shared_ptr<Com>;
+
+  explicit Com(const model::ModelInterface& model, std::string name = "com");
+
+  void setReference(const Eigen::Vector3d& position);
+  void setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
+  const Eigen::Vector3d& reference() const { return reference_; }
+  const Eigen::Vector3d& referenceVelocity() const { return velocity_ref_; }
+  /// Reference = current CoM, feed-forward = 0.
+  void resetReference();
+  /// CoM at the last update and error c_ref − c.
+  const Eigen::Vector3d& actualPosition() const { return com_; }
+  const Eigen::Vector3d& error() const { return error_; }
+
+ protected:
+  void computeAB() override;
+
+ private:
+  const model::ModelInterface& model_;
+  Eigen::Vector3d reference_ = Eigen::Vector3d::Zero(), velocity_ref_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_ = Eigen::Vector3d::Zero(), error_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace mot::tasks::velocity

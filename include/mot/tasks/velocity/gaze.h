@@ -1,0 +1,44 @@
+#pragma once
+// Gaze: point an axis of a link (a camera's optical axis) at a target point.
+//
+//     u = p_t − p                  target relative to the link origin (world frame, m)
+//     s = Rᵀ u / ‖u‖               unit direction of the target in the link frame (the task quantity)
+//     A = ∂s/∂v = (I − s sᵀ)/‖u‖ · Rᵀ (−J_p + [u]× J_ω)       3 x nv (rank ≤ 2: rotation about s is free)
+//     b = λ e,  e = θ · t          θ = angle between s and the axis a (rad), t the unit tangent at s towards a
+//
+// J_p, J_ω: world-aligned Jacobian of the link origin; p, R its pose. At e = 0 the axis points at the target.
+// e is the geodesic error on the sphere, so s follows a great circle to a. λ in 1/s; units of b: 1/s.
+#include <string_view>
+
+#include "mot/model/model_interface.h"
+#include "mot/tasks/task.h"
+
+namespace mot::tasks::velocity {
+
+class Gaze : public Task {
+ public:
+  using Ptr = std::shared_ptr<Gaze>;
+
+  /// `axis`: the gazing axis in the link frame (normalised here; default x, a camera's forward axis).
+  Gaze(std::string name, const model::ModelInterface& model, std::string_view link,
+       const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX());
+
+  /// Target point in the world frame (m). Starts 1 m ahead along the axis at construction.
+  void setTarget(const Eigen::Vector3d& target_world) { target_ = target_world; }
+  const Eigen::Vector3d& target() const { return target_; }
+  /// s (link frame) and e at the last update.
+  const Eigen::Vector3d& direction() const { return s_; }
+  const Eigen::Vector3d& error() const { return error_; }
+
+ protected:
+  void computeAB() override;
+
+ private:
+  const model::ModelInterface& model_;
+  int link_ = -1;
+  Eigen::Vector3d axis_, target_ = Eigen::Vector3d::Zero(), s_ = Eigen::Vector3d::Zero(),
+                         error_ = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd J_, M_;  // 6 x nv, 3 x nv
+};
+
+}  // namespace mot::tasks::velocity

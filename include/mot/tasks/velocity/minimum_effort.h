@@ -1,0 +1,43 @@
+#pragma once
+// MinimumEffort: move towards configurations where gravity costs less torque.
+//
+//     f(q) = Σ_i (g_i(q) / τmax_i)²     over actuated coordinates with a finite τmax_i > 0 (dimensionless)
+//     A = I (nv x nv),  b = −λ ∇f(q)    (∇ along each velocity coordinate: ∂f(q ⊕ ε e_i)/∂ε, 1/rad)
+//
+// so that v = b is a gradient descent on f at rate λ (1/s). g(q) = ModelInterface::getGravity.
+// The gradient is by central finite differences (step 1e-6 rad), 2·nu model updates per cycle; the
+// floating-base entries of ∇f are 0 (the base is left to other tasks).
+//
+// NOTE: this task MUTATES the model during update(): it sets perturbed configurations, updates, and then
+// restores the model's q and calls model.update() again, so that afterwards the model reads exactly as
+// before (the model has no copy, and a second model would be a second owner of the robot's state).
+// It therefore needs a non-const model, and must not run concurrently with other users of the model.
+#include "mot/model/model_interface.h"
+#include "mot/tasks/task.h"
+
+namespace mot::tasks::velocity {
+
+class MinimumEffort : public Task {
+ public:
+  using Ptr = std::shared_ptr<MinimumEffort>;
+
+  explicit MinimumEffort(model::ModelInterface& model, std::string name = "minimum_effort");
+
+  /// f(q) at the model's current state (updates nothing).
+  double effort() const;
+  /// ∇f at the last update.
+  const Eigen::VectorXd& gradient() const { return gradient_; }
+  void setStep(double eps) { eps_ = eps; }
+
+ protected:
+  void computeAB() override;
+
+ private:
+  model::ModelInterface& model_;
+  double eps_ = 1e-6;
+  Eigen::VectorXd inv_tau_max_;  // 1/τmax (0 where unbounded or not actuated)
+  mutable Eigen::VectorXd g_;
+  Eigen::VectorXd gradient_, q0_, dv_, qp_;
+};
+
+}  // namespace mot::tasks::velocity

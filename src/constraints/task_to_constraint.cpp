@@ -1,0 +1,39 @@
+#include "mot/constraints/task_to_constraint.h"
+
+#include <limits>
+#include <stdexcept>
+
+namespace mot::constraints {
+namespace {
+const tasks::Task::Ptr& checked(const tasks::Task::Ptr& t) {
+  if (!t) throw std::invalid_argument("TaskToConstraint: null task");
+  return t;
+}
+}  // namespace
+
+TaskToConstraint::TaskToConstraint(tasks::Task::Ptr task, Type type)
+    : Constraint("constraint(" + checked(task)->name() + ")", task->n(), task->rows(), false),
+      task_{std::move(task)},
+      type_(type) {}
+
+void TaskToConstraint::computeConstraint() {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const tasks::Task& t = *task_[0];
+  A_ = t.A();
+  switch (type_) {
+    case Type::Equality:
+      lA_ = t.b();
+      uA_ = t.b();
+      break;
+    case Type::GreaterEqual:
+      lA_ = t.b();
+      uA_.setConstant(kInf);
+      break;
+    case Type::LessEqual:
+      lA_.setConstant(-kInf);
+      uA_ = t.b();
+      break;
+  }
+}
+
+}  // namespace mot::constraints

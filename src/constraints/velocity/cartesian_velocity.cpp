@@ -1,0 +1,30 @@
+#include "mot/constraints/velocity/cartesian_velocity.h"
+
+#include <stdexcept>
+
+namespace mot::constraints::velocity {
+
+CartesianVelocity::CartesianVelocity(std::string name, const model::ModelInterface& model, std::string_view link,
+                                     const model::Vector6d& twist_max, std::string_view base_link)
+    : Constraint(std::move(name), model.nv(), 6, false), model_(model) {
+  link_ = model.linkId(link);
+  base_ = base_link == "world" ? -1 : model.linkId(base_link);
+  setLimits(twist_max);
+}
+
+void CartesianVelocity::setLimits(const model::Vector6d& twist_max) {
+  if ((twist_max.array() < 0).any() || twist_max.hasNaN())
+    throw std::invalid_argument("CartesianVelocity '" + name() + "': limits must be >= 0");
+  max_ = twist_max;
+}
+
+void CartesianVelocity::computeConstraint() {
+  if (base_ < 0)
+    model_.getJacobian(link_, A_);
+  else
+    model_.getRelativeJacobian(link_, base_, A_);
+  lA_ = -max_;
+  uA_ = max_;
+}
+
+}  // namespace mot::constraints::velocity

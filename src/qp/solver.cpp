@@ -1,0 +1,450 @@
+#include "mot/qp/solver.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mot::qp {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::int8_t kFree = 0, kLowerActive = 1, kUpperActive = 2, kEqualityActive = 3, kSkipped = 4;
+
+bool anyNan(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::isnan(v[i])) return true;
+  return false;
+}
+}  // namespace
+
+struct Solver::Data {
+  const Eigen::Ref<const Eigen::MatrixXd>& H;
+  const Eigen::Ref<const Eigen::VectorXd>& g;
+  const Eigen::Ref<const Eigen::VectorXd>& lA;
+  const Eigen::Ref<const Eigen::VectorXd>& uA;
+  const Eigen::Ref<const Eigen::VectorXd>& l;
+  const Eigen::Ref<const Eigen::VectorXd>& u;
+  bool bounds;
+  double lower(int j, int n) const { return j < n ? l[j] : lA[j - n]; }
+  double upper(int j, int n) const { return j < n ? u[j] : uA[j - n]; }
+};
+
+Solver::Solver(int n, int m, const Settings& settings) : settings_(settings) { resize(n, m); }
+
+void Solver::resize(int n, int m) {
+  n = std::max(n, 0);
+  m = std::max(m, 0);
+  n_cap_ = n;
+  m_cap_ = m;
+  L_.setZero(n, n);
+  J_.setZero(n, n);
+  R_.setZero(n, n);
+  At_.setZero(n, m);
+  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &xold_, &x_out_, &z_out_}) v->setZero(n);
+  u_.setZero(n + 1);
+  uold_.setZero(n + 1);
+  s_.setZero(m);
+  y_out_.setZero(m);
+  active_.assign(n + 1, 0);
+  active_old_.assign(n + 1, 0);
+  warm_.assign(n + 1, 0);
+  skipped_.assign(n + m, 0);
+  state_.assign(n + m, kFree);
+  activity_.assign(n + m, Activity::Inactive);
+  have_warm_ = false;
+  n_out_ = m_out_ = active_out_ = 0;
+}
+
+double Solver::rhs(const Data& data, int id) const {
+  const int j = id >> 1;
+  return (id & 1) ? -data.upper(j, n_) : data.lower(j, n_);
+}
+
+double Solver::normalDot(const Data&, int id, const Eigen::Ref<const Eigen::VectorXd>& v) const {
+  const int j = id >> 1;
+  const double value = j < n_ ? v[j] : At_.col(j - n_).head(n_).dot(v);
+  return (id & 1) ? -value : value;
+}
+
+void Solver::computeD(const Data&, int id) {
+  const int j = id >> 1;
+  auto d = d_.head(n_);
+  if (j < n_)
+    d = J_.row(j).head(n_).transpose();
+  else
+    d.noalias() = J_.topLeftCorner(n_, n_).transpose() * At_.col(j - n_).head(n_);
+  if (id & 1) d = -d;
+}
+
+// Appends the row whose Jᵀn is in d_: rotate d_ so that its tail below q_ vanishes (J ← JQ), the new
+// column of R is the head of d_. The caller has checked that the tail is not negligible.
+bool Solver::addActive(int id) {
+  const int n = n_;
+  for (int j = n - 1; j > q_; --j) {
+    const double a = d_[j - 1], b = d_[j];
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h, s = b / h;
+    d_[j - 1] = h;
+    d_[j] = 0.0;
+    auto cj1 = J_.col(j - 1).head(n);
+    auto cj = J_.col(j).head(n);
+    for (int k = 0; k < n; ++k) {
+      const double t1 = cj1[k], t2 = cj[k];
+      cj1[k] = c * t1 + s * t2;
+      cj[k] = -s * t1 + c * t2;
+    }
+  }
+  if (d_[q_] == 0.0) return false;
+  R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
+  active_[q_] = id;
+  ++q_;
+  return true;
+}
+
+// Removes the active row at `position`, shifting R's columns left and restoring the triangle with
+// Givens rotations (applied to J as well). u_[q_] (the candidate's multiplier) moves down with it.
+void Solver::removeActive(int position) {
+  const int n = n_;
+  for (int k = position; k < q_ - 1; ++k) {
+    R_.col(k).head(k + 2) = R_.col(k + 1).head(k + 2);
+    active_[k] = active_[k + 1];
+    u_[k] = u_[k + 1];
+  }
+  u_[q_ - 1] = u_[q_];
+  --q_;
+  for (int k = position; k < q_; ++k) {
+    const double a = R_(k, k), b = R_(k + 1, k);
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h, s = b / h;
+    for (int col = k; col < q_; ++col) {
+      const double t1 = R_(k, col), t2 = R_(k + 1, col);
+      R_(k, col) = c * t1 + s * t2;
+      R_(k + 1, col) = -s * t1 + c * t2;
+    }
+    R_(k + 1, k) = 0.0;
+    auto ck = J_.col(k).head(n);
+    auto ck1 = J_.col(k + 1).head(n);
+    for (int i = 0; i < n; ++i) {
+      const double t1 = ck[i], t2 = ck1[i];
+      ck[i] = c * t1 + s * t2;
+      ck1[i] = -s * t1 + c * t2;
+    }
+  }
+}
+
+// x and u for the current active set taken as equalities: with x = Jy, y₁ = R⁻ᵀb_A, y₂ = −J₂ᵀg and
+// u = R⁻¹(y₁ + J₁ᵀg) (see Goldfarb–Idnani; JᵀHJ = I).
+void Solver::primalDualFromFactor(const Data& data) {
+  const int n = n_, q = q_;
+  auto y = work_.head(n);
+  for (int k = 0; k < q; ++k) y[k] = rhs(data, active_[k]);
+  if (q > 0) R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y.head(q));
+  y.tail(n - q).noalias() = -J_.block(0, q, n, n - q).transpose() * data.g;
+  x_.head(n).noalias() = J_.topLeftCorner(n, n) * y;
+  if (q > 0) {
+    auto uq = u_.head(q);
+    uq = y.head(q);
+    uq.noalias() += J_.topLeftCorner(n, q).transpose() * data.g;
+    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(uq);
+  }
+}
+
+void Solver::multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const {
+  // The lower triangle only, column by column (H is column-major).
+  const Eigen::Index n = v.size();
+  out.setZero();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto column = data.H.col(j);
+    double sum = column[j] * v[j];
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      out[i] += column[i] * v[j];
+      sum += column[i] * v[i];
+    }
+    out[j] += sum;
+  }
+  out += settings_.regularization * v;
+}
+
+void Solver::addNormalTo(const Data&, int id, double alpha, Eigen::Ref<Eigen::VectorXd> v) const {
+  const int j = id >> 1;
+  if (id & 1) alpha = -alpha;
+  if (j < n_)
+    v[j] += alpha;
+  else
+    v += alpha * At_.col(j - n_).head(n_);
+}
+
+// One step of iterative refinement of the KKT system of the current active set, with the same
+// factors: the dual method's x = Jy loses about cond(H)·eps, which matters when H is only
+// semi-definite (J ~ ε^{-1/2}); each step gains the same factor back.
+void Solver::refine(const Data& data) {
+  const int n = n_, q = q_;
+  auto x = x_.head(n);
+  auto rd = xold_.head(n);
+  multiplyH(data, x, rd);
+  rd += data.g;
+  for (int k = 0; k < q; ++k) addNormalTo(data, active_[k], -u_[k], rd);
+  auto y = work_.head(n);
+  for (int k = 0; k < q; ++k) y[k] = rhs(data, active_[k]) - normalDot(data, active_[k], x);
+  if (q > 0) R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y.head(q));
+  y.tail(n - q).noalias() = -J_.block(0, q, n, n - q).transpose() * rd;
+  x.noalias() += J_.topLeftCorner(n, n) * y;
+  if (q > 0) {
+    auto du = r_.head(q);
+    du = y.head(q);
+    du.noalias() += J_.topLeftCorner(n, q).transpose() * rd;
+    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(du);
+    u_.head(q) += du;
+  }
+}
+
+bool Solver::prepareFactor(const Data& data) {
+  const int n = n_;
+  auto L = L_.topLeftCorner(n, n);
+  L.triangularView<Eigen::Lower>() = data.H.triangularView<Eigen::Lower>();
+  L.diagonal().array() += settings_.regularization;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
+  if (llt.info() != Eigen::Success) return false;
+  auto J = J_.topLeftCorner(n, n);
+  J.setIdentity();
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(J);
+  return J.allFinite();
+}
+
+Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+                     const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u) {
+  const Eigen::Index n = H.rows();
+  const Eigen::Map<const Eigen::MatrixXd> A(nullptr, 0, n);
+  const Eigen::Map<const Eigen::VectorXd> empty(nullptr, 0);
+  return solve(H, g, A, empty, empty, l, u);
+}
+
+Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+                     const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& lA,
+                     const Eigen::Ref<const Eigen::VectorXd>& uA, const Eigen::Ref<const Eigen::VectorXd>& l,
+                     const Eigen::Ref<const Eigen::VectorXd>& u) {
+  iterations_ = 0;
+  const Eigen::Index n = H.rows(), m = A.rows();
+  const bool sizes_ok = H.cols() == n && g.size() == n && (A.cols() == n || m == 0) && lA.size() == m &&
+                        uA.size() == m && l.size() == u.size() && (l.size() == n || l.size() == 0);
+  if (!sizes_ok) return status_ = Status::InvalidProblem;
+  if (!H.allFinite() || !g.allFinite() || !A.allFinite() || anyNan(lA) || anyNan(uA) || anyNan(l) || anyNan(u))
+    return status_ = Status::InvalidProblem;
+  if (n > n_cap_ || m > m_cap_) resize(static_cast<int>(std::max<Eigen::Index>(n, n_cap_)),
+                                       static_cast<int>(std::max<Eigen::Index>(m, m_cap_)));
+  const bool bounds = l.size() == n && n > 0;
+  // Contradictory sides: no factorisation needed to know.
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (lA[i] > uA[i] || lA[i] == kInf || uA[i] == -kInf) return status_ = Status::Infeasible;
+  if (bounds)
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (l[i] > u[i] || l[i] == kInf || u[i] == -kInf) return status_ = Status::Infeasible;
+
+  n_ = static_cast<int>(n);
+  m_ = static_cast<int>(m);
+  if (m > 0) At_.topLeftCorner(n, m) = A.transpose();
+  Data data{H, g, lA, uA, l, u, bounds};
+  const Status status = run(data);
+  status_ = status;
+  if (status == Status::Optimal) {
+    storeResults(data);
+    // The next solve of the same shape starts from this active set.
+    warm_count_ = 0;
+    for (int k = me_; k < q_; ++k) warm_[warm_count_++] = active_[k];
+    have_warm_ = true;
+    warm_n_ = n_;
+    warm_m_ = m_;
+    warm_bounds_ = static_cast<int>(bounds);
+  }
+  return status;
+}
+
+Status Solver::run(const Data& data) {
+  const int n = n_, m = m_;
+  const int total = n + m;  // constraint index j: bounds first (if any), then rows
+  const double feas_tol = settings_.feasibility_tolerance;
+  const double dep_tol = settings_.dependency_tolerance;
+  const int first = data.bounds ? 0 : n;
+  const bool warm = settings_.warm_start && have_warm_ && warm_n_ == n && warm_m_ == m &&
+                    warm_bounds_ == static_cast<int>(data.bounds);
+
+  if (!prepareFactor(data)) return Status::NumericalFailure;
+  for (int j = 0; j < total; ++j) state_[j] = kFree;
+  q_ = 0;
+
+  // Equalities enter first; a dependent one is skipped and checked for consistency below.
+  int skipped = 0;
+  auto tryAdd = [&](int id) {
+    computeD(data, id);
+    const double tail = d_.segment(q_, n - q_).norm();
+    if (q_ >= n || tail <= dep_tol * d_.head(n).norm() || tail == 0.0) return false;
+    return addActive(id);
+  };
+  for (int j = first; j < total; ++j) {
+    if (data.lower(j, n) != data.upper(j, n)) continue;
+    if (tryAdd(2 * j)) {
+      state_[j] = kEqualityActive;
+    } else {
+      state_[j] = kSkipped;
+      skipped_[skipped++] = j;
+    }
+  }
+  me_ = q_;
+  if (warm) {
+    for (int k = 0; k < warm_count_; ++k) {
+      const int id = warm_[k], j = id >> 1;
+      if (state_[j] != kFree || !std::isfinite(rhs(data, id))) continue;
+      if (tryAdd(id)) state_[j] = (id & 1) ? kUpperActive : kLowerActive;
+    }
+  }
+  primalDualFromFactor(data);
+  // Warm rows whose multipliers have the wrong sign at the new data leave, most negative first.
+  while (q_ > me_) {
+    int worst = -1;
+    double most = 0.0;
+    for (int k = me_; k < q_; ++k)
+      if (u_[k] < most) {
+        most = u_[k];
+        worst = k;
+      }
+    if (worst < 0) break;
+    state_[active_[worst] >> 1] = kFree;
+    u_[q_] = 0.0;
+    removeActive(worst);
+    primalDualFromFactor(data);
+    if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
+  }
+  // A skipped equality depends on earlier ones: consistent or the problem is infeasible. The test is
+  // loose here because x can be huge while H is only semi-definite and few rows are active; the strict
+  // test is repeated at the solution.
+  auto inconsistent = [&](double scale_with_x) {
+    const double x_norm = x_.head(n).lpNorm<Eigen::Infinity>();
+    for (int k = 0; k < skipped; ++k) {
+      const int j = skipped_[k];
+      const double b = data.lower(j, n);
+      const double value = normalDot(data, 2 * j, x_.head(n));
+      const double a_norm = j < n ? 1.0 : At_.col(j - n).head(n).lpNorm<Eigen::Infinity>();
+      const double scale = std::max({1.0, std::abs(b), scale_with_x * a_norm * x_norm});
+      if (std::abs(value - b) > 10.0 * feas_tol * scale) return true;
+    }
+    return false;
+  };
+  if (inconsistent(1e3)) return Status::Infeasible;
+
+  // Dual iterations: pick the most violated side, step until it is active (full step) or a blocking
+  // row leaves (partial step); a dual step only (z = 0) when the new normal depends on the active ones.
+  auto x = x_.head(n);
+  int refinements = 0;
+  for (;;) {
+    if (m > 0) s_.head(m).noalias() = At_.topLeftCorner(n, m).transpose() * x;
+    int p = -1;
+    double worst = 0.0;
+    for (int j = first; j < total; ++j) {
+      if (state_[j] != kFree) continue;
+      const double value = j < n ? x[j] : s_[j - n];
+      const double lo = data.lower(j, n), hi = data.upper(j, n);
+      const double vl = lo > -kInf ? (lo - value) / std::max(1.0, std::abs(lo)) : 0.0;
+      const double vu = hi < kInf ? (value - hi) / std::max(1.0, std::abs(hi)) : 0.0;
+      if (vl > feas_tol && vl > worst) {
+        worst = vl;
+        p = 2 * j;
+      } else if (vu > feas_tol && vu > worst) {
+        worst = vu;
+        p = 2 * j + 1;
+      }
+    }
+    if (p < 0) {
+      // Converged: polish x and u, then look again (a polished x may reveal a violated row).
+      if (refinements >= 2) {
+        for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
+        return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;
+      }
+      refine(data);
+      ++refinements;
+      continue;
+    }
+    const int jp = p >> 1;
+    const double bp = rhs(data, p);
+    u_[q_] = 0.0;
+    for (;;) {
+      if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
+      computeD(data, p);
+      const double d_norm = d_.head(n).norm();
+      const double tail = q_ < n ? d_.segment(q_, n - q_).norm() : 0.0;
+      const bool dependent = q_ >= n || tail <= dep_tol * d_norm || tail == 0.0;
+      if (q_ > 0) {
+        r_.head(q_) = d_.head(q_);
+        R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+      }
+      double t1 = kInf;
+      int block = -1;
+      for (int k = me_; k < q_; ++k)
+        if (r_[k] > 0.0) {
+          const double ratio = u_[k] / r_[k];
+          if (ratio < t1) {
+            t1 = ratio;
+            block = k;
+          }
+        }
+      double t2 = kInf;
+      if (!dependent) {
+        z_.head(n).noalias() = J_.block(0, q_, n, n - q_) * d_.segment(q_, n - q_);
+        const double sp = normalDot(data, p, x) - bp;
+        t2 = std::max(0.0, -sp / (tail * tail));
+      }
+      const double t = std::min(t1, t2);
+      if (t == kInf) return Status::Infeasible;  // dual unbounded: no x meets the active rows and p
+      if (t2 == kInf) {
+        u_.head(q_) -= t * r_.head(q_);
+        u_[q_] += t;
+        state_[active_[block] >> 1] = kFree;
+        removeActive(block);
+        continue;
+      }
+      x += t * z_.head(n);
+      u_.head(q_) -= t * r_.head(q_);
+      u_[q_] += t;
+      if (t2 <= t1) {
+        const double up = u_[q_];
+        addActive(p);
+        u_[q_ - 1] = up;
+        state_[jp] = (p & 1) ? kUpperActive : kLowerActive;
+        break;
+      }
+      state_[active_[block] >> 1] = kFree;
+      removeActive(block);
+    }
+  }
+}
+
+void Solver::storeResults(const Data& data) {
+  const int n = n_, m = m_;
+  x_out_.head(n) = x_.head(n);
+  y_out_.head(m).setZero();
+  z_out_.head(n).setZero();
+  for (int j = 0; j < n + m; ++j) activity_[j < n ? j : n_cap_ + (j - n)] = Activity::Inactive;
+  for (int k = 0; k < q_; ++k) {
+    const int id = active_[k], j = id >> 1;
+    const double multiplier = (id & 1) ? u_[k] : -u_[k];
+    const Activity a = state_[j] == kEqualityActive ? Activity::Equality
+                       : (id & 1)                   ? Activity::Upper
+                                                    : Activity::Lower;
+    if (j < n) {
+      z_out_[j] = multiplier;
+      activity_[j] = a;
+    } else {
+      y_out_[j - n] = multiplier;
+      activity_[n_cap_ + (j - n)] = a;
+    }
+  }
+  auto Hx = work_.head(n);
+  multiplyH(data, x_.head(n), Hx);
+  objective_ = 0.5 * x_.head(n).dot(Hx) + data.g.dot(x_.head(n));
+  n_out_ = n;
+  m_out_ = m;
+  active_out_ = q_;
+}
+
+}  // namespace mot::qp

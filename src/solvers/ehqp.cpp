@@ -1,0 +1,171 @@
+#include "mot/solvers/ehqp.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "weight_root.h"
+
+namespace mot::solvers {
+
+Ehqp::Ehqp() = default;
+Ehqp::Ehqp(const Problem& problem, const EhqpOptions& options) : options_(options) { init(problem); }
+Ehqp::~Ehqp() = default;
+Ehqp::Ehqp(Ehqp&&) noexcept = default;
+Ehqp& Ehqp::operator=(Ehqp&&) noexcept = default;
+
+void Ehqp::init(const Problem& problem) {
+  n_ = problem.n;
+  const int levels = static_cast<int>(problem.levels.size());
+  level_rows_.resize(levels);
+  level_constraint_rows_.resize(levels);
+  global_rows_ = problem.global.rows();
+  equality_cap_ = global_rows_;
+  int max_rows = 0;
+  for (int i = 0; i < levels; ++i) {
+    level_rows_[i] = problem.levels[i].rows();
+    level_constraint_rows_[i] = problem.levels[i].constraints.rows();
+    equality_cap_ += level_constraint_rows_[i];
+    max_rows = std::max(max_rows, level_rows_[i]);
+  }
+  rows_cap_ = std::max({max_rows, equality_cap_, 1});
+  const int n = std::max(n_, 1);
+  weights_.clear();
+  weights_.resize(levels);
+  for (int i = 0; i < levels; ++i) weights_[i].reserve(level_rows_[i]);
+  qr_.reserve(n, rows_cap_);
+  qr_ls_.reserve(rows_cap_ + n, n);
+  Z_.setZero(n, n);
+  M_.setZero(rows_cap_, n);
+  AZ_.setZero(rows_cap_, n);
+  T_.setZero(n, rows_cap_);
+  S_.setZero(rows_cap_ + n, n);
+  xbar_.setZero(n);
+  y_.setZero(n);
+  work_.setZero(n);
+  t_.setZero(rows_cap_);
+  tw_.setZero(rows_cap_);
+  rhs_.setZero(rows_cap_ + n);
+  if (solution_.size() != n_) solution_.setZero(n_);
+  freedom_.assign(levels, n_);
+}
+
+bool Ehqp::shapeMatches(const Problem& p) const {
+  if (p.n != n_ || p.levels.size() != level_rows_.size()) return false;
+  auto constraintsMatch = [&](const LinearConstraints& c, int rows) {
+    return c.rows() == rows && (rows == 0 || c.C.cols() == n_) && c.lower.size() == rows && c.upper.size() == rows;
+  };
+  if (!constraintsMatch(p.global, global_rows_)) return false;
+  for (size_t i = 0; i < p.levels.size(); ++i) {
+    const Level& L = p.levels[i];
+    const int r = level_rows_[i];
+    if (L.rows() != r || (r > 0 && L.A.cols() != n_) || L.b.size() != r || L.W.rows() != r || L.W.cols() != r)
+      return false;
+    if (!constraintsMatch(L.constraints, level_constraint_rows_[i])) return false;
+  }
+  return true;
+}
+
+void Ehqp::step(int r, double scale) {
+  const int k = k_;
+  if (r == 0 || k == 0) return;
+  auto M = M_.topLeftCorner(r, k);
+  auto Mt = T_.topLeftCorner(k, r);
+  Mt = M.transpose();
+  const int rank = qr_.compute(Mt, options_.rank_tolerance * scale);
+  if (rank == 0) return;
+  // Mᵀ P = Q R: with y = Q₁w the residual is ‖R₁ᵀw − Pᵀt‖; R₁ᵀ (r × ρ, full column rank) is solved by a
+  // second QR, with μI stacked below it when damped.
+  const double mu = options_.damping;
+  const int rows = r + (mu > 0.0 ? rank : 0);
+  auto S = S_.topLeftCorner(rows, rank);
+  S.setZero();
+  const auto& perm = qr_.permutation();
+  for (int i = 0; i < rank; ++i)
+    for (int j = i; j < r; ++j) S(j, i) = qr_.r(i, j);
+  auto rhs = rhs_.head(rows);
+  for (int j = 0; j < r; ++j) rhs[j] = t_[perm[j]];
+  if (mu > 0.0) {
+    for (int i = 0; i < rank; ++i) S(r + i, i) = mu;
+    rhs.tail(rank).setZero();
+  }
+  const int rank_ls = qr_ls_.compute(S, 0.0);  // full column rank by construction
+  qr_ls_.applyQt(rhs);
+  auto w = work_.head(rank_ls);
+  w = rhs.head(rank_ls);
+  qr_ls_.packed().topLeftCorner(rank_ls, rank_ls).triangularView<Eigen::Upper>().solveInPlace(w);
+  auto y = y_.head(k);
+  y.setZero();
+  const auto& perm_ls = qr_ls_.permutation();
+  for (int c = 0; c < rank_ls; ++c) y[perm_ls[c]] = w[c];
+  qr_.applyQ(y);
+  auto xbar = xbar_.head(n_);
+  if (identity_) xbar += y;
+  else xbar.noalias() += Z_.leftCols(k) * y;
+  // Freeze the retained directions: Z ← Z Q₂.
+  if (identity_) {
+    Z_.setIdentity();
+    identity_ = false;
+  }
+  qr_.applyQOnTheRight(Z_.leftCols(k), work_);
+  for (int c = 0; c < k - rank; ++c) Z_.col(c) = Z_.col(c + rank);
+  k_ = k - rank;
+}
+
+Status Ehqp::solve(const Problem& problem, Eigen::VectorXd& x) {
+  if (!shapeMatches(problem)) return Status::InvalidProblem;
+  const int n = n_, levels = static_cast<int>(level_rows_.size());
+  for (const Level& L : problem.levels)
+    if (!L.A.allFinite() || !L.b.allFinite() || !L.W.allFinite()) return Status::InvalidProblem;
+  auto xbar = xbar_.head(n);
+  xbar.setZero();
+  k_ = n;
+  identity_ = true;
+
+  // The equality rows of every constraint block, as one level above the tasks.
+  int me = 0;
+  auto gather = [&](const LinearConstraints& c) {
+    for (int t = 0; t < c.rows(); ++t) {
+      if (c.lower[t] != c.upper[t]) continue;
+      if (!std::isfinite(c.lower[t]) || !c.C.row(t).allFinite()) return false;
+      M_.row(me).head(n) = c.C.row(t);
+      t_[me] = c.lower[t];
+      ++me;
+    }
+    return true;
+  };
+  if (!gather(problem.global)) return Status::InvalidProblem;
+  for (const Level& L : problem.levels)
+    if (!gather(L.constraints)) return Status::InvalidProblem;
+  step(me, M_.topRows(me).norm());  // x̄ = 0 and Z = I here, so M and t are already C and b
+
+  for (int i = 0; i < levels; ++i) {
+    const Level& L = problem.levels[i];
+    const int r = level_rows_[i], k = k_;
+    auto& root = weights_[i];
+    if (!root.compute(L.W)) return Status::InvalidProblem;
+    if (r > 0 && k > 0) {
+      auto t = t_.head(r);
+      t = L.b;
+      t.noalias() -= L.A * xbar;
+      auto M = M_.topLeftCorner(r, k);
+      auto AZ = root.identity() ? M : AZ_.topLeftCorner(r, k);
+      if (identity_) AZ = L.A;
+      else AZ.noalias() = L.A * Z_.leftCols(k);
+      if (!root.identity()) {
+        M.noalias() = root.F() * AZ;
+        auto tw = tw_.head(r);
+        tw.noalias() = root.F() * t;
+        t = tw;
+      }
+      step(r, root.norm() * L.A.norm());
+    }
+    freedom_[i] = k_;
+  }
+  if (!xbar.allFinite()) return Status::NumericalFailure;
+  if (x.size() != n) x.resize(n);
+  x = xbar;
+  solution_ = xbar;
+  return Status::Optimal;
+}
+
+}  // namespace mot::solvers

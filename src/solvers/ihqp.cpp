@@ -1,0 +1,225 @@
+#include "mot/solvers/ihqp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "weight_root.h"
+
+namespace mot::solvers {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool noNan(const Eigen::VectorXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::isnan(v[i])) return false;
+  return true;
+}
+
+bool constraintsValid(const LinearConstraints& c) {
+  return c.C.allFinite() && noNan(c.lower) && noNan(c.upper);
+}
+}  // namespace
+
+Ihqp::Ihqp() = default;
+Ihqp::Ihqp(const Problem& problem, const IhqpOptions& options) : options_(options) { init(problem); }
+Ihqp::~Ihqp() = default;
+Ihqp::Ihqp(Ihqp&&) noexcept = default;
+Ihqp& Ihqp::operator=(Ihqp&&) noexcept = default;
+
+void Ihqp::init(const Problem& problem) {
+  n_ = problem.n;
+  const int levels = static_cast<int>(problem.levels.size());
+  level_rows_.resize(levels);
+  level_constraint_rows_.resize(levels);
+  max_level_rows_ = 0;
+  total_constraint_rows_ = global_rows_ = problem.global.rows();
+  for (int i = 0; i < levels; ++i) {
+    level_rows_[i] = problem.levels[i].rows();
+    level_constraint_rows_[i] = problem.levels[i].constraints.rows();
+    max_level_rows_ = std::max(max_level_rows_, level_rows_[i]);
+    total_constraint_rows_ += level_constraint_rows_[i];
+  }
+  bounds_ = problem.lower_bound.size() == n_ && n_ > 0;
+  const int n = n_, rows_cap = total_constraint_rows_ + n;
+  qps_.clear();
+  weights_.clear();
+  weights_.resize(levels);
+  int rows_so_far = global_rows_;
+  for (int i = 0; i < levels; ++i) {
+    rows_so_far += level_constraint_rows_[i];
+    qps_.emplace_back(n, rows_so_far + n, options_.qp);
+    weights_[i].reserve(level_rows_[i]);
+  }
+  qr_.reserve(std::max(n, 1), std::max(max_level_rows_, 1));
+  Z_.setZero(n, n);
+  AZ_.setZero(max_level_rows_, n);
+  M_.setZero(max_level_rows_, n);
+  T_.setZero(n, std::max(max_level_rows_, 1));
+  H_.setZero(n, n);
+  C_.setZero(rows_cap, n);
+  for (Eigen::VectorXd* v : {&xbar_, &g_, &lb_, &ub_, &work_}) v->setZero(n);
+  e_.setZero(max_level_rows_);
+  ew_.setZero(max_level_rows_);
+  lo_.setZero(rows_cap);
+  hi_.setZero(rows_cap);
+  if (solution_.size() != n) solution_.setZero(n);
+  freedom_.assign(levels, n);
+}
+
+bool Ihqp::shapeMatches(const Problem& p) const {
+  if (p.n != n_ || static_cast<int>(p.levels.size()) != static_cast<int>(level_rows_.size())) return false;
+  auto constraintsMatch = [&](const LinearConstraints& c, int rows) {
+    return c.rows() == rows && (rows == 0 || c.C.cols() == n_) && c.lower.size() == rows && c.upper.size() == rows;
+  };
+  if (!constraintsMatch(p.global, global_rows_)) return false;
+  for (size_t i = 0; i < p.levels.size(); ++i) {
+    const Level& L = p.levels[i];
+    const int r = level_rows_[i];
+    if (L.rows() != r || (r > 0 && L.A.cols() != n_) || L.b.size() != r || L.W.rows() != r || L.W.cols() != r)
+      return false;
+    if (L.c.size() != 0 && L.c.size() != n_) return false;
+    if (!constraintsMatch(L.constraints, level_constraint_rows_[i])) return false;
+  }
+  const bool bounds = p.lower_bound.size() == n_ && n_ > 0;
+  if (bounds != bounds_) return false;
+  if (bounds && p.upper_bound.size() != n_) return false;
+  if (!bounds && (p.lower_bound.size() != 0 || p.upper_bound.size() != 0)) return false;
+  return true;
+}
+
+bool Ihqp::dataValid(const Problem& p) const {
+  if (!constraintsValid(p.global)) return false;
+  for (const Level& L : p.levels)
+    if (!L.A.allFinite() || !L.b.allFinite() || !L.W.allFinite() || !L.c.allFinite() ||
+        !constraintsValid(L.constraints))
+      return false;
+  return noNan(p.lower_bound) && noNan(p.upper_bound);
+}
+
+Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
+  iterations_ = 0;
+  failed_level_ = -1;
+  if (!shapeMatches(problem) || !dataValid(problem)) return Status::InvalidProblem;
+  const int n = n_, levels = static_cast<int>(level_rows_.size());
+  const double lambda = options_.regularization;
+  auto xbar = xbar_.head(n);
+  xbar.setZero();
+  int k = n;               // free dimension
+  bool identity = true;    // Z = I (nothing fixed yet): bounds stay bounds, no products with Z
+
+  for (int i = 0; i < levels; ++i) {
+    const Level& L = problem.levels[i];
+    const int r = level_rows_[i];
+    qps_[i].settings() = options_.qp;
+
+    // Reduced task: M = F A Z, e = F (A x̄ − b).
+    auto M = M_.topLeftCorner(r, k);
+    auto e = e_.head(r);
+    auto& root = weights_[i];
+    if (!root.compute(L.W)) return Status::InvalidProblem;
+    if (r > 0) {
+      e.noalias() = L.A * xbar;
+      e -= L.b;
+      if (root.identity()) {
+        if (identity) M = L.A;
+        else M.noalias() = L.A * Z_.leftCols(k);
+      } else {
+        auto AZ = AZ_.topLeftCorner(r, k);
+        if (identity) AZ = L.A;
+        else AZ.noalias() = L.A * Z_.leftCols(k);
+        M.noalias() = root.F() * AZ;
+        auto Fe = ew_.head(r);
+        Fe.noalias() = root.F() * e;
+        e = Fe;
+      }
+    }
+    auto H = H_.topLeftCorner(k, k);
+    auto g = g_.head(k);
+    if (r > 0) {
+      H.noalias() = M.transpose() * M;
+      g.noalias() = M.transpose() * e;
+    } else {
+      H.setZero();
+      g.setZero();
+    }
+    H.diagonal().array() += lambda;
+    if (identity) {
+      g += lambda * xbar;
+      if (L.c.size() == n) g += L.c;
+    } else {
+      g.noalias() += lambda * Z_.leftCols(k).transpose() * xbar;
+      if (L.c.size() == n) g.noalias() += Z_.leftCols(k).transpose() * L.c;
+    }
+
+    // Constraint rows: global, then the local ones of levels 0…i, each as C Z y within sides − C x̄.
+    int row = 0;
+    auto addBlock = [&](const LinearConstraints& c) {
+      const int cr = c.rows();
+      if (cr == 0) return;
+      auto block = C_.block(row, 0, cr, k);
+      if (identity) block = c.C;
+      else block.noalias() = c.C * Z_.leftCols(k);
+      // C x̄ goes into hi_ first, then the sides are formed in place.
+      hi_.segment(row, cr).noalias() = c.C * xbar;
+      for (int t = 0; t < cr; ++t) {
+        const double cx = hi_[row + t];
+        lo_[row + t] = c.lower[t] == -kInf ? -kInf : c.lower[t] - cx;
+        hi_[row + t] = c.upper[t] == kInf ? kInf : c.upper[t] - cx;
+      }
+      row += cr;
+    };
+    addBlock(problem.global);
+    for (int j = 0; j <= i; ++j) addBlock(problem.levels[j].constraints);
+    Eigen::Index nb = 0;
+    if (bounds_) {
+      auto shiftBounds = [&](Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) {
+        for (int t = 0; t < n; ++t) {
+          lo[t] = problem.lower_bound[t] == -kInf ? -kInf : problem.lower_bound[t] - xbar[t];
+          hi[t] = problem.upper_bound[t] == kInf ? kInf : problem.upper_bound[t] - xbar[t];
+        }
+      };
+      if (identity) {
+        shiftBounds(lb_.head(n), ub_.head(n));
+        nb = n;
+      } else {
+        C_.block(row, 0, n, k) = Z_.leftCols(k);
+        shiftBounds(lo_.segment(row, n), hi_.segment(row, n));
+        row += n;
+      }
+    }
+    const Status status =
+        qps_[i].solve(H, g, C_.topLeftCorner(row, k), lo_.head(row), hi_.head(row), lb_.head(nb), ub_.head(nb));
+    iterations_ += qps_[i].iterations();
+    if (status != Status::Optimal) {
+      failed_level_ = i;
+      return status;
+    }
+    const auto y = qps_[i].solution();
+    if (identity) xbar += y;
+    else xbar.noalias() += Z_.leftCols(k) * y;
+
+    // Freeze this level: Z ← Z · null(M), from the QR of Mᵀ.
+    if (i + 1 < levels && r > 0 && k > 0) {
+      auto Mt = T_.topLeftCorner(k, r);
+      Mt = M.transpose();
+      const int rank = qr_.compute(Mt, options_.rank_tolerance * root.norm() * L.A.norm());
+      if (rank > 0) {
+        if (identity) {
+          Z_.setIdentity();
+          identity = false;
+        }
+        qr_.applyQOnTheRight(Z_.leftCols(k), work_);
+        for (int c = 0; c < k - rank; ++c) Z_.col(c) = Z_.col(c + rank);
+        k -= rank;
+      }
+    }
+    freedom_[i] = k;
+  }
+  if (x.size() != n) x.resize(n);
+  x = xbar;
+  solution_ = xbar;
+  return Status::Optimal;
+}
+
+}  // namespace mot::solvers

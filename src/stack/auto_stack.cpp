@@ -1,0 +1,153 @@
+#include "mot/stack/auto_stack.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace mot::stack {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Post-order, each node once: children before parents, so a single pass updates everything correctly.
+struct Collector {
+  std::unordered_set<const void*> seen;
+  std::vector<tasks::Task*> tasks;
+  std::vector<constraints::Constraint*> constraints;
+
+  void visit(const tasks::Task::Ptr& t) {
+    if (!seen.insert(t.get()).second) return;
+    for (const auto& child : t->children()) visit(child);
+    tasks.push_back(t.get());
+  }
+  void visit(const constraints::Constraint::Ptr& c) {
+    if (!seen.insert(c.get()).second) return;
+    for (const auto& t : c->childTasks()) visit(t);
+    for (const auto& child : c->childConstraints()) visit(child);
+    constraints.push_back(c.get());
+  }
+};
+
+int localRows(const Level& level) {
+  int rows = 0;
+  for (const auto& c : level.constraints) rows += c->rows() + (c->hasBounds() ? c->n() : 0);
+  return rows;
+}
+
+// Writes constraint c's rows (general, then bounds as identity rows) from `row` on; returns the next row.
+int writeRows(const constraints::Constraint& c, solvers::LinearConstraints& out, int row) {
+  const int r = c.rows();
+  out.C.middleRows(row, r) = c.A();
+  out.lower.segment(row, r) = c.lowerA();
+  out.upper.segment(row, r) = c.upperA();
+  row += r;
+  if (c.hasBounds()) {
+    out.lower.segment(row, c.n()) = c.lowerBound();
+    out.upper.segment(row, c.n()) = c.upperBound();
+    row += c.n();
+  }
+  return row;
+}
+
+}  // namespace
+
+AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
+  if (stack_.levels().empty()) throw std::invalid_argument("AutoStack: the stack has no level");
+  const int n = stack_.levels().front().task->n();
+  Collector collector;
+  for (const Level& level : stack_.levels()) {
+    collector.visit(level.task);
+    for (const auto& c : level.constraints) collector.visit(c);
+  }
+  for (const auto& c : stack_.globalConstraints()) collector.visit(c);
+  for (const auto* t : collector.tasks)
+    if (t->n() != n)
+      throw std::invalid_argument("AutoStack: task '" + t->name() + "' has " + std::to_string(t->n()) +
+                                  " variables, the first level has " + std::to_string(n));
+  for (const auto* c : collector.constraints)
+    if (c->n() != n)
+      throw std::invalid_argument("AutoStack: constraint '" + c->name() + "' has " + std::to_string(c->n()) +
+                                  " variables, the first level has " + std::to_string(n));
+  tasks_ = std::move(collector.tasks);
+  constraints_ = std::move(collector.constraints);
+
+  problem_.n = n;
+  problem_.levels.resize(stack_.levels().size());
+  for (std::size_t i = 0; i < stack_.levels().size(); ++i) {
+    const Level& level = stack_.levels()[i];
+    solvers::Level& out = problem_.levels[i];
+    out.resize(level.task->rows(), n, localRows(level));
+    if (level.task->hasLinearTerm()) out.c.setZero(n);
+    int row = 0;
+    for (const auto& c : level.constraints) {
+      row += c->rows();
+      if (c->hasBounds()) {
+        out.constraints.C.middleRows(row, n).setIdentity();  // constant: written once
+        row += n;
+      }
+    }
+  }
+  int global_rows = 0;
+  for (const auto& c : stack_.globalConstraints()) {
+    global_rows += c->rows();
+    if (c->hasBounds()) global_bounds_.push_back(c.get());
+  }
+  problem_.global.resize(global_rows, n);
+  if (!global_bounds_.empty()) {
+    problem_.lower_bound.setConstant(n, -kInf);
+    problem_.upper_bound.setConstant(n, kInf);
+  }
+  update();
+}
+
+void AutoStack::update() {
+  for (tasks::Task* t : tasks_) t->updateNode();
+  for (constraints::Constraint* c : constraints_) c->updateNode();
+  fill();
+}
+
+void AutoStack::fill() {
+  for (std::size_t i = 0; i < problem_.levels.size(); ++i) {
+    const Level& level = stack_.levels()[i];
+    solvers::Level& out = problem_.levels[i];
+    const tasks::Task& t = *level.task;
+    out.A = t.A();
+    out.b = t.b();
+    out.W = t.W();
+    if (out.c.size() > 0) out.c = t.c();
+    int row = 0;
+    for (const auto& c : level.constraints) row = writeRows(*c, out.constraints, row);
+  }
+  int row = 0;
+  for (const auto& c : stack_.globalConstraints()) {
+    const int r = c->rows();
+    problem_.global.C.middleRows(row, r) = c->A();
+    problem_.global.lower.segment(row, r) = c->lowerA();
+    problem_.global.upper.segment(row, r) = c->upperA();
+    row += r;
+  }
+  if (!global_bounds_.empty()) {
+    problem_.lower_bound.setConstant(-kInf);
+    problem_.upper_bound.setConstant(kInf);
+    for (const auto* c : global_bounds_) {
+      problem_.lower_bound = problem_.lower_bound.cwiseMax(c->lowerBound());
+      problem_.upper_bound = problem_.upper_bound.cwiseMin(c->upperBound());
+    }
+  }
+}
+
+double AutoStack::computeCost(int level, const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  if (level < 0 || level >= levels()) throw std::invalid_argument("AutoStack::computeCost: no such level");
+  return stack_.levels()[static_cast<std::size_t>(level)].task->computeCost(x);
+}
+
+double AutoStack::constraintViolation(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  double v = 0.0;
+  for (const Level& level : stack_.levels())
+    for (const auto& c : level.constraints) v = std::max(v, c->violation(x));
+  for (const auto& c : stack_.globalConstraints()) v = std::max(v, c->violation(x));
+  return v;
+}
+
+}  // namespace mot::stack

@@ -1,0 +1,46 @@
+#include "mot/tasks/force/com.h"
+
+#include <stdexcept>
+
+#include "mot/common/math.h"
+
+namespace mot::tasks::force {
+
+Com::Com(const mot::force::Contacts& contacts, std::string name)
+    : Task(std::move(name), 6, contacts.n()), contacts_(contacts) {}
+
+void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  position_ref_ = position;
+  velocity_ref_ = velocity;
+}
+
+void Com::setGains(double kp, double kd) {
+  if (!(kp >= 0) || !(kd >= 0)) throw std::invalid_argument("force::Com '" + name() + "': gains must be >= 0");
+  kp_ = kp;
+  kd_ = kd;
+}
+
+void Com::computeAB() {
+  const auto& model = contacts_.model();
+  Eigen::Vector3d c, c_dot;
+  model.getCOM(c);
+  acceleration_d_ = acceleration_ref_;
+  if (kp_ > 0) acceleration_d_ += kp_ * (position_ref_ - c);
+  if (kd_ > 0) {
+    model.getCOMVelocity(c_dot);
+    acceleration_d_ += kd_ * (velocity_ref_ - c_dot);
+  }
+  A_.setZero();
+  Eigen::Isometry3d T;
+  for (int i = 0; i < contacts_.size(); ++i) {
+    const int k = contacts_.offset(i);
+    contacts_.pose(i, T);
+    A_.block<3, 3>(0, k).setIdentity();
+    A_.block<3, 3>(3, k) = skew(T.translation() - c);
+    if (contacts_.type() == mot::force::ContactType::Surface) A_.block<3, 3>(3, k + 3).setIdentity();
+  }
+  b_.head<3>() = model.getMass() * (acceleration_d_ - model.gravityVector());
+  b_.tail<3>() = angular_rate_ref_;
+}
+
+}  // namespace mot::tasks::force

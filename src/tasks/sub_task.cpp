@@ -1,0 +1,52 @@
+#include "mot/tasks/sub_task.h"
+
+#include <stdexcept>
+
+namespace mot::tasks {
+namespace {
+
+const Task::Ptr& checked(const Task::Ptr& task) {
+  if (!task) throw std::invalid_argument("SubTask: null task");
+  return task;
+}
+
+std::string rowsName(const Task::Ptr& task, const std::vector<int>& rows) {
+  std::string name = checked(task)->name() + "%{";
+  for (std::size_t i = 0; i < rows.size(); ++i) name += (i ? "," : "") + std::to_string(rows[i]);
+  return name + "}";
+}
+
+}  // namespace
+
+SubTask::SubTask(Task::Ptr task, std::vector<int> rows, std::string name)
+    : Task(name.empty() ? rowsName(task, rows) : name, static_cast<int>(rows.size()), checked(task)->n(),
+           task->hasLinearTerm()),
+      child_{std::move(task)},
+      rows_(std::move(rows)) {
+  composite_ = true;
+  std::vector<bool> seen(static_cast<std::size_t>(child_[0]->rows()), false);
+  for (int r : rows_) {
+    if (r < 0 || r >= child_[0]->rows())
+      throw std::invalid_argument("SubTask of '" + child_[0]->name() + "': row " + std::to_string(r) +
+                                  " out of range [0, " + std::to_string(child_[0]->rows()) + ")");
+    if (seen[static_cast<std::size_t>(r)])
+      throw std::invalid_argument("SubTask of '" + child_[0]->name() + "': row " + std::to_string(r) + " repeated");
+    seen[static_cast<std::size_t>(r)] = true;
+  }
+  inner_weight_.setZero(this->rows(), this->rows());
+}
+
+void SubTask::computeAB() {
+  const Task& t = *child_[0];
+  const int r = rows();
+  for (int i = 0; i < r; ++i) {
+    const int ri = rows_[static_cast<std::size_t>(i)];
+    A_.row(i) = t.A().row(ri);
+    b_[i] = t.b()[ri];
+    for (int j = 0; j < r; ++j) inner_weight_(i, j) = t.W()(ri, rows_[static_cast<std::size_t>(j)]);
+  }
+  if (c_.size() > 0) c_ = linearScale() * t.c();
+  composeWeight(inner_weight_);
+}
+
+}  // namespace mot::tasks

@@ -1,0 +1,16 @@
+#include "mot/tasks/velocity/angular_momentum.h"
+
+namespace mot::tasks::velocity {
+
+AngularMomentum::AngularMomentum(const model::ModelInterface& model, std::string name)
+    : Task(std::move(name), 3, model.nv()), model_(model) {
+  AG_.setZero(6, model.nv());
+}
+
+void AngularMomentum::computeAB() {
+  model_.getCentroidalMomentumMatrix(AG_);
+  A_ = AG_.bottomRows<3>();
+  b_ = reference_;
+}
+
+}  // namespace mot::tasks::velocity

@@ -1,0 +1,28 @@
+#include "mot/tasks/velocity/com.h"
+
+namespace mot::tasks::velocity {
+
+Com::Com(const model::ModelInterface& model, std::string name) : Task(std::move(name), 3, model.nv()), model_(model) {
+  resetReference();
+}
+
+void Com::setReference(const Eigen::Vector3d& position) { reference_ = position; }
+
+void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  reference_ = position;
+  velocity_ref_ = velocity;
+}
+
+void Com::resetReference() {
+  model_.getCOM(reference_);
+  velocity_ref_.setZero();
+}
+
+void Com::computeAB() {
+  model_.getCOM(com_);
+  model_.getCOMJacobian(A_);
+  error_ = reference_ - com_;
+  b_ = velocity_ref_ + lambda_ * error_;
+}
+
+}  // namespace mot::tasks::velocity

@@ -1,0 +1,39 @@
+#include "mot/tasks/velocity/manipulability.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "velocity_utils.h"
+
+namespace mot::tasks::velocity {
+
+Manipulability::Manipulability(std::string name, model::ModelInterface& model, std::string_view link,
+                               std::string_view base_link)
+    : Task(std::move(name), model.nv(), model.nv()), model_(model) {
+  link_ = model.linkId(link);
+  base_ = base_link == "world" ? -1 : model.linkId(base_link);
+  A_.setIdentity();
+  J_.setZero(6, model.nv());
+  gradient_.setZero(model.nv());
+  q0_.setZero(model.nq());
+  qp_.setZero(model.nq());
+  dv_.setZero(model.nv());
+}
+
+double Manipulability::manipulability() const {
+  if (base_ < 0)
+    model_.getJacobian(link_, J_);
+  else
+    model_.getRelativeJacobian(link_, base_, J_);
+  JJt_.noalias() = J_ * J_.transpose();
+  return std::sqrt(std::max(0.0, JJt_.determinant()));
+}
+
+void Manipulability::computeAB() {
+  A_.setIdentity();
+  const int first = (base_ >= 0 && model_.isFloatingBase()) ? 6 : 0;
+  configurationGradient(model_, [this] { return manipulability(); }, eps_, first, q0_, dv_, qp_, gradient_);
+  b_ = lambda_ * gradient_;
+}
+
+}  // namespace mot::tasks::velocity

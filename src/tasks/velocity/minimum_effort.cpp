@@ -1,0 +1,37 @@
+#include "mot/tasks/velocity/minimum_effort.h"
+
+#include <cmath>
+
+#include "velocity_utils.h"
+
+namespace mot::tasks::velocity {
+
+MinimumEffort::MinimumEffort(model::ModelInterface& model, std::string name)
+    : Task(std::move(name), model.nv(), model.nv()), model_(model) {
+  A_.setIdentity();
+  const int first = model.isFloatingBase() ? 6 : 0;
+  inv_tau_max_.setZero(model.nv());
+  for (int i = first; i < model.nv(); ++i) {
+    const double t = model.effortMax()[i];
+    if (std::isfinite(t) && t > 0) inv_tau_max_[i] = 1.0 / t;
+  }
+  g_.setZero(model.nv());
+  gradient_.setZero(model.nv());
+  q0_.setZero(model.nq());
+  qp_.setZero(model.nq());
+  dv_.setZero(model.nv());
+}
+
+double MinimumEffort::effort() const {
+  model_.getGravity(g_);
+  return g_.cwiseProduct(inv_tau_max_).squaredNorm();
+}
+
+void MinimumEffort::computeAB() {
+  A_.setIdentity();
+  configurationGradient(model_, [this] { return effort(); }, eps_, model_.isFloatingBase() ? 6 : 0, q0_, dv_, qp_,
+                        gradient_);
+  b_ = -lambda_ * gradient_;
+}
+
+}  // namespace mot::tasks::velocity

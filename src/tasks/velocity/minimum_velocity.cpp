@@ -1,0 +1,12 @@
+#include "mot/tasks/velocity/minimum_velocity.h"
+
+namespace mot::tasks::velocity {
+
+MinimumVelocity::MinimumVelocity(int n, std::string name) : Task(std::move(name), n, n) { A_.setIdentity(); }
+
+void MinimumVelocity::computeAB() {
+  A_.setIdentity();
+  b_.setZero();
+}
+
+}  // namespace mot::tasks::velocity

@@ -1,0 +1,287 @@
+// iHQP: the published small cases, and random hierarchies against ALGLIB solved level by level.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cstdlib>
+#include <limits>
+#include <random>
+
+#include "common/qp_reference.h"
+#include "mot/solvers/ihqp.h"
+
+namespace {
+using mot::solvers::Ihqp;
+using mot::solvers::Problem;
+using mot::solvers::Status;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Problem threeVariables(std::initializer_list<int> level_rows) {
+  Problem p;
+  p.n = 3;
+  for (int r : level_rows) {
+    p.levels.emplace_back();
+    p.levels.back().resize(r, 3);
+  }
+  p.global.resize(0, 3);
+  p.lower_bound = Eigen::VectorXd::Constant(3, -10.0);
+  p.upper_bound = Eigen::VectorXd::Constant(3, 10.0);
+  return p;
+}
+
+TEST(IhqpPublished, OneRowWithBounds) {
+  Problem p = threeVariables({1});
+  p.levels[0].A << 1, 1, 1;
+  p.levels[0].b << 10;
+  Ihqp solver(p);
+  Eigen::VectorXd x;
+  ASSERT_EQ(solver.solve(p, x), Status::Optimal);
+  EXPECT_LT((x - Eigen::Vector3d::Constant(10.0 / 3.0)).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+TEST(IhqpPublished, HigherPriorityRowAndBounds) {
+  // Level 1: x1 + x3 = 20, which with |x| ≤ 10 forces x1 = x3 = 10; level 2: x1 + x2 + x3 = 10.
+  Problem p = threeVariables({1, 1});
+  p.levels[0].A << 1, 0, 1;
+  p.levels[0].b << 20;
+  p.levels[1].A << 1, 1, 1;
+  p.levels[1].b << 10;
+  Ihqp solver(p);
+  Eigen::VectorXd x;
+  ASSERT_EQ(solver.solve(p, x), Status::Optimal);
+  EXPECT_LT((x - Eigen::Vector3d(10, -10, 10)).lpNorm<Eigen::Infinity>(), 1e-6) << x.transpose();
+}
+
+TEST(IhqpPublished, TwoStackedRowsGiveTheMinimumNormSolution) {
+  Problem p = threeVariables({2});
+  p.levels[0].A << 1, 1, 1, 0, 1, 1;
+  p.levels[0].b << 6, 5;
+  Ihqp solver(p);
+  Eigen::VectorXd x;
+  ASSERT_EQ(solver.solve(p, x), Status::Optimal);
+  EXPECT_LT((x - Eigen::Vector3d(1, 2.5, 2.5)).lpNorm<Eigen::Infinity>(), 1e-6) << x.transpose();
+}
+
+TEST(IhqpStatus, InfeasibleKeepsTheLastSolution) {
+  Problem p = threeVariables({1});
+  p.levels[0].A << 1, 1, 1;
+  p.levels[0].b << 10;
+  Ihqp solver(p);
+  Eigen::VectorXd x;
+  ASSERT_EQ(solver.solve(p, x), Status::Optimal);
+  const Eigen::VectorXd good = x;
+  p.lower_bound[1] = 11;  // l > u
+  EXPECT_EQ(solver.solve(p, x), Status::Infeasible);
+  EXPECT_EQ(x, good);
+  EXPECT_EQ(solver.solution(), good);
+  p.lower_bound[1] = -10;
+  p.global.resize(2, 3);  // contradictory equalities; shape changed on purpose: InvalidProblem first
+  EXPECT_EQ(solver.solve(p, x), Status::InvalidProblem);
+  solver.init(p);
+  p.global.C << 1, 0, 0, 1, 0, 0;
+  p.global.lower << 1, 2;
+  p.global.upper << 1, 2;
+  EXPECT_EQ(solver.solve(p, x), Status::Infeasible);
+  EXPECT_EQ(x, good);
+}
+
+// ---- random hierarchies against ALGLIB, level by level ----
+
+struct RandomHierarchy {
+  Problem problem;
+};
+
+Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols) {
+  std::normal_distribution<double> normal;
+  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
+}
+
+Problem randomHierarchy(std::mt19937& rng, int n, int levels, bool with_inequalities) {
+  std::uniform_real_distribution<double> uni(0, 1);
+  Problem p;
+  p.n = n;
+  const Eigen::VectorXd x0 = gaussian(rng, n, 1) * 0.5;
+  for (int i = 0; i < levels; ++i) {
+    mot::solvers::Level L;
+    const int r = 1 + static_cast<int>(uni(rng) * n * 0.6);
+    // Local constraints mostly on the first level: below, they often contradict the optima above
+    // (those cases are checked too, as confirmed infeasibility).
+    const double local_probability = i == 0 ? 0.6 : 0.15;
+    L.resize(r, n, with_inequalities && uni(rng) < local_probability ? 1 + static_cast<int>(uni(rng) * 4) : 0);
+    if (uni(rng) < 0.3) {  // rank-deficient task
+      const int rank = std::max(1, r / 2);
+      L.A = gaussian(rng, r, rank) * gaussian(rng, rank, n);
+    } else {
+      L.A = gaussian(rng, r, n);
+    }
+    if (i > 0 && uni(rng) < 0.3) L.A.row(0) = p.levels[0].A.row(0);  // repeats a higher row
+    L.b = gaussian(rng, r, 1) * 2.0;
+    if (uni(rng) < 0.3) {
+      const Eigen::MatrixXd S = gaussian(rng, r, r);
+      L.W = S * S.transpose() / r + 0.1 * Eigen::MatrixXd::Identity(r, r);
+    }
+    if (L.constraints.rows() > 0) {
+      L.constraints.C = gaussian(rng, L.constraints.rows(), n);
+      const Eigen::VectorXd cx = L.constraints.C * x0;
+      for (int t = 0; t < L.constraints.rows(); ++t) {
+        L.constraints.lower[t] = cx[t] - uni(rng) * 0.5;
+        L.constraints.upper[t] = i == 0 && uni(rng) < 0.2 ? L.constraints.lower[t] : cx[t] + uni(rng) * 0.5;
+      }
+    }
+    p.levels.push_back(L);
+  }
+  const int global = with_inequalities ? static_cast<int>(uni(rng) * 5) : 0;
+  p.global.resize(global, n);
+  if (global > 0) {
+    p.global.C = gaussian(rng, global, n);
+    const Eigen::VectorXd cx = p.global.C * x0;
+    for (int t = 0; t < global; ++t) {
+      p.global.lower[t] = uni(rng) < 0.5 ? cx[t] - uni(rng) * 0.5 : -kInf;
+      p.global.upper[t] = cx[t] + uni(rng) * 0.5;
+    }
+  }
+  if (with_inequalities) {
+    p.lower_bound = x0.array() - 0.3 - Eigen::ArrayXd::NullaryExpr(n, [&] { return uni(rng); });
+    p.upper_bound = x0.array() + 0.3 + Eigen::ArrayXd::NullaryExpr(n, [&] { return uni(rng); });
+  }
+  return p;
+}
+
+double taskValue(const mot::solvers::Level& L, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd r = L.A * x - L.b;
+  return 0.5 * r.dot(L.W * r) + (L.c.size() ? L.c.dot(x) : 0.0);
+}
+
+// Reference: level i as its own QP in ALGLIB, higher levels as equalities U x = U x_{i−1}^ref with U
+// an orthonormal basis (from an SVD, independently of the solver) of the stacked W^{1/2}A rows above.
+// Returns the level ALGLIB failed at (−1: all solved).
+int referenceHierarchy(const Problem& p, double lambda, std::vector<Eigen::VectorXd>& optima,
+                       std::vector<double>* violations = nullptr, bool exact_equalities = false) {
+  const int n = p.n;
+  Eigen::MatrixXd stacked(0, n);
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(n);
+  optima.clear();
+  for (size_t i = 0; i < p.levels.size(); ++i) {
+    const auto& L = p.levels[i];
+    mot::testing::DenseQp qp;
+    qp.H = L.A.transpose() * L.W * L.A + lambda * Eigen::MatrixXd::Identity(n, n);
+    qp.g = -L.A.transpose() * L.W * L.b;
+    if (L.c.size()) qp.g += L.c;
+    // Rows: global, local of levels ≤ i, then the equalities of the levels above.
+    int rows = p.global.rows();
+    for (size_t j = 0; j <= i; ++j) rows += p.levels[j].constraints.rows();
+    Eigen::MatrixXd U;
+    if (stacked.rows() > 0) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(stacked, Eigen::ComputeFullV);
+      const auto& s = svd.singularValues();
+      int rank = 0;
+      while (rank < s.size() && s[rank] > 1e-9 * s[0]) ++rank;
+      U = svd.matrixV().leftCols(rank).transpose();
+    }
+    qp.A.resize(rows + U.rows(), n);
+    qp.lA.resize(rows + U.rows());
+    qp.uA.resize(rows + U.rows());
+    int row = 0;
+    auto add = [&](const mot::solvers::LinearConstraints& c) {
+      qp.A.middleRows(row, c.rows()) = c.C;
+      qp.lA.segment(row, c.rows()) = c.lower;
+      qp.uA.segment(row, c.rows()) = c.upper;
+      row += c.rows();
+    };
+    add(p.global);
+    for (size_t j = 0; j <= i; ++j) add(p.levels[j].constraints);
+    if (U.rows() > 0) {
+      qp.A.bottomRows(U.rows()) = U;
+      qp.lA.tail(U.rows()) = qp.uA.tail(U.rows()) = U * previous;
+    }
+    qp.l = p.lower_bound;
+    qp.u = p.upper_bound;
+    Eigen::VectorXd x;
+    if (exact_equalities) {
+      // Only equality rows and no bounds: the KKT system, solved directly.
+      const int me = static_cast<int>(qp.A.rows());
+      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + me, n + me);
+      K.topLeftCorner(n, n) = qp.H;
+      K.topRightCorner(n, me) = qp.A.transpose();
+      K.bottomLeftCorner(me, n) = qp.A;
+      Eigen::VectorXd rhs(n + me);
+      rhs << -qp.g, qp.lA;
+      x = K.fullPivLu().solve(rhs).head(n);
+    } else if (!mot::testing::alglibSolve(qp, x)) {
+      return static_cast<int>(i);
+    }
+    optima.push_back(x);
+    previous = x;
+    if (violations) {
+      double v = 0;
+      const Eigen::VectorXd Ax = qp.A * x;
+      for (int t = 0; t < qp.A.rows(); ++t) v = std::max({v, qp.lA[t] - Ax[t], Ax[t] - qp.uA[t]});
+      for (int t = 0; t < qp.l.size(); ++t) v = std::max({v, qp.l[t] - x[t], x[t] - qp.u[t]});
+      violations->push_back(v);
+    }
+    // W^{1/2} A: the symmetric root.
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(L.W);
+    const Eigen::MatrixXd F = es.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
+    Eigen::MatrixXd next(stacked.rows() + L.rows(), n);
+    next << stacked, F * L.A;
+    stacked = next;
+  }
+  return -1;
+}
+
+// exact: the reference levels are solved through their KKT systems (equality-only problems) instead
+// of ALGLIB, and the tolerance tightens from 1e-5 to 1e-9.
+void compareWithReference(bool with_inequalities, int trials, unsigned seed, bool exact = false) {
+  const double tolerance = exact ? 1e-9 : 1e-5;
+  std::mt19937 rng(seed);
+  int compared = 0, infeasible = 0;
+  double worst = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 5 + static_cast<int>(rng() % 26);
+    const int levels = 2 + static_cast<int>(rng() % 4);
+    const Problem p = randomHierarchy(rng, n, levels, with_inequalities);
+    mot::solvers::IhqpOptions options;
+    options.regularization = 1e-6;  // ALGLIB's IPM is only accurate on reasonably conditioned levels
+    Ihqp solver(p, options);
+    Eigen::VectorXd x;
+    const Status status = solver.solve(p, x);
+    std::vector<Eigen::VectorXd> reference;
+    std::vector<double> violations;
+    const int ref_failed = referenceHierarchy(p, options.regularization, reference, &violations, exact);
+    if (status == Status::Infeasible) {
+      // A lower level's local constraints can be incompatible with the optima above: then the
+      // reference must fail at the same level.
+      // ALGLIB's IPM returns a slightly infeasible point on a (nearly) empty set rather than failing.
+      const bool reference_agrees = ref_failed == solver.failedLevel() ||
+                                    (ref_failed < 0 || ref_failed > solver.failedLevel()) &&
+                                        violations[solver.failedLevel()] > 1e-7;
+      EXPECT_TRUE(reference_agrees) << "trial " << trial << " n " << n << " levels " << levels << " ref failed at "
+                                    << ref_failed << ", iHQP at " << solver.failedLevel() << " violation "
+                                    << (ref_failed < 0 || ref_failed > solver.failedLevel() ? violations[solver.failedLevel()] : -1.0);
+      ++infeasible;
+      continue;
+    }
+    ASSERT_EQ(status, Status::Optimal) << "trial " << trial;
+    if (ref_failed >= 0) continue;
+    ++compared;
+    for (int i = 0; i < levels; ++i) {
+      // Level i's task at iHQP's answer equals the reference optimum of level i.
+      const double mine = taskValue(p.levels[i], x);
+      const double ref = taskValue(p.levels[i], reference[i]);
+      // Scaled by the value's sensitivity to x: ‖A‖²‖x‖² (ALGLIB is accurate in x, not in the value).
+      const double scale = std::max({1.0, std::abs(ref), p.levels[i].A.squaredNorm() * reference[i].squaredNorm() * 1e-3});
+      const double err = std::abs(mine - ref) / scale;
+      worst = std::max(worst, err);
+      EXPECT_LT(err, tolerance) << "trial " << trial << " level " << i << " of " << levels << " n " << n << ": " << mine
+                           << " vs " << ref;
+    }
+  }
+  std::printf("compared %d hierarchies (%d infeasible, confirmed by ALGLIB), worst relative level residual difference %.3g\n",
+              compared, infeasible, worst);
+  EXPECT_GE(compared, trials / 2);
+}
+
+TEST(IhqpHierarchy, EqualityOnlyLevelsMatchAlglibLevelByLevel) { compareWithReference(false, 150, 1); }
+TEST(IhqpHierarchy, ConstrainedLevelsMatchAlglibLevelByLevel) { compareWithReference(true, 300, 2); }
+TEST(IhqpHierarchy, EqualityOnlyLevelsMatchExactKktLevelByLevel) { compareWithReference(false, 300, 3, true); }
+
+}  // namespace
