@@ -27,6 +27,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco 2.2.2 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
+# mot::io: YAML problem files (yaml-cpp) and MATLAB .mat logs (matio, found through pkg-config).
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 # The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -37,6 +41,7 @@ target_include_directories(mot PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO)
 set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 add_subdirectory(apps)
@@ -64,3 +69,10 @@ configure_package_config_file(cmake/motConfig.cmake.in ${PROJECT_BINARY_DIR}/mot
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/motConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/motConfig.cmake ${PROJECT_BINARY_DIR}/motConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)
+
+# The Python module `mot` (pybind11). Not under the sanitizers: an ASan-instrumented extension cannot be loaded
+# by a non-ASan interpreter.
+option(MOT_BUILD_PYTHON "Python bindings" ON)
+if(MOT_BUILD_PYTHON AND NOT MOT_SANITIZE)
+  add_subdirectory(python)
+endif()

@@ -36,6 +36,7 @@ endforeach()
 if(TARGET test_io)
   target_compile_definitions(test_io PRIVATE MOT_APP="$<TARGET_FILE:mot_app>")
   add_dependencies(test_io mot_app)
+  target_link_libraries(test_io PRIVATE PkgConfig::MATIO)  # reads back the .mat files `mot run` writes
 endif()
 
 # Allocation tests replace malloc/operator new in their binary; sanitizers own malloc, so these run in the

@@ -1,19 +1,41 @@
 // The `mot` command. Subcommands:
 //   mot info MODEL [--srdf SRDF] [--floating-base]   model summary and the time of one model update
+//   mot solve FILE.yaml [--solver iHQP|eHQP] [--stack EXPR]
+//        one solve at the file's initial configuration; prints JSON (see printSolveJson)
+//   mot run FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot]
+//        velocity problem: the closed-loop kinematic run of the file's `run` section; writes
+//          DIR/<stem>.csv (the log, columns in mot/io/run.h), DIR/<stem>_joints.csv (limits),
+//          DIR/<stem>.mat with --mat (struct `log`), DIR/<stem>_q.png and DIR/<stem>_tasks.png (plots, when
+//          /usr/bin/python3 has matplotlib), and prints a one-screen summary; a progress bar on stderr once
+//          the run has taken more than a second.
+//        force problem: one solve; writes DIR/<stem>_wrenches.csv (and .mat with --mat) and prints the table.
+// Problem files: mot/io/problem_file.h. Exit status: 0 success, 1 error (message on stderr), 2 usage,
+// 3 a solve did not return Optimal.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "mot/io/problem_file.h"
+#include "mot/io/run.h"
 #include "mot/model/model_interface.h"
 
 namespace {
 
 int usage(std::ostream& out, int code) {
-  out << "usage: mot info MODEL.urdf|MODEL.xml [--srdf FILE.srdf] [--floating-base]\n";
+  out << "usage: mot info MODEL.urdf|MODEL.xml [--srdf FILE.srdf] [--floating-base]\n"
+         "       mot solve FILE.yaml [--solver iHQP|eHQP] [--stack EXPR]\n"
+         "       mot run FILE.yaml --out DIR [--mat] [--solver iHQP|eHQP] [--stack EXPR] [--joints J1,J2,...] "
+         "[--no-plot]\n";
   return code;
 }
 
@@ -73,6 +95,226 @@ int info(int argc, char** argv) {
   return 0;
 }
 
+// ---- mot solve / mot run ----
+
+struct ProblemArgs {
+  std::string file, out;
+  bool mat = false, plot = true;
+  std::string joints;
+  mot::io::LoadOverrides overrides;
+};
+
+// Parses FILE and the options shared by solve and run; false on a usage error.
+bool parseProblemArgs(int argc, char** argv, bool run, ProblemArgs& a) {
+  if (argc < 1) return false;
+  a.file = argv[0];
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--solver" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "iHQP") a.overrides.solver = mot::io::SolverType::Ihqp;
+      else if (v == "eHQP") a.overrides.solver = mot::io::SolverType::Ehqp;
+      else return false;
+    } else if (arg == "--stack" && has_value) {
+      a.overrides.stack = argv[++i];
+    } else if (run && arg == "--out" && has_value) {
+      a.out = argv[++i];
+    } else if (run && arg == "--mat") {
+      a.mat = true;
+    } else if (run && arg == "--no-plot") {
+      a.plot = false;
+    } else if (run && arg == "--joints" && has_value) {
+      a.joints = argv[++i];
+    } else {
+      return false;
+    }
+  }
+  return !run || !a.out.empty();
+}
+
+// JSON numbers: shortest round-trip text; non-finite values are not JSON, so null.
+std::string number(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+      out += buffer;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+// {"file", "model", "problem": "velocity"|"force", "solver", "stack", "status", "n", "solve_time_us",
+//  "solution": [...], "levels": [{"level", "tasks", "rows", "cost", "residual"}], "constraint_violation",
+//  and for force problems "wrenches": {"<link>": [fx, fy, fz, tx, ty, tz], ...}}
+void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport& r) {
+  std::ostream& o = std::cout;
+  o << "{\n  \"file\": " << quoted(p.path()) << ",\n  \"model\": " << quoted(p.model().name())
+    << ",\n  \"problem\": \"" << (p.isForceProblem() ? "force" : "velocity") << "\",\n  \"solver\": \""
+    << p.solverName() << "\",\n  \"stack\": " << quoted(p.stackExpression()) << ",\n  \"status\": \""
+    << mot::solvers::toString(r.status) << "\",\n  \"n\": " << r.x.size()
+    << ",\n  \"solve_time_us\": " << std::fixed << std::setprecision(1) << r.solve_us << std::defaultfloat << ",\n  \"solution\": [";
+  for (Eigen::Index i = 0; i < r.x.size(); ++i) o << (i ? ", " : "") << number(r.x[i]);
+  o << "],\n  \"levels\": [";
+  for (std::size_t i = 0; i < r.levels.size(); ++i)
+    o << (i ? "," : "") << "\n    {\"level\": " << i << ", \"tasks\": " << quoted(r.levels[i].label)
+      << ", \"rows\": " << r.levels[i].rows << ", \"cost\": " << number(r.levels[i].cost)
+      << ", \"residual\": " << number(r.levels[i].residual) << "}";
+  o << "\n  ],\n  \"constraint_violation\": " << number(r.violation);
+  if (const auto* contacts = p.contacts()) {
+    o << ",\n  \"wrenches\": {";
+    for (int i = 0; i < contacts->size(); ++i) {
+      o << (i ? "," : "") << "\n    " << quoted(contacts->linkName(i)) << ": [";
+      for (int k = 0; k < contacts->wrenchSize(); ++k) o << (k ? ", " : "") << number(r.x[contacts->offset(i) + k]);
+      o << "]";
+    }
+    o << "\n  }";
+  }
+  o << "\n}\n";
+}
+
+int solve(int argc, char** argv) {
+  ProblemArgs a;
+  if (!parseProblemArgs(argc, argv, false, a)) return usage(std::cerr, 2);
+  auto p = mot::io::loadProblem(a.file, a.overrides);
+  const auto report = mot::io::solveOnce(p);
+  printSolveJson(p, report);
+  return report.status == mot::solvers::Status::Optimal ? 0 : 3;
+}
+
+// The plotting script, from the source tree this binary was built from (or $MOT_PLOT_SCRIPT).
+std::string plotScript() {
+  if (const char* env = std::getenv("MOT_PLOT_SCRIPT")) return env;
+  // __FILE__ is <source>/apps/mot/main.cpp (CMake compiles with absolute paths).
+  return (std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "examples" / "plot_run.py")
+      .string();
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Progress on stderr, drawn only once the run has lasted a second (short runs stay quiet), 10 times a second.
+class ProgressBar {
+ public:
+  void operator()(int done, int total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) && done < total) return;
+    if (!drawn_ && done == total) return;
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    drawn_ = true;
+    const int width = 40, filled = static_cast<int>(static_cast<double>(width) * done / total);
+    std::fprintf(stderr, "\r[%s%s] %3d%%  cycle %d/%d", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), 100 * done / total, done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+  bool drawn_ = false;
+};
+
+int run(int argc, char** argv) {
+  ProblemArgs a;
+  if (!parseProblemArgs(argc, argv, true, a)) return usage(std::cerr, 2);
+  auto p = mot::io::loadProblem(a.file, a.overrides);
+  std::filesystem::create_directories(a.out);
+  const std::string stem = std::filesystem::path(a.file).stem().string();
+  const std::string base = (std::filesystem::path(a.out) / stem).string();
+  std::vector<std::string> written;
+
+  if (p.isForceProblem()) {
+    const auto report = mot::io::solveOnce(p);
+    const auto& contacts = *p.contacts();
+    std::printf("%s: %s, force problem, %s, stack %s: %s (%.1f us)\n", p.path().c_str(), p.model().name().c_str(),
+                p.solverName(), p.stackExpression().c_str(), mot::solvers::toString(report.status), report.solve_us);
+    std::printf("  %-10s %-52s %s\n", "contact", "world wrench [fx fy fz tx ty tz] (N, N m)", "local force (N)");
+    for (int i = 0; i < contacts.size(); ++i) {
+      const Eigen::VectorXd local = contacts.localWrench(report.x, i);
+      std::printf("  %-10s [", contacts.linkName(i).c_str());
+      for (int k = 0; k < contacts.wrenchSize(); ++k) std::printf(" %7.2f", report.x[contacts.offset(i) + k]);
+      std::printf(" ]  [");
+      for (int k = 0; k < 3; ++k) std::printf(" %7.2f", local[k]);
+      std::printf(" ]\n");
+    }
+    mot::io::writeWrenchCsv(contacts, report.x, base + "_wrenches.csv");
+    written.push_back(base + "_wrenches.csv");
+    if (a.mat) {
+      mot::io::wrenchTable(contacts, report.x).writeMat(base + "_wrenches.mat", "wrenches");
+      written.push_back(base + "_wrenches.mat");
+    }
+    std::printf("  files:");
+    for (const auto& f : written) std::printf(" %s", f.c_str());
+    std::printf("\n");
+    return report.status == mot::solvers::Status::Optimal ? 0 : 3;
+  }
+
+  if (!p.run().present)
+    std::fprintf(stderr, "mot: %s has no run section: running 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
+  ProgressBar bar;
+  const auto result = mot::io::runClosedLoop(p, [&bar](int done, int total) { bar(done, total); });
+  result.log.writeCsv(base + ".csv");
+  written.push_back(base + ".csv");
+  std::vector<std::string> joint_names;
+  const auto joints = mot::io::jointTable(p.model(), joint_names);
+  {
+    std::FILE* f = std::fopen((base + "_joints.csv").c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + base + "_joints.csv");
+    std::fprintf(f, "name,q_index,q_min,q_max,v_max\n");
+    for (int r = 0; r < joints.rows(); ++r)
+      std::fprintf(f, "%s,%d,%.12g,%.12g,%.12g\n", joint_names[static_cast<std::size_t>(r)].c_str(),
+                   static_cast<int>(joints.at(r, 0)), joints.at(r, 1), joints.at(r, 2), joints.at(r, 3));
+    std::fclose(f);
+    written.push_back(base + "_joints.csv");
+  }
+  if (a.mat) {
+    result.log.writeMat(base + ".mat", "log");
+    written.push_back(base + ".mat");
+  }
+  std::cout << mot::io::summarize(p, result);
+  if (a.plot) {
+    const std::string script = plotScript();
+    if (!std::filesystem::exists("/usr/bin/python3")) {
+      std::cout << "  plots: skipped (no /usr/bin/python3)\n";
+    } else if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+      std::cout << "  plots: skipped (/usr/bin/python3 has no matplotlib: apt-get install python3-matplotlib)\n";
+    } else if (!std::filesystem::exists(script)) {
+      std::cout << "  plots: skipped (plot script not found: " << script << "; set MOT_PLOT_SCRIPT)\n";
+    } else {
+      std::string command = "/usr/bin/python3 " + shellQuote(script) + " " + shellQuote(base + ".csv");
+      if (!a.joints.empty()) command += " --joints " + shellQuote(a.joints);
+      command += " >/dev/null";
+      if (std::system(command.c_str()) == 0) {
+        written.push_back(base + "_q.png");
+        written.push_back(base + "_tasks.png");
+      } else {
+        std::cout << "  plots: the plot script failed (" << command << ")\n";
+      }
+    }
+  }
+  std::cout << "  files      ";
+  for (const auto& f : written) std::cout << " " << f;
+  std::cout << "\n";
+  const bool all_optimal = result.status_counts[0] == result.cycles;
+  return all_optimal ? 0 : 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,6 +322,8 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     if (command == "info") return info(argc - 2, argv + 2);
+    if (command == "solve") return solve(argc - 2, argv + 2);
+    if (command == "run") return run(argc - 2, argv + 2);
     if (command == "--help" || command == "-h") return usage(std::cout, 0);
     std::cerr << "mot: unknown command '" << command << "'\n";
     return usage(std::cerr, 2);

@@ -3,17 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mot/common/math.h"
 #include "mot/common/names.h"
 
 namespace mot::model {
 
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
-  Eigen::Matrix3d S;
-  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return S;
-}
 
 std::string sizeMessage(const char* what, Eigen::Index rows, Eigen::Index cols, int want_rows, int want_cols) {
   return std::string(what) + ": expected a " + std::to_string(want_rows) + " x " + std::to_string(want_cols) +

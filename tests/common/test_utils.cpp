@@ -26,9 +26,4 @@ Eigen::VectorXd randomConfiguration(const mot::model::ModelInterface& model, std
   return q;
 }
 
-Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
-}
-
 }  // namespace mot::testing

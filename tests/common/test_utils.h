@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "mot/common/math.h"
 #include "mot/model/model_interface.h"
 
 namespace mot::testing {
@@ -16,7 +17,6 @@ std::string modelPath(const std::string& relative);
 /// pose (position in a 1 m cube, uniform random unit quaternion) on a floating base.
 Eigen::VectorXd randomConfiguration(const mot::model::ModelInterface& model, std::mt19937& rng);
 
-/// Rotation vector log(R) of a rotation matrix (angle-axis, |·| = angle in [0, π]).
-Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R);
+using mot::rotationLog;
 
 }  // namespace mot::testing

@@ -4,21 +4,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "mot/common/math.h"
 #include "mot/model/model_interface.h"
 
 namespace mot::tasks::velocity {
 
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
-
-/// Rotation vector of R (angle in [0, π] times the unit axis). No allocation.
-inline Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
-}
+using mot::rotationLog;
+using mot::skew;
 
 /// Central finite-difference gradient of a scalar function f() of the model's configuration, along each
 /// velocity coordinate i ≥ `first` (∂f(q ⊕ ε e_i)/∂ε at 0); coordinates below `first` get 0.

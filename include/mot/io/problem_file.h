@@ -1,0 +1,179 @@
+#pragma once
+// YAML problem files: one file describes a whole control problem — model, contacts, named tasks and
+// constraints, the stack as one Math-of-Tasks expression, the solver, and a run — and loadProblem() builds it:
+//
+//     auto p = mot::io::loadProblem("examples/squat.yaml");
+//     Eigen::VectorXd v;
+//     p.update();            // model.update(), then every task and constraint (AutoStack::update)
+//     p.solve(v);            // the file's solver on the stack's problem
+//
+// The returned LoadedProblem owns everything (model, contacts, tasks, constraints, AutoStack, solver): there is
+// one owner, and tasks hold references into it, so it is movable but not copyable.
+//
+// ---- Schema (keys not listed are rejected, with the closest valid key suggested) -------------------------
+//
+//   model:                                   required
+//     urdf: PATH                             required (.urdf, or an MJCF .xml); relative to the YAML file
+//     srdf: PATH                             optional, relative to the YAML file
+//     floating_base: BOOL                    default false (adds a free joint when the URDF has none)
+//     initial_configuration:                 optional joint name -> value (rad or m); others at neutral.
+//       LKneeSag: 0.4                        a multi-coordinate joint (the free joint) takes a list of its
+//                                            nq coordinates ([x, y, z, qw, qx, qy, qz])
+//   contacts:                                present = a FORCE problem (x = stacked contact wrenches,
+//     links: [l_sole, r_sole]                mot/force/contacts.h); absent = a VELOCITY problem (x = v)
+//     type: surface | point                  default surface
+//   tasks:                                   NAME: {type: TYPE, ...}; names are what the stack uses
+//     LFoot: {type: Cartesian, link: l_sole, lambda: 50}
+//   constraints:                             NAME: {type: TYPE, ...}
+//     JointLimits: {type: JointLimits}
+//   stack: "(LFoot + RFoot) / CoM / Posture << JointLimits"     mot/io/stack_expression.h
+//   solver: {type: iHQP | eHQP, ...}         default iHQP
+//     iHQP: regularization (1e-8), rank_tolerance (1e-9), max_iterations (1000), warm_start (true),
+//           feasibility_tolerance (1e-9)                                     see mot/solvers/ihqp.h
+//     eHQP: rank_tolerance (1e-9), damping (0)                               see mot/solvers/ehqp.h
+//   run:                                     optional (mot run)
+//     dt: 0.001                              s, the control period (also JointLimits' dt by default)
+//     duration: 5                            s; the run has round(duration/dt) + 1 cycles, t = k dt
+//     trajectories:                          mot/io/reference_trajectory.h
+//       - {task: CoM, offset: [0, 0, -0.2], start: 0, duration: 4, profile: minimum_jerk}
+//
+// Keys of every task: type (required), lambda (gain, 1/s), weight (a number, a list of r numbers = a diagonal,
+// or a list of r lists of r numbers; r = the task's rows after `indices`), active (bool), indices (row
+// selection, the `%` operator: the name then stands for the SubTask, and weight applies to it),
+// disabled_joints (joint names whose velocity columns the task may not use; velocity problems).
+// Keys of every constraint: type (required), active, indices (`%`, rows numbered as in SubConstraint).
+//
+// Velocity task types (mot/tasks/velocity/):
+//   Cartesian        link (req.), base_link (world), offset [3], body_frame (bool),
+//                    reference {position: [3], orientation: [w, x, y, z]} (base frame; default the current pose)
+//   CoM              reference [3] (m, world; default the current CoM)
+//   Postural         reference {joint: value} (others: the initial configuration)
+//   Gaze             link (req.), axis [3] (x), target [3] (world)
+//   AngularMomentum  reference [3]          LinearMomentum  reference [3]
+//   Manipulability   link (req.), base_link (world), step
+//   MinimumEffort    step                   MinimumVelocity, MinimumAcceleration   (no options)
+// Velocity constraint types (mot/constraints/velocity/):
+//   JointLimits        dt (run.dt), gain (1)
+//   VelocityLimits     scale (1), limits [nv] (default the URDF's)
+//   CartesianPosition  link | com: true, normals [[3] x k], offsets [k], dt (run.dt), base_link (world), gain
+//   CartesianVelocity  link (req.), limits [6], base_link (world)
+//   CoMVelocity        limits [3]
+//   ConvexHull         links (req.), points [[3] per link] (default the link origins), dt (run.dt),
+//                      margin (0), gain (1)
+// Force task types (mot/tasks/force/):
+//   CoM              acceleration_reference [3], reference [3], velocity_reference [3], kp, kd,
+//                    angular_momentum_rate [3]
+//   Wrench           link (req., a contact), reference [6 | 3]
+//   Wrenches         reference [n]         Regularization   (weight 1e-3 unless `weight` is given)
+// Force constraint types (mot/constraints/force/):
+//   FrictionCones    mu (number, or one per contact), linearization: inscribed | per_axis, min_normal_force
+//   WrenchLimits     limit (number) | lower [6 | 3] and upper [6 | 3]
+//   CoP              rectangle [x_min, x_max, y_min, y_max]
+//   NormalTorque     half_length_x, half_length_y, mu
+//
+// Errors: every problem in the file throws mot::io::FileError (a std::invalid_argument) naming the FILE, the
+// LINE and column, and the KEY (e.g. `tasks.LFoot.link`), with the closest names for an unknown name.
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mot/constraints/constraint.h"
+#include "mot/force/contacts.h"
+#include "mot/io/file_error.h"
+#include "mot/io/reference_trajectory.h"
+#include "mot/model/model_interface.h"
+#include "mot/solvers/problem.h"
+#include "mot/stack/auto_stack.h"
+#include "mot/tasks/task.h"
+
+namespace mot::io {
+
+enum class SolverType { Ihqp, Ehqp };
+
+/// The `run` section.
+struct RunSettings {
+  bool present = false;   ///< the file has a `run` section
+  double dt = 0.001;      ///< s
+  double duration = 1.0;  ///< s
+  std::vector<Ramp> trajectories;
+  /// Number of control cycles: round(duration / dt) + 1 (t = 0, dt, …, duration).
+  int cycles() const;
+};
+
+/// Overrides applied while loading (the `mot` command's --solver and --stack).
+struct LoadOverrides {
+  std::optional<SolverType> solver;
+  std::optional<std::string> stack;
+};
+
+class LoadedProblem {
+ public:
+  LoadedProblem(LoadedProblem&&) noexcept;
+  LoadedProblem& operator=(LoadedProblem&&) noexcept;
+  ~LoadedProblem();
+
+  /// The file it was loaded from (as given).
+  const std::string& path() const { return path_; }
+  model::ModelInterface& model() { return *model_; }
+  const model::ModelInterface& model() const { return *model_; }
+  /// Null for a velocity problem.
+  const force::Contacts* contacts() const { return contacts_.get(); }
+  bool isForceProblem() const { return contacts_ != nullptr; }
+  /// The configuration of the file (neutral plus `initial_configuration`); the model starts there.
+  const Eigen::VectorXd& initialConfiguration() const { return q0_; }
+
+  /// A task by the name in the file (the task itself, not its `indices` selection); throws with suggestions.
+  tasks::Task::Ptr task(std::string_view name) const;
+  constraints::Constraint::Ptr constraint(std::string_view name) const;
+  /// In file order.
+  const std::vector<std::string>& taskNames() const { return task_names_; }
+  const std::vector<std::string>& constraintNames() const { return constraint_names_; }
+
+  stack::AutoStack& autoStack() { return *auto_stack_; }
+  const stack::AutoStack& autoStack() const { return *auto_stack_; }
+  const solvers::Problem& problem() const { return auto_stack_->problem(); }
+  /// The stack expression as written, and a label per level ("LFoot + RFoot", "CoM", ...).
+  const std::string& stackExpression() const { return stack_expression_; }
+  const std::vector<std::string>& levelLabels() const { return level_labels_; }
+
+  SolverType solverType() const { return solver_type_; }
+  const char* solverName() const { return solver_type_ == SolverType::Ihqp ? "iHQP" : "eHQP"; }
+  const RunSettings& run() const { return run_; }
+
+  /// Sets the references of the run's trajectories at time t (s). Call before update().
+  void setTime(double t);
+  /// model.update() (the state the user set with model().setJointPosition, initially the file's
+  /// configuration), then AutoStack::update().
+  void update();
+  /// One solve of the current problem (after update()). x is resized to n if needed.
+  solvers::Status solve(Eigen::VectorXd& x);
+  /// Re-initialises the solver's workspace (drops its warm start), e.g. before an independent solve.
+  void resetSolver();
+
+ private:
+  friend LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides);
+  struct Impl;
+  LoadedProblem();
+
+  std::string path_;
+  // Declaration order = construction order; destruction in reverse, so the model outlives every task.
+  std::unique_ptr<model::ModelInterface> model_;
+  std::unique_ptr<force::Contacts> contacts_;
+  Eigen::VectorXd q0_;
+  std::vector<std::string> task_names_, constraint_names_;
+  std::vector<tasks::Task::Ptr> tasks_;
+  std::vector<constraints::Constraint::Ptr> constraints_;
+  std::unique_ptr<stack::AutoStack> auto_stack_;
+  std::string stack_expression_;
+  std::vector<std::string> level_labels_;
+  SolverType solver_type_ = SolverType::Ihqp;
+  RunSettings run_;
+  std::unique_ptr<Impl> impl_;  // the solver and the trajectories' bookkeeping
+};
+
+/// Loads a problem file (throws FileError; see the schema above).
+LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides = {});
+
+}  // namespace mot::io

@@ -1,0 +1,35 @@
+# The Python module `mot` (pybind11 + numpy): the C++ API with the same names, Math of Tasks operators included.
+# Built into ${PROJECT_BINARY_DIR}/python so that `PYTHONPATH=<build>/python python3 -c "import mot"` works.
+# Skipped (with a message) when Python 3 or pybind11 is missing: the C++ library does not need them.
+# Debian's interpreter by default: its numpy, pytest and pybind11-dev match (another python3 may come first on PATH).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the mot module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+if(NOT Python3_FOUND)
+  message(STATUS "mot Python module: Python3 (interpreter + development files) not found, skipped")
+  return()
+endif()
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "mot Python module: pybind11 not found (Debian: pybind11-dev), skipped")
+  return()
+endif()
+
+file(GLOB MOT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# NO_EXTRAS: no LTO (it only slows the build on small machines; the hot loops are in libmot).
+pybind11_add_module(mot_python NO_EXTRAS ${MOT_PYTHON_SOURCES})
+target_link_libraries(mot_python PRIVATE mot)
+target_compile_options(mot_python PRIVATE -Wall -Wextra)
+set_target_properties(mot_python PROPERTIES
+  OUTPUT_NAME mot
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+
+if(MOT_BUILD_TESTS)
+  # pytest on the built module; -p no:cacheprovider keeps the source tree free of .pytest_cache.
+  add_test(NAME python.pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MOT_MODELS_DIR=${PROJECT_SOURCE_DIR}/../shared/models"
+    TIMEOUT 900 LABELS python)
+endif()

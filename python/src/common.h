@@ -1,0 +1,89 @@
+#pragma once
+// Shared by the binding files of the `mot` Python module (one file per area, mirroring include/mot/).
+//
+// Ownership: C++ tasks, constraints and Contacts hold the model (or the Contacts) by reference. A Python
+// user may drop the model's Python object while a stack still holds a task, so keep_alive on the wrapper is
+// not enough (the C++ task outlives its wrapper inside a stack). makeOwned() builds the object in one block
+// with a shared_ptr to what it references: the referenced object lives as long as the task does, wherever
+// the task ends up. The dynamic type stays the C++ class, so pybind11 still downcasts correctly.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "mot/force/contacts.h"
+#include "mot/model/model_interface.h"
+
+namespace mot::python {
+
+namespace py = pybind11;
+using ModelPtr = std::shared_ptr<model::ModelInterface>;
+using ContactsPtr = std::shared_ptr<force::Contacts>;
+
+template <class T, class... Args>
+std::shared_ptr<T> makeOwned(std::shared_ptr<const void> owner, Args&&... args) {
+  struct Box {
+    std::shared_ptr<const void> owner;  // destroyed after `object` (reverse declaration order)
+    std::unique_ptr<T> object;
+  };
+  auto box = std::make_shared<Box>();
+  box->owner = std::move(owner);
+  box->object = std::make_unique<T>(std::forward<Args>(args)...);
+  T* raw = box->object.get();
+  return std::shared_ptr<T>(std::move(box), raw);
+}
+
+inline void checkNotNull(const void* p, const char* what) {
+  if (!p) throw std::invalid_argument(std::string(what) + " is None");
+}
+
+/// Poses cross the boundary as 4 x 4 homogeneous matrices (numpy has no Isometry3d).
+inline Eigen::Matrix4d toMatrix(const Eigen::Isometry3d& T) { return T.matrix(); }
+inline Eigen::Isometry3d toIsometry(const Eigen::Matrix4d& M, const char* what) {
+  if (!M.allFinite()) throw std::invalid_argument(std::string(what) + ": the pose has NaN or Inf entries");
+  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  if (!M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 1e-12) ||
+      !(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || R.determinant() < 0)
+    throw std::invalid_argument(std::string(what) +
+                                ": expected a 4 x 4 homogeneous transform (rotation block orthonormal, last row 0 0 0 1)");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = M.topRightCorner<3, 1>();
+  return T;
+}
+
+/// C++'s `a + b` splices an Aggregated operand that is a temporary (held by nobody else). In Python every
+/// operand is held by its wrapper; an operand is a temporary when its wrapper is referenced only by the
+/// expression being evaluated. The reference counts a temporary has inside `__add__` are measured once at
+/// import (calibrateTemporaries() in module.cpp) rather than assumed, as they depend on the interpreter.
+struct TemporaryProbe {
+  bool calibrating = false;
+  Py_ssize_t lhs = -1, rhs = -1;  // reference count of a temporary left / right operand inside __add__
+};
+TemporaryProbe& temporaryProbe();
+/// `owner_count`: the C++ object's use_count that means "only this wrapper (and the caller's copy) hold it".
+inline bool isTemporary(py::handle h, bool left, long use_count, long owner_count) {
+  const auto& probe = temporaryProbe();
+  const Py_ssize_t expected = left ? probe.lhs : probe.rhs;
+  return expected > 0 && Py_REFCNT(h.ptr()) <= expected && use_count == owner_count;
+}
+inline void recordTemporary(py::handle h, bool left) {
+  auto& probe = temporaryProbe();
+  (left ? probe.lhs : probe.rhs) = Py_REFCNT(h.ptr());
+}
+
+void bindModel(py::module_& m);
+void bindForce(py::module_& m);
+void bindTasks(py::module_& m);
+void bindConstraints(py::module_& m);
+void bindStack(py::module_& m);
+void bindSolvers(py::module_& m);
+void bindReference(py::module_& m);
+
+}  // namespace mot::python

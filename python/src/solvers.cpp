@@ -1,0 +1,140 @@
+// mot.solvers (Problem, Status, eHQP, iHQP and their options) and mot.qp (the QP engine's Settings).
+// solve() returns (status, x): the C++ out-parameter becomes a fresh numpy array. A solver accepts the
+// AutoStack itself wherever C++ takes auto_stack.problem().
+// The Problem's matrices are read-only views into the AutoStack that owns them (refilled by update()).
+#include <optional>
+
+#include "common.h"
+#include "mot/qp/settings.h"
+#include "mot/solvers/ehqp.h"
+#include "mot/solvers/ihqp.h"
+#include "mot/solvers/problem.h"
+#include "mot/stack/auto_stack.h"
+
+namespace mot::python {
+namespace {
+
+using solvers::Problem;
+using solvers::Status;
+constexpr auto kView = py::return_value_policy::reference_internal;
+
+// Binds the hierarchical solver S (Ehqp or Ihqp share this shape).
+template <class S, class Options>
+py::class_<S> bindSolver(py::module_& m, const char* name, const char* doc) {
+  py::class_<S> c(m, name, doc);
+  c.def(py::init<>())
+      .def(py::init<const Problem&, const Options&>(), py::arg("problem"), py::arg("options") = Options{})
+      .def(py::init([](const stack::AutoStack& s, const Options& o) { return S(s.problem(), o); }), py::arg("stack"),
+           py::arg("options") = Options{})
+      .def("init", &S::init, py::arg("problem"))
+      .def(
+          "init", [](S& self, const stack::AutoStack& s) { self.init(s.problem()); }, py::arg("stack"))
+      .def(
+          "solve",
+          [](S& self, const Problem& p) {
+            Eigen::VectorXd x = self.solution();
+            const Status status = self.solve(p, x);
+            return py::make_tuple(status, x);
+          },
+          py::arg("problem"), "One control cycle: returns (status, x). On failure x is the last good solution.")
+      .def(
+          "solve",
+          [](S& self, const stack::AutoStack& s) {
+            Eigen::VectorXd x = self.solution();
+            const Status status = self.solve(s.problem(), x);
+            return py::make_tuple(status, x);
+          },
+          py::arg("stack"))
+      .def("solution", &S::solution, py::return_value_policy::copy)
+      .def("options", py::overload_cast<>(&S::options), kView, "The options (mutable, in place).")
+      .def("freedom", &S::freedom);
+  return c;
+}
+
+void bindProblem(py::module_& m) {
+  py::enum_<Status>(m, "Status")
+      .value("Optimal", Status::Optimal)
+      .value("Infeasible", Status::Infeasible)
+      .value("IterationLimit", Status::IterationLimit)
+      .value("NumericalFailure", Status::NumericalFailure)
+      .value("InvalidProblem", Status::InvalidProblem);
+  m.def("toString", &solvers::toString, py::arg("status"));
+
+  using solvers::LinearConstraints;
+  py::class_<LinearConstraints>(m, "LinearConstraints", "lower ≤ C x ≤ upper.")
+      .def_property_readonly("C", [](const LinearConstraints& l) -> const Eigen::MatrixXd& { return l.C; }, kView)
+      .def_property_readonly("lower", [](const LinearConstraints& l) -> const Eigen::VectorXd& { return l.lower; }, kView)
+      .def_property_readonly("upper", [](const LinearConstraints& l) -> const Eigen::VectorXd& { return l.upper; }, kView)
+      .def("rows", &LinearConstraints::rows);
+  using solvers::Level;
+  py::class_<Level>(m, "Level", "One level of the Problem: min ½‖A x − b‖²_W + cᵀx s.t. its local constraints.")
+      .def_property_readonly("A", [](const Level& l) -> const Eigen::MatrixXd& { return l.A; }, kView)
+      .def_property_readonly("b", [](const Level& l) -> const Eigen::VectorXd& { return l.b; }, kView)
+      .def_property_readonly("W", [](const Level& l) -> const Eigen::MatrixXd& { return l.W; }, kView)
+      .def_property_readonly("c", [](const Level& l) -> const Eigen::VectorXd& { return l.c; }, kView)
+      .def_property_readonly(
+          "constraints", [](const Level& l) -> const LinearConstraints& { return l.constraints; }, kView)
+      .def("rows", &Level::rows);
+  py::class_<Problem>(m, "Problem", "What a stack hands to a hierarchical solver (mot/solvers/problem.h).")
+      .def_readonly("n", &Problem::n)
+      .def_property_readonly("levels",
+                             [](py::object self) {  // views, kept valid by a reference to the Problem
+                               auto& p = self.cast<const Problem&>();
+                               py::list out;
+                               for (const auto& l : p.levels) out.append(py::cast(&l, kView, self));
+                               return out;
+                             })
+      .def_property_readonly(
+          "global_", [](const Problem& p) -> const LinearConstraints& { return p.global; }, kView,
+          "The global constraints (C++ `global`, a Python keyword).")
+      .def_property_readonly(
+          "lower_bound", [](const Problem& p) -> const Eigen::VectorXd& { return p.lower_bound; }, kView)
+      .def_property_readonly(
+          "upper_bound", [](const Problem& p) -> const Eigen::VectorXd& { return p.upper_bound; }, kView);
+}
+
+}  // namespace
+
+void bindSolvers(py::module_& root) {
+  py::module_ qp = root.def_submodule("qp", "The dense QP engine's settings (mot::qp).");
+  py::class_<qp::Settings>(qp, "Settings")
+      .def(py::init<>())
+      .def_readwrite("regularization", &qp::Settings::regularization)
+      .def_readwrite("max_iterations", &qp::Settings::max_iterations)
+      .def_readwrite("warm_start", &qp::Settings::warm_start)
+      .def_readwrite("feasibility_tolerance", &qp::Settings::feasibility_tolerance)
+      .def_readwrite("dependency_tolerance", &qp::Settings::dependency_tolerance);
+
+  py::module_ m = root.def_submodule("solvers", "Hierarchical solvers eHQP and iHQP (mot::solvers).");
+  bindProblem(m);
+
+  using solvers::EhqpOptions;
+  py::class_<EhqpOptions>(m, "EhqpOptions")
+      .def(py::init([](double rank_tolerance, double damping) { return EhqpOptions{rank_tolerance, damping}; }),
+           py::arg("rank_tolerance") = EhqpOptions{}.rank_tolerance, py::arg("damping") = EhqpOptions{}.damping)
+      .def_readwrite("rank_tolerance", &EhqpOptions::rank_tolerance)
+      .def_readwrite("damping", &EhqpOptions::damping);
+  bindSolver<solvers::Ehqp, EhqpOptions>(m, "Ehqp",
+                                          "eHQP: equalities only (inequalities, bounds and c ignored), by the "
+                                          "null-space recursion.");
+
+  using solvers::IhqpOptions;
+  py::class_<IhqpOptions>(m, "IhqpOptions")
+      .def(py::init([](double regularization, double rank_tolerance, std::optional<qp::Settings> qp_settings) {
+             IhqpOptions o;
+             o.regularization = regularization;
+             o.rank_tolerance = rank_tolerance;
+             if (qp_settings) o.qp = *qp_settings;
+             return o;
+           }),
+           py::arg("regularization") = IhqpOptions{}.regularization,
+           py::arg("rank_tolerance") = IhqpOptions{}.rank_tolerance, py::arg("qp") = py::none())
+      .def_readwrite("regularization", &IhqpOptions::regularization)
+      .def_readwrite("rank_tolerance", &IhqpOptions::rank_tolerance)
+      .def_readwrite("qp", &IhqpOptions::qp);
+  bindSolver<solvers::Ihqp, IhqpOptions>(m, "Ihqp", "iHQP: a cascade of QPs with inequality constraints.")
+      .def("iterations", &solvers::Ihqp::iterations)
+      .def("failedLevel", &solvers::Ihqp::failedLevel);
+}
+
+}  // namespace mot::python

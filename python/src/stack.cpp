@@ -1,0 +1,162 @@
+// mot.stack: Level, Stack, AutoStack, and the hard-priority operators of mot/stack/stack.h, added to the
+// Task, Level and Stack classes:   a / b  (hard priority),   x << c  (local on a task or Level, global on a Stack;
+// a task on the right becomes an equality constraint). Python's precedence of / and << is C++'s, so
+//     stack = ((lfoot + rfoot) / com / (lwrist + rwrist) / posture) << joint_limits << velocity_limits
+// builds exactly the C++ hierarchy. Level and Stack are values (copied, like in C++); their tasks and
+// constraints are shared.
+#include <unordered_map>
+
+#include "common.h"
+#include "mot/stack/auto_stack.h"
+
+namespace mot::python {
+namespace {
+
+using constraints::Constraint;
+using stack::AutoStack;
+using stack::Level;
+using stack::Stack;
+using tasks::Task;
+
+Constraint::Ptr toConstraint(const Task::Ptr& t) { return std::make_shared<constraints::TaskToConstraint>(t); }
+
+// The stack's tasks and constraints by address, to hand AutoStack's update order back as Python objects.
+struct Owners {
+  std::unordered_map<const void*, Task::Ptr> tasks;
+  std::unordered_map<const void*, Constraint::Ptr> constraints;
+  void visit(const Task::Ptr& t) {
+    if (!tasks.emplace(t.get(), t).second) return;
+    for (const auto& c : t->children()) visit(c);
+  }
+  void visit(const Constraint::Ptr& c) {
+    if (!constraints.emplace(c.get(), c).second) return;
+    for (const auto& t : c->childTasks()) visit(t);
+    for (const auto& k : c->childConstraints()) visit(k);
+  }
+  explicit Owners(const Stack& s) {
+    for (const auto& level : s.levels()) {
+      visit(level.task);
+      for (const auto& c : level.constraints) visit(c);
+    }
+    for (const auto& c : s.globalConstraints()) visit(c);
+  }
+};
+
+void bindLevelAndStack(py::module_& m) {
+  py::class_<Level> level(m, "Level", "One priority level: a task and the constraints local to it.");
+  level
+      .def(py::init([](const Task::Ptr& task, std::vector<Constraint::Ptr> constraints) {
+             checkNotNull(task.get(), "Level: task");
+             Level l{task, {}};
+             for (const auto& c : constraints) l.add(c);
+             return l;
+           }),
+           py::arg("task"), py::arg("constraints") = std::vector<Constraint::Ptr>{})
+      .def_readonly("task", &Level::task)
+      .def_readonly("constraints", &Level::constraints)
+      .def("add", &Level::add, py::arg("constraint"), py::return_value_policy::reference_internal,
+           "Adds a local constraint (in place).");
+
+  py::class_<Stack> stack(m, "Stack", "Levels (highest priority first) and global constraints.");
+  stack.def(py::init<>())
+      .def(py::init<const Task::Ptr&>(), py::arg("task"))
+      .def(py::init<Level>(), py::arg("level"))
+      .def("levels", &Stack::levels)
+      .def("globalConstraints", &Stack::globalConstraints)
+      .def("addLevel", &Stack::addLevel, py::arg("level"), py::return_value_policy::reference_internal)
+      .def("append", &Stack::append, py::arg("other"), py::return_value_policy::reference_internal)
+      .def("addGlobal", &Stack::addGlobal, py::arg("constraint"), py::return_value_policy::reference_internal)
+      .def("__len__", [](const Stack& s) { return s.levels().size(); })
+      .def("__repr__", [](const Stack& s) {
+        std::string r = "<mot.stack.Stack";
+        for (const auto& l : s.levels()) r += " / " + l.task->name();
+        for (const auto& c : s.globalConstraints()) r += " << " + c->name();
+        return r + ">";
+      });
+  py::implicitly_convertible<Task, Stack>();
+  py::implicitly_convertible<Level, Stack>();
+
+  // `/`: every level of the left above every level of the right.
+  auto task_class = py::reinterpret_borrow<py::class_<Task, Task::Ptr>>(py::type::of<Task>());
+  const auto divide = [](Stack high, const Stack& low) { return high.append(low); };
+  task_class.def(
+      "__truediv__", [divide](const Task::Ptr& a, const Stack& b) { return divide(Stack(a), b); }, py::is_operator());
+  level.def(
+      "__truediv__", [divide](const Level& a, const Stack& b) { return divide(Stack(a), b); }, py::is_operator());
+  stack.def(
+      "__truediv__", [divide](const Stack& a, const Stack& b) { return divide(a, b); }, py::is_operator());
+
+  // `<<`: local on a task or a Level (gives a Level), global on a Stack (gives a Stack).
+  task_class
+      .def(
+          "__lshift__", [](const Task::Ptr& t, const Constraint::Ptr& c) { return Level{t, {}}.add(c); },
+          py::is_operator())
+      .def(
+          "__lshift__", [](const Task::Ptr& t, const Task::Ptr& c) { return Level{t, {}}.add(toConstraint(c)); },
+          py::is_operator());
+  level
+      .def(
+          "__lshift__", [](Level l, const Constraint::Ptr& c) { return l.add(c); }, py::is_operator())
+      .def(
+          "__lshift__", [](Level l, const Task::Ptr& c) { return l.add(toConstraint(c)); }, py::is_operator());
+  stack
+      .def(
+          "__lshift__", [](Stack s, const Constraint::Ptr& c) { return s.addGlobal(c); }, py::is_operator())
+      .def(
+          "__lshift__", [](Stack s, const Task::Ptr& c) { return s.addGlobal(toConstraint(c)); }, py::is_operator());
+}
+
+void bindAutoStack(py::module_& m) {
+  py::class_<AutoStack, AutoStack::Ptr>(m, "AutoStack",
+                                        "A Stack as the solvers' Problem; update() refills it every cycle.")
+      .def(py::init<Stack>(), py::arg("stack"), "From a Stack, a Level or a task.")
+      .def("update", &AutoStack::update, "Updates every task and constraint once, then refills problem().")
+      .def("problem", &AutoStack::problem, py::return_value_policy::reference_internal,
+           "The solvers' Problem (read-only views, refilled in place by update()).")
+      .def("stack", &AutoStack::stack, py::return_value_policy::copy)
+      .def("n", &AutoStack::n)
+      .def("levels", &AutoStack::levels)
+      .def("tasksInUpdateOrder",
+           [](const AutoStack& s) {
+             Owners owners(s.stack());
+             std::vector<Task::Ptr> out;
+             for (const auto* t : s.tasksInUpdateOrder()) out.push_back(owners.tasks.at(t));
+             return out;
+           })
+      .def("constraintsInUpdateOrder",
+           [](const AutoStack& s) {
+             Owners owners(s.stack());
+             std::vector<Constraint::Ptr> out;
+             for (const auto* c : s.constraintsInUpdateOrder()) out.push_back(owners.constraints.at(c));
+             return out;
+           })
+      .def(
+          "computeCost",
+          [](const AutoStack& s, int level, const Eigen::Ref<const Eigen::VectorXd>& x) {
+            if (level < 0 || level >= s.levels()) throw py::index_error("AutoStack.computeCost: level out of range");
+            if (x.size() != s.n())
+              throw std::invalid_argument("AutoStack.computeCost: x has size " + std::to_string(x.size()) +
+                                          ", expected " + std::to_string(s.n()));
+            return s.computeCost(level, x);
+          },
+          py::arg("level"), py::arg("x"))
+      .def(
+          "constraintViolation",
+          [](const AutoStack& s, const Eigen::Ref<const Eigen::VectorXd>& x) {
+            if (x.size() != s.n())
+              throw std::invalid_argument("AutoStack.constraintViolation: x has size " + std::to_string(x.size()) +
+                                          ", expected " + std::to_string(s.n()));
+            return s.constraintViolation(x);
+          },
+          py::arg("x"));
+}
+
+}  // namespace
+
+void bindStack(py::module_& root) {
+  py::module_ m = root.def_submodule("stack", "The Math of Tasks: Level, Stack, AutoStack (mot::stack).");
+  bindLevelAndStack(m);
+  bindAutoStack(m);
+}
+
+}  // namespace mot::python

@@ -1,0 +1,430 @@
+#include "mot/io/problem_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "mot/common/names.h"
+#include "mot/io/stack_expression.h"
+#include "mot/solvers/ehqp.h"
+#include "mot/solvers/ihqp.h"
+#include "mot/tasks/aggregated.h"
+#include "mot/tasks/sub_task.h"
+#include "mot/tasks/velocity/cartesian.h"
+#include "mot/tasks/velocity/com.h"
+#include "task_factory.h"
+#include "yaml_reader.h"
+
+namespace mot::io {
+
+using detail::attempt;
+using detail::Reader;
+
+int RunSettings::cycles() const { return static_cast<int>(std::llround(duration / dt)) + 1; }
+
+struct LoadedProblem::Impl {
+  solvers::IhqpOptions ihqp_options;
+  solvers::EhqpOptions ehqp_options;
+  std::optional<solvers::Ihqp> ihqp;
+  std::optional<solvers::Ehqp> ehqp;
+
+  // The ramps of one task, and its reference when the file was loaded.
+  struct Trajectory {
+    tasks::velocity::Com* com = nullptr;
+    tasks::velocity::Cartesian* cartesian = nullptr;
+    Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+    Eigen::Isometry3d T0 = Eigen::Isometry3d::Identity();
+    std::vector<Ramp> ramps;
+  };
+  std::vector<Trajectory> trajectories;
+};
+
+LoadedProblem::LoadedProblem() : impl_(std::make_unique<Impl>()) {}
+LoadedProblem::LoadedProblem(LoadedProblem&&) noexcept = default;
+LoadedProblem& LoadedProblem::operator=(LoadedProblem&&) noexcept = default;
+LoadedProblem::~LoadedProblem() = default;
+
+tasks::Task::Ptr LoadedProblem::task(std::string_view name) const {
+  return tasks_[static_cast<std::size_t>(findNameOrThrow(name, task_names_, "task"))];
+}
+
+constraints::Constraint::Ptr LoadedProblem::constraint(std::string_view name) const {
+  return constraints_[static_cast<std::size_t>(findNameOrThrow(name, constraint_names_, "constraint"))];
+}
+
+void LoadedProblem::setTime(double t) {
+  for (auto& traj : impl_->trajectories) {
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
+    for (const Ramp& ramp : traj.ramps) {
+      double rate = 0;
+      const double s = ramp.evaluate(t, rate);
+      const Eigen::Vector3d direction(ramp.offset[0], ramp.offset[1], ramp.offset[2]);
+      offset += direction * s;
+      velocity += direction * rate;
+    }
+    if (traj.com) {
+      traj.com->setReference(traj.p0 + offset, velocity);
+    } else {
+      Eigen::Isometry3d T = traj.T0;
+      T.translation() = traj.T0.translation() + offset;
+      model::Vector6d twist = model::Vector6d::Zero();
+      twist.head<3>() = velocity;
+      traj.cartesian->setReference(T, twist);
+    }
+  }
+}
+
+void LoadedProblem::update() {
+  model_->update();
+  auto_stack_->update();
+}
+
+solvers::Status LoadedProblem::solve(Eigen::VectorXd& x) {
+  if (impl_->ihqp) return impl_->ihqp->solve(auto_stack_->problem(), x);
+  return impl_->ehqp->solve(auto_stack_->problem(), x);
+}
+
+void LoadedProblem::resetSolver() {
+  if (solver_type_ == SolverType::Ihqp)
+    impl_->ihqp.emplace(auto_stack_->problem(), impl_->ihqp_options);
+  else
+    impl_->ehqp.emplace(auto_stack_->problem(), impl_->ehqp_options);
+}
+
+namespace {
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// Number of coordinates of a joint in q (or v): up to the next joint's first coordinate.
+int jointSize(const model::ModelInterface& model, const std::string& joint, bool in_q) {
+  const int first = in_q ? model.jointIndexQ(joint) : model.jointIndexV(joint);
+  int next = in_q ? model.nq() : model.nv();
+  for (const auto& other : model.jointNames()) {
+    const int k = in_q ? model.jointIndexQ(other) : model.jointIndexV(other);
+    if (k > first && k < next) next = k;
+  }
+  return next - first;
+}
+
+std::string resolvePath(const std::string& yaml_path, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(yaml_path).parent_path() / p).lexically_normal().string();
+}
+
+// Label of a stack level's task: the names of the file, with the operators that combined them.
+std::string label(const tasks::Task* t, const std::map<const tasks::Task*, std::string>& names) {
+  if (const auto it = names.find(t); it != names.end()) return it->second;
+  if (dynamic_cast<const tasks::Aggregated*>(t)) {
+    const auto& children = t->children();
+    if (children.size() == 1) {
+      std::ostringstream w;
+      w << t->userWeight()(0, 0);
+      return w.str() + " * " + label(children[0].get(), names);
+    }
+    std::string out;
+    for (std::size_t i = 0; i < children.size(); ++i) out += (i ? " + " : "") + label(children[i].get(), names);
+    return out;
+  }
+  if (const auto* sub = dynamic_cast<const tasks::SubTask*>(t)) {
+    std::string rows;
+    for (std::size_t i = 0; i < sub->selectedRows().size(); ++i)
+      rows += (i ? ", " : "") + std::to_string(sub->selectedRows()[i]);
+    return label(t->children()[0].get(), names) + " % [" + rows + "]";
+  }
+  return t->name();
+}
+
+void applyWeight(tasks::Task& task, const Reader& w) {
+  const int r = task.rows();
+  if (w.isScalar()) {
+    const double value = w.number();
+    attempt(w, [&] {
+      task.setWeight(value);
+      return 0;
+    });
+    return;
+  }
+  Eigen::MatrixXd M;
+  if (w.isSequence() && w.size() > 0 && w[std::size_t{0}].isSequence())
+    M = w.matrix(r, r);
+  else
+    M = w.vector(r).asDiagonal();
+  attempt(w, [&] {
+    task.setWeight(M);
+    return 0;
+  });
+}
+
+RunSettings readRun(const Reader& run) {
+  RunSettings out;
+  if (!run.defined()) return out;
+  run.checkKeys({"dt", "duration", "trajectories"}, "the run section");
+  out.present = true;
+  out.dt = run.number("dt", out.dt);
+  if (!(out.dt > 0)) run["dt"].fail("dt must be > 0");
+  out.duration = run.number("duration", out.duration);
+  if (!(out.duration >= 0)) run["duration"].fail("duration must be >= 0");
+  return out;
+}
+
+}  // namespace
+
+LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides) {
+  auto file = std::make_shared<const std::string>(path);
+  std::ifstream in(path);
+  if (!in) throw FileError(path, 0, 0, "", "cannot read the problem file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string content = buffer.str();
+  YAML::Node document;
+  try {
+    document = YAML::Load(content);
+  } catch (const YAML::Exception& e) {
+    throw FileError(path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+  }
+  const Reader root(file, document);
+  root.checkKeys({"model", "contacts", "tasks", "constraints", "stack", "solver", "run"}, "a problem file");
+
+  LoadedProblem p;
+  p.path_ = path;
+  p.run_ = readRun(root["run"]);
+
+  // ---- model and initial configuration ----
+  const Reader model_node = root.required("model");
+  model_node.checkKeys({"urdf", "srdf", "floating_base", "initial_configuration"}, "the model section");
+  const Reader urdf = model_node.required("urdf");
+  const std::string urdf_path = resolvePath(path, urdf.string());
+  if (!std::filesystem::is_regular_file(urdf_path)) urdf.fail("model file not found: " + urdf_path);
+  model::LoadOptions options;
+  options.floating_base = model_node.boolean("floating_base", false);
+  if (model_node.has("srdf")) {
+    const Reader srdf = model_node["srdf"];
+    options.srdf_path = resolvePath(path, srdf.string());
+    if (!std::filesystem::is_regular_file(options.srdf_path)) srdf.fail("SRDF file not found: " + options.srdf_path);
+  }
+  p.model_ = attempt(urdf, [&] { return model::loadModel(urdf_path, options); });
+  auto& model = *p.model_;
+  p.q0_.resize(model.nq());
+  model.neutral(p.q0_);
+  if (model_node.has("initial_configuration")) {
+    const Reader ic = model_node["initial_configuration"];
+    ic.requireMap("the initial configuration (joint name: value)");
+    for (const auto& [joint, value] : ic.entries()) {
+      const int iq = attempt(value, [&] { return model.jointIndexQ(joint); });
+      const int size = jointSize(model, joint, true);
+      if (size == 1)
+        p.q0_[iq] = value.number();
+      else
+        p.q0_.segment(iq, size) = value.vector(size);
+    }
+  }
+  attempt(model_node, [&] {
+    model.setJointPosition(p.q0_);
+    return 0;
+  });
+  model.update();  // tasks take their initial references from this state
+
+  // ---- contacts: a force problem ----
+  if (root.has("contacts")) {
+    const Reader c = root["contacts"];
+    c.checkKeys({"links", "type"}, "the contacts section");
+    const Reader links_node = c.required("links");
+    const std::vector<std::string> links = links_node.strings();
+    for (std::size_t i = 0; i < links.size(); ++i) links_node[i].link(model);
+    auto type = force::ContactType::Surface;
+    if (c.has("type")) {
+      const Reader t = c["type"];
+      const int i = attempt(t, [&] { return findNameOrThrow(t.string(), {"surface", "point"}, "contact type"); });
+      type = i == 0 ? force::ContactType::Surface : force::ContactType::Point;
+    }
+    p.contacts_ = attempt(c, [&] { return std::make_unique<force::Contacts>(model, links, type); });
+  }
+
+  const detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt")};
+  StackSymbols symbols;
+  std::map<const tasks::Task*, std::string> labels;
+  auto checkName = [&](const std::string& name, const Reader& at) {
+    if (!isIdentifier(name))
+      at.fail("'" + name + "' cannot be used in a stack expression: names are letters, digits and '_', not "
+                           "starting with a digit");
+    if (symbols.tasks.count(name) || symbols.constraints.count(name))
+      at.fail("the name '" + name + "' is defined twice (task and constraint names share one namespace)");
+  };
+
+  // ---- tasks ----
+  const Reader tasks_node = root.required("tasks");
+  tasks_node.requireMap("the tasks (name: {type: ..., ...})");
+  for (const auto& [name, spec] : tasks_node.entries()) {
+    checkName(name, spec);
+    tasks::Task::Ptr leaf = detail::buildTask(name, spec, context);
+    if (spec.has("lambda")) {
+      const Reader l = spec["lambda"];
+      const double lambda = l.number();
+      attempt(l, [&] {
+        leaf->setLambda(lambda);
+        return 0;
+      });
+    }
+    if (spec.has("disabled_joints")) {
+      const Reader dj = spec["disabled_joints"];
+      if (p.contacts_) dj.fail("disabled_joints applies to velocity tasks (the variables of a force task are wrenches)");
+      std::vector<bool> mask(static_cast<std::size_t>(leaf->n()), true);
+      const std::vector<std::string> joints = dj.strings();
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        const int iv = attempt(dj[i], [&] { return model.jointIndexV(joints[i]); });
+        const int size = jointSize(model, joints[i], false);
+        for (int k = 0; k < size; ++k) mask[static_cast<std::size_t>(iv + k)] = false;
+      }
+      leaf->setActiveJointsMask(mask);
+    }
+    tasks::Task::Ptr node = leaf;
+    if (spec.has("indices")) {
+      const Reader idx = spec["indices"];
+      const std::vector<int> rows = idx.integers();
+      node = attempt(idx, [&] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
+    }
+    if (spec.has("weight")) applyWeight(*node, spec["weight"]);
+    node->setActive(spec.boolean("active", true));
+    symbols.tasks.emplace(name, node);
+    labels.emplace(node.get(), name);
+    p.task_names_.push_back(name);
+    p.tasks_.push_back(leaf);
+  }
+
+  // ---- constraints ----
+  if (root.has("constraints")) {
+    const Reader constraints_node = root["constraints"];
+    constraints_node.requireMap("the constraints (name: {type: ..., ...})");
+    for (const auto& [name, spec] : constraints_node.entries()) {
+      checkName(name, spec);
+      constraints::Constraint::Ptr leaf = detail::buildConstraint(name, spec, context);
+      constraints::Constraint::Ptr node = leaf;
+      if (spec.has("indices")) {
+        const Reader idx = spec["indices"];
+        const std::vector<int> rows = idx.integers();
+        node = attempt(idx, [&] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
+      }
+      node->setActive(spec.boolean("active", true));
+      symbols.constraints.emplace(name, node);
+      p.constraint_names_.push_back(name);
+      p.constraints_.push_back(leaf);
+    }
+  }
+
+  // ---- the stack ----
+  const Reader stack_node = overrides.stack ? root["stack"] : root.required("stack");
+  p.stack_expression_ = overrides.stack ? *overrides.stack : stack_node.string();
+  stack::Stack stack;
+  try {
+    stack = buildStack(p.stack_expression_, symbols);
+  } catch (const ExpressionError& e) {
+    // Point at the very character when the expression sits on one line of the file as written.
+    int column = stack_node.column();
+    const auto pos = static_cast<std::size_t>(std::max(stack_node.mark().pos, 0));
+    const bool quoted = pos < content.size() && (content[pos] == '"' || content[pos] == '\'');
+    if (!overrides.stack && content.compare(pos + (quoted ? 1 : 0), p.stack_expression_.size(), p.stack_expression_) == 0)
+      column += (quoted ? 1 : 0) + e.column() - 1;
+    const std::string where = overrides.stack ? "stack (from --stack)" : stack_node.key();
+    throw FileError(path, overrides.stack ? 0 : stack_node.line(), overrides.stack ? 0 : column, where,
+                    "in the stack expression at column " + std::to_string(e.column()) + ": " + e.reason() + "\n    " +
+                        p.stack_expression_ + "\n    " + std::string(static_cast<std::size_t>(e.column() - 1), ' ') +
+                        "^");
+  }
+  p.auto_stack_ = attempt(stack_node, [&] { return std::make_unique<stack::AutoStack>(std::move(stack)); });
+  p.auto_stack_->update();
+  for (const auto& level : p.auto_stack_->stack().levels()) p.level_labels_.push_back(label(level.task.get(), labels));
+
+  // ---- the solver ----
+  const Reader solver_node = root["solver"];
+  SolverType file_type = SolverType::Ihqp;
+  if (solver_node.defined()) {
+    solver_node.requireMap("the solver section");
+    if (solver_node.has("type")) {
+      const Reader t = solver_node["type"];
+      const int i = attempt(t, [&] { return findNameOrThrow(t.string(), {"iHQP", "eHQP"}, "solver type"); });
+      file_type = i == 0 ? SolverType::Ihqp : SolverType::Ehqp;
+    }
+    if (file_type == SolverType::Ihqp)
+      solver_node.checkKeys(
+          {"type", "regularization", "rank_tolerance", "max_iterations", "warm_start", "feasibility_tolerance"},
+          "the iHQP solver");
+    else
+      solver_node.checkKeys({"type", "rank_tolerance", "damping"}, "the eHQP solver");
+  }
+  p.solver_type_ = overrides.solver.value_or(file_type);
+  auto& impl = *p.impl_;
+  if (p.solver_type_ == SolverType::Ihqp) {
+    auto& o = impl.ihqp_options;
+    o.regularization = solver_node.number("regularization", o.regularization);
+    o.rank_tolerance = solver_node.number("rank_tolerance", o.rank_tolerance);
+    o.qp.max_iterations = static_cast<int>(solver_node.number("max_iterations", o.qp.max_iterations));
+    o.qp.warm_start = solver_node.boolean("warm_start", o.qp.warm_start);
+    o.qp.feasibility_tolerance = solver_node.number("feasibility_tolerance", o.qp.feasibility_tolerance);
+    if (!(o.regularization >= 0)) solver_node["regularization"].fail("regularization must be >= 0");
+  } else {
+    auto& o = impl.ehqp_options;
+    o.rank_tolerance = solver_node.number("rank_tolerance", o.rank_tolerance);
+    o.damping = solver_node.number("damping", o.damping);
+  }
+  attempt(solver_node, [&] {
+    p.resetSolver();
+    return 0;
+  });
+
+  // ---- reference trajectories ----
+  const Reader run_node = root["run"];
+  if (run_node.has("trajectories")) {
+    const Reader list = run_node["trajectories"];
+    if (!list.isSequence()) list.fail("expected a list of trajectories");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const Reader r = list[i];
+      r.checkKeys({"task", "offset", "start", "duration", "profile"}, "a trajectory");
+      const Reader task_key = r.required("task");
+      const std::string task_name = task_key.string();
+      const int k = attempt(task_key, [&] { return findNameOrThrow(task_name, p.task_names_, "task"); });
+      tasks::Task* leaf = p.tasks_[static_cast<std::size_t>(k)].get();
+      auto* com = dynamic_cast<tasks::velocity::Com*>(leaf);
+      auto* cartesian = dynamic_cast<tasks::velocity::Cartesian*>(leaf);
+      if (!com && !cartesian) task_key.fail("a trajectory drives a (velocity) CoM or Cartesian task; '" + task_name + "' is neither");
+      Ramp ramp;
+      ramp.task = task_name;
+      const Eigen::VectorXd offset = r.required("offset").vector(3);
+      for (int j = 0; j < 3; ++j) ramp.offset[j] = offset[j];
+      ramp.start = r.number("start", 0.0);
+      ramp.duration = r.number("duration", 1.0);
+      if (!(ramp.duration > 0)) r["duration"].fail("duration must be > 0");
+      if (r.has("profile")) {
+        const Reader pr = r["profile"];
+        const int j = attempt(pr, [&] { return findNameOrThrow(pr.string(), {"minimum_jerk", "linear"}, "profile"); });
+        ramp.profile = j == 0 ? RampProfile::MinimumJerk : RampProfile::Linear;
+      }
+      auto it = std::find_if(impl.trajectories.begin(), impl.trajectories.end(),
+                             [&](const auto& t) { return t.com == com && t.cartesian == cartesian; });
+      if (it == impl.trajectories.end()) {
+        LoadedProblem::Impl::Trajectory t;
+        t.com = com;
+        t.cartesian = cartesian;
+        if (com) t.p0 = com->reference();
+        if (cartesian) t.T0 = cartesian->reference();
+        impl.trajectories.push_back(t);
+        it = impl.trajectories.end() - 1;
+      }
+      it->ramps.push_back(ramp);
+      p.run_.trajectories.push_back(ramp);
+    }
+  }
+  return p;
+}
+
+}  // namespace mot::io

@@ -1,0 +1,317 @@
+#include "mot/io/run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "mot/tasks/velocity/cartesian.h"
+#include "mot/tasks/velocity/com.h"
+#include "mot/tasks/velocity/gaze.h"
+#include "mot/tasks/velocity/minimum_acceleration.h"
+#include "mot/tasks/velocity/postural.h"
+
+namespace mot::io {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double elapsedUs(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Smallest slack of a constraint at x over its finite sides (bounds and general rows).
+double margin(const constraints::Constraint& c, const Eigen::VectorXd& x) {
+  double m = kInf;
+  if (c.hasBounds())
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      if (std::isfinite(c.upperBound()[i])) m = std::min(m, c.upperBound()[i] - x[i]);
+      if (std::isfinite(c.lowerBound()[i])) m = std::min(m, x[i] - c.lowerBound()[i]);
+    }
+  if (c.rows() > 0) {
+    const Eigen::VectorXd y = c.A() * x;
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+      if (std::isfinite(c.upperA()[i])) m = std::min(m, c.upperA()[i] - y[i]);
+      if (std::isfinite(c.lowerA()[i])) m = std::min(m, y[i] - c.lowerA()[i]);
+    }
+  }
+  return m;
+}
+
+// Where a task's log columns come from.
+struct TaskColumns {
+  tasks::Task* task = nullptr;
+  int cost = -1, error = -1, position = -1;  // first of 6 (actual xyz, ref xyz)
+};
+
+}  // namespace
+
+std::vector<std::string> coordinateNames(const model::ModelInterface& model, bool velocity) {
+  const int total = velocity ? model.nv() : model.nq();
+  std::vector<std::string> names(static_cast<std::size_t>(total));
+  for (const auto& joint : model.jointNames()) {
+    const int first = velocity ? model.jointIndexV(joint) : model.jointIndexQ(joint);
+    int next = total;
+    for (const auto& other : model.jointNames()) {
+      const int k = velocity ? model.jointIndexV(other) : model.jointIndexQ(other);
+      if (k > first && k < next) next = k;
+    }
+    const std::string prefix = velocity ? "v_" : "q_";
+    for (int k = first; k < next; ++k)
+      names[static_cast<std::size_t>(k)] =
+          next - first == 1 ? prefix + joint : prefix + joint + "_" + std::to_string(k - first);
+  }
+  return names;
+}
+
+Log jointTable(const model::ModelInterface& model, std::vector<std::string>& names) {
+  names = coordinateNames(model, false);
+  Log table({"q_index", "q_min", "q_max", "v_max"});
+  const int offset = model.nq() - model.nv();  // the quaternion's extra coordinate
+  for (int i = 0; i < model.nq(); ++i) {
+    // v_max is per velocity coordinate: 1-DoF joints after the base map q index i to v index i − offset.
+    const int iv = model.isFloatingBase() ? (i < 7 ? -1 : i - offset) : i;
+    Eigen::Vector4d row(i, model.qMin()[i], model.qMax()[i], iv >= 0 ? model.vMax()[iv] : kInf);
+    table.append(row);
+  }
+  return table;
+}
+
+SolveReport solveOnce(LoadedProblem& p) {
+  SolveReport r;
+  p.setTime(0.0);
+  p.update();
+  const auto t0 = std::chrono::steady_clock::now();
+  r.status = p.solve(r.x);
+  r.solve_us = elapsedUs(t0);
+  const auto& problem = p.problem();
+  // A failed first solve leaves no solution at all: report the levels without numbers (NaN).
+  const bool have_x = r.x.size() == p.autoStack().n();
+  for (std::size_t i = 0; i < problem.levels.size(); ++i) {
+    if (!have_x) {
+      r.levels.push_back({p.levelLabels()[i], problem.levels[i].rows(), std::nan(""), std::nan("")});
+      continue;
+    }
+    LevelReport level;
+    level.label = p.levelLabels()[i];
+    level.rows = problem.levels[i].rows();
+    level.cost = p.autoStack().computeCost(static_cast<int>(i), r.x);
+    level.residual = (problem.levels[i].A * r.x - problem.levels[i].b).norm();
+    r.levels.push_back(level);
+  }
+  r.violation = have_x ? p.autoStack().constraintViolation(r.x) : std::nan("");
+  return r;
+}
+
+RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& progress) {
+  if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity problem");
+  auto& model = p.model();
+  const int nq = model.nq(), nv = model.nv();
+
+  std::vector<std::string> columns = {"t"};
+  for (const auto& n : coordinateNames(model, false)) columns.push_back(n);
+  for (const auto& n : coordinateNames(model, true)) columns.push_back(n);
+  std::vector<TaskColumns> task_columns;
+  for (std::size_t i = 0; i < p.taskNames().size(); ++i) {
+    const std::string& name = p.taskNames()[i];
+    TaskColumns tc;
+    tc.task = p.task(name).get();
+    tc.cost = static_cast<int>(columns.size());
+    columns.push_back(name + "_cost");
+    const bool has_error = dynamic_cast<tasks::velocity::Com*>(tc.task) ||
+                           dynamic_cast<tasks::velocity::Cartesian*>(tc.task) ||
+                           dynamic_cast<tasks::velocity::Postural*>(tc.task) ||
+                           dynamic_cast<tasks::velocity::Gaze*>(tc.task);
+    if (has_error) {
+      tc.error = static_cast<int>(columns.size());
+      columns.push_back(name + "_error");
+    }
+    if (dynamic_cast<tasks::velocity::Com*>(tc.task) || dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
+      tc.position = static_cast<int>(columns.size());
+      for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
+      for (const char* axis : {"_ref_x", "_ref_y", "_ref_z"}) columns.push_back(name + axis);
+    }
+    task_columns.push_back(tc);
+  }
+  const int margin_column = static_cast<int>(columns.size());
+  for (const auto& name : p.constraintNames()) columns.push_back(name + "_margin");
+  const int tail = static_cast<int>(columns.size());
+  for (const char* c : {"q_limit_margin", "violation", "solve_us", "status"}) columns.push_back(c);
+
+  RunResult result;
+  result.log = Log(columns);
+  result.cycles = p.run().cycles();
+  result.log.reserve(result.cycles);
+  Eigen::VectorXd q = p.initialConfiguration(), v = Eigen::VectorXd::Zero(nv), row(columns.size());
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(result.cycles));
+  const double dt = p.run().dt;
+  const int first_joint_q = model.isFloatingBase() ? 7 : 0;
+
+  for (int k = 0; k < result.cycles; ++k) {
+    const double t = k * dt;
+    p.setTime(t);
+    model.setJointPosition(q);
+    p.update();
+    const auto t0 = std::chrono::steady_clock::now();
+    const solvers::Status status = p.solve(v);
+    const double us = elapsedUs(t0);
+    times.push_back(us);
+    ++result.status_counts[static_cast<std::size_t>(status)];
+
+    row.setConstant(std::numeric_limits<double>::quiet_NaN());
+    row[0] = t;
+    row.segment(1, nq) = q;
+    row.segment(1 + nq, nv) = v;
+    for (const auto& tc : task_columns) {
+      row[tc.cost] = tc.task->computeCost(v);
+      if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {
+        row[tc.error] = com->error().norm();
+        row.segment<3>(tc.position) = com->actualPosition();
+        row.segment<3>(tc.position + 3) = com->reference();
+      } else if (auto* cart = dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
+        row[tc.error] = cart->error().norm();
+        row.segment<3>(tc.position) = cart->actualPose().translation();
+        row.segment<3>(tc.position + 3) = cart->reference().translation();
+      } else if (auto* post = dynamic_cast<tasks::velocity::Postural*>(tc.task)) {
+        row[tc.error] = post->error().norm();
+      } else if (auto* gaze = dynamic_cast<tasks::velocity::Gaze*>(tc.task)) {
+        row[tc.error] = gaze->error().norm();
+      }
+    }
+    for (std::size_t i = 0; i < p.constraintNames().size(); ++i)
+      row[margin_column + static_cast<int>(i)] = margin(*p.constraint(p.constraintNames()[i]), v);
+    double q_margin = kInf;
+    for (int i = first_joint_q; i < nq; ++i) {
+      if (std::isfinite(model.qMax()[i])) q_margin = std::min(q_margin, model.qMax()[i] - q[i]);
+      if (std::isfinite(model.qMin()[i])) q_margin = std::min(q_margin, q[i] - model.qMin()[i]);
+    }
+    row[tail] = q_margin;
+    row[tail + 1] = p.autoStack().constraintViolation(v);
+    row[tail + 2] = us;
+    row[tail + 3] = static_cast<double>(static_cast<int>(status));
+    result.log.append(row);
+    // MinimumAcceleration tracks the previous solution: the loop owns that value, so it passes it on.
+    for (const auto& tc : task_columns)
+      if (auto* smooth = dynamic_cast<tasks::velocity::MinimumAcceleration*>(tc.task)) smooth->setPreviousSolution(v);
+    model.integrate(q, v, dt, q);
+    if (progress) progress(k + 1, result.cycles);
+  }
+  result.q_final = q;
+  if (!times.empty()) {
+    for (const double us : times) result.total_us += us;
+    result.max_us = *std::max_element(times.begin(), times.end());
+    std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+    result.median_us = times[times.size() / 2];
+  }
+  return result;
+}
+
+Log wrenchTable(const force::Contacts& contacts, const Eigen::VectorXd& x) {
+  Log table({"contact", "fx", "fy", "fz", "tx", "ty", "tz", "fx_local", "fy_local", "fz_local", "tx_local", "ty_local",
+             "tz_local"});
+  for (int i = 0; i < contacts.size(); ++i) {
+    Eigen::VectorXd row = Eigen::VectorXd::Zero(13);
+    row[0] = i;
+    const int w = contacts.wrenchSize();
+    row.segment(1, w) = x.segment(contacts.offset(i), w);
+    row.segment(7, w) = contacts.localWrench(x, i);
+    table.append(row);
+  }
+  return table;
+}
+
+void writeWrenchCsv(const force::Contacts& contacts, const Eigen::VectorXd& x, const std::string& path) {
+  const Log table = wrenchTable(contacts, x);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fprintf(f.get(), "contact,link");
+  for (int c = 1; c < table.cols(); ++c) std::fprintf(f.get(), ",%s", table.columns()[static_cast<std::size_t>(c)].c_str());
+  std::fputc('\n', f.get());
+  for (int r = 0; r < table.rows(); ++r) {
+    std::fprintf(f.get(), "%d,%s", r, contacts.linkName(r).c_str());
+    for (int c = 1; c < table.cols(); ++c) std::fprintf(f.get(), ",%.12g", table.at(r, c));
+    std::fputc('\n', f.get());
+  }
+}
+
+std::string summarize(const LoadedProblem& p, const RunResult& r) {
+  std::ostringstream out;
+  char line[256];
+  const auto& model = p.model();
+  std::snprintf(line, sizeof line, "%s: %s, velocity problem, %s, %zu levels, n = %d\n", p.path().c_str(),
+                model.name().c_str(), p.solverName(), p.levelLabels().size(), p.autoStack().n());
+  out << line;
+  std::snprintf(line, sizeof line, "  %d cycles, dt = %g s, t = 0 .. %g s\n", r.cycles, p.run().dt,
+                (r.cycles - 1) * p.run().dt);
+  out << line;
+  out << "  statuses    ";
+  bool any = false;
+  for (int s = 0; s < 5; ++s)
+    if (r.status_counts[static_cast<std::size_t>(s)]) {
+      out << (any ? ", " : "") << r.status_counts[static_cast<std::size_t>(s)] << " "
+          << solvers::toString(static_cast<solvers::Status>(s));
+      any = true;
+    }
+  out << "\n";
+  std::snprintf(line, sizeof line, "  solve time  median %.1f us, max %.1f us, total %.3f s\n", r.median_us, r.max_us,
+                r.total_us * 1e-6);
+  out << line;
+  const int last = r.log.rows() - 1;
+  if (last >= 0) {
+    out << "  task                       cost (end)      error (end)     error (max)\n";
+    for (const auto& name : p.taskNames()) {
+      const int cost = r.log.column(name + "_cost");
+      double error_end = std::numeric_limits<double>::quiet_NaN(), error_max = error_end;
+      const auto& cols = r.log.columns();
+      if (std::find(cols.begin(), cols.end(), name + "_error") != cols.end()) {
+        const int e = r.log.column(name + "_error");
+        error_end = r.log.at(last, e);
+        error_max = 0;
+        for (int k = 0; k < r.log.rows(); ++k) error_max = std::max(error_max, r.log.at(k, e));
+      }
+      std::snprintf(line, sizeof line, "  %-26s %-15.4g %-15.4g %-15.4g\n", name.c_str(), r.log.at(last, cost), error_end,
+                    error_max);
+      out << line;
+    }
+    // Closest approach of any joint to a position limit, over the run.
+    const auto names = coordinateNames(model, false);
+    const int first = model.isFloatingBase() ? 7 : 0;
+    double best = kInf, at_t = 0;
+    std::string joint, side;
+    for (int k = 0; k < r.log.rows(); ++k)
+      for (int i = first; i < model.nq(); ++i) {
+        const double qi = r.log.at(k, 1 + i);
+        if (std::isfinite(model.qMax()[i]) && model.qMax()[i] - qi < best) {
+          best = model.qMax()[i] - qi;
+          joint = names[static_cast<std::size_t>(i)];
+          side = "upper";
+          at_t = r.log.at(k, 0);
+        }
+        if (std::isfinite(model.qMin()[i]) && qi - model.qMin()[i] < best) {
+          best = qi - model.qMin()[i];
+          joint = names[static_cast<std::size_t>(i)];
+          side = "lower";
+          at_t = r.log.at(k, 0);
+        }
+      }
+    if (!joint.empty()) {
+      std::snprintf(line, sizeof line, "  joint limits closest approach %.4g (%s) to the %s limit at t = %.3f s%s\n",
+                    best, joint.c_str(), side.c_str(), at_t, best < -1e-9 ? "  ** VIOLATED **" : "");
+      out << line;
+    }
+    double worst = 0;
+    const int violation = r.log.column("violation");
+    for (int k = 0; k < r.log.rows(); ++k) worst = std::max(worst, r.log.at(k, violation));
+    std::snprintf(line, sizeof line, "  largest constraint violation by a solution %.3g\n", worst);
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace mot::io

@@ -1,0 +1,387 @@
+#include "task_factory.h"
+
+#include <Eigen/Geometry>
+#include <functional>
+
+#include "mot/common/names.h"
+#include "mot/constraints/force/cop.h"
+#include "mot/constraints/force/friction_cones.h"
+#include "mot/constraints/force/normal_torque.h"
+#include "mot/constraints/force/wrench_limits.h"
+#include "mot/constraints/velocity/cartesian_position.h"
+#include "mot/constraints/velocity/cartesian_velocity.h"
+#include "mot/constraints/velocity/com_velocity.h"
+#include "mot/constraints/velocity/convex_hull.h"
+#include "mot/constraints/velocity/joint_limits.h"
+#include "mot/constraints/velocity/velocity_limits.h"
+#include "mot/tasks/force/com.h"
+#include "mot/tasks/force/wrench.h"
+#include "mot/tasks/force/wrenches.h"
+#include "mot/tasks/velocity/angular_momentum.h"
+#include "mot/tasks/velocity/cartesian.h"
+#include "mot/tasks/velocity/com.h"
+#include "mot/tasks/velocity/gaze.h"
+#include "mot/tasks/velocity/linear_momentum.h"
+#include "mot/tasks/velocity/manipulability.h"
+#include "mot/tasks/velocity/minimum_acceleration.h"
+#include "mot/tasks/velocity/minimum_effort.h"
+#include "mot/tasks/velocity/minimum_velocity.h"
+#include "mot/tasks/velocity/postural.h"
+
+namespace mot::io::detail {
+
+namespace {
+
+namespace vt = mot::tasks::velocity;
+namespace ft = mot::tasks::force;
+namespace vc = mot::constraints::velocity;
+namespace fc = mot::constraints::force;
+
+template <class Result>
+struct Type {
+  std::string name;
+  std::vector<std::string> keys;  // the type's own keys
+  std::function<Result(const std::string&, const Reader&, const BuildContext&)> build;
+};
+using TaskType = Type<tasks::Task::Ptr>;
+using ConstraintType = Type<constraints::Constraint::Ptr>;
+
+double dtOf(const Reader& spec, const BuildContext& c) {
+  if (spec.has("dt")) {
+    const double dt = spec["dt"].number();
+    if (!(dt > 0)) spec["dt"].fail("dt must be > 0");
+    return dt;
+  }
+  if (!c.has_dt) spec.fail("needs a control period: give 'dt' here or 'run: {dt: ...}'");
+  return c.dt;
+}
+
+Eigen::Vector3d vector3(const Reader& r) { return r.vector(3); }
+
+// ---- velocity tasks ----
+const std::vector<TaskType>& velocityTasks() {
+  static const std::vector<TaskType> types = {
+      {"Cartesian",
+       {"link", "base_link", "offset", "body_frame", "reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
+         auto t = attempt(s, [&] { return std::make_shared<vt::Cartesian>(name, c.model, link, base); });
+         if (s.has("offset")) {
+           t->setOffset(vector3(s["offset"]));
+           t->resetReference();  // the reference follows the point, not the link origin
+         }
+         t->setBodyFrame(s.boolean("body_frame", false));
+         if (s.has("reference")) {
+           const Reader r = s["reference"];
+           r.checkKeys({"position", "orientation"}, "a Cartesian reference");
+           Eigen::Isometry3d T = t->reference();
+           if (r.has("position")) T.translation() = vector3(r["position"]);
+           if (r.has("orientation")) {
+             const Eigen::VectorXd wxyz = r["orientation"].vector(4);
+             if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
+             T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+           }
+           t->setReference(T);
+         }
+         return t;
+       }},
+      {"CoM",
+       {"reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<vt::Com>(c.model, name);
+         if (s.has("reference")) t->setReference(vector3(s["reference"]));
+         return t;
+       }},
+      {"Postural",
+       {"reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<vt::Postural>(c.model, name);
+         if (s.has("reference")) {
+           const Reader r = s["reference"];
+           r.requireMap("a posture (joint name: value)");
+           Eigen::VectorXd q = c.q0;
+           for (const auto& [joint, value] : r.entries()) {
+             const int iq = attempt(value, [&] { return c.model.jointIndexQ(joint); });
+             q[iq] = value.number();
+           }
+           t->setReference(q);
+         }
+         return t;
+       }},
+      {"Gaze",
+       {"link", "axis", "target"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const Eigen::Vector3d axis = s.has("axis") ? vector3(s["axis"]) : Eigen::Vector3d::UnitX();
+         auto t = attempt(s, [&] { return std::make_shared<vt::Gaze>(name, c.model, link, axis); });
+         if (s.has("target")) t->setTarget(vector3(s["target"]));
+         return t;
+       }},
+      {"AngularMomentum",
+       {"reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<vt::AngularMomentum>(c.model, name);
+         if (s.has("reference")) t->setReference(vector3(s["reference"]));
+         return t;
+       }},
+      {"LinearMomentum",
+       {"reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<vt::LinearMomentum>(c.model, name);
+         if (s.has("reference")) t->setReference(vector3(s["reference"]));
+         return t;
+       }},
+      {"Manipulability",
+       {"link", "base_link", "step"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
+         auto t = attempt(s, [&] { return std::make_shared<vt::Manipulability>(name, c.model, link, base); });
+         if (s.has("step")) t->setStep(s["step"].number());
+         return t;
+       }},
+      {"MinimumEffort",
+       {"step"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<vt::MinimumEffort>(c.model, name);
+         if (s.has("step")) t->setStep(s["step"].number());
+         return t;
+       }},
+      {"MinimumVelocity",
+       {},
+       [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
+         return std::make_shared<vt::MinimumVelocity>(c.model, name);
+       }},
+      {"MinimumAcceleration",
+       {},
+       [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
+         return std::make_shared<vt::MinimumAcceleration>(c.model, name);
+       }},
+  };
+  return types;
+}
+
+// ---- force tasks ----
+const std::vector<TaskType>& forceTasks() {
+  static const std::vector<TaskType> types = {
+      {"CoM",
+       {"acceleration_reference", "reference", "velocity_reference", "kp", "kd", "angular_momentum_rate"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<ft::Com>(*c.contacts, name);
+         if (s.has("acceleration_reference")) t->setAccelerationReference(vector3(s["acceleration_reference"]));
+         if (s.has("reference") || s.has("velocity_reference")) {
+           Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+           if (s.has("reference")) p = vector3(s["reference"]);
+           else c.model.getCOM(p);
+           if (s.has("velocity_reference")) v = vector3(s["velocity_reference"]);
+           t->setReference(p, v);
+         }
+         if (s.has("kp") || s.has("kd")) {
+           const Reader at = s.has("kp") ? s["kp"] : s["kd"];
+           attempt(at, [&] {
+             t->setGains(s.number("kp", 0.0), s.number("kd", 0.0));
+             return 0;
+           });
+         }
+         if (s.has("angular_momentum_rate")) t->setAngularMomentumRateReference(vector3(s["angular_momentum_rate"]));
+         return t;
+       }},
+      {"Wrench",
+       {"link", "reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const Reader link = s.required("link");
+         auto t = attempt(link, [&] { return std::make_shared<ft::Wrench>(*c.contacts, link.string(), name); });
+         if (s.has("reference")) t->setReference(s["reference"].vector(c.contacts->wrenchSize()));
+         return t;
+       }},
+      {"Wrenches",
+       {"reference"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<ft::Wrenches>(*c.contacts, name);
+         if (s.has("reference")) t->setReference(s["reference"].vector(c.contacts->n()));
+         return t;
+       }},
+      {"Regularization",
+       {},
+       [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
+         return std::make_shared<ft::Regularization>(*c.contacts, 1e-3, name);
+       }},
+  };
+  return types;
+}
+
+// ---- velocity constraints ----
+const std::vector<ConstraintType>& velocityConstraints() {
+  static const std::vector<ConstraintType> types = {
+      {"JointLimits",
+       {"dt", "gain"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double dt = dtOf(s, c);
+         return attempt(s, [&] { return std::make_shared<vc::JointLimits>(c.model, dt, s.number("gain", 1.0), name); });
+       }},
+      {"VelocityLimits",
+       {"scale", "limits"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         auto k = attempt(s, [&] { return std::make_shared<vc::VelocityLimits>(c.model, s.number("scale", 1.0), name); });
+         if (s.has("limits")) {
+           const Reader r = s["limits"];
+           const Eigen::VectorXd v = r.vector(c.model.nv());
+           attempt(r, [&] {
+             k->setLimits(v);
+             return 0;
+           });
+         }
+         return k;
+       }},
+      {"CartesianPosition",
+       {"link", "com", "normals", "offsets", "dt", "base_link", "gain"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const Eigen::MatrixXd N = s.required("normals").matrix(-1, 3);
+         const Eigen::VectorXd d = s.required("offsets").vector(static_cast<int>(N.rows()));
+         const double dt = dtOf(s, c), gain = s.number("gain", 1.0);
+         if (s.boolean("com", false)) {
+           if (s.has("link")) s["link"].fail("give either 'link' or 'com: true', not both");
+           return attempt(s, [&] {
+             return std::make_shared<vc::CartesianPosition>(name, c.model, vc::CartesianPosition::CoM{}, N, d, dt, gain);
+           });
+         }
+         const std::string link = s.required("link").link(c.model);
+         const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
+         return attempt(s, [&] {
+           return std::make_shared<vc::CartesianPosition>(name, c.model, link, N, d, dt, base, gain);
+         });
+       }},
+      {"CartesianVelocity",
+       {"link", "limits", "base_link"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
+         const model::Vector6d limits = s.required("limits").vector(6);
+         return attempt(s, [&] { return std::make_shared<vc::CartesianVelocity>(name, c.model, link, limits, base); });
+       }},
+      {"CoMVelocity",
+       {"limits"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const Eigen::Vector3d limits = vector3(s.required("limits"));
+         return attempt(s, [&] { return std::make_shared<vc::CoMVelocity>(c.model, limits, name); });
+       }},
+      {"ConvexHull",
+       {"links", "points", "dt", "margin", "gain"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const Reader links_node = s.required("links");
+         const std::vector<std::string> links = links_node.strings();
+         for (std::size_t i = 0; i < links.size(); ++i) links_node[i].link(c.model);
+         const double dt = dtOf(s, c), margin = s.number("margin", 0.0), gain = s.number("gain", 1.0);
+         if (s.has("points")) {
+           const Eigen::MatrixXd P = s["points"].matrix(static_cast<int>(links.size()), 3);
+           std::vector<Eigen::Vector3d> points;
+           for (Eigen::Index i = 0; i < P.rows(); ++i) points.emplace_back(P.row(i).transpose());
+           return attempt(s, [&] {
+             return std::make_shared<vc::ConvexHull>(c.model, links, points, dt, margin, gain, name);
+           });
+         }
+         return attempt(s, [&] { return std::make_shared<vc::ConvexHull>(c.model, links, dt, margin, gain, name); });
+       }},
+  };
+  return types;
+}
+
+// ---- force constraints ----
+const std::vector<ConstraintType>& forceConstraints() {
+  static const std::vector<ConstraintType> types = {
+      {"FrictionCones",
+       {"mu", "linearization", "min_normal_force"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         auto linearization = fc::ConeLinearization::Inscribed;
+         if (s.has("linearization")) {
+           const Reader r = s["linearization"];
+           const std::vector<std::string> names = {"inscribed", "per_axis"};
+           const int i = attempt(r, [&] { return findNameOrThrow(r.string(), names, "cone linearization"); });
+           linearization = i == 0 ? fc::ConeLinearization::Inscribed : fc::ConeLinearization::PerAxis;
+         }
+         const double f_min = s.number("min_normal_force", 0.0);
+         const Reader mu = s.required("mu");
+         if (mu.isSequence()) {
+           const Eigen::VectorXd m = mu.vector(c.contacts->size());
+           return attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); });
+         }
+         const double m = mu.number();
+         return attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); });
+       }},
+      {"WrenchLimits",
+       {"limit", "lower", "upper"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         if (s.has("limit")) {
+           if (s.has("lower") || s.has("upper")) s["limit"].fail("give either 'limit' or 'lower' and 'upper'");
+           const double limit = s["limit"].number();
+           return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(*c.contacts, limit, name); });
+         }
+         const Eigen::VectorXd lower = s.required("lower").vector(c.contacts->wrenchSize());
+         const Eigen::VectorXd upper = s.required("upper").vector(c.contacts->wrenchSize());
+         return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(*c.contacts, lower, upper, name); });
+       }},
+      {"CoP",
+       {"rectangle"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const Eigen::VectorXd r = s.required("rectangle").vector(4);
+         const fc::Rectangle rectangle{r[0], r[1], r[2], r[3]};
+         return attempt(s, [&] { return std::make_shared<fc::CoP>(*c.contacts, rectangle, name); });
+       }},
+      {"NormalTorque",
+       {"half_length_x", "half_length_y", "mu"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double X = s.required("half_length_x").number(), Y = s.required("half_length_y").number(),
+                      mu = s.required("mu").number();
+         return attempt(s, [&] { return std::make_shared<fc::NormalTorque>(*c.contacts, X, Y, mu, name); });
+       }},
+  };
+  return types;
+}
+
+template <class T>
+const T& findType(const std::vector<T>& types, const Reader& spec, const std::string& family) {
+  const Reader type = spec.required("type");
+  const std::string name = type.string();
+  std::vector<std::string> names;
+  for (const auto& t : types) names.push_back(t.name);
+  const int i = attempt(type, [&] { return findNameOrThrow(name, names, family + " type"); });
+  return types[static_cast<std::size_t>(i)];
+}
+
+std::vector<std::string> concat(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& commonTaskKeys() {
+  static const std::vector<std::string> keys = {"type", "lambda", "weight", "active", "indices", "disabled_joints"};
+  return keys;
+}
+const std::vector<std::string>& commonConstraintKeys() {
+  static const std::vector<std::string> keys = {"type", "active", "indices"};
+  return keys;
+}
+
+tasks::Task::Ptr buildTask(const std::string& name, const Reader& spec, const BuildContext& context) {
+  spec.requireMap("a task (type: ..., ...)");
+  const bool force = context.contacts != nullptr;
+  const auto& type = findType(force ? forceTasks() : velocityTasks(), spec, force ? "force task" : "velocity task");
+  spec.checkKeys(concat(commonTaskKeys(), type.keys), "a " + type.name + " task");
+  return type.build(name, spec, context);
+}
+
+constraints::Constraint::Ptr buildConstraint(const std::string& name, const Reader& spec,
+                                             const BuildContext& context) {
+  spec.requireMap("a constraint (type: ..., ...)");
+  const bool force = context.contacts != nullptr;
+  const auto& type = findType(force ? forceConstraints() : velocityConstraints(), spec,
+                              force ? "force constraint" : "velocity constraint");
+  spec.checkKeys(concat(commonConstraintKeys(), type.keys), "a " + type.name + " constraint");
+  return type.build(name, spec, context);
+}
+
+}  // namespace mot::io::detail

@@ -1,0 +1,33 @@
+#pragma once
+// The task and constraint types a problem file may name, each with its own keys (see mot/io/problem_file.h for
+// the schema). One table per family (velocity, force) maps a type name to its keys and to a builder, so an
+// unknown type or key is reported with the closest valid names. Private to src/io.
+#include <string>
+#include <vector>
+
+#include "mot/constraints/constraint.h"
+#include "mot/force/contacts.h"
+#include "mot/model/model_interface.h"
+#include "mot/tasks/task.h"
+#include "yaml_reader.h"
+
+namespace mot::io::detail {
+
+struct BuildContext {
+  model::ModelInterface& model;
+  const force::Contacts* contacts;  ///< null for a velocity problem
+  const Eigen::VectorXd& q0;        ///< the initial configuration (the model's state while building)
+  double dt;                        ///< run.dt, the default of the constraints that predict one period ahead
+  bool has_dt;                      ///< whether the file gave run.dt
+};
+
+/// Keys every task accepts besides its own.
+const std::vector<std::string>& commonTaskKeys();
+const std::vector<std::string>& commonConstraintKeys();
+
+/// Builds the task `name` of type spec.type (checks the type's keys; not the common ones' values).
+tasks::Task::Ptr buildTask(const std::string& name, const Reader& spec, const BuildContext& context);
+constraints::Constraint::Ptr buildConstraint(const std::string& name, const Reader& spec,
+                                             const BuildContext& context);
+
+}  // namespace mot::io::detail

@@ -1,0 +1,252 @@
+// The `mot` command: `mot solve` prints valid JSON whose numbers are the C++ solution; `mot run` writes the
+// files it lists (CSV with one row per cycle, a .mat readable with matio, PNG plots).
+#include <gtest/gtest.h>
+#include <matio.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "io_test_utils.h"
+#include "mot/io/problem_file.h"
+
+namespace {
+
+using mot::io::testing::runCommand;
+using mot::io::testing::writeYaml;
+
+const std::string kApp = MOT_APP;
+const std::string kExamples = std::string(MOT_SOURCE_DIR) + "/examples/";
+
+// A tiny JSON syntax check (RFC 8259 values), enough to prove the output parses.
+class JsonChecker {
+ public:
+  explicit JsonChecker(const std::string& s) : s_(s) {}
+  bool valid() {
+    skip();
+    if (!value()) return false;
+    skip();
+    return i_ == s_.size();
+  }
+
+ private:
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool literal(const char* word) {
+    const std::string w(word);
+    if (s_.compare(i_, w.size(), w) != 0) return false;
+    i_ += w.size();
+    return true;
+  }
+  bool string() {
+    if (s_[i_] != '"') return false;
+    for (++i_; i_ < s_.size(); ++i_) {
+      if (s_[i_] == '\\') ++i_;
+      else if (s_[i_] == '"') return ++i_, true;
+      else if (static_cast<unsigned char>(s_[i_]) < 0x20) return false;
+    }
+    return false;
+  }
+  bool number() {
+    static const std::regex re(R"(-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?)");
+    std::smatch m;
+    const std::string rest = s_.substr(i_, 64);
+    if (!std::regex_search(rest, m, re, std::regex_constants::match_continuous)) return false;
+    i_ += static_cast<std::size_t>(m.length(0));
+    return true;
+  }
+  bool value() {
+    skip();
+    if (i_ >= s_.size()) return false;
+    const char c = s_[i_];
+    if (c == '{' || c == '[') {
+      const char close = c == '{' ? '}' : ']';
+      ++i_;
+      skip();
+      if (s_[i_] == close) return ++i_, true;
+      for (;;) {
+        skip();
+        if (c == '{') {
+          if (!string()) return false;
+          skip();
+          if (s_[i_++] != ':') return false;
+        }
+        if (!value()) return false;
+        skip();
+        if (s_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        if (s_[i_] == close) return ++i_, true;
+        return false;
+      }
+    }
+    if (c == '"') return string();
+    if (c == 't') return literal("true");
+    if (c == 'f') return literal("false");
+    if (c == 'n') return literal("null");
+    return number();
+  }
+  const std::string& s_;
+  std::size_t i_ = 0;
+};
+
+std::vector<double> numbersOf(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": \\[([^\\]]*)\\]");
+  std::smatch m;
+  std::vector<double> out;
+  if (!std::regex_search(json, m, re)) return out;
+  std::stringstream ss(m[1].str());
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(std::stod(item));
+  return out;
+}
+
+std::string stringOf(const std::string& json, const std::string& key) {
+  std::smatch m;
+  return std::regex_search(json, m, std::regex("\"" + key + "\": \"([^\"]*)\"")) ? m[1].str() : "";
+}
+
+Eigen::VectorXd solveInProcess(const std::string& path) {
+  auto p = mot::io::loadProblem(path);
+  p.setTime(0.0);  // the references of the run's trajectories at t = 0, as `mot solve` uses
+  p.update();
+  Eigen::VectorXd x;
+  EXPECT_EQ(p.solve(x), mot::solvers::Status::Optimal);
+  return x;
+}
+
+TEST(MotCommand, SolvePrintsJsonMatchingTheSolution) {
+  // two_rocks (non-zero wrenches), and squat with its CoM already 5 cm below the start (non-zero velocities).
+  const std::string squat = kExamples + "squat.yaml";
+  std::ifstream in(squat);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string moved = text.str();
+  moved.replace(moved.find("../../shared/models/coman/coman_floating_base.urdf"),
+                std::string("../../shared/models/coman/coman_floating_base.urdf").size(), "@COMAN@");
+  // A ramp that ended before t = 0: at t = 0 the CoM reference is 1 cm below the CoM.
+  const std::string ramp = "offset: [0, 0, -0.2], start: 0";
+  moved.replace(moved.find(ramp), ramp.size(), "offset: [0, 0, -0.01], start: -4");
+  const std::string squat_low = writeYaml("squat_low.yaml", moved);
+
+  for (const std::string& path : {kExamples + "two_rocks.yaml", squat_low}) {
+    int status = 0;
+    const std::string out = runCommand(kApp + " solve '" + path + "'", status);
+    EXPECT_EQ(status, 0) << out;
+    EXPECT_TRUE(JsonChecker(out).valid()) << out;
+    EXPECT_EQ(stringOf(out, "status"), "Optimal");
+    const std::vector<double> solution = numbersOf(out, "solution");
+    const Eigen::VectorXd x = solveInProcess(path);
+    ASSERT_EQ(static_cast<Eigen::Index>(solution.size()), x.size()) << out;
+    EXPECT_GT(x.norm(), 1e-2);
+    for (Eigen::Index i = 0; i < x.size(); ++i) EXPECT_NEAR(solution[static_cast<std::size_t>(i)], x[i], 1e-12);
+    EXPECT_NE(out.find("\"levels\": ["), std::string::npos);
+    EXPECT_NE(out.find("\"solve_time_us\": "), std::string::npos);
+  }
+  int status = 0;
+  const std::string out = runCommand(kApp + " solve '" + kExamples + "two_rocks.yaml'", status);
+  const std::vector<double> left = numbersOf(out, "l_sole"), right = numbersOf(out, "r_sole");
+  ASSERT_EQ(left.size(), 6u);
+  ASSERT_EQ(right.size(), 6u);
+  EXPECT_NEAR(left[2] + right[2], 31.4639 * 9.81, 1e-3);  // COMAN's weight
+}
+
+TEST(MotCommand, SolveReportsFileErrors) {
+  const auto path = writeYaml("cli_error.yaml", "model:\n  urdf: @COMAN@\ntasks:\n  CoM: {type: Com}\nstack: CoM\n");
+  int status = 0;
+  const std::string out = runCommand(kApp + " solve '" + path + "' 2>&1", status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out.find(path + ":4:"), std::string::npos) << out;
+  EXPECT_NE(out.find("tasks.CoM.type"), std::string::npos) << out;
+  EXPECT_NE(out.find("did you mean 'CoM'"), std::string::npos) << out;
+}
+
+TEST(MotCommand, RunWritesCsvMatAndPlots) {
+  std::ifstream in(kExamples + "squat.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("../../shared/models/coman/coman_floating_base.urdf"),
+               std::string("../../shared/models/coman/coman_floating_base.urdf").size(), "@COMAN@");
+  yaml.replace(yaml.find("duration: 5"), std::string("duration: 5").size(), "duration: 0.25");
+  const std::string path = writeYaml("short_squat.yaml", yaml);
+  const std::string out_dir = ::testing::TempDir() + "mot_io_run";
+  std::filesystem::remove_all(out_dir);
+
+  int status = 0;
+  const std::string out = runCommand(kApp + " run '" + path + "' --out '" + out_dir + "' --mat", status);
+  // 0: every solve Optimal; 3: some were not (the run still completes and logs them).
+  EXPECT_TRUE(status == 0 || status == 3) << out;
+  if (status == 3) std::printf("note: not every solve of the run was Optimal:\n%s", out.c_str());
+  EXPECT_NE(out.find("251 cycles"), std::string::npos) << out;
+
+  // CSV: a header and one row per cycle, every row as wide as the header; t = k dt.
+  std::ifstream csv(out_dir + "/short_squat.csv");
+  ASSERT_TRUE(csv.good());
+  std::string header;
+  std::getline(csv, header);
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  EXPECT_EQ(header.rfind("t,q_", 0), 0u) << header;
+  EXPECT_NE(header.find("CoM_cost"), std::string::npos);
+  EXPECT_NE(header.find("JointLimits_margin"), std::string::npos);
+  int rows = 0;
+  std::string line, last;
+  for (; std::getline(csv, line); ++rows) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ',') + 1, columns) << "row " << rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 251);
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), 0.25, 1e-12);
+  EXPECT_NE(out.find(out_dir + "/short_squat.csv"), std::string::npos) << out;
+
+  // .mat: struct `log`, one rows x 1 double field per column, read back with matio.
+  const std::string mat_path = out_dir + "/short_squat.mat";
+  ASSERT_GT(std::filesystem::file_size(mat_path), 0u);
+  mat_t* mat = Mat_Open(mat_path.c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(mat, nullptr);
+  matvar_t* log = Mat_VarRead(mat, "log");
+  ASSERT_NE(log, nullptr);
+  EXPECT_EQ(log->class_type, MAT_C_STRUCT);
+  EXPECT_EQ(static_cast<long>(Mat_VarGetNumberOfFields(log)), static_cast<long>(columns));
+  matvar_t* t = Mat_VarGetStructFieldByName(log, "t", 0);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->dims[0], 251u);
+  const double* tv = static_cast<const double*>(t->data);
+  EXPECT_DOUBLE_EQ(tv[0], 0.0);
+  EXPECT_NEAR(tv[250], 0.25, 1e-12);
+  matvar_t* knee = Mat_VarGetStructFieldByName(log, "q_LKneeSag", 0);
+  ASSERT_NE(knee, nullptr);
+  EXPECT_DOUBLE_EQ(static_cast<const double*>(knee->data)[0], 0.4);
+  Mat_VarFree(log);
+  Mat_Close(mat);
+
+  // Plots: matplotlib is installed here (python3-matplotlib, scripts/deps.sh).
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
+    for (const char* png : {"/short_squat_q.png", "/short_squat_tasks.png"}) {
+      ASSERT_TRUE(std::filesystem::exists(out_dir + png)) << out;
+      EXPECT_GT(std::filesystem::file_size(out_dir + png), 1000u);
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(out_dir + "/short_squat_joints.csv"));
+}
+
+TEST(MotCommand, RunOfAForceProblemWritesTheWrenchTable) {
+  const std::string out_dir = ::testing::TempDir() + "mot_io_force";
+  std::filesystem::remove_all(out_dir);
+  int status = 0;
+  const std::string out = runCommand(kApp + " run '" + kExamples + "two_rocks.yaml' --out '" + out_dir + "' --mat", status);
+  EXPECT_EQ(status, 0) << out;
+  std::ifstream csv(out_dir + "/two_rocks_wrenches.csv");
+  ASSERT_TRUE(csv.good());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("contact,link,fx,fy,fz,tx,ty,tz,fx_local", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("0,l_sole,", 0), 0u);
+  EXPECT_EQ(lines[2].rfind("1,r_sole,", 0), 0u);
+  EXPECT_GT(std::filesystem::file_size(out_dir + "/two_rocks_wrenches.mat"), 0u);
+}
+
+}  // namespace

@@ -1,0 +1,160 @@
+// The problem-file loader rejects bad files with FILE, LINE and KEY in the message (mot::io::FileError).
+#include <gtest/gtest.h>
+
+#include "io_test_utils.h"
+#include "mot/io/problem_file.h"
+
+namespace {
+
+using mot::io::FileError;
+using mot::io::testing::writeYaml;
+
+// Loads `path`, expecting a FileError; returns it.
+FileError loadError(const std::string& path) {
+  try {
+    mot::io::loadProblem(path);
+  } catch (const FileError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected a FileError, got: " << e.what();
+    throw;
+  }
+  ADD_FAILURE() << path << " loaded without error";
+  throw std::logic_error("no error");
+}
+
+void expectWhere(const FileError& e, const std::string& path, int line, const std::string& key) {
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.line(), line) << e.what();
+  EXPECT_EQ(e.key(), key) << e.what();
+  const std::string what = e.what();
+  EXPECT_NE(what.find(path + ":" + std::to_string(line) + ":"), std::string::npos) << what;
+  EXPECT_NE(what.find(key), std::string::npos) << what;
+}
+
+TEST(ProblemFileErrors, UnknownTaskType) {
+  const auto path = writeYaml("unknown_type.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  LFoot: {type: Cartesain, link: l_sole}
+stack: "LFoot"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 4, "tasks.LFoot.type");
+  EXPECT_NE(std::string(e.what()).find("unknown velocity task type 'Cartesain'; did you mean 'Cartesian'"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(ProblemFileErrors, UnknownLink) {
+  const auto path = writeYaml("unknown_link.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  Posture: {type: Postural}
+  LFoot:
+    type: Cartesian
+    link: l_sol
+stack: "LFoot / Posture"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 7, "tasks.LFoot.link");
+  EXPECT_EQ(e.column(), 11);
+  EXPECT_NE(std::string(e.what()).find("unknown link 'l_sol'; did you mean 'l_sole'"), std::string::npos) << e.what();
+}
+
+TEST(ProblemFileErrors, StackSyntaxError) {
+  const auto path = writeYaml("stack_syntax.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  LFoot: {type: Cartesian, link: l_sole}
+  RFoot: {type: Cartesian, link: r_sole}
+stack: "(LFoot + RFoot / LFoot"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 6, "stack");
+  // The expression ends at its column 23; the file column adds `stack: "` (8 characters).
+  EXPECT_EQ(e.column(), 8 + 23);
+  EXPECT_NE(std::string(e.what()).find("expected ')' to close the '(' at column 1"), std::string::npos) << e.what();
+}
+
+TEST(ProblemFileErrors, StackUndefinedName) {
+  const auto path = writeYaml("stack_name.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  LFoot: {type: Cartesian, link: l_sole}
+  Posture: {type: Postural}
+constraints:
+  JointLimits: {type: JointLimits, dt: 0.001}
+stack: "LFoot / Postur << JointLimits"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 8, "stack");
+  EXPECT_EQ(e.column(), 8 + 9);
+  EXPECT_NE(std::string(e.what()).find("unknown task or constraint 'Postur'; did you mean 'Posture'"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(ProblemFileErrors, WrongSizedVector) {
+  const auto path = writeYaml("wrong_size.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  CoM: {type: CoM, lambda: 10, reference: [0.0, 0.1]}
+stack: "CoM"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 4, "tasks.CoM.reference");
+  EXPECT_NE(std::string(e.what()).find("expected 3 numbers, got 2"), std::string::npos) << e.what();
+}
+
+TEST(ProblemFileErrors, MissingModelFile) {
+  const auto path = writeYaml("missing_model.yaml", R"(model:
+  urdf: no_such_robot.urdf
+tasks:
+  CoM: {type: CoM}
+stack: "CoM"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 2, "model.urdf");
+  EXPECT_NE(std::string(e.what()).find("model file not found"), std::string::npos) << e.what();
+  // Resolved relative to the YAML file's folder.
+  EXPECT_NE(std::string(e.what()).find((std::filesystem::path(path).parent_path() / "no_such_robot.urdf").string()),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(ProblemFileErrors, UnknownKeySuggestsTheClosest) {
+  const auto path = writeYaml("unknown_key.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  CoM: {type: CoM, lamda: 10}
+stack: "CoM"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 4, "tasks.CoM.lamda");
+  EXPECT_NE(std::string(e.what()).find("did you mean 'lambda'"), std::string::npos) << e.what();
+}
+
+TEST(ProblemFileErrors, ConstraintLeftOfPriority) {
+  const auto path = writeYaml("stack_kinds.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  CoM: {type: CoM}
+constraints:
+  VelocityLimits: {type: VelocityLimits}
+stack: "VelocityLimits / CoM"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 7, "stack");
+  EXPECT_NE(std::string(e.what()).find("'/' orders tasks"), std::string::npos) << e.what();
+}
+
+TEST(ProblemFileErrors, UnreadableFileAndYamlSyntax) {
+  EXPECT_THROW(mot::io::loadProblem(::testing::TempDir() + "does_not_exist.yaml"), FileError);
+  const auto path = writeYaml("bad_yaml.yaml", "model:\n  urdf: [unclosed\ntasks: {}\n");
+  const FileError e = loadError(path);
+  EXPECT_GT(e.line(), 0);
+  EXPECT_NE(std::string(e.what()).find("YAML syntax error"), std::string::npos) << e.what();
+}
+
+}  // namespace
