@@ -7,13 +7,13 @@
 #     mot run examples/squat.yaml --out out/squat_ehqp --solver eHQP    # eHQP ignores the limits
 model:
   urdf: ../../shared/models/coman/coman_floating_base.urdf
-  initial_configuration:        # a slightly bent posture to start from (knees forward, as COMAN stands)
-    LKneeSag: 0.4
-    RKneeSag: 0.4
-    LHipSag: -0.2
-    RHipSag: -0.2
-    LAnkSag: -0.2
-    RAnkSag: -0.2
+  initial_configuration:        # a crouched start (knees bent 1 rad): the squat pushes the knees into their limit
+    LKneeSag: 1.0
+    RKneeSag: 1.0
+    LHipSag: -0.5
+    RHipSag: -0.5
+    LAnkSag: -0.5
+    RAnkSag: -0.5
 
 tasks:
   LFoot:   {type: Cartesian, link: l_sole, lambda: 50}

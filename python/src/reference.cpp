@@ -29,9 +29,9 @@ py::tuple squat(const std::string& models, const Eigen::Ref<const Eigen::VectorX
   auto model = model::loadModel(models + "/coman/coman_floating_base.urdf");
   Eigen::VectorXd q(model->nq()), v = Eigen::VectorXd::Zero(model->nv());
   model->neutral(q);
-  for (const char* knee : {"LKneeSag", "RKneeSag"}) q[model->jointIndexQ(knee)] = 0.4;
-  for (const char* hip : {"LHipSag", "RHipSag"}) q[model->jointIndexQ(hip)] = -0.2;
-  for (const char* ankle : {"LAnkSag", "RAnkSag"}) q[model->jointIndexQ(ankle)] = -0.2;
+  for (const char* knee : {"LKneeSag", "RKneeSag"}) q[model->jointIndexQ(knee)] = 1.0;
+  for (const char* hip : {"LHipSag", "RHipSag"}) q[model->jointIndexQ(hip)] = -0.5;
+  for (const char* ankle : {"LAnkSag", "RAnkSag"}) q[model->jointIndexQ(ankle)] = -0.5;
   model->setJointPosition(q);
   model->update();
 

@@ -35,9 +35,9 @@ def coman(models_dir):
 def bent_posture(model):
     q = model.neutral()
     for knee in ("LKneeSag", "RKneeSag"):
-        q[model.jointIndexQ(knee)] = 0.4
+        q[model.jointIndexQ(knee)] = 1.0
     for joint in ("LHipSag", "RHipSag", "LAnkSag", "RAnkSag"):
-        q[model.jointIndexQ(joint)] = -0.2
+        q[model.jointIndexQ(joint)] = -0.5
     return q
 
 

@@ -218,7 +218,7 @@ TEST(MotCommand, RunWritesCsvMatAndPlots) {
   EXPECT_NEAR(tv[250], 0.25, 1e-12);
   matvar_t* knee = Mat_VarGetStructFieldByName(log, "q_LKneeSag", 0);
   ASSERT_NE(knee, nullptr);
-  EXPECT_DOUBLE_EQ(static_cast<const double*>(knee->data)[0], 0.4);
+  EXPECT_DOUBLE_EQ(static_cast<const double*>(knee->data)[0], 1.0);  // examples/squat.yaml: knees at 1 rad
   Mat_VarFree(log);
   Mat_Close(mat);
 

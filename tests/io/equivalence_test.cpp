@@ -17,6 +17,7 @@
 #include "mot/stack/auto_stack.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/velocity/cartesian.h"
+#include "common/squat_problem.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/postural.h"
 
@@ -24,37 +25,8 @@ namespace {
 
 const std::string kExamples = std::string(MOT_SOURCE_DIR) + "/examples/";
 
-// examples/squat.cpp's problem, built in C++.
-struct CppSquat {
-  std::unique_ptr<mot::model::ModelInterface> model;
-  std::unique_ptr<mot::stack::AutoStack> stack;
-
-  CppSquat() {
-    model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-    Eigen::VectorXd q(model->nq());
-    model->neutral(q);
-    for (const char* knee : {"LKneeSag", "RKneeSag"}) q[model->jointIndexQ(knee)] = 0.4;
-    for (const char* hip : {"LHipSag", "RHipSag"}) q[model->jointIndexQ(hip)] = -0.2;
-    for (const char* ankle : {"LAnkSag", "RAnkSag"}) q[model->jointIndexQ(ankle)] = -0.2;
-    model->setJointPosition(q);
-    model->update();
-    using namespace mot::tasks::velocity;
-    auto lfoot = std::make_shared<Cartesian>("LFoot", *model, "l_sole");
-    auto rfoot = std::make_shared<Cartesian>("RFoot", *model, "r_sole");
-    auto com = std::make_shared<Com>(*model);
-    auto lwrist = std::make_shared<Cartesian>("LWrist", *model, "l_wrist", "Waist");
-    auto rwrist = std::make_shared<Cartesian>("RWrist", *model, "r_wrist", "Waist");
-    auto posture = std::make_shared<Postural>(*model);
-    auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(*model, 0.001);
-    auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model);
-    for (auto* t : {lfoot.get(), rfoot.get(), lwrist.get(), rwrist.get()}) t->setLambda(50.0);
-    com->setLambda(50.0);
-    posture->setLambda(5.0);
-    stack = std::make_unique<mot::stack::AutoStack>(((lfoot + rfoot) / com / (lwrist + rwrist) / posture)
-                                                    << joint_limits << velocity_limits);
-    stack->update();
-  }
-};
+// examples/squat.cpp's problem, built in C++ (tests/common/squat_problem.h).
+using CppSquat = mot::testing::SquatProblem;
 
 template <class Solver>
 void expectSquatMatches(mot::io::SolverType type) {
