@@ -1,6 +1,7 @@
 #include "mot/qp/solver.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Jacobi>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -40,13 +41,11 @@ void Solver::resize(int n, int m) {
   J_.setZero(n, n);
   R_.setZero(n, n);
   At_.setZero(n, m);
-  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &xold_, &x_out_, &z_out_}) v->setZero(n);
+  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_}) v->setZero(n);
   u_.setZero(n + 1);
-  uold_.setZero(n + 1);
   s_.setZero(m);
   y_out_.setZero(m);
   active_.assign(n + 1, 0);
-  active_old_.assign(n + 1, 0);
   warm_.assign(n + 1, 0);
   skipped_.assign(n + m, 0);
   state_.assign(n + m, kFree);
@@ -76,26 +75,37 @@ void Solver::computeD(const Data&, int id) {
   if (id & 1) d = -d;
 }
 
-// Appends the row whose Jᵀn is in d_: rotate d_ so that its tail below q_ vanishes (J ← JQ), the new
-// column of R is the head of d_. The caller has checked that the tail is not negligible.
+// Columns a, b of J ← (c·a + s·b, −s·a + c·b), vectorised (Eigen's rotation kernel).
+void Solver::rotateColumns(int a, int b, double c, double s) {
+  auto ca = J_.col(a).head(n_);
+  auto cb = J_.col(b).head(n_);
+  Eigen::internal::apply_rotation_in_the_plane(ca, cb, Eigen::JacobiRotation<double>(c, s));
+}
+
+// Appends the row whose Jᵀn is in d_: one Householder reflector H maps the tail of d_ below q_ to
+// β e₀, and J's trailing columns become J₂H (a matrix-vector product and a rank-1 update, cheaper
+// than n − q Givens rotations); the new column of R is the head of d_. The caller has checked that
+// the tail is not negligible.
 bool Solver::addActive(int id) {
-  const int n = n_;
-  for (int j = n - 1; j > q_; --j) {
-    const double a = d_[j - 1], b = d_[j];
-    if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
-    const double c = a / h, s = b / h;
-    d_[j - 1] = h;
-    d_[j] = 0.0;
-    auto cj1 = J_.col(j - 1).head(n);
-    auto cj = J_.col(j).head(n);
-    for (int k = 0; k < n; ++k) {
-      const double t1 = cj1[k], t2 = cj[k];
-      cj1[k] = c * t1 + s * t2;
-      cj[k] = -s * t1 + c * t2;
-    }
+  const int n = n_, len = n - q_;
+  if (len <= 0) return false;
+  auto tail = d_.segment(q_, len);
+  const double norm = tail.norm();
+  if (norm == 0.0) return false;
+  if (len > 1) {
+    const double alpha = tail[0];
+    const double beta = alpha >= 0.0 ? -norm : norm;
+    const double tau = (beta - alpha) / beta;
+    auto v = hv_.head(len);
+    v[0] = 1.0;
+    v.tail(len - 1) = tail.tail(len - 1) / (alpha - beta);
+    auto J2 = J_.block(0, q_, n, len);
+    auto w = hw_.head(n);
+    w.noalias() = J2 * v;
+    J2.noalias() -= (tau * w) * v.transpose();
+    tail.setZero();
+    tail[0] = beta;
   }
-  if (d_[q_] == 0.0) return false;
   R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
   active_[q_] = id;
   ++q_;
@@ -105,7 +115,6 @@ bool Solver::addActive(int id) {
 // Removes the active row at `position`, shifting R's columns left and restoring the triangle with
 // Givens rotations (applied to J as well). u_[q_] (the candidate's multiplier) moves down with it.
 void Solver::removeActive(int position) {
-  const int n = n_;
   for (int k = position; k < q_ - 1; ++k) {
     R_.col(k).head(k + 2) = R_.col(k + 1).head(k + 2);
     active_[k] = active_[k + 1];
@@ -116,7 +125,7 @@ void Solver::removeActive(int position) {
   for (int k = position; k < q_; ++k) {
     const double a = R_(k, k), b = R_(k + 1, k);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);
     const double c = a / h, s = b / h;
     for (int col = k; col < q_; ++col) {
       const double t1 = R_(k, col), t2 = R_(k + 1, col);
@@ -124,13 +133,7 @@ void Solver::removeActive(int position) {
       R_(k + 1, col) = -s * t1 + c * t2;
     }
     R_(k + 1, k) = 0.0;
-    auto ck = J_.col(k).head(n);
-    auto ck1 = J_.col(k + 1).head(n);
-    for (int i = 0; i < n; ++i) {
-      const double t1 = ck[i], t2 = ck1[i];
-      ck[i] = c * t1 + s * t2;
-      ck1[i] = -s * t1 + c * t2;
-    }
+    rotateColumns(k, k + 1, c, s);
   }
 }
 
@@ -179,15 +182,21 @@ void Solver::addNormalTo(const Data&, int id, double alpha, Eigen::Ref<Eigen::Ve
 // One step of iterative refinement of the KKT system of the current active set, with the same
 // factors: the dual method's x = Jy loses about cond(H)·eps, which matters when H is only
 // semi-definite (J ~ ε^{-1/2}); each step gains the same factor back.
-void Solver::refine(const Data& data) {
+double Solver::refine(const Data& data) {
   const int n = n_, q = q_;
   auto x = x_.head(n);
-  auto rd = xold_.head(n);
+  auto rd = rd_.head(n);
   multiplyH(data, x, rd);
+  const double scale = 1.0 + rd.lpNorm<Eigen::Infinity>() + data.g.lpNorm<Eigen::Infinity>();
   rd += data.g;
   for (int k = 0; k < q; ++k) addNormalTo(data, active_[k], -u_[k], rd);
+  double residual = rd.lpNorm<Eigen::Infinity>() / scale;
   auto y = work_.head(n);
-  for (int k = 0; k < q; ++k) y[k] = rhs(data, active_[k]) - normalDot(data, active_[k], x);
+  for (int k = 0; k < q; ++k) {
+    const double b = rhs(data, active_[k]);
+    y[k] = b - normalDot(data, active_[k], x);
+    residual = std::max(residual, std::abs(y[k]) / std::max(1.0, std::abs(b)));
+  }
   if (q > 0) R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y.head(q));
   y.tail(n - q).noalias() = -J_.block(0, q, n, n - q).transpose() * rd;
   x.noalias() += J_.topLeftCorner(n, n) * y;
@@ -198,6 +207,7 @@ void Solver::refine(const Data& data) {
     R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(du);
     u_.head(q) += du;
   }
+  return residual;
 }
 
 bool Solver::prepareFactor(const Data& data) {
@@ -209,7 +219,7 @@ bool Solver::prepareFactor(const Data& data) {
   if (llt.info() != Eigen::Success) return false;
   auto J = J_.topLeftCorner(n, n);
   J.setIdentity();
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(J);
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L⁻ᵀ
   return J.allFinite();
 }
 
@@ -299,23 +309,28 @@ Status Solver::run(const Data& data) {
       if (tryAdd(id)) state_[j] = (id & 1) ? kUpperActive : kLowerActive;
     }
   }
-  primalDualFromFactor(data);
-  // Warm rows whose multipliers have the wrong sign at the new data leave, most negative first.
-  while (q_ > me_) {
-    int worst = -1;
-    double most = 0.0;
-    for (int k = me_; k < q_; ++k)
-      if (u_[k] < most) {
-        most = u_[k];
-        worst = k;
-      }
-    if (worst < 0) break;
-    state_[active_[worst] >> 1] = kFree;
-    u_[q_] = 0.0;
-    removeActive(worst);
+  // x and u for the active set as equalities; rows whose multipliers have the wrong sign (warm rows at
+  // new data) leave, most negative first, until (x, u) is a valid starting pair for the dual method.
+  auto startingPair = [&]() {
     primalDualFromFactor(data);
-    if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
-  }
+    while (q_ > me_) {
+      int worst = -1;
+      double most = 0.0;
+      for (int k = me_; k < q_; ++k)
+        if (u_[k] < most) {
+          most = u_[k];
+          worst = k;
+        }
+      if (worst < 0) break;
+      state_[active_[worst] >> 1] = kFree;
+      u_[q_] = 0.0;
+      removeActive(worst);
+      primalDualFromFactor(data);
+      if (++iterations_ > settings_.max_iterations) return false;
+    }
+    return true;
+  };
+  if (!startingPair()) return Status::IterationLimit;
   // A skipped equality depends on earlier ones: consistent or the problem is infeasible. The test is
   // loose here because x can be huge while H is only semi-definite and few rows are active; the strict
   // test is repeated at the solution.
@@ -336,7 +351,7 @@ Status Solver::run(const Data& data) {
   // Dual iterations: pick the most violated side, step until it is active (full step) or a blocking
   // row leaves (partial step); a dual step only (z = 0) when the new normal depends on the active ones.
   auto x = x_.head(n);
-  int refinements = 0;
+  int refinements = 0, rescues = 0;
   for (;;) {
     if (m > 0) s_.head(m).noalias() = At_.topLeftCorner(n, m).transpose() * x;
     int p = -1;
@@ -357,13 +372,13 @@ Status Solver::run(const Data& data) {
     }
     if (p < 0) {
       // Converged: polish x and u, then look again (a polished x may reveal a violated row).
-      if (refinements >= 2) {
-        for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
-        return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;
-      }
-      refine(data);
+      // A residual already at rounding level means the correction just applied changed nothing
+      // that a new scan could see; otherwise scan again (up to 4 corrections for semi-definite H).
+      const double residual = refinements < 4 ? refine(data) : 0.0;
       ++refinements;
-      continue;
+      if (residual > 1e-14) continue;
+      for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
+      return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;
     }
     const int jp = p >> 1;
     const double bp = rhs(data, p);
@@ -395,7 +410,16 @@ Status Solver::run(const Data& data) {
         t2 = std::max(0.0, -sp / (tail * tail));
       }
       const double t = std::min(t1, t2);
-      if (t == kInf) return Status::Infeasible;  // dual unbounded: no x meets the active rows and p
+      if (t == kInf) {
+        // Dual unbounded: no x meets the active rows and p — unless p's violation is rounding in x,
+        // which happens when H is only semi-definite (x = Jy with a large J). Polish and look again
+        // before concluding; this drops p and restarts from the current active set.
+        if (rescues >= 2) return Status::Infeasible;
+        ++rescues;
+        if (!startingPair()) return Status::IterationLimit;
+        refine(data);
+        break;
+      }
       if (t2 == kInf) {
         u_.head(q_) -= t * r_.head(q_);
         u_[q_] += t;

@@ -154,7 +154,10 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
 
     // Constraint rows: global, then the local ones of levels 0…i, each as C Z y within sides − C x̄.
     int row = 0;
-    auto addBlock = [&](const LinearConstraints& c) {
+    // Rows the level above already had were met by x̄ only to the QP's feasibility tolerance; y = 0
+    // must stay feasible here, or a row whose direction is now frozen turns a 1e-9 slip into
+    // infeasibility. So their shifted sides are widened to contain 0 (by at most that tolerance).
+    auto addBlock = [&](const LinearConstraints& c, bool seen_above) {
       const int cr = c.rows();
       if (cr == 0) return;
       auto block = C_.block(row, 0, cr, k);
@@ -166,17 +169,25 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         const double cx = hi_[row + t];
         lo_[row + t] = c.lower[t] == -kInf ? -kInf : c.lower[t] - cx;
         hi_[row + t] = c.upper[t] == kInf ? kInf : c.upper[t] - cx;
+        if (seen_above) {
+          lo_[row + t] = std::min(lo_[row + t], 0.0);
+          hi_[row + t] = std::max(hi_[row + t], 0.0);
+        }
       }
       row += cr;
     };
-    addBlock(problem.global);
-    for (int j = 0; j <= i; ++j) addBlock(problem.levels[j].constraints);
+    addBlock(problem.global, i > 0);
+    for (int j = 0; j <= i; ++j) addBlock(problem.levels[j].constraints, j < i);
     Eigen::Index nb = 0;
     if (bounds_) {
       auto shiftBounds = [&](Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) {
         for (int t = 0; t < n; ++t) {
           lo[t] = problem.lower_bound[t] == -kInf ? -kInf : problem.lower_bound[t] - xbar[t];
           hi[t] = problem.upper_bound[t] == kInf ? kInf : problem.upper_bound[t] - xbar[t];
+          if (i > 0) {
+            lo[t] = std::min(lo[t], 0.0);
+            hi[t] = std::max(hi[t], 0.0);
+          }
         }
       };
       if (identity) {

@@ -1,9 +1,10 @@
 #pragma once
 // Private to src/solvers: a factor F with FᵀF = W for a task weight, so ‖A x − b‖²_W = ‖F(A x − b)‖².
-// F = diag(√max(λ,0)) Vᵀ from W = V diag(λ) Vᵀ; the identity (the default weight) is detected and
-// skipped. The eigensolver is sized once, so compute() does not allocate.
+// From the pivoted LDLᵀ (W = PᵀLDLᵀP, which handles semi-definite W): F = D^{1/2} Lᵀ P. The identity
+// (the default weight) is detected and skipped. Eigen's LDLT is sized once, so compute() does not
+// allocate (the eigensolver would: its Householder sequence needs a workspace).
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -12,9 +13,11 @@ namespace mot::solvers::detail {
 class WeightRoot {
  public:
   void reserve(int rows) {
-    solver_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(std::max(rows, 1));
+    // Sized by a first factorisation (not by assigning LDLT(size): that copies an uninitialised
+    // status member, which UBSan rightly reports).
+    ldlt_.compute(Eigen::MatrixXd::Identity(std::max(rows, 1), std::max(rows, 1)));
     F_.setZero(rows, rows);
-    W_.setZero(rows, rows);
+    G_.setZero(rows, rows);
   }
   /// Returns false if W is not symmetric positive semi-definite (up to rounding).
   bool compute(const Eigen::Ref<const Eigen::MatrixXd>& W) {
@@ -28,25 +31,30 @@ class WeightRoot {
         }
     norm_ = 1.0;
     if (identity_ || r == 0) return true;
-    W_ = W;
-    solver_.compute(W_);
-    if (solver_.info() != Eigen::Success) return false;
-    const auto& values = solver_.eigenvalues();
-    const double largest = std::max(values.cwiseAbs().maxCoeff(), 1e-300);
-    norm_ = std::sqrt(std::max(values.maxCoeff(), 0.0));
+    ldlt_.compute(W);
+    if (ldlt_.info() != Eigen::Success) return false;
+    const double trace = W.trace();
+    norm_ = std::sqrt(std::max(trace, 0.0));  // ‖F‖_F ≥ ‖F‖₂: only used to scale thresholds
+    const auto& D = ldlt_.vectorD();
+    // F = D^{1/2}(PᵀL)ᵀ. PᵀL is formed the way LDLT::solve applies Pᵀ (in place, on the left);
+    // Eigen's matrix * transpositions on the right composes the swaps in the other order.
+    const auto& packed = ldlt_.matrixLDLT();
+    for (Eigen::Index j = 0; j < r; ++j)
+      for (Eigen::Index i = 0; i < r; ++i) G_(i, j) = i > j ? packed(i, j) : (i == j ? 1.0 : 0.0);
+    G_ = ldlt_.transpositionsP().transpose() * G_;
     for (Eigen::Index k = 0; k < r; ++k) {
-      if (values[k] < -1e-10 * largest) return false;
-      F_.row(k) = std::sqrt(std::max(values[k], 0.0)) * solver_.eigenvectors().col(k).transpose();
+      if (D[k] < -1e-12 * std::max(trace, 1e-300)) return false;
+      F_.row(k) = std::sqrt(std::max(D[k], 0.0)) * G_.col(k).transpose();
     }
     return true;
   }
   bool identity() const { return identity_; }
-  double norm() const { return norm_; }  ///< ‖F‖₂
+  double norm() const { return norm_; }  ///< an upper bound of ‖F‖₂
   const Eigen::MatrixXd& F() const { return F_; }
 
  private:
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver_;
-  Eigen::MatrixXd F_, W_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::MatrixXd F_, G_;
   bool identity_ = true;
   double norm_ = 1.0;
 };

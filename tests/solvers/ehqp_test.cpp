@@ -124,7 +124,7 @@ TEST(EhqpReference, MatchesTheProjectorRecursionWithCod) {
     const Eigen::VectorXd expected = reference(p);
     const double err = (x - expected).norm() / std::max(1.0, expected.norm());
     worst = std::max(worst, err);
-    EXPECT_LT(err, 1e-9) << "trial " << trial << " n " << n << " x " << x.norm() << " ref " << expected.norm() << " W " << !p.levels[0].W.isIdentity();
+    EXPECT_LT(err, 1e-9) << "trial " << trial << " n " << n << " x " << x.norm() << " ref " << expected.norm();
   }
   std::printf("worst relative difference from the COD recursion: %.3g\n", worst);
 }
@@ -152,7 +152,9 @@ TEST(EhqpPriority, AddingAConflictingLowerLevelLeavesTheHigherOneUnchanged) {
     }
     // And the lower level did move x (it had freedom left whenever n exceeds the rows above).
     const int above = high.levels[0].rows() + high.levels[1].rows();
-    if (above < n) EXPECT_GT((xa - xb).norm(), 1e-6);
+    if (above < n) {
+      EXPECT_GT((xa - xb).norm(), 1e-6);
+    }
   }
 }
 

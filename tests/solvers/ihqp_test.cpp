@@ -84,6 +84,57 @@ TEST(IhqpStatus, InfeasibleKeepsTheLastSolution) {
   EXPECT_EQ(x, good);
 }
 
+TEST(IhqpRankDeficiency, DependentInconsistentRowsAboveDoNotMakeLowerLevelsInfeasible) {
+  // Level 1 repeats one direction three times with contradictory targets (rank 1, residual > 0) and
+  // its optimum sits on a bound; stacking A₁x = A₁x₁* as rows would give three dependent equalities.
+  Problem p = threeVariables({3, 1});
+  p.levels[0].A << 1, 1, 0, 1, 1, 0, 2, 2, 0;
+  p.levels[0].b << 1, 3, 100;
+  p.levels[1].A << 0, 0, 1;
+  p.levels[1].b << 5;
+  Ihqp solver(p);
+  Eigen::VectorXd x;
+  ASSERT_EQ(solver.solve(p, x), Status::Optimal);
+  // Level 1 alone: x1 + x2 = t minimises (t−1)² + (t−3)² + (2t−100)², t = 208/6, beyond the bounds:
+  // t = 20 at x1 = x2 = 10.
+  EXPECT_NEAR(x[0] + x[1], 20.0, 1e-6);
+  EXPECT_NEAR(x[2], 5.0, 1e-6);
+  EXPECT_EQ(solver.freedom()[0], 2);  // one direction frozen, not three
+}
+
+TEST(IhqpWarmStart, SameSolutionAsColdAndFewerIterations) {
+  std::mt19937 rng(12);
+  std::normal_distribution<double> normal;
+  Problem p;
+  p.n = 20;
+  for (int rows : {6, 3, 15}) {
+    p.levels.emplace_back();
+    p.levels.back().resize(rows, 20);
+    p.levels.back().A = Eigen::MatrixXd::NullaryExpr(rows, 20, [&] { return normal(rng); });
+    p.levels.back().b = Eigen::VectorXd::NullaryExpr(rows, [&] { return 3.0 * normal(rng); });
+  }
+  p.global.resize(0, 20);
+  p.lower_bound = Eigen::VectorXd::Constant(20, -0.5);
+  p.upper_bound = Eigen::VectorXd::Constant(20, 0.5);
+  mot::solvers::IhqpOptions cold_options;
+  cold_options.qp.warm_start = false;
+  Ihqp warm(p), cold(p, cold_options);
+  long warm_iterations = 0, cold_iterations = 0;
+  for (int cycle = 0; cycle < 40; ++cycle) {
+    p.levels[0].b.array() += 0.01;
+    Eigen::VectorXd xw, xc;
+    ASSERT_EQ(warm.solve(p, xw), Status::Optimal);
+    ASSERT_EQ(cold.solve(p, xc), Status::Optimal);
+    EXPECT_LT((xw - xc).lpNorm<Eigen::Infinity>(), 1e-8) << "cycle " << cycle;
+    if (cycle > 0) {
+      warm_iterations += warm.iterations();
+      cold_iterations += cold.iterations();
+    }
+  }
+  std::printf("iHQP: warm %ld iterations, cold %ld\n", warm_iterations, cold_iterations);
+  EXPECT_LT(warm_iterations, cold_iterations / 2);
+}
+
 // ---- random hierarchies against ALGLIB, level by level ----
 
 struct RandomHierarchy {
@@ -249,11 +300,11 @@ void compareWithReference(bool with_inequalities, int trials, unsigned seed, boo
     const int ref_failed = referenceHierarchy(p, options.regularization, reference, &violations, exact);
     if (status == Status::Infeasible) {
       // A lower level's local constraints can be incompatible with the optima above: then the
-      // reference must fail at the same level.
-      // ALGLIB's IPM returns a slightly infeasible point on a (nearly) empty set rather than failing.
+      // reference must fail at the same level — or return a point violating that level's constraints
+      // by more than 1e-7, since ALGLIB's IPM answers an empty set with a slightly infeasible point.
       const bool reference_agrees = ref_failed == solver.failedLevel() ||
-                                    (ref_failed < 0 || ref_failed > solver.failedLevel()) &&
-                                        violations[solver.failedLevel()] > 1e-7;
+                                    ((ref_failed < 0 || ref_failed > solver.failedLevel()) &&
+                                     violations[solver.failedLevel()] > 1e-7);
       EXPECT_TRUE(reference_agrees) << "trial " << trial << " n " << n << " levels " << levels << " ref failed at "
                                     << ref_failed << ", iHQP at " << solver.failedLevel() << " violation "
                                     << (ref_failed < 0 || ref_failed > solver.failedLevel() ? violations[solver.failedLevel()] : -1.0);
@@ -275,7 +326,7 @@ void compareWithReference(bool with_inequalities, int trials, unsigned seed, boo
                            << " vs " << ref;
     }
   }
-  std::printf("compared %d hierarchies (%d infeasible, confirmed by ALGLIB), worst relative level residual difference %.3g\n",
+  std::printf("compared %d hierarchies (%d infeasible, confirmed by the reference), worst relative level residual difference %.3g\n",
               compared, infeasible, worst);
   EXPECT_GE(compared, trials / 2);
 }

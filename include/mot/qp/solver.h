@@ -4,7 +4,7 @@
 //   min_x  ½ xᵀ(H + εI)x + gᵀx   s.t.  l ≤ x ≤ u,   lA ≤ A x ≤ uA
 //
 // H is n x n symmetric positive semi-definite (only its lower triangle is read); ε is
-// Settings::regularization (default 1e-10), added to the diagonal at every solve. A is m x n.
+// Settings::regularization (default 1e-9), added to the diagonal at every solve. A is m x n.
 // Every row and bound is two-sided, ±infinity marks a missing side, lower = upper makes an equality.
 // l and u may be empty (no bounds).
 //
@@ -14,9 +14,12 @@
 //   (free sign on equalities), and likewise z for the bounds.
 //
 // Method: Goldfarb & Idnani (1983). The Cholesky factor H = LLᵀ gives J = L⁻ᵀ; the active normals N are
-// kept as JᵀN = Q[R; 0] with J ← JQ updated by Givens rotations when a row enters or leaves, so an
-// iteration costs O(n²) plus O(mn) to find the most violated row. Equalities enter first; an equality
+// kept as JᵀN = Q[R; 0] with J ← JQ updated by a Householder reflector when a row enters and by Givens
+// rotations when one leaves, so an iteration costs O(n²) plus O(mn) to find the most violated row. Equalities enter first; an equality
 // linearly dependent on earlier ones is skipped if consistent and makes the problem Infeasible if not.
+// At convergence the KKT system of the final active set is polished by iterative refinement with the
+// same factors (up to 4 steps): the dual method's x = Jy loses about cond(H)·eps, which matters when
+// H is only semi-definite (then ‖J‖ ~ ε^{-1/2}); refinement recovers 1e-12-level KKT residuals.
 // Warm start re-enters the previous active rows (same n and m) as a block, drops those whose
 // multipliers come out negative, and continues the dual iterations from there: the answer is the same
 // as a cold start, usually in far fewer iterations.
@@ -71,7 +74,9 @@ class Solver {
   const Activity* rowActivity() const { return activity_.data() + n_cap_; }  ///< m entries
   const Activity* boundActivity() const { return activity_.data(); }         ///< n entries
   int activeCount() const { return active_out_; }
-  /// Iterations (active-set changes) of the last solve, whatever its status.
+  /// Iterations of the last solve, whatever its status: dual steps (each adds or drops one row) plus
+  /// warm rows dropped for a wrong-sign multiplier; the initial block of equalities and warm rows,
+  /// entered without a step, is not counted.
   int iterations() const { return iterations_; }
   Status status() const { return status_; }
 
@@ -86,9 +91,10 @@ class Solver {
   void addNormalTo(const Data& data, int id, double alpha, Eigen::Ref<Eigen::VectorXd> v) const;
   double rhs(const Data& data, int id) const;
   bool addActive(int id);
+  void rotateColumns(int a, int b, double c, double s);
   void removeActive(int position);
   void primalDualFromFactor(const Data& data);
-  void refine(const Data& data);
+  double refine(const Data& data);  // returns the scaled KKT residual before the correction
   void multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const;
   void storeResults(const Data& data);
 
@@ -97,11 +103,9 @@ class Solver {
   int n_ = 0, m_ = 0;        // sizes of the current solve
   int q_ = 0, me_ = 0;       // active rows, of which the first me_ are equalities
   Eigen::MatrixXd L_, J_, R_, At_;  // At_ = Aᵀ, so that a row is a contiguous column
-  Eigen::VectorXd x_, d_, z_, r_, u_, work_, xold_, uold_, s_;
-  std::vector<int> active_, active_old_, warm_, skipped_;
+  Eigen::VectorXd x_, d_, z_, r_, u_, work_, rd_, s_, hv_, hw_;
+  std::vector<int> active_, warm_, skipped_;
   std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality
-  std::vector<std::int8_t> excluded_;
-  double r_norm_ = 1.0;
 
   // Outputs and warm start.
   Eigen::VectorXd x_out_, y_out_, z_out_;

@@ -25,7 +25,10 @@
 // through rounding, contradictory) equality rows; and the constraints that blocked level j are still
 // satisfied by x_{i−1}*, so each level's QP is feasible whenever the constraints are. Each level's QP is
 // also smaller (k_i = n − rank of the levels above), which is where most of the speed comes from.
-// Inequality constraints stay rows at every level; their activity may change between levels.
+// Inequality constraints stay rows at every level; their activity may change between levels. Rows a
+// level inherits from above (global, higher local, bounds) have their shifted sides widened to
+// contain y = 0: x_{i−1}* met them only to the QP's feasibility tolerance (1e-9), and a row whose
+// direction is frozen could otherwise turn that slip into a spurious Infeasible.
 //
 // Statuses: Optimal; Infeasible (the constraints of some level, with the higher optima, are
 // empty — failedLevel() tells which); IterationLimit and NumericalFailure from a level's QP;
