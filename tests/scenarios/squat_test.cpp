@@ -49,8 +49,8 @@ TEST(Squat, IhqpKeepsEveryJointInsideItsLimits) {
   EXPECT_LE(t.max_limit_violation, 1e-9);          // every joint, every cycle
   SquatProblem p;
   const double knee_max = p.model->qMax()[p.model->jointIndexQ("LKneeSag")];
-  EXPECT_GT(t.max_knee, knee_max - 1e-3);          // the knee does reach its limit ...
-  EXPECT_GT(t.final_com_error, 0.005);             // ... and the CoM pays for it
+  EXPECT_GT(t.max_knee, knee_max - 1e-6);          // the knee does reach its limit ...
+  EXPECT_GT(t.max_com_error, 0.01);                // ... and the CoM pays for it (15 mm behind at worst)
   EXPECT_LT(t.max_foot_drift, 1e-3);               // the feet (level 1) stay put
 }
 
@@ -60,7 +60,7 @@ TEST(Squat, EhqpTracksTheComButPassesTheKneeLimit) {
   SquatProblem p;
   const double knee_max = p.model->qMax()[p.model->jointIndexQ("LKneeSag")];
   EXPECT_GT(t.max_knee, knee_max + 0.05);          // the paper's point
-  EXPECT_LT(t.final_com_error, 1e-3);              // while the CoM is tracked
+  EXPECT_LT(t.max_com_error, 1e-5);                // while the CoM is tracked all along
   EXPECT_LT(t.max_foot_drift, 1e-3);
 }
 
