@@ -16,6 +16,13 @@ bool anyNan(const Eigen::Ref<const Eigen::VectorXd>& v) {
     if (std::isnan(v[i])) return true;
   return false;
 }
+
+bool sameLowerTriangle(const Eigen::MatrixXd& saved, const Eigen::Ref<const Eigen::MatrixXd>& H) {
+  const Eigen::Index n = H.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (saved.col(j).segment(j, n - j) != H.col(j).tail(n - j)) return false;
+  return true;
+}
 }  // namespace
 
 struct Solver::Data {
@@ -40,8 +47,12 @@ void Solver::resize(int n, int m) {
   L_.setZero(n, n);
   J_.setZero(n, n);
   R_.setZero(n, n);
+  V_.setZero(n, n);
+  Hc_.setZero(n, n);
+  factor_valid_ = false;
   At_.setZero(n, m);
-  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_}) v->setZero(n);
+  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_})
+    v->setZero(n);
   u_.setZero(n + 1);
   s_.setZero(m);
   y_out_.setZero(m);
@@ -142,16 +153,141 @@ void Solver::removeActive(int position) {
 void Solver::primalDualFromFactor(const Data& data) {
   const int n = n_, q = q_;
   auto y = work_.head(n);
+  auto w = jw_.head(n);
   for (int k = 0; k < q; ++k) y[k] = rhs(data, active_[k]);
   if (q > 0) R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y.head(q));
-  y.tail(n - q).noalias() = -J_.block(0, q, n, n - q).transpose() * data.g;
-  x_.head(n).noalias() = J_.topLeftCorner(n, n) * y;
+  applyJt(data.g, w);  // w = Jᵀg
+  y.tail(n - q) = -w.tail(n - q);
   if (q > 0) {
     auto uq = u_.head(q);
-    uq = y.head(q);
-    uq.noalias() += J_.topLeftCorner(n, q).transpose() * data.g;
+    uq = y.head(q) + w.head(q);
     R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(uq);
   }
+  applyJ(y, x_.head(n));
+}
+
+// Jᵀv and Jy, from J_ once formed, else from J = L⁻ᵀ H₀…H_{q−1}.
+void Solver::applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) {
+  const int n = n_;
+  if (j_ready_) {
+    out.noalias() = J_.topLeftCorner(n, n).transpose() * v;
+    return;
+  }
+  out = v;
+  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(out);
+  for (int k = 0; k < q_; ++k) {
+    const int len = n - k;
+    auto s = out.segment(k, len);
+    const auto v_k = V_.col(k).segment(k + 1, len - 1);
+    const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
+    s[0] -= f;
+    s.tail(len - 1) -= f * v_k;
+  }
+}
+
+void Solver::applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> out) {
+  const int n = n_;
+  if (j_ready_) {
+    out.noalias() = J_.topLeftCorner(n, n) * y;
+    return;
+  }
+  for (int k = q_ - 1; k >= 0; --k) {
+    const int len = n - k;
+    auto s = y.segment(k, len);
+    const auto v_k = V_.col(k).segment(k + 1, len - 1);
+    const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
+    s[0] -= f;
+    s.tail(len - 1) -= f * v_k;
+  }
+  out = y;
+  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(out);
+}
+
+// Enters constraint id while J is implicit: d = Qᵀ L⁻¹ n, the same vector computeD gives with a formed
+// J, and the same dependency test as the dual iterations; its reflector is stored instead of applied to J.
+bool Solver::addActiveBlock(const Data& data, int id, double dep_tol) {
+  const int n = n_, j = id >> 1;
+  if (q_ >= n) return false;
+  auto d = V_.col(q_).head(n);
+  const double sign = (id & 1) ? -1.0 : 1.0;
+  if (j < n) {
+    // L⁻¹eⱼ vanishes above j.
+    d.head(j).setZero();
+    auto t = d.tail(n - j);
+    t.setZero();
+    t[0] = sign;
+    L_.block(j, j, n - j, n - j).triangularView<Eigen::Lower>().solveInPlace(t);
+  } else {
+    d = sign * At_.col(j - n).head(n);
+    L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(d);
+  }
+  for (int k = 0; k < q_; ++k) {
+    const int len = n - k;
+    auto s = d.segment(k, len);
+    const auto v_k = V_.col(k).segment(k + 1, len - 1);
+    const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
+    s[0] -= f;
+    s.tail(len - 1) -= f * v_k;
+  }
+  (void)data;
+  const int len = n - q_;
+  auto tail = d.segment(q_, len);
+  const double norm = tail.norm();
+  if (norm <= dep_tol * d.norm() || norm == 0.0) return false;
+  R_.col(q_).head(q_) = d.head(q_);
+  if (len > 1) {
+    const double alpha = tail[0];
+    const double beta = alpha >= 0.0 ? -norm : norm;
+    tau_[q_] = (beta - alpha) / beta;
+    tail.tail(len - 1) /= (alpha - beta);
+    R_(q_, q_) = beta;
+  } else {
+    tau_[q_] = 0.0;
+    R_(q_, q_) = tail[0];
+  }
+  active_[q_] = id;
+  ++q_;
+  return true;
+}
+
+// Forms J for the dual iterations (which update J in place): J = L⁻ᵀ, then the active rows enter again
+// one by one with Jᵀn from this J, so that JᵀN = [R; 0] holds to rounding for the J that the steps use
+// (an explicit L⁻ᵀ and the triangular solves of the block differ by cond(L)·eps, which a semi-definite
+// H makes large). Returns false if J is not finite; a row whose normal now tests dependent leaves the
+// active set (sets *changed).
+bool Solver::materializeJ(const Data& data, bool* changed) {
+  const int n = n_;
+  auto J = J_.topLeftCorner(n, n);
+  J.setIdentity();
+  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L⁻ᵀ
+  j_ready_ = true;
+  if (!J.allFinite()) return false;
+  const int count = q_;
+  const int equalities = me_;
+  q_ = 0;
+  int kept_equalities = 0;
+  for (int k = 0; k < count; ++k) {
+    const int id = active_[k];
+    const double uk = u_[k];
+    computeD(data, id);
+    const double tail = d_.segment(q_, n - q_).norm();
+    const bool ok = q_ < n && tail > settings_.dependency_tolerance * d_.head(n).norm() && tail != 0.0;
+    if (ok && addActive(id)) {
+      u_[q_ - 1] = uk;
+      if (k < equalities) ++kept_equalities;
+      continue;
+    }
+    *changed = true;
+    const int j = id >> 1;
+    if (k < equalities) {
+      state_[j] = kSkipped;
+      skipped_[skipped_count_++] = j;
+    } else {
+      state_[j] = kFree;
+    }
+  }
+  me_ = kept_equalities;
+  return true;
 }
 
 void Solver::multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -198,15 +334,18 @@ double Solver::refine(const Data& data) {
     residual = std::max(residual, std::abs(y[k]) / std::max(1.0, std::abs(b)));
   }
   if (q > 0) R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y.head(q));
-  y.tail(n - q).noalias() = -J_.block(0, q, n, n - q).transpose() * rd;
-  x.noalias() += J_.topLeftCorner(n, n) * y;
+  auto w = jw_.head(n);
+  applyJt(rd, w);
+  y.tail(n - q) = -w.tail(n - q);
   if (q > 0) {
     auto du = r_.head(q);
-    du = y.head(q);
-    du.noalias() += J_.topLeftCorner(n, q).transpose() * rd;
+    du = y.head(q) + w.head(q);
     R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(du);
     u_.head(q) += du;
   }
+  auto dx = jt_.head(n);
+  applyJ(y, dx);
+  x += dx;
   return residual;
 }
 
@@ -217,10 +356,8 @@ bool Solver::prepareFactor(const Data& data) {
   L.diagonal().array() += settings_.regularization;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
   if (llt.info() != Eigen::Success) return false;
-  auto J = J_.topLeftCorner(n, n);
-  J.setIdentity();
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L⁻ᵀ
-  return J.allFinite();
+  j_ready_ = false;  // J = L⁻ᵀ (times the reflectors of the rows entered) is formed when needed
+  return L.diagonal().allFinite();
 }
 
 Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
@@ -252,14 +389,25 @@ Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Re
     for (Eigen::Index i = 0; i < n; ++i)
       if (l[i] > u[i] || l[i] == kInf || u[i] == -kInf) return status_ = Status::Infeasible;
 
+  // The factors of the last Optimal solve stay valid for the next one if H, A, ε and the tolerance are
+  // the same (bitwise): At_ and Hc_ still hold that solve's A and H.
+  same_factor_inputs_ = factor_valid_ && n == n_ && m == m_ && factor_eps_ == settings_.regularization &&
+                        factor_dep_tol_ == settings_.dependency_tolerance &&
+                        (m == 0 || At_.topLeftCorner(n, m) == A.transpose()) &&
+                        sameLowerTriangle(Hc_, H);
+  factor_valid_ = false;
   n_ = static_cast<int>(n);
   m_ = static_cast<int>(m);
-  if (m > 0) At_.topLeftCorner(n, m) = A.transpose();
+  if (m > 0 && !same_factor_inputs_) At_.topLeftCorner(n, m) = A.transpose();
   Data data{H, g, lA, uA, l, u, bounds};
   const Status status = run(data);
   status_ = status;
   if (status == Status::Optimal) {
     storeResults(data);
+    if (!same_factor_inputs_) Hc_.topLeftCorner(n, n).triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
+    factor_valid_ = true;
+    factor_eps_ = settings_.regularization;
+    factor_dep_tol_ = settings_.dependency_tolerance;
     // The next solve of the same shape starts from this active set.
     warm_count_ = 0;
     for (int k = me_; k < q_; ++k) warm_[warm_count_++] = active_[k];
@@ -280,13 +428,30 @@ Status Solver::run(const Data& data) {
   const bool warm = settings_.warm_start && have_warm_ && warm_n_ == n && warm_m_ == m &&
                     warm_bounds_ == static_cast<int>(data.bounds);
 
+  // Same H and A as the last Optimal solve, same equality pattern, every warm row still finite: its
+  // final factors (J or L with the reflectors, R) are those of exactly the block a warm start would enter
+  // now, so they, the active set and the skipped equalities are kept and only x, u are recomputed.
+  bool reuse = warm && same_factor_inputs_;
+  for (int j = first; j < total && reuse; ++j) {
+    const bool equality = data.lower(j, n) == data.upper(j, n);
+    reuse = equality == (state_[j] == kEqualityActive || state_[j] == kSkipped);
+  }
+  for (int k = me_; k < q_ && reuse; ++k) reuse = std::isfinite(rhs(data, active_[k]));
+  if (!reuse) {
   if (!prepareFactor(data)) return Status::NumericalFailure;
   for (int j = 0; j < total; ++j) state_[j] = kFree;
   q_ = 0;
 
   // Equalities enter first; a dependent one is skipped and checked for consistency below.
-  int skipped = 0;
+  skipped_count_ = 0;
+  // A warm start enters its block with J implicit (a QR of L⁻¹N, see addActiveBlock) and forms J only
+  // if a dual step or a drop needs it; a cold start forms J = L⁻ᵀ now, as its dual steps will.
+  if (!(warm && warm_count_ > 0)) {
+    bool changed = false;
+    if (!materializeJ(data, &changed)) return Status::NumericalFailure;
+  }
   auto tryAdd = [&](int id) {
+    if (!j_ready_) return addActiveBlock(data, id, dep_tol);
     computeD(data, id);
     const double tail = d_.segment(q_, n - q_).norm();
     if (q_ >= n || tail <= dep_tol * d_.head(n).norm() || tail == 0.0) return false;
@@ -298,7 +463,7 @@ Status Solver::run(const Data& data) {
       state_[j] = kEqualityActive;
     } else {
       state_[j] = kSkipped;
-      skipped_[skipped++] = j;
+      skipped_[skipped_count_++] = j;
     }
   }
   me_ = q_;
@@ -309,6 +474,7 @@ Status Solver::run(const Data& data) {
       if (tryAdd(id)) state_[j] = (id & 1) ? kUpperActive : kLowerActive;
     }
   }
+  }  // !reuse
   // x and u for the active set as equalities; rows whose multipliers have the wrong sign (warm rows at
   // new data) leave, most negative first, until (x, u) is a valid starting pair for the dual method.
   auto startingPair = [&]() {
@@ -322,21 +488,31 @@ Status Solver::run(const Data& data) {
           worst = k;
         }
       if (worst < 0) break;
+      if (!j_ready_) {
+        bool changed = false;
+        if (!materializeJ(data, &changed)) return Status::NumericalFailure;
+        if (changed) {
+          primalDualFromFactor(data);
+          continue;
+        }
+      }
       state_[active_[worst] >> 1] = kFree;
       u_[q_] = 0.0;
       removeActive(worst);
       primalDualFromFactor(data);
-      if (++iterations_ > settings_.max_iterations) return false;
+      if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
     }
-    return true;
+    return Status::Optimal;
   };
-  if (!startingPair()) return Status::IterationLimit;
+  if (const Status s = startingPair(); s != Status::Optimal) return s;
+  // With J implicit, an overflow in L⁻¹ shows here (prepareFactor checked J itself before).
+  if (!x_.head(n).allFinite()) return Status::NumericalFailure;
   // A skipped equality depends on earlier ones: consistent or the problem is infeasible. The test is
   // loose here because x can be huge while H is only semi-definite and few rows are active; the strict
   // test is repeated at the solution.
   auto inconsistent = [&](double scale_with_x) {
     const double x_norm = x_.head(n).lpNorm<Eigen::Infinity>();
-    for (int k = 0; k < skipped; ++k) {
+    for (int k = 0; k < skipped_count_; ++k) {
       const int j = skipped_[k];
       const double b = data.lower(j, n);
       const double value = normalDot(data, 2 * j, x_.head(n));
@@ -378,7 +554,16 @@ Status Solver::run(const Data& data) {
       ++refinements;
       if (residual > 1e-14) continue;
       for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
+      if (!x.allFinite() || !u_.head(q_).allFinite()) return Status::NumericalFailure;
       return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;
+    }
+    if (!j_ready_) {
+      bool changed = false;
+      if (!materializeJ(data, &changed)) return Status::NumericalFailure;
+      if (changed) {
+        if (const Status s = startingPair(); s != Status::Optimal) return s;
+        continue;
+      }
     }
     const int jp = p >> 1;
     const double bp = rhs(data, p);
@@ -416,7 +601,7 @@ Status Solver::run(const Data& data) {
         // before concluding; this drops p and restarts from the current active set.
         if (rescues >= 2) return Status::Infeasible;
         ++rescues;
-        if (!startingPair()) return Status::IterationLimit;
+        if (const Status s = startingPair(); s != Status::Optimal) return s;
         refine(data);
         break;
       }

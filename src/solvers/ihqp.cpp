@@ -137,7 +137,9 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
     auto H = H_.topLeftCorner(k, k);
     auto g = g_.head(k);
     if (r > 0) {
-      H.noalias() = M.transpose() * M;
+      // The QP reads only the lower triangle of H: form just that half of MᵀM.
+      H.setZero();
+      H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
       g.noalias() = M.transpose() * e;
     } else {
       H.setZero();

@@ -20,9 +20,13 @@
 // At convergence the KKT system of the final active set is polished by iterative refinement with the
 // same factors (up to 4 steps): the dual method's x = Jy loses about cond(H)·eps, which matters when
 // H is only semi-definite (then ‖J‖ ~ ε^{-1/2}); refinement recovers 1e-12-level KKT residuals.
-// Warm start re-enters the previous active rows (same n and m) as a block, drops those whose
+// Warm start re-enters the previous active rows (same n and m) as a block (a Householder QR of L⁻¹N
+// for the equalities and warm rows, J = L⁻ᵀQ left implicit and formed only if a dual step or a drop is
+// needed: a warm start that is still optimal costs a Cholesky and that QR), drops those whose
 // multipliers come out negative, and continues the dual iterations from there: the answer is the same
-// as a cold start, usually in far fewer iterations.
+// as a cold start, usually in far fewer iterations. If H (lower triangle), A, ε and the dependency
+// tolerance are bitwise those of the last Optimal solve (and the equality pattern too), its final factors
+// and active set are reused as they are: no Cholesky, no re-entry, only x and u recomputed.
 //
 // Statuses (mot::solvers::Status): Optimal; Infeasible (l > u, contradictory equalities, or the dual
 // becomes unbounded); IterationLimit (Settings::max_iterations active-set changes); NumericalFailure
@@ -85,7 +89,11 @@ class Solver {
   // side 1 = upper. Side s stands for σ aᵀx ≥ σ b with σ = +1 (lower) or −1 (upper).
   struct Data;
   Status run(const Data& data);
-  bool prepareFactor(const Data& data);
+  bool prepareFactor(const Data& data);  // Cholesky only; J is formed on demand (materializeJ)
+  bool materializeJ(const Data& data, bool* changed);
+  bool addActiveBlock(const Data& data, int id, double dep_tol);
+  void applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out);  // out = Jᵀv
+  void applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> out);                // out = Jy (y destroyed)
   void computeD(const Data& data, int id);
   double normalDot(const Data& data, int id, const Eigen::Ref<const Eigen::VectorXd>& v) const;
   void addNormalTo(const Data& data, int id, double alpha, Eigen::Ref<Eigen::VectorXd> v) const;
@@ -103,6 +111,16 @@ class Solver {
   int n_ = 0, m_ = 0;        // sizes of the current solve
   int q_ = 0, me_ = 0;       // active rows, of which the first me_ are equalities
   Eigen::MatrixXd L_, J_, R_, At_;  // At_ = Aᵀ, so that a row is a contiguous column
+  // Until J is needed (a dual step or a drop), J = L⁻ᵀQ is kept implicit: Q = H₀…H_{q−1}, reflector k
+  // stored below the diagonal of V_'s column k (unit leading entry implied), its τ in tau_.
+  Eigen::MatrixXd V_;
+  Eigen::VectorXd tau_, jw_, jt_;
+  bool j_ready_ = false;
+  int skipped_count_ = 0;
+  // Factor reuse: Hc_ = the lower triangle of the last Optimal solve's H (its A is still in At_).
+  Eigen::MatrixXd Hc_;
+  bool factor_valid_ = false, same_factor_inputs_ = false;
+  double factor_eps_ = 0.0, factor_dep_tol_ = 0.0;
   Eigen::VectorXd x_, d_, z_, r_, u_, work_, rd_, s_, hv_, hw_;
   std::vector<int> active_, warm_, skipped_;
   std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality
