@@ -4,9 +4,10 @@
 //
 // feet fixed in the world, CoM lowered 0.2 m over 4 s (then held 1 s), wrists kept w.r.t. the Waist, posture
 // last; 1 kHz. eHQP ignores the limits: it tracks the CoM and drives the knees past their upper limit.
-// iHQP keeps every joint inside its limits and pays in CoM tracking. Writes OUT/squat_{ehqp,ihqp}.csv.
+// iHQP keeps every joint inside its limits and pays in CoM tracking. Writes OUT/{ehqp,ihqp}/squat.csv and
+// squat_joints.csv in the layout of `mot run` logs, so that examples/plot_squat.py plots either.
 //
-//     squat [OUT_DIR] [MODELS_DIR]
+//     squat [OUT_DIR] [MODELS_DIR] && /usr/bin/python3 examples/plot_squat.py OUT_DIR
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -67,8 +68,12 @@ int run(const std::string& models, const std::string& csv_path, const char* labe
 
   const Eigen::Vector3d com0 = com->reference();
   const int knee_q = model->jointIndexQ("LKneeSag"), knee_v = model->jointIndexV("LKneeSag");
+  std::filesystem::create_directories(std::filesystem::path(csv_path).parent_path());
+  std::ofstream(std::filesystem::path(csv_path).replace_filename("squat_joints.csv"))
+      << "name,q_index,q_min,q_max,v_max\nq_LKneeSag," << knee_q << ',' << model->qMin()[knee_q] << ','
+      << model->qMax()[knee_q] << ',' << model->vMax()[knee_v] << '\n';
   std::ofstream csv(csv_path);
-  csv << "t,knee_q,knee_v,knee_q_max,knee_q_min,com_ref_z,com_z,max_limit_violation,status,solve_us\n";
+  csv << "t,q_LKneeSag,v_LKneeSag,CoM_ref_z,CoM_z,violation,status,solve_us\n";
   int failures = 0;
   for (int k = 0; k <= static_cast<int>(kDuration / kDt); ++k) {
     const double t = k * kDt;
@@ -85,9 +90,8 @@ int run(const std::string& models, const std::string& csv_path, const char* labe
     double violation = 0;  // of the position limits, at this cycle's q
     for (int i = 7; i < model->nq(); ++i)
       violation = std::max({violation, q[i] - model->qMax()[i], model->qMin()[i] - q[i]});
-    csv << t << ',' << q[knee_q] << ',' << v[knee_v] << ',' << model->qMax()[knee_q] << ',' << model->qMin()[knee_q] << ','
-        << com->reference().z() << ',' << com->actualPosition().z() << ',' << violation << ','
-        << mot::solvers::toString(status) << ',' << us << '\n';
+    csv << t << ',' << q[knee_q] << ',' << v[knee_v] << ',' << com->reference().z() << ',' << com->actualPosition().z()
+        << ',' << violation << ',' << mot::solvers::toString(status) << ',' << us << '\n';
     model->integrate(q, v, kDt, q);
   }
   std::printf("%s: knee %.4f rad at the end (upper limit %.4f), CoM %.4f m (reference %.4f), %d failed solves -> %s\n",
@@ -102,7 +106,7 @@ int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : "out";
   const std::string models = argc > 2 ? argv[2] : MOT_MODELS_DIR;
   std::filesystem::create_directories(out);
-  const int e = run<mot::solvers::Ehqp>(models, out + "/squat_ehqp.csv", "eHQP");
-  const int i = run<mot::solvers::Ihqp>(models, out + "/squat_ihqp.csv", "iHQP");
+  const int e = run<mot::solvers::Ehqp>(models, out + "/ehqp/squat.csv", "eHQP");
+  const int i = run<mot::solvers::Ihqp>(models, out + "/ihqp/squat.csv", "iHQP");
   return e + i == 0 ? 0 : 1;
 }
