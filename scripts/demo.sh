@@ -11,7 +11,7 @@ cmake --preset release >/dev/null
 cmake --build --preset release --target mot_app
 mot=build/release/apps/mot
 models=$(cd ../shared/models && pwd)
-rm -rf "$out" && mkdir -p "$out"
+mkdir -p "$out"
 
 echo "=== the model: mot info (COMAN, floating base) ==="
 "$mot" info "$models/coman/coman_floating_base.urdf" --srdf "$models/coman/coman_floating_base.srdf" | tee "$out/coman_info.txt"
