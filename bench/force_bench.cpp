@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "common/two_rocks_problem.h"
 #include "mot/constraints/aggregated.h"
 #include "mot/constraints/force/friction_cones.h"
 #include "mot/constraints/force/wrench_limits.h"
@@ -16,23 +17,15 @@
 namespace {
 
 void BM_TwoRocks_UpdateSolve(benchmark::State& state) {
-  auto model = mot::model::loadModel(std::string(MOT_MODELS_DIR) + "/coman/coman_floating_base.urdf");
-  Eigen::VectorXd q(model->nq());
-  model->neutral(q);
-  q[model->jointIndexQ("LAnkLat")] = M_PI / 4;
-  q[model->jointIndexQ("RAnkLat")] = -M_PI / 4;
-  model->setJointPosition(q);
-  model->update();
-  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
+  mot::testing::TwoRocksProblem rocks;
+  const auto& contacts = *rocks.contacts;
   auto com = std::make_shared<mot::tasks::force::Com>(contacts);
   auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
       contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
   auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(contacts, 300.0);
   mot::stack::AutoStack stack(com << (cones + limits));
   stack.update();
-  mot::solvers::IhqpOptions options;
-  options.regularization = 1e-12;
-  mot::solvers::Ihqp solver(stack.problem(), options);
+  mot::solvers::Ihqp solver(stack.problem(), mot::testing::TwoRocksProblem::solverOptions());
   Eigen::VectorXd x(contacts.n());
   for (auto _ : state) {
     stack.update();

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/test_utils.h"
+#include "common/two_rocks_problem.h"
 #include "mot/constraints/aggregated.h"
 #include "mot/constraints/force/cop.h"
 #include "mot/constraints/force/friction_cones.h"
@@ -33,31 +34,11 @@ namespace force_tasks = mot::tasks::force;
 
 constexpr double kGravity = 9.81;
 
-// Forces are hundreds of newtons: iHQP's default ½λ‖x‖² (λ = 1e-8) would bias Σf by ~1e-6 N. A force
-// problem asks for a smaller λ, which still picks the minimum-norm wrenches among a level's optima.
-mot::solvers::IhqpOptions forceOptions() {
-  mot::solvers::IhqpOptions options;
-  options.regularization = 1e-12;
-  return options;
-}
 constexpr double kComanMass = 31.4639;
 
-// COMAN with the ankle rolls at the given angles (rad), feet as contacts.
-struct Rocks {
-  std::unique_ptr<mot::model::ModelInterface> model;
-  std::unique_ptr<Contacts> contacts;
+using Rocks = mot::testing::TwoRocksProblem;
 
-  Rocks(double left_roll, double right_roll) {
-    model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-    Eigen::VectorXd q(model->nq());
-    model->neutral(q);
-    q[model->jointIndexQ("LAnkLat")] = left_roll;
-    q[model->jointIndexQ("RAnkLat")] = right_roll;
-    model->setJointPosition(q);
-    model->update();
-    contacts = std::make_unique<Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
-  }
-};
+mot::solvers::IhqpOptions forceOptions() { return Rocks::solverOptions(); }
 
 // Largest violation of the friction pyramid (coefficient m, in each contact's own frame) and of f_z ≥ 0.
 double coneViolation(const Contacts& contacts, const Eigen::VectorXd& x, double m) {

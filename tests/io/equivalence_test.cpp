@@ -18,6 +18,7 @@
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "common/squat_problem.h"
+#include "common/two_rocks_problem.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/postural.h"
 
@@ -104,23 +105,17 @@ TEST(YamlEquivalence, SquatRampReproducesTheMinimumJerkReference) {
 
 // examples/two_rocks.cpp's iHQP problem.
 TEST(YamlEquivalence, TwoRocksWrenchesMatchCpp) {
-  auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  Eigen::VectorXd q(model->nq());
-  model->neutral(q);
-  q[model->jointIndexQ("LAnkLat")] = M_PI / 4;
-  q[model->jointIndexQ("RAnkLat")] = -M_PI / 4;
-  model->setJointPosition(q);
-  model->update();
+  mot::testing::TwoRocksProblem rocks;
+  auto& model = rocks.model;
+  const Eigen::VectorXd q = model->getJointPosition();
   using namespace mot::constraints::force;
-  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
+  auto& contacts = *rocks.contacts;
   auto com = std::make_shared<mot::tasks::force::Com>(contacts);
   auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
   auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
   mot::stack::AutoStack stack(com << (cones + limits));
   stack.update();
-  mot::solvers::IhqpOptions options;
-  options.regularization = 1e-12;
-  mot::solvers::Ihqp ihqp(stack.problem(), options);
+  mot::solvers::Ihqp ihqp(stack.problem(), mot::testing::TwoRocksProblem::solverOptions());
   Eigen::VectorXd x_cpp;
   ASSERT_EQ(ihqp.solve(stack.problem(), x_cpp), mot::solvers::Status::Optimal);
 
