@@ -17,6 +17,11 @@ bool anyNan(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return false;
 }
 
+// Every entry finite (as Eigen's allFinite, in a fraction of the instructions): x·0 is 0 for finite x
+// and NaN for ±∞ and NaN, so the vectorised sum of x·0 is 0 exactly when all entries are finite
+// (IEEE arithmetic assumed: under -ffast-math the compiler may fold x·0 to 0).
+bool allFinite(const Eigen::Ref<const Eigen::MatrixXd>& M) { return M.size() == 0 || (M.array() * 0.0).sum() == 0.0; }
+
 bool sameLowerTriangle(const Eigen::MatrixXd& saved, const Eigen::Ref<const Eigen::MatrixXd>& H) {
   const Eigen::Index n = H.rows();
   for (Eigen::Index j = 0; j < n; ++j)
@@ -377,7 +382,7 @@ Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Re
   const bool sizes_ok = H.cols() == n && g.size() == n && (A.cols() == n || m == 0) && lA.size() == m &&
                         uA.size() == m && l.size() == u.size() && (l.size() == n || l.size() == 0);
   if (!sizes_ok) return status_ = Status::InvalidProblem;
-  if (!H.allFinite() || !g.allFinite() || !A.allFinite() || anyNan(lA) || anyNan(uA) || anyNan(l) || anyNan(u))
+  if (!allFinite(H) || !g.allFinite() || !allFinite(A) || anyNan(lA) || anyNan(uA) || anyNan(l) || anyNan(u))
     return status_ = Status::InvalidProblem;
   if (n > n_cap_ || m > m_cap_) resize(static_cast<int>(std::max<Eigen::Index>(n, n_cap_)),
                                        static_cast<int>(std::max<Eigen::Index>(m, m_cap_)));

@@ -16,8 +16,14 @@ bool noNan(const Eigen::VectorXd& v) {
   return true;
 }
 
+// Every entry finite (as Eigen's allFinite, in a fraction of the instructions): x·0 is 0 for finite x
+// and NaN for ±∞ and NaN, so the vectorised sum of x·0 is 0 exactly when all entries are finite
+// (IEEE arithmetic assumed: under -ffast-math the compiler may fold x·0 to 0).
+bool allFinite(const Eigen::MatrixXd& M) { return M.size() == 0 || (M.array() * 0.0).sum() == 0.0; }
+bool allFinite(const Eigen::VectorXd& v) { return v.size() == 0 || (v.array() * 0.0).sum() == 0.0; }
+
 bool constraintsValid(const LinearConstraints& c) {
-  return c.C.allFinite() && noNan(c.lower) && noNan(c.upper);
+  return allFinite(c.C) && noNan(c.lower) && noNan(c.upper);
 }
 }  // namespace
 
@@ -91,7 +97,7 @@ bool Ihqp::shapeMatches(const Problem& p) const {
 bool Ihqp::dataValid(const Problem& p) const {
   if (!constraintsValid(p.global)) return false;
   for (const Level& L : p.levels)
-    if (!L.A.allFinite() || !L.b.allFinite() || !L.W.allFinite() || !L.c.allFinite() ||
+    if (!allFinite(L.A) || !allFinite(L.b) || !allFinite(L.W) || !allFinite(L.c) ||
         !constraintsValid(L.constraints))
       return false;
   return noNan(p.lower_bound) && noNan(p.upper_bound);
