@@ -9,7 +9,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Release: -O2, never -march=native (Eigen's alignment must match Debian's prebuilt libraries).
+# Release: -O2 and no CPU-specific -march (Eigen's alignment must match Debian's prebuilt libraries).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(MOT_BUILD_TESTS "Build the test suite" ON)

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "common/test_utils.h"
+#include "tasks/stack_helpers.h"
 #include "mot/constraints/constant.h"
 #include "mot/constraints/velocity/joint_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
@@ -20,16 +21,9 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-std::unique_ptr<model::ModelInterface> coman() {
-  return model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"),
-                          {true, mot::testing::modelPath("coman/coman_floating_base.srdf")});
-}
-std::unique_ptr<model::ModelInterface> panda() { return model::loadModel(mot::testing::modelPath("panda/panda.urdf")); }
-void setState(model::ModelInterface& m, const VectorXd& q) {
-  m.setJointPosition(q);
-  m.setJointVelocity(VectorXd::Zero(m.nv()));
-  m.update();
-}
+using mot::testing::coman;
+using mot::testing::panda;
+using mot::testing::setState;
 tasks::Constant::Ptr randomTask(const std::string& name, int rows, int n, std::mt19937& rng) {
   std::normal_distribution<double> N;
   MatrixXd A(rows, n);

@@ -3,10 +3,28 @@
 // of MoT's solvers), and a weighted least squares solved with Eigen.
 #include <Eigen/Dense>
 
+#include <memory>
+
 #include "common/qp_reference.h"
+#include "common/test_utils.h"
+#include "mot/model/model_interface.h"
 #include "mot/solvers/problem.h"
 
 namespace mot::testing {
+
+/// The robots of the task tests: COMAN (floating base, with its SRDF) and Panda.
+inline std::unique_ptr<mot::model::ModelInterface> coman() {
+  return mot::model::loadModel(modelPath("coman/coman_floating_base.urdf"),
+                               {true, modelPath("coman/coman_floating_base.srdf")});
+}
+inline std::unique_ptr<mot::model::ModelInterface> panda() { return mot::model::loadModel(modelPath("panda/panda.urdf")); }
+
+/// The model at q, at rest, updated.
+inline void setState(mot::model::ModelInterface& m, const Eigen::VectorXd& q) {
+  m.setJointPosition(q);
+  m.setJointVelocity(Eigen::VectorXd::Zero(m.nv()));
+  m.update();
+}
 
 /// min ½‖A_i x − b_i‖²_W + c_iᵀx + ½ε‖x‖² s.t. level i's local constraints (and, if `above`, those of the levels
 /// above), the global constraints and bounds. Throws if ALGLIB fails.

@@ -23,16 +23,9 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-std::unique_ptr<model::ModelInterface> coman() {
-  return model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"),
-                          {true, mot::testing::modelPath("coman/coman_floating_base.srdf")});
-}
-std::unique_ptr<model::ModelInterface> panda() { return model::loadModel(mot::testing::modelPath("panda/panda.urdf")); }
-void setState(model::ModelInterface& m, const VectorXd& q) {
-  m.setJointPosition(q);
-  m.setJointVelocity(VectorXd::Zero(m.nv()));
-  m.update();
-}
+using mot::testing::coman;
+using mot::testing::panda;
+using mot::testing::setState;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 

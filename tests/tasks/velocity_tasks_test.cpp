@@ -6,6 +6,7 @@
 
 #include "common/finite_difference.h"
 #include "common/test_utils.h"
+#include "tasks/stack_helpers.h"
 #include "mot/tasks/velocity/angular_momentum.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/com.h"
@@ -24,19 +25,9 @@ using Eigen::VectorXd;
 
 namespace {
 
-std::unique_ptr<model::ModelInterface> coman() {
-  return model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"),
-                          {true, mot::testing::modelPath("coman/coman_floating_base.srdf")});
-}
-std::unique_ptr<model::ModelInterface> panda() {
-  return model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
-}
-
-void setState(model::ModelInterface& m, const VectorXd& q) {
-  m.setJointPosition(q);
-  m.setJointVelocity(VectorXd::Zero(m.nv()));
-  m.update();
-}
+using mot::testing::coman;
+using mot::testing::panda;
+using mot::testing::setState;
 
 double maxAbs(const MatrixXd& M) { return M.size() ? M.cwiseAbs().maxCoeff() : 0.0; }
 
