@@ -74,19 +74,9 @@ void Ihqp::init(const Problem& problem) {
 }
 
 bool Ihqp::shapeMatches(const Problem& p) const {
-  if (p.n != n_ || static_cast<int>(p.levels.size()) != static_cast<int>(level_rows_.size())) return false;
-  auto constraintsMatch = [&](const LinearConstraints& c, int rows) {
-    return c.rows() == rows && (rows == 0 || c.C.cols() == n_) && c.lower.size() == rows && c.upper.size() == rows;
-  };
-  if (!constraintsMatch(p.global, global_rows_)) return false;
-  for (size_t i = 0; i < p.levels.size(); ++i) {
-    const Level& L = p.levels[i];
-    const int r = level_rows_[i];
-    if (L.rows() != r || (r > 0 && L.A.cols() != n_) || L.b.size() != r || L.W.rows() != r || L.W.cols() != r)
-      return false;
+  if (!levelShapesMatch(p, n_, level_rows_, level_constraint_rows_, global_rows_)) return false;
+  for (const Level& L : p.levels)
     if (L.c.size() != 0 && L.c.size() != n_) return false;
-    if (!constraintsMatch(L.constraints, level_constraint_rows_[i])) return false;
-  }
   const bool bounds = p.lower_bound.size() == n_ && n_ > 0;
   if (bounds != bounds_) return false;
   if (bounds && p.upper_bound.size() != n_) return false;

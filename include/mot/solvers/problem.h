@@ -67,4 +67,10 @@ enum class Status {
 
 const char* toString(Status status);
 
+/// True when `p` has n variables, the given rows per level (A, b, W) and per local constraint block, and
+/// `global_rows` global rows: the shape a solver was built for. Linear terms and bounds are the solver's own
+/// business (eHQP ignores them).
+bool levelShapesMatch(const Problem& p, int n, const std::vector<int>& level_rows,
+                      const std::vector<int>& level_constraint_rows, int global_rows);
+
 }  // namespace mot::solvers
