@@ -450,8 +450,13 @@ Status Solver::run(const Data& data) {
   // Equalities enter first; a dependent one is skipped and checked for consistency below.
   skipped_count_ = 0;
   // A warm start enters its block with J implicit (a QR of L⁻¹N, see addActiveBlock) and forms J only
-  // if a dual step or a drop needs it; a cold start forms J = L⁻ᵀ now, as its dual steps will.
-  if (!(warm && warm_count_ > 0)) {
+  // if a dual step or a drop needs it. A cold start with equalities forms J = L⁻ᵀ now, as its dual
+  // steps will (entering equalities implicitly and then forming J changes borderline dependency
+  // decisions on semi-definite H); without equalities nothing enters before the first dual step, so J
+  // waits for it: most control cycles need none, their unconstrained optimum meets every row.
+  bool any_equality = false;
+  for (int j = first; j < total && !any_equality; ++j) any_equality = data.lower(j, n) == data.upper(j, n);
+  if (!(warm && warm_count_ > 0) && any_equality) {
     bool changed = false;
     if (!materializeJ(data, &changed)) return Status::NumericalFailure;
   }

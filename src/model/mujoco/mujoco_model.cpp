@@ -344,9 +344,22 @@ void MujocoModel::doJdotTimesV(int link, Eigen::Ref<Vector6d> jdot_v) const {
 
 void MujocoModel::doCOM(Eigen::Ref<Eigen::Vector3d> com) const { com = Eigen::Map<const Eigen::Vector3d>(d_->subtree_com); }
 
+// Column j from the dof's motion alone, O(nv) (mj_jacSubtreeCom sums a point Jacobian per body, O(nbody·nv),
+// a third of the squat stack's update): dof j moves its body's subtree rigidly, so it moves the whole
+// CoM as m_subtree/m times the velocity of the subtree's CoM point, v + ω × (c_subtree − o). cdof is
+// [ω; v] about o, the subtree CoM of the dof's tree root (mj_comPos).
 void MujocoModel::doCOMJacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
-  mj_jacSubtreeCom(m_, d_, jacp_.data(), 0);
-  J = jacp_;
+  using V3 = Eigen::Vector3d;
+  const double total = m_->body_subtreemass[0];
+  for (int dof = 0; dof < m_->nv; ++dof) {
+    const int body = m_->dof_bodyid[dof];
+    const double share = total > 0.0 ? m_->body_subtreemass[body] / total : 0.0;
+    const V3 w = Eigen::Map<const V3>(d_->cdof + 6 * dof);
+    const V3 v = Eigen::Map<const V3>(d_->cdof + 6 * dof + 3);
+    const V3 r = Eigen::Map<const V3>(d_->subtree_com + 3 * body) -
+                 Eigen::Map<const V3>(d_->subtree_com + 3 * m_->body_rootid[body]);
+    J.col(dof) = share * (v + w.cross(r));
+  }
 }
 
 void MujocoModel::doCOMJdotTimesV(Eigen::Ref<Eigen::Vector3d> jdot_v) const {
