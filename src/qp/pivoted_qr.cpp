@@ -18,8 +18,26 @@ int PivotedQr::compute(const Eigen::Ref<const Eigen::MatrixXd>& M, double thresh
   rows_ = static_cast<int>(M.rows());
   cols_ = static_cast<int>(M.cols());
   if (rows_ > qr_.rows() || cols_ > qr_.cols()) reserve(std::max<int>(rows_, qr_.rows()), std::max<int>(cols_, qr_.cols()));
+  qr_.topLeftCorner(rows_, cols_) = M;
+  return factor(threshold);
+}
+
+void PivotedQr::computeTransposeFull(const Eigen::Ref<const Eigen::MatrixXd>& M) {
+  rows_ = static_cast<int>(M.cols());
+  cols_ = static_cast<int>(M.rows());
+  if (rows_ > qr_.rows() || cols_ > qr_.cols()) reserve(std::max<int>(rows_, qr_.rows()), std::max<int>(cols_, qr_.cols()));
+  qr_.topLeftCorner(rows_, cols_) = M.transpose();
+  factor(0.0);
+}
+
+int PivotedQr::pivotsAbove(double threshold) const {
+  int k = 0;
+  while (k < rank_ && std::abs(qr_(k, k)) > threshold) ++k;
+  return k;
+}
+
+int PivotedQr::factor(double threshold) {
   auto A = qr_.topLeftCorner(rows_, cols_);
-  A = M;
   for (int j = 0; j < cols_; ++j) perm_[j] = j;
   const int steps = std::min(rows_, cols_);
   rank_ = 0;
@@ -71,6 +89,20 @@ void PivotedQr::applyQOnTheRight(Eigen::Ref<Eigen::MatrixXd> Z, Eigen::Ref<Eigen
     zv *= tau_[k];
     block.col(0) -= zv;
     block.rightCols(len - 1).noalias() -= zv * v.transpose();
+  }
+}
+
+void PivotedQr::applyQOnTheLeft(Eigen::Ref<Eigen::MatrixXd> X) const {
+  // Q X = H₀(H₁(…H_{ρ−1}X)): the last reflector first. H X = X − τ v (vᵀX), column by column.
+  for (int k = rank_ - 1; k >= 0; --k) {
+    const int len = rows_ - k;
+    const auto v = qr_.col(k).segment(k + 1, len - 1);
+    for (Eigen::Index c = 0; c < X.cols(); ++c) {
+      auto s = X.col(c).segment(k, len);
+      const double f = tau_[k] * (s[0] + v.dot(s.tail(len - 1)));
+      s[0] -= f;
+      s.tail(len - 1) -= f * v;
+    }
   }
 }
 

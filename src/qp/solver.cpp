@@ -31,29 +31,34 @@ bool sameLowerTriangle(const Eigen::MatrixXd& saved, const Eigen::Ref<const Eige
 }  // namespace
 
 struct Solver::Data {
-  const Eigen::Ref<const Eigen::MatrixXd>& H;
+  const Eigen::Ref<const Eigen::MatrixXd>& H;  // H, or M in least-squares form (H = MᵀM + λI)
   const Eigen::Ref<const Eigen::VectorXd>& g;
   const Eigen::Ref<const Eigen::VectorXd>& lA;
   const Eigen::Ref<const Eigen::VectorXd>& uA;
   const Eigen::Ref<const Eigen::VectorXd>& l;
   const Eigen::Ref<const Eigen::VectorXd>& u;
   bool bounds;
+  bool least_squares;
   double lower(int j, int n) const { return j < n ? l[j] : lA[j - n]; }
   double upper(int j, int n) const { return j < n ? u[j] : uA[j - n]; }
 };
 
 Solver::Solver(int n, int m, const Settings& settings) : settings_(settings) { resize(n, m); }
 
-void Solver::resize(int n, int m) {
+void Solver::resize(int n, int m, int ls_rows) {
   n = std::max(n, 0);
   m = std::max(m, 0);
+  ls_rows_cap_ = std::max(ls_rows_cap_, ls_rows);
   n_cap_ = n;
   m_cap_ = m;
   L_.setZero(n, n);
   J_.setZero(n, n);
   R_.setZero(n, n);
   V_.setZero(n, n);
-  Hc_.setZero(n, n);
+  Hc_.setZero(std::max(n, ls_rows_cap_), n);  // H's lower triangle, or M (least-squares form)
+  lsqr_.reserve(n, ls_rows_cap_);
+  rf_.setZero(n, std::max(ls_rows_cap_, 1));
+  mv_.setZero(ls_rows_cap_);
   factor_valid_ = false;
   At_.setZero(n, m);
   for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_})
@@ -179,7 +184,7 @@ void Solver::applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eige
     return;
   }
   out = v;
-  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(out);
+  applyJ0t(out);
   for (int k = 0; k < q_; ++k) {
     const int len = n - k;
     auto s = out.segment(k, len);
@@ -205,7 +210,33 @@ void Solver::applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> o
     s.tail(len - 1) -= f * v_k;
   }
   out = y;
-  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(out);
+  applyJ0(out);
+}
+
+// J₀ is the J before any row enters: L⁻ᵀ (H = LLᵀ), or in least-squares form Q·diag(L_r⁻ᵀ, μ^{-1/2}I)
+// from MᵀP = Q[R; 0] and L_rL_rᵀ = RRᵀ + μI (μ = λ + ε), since then H = Q·diag(RRᵀ + μI, μI)·Qᵀ.
+void Solver::applyJ0t(Eigen::Ref<Eigen::VectorXd> v) const {
+  const int n = n_;
+  if (!ls_) {
+    L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(v);
+    return;
+  }
+  lsqr_.applyQt(v);
+  const int p = ls_p_;
+  if (p > 0) L_.topLeftCorner(p, p).triangularView<Eigen::Lower>().solveInPlace(v.head(p));
+  v.tail(n - p) *= ls_scale_;
+}
+
+void Solver::applyJ0(Eigen::Ref<Eigen::VectorXd> y) const {
+  const int n = n_;
+  if (!ls_) {
+    L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(y);
+    return;
+  }
+  const int p = ls_p_;
+  if (p > 0) L_.topLeftCorner(p, p).triangularView<Eigen::Lower>().transpose().solveInPlace(y.head(p));
+  y.tail(n - p) *= ls_scale_;
+  lsqr_.applyQ(y);
 }
 
 // Enters constraint id while J is implicit: d = Qᵀ L⁻¹ n, the same vector computeD gives with a formed
@@ -215,7 +246,7 @@ bool Solver::addActiveBlock(const Data& data, int id, double dep_tol) {
   if (q_ >= n) return false;
   auto d = V_.col(q_).head(n);
   const double sign = (id & 1) ? -1.0 : 1.0;
-  if (j < n) {
+  if (j < n && !ls_) {
     // L⁻¹eⱼ vanishes above j.
     d.head(j).setZero();
     auto t = d.tail(n - j);
@@ -223,8 +254,13 @@ bool Solver::addActiveBlock(const Data& data, int id, double dep_tol) {
     t[0] = sign;
     L_.block(j, j, n - j, n - j).triangularView<Eigen::Lower>().solveInPlace(t);
   } else {
-    d = sign * At_.col(j - n).head(n);
-    L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(d);
+    if (j < n) {
+      d.setZero();
+      d[j] = sign;
+    } else {
+      d = sign * At_.col(j - n).head(n);
+    }
+    applyJ0t(d);
   }
   for (int k = 0; k < q_; ++k) {
     const int len = n - k;
@@ -264,7 +300,14 @@ bool Solver::materializeJ(const Data& data, bool* changed) {
   const int n = n_;
   auto J = J_.topLeftCorner(n, n);
   J.setIdentity();
-  L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L⁻ᵀ
+  if (!ls_) {
+    L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L⁻ᵀ
+  } else {
+    const int p = ls_p_;
+    if (p > 0) L_.topLeftCorner(p, p).triangularView<Eigen::Lower>().transpose().solveInPlace(J.topLeftCorner(p, p));
+    J.bottomRightCorner(n - p, n - p).diagonal().setConstant(ls_scale_);
+    lsqr_.applyQOnTheLeft(J);  // J = Q·diag(L_r⁻ᵀ, μ^{-1/2}I)
+  }
   j_ready_ = true;
   if (!J.allFinite()) return false;
   const int count = q_;
@@ -295,7 +338,14 @@ bool Solver::materializeJ(const Data& data, bool* changed) {
   return true;
 }
 
-void Solver::multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const {
+void Solver::multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) {
+  if (data.least_squares) {
+    auto Mv = mv_.head(data.H.rows());
+    Mv.noalias() = data.H * v;
+    out.noalias() = data.H.transpose() * Mv;
+    out += ls_mu_ * v;
+    return;
+  }
   // The lower triangle only, column by column (H is column-major).
   const Eigen::Index n = v.size();
   out.setZero();
@@ -356,12 +406,30 @@ double Solver::refine(const Data& data) {
 
 bool Solver::prepareFactor(const Data& data) {
   const int n = n_;
+  j_ready_ = false;  // J = J₀ (times the reflectors of the rows entered) is formed when needed
+  if (data.least_squares) {
+    // MᵀP = Q[R; 0], then L_r = chol(RRᵀ + μI) in L_'s top-left p × p corner.
+    ls_mu_ = ls_lambda_ + settings_.regularization;
+    if (!(ls_mu_ > 0.0) || !std::isfinite(ls_mu_)) return false;
+    ls_scale_ = 1.0 / std::sqrt(ls_mu_);
+    lsqr_.computeTransposeFull(data.H);
+    const int p = ls_p_ = lsqr_.rank();
+    if (p == 0) return true;
+    auto Rf = rf_.topLeftCorner(p, lsqr_.cols());
+    Rf = lsqr_.packed().topRows(p).triangularView<Eigen::Upper>();
+    auto Lr = L_.topLeftCorner(p, p);
+    Lr.setZero();
+    Lr.selfadjointView<Eigen::Lower>().rankUpdate(Rf);
+    Lr.diagonal().array() += ls_mu_;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(Lr);
+    if (llt.info() != Eigen::Success) return false;
+    return Lr.diagonal().allFinite();
+  }
   auto L = L_.topLeftCorner(n, n);
   L.triangularView<Eigen::Lower>() = data.H.triangularView<Eigen::Lower>();
   L.diagonal().array() += settings_.regularization;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
   if (llt.info() != Eigen::Success) return false;
-  j_ready_ = false;  // J = L⁻ᵀ (times the reflectors of the rows entered) is formed when needed
   return L.diagonal().allFinite();
 }
 
@@ -373,19 +441,51 @@ Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Re
   return solve(H, g, A, empty, empty, l, u);
 }
 
+Status Solver::solveLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& M, double lambda,
+                                 const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& l,
+                                 const Eigen::Ref<const Eigen::VectorXd>& u) {
+  const Eigen::Index n = M.cols();
+  const Eigen::Map<const Eigen::MatrixXd> A(nullptr, 0, n);
+  const Eigen::Map<const Eigen::VectorXd> empty(nullptr, 0);
+  return solveLeastSquares(M, lambda, g, A, empty, empty, l, u);
+}
+
 Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
                      const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& lA,
                      const Eigen::Ref<const Eigen::VectorXd>& uA, const Eigen::Ref<const Eigen::VectorXd>& l,
                      const Eigen::Ref<const Eigen::VectorXd>& u) {
   iterations_ = 0;
-  const Eigen::Index n = H.rows(), m = A.rows();
-  const bool sizes_ok = H.cols() == n && g.size() == n && (A.cols() == n || m == 0) && lA.size() == m &&
+  if (H.cols() != H.rows()) return status_ = Status::InvalidProblem;
+  return solveImpl(H, false, g, A, lA, uA, l, u);
+}
+
+Status Solver::solveLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& M, double lambda,
+                                 const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                 const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
+                                 const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u) {
+  iterations_ = 0;
+  if (!(lambda >= 0.0) || !std::isfinite(lambda)) return status_ = Status::InvalidProblem;
+  ls_lambda_ = lambda;
+  return solveImpl(M, true, g, A, lA, uA, l, u);
+}
+
+Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_squares,
+                         const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
+                         const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u) {
+  const Eigen::Index n = H.cols(), m = A.rows(), rows_h = H.rows();
+  const bool sizes_ok = g.size() == n && (A.cols() == n || m == 0) && lA.size() == m &&
                         uA.size() == m && l.size() == u.size() && (l.size() == n || l.size() == 0);
   if (!sizes_ok) return status_ = Status::InvalidProblem;
   if (!allFinite(H) || !g.allFinite() || !allFinite(A) || anyNan(lA) || anyNan(uA) || anyNan(l) || anyNan(u))
     return status_ = Status::InvalidProblem;
   if (n > n_cap_ || m > m_cap_) resize(static_cast<int>(std::max<Eigen::Index>(n, n_cap_)),
                                        static_cast<int>(std::max<Eigen::Index>(m, m_cap_)));
+  if (least_squares && rows_h > ls_rows_cap_) {
+    // Room for M's rows too (the first solve of a size allocates; later ones do not).
+    ls_rows_cap_ = static_cast<int>(rows_h);
+    resize(n_cap_, m_cap_);
+  }
   const bool bounds = l.size() == n && n > 0;
   // Contradictory sides: no factorisation needed to know.
   for (Eigen::Index i = 0; i < m; ++i)
@@ -396,21 +496,32 @@ Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Re
 
   // The factors of the last Optimal solve stay valid for the next one if H, A, ε and the tolerance are
   // the same (bitwise): At_ and Hc_ still hold that solve's A and H.
+  // In least-squares form Hc_ holds M (its rows, λ and the form must match too).
   same_factor_inputs_ = factor_valid_ && n == n_ && m == m_ && factor_eps_ == settings_.regularization &&
-                        factor_dep_tol_ == settings_.dependency_tolerance &&
+                        factor_dep_tol_ == settings_.dependency_tolerance && least_squares == factor_ls_ &&
+                        (!least_squares || (rows_h == factor_rows_ && ls_lambda_ == factor_lambda_)) &&
                         (m == 0 || At_.topLeftCorner(n, m) == A.transpose()) &&
-                        sameLowerTriangle(Hc_, H);
+                        (least_squares ? Hc_.topLeftCorner(rows_h, n) == H : sameLowerTriangle(Hc_, H));
   factor_valid_ = false;
   n_ = static_cast<int>(n);
   m_ = static_cast<int>(m);
+  ls_ = least_squares;
   if (m > 0 && !same_factor_inputs_) At_.topLeftCorner(n, m) = A.transpose();
-  Data data{H, g, lA, uA, l, u, bounds};
+  Data data{H, g, lA, uA, l, u, bounds, least_squares};
   const Status status = run(data);
   status_ = status;
   if (status == Status::Optimal) {
     storeResults(data);
-    if (!same_factor_inputs_) Hc_.topLeftCorner(n, n).triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
+    if (!same_factor_inputs_) {
+      if (least_squares)
+        Hc_.topLeftCorner(rows_h, n) = H;
+      else
+        Hc_.topLeftCorner(n, n).triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
+    }
     factor_valid_ = true;
+    factor_ls_ = least_squares;
+    factor_rows_ = static_cast<int>(rows_h);
+    factor_lambda_ = ls_lambda_;
     factor_eps_ = settings_.regularization;
     factor_dep_tol_ = settings_.dependency_tolerance;
     // The next solve of the same shape starts from this active set.

@@ -55,14 +55,12 @@ void Ihqp::init(const Problem& problem) {
   for (int i = 0; i < levels; ++i) {
     rows_so_far += level_constraint_rows_[i];
     qps_.emplace_back(n, rows_so_far + n, options_.qp);
+    qps_.back().resize(n, rows_so_far + n, level_rows_[i]);
     weights_[i].reserve(level_rows_[i]);
   }
-  qr_.reserve(std::max(n, 1), std::max(max_level_rows_, 1));
   Z_.setZero(n, n);
   AZ_.setZero(max_level_rows_, n);
   M_.setZero(max_level_rows_, n);
-  T_.setZero(n, std::max(max_level_rows_, 1));
-  H_.setZero(n, n);
   C_.setZero(rows_cap, n);
   for (Eigen::VectorXd* v : {&xbar_, &g_, &lb_, &ub_, &work_}) v->setZero(n);
   e_.setZero(max_level_rows_);
@@ -130,18 +128,13 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         e = Fe;
       }
     }
-    auto H = H_.topLeftCorner(k, k);
+    // H = MᵀM + λI stays in least-squares form: the QP factors Mᵀ by QR (which also gives this level's
+    // null space below) instead of forming and factoring H.
     auto g = g_.head(k);
-    if (r > 0) {
-      // The QP reads only the lower triangle of H: form just that half of MᵀM.
-      H.setZero();
-      H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
+    if (r > 0)
       g.noalias() = M.transpose() * e;
-    } else {
-      H.setZero();
+    else
       g.setZero();
-    }
-    H.diagonal().array() += lambda;
     if (identity) {
       g += lambda * xbar;
       if (L.c.size() == n) g += L.c;
@@ -197,8 +190,8 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         row += n;
       }
     }
-    const Status status =
-        qps_[i].solve(H, g, C_.topLeftCorner(row, k), lo_.head(row), hi_.head(row), lb_.head(nb), ub_.head(nb));
+    const Status status = qps_[i].solveLeastSquares(M, lambda, g, C_.topLeftCorner(row, k), lo_.head(row),
+                                                    hi_.head(row), lb_.head(nb), ub_.head(nb));
     iterations_ += qps_[i].iterations();
     if (status != Status::Optimal) {
       failed_level_ = i;
@@ -208,17 +201,17 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
     if (identity) xbar += y;
     else xbar.noalias() += Z_.leftCols(k) * y;
 
-    // Freeze this level: Z ← Z · null(M), from the QR of Mᵀ.
+    // Freeze this level: Z ← Z · null(M), from the QP's QR of Mᵀ (MᵀP = QR, complete; the pivots above
+    // the rank tolerance count, and Q's columns after them span null(M)).
     if (i + 1 < levels && r > 0 && k > 0) {
-      auto Mt = T_.topLeftCorner(k, r);
-      Mt = M.transpose();
-      const int rank = qr_.compute(Mt, options_.rank_tolerance * root.norm() * L.A.norm());
+      const qp::PivotedQr& qr = qps_[i].leastSquaresQr();
+      const int rank = qr.pivotsAbove(options_.rank_tolerance * root.norm() * L.A.norm());
       if (rank > 0) {
         if (identity) {
           Z_.setIdentity();
           identity = false;
         }
-        qr_.applyQOnTheRight(Z_.leftCols(k), work_);
+        qr.applyQOnTheRight(Z_.leftCols(k), work_);
         for (int c = 0; c < k - rank; ++c) Z_.col(c) = Z_.col(c + rank);
         k -= rank;
       }

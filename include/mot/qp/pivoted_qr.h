@@ -20,6 +20,12 @@ class PivotedQr {
   void reserve(int rows, int cols);
   /// Factors M (rows × cols ≤ capacity); returns the numerical rank ρ (pivots > threshold).
   int compute(const Eigen::Ref<const Eigen::MatrixXd>& M, double threshold);
+  /// Factors Mᵀ completely: every step whose remaining column is not exactly zero, so that
+  /// MᵀP = QR holds with all of R (the least-squares QP needs MMᵀ exactly, not truncated). rank() is
+  /// then the number of reflectors; pivotsAbove(t) gives the numerical rank at threshold t.
+  void computeTransposeFull(const Eigen::Ref<const Eigen::MatrixXd>& M);
+  /// The number of leading pivots |R_kk| > threshold (pivots do not increase: column pivoting).
+  int pivotsAbove(double threshold) const;
   int rank() const { return rank_; }
   int rows() const { return rows_; }
   int cols() const { return cols_; }
@@ -30,11 +36,14 @@ class PivotedQr {
   const std::vector<int>& permutation() const { return perm_; }
   /// Z ← Z Q for Z with rows() columns.
   void applyQOnTheRight(Eigen::Ref<Eigen::MatrixXd> Z, Eigen::Ref<Eigen::VectorXd> workspace) const;
+  /// X ← Q X for X with rows() rows.
+  void applyQOnTheLeft(Eigen::Ref<Eigen::MatrixXd> X) const;
   /// v ← Q v and v ← Qᵀ v for v of size rows().
   void applyQ(Eigen::Ref<Eigen::VectorXd> v) const;
   void applyQt(Eigen::Ref<Eigen::VectorXd> v) const;
 
  private:
+  int factor(double threshold);  // on qr_'s top-left rows_ × cols_
   Eigen::MatrixXd qr_;
   Eigen::VectorXd tau_, norms_;
   std::vector<int> perm_;

@@ -28,6 +28,13 @@
 // tolerance are bitwise those of the last Optimal solve (and the equality pattern too), its final factors
 // and active set are reused as they are: no Cholesky, no re-entry, only x and u recomputed.
 //
+// Least-squares form (solveLeastSquares): H = MᵀM + λI given by M (r x n, any r) and λ ≥ 0, the shape of
+// every hierarchical level. Then no n x n Cholesky is formed: MᵀP = Q[R; 0] (PivotedQr, complete) and
+// L_r L_rᵀ = RRᵀ + μI (μ = λ + ε, an r x r or n x n factor, whichever is smaller) give
+// H = Q·diag(RRᵀ + μI, μI)·Qᵀ and the starting J = Q·diag(L_r⁻ᵀ, μ^{-1/2}I); x = −H⁻¹g costs a few
+// reflector sweeps when nothing is active. The QR stays readable (leastSquaresQr()), so a cascade
+// reuses it for the null space of M. The method, statuses and guarantees are otherwise the same.
+//
 // Statuses (mot::solvers::Status): Optimal; Infeasible (l > u, contradictory equalities, or the dual
 // becomes unbounded); IterationLimit (Settings::max_iterations active-set changes); NumericalFailure
 // (H + εI not positive definite); InvalidProblem (mismatched sizes, NaN). On anything but Optimal the
@@ -40,6 +47,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mot/qp/pivoted_qr.h"
 #include "mot/qp/settings.h"
 #include "mot/solvers/problem.h"
 
@@ -55,8 +63,9 @@ class Solver {
   Solver() = default;
   explicit Solver(int n, int m, const Settings& settings = {});
 
-  /// Reserves room for up to n variables and m general rows; forgets the warm start.
-  void resize(int n, int m);
+  /// Reserves room for up to n variables, m general rows and (least-squares form) M with up to
+  /// ls_rows rows; forgets the warm start.
+  void resize(int n, int m, int ls_rows = 0);
   Settings& settings() { return settings_; }
   const Settings& settings() const { return settings_; }
   /// The next solve starts cold (once).
@@ -69,6 +78,16 @@ class Solver {
   /// Bounds only.
   Status solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
                const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
+  /// The same problem with H = MᵀM + λI (M is r x n, λ ≥ 0 finite; ε is still added).
+  Status solveLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& M, double lambda,
+                           const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                           const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
+                           const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
+  Status solveLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& M, double lambda,
+                           const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::VectorXd>& l,
+                           const Eigen::Ref<const Eigen::VectorXd>& u);
+  /// After a least-squares solve (Optimal or not, once the factor was formed): the complete QR of Mᵀ.
+  const PivotedQr& leastSquaresQr() const { return lsqr_; }
 
   /// Results of the last Optimal solve (sizes n and m of that solve).
   Eigen::Ref<const Eigen::VectorXd> solution() const { return x_out_.head(n_out_); }
@@ -88,12 +107,18 @@ class Solver {
   // Constraint id: 2·j + side, j < n_cap_ a bound, j ≥ n_cap_ a row j − n_cap_; side 0 = lower/equality,
   // side 1 = upper. Side s stands for σ aᵀx ≥ σ b with σ = +1 (lower) or −1 (upper).
   struct Data;
+  Status solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_squares,
+                   const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                   const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
+                   const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
   Status run(const Data& data);
   bool prepareFactor(const Data& data);  // Cholesky only; J is formed on demand (materializeJ)
   bool materializeJ(const Data& data, bool* changed);
   bool addActiveBlock(const Data& data, int id, double dep_tol);
   void applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out);  // out = Jᵀv
   void applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> out);                // out = Jy (y destroyed)
+  void applyJ0t(Eigen::Ref<Eigen::VectorXd> v) const;  // v ← J₀ᵀv, J₀ the J before any row enters
+  void applyJ0(Eigen::Ref<Eigen::VectorXd> y) const;   // y ← J₀y
   void computeD(const Data& data, int id);
   double normalDot(const Data& data, int id, const Eigen::Ref<const Eigen::VectorXd>& v) const;
   void addNormalTo(const Data& data, int id, double alpha, Eigen::Ref<Eigen::VectorXd> v) const;
@@ -103,7 +128,7 @@ class Solver {
   void removeActive(int position);
   void primalDualFromFactor(const Data& data);
   double refine(const Data& data);  // returns the scaled KKT residual before the correction
-  void multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const;
+  void multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out);
   void storeResults(const Data& data);
 
   Settings settings_;
@@ -117,10 +142,18 @@ class Solver {
   Eigen::VectorXd tau_, jw_, jt_;
   bool j_ready_ = false;
   int skipped_count_ = 0;
-  // Factor reuse: Hc_ = the lower triangle of the last Optimal solve's H (its A is still in At_).
+  // Factor reuse: Hc_ = the lower triangle of the last Optimal solve's H, or its M (its A is still in At_).
   Eigen::MatrixXd Hc_;
-  bool factor_valid_ = false, same_factor_inputs_ = false;
-  double factor_eps_ = 0.0, factor_dep_tol_ = 0.0;
+  bool factor_valid_ = false, same_factor_inputs_ = false, factor_ls_ = false;
+  double factor_eps_ = 0.0, factor_dep_tol_ = 0.0, factor_lambda_ = 0.0;
+  int factor_rows_ = 0;
+  // Least-squares form: the QR of Mᵀ, L_r in L_'s top-left p x p corner, μ and μ^{-1/2}.
+  bool ls_ = false;
+  PivotedQr lsqr_;
+  Eigen::MatrixXd rf_;
+  Eigen::VectorXd mv_;
+  int ls_rows_cap_ = 0, ls_p_ = 0;
+  double ls_lambda_ = 0.0, ls_mu_ = 0.0, ls_scale_ = 1.0;
   Eigen::VectorXd x_, d_, z_, r_, u_, work_, rd_, s_, hv_, hw_;
   std::vector<int> active_, warm_, skipped_;
   std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality

@@ -102,8 +102,7 @@ class Ihqp {
 
   std::vector<qp::Solver> qps_;
   std::vector<detail::WeightRoot> weights_;
-  qp::PivotedQr qr_;
-  Eigen::MatrixXd Z_, AZ_, M_, H_, C_, T_;
+  Eigen::MatrixXd Z_, AZ_, M_, C_;
   Eigen::VectorXd xbar_, e_, ew_, g_, lo_, hi_, lb_, ub_, work_, solution_;
   std::vector<int> freedom_;
   int iterations_ = 0, failed_level_ = -1;
