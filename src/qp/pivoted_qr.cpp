@@ -11,12 +11,16 @@ void PivotedQr::reserve(int rows, int cols) {
   qr_.setZero(rows, cols);
   tau_.setZero(std::min(rows, cols));
   norms_.setZero(cols);
+  work_.setZero(rows);
+  scratch_.setZero(rows, rows);
   perm_.assign(cols, 0);
+  row_order_.assign(rows, 0);
 }
 
 int PivotedQr::compute(const Eigen::Ref<const Eigen::MatrixXd>& M, double threshold) {
-  rows_ = static_cast<int>(M.rows());
+  rows_ = active_ = static_cast<int>(M.rows());
   cols_ = static_cast<int>(M.cols());
+  permuted_ = false;
   if (rows_ > qr_.rows() || cols_ > qr_.cols()) reserve(std::max<int>(rows_, qr_.rows()), std::max<int>(cols_, qr_.cols()));
   qr_.topLeftCorner(rows_, cols_) = M;
   return factor(threshold);
@@ -26,7 +30,23 @@ void PivotedQr::computeTransposeFull(const Eigen::Ref<const Eigen::MatrixXd>& M)
   rows_ = static_cast<int>(M.cols());
   cols_ = static_cast<int>(M.rows());
   if (rows_ > qr_.rows() || cols_ > qr_.cols()) reserve(std::max<int>(rows_, qr_.rows()), std::max<int>(cols_, qr_.cols()));
-  qr_.topLeftCorner(rows_, cols_) = M.transpose();
+  // Rows of Mᵀ (columns of M) that are exactly zero go last and are not stored: they stay zero under
+  // every reflector, so Q̂ is the identity on them.
+  active_ = 0;
+  int zero = rows_;
+  for (int i = 0; i < rows_; ++i) {
+    if (cols_ > 0 && (M.col(i).array() != 0.0).any())
+      row_order_[active_++] = i;
+    else
+      row_order_[--zero] = i;
+  }
+  permuted_ = active_ < rows_;
+  if (permuted_) {
+    std::reverse(row_order_.begin() + active_, row_order_.begin() + rows_);
+    for (int i = 0; i < active_; ++i) qr_.row(i).head(cols_) = M.col(row_order_[i]).transpose();
+  } else {
+    qr_.topLeftCorner(rows_, cols_) = M.transpose();
+  }
   factor(0.0);
 }
 
@@ -37,16 +57,17 @@ int PivotedQr::pivotsAbove(double threshold) const {
 }
 
 int PivotedQr::factor(double threshold) {
-  auto A = qr_.topLeftCorner(rows_, cols_);
+  const int rows = active_;
+  auto A = qr_.topLeftCorner(rows, cols_);
   for (int j = 0; j < cols_; ++j) perm_[j] = j;
-  const int steps = std::min(rows_, cols_);
+  const int steps = std::min(rows, cols_);
   rank_ = 0;
   for (int k = 0; k < steps; ++k) {
     // Exact remaining norms (not downdated): sizes are small and this keeps the rank decision clean.
     int best = k;
     double best_norm = -1.0;
     for (int j = k; j < cols_; ++j) {
-      const double norm = A.col(j).tail(rows_ - k).norm();
+      const double norm = A.col(j).tail(rows - k).norm();
       if (norm > best_norm) {
         best_norm = norm;
         best = j;
@@ -58,19 +79,19 @@ int PivotedQr::factor(double threshold) {
       std::swap(perm_[k], perm_[best]);
     }
     // Householder reflector H = I − τ v vᵀ with v₀ = 1 mapping the column to β e₀.
-    auto x = A.col(k).tail(rows_ - k);
+    auto x = A.col(k).tail(rows - k);
     const double alpha = x[0];
     const double beta = alpha >= 0 ? -best_norm : best_norm;
     const double v0 = alpha - beta;
     tau_[k] = (beta - alpha) / beta;
-    x.tail(rows_ - k - 1) /= v0;
+    x.tail(rows - k - 1) /= v0;
     x[0] = beta;
     for (int j = k + 1; j < cols_; ++j) {
-      auto c = A.col(j).tail(rows_ - k);
-      const double dot = c[0] + x.tail(rows_ - k - 1).dot(c.tail(rows_ - k - 1));
+      auto c = A.col(j).tail(rows - k);
+      const double dot = c[0] + x.tail(rows - k - 1).dot(c.tail(rows - k - 1));
       const double f = tau_[k] * dot;
       c[0] -= f;
-      c.tail(rows_ - k - 1) -= f * x.tail(rows_ - k - 1);
+      c.tail(rows - k - 1) -= f * x.tail(rows - k - 1);
     }
     rank_ = k + 1;
   }
@@ -78,9 +99,9 @@ int PivotedQr::factor(double threshold) {
 }
 
 void PivotedQr::applyQOnTheRight(Eigen::Ref<Eigen::MatrixXd> Z, Eigen::Ref<Eigen::VectorXd> w) const {
-  // Z Q = Z H₀ H₁ … : apply H₀ first. Z H = Z − τ (Z v) vᵀ.
+  // Z Q = Z H₀ H₁ … : apply H₀ first. Z H = Z − τ (Z v) vᵀ. (Π = I here: compute(), or no zero rows.)
   for (int k = 0; k < rank_; ++k) {
-    const int len = rows_ - k;
+    const int len = active_ - k;
     const auto v = qr_.col(k).segment(k + 1, len - 1);
     auto block = Z.middleCols(k, len);
     auto zv = w.head(Z.rows());
@@ -92,34 +113,76 @@ void PivotedQr::applyQOnTheRight(Eigen::Ref<Eigen::MatrixXd> Z, Eigen::Ref<Eigen
   }
 }
 
-void PivotedQr::applyQOnTheLeft(Eigen::Ref<Eigen::MatrixXd> X) const {
-  // Q X = H₀(H₁(…H_{ρ−1}X)): the last reflector first. H X = X − τ v (vᵀX), column by column.
+void PivotedQr::applyQOnTheRight(const Eigen::Ref<const Eigen::MatrixXd>& Z, Eigen::Ref<Eigen::MatrixXd> out,
+                                 Eigen::Ref<Eigen::VectorXd> w) const {
+  // Z Q̂ = (Z Π) diag(Q, I): gather the columns, then the reflectors on the first active_ ones.
+  for (int i = 0; i < rows_; ++i) out.col(i) = Z.col(permuted_ ? row_order_[i] : i);
+  applyQOnTheRight(out.leftCols(active_), w);
+}
+
+void PivotedQr::trailingColumns(int from, Eigen::Ref<Eigen::MatrixXd> N) const {
+  // In Q's own coordinates: columns from… of diag(Q, I), Q = H₀…H_{ρ−1} applied to the identity's
+  // columns last reflector first (each touches rows k… only); then Π puts the rows in place.
+  const int cols = rows_ - from;
+  Eigen::Ref<Eigen::MatrixXd> X = permuted_ ? Eigen::Ref<Eigen::MatrixXd>(scratch_.topLeftCorner(rows_, cols))
+                                             : Eigen::Ref<Eigen::MatrixXd>(N.topLeftCorner(rows_, cols));
+  X.setZero();
+  for (int c = 0; c < cols; ++c) X(from + c, c) = 1.0;
+  const int dense = std::max(active_ - from, 0);  // columns with a Q part
   for (int k = rank_ - 1; k >= 0; --k) {
-    const int len = rows_ - k;
+    const int len = active_ - k;
     const auto v = qr_.col(k).segment(k + 1, len - 1);
-    for (Eigen::Index c = 0; c < X.cols(); ++c) {
+    for (int c = 0; c < dense; ++c) {
       auto s = X.col(c).segment(k, len);
       const double f = tau_[k] * (s[0] + v.dot(s.tail(len - 1)));
       s[0] -= f;
       s.tail(len - 1) -= f * v;
     }
   }
+  if (permuted_)
+    for (int i = 0; i < rows_; ++i) N.row(row_order_[i]).head(cols) = X.row(i);
+}
+
+double PivotedQr::applyOnTheRightCost(int rows) const {
+  double sum = 0;
+  for (int k = 0; k < rank_; ++k) sum += active_ - k;
+  return 2.0 * rows * sum;
+}
+
+double PivotedQr::trailingColumnsCost(int from) const {
+  double sum = 0;
+  for (int k = 0; k < rank_; ++k) sum += active_ - k;
+  return 2.0 * std::max(active_ - from, 0) * sum;
+}
+
+void PivotedQr::applyQOnTheLeft(Eigen::Ref<Eigen::MatrixXd> X) const {
+  // Q̂ X = Π diag(Q, I) X: Q = H₀(H₁(…H_{ρ−1}·)) on the first active_ rows, the last reflector first,
+  // then the rows scattered by Π. H X = X − τ v (vᵀX), column by column.
+  for (Eigen::Index c = 0; c < X.cols(); ++c) applyQ(X.col(c));
 }
 
 void PivotedQr::applyQ(Eigen::Ref<Eigen::VectorXd> y) const {
   for (int k = rank_ - 1; k >= 0; --k) {
-    const int len = rows_ - k;
+    const int len = active_ - k;
     const auto v = qr_.col(k).segment(k + 1, len - 1);
     auto s = y.segment(k, len);
     const double f = tau_[k] * (s[0] + v.dot(s.tail(len - 1)));
     s[0] -= f;
     s.tail(len - 1) -= f * v;
   }
+  if (permuted_) {
+    work_.head(rows_) = y;
+    for (int i = 0; i < rows_; ++i) y[row_order_[i]] = work_[i];
+  }
 }
 
 void PivotedQr::applyQt(Eigen::Ref<Eigen::VectorXd> y) const {
+  if (permuted_) {
+    work_.head(rows_) = y;
+    for (int i = 0; i < rows_; ++i) y[i] = work_[row_order_[i]];
+  }
   for (int k = 0; k < rank_; ++k) {
-    const int len = rows_ - k;
+    const int len = active_ - k;
     const auto v = qr_.col(k).segment(k + 1, len - 1);
     auto s = y.segment(k, len);
     const double f = tau_[k] * (s[0] + v.dot(s.tail(len - 1)));

@@ -59,6 +59,8 @@ void Ihqp::init(const Problem& problem) {
     weights_[i].reserve(level_rows_[i]);
   }
   Z_.setZero(n, n);
+  Zs_.setZero(n, n);
+  N_.setZero(n, n);
   AZ_.setZero(max_level_rows_, n);
   M_.setZero(max_level_rows_, n);
   C_.setZero(rows_cap, n);
@@ -207,13 +209,23 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       const qp::PivotedQr& qr = qps_[i].leastSquaresQr();
       const int rank = qr.pivotsAbove(options_.rank_tolerance * root.norm() * L.A.norm());
       if (rank > 0) {
+        // Three ways to the same basis, by cost: with Z = I it is Q's trailing columns; otherwise
+        // either the reflectors applied to all of Z, or the trailing columns first and then one product.
+        const int left = k - rank;
         if (identity) {
-          Z_.setIdentity();
+          qr.trailingColumns(rank, Z_.topLeftCorner(n, left));
           identity = false;
+        } else if (qr.trailingColumnsCost(rank) + double(n) * k * left < qr.applyOnTheRightCost(n)) {
+          auto N = N_.topLeftCorner(k, left);
+          qr.trailingColumns(rank, N);
+          Zs_.leftCols(left).noalias() = Z_.leftCols(k) * N;
+          Z_.swap(Zs_);
+        } else {
+          qr.applyQOnTheRight(Z_.leftCols(k), Zs_.leftCols(k), work_);
+          Z_.swap(Zs_);
+          for (int c = 0; c < left; ++c) Z_.col(c) = Z_.col(c + rank);
         }
-        qr.applyQOnTheRight(Z_.leftCols(k), work_);
-        for (int c = 0; c < k - rank; ++c) Z_.col(c) = Z_.col(c + rank);
-        k -= rank;
+        k = left;
       }
     }
     freedom_[i] = k;

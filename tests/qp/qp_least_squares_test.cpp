@@ -2,6 +2,7 @@
 // of the same H and as ALGLIB, warm starts and factor reuse, and its bad inputs.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <random>
 
 #include "common/qp_reference.h"
@@ -101,20 +102,47 @@ TEST(QpLeastSquares, WarmStartAndFactorReuseGiveTheColdAnswer) {
 
 TEST(QpLeastSquares, QrOfMtIsAvailableAndComplete) {
   std::mt19937 rng(33);
-  const Eigen::MatrixXd M = randomM(rng, 4, 9);
-  const Eigen::VectorXd g = Eigen::VectorXd::Ones(9);
-  Solver s;
-  const Eigen::VectorXd l = Eigen::VectorXd::Constant(9, -1), u = Eigen::VectorXd::Constant(9, 1);
-  ASSERT_EQ(s.solveLeastSquares(M, 1e-3, g, l, u), Status::Optimal);
-  const auto& qr = s.leastSquaresQr();
-  EXPECT_EQ(qr.rows(), 9);
-  EXPECT_EQ(qr.cols(), 4);
-  // Q's last columns are orthogonal to every row of M.
-  Eigen::MatrixXd Z = Eigen::MatrixXd::Identity(9, 9);
-  Eigen::VectorXd w(9);
-  qr.applyQOnTheRight(Z, w);
-  const int rank = qr.pivotsAbove(1e-9);
-  EXPECT_LT((M * Z.rightCols(9 - rank)).norm(), 1e-12);
+  for (const bool zero_columns : {false, true}) {
+    Eigen::MatrixXd M = randomM(rng, 4, 9);
+    if (zero_columns) {  // variables M does not touch: the QR leaves them out of its reflectors
+      M.col(2).setZero();
+      M.col(7).setZero();
+    }
+    const Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(9, -1, 1);
+    Solver s;
+    const Eigen::VectorXd l = Eigen::VectorXd::Constant(9, -1), u = Eigen::VectorXd::Constant(9, 1);
+    ASSERT_EQ(s.solveLeastSquares(M, 1e-3, g, l, u), Status::Optimal);
+    const auto& qr = s.leastSquaresQr();
+    EXPECT_EQ(qr.rows(), 9);
+    EXPECT_EQ(qr.cols(), 4);
+    // Q̂ is orthogonal, Q̂ᵀMᵀP is R (zero below its rows), and its last columns span null(M): by
+    // applying it to the identity, by its trailing columns, and on vectors.
+    Eigen::MatrixXd Q(9, 9);
+    Eigen::VectorXd w(9);
+    qr.applyQOnTheRight(Eigen::MatrixXd::Identity(9, 9), Q, w);
+    EXPECT_LT((Q.transpose() * Q - Eigen::MatrixXd::Identity(9, 9)).norm(), 1e-13);
+    const int rank = qr.pivotsAbove(1e-9);
+    EXPECT_EQ(rank, Eigen::FullPivLU<Eigen::MatrixXd>(M).rank());
+    EXPECT_LT((M * Q.rightCols(9 - rank)).norm(), 1e-12);
+    EXPECT_LT((Q.transpose() * M.transpose()).bottomRows(9 - rank).norm(), 1e-12);
+    Eigen::MatrixXd N(9, 9 - rank);
+    qr.trailingColumns(rank, N);
+    EXPECT_LT((N - Q.rightCols(9 - rank)).norm(), 1e-13);
+    Eigen::MatrixXd QI = Eigen::MatrixXd::Identity(9, 9);
+    qr.applyQOnTheLeft(QI);
+    EXPECT_LT((QI - Q).norm(), 1e-13);
+    Eigen::VectorXd v = g, vt = g;
+    qr.applyQ(v);
+    qr.applyQt(vt);
+    EXPECT_LT((v - Q * g).norm(), 1e-13);
+    EXPECT_LT((vt - Q.transpose() * g).norm(), 1e-13);
+    // And the solution is the one of the dense form of the same H.
+    Eigen::MatrixXd H = M.transpose() * M;
+    H.diagonal().array() += 1e-3;
+    Solver dense;
+    ASSERT_EQ(dense.solve(H, g, l, u), Status::Optimal);
+    EXPECT_LT((s.solution() - dense.solution()).norm(), 1e-9);
+  }
 }
 
 TEST(QpLeastSquares, BadInputsAreRefused) {
