@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace mot::solvers::detail {
 
@@ -18,17 +19,16 @@ class WeightRoot {
     ldlt_.compute(Eigen::MatrixXd::Identity(std::max(rows, 1), std::max(rows, 1)));
     F_.setZero(rows, rows);
     G_.setZero(rows, rows);
+    I_.setIdentity(std::max(rows, 1), std::max(rows, 1));
   }
   /// Returns false if W is not symmetric positive semi-definite (up to rounding).
   bool compute(const Eigen::Ref<const Eigen::MatrixXd>& W) {
     const Eigen::Index r = W.rows();
-    identity_ = true;
+    // Bitwise against a stored identity, a column at a time (memcmp is vectorised; a −0.0 off the
+    // diagonal only sends W down the general path, which handles it too).
+    identity_ = r <= I_.rows();
     for (Eigen::Index j = 0; j < r && identity_; ++j)
-      for (Eigen::Index i = 0; i < r; ++i)
-        if (W(i, j) != (i == j ? 1.0 : 0.0)) {
-          identity_ = false;
-          break;
-        }
+      identity_ = std::memcmp(W.col(j).data(), I_.col(j).data(), sizeof(double) * r) == 0;
     norm_ = 1.0;
     if (identity_ || r == 0) return true;
     ldlt_.compute(W);
@@ -54,7 +54,7 @@ class WeightRoot {
 
  private:
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
-  Eigen::MatrixXd F_, G_;
+  Eigen::MatrixXd F_, G_, I_;
   bool identity_ = true;
   double norm_ = 1.0;
 };
