@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # Release: -O2 and no CPU-specific -march (Eigen's alignment must match Debian's prebuilt libraries).
+# The numerical folders get -O3 below (their small loops vectorise: 3–4% on the squat cycle); the rest
+# stays at -O2, where GCC 12 has no false -Wrestrict on string concatenation (GCC bug 105329).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(MOT_BUILD_TESTS "Build the test suite" ON)
@@ -35,6 +37,9 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(mot SHARED ${MOT_SOURCES})
+set(MOT_NUMERIC_SOURCES ${MOT_SOURCES})
+list(FILTER MOT_NUMERIC_SOURCES INCLUDE REGEX "/src/(qp|solvers|model|tasks|constraints|stack|force)/")
+set_source_files_properties(${MOT_NUMERIC_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 add_library(mot::mot ALIAS mot)
 target_include_directories(mot PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

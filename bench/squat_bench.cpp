@@ -1,6 +1,12 @@
 // One control cycle of the paper's squat stack on COMAN (model update + stack update + iHQP solve), beside
-// the model update alone and the solve alone, over the squat's first 4 s (the knee reaches its limit).
+// the model update alone and the model + stack update, over the squat's first 4 s (the knee reaches its
+// limit at 2.13 s; after it, the arms and waist work against their velocity limits and the active sets
+// change every cycle, so those cycles cost several times the quiet ones: see median_us against mean_us).
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
 
 #include "common/squat_problem.h"
 #include "mot/solvers/ehqp.h"
@@ -29,19 +35,39 @@ const std::vector<Eigen::VectorXd>& trajectory() {
   return qs;
 }
 
+// Google Benchmark's own figure is the mean over a repetition; a controller cares about the typical
+// cycle and the bad ones, so each cycle is also timed alone: median_us, p90_us and max_us are over the
+// repetition's cycles (the clock reads add about 0.05 µs), mean_us is the same set's mean.
+void reportCycles(benchmark::State& state, std::vector<double>& us) {
+  if (us.empty()) return;
+  std::sort(us.begin(), us.end());
+  auto at = [&](double f) { return us[static_cast<std::size_t>(f * static_cast<double>(us.size() - 1))]; };
+  double sum = 0;
+  for (double t : us) sum += t;
+  state.counters["median_us"] = at(0.5);
+  state.counters["p90_us"] = at(0.9);
+  state.counters["max_us"] = us.back();
+  state.counters["mean_us"] = sum / static_cast<double>(us.size());
+}
+
 template <class Solver>
 void BM_SquatCycle(benchmark::State& state) {
   const auto& qs = trajectory();
   SquatProblem p;
   Solver solver(p.stack->problem());
   Eigen::VectorXd v = Eigen::VectorXd::Zero(p.model->nv());
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t k = 0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const std::size_t i = k++ % qs.size();
     p.setTime(static_cast<double>(i) * SquatProblem::kDt);
     p.update(qs[i]);
     benchmark::DoNotOptimize(solver.solve(p.stack->problem(), v));
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
   }
+  reportCycles(state, us);
 }
 BENCHMARK(BM_SquatCycle<mot::solvers::Ihqp>)->Name("BM_SquatCycle_iHQP")->Unit(benchmark::kMicrosecond)->Iterations(12000)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SquatCycle<mot::solvers::Ehqp>)->Name("BM_SquatCycle_eHQP")->Unit(benchmark::kMicrosecond)->Iterations(12000)->Repetitions(3)->ReportAggregatesOnly(true);
@@ -60,8 +86,15 @@ BENCHMARK(BM_SquatModelUpdateOnly)->Unit(benchmark::kMicrosecond)->Iterations(12
 void BM_SquatStackUpdateOnly(benchmark::State& state) {
   const auto& qs = trajectory();
   SquatProblem p;
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t k = 0;
-  for (auto _ : state) p.update(qs[k++ % qs.size()]);
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    p.update(qs[k++ % qs.size()]);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  reportCycles(state, us);
 }
 BENCHMARK(BM_SquatStackUpdateOnly)->Name("BM_SquatModelAndStackUpdate")->Unit(benchmark::kMicrosecond)->Iterations(12000)->Repetitions(3)->ReportAggregatesOnly(true);
 

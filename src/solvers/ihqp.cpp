@@ -172,6 +172,7 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
     addBlock(problem.global, i > 0);
     for (int j = 0; j <= i; ++j) addBlock(problem.levels[j].constraints, j < i);
     Eigen::Index nb = 0;
+    bool bounds_only = false;
     if (bounds_) {
       auto shiftBounds = [&](Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) {
         for (int t = 0; t < n; ++t) {
@@ -187,13 +188,18 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         shiftBounds(lb_.head(n), ub_.head(n));
         nb = n;
       } else {
-        C_.block(row, 0, n, k) = Z_.leftCols(k);
+        // Bounds as rows Z y: when they are the only rows, Z itself is the row block (no copy).
+        if (row == 0) bounds_only = true;
+        else C_.block(row, 0, n, k) = Z_.leftCols(k);
         shiftBounds(lo_.segment(row, n), hi_.segment(row, n));
         row += n;
       }
     }
-    const Status status = qps_[i].solveLeastSquares(M, lambda, g, C_.topLeftCorner(row, k), lo_.head(row),
-                                                    hi_.head(row), lb_.head(nb), ub_.head(nb));
+    const Status status =
+        bounds_only ? qps_[i].solveLeastSquares(M, lambda, g, Z_.leftCols(k), lo_.head(row), hi_.head(row),
+                                                lb_.head(nb), ub_.head(nb))
+                    : qps_[i].solveLeastSquares(M, lambda, g, C_.topLeftCorner(row, k), lo_.head(row),
+                                                hi_.head(row), lb_.head(nb), ub_.head(nb));
     iterations_ += qps_[i].iterations();
     if (status != Status::Optimal) {
       failed_level_ = i;

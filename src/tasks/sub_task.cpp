@@ -12,7 +12,10 @@ const Task::Ptr& checked(const Task::Ptr& task) {
 
 std::string rowsName(const Task::Ptr& task, const std::vector<int>& rows) {
   std::string name = checked(task)->name() + "%{";
-  for (std::size_t i = 0; i < rows.size(); ++i) name += (i ? "," : "") + std::to_string(rows[i]);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0) name += ',';
+    name += std::to_string(rows[i]);
+  }
   return name + "}";
 }
 
