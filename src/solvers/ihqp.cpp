@@ -60,6 +60,8 @@ void Ihqp::init(const Problem& problem) {
   }
   Z_.setZero(n, n);
   Zs_.setZero(n, n);
+  H_.setZero(n, n);
+  qr_.reserve(std::max(n, 1), std::max(max_level_rows_, 1));
   N_.setZero(n, n);
   AZ_.setZero(max_level_rows_, n);
   M_.setZero(max_level_rows_, n);
@@ -130,8 +132,17 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         e = Fe;
       }
     }
-    // H = MᵀM + λI stays in least-squares form: the QP factors Mᵀ by QR (which also gives this level's
-    // null space below) instead of forming and factoring H.
+    // H = MᵀM + λI. A level with fewer rows than freedom (the usual case) stays in least-squares form:
+    // the QP factors Mᵀ by QR, which also gives this level's null space below, instead of forming and
+    // factoring H. With at least as many rows as freedom (a posture at the bottom), the k x k H is the
+    // smaller object: it is formed, and the QR only made if a level below needs the null space.
+    const bool form_h = r >= k;
+    if (form_h) {
+      auto H = H_.topLeftCorner(k, k);
+      H.setZero();
+      H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
+      H.diagonal().array() += lambda;
+    }
     auto g = g_.head(k);
     if (r > 0)
       g.noalias() = M.transpose() * e;
@@ -195,11 +206,12 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         row += n;
       }
     }
+    const auto rows_block = bounds_only ? Z_.topLeftCorner(n, k) : C_.topLeftCorner(row, k);
     const Status status =
-        bounds_only ? qps_[i].solveLeastSquares(M, lambda, g, Z_.leftCols(k), lo_.head(row), hi_.head(row),
-                                                lb_.head(nb), ub_.head(nb))
-                    : qps_[i].solveLeastSquares(M, lambda, g, C_.topLeftCorner(row, k), lo_.head(row),
-                                                hi_.head(row), lb_.head(nb), ub_.head(nb));
+        form_h ? qps_[i].solve(H_.topLeftCorner(k, k), g, rows_block, lo_.head(row), hi_.head(row), lb_.head(nb),
+                               ub_.head(nb))
+               : qps_[i].solveLeastSquares(M, lambda, g, rows_block, lo_.head(row), hi_.head(row), lb_.head(nb),
+                                           ub_.head(nb));
     iterations_ += qps_[i].iterations();
     if (status != Status::Optimal) {
       failed_level_ = i;
@@ -212,7 +224,8 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
     // Freeze this level: Z ← Z · null(M), from the QP's QR of Mᵀ (MᵀP = QR, complete; the pivots above
     // the rank tolerance count, and Q's columns after them span null(M)).
     if (i + 1 < levels && r > 0 && k > 0) {
-      const qp::PivotedQr& qr = qps_[i].leastSquaresQr();
+      if (form_h) qr_.computeTransposeFull(M);
+      const qp::PivotedQr& qr = form_h ? qr_ : qps_[i].leastSquaresQr();
       const int rank = qr.pivotsAbove(options_.rank_tolerance * root.norm() * L.A.norm());
       if (rank > 0) {
         // Three ways to the same basis, by cost: with Z = I it is Q's trailing columns; otherwise

@@ -102,7 +102,8 @@ class Ihqp {
 
   std::vector<qp::Solver> qps_;
   std::vector<detail::WeightRoot> weights_;
-  Eigen::MatrixXd Z_, Zs_, N_, AZ_, M_, C_;  // Zs_, N_: room for the next Z
+  Eigen::MatrixXd Z_, Zs_, N_, AZ_, M_, H_, C_;  // Zs_, N_: room for the next Z
+  qp::PivotedQr qr_;  // a level's QR of Mᵀ when its QP had H formed
   Eigen::VectorXd xbar_, e_, ew_, g_, lo_, hi_, lb_, ub_, work_, solution_;
   std::vector<int> freedom_;
   int iterations_ = 0, failed_level_ = -1;
