@@ -121,26 +121,33 @@ void PivotedQr::applyQOnTheRight(const Eigen::Ref<const Eigen::MatrixXd>& Z, Eig
 }
 
 void PivotedQr::trailingColumns(int from, Eigen::Ref<Eigen::MatrixXd> N) const {
-  // In Q's own coordinates: columns from… of diag(Q, I), Q = H₀…H_{ρ−1} applied to the identity's
-  // columns last reflector first (each touches rows k… only); then Π puts the rows in place.
+  // Columns from… of diag(Q, I) in Q's own coordinates, then Π puts the rows in place. The first
+  // `dense` of them have a Q part: Q = H₀…H_{ρ−1} applied to the identity's columns, last reflector
+  // first (each touches rows k… only); the others are unit vectors (variables M does not touch).
   const int cols = rows_ - from;
-  Eigen::Ref<Eigen::MatrixXd> X = permuted_ ? Eigen::Ref<Eigen::MatrixXd>(scratch_.topLeftCorner(rows_, cols))
-                                             : Eigen::Ref<Eigen::MatrixXd>(N.topLeftCorner(rows_, cols));
-  X.setZero();
-  for (int c = 0; c < cols; ++c) X(from + c, c) = 1.0;
-  const int dense = std::max(active_ - from, 0);  // columns with a Q part
-  for (int k = rank_ - 1; k >= 0; --k) {
-    const int len = active_ - k;
-    const auto v = qr_.col(k).segment(k + 1, len - 1);
-    for (int c = 0; c < dense; ++c) {
-      auto s = X.col(c).segment(k, len);
-      const double f = tau_[k] * (s[0] + v.dot(s.tail(len - 1)));
-      s[0] -= f;
-      s.tail(len - 1) -= f * v;
+  const int dense = std::max(active_ - from, 0);
+  auto out = N.topLeftCorner(rows_, cols);
+  out.setZero();
+  if (dense > 0) {
+    Eigen::Ref<Eigen::MatrixXd> X = permuted_ ? Eigen::Ref<Eigen::MatrixXd>(scratch_.topLeftCorner(active_, dense))
+                                              : Eigen::Ref<Eigen::MatrixXd>(out.topLeftCorner(active_, dense));
+    if (permuted_) X.setZero();
+    for (int c = 0; c < dense; ++c) X(from + c, c) = 1.0;
+    for (int k = rank_ - 1; k >= 0; --k) {
+      const int len = active_ - k;
+      const auto v = qr_.col(k).segment(k + 1, len - 1);
+      for (int c = 0; c < dense; ++c) {
+        auto s = X.col(c).segment(k, len);
+        const double f = tau_[k] * (s[0] + v.dot(s.tail(len - 1)));
+        s[0] -= f;
+        s.tail(len - 1) -= f * v;
+      }
     }
+    if (permuted_)
+      for (int c = 0; c < dense; ++c)
+        for (int i = 0; i < active_; ++i) out(row_order_[i], c) = X(i, c);
   }
-  if (permuted_)
-    for (int i = 0; i < rows_; ++i) N.row(row_order_[i]).head(cols) = X.row(i);
+  for (int c = dense; c < cols; ++c) out(row_order_[from + c], c) = 1.0;
 }
 
 double PivotedQr::applyOnTheRightCost(int rows) const {

@@ -61,6 +61,9 @@ void Ihqp::init(const Problem& problem) {
   Z_.setZero(n, n);
   Zs_.setZero(n, n);
   H_.setZero(n, n);
+  sparse_start_.assign(n + 1, 0);
+  sparse_row_.assign(std::max(max_level_rows_ * n, 1), 0);
+  sparse_value_.setZero(std::max(max_level_rows_ * n, 1));
   qr_.reserve(std::max(n, 1), std::max(max_level_rows_, 1));
   N_.setZero(n, n);
   AZ_.setZero(max_level_rows_, n);
@@ -73,6 +76,33 @@ void Ihqp::init(const Problem& problem) {
   hi_.setZero(rows_cap);
   if (solution_.size() != n) solution_.setZero(n);
   freedom_.assign(levels, n);
+}
+
+// out = A · Z_(:, 0:k). Task Jacobians are sparse in the whole-body variables (a foot does not move the
+// arms, a posture row touches one joint): when most of A is exactly zero, only its nonzeros are used
+// (compressed by columns in sparse_*), else the dense product.
+void Ihqp::multiplyByZ(const Eigen::MatrixXd& A, int k, Eigen::Ref<Eigen::MatrixXd> out) {
+  const int r = static_cast<int>(A.rows()), n = n_;
+  int count = 0;
+  for (int l = 0; l < n; ++l) {
+    sparse_start_[l] = count;
+    const double* a = A.col(l).data();
+    for (int t = 0; t < r; ++t)
+      if (a[t] != 0.0) {
+        sparse_row_[count] = t;
+        sparse_value_[count++] = a[t];
+      }
+  }
+  sparse_start_[n] = count;
+  if (2 * count > r * n) {
+    out.noalias() = A * Z_.leftCols(k);
+    return;
+  }
+  // Row i of out gathers a · (row l of Z) for each nonzero a = A(i, l).
+  out.setZero();
+  for (int l = 0; l < n; ++l)
+    for (int p = sparse_start_[l]; p < sparse_start_[l + 1]; ++p)
+      out.row(sparse_row_[p]) += sparse_value_[p] * Z_.row(l).head(k);
 }
 
 bool Ihqp::shapeMatches(const Problem& p) const {
@@ -121,11 +151,11 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       e -= L.b;
       if (root.identity()) {
         if (identity) M = L.A;
-        else M.noalias() = L.A * Z_.leftCols(k);
+        else multiplyByZ(L.A, k, M);
       } else {
         auto AZ = AZ_.topLeftCorner(r, k);
         if (identity) AZ = L.A;
-        else AZ.noalias() = L.A * Z_.leftCols(k);
+        else multiplyByZ(L.A, k, AZ);
         M.noalias() = root.F() * AZ;
         auto Fe = ew_.head(r);
         Fe.noalias() = root.F() * e;
