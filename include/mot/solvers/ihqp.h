@@ -19,7 +19,7 @@
 //   s.t.  lC − C x_{i−1}* ≤ C Z y ≤ uC − C x_{i−1}*,   l − x_{i−1}* ≤ Z y ≤ u − x_{i−1}*  (rows once Z ≠ I)
 //
 // then Z_i = Z_{i−1} N_i with N_i an orthonormal null-space basis of M, from a rank-revealing QR of Mᵀ
-// (PivotedQr; pivots ≤ IhqpOptions::rank_tolerance · ‖W^{1/2}‖‖A_i‖_F count as zero). Why this avoids spurious
+// (PivotedQr, complete; pivots ≤ IhqpOptions::rank_tolerance · ‖W^{1/2}‖‖A_i‖_F count as zero). Why this avoids spurious
 // infeasibility: a rank-deficient A_j, or A_j repeating rows of a level above, only contributes its
 // numerically independent directions to the basis, so the fixed part never has dependent (and,
 // through rounding, contradictory) equality rows; and the constraints that blocked level j are still
@@ -29,6 +29,17 @@
 // level inherits from above (global, higher local, bounds) have their shifted sides widened to
 // contain y = 0: x_{i−1}* met them only to the QP's feasibility tolerance (1e-9), and a row whose
 // direction is frozen could otherwise turn that slip into a spurious Infeasible.
+//
+// Where the time goes, and what keeps it small (one squat cycle on COMAN: 4 levels, 35 variables):
+//   - a level's QP keeps H = MᵀM + λI in least-squares form (qp::Solver::solveLeastSquares): the QR of
+//     Mᵀ replaces forming and factoring H, and the same QR gives N_i. A level with at least as many
+//     rows as freedom (a posture at the bottom) forms its k x k H instead, which is then the smaller.
+//   - the QR leaves out the variables M does not touch (a foot task: the arms), so its reflectors are
+//     as long as the task is wide, and N_i's other columns are unit vectors;
+//   - Z_i is formed the cheapest of two ways (reflectors applied to Z, or N_i first and one product);
+//   - A_i Z uses only A_i's nonzeros when A_i is mostly zero (a wrist, a posture);
+//   - bounds that are a level's only rows are passed as Z itself (no copy);
+//   - a QP whose unconstrained or warm optimum meets every row never forms its J (see qp/solver.h).
 //
 // Statuses: Optimal; Infeasible (the constraints of some level, with the higher optima, are
 // empty — failedLevel() tells which); IterationLimit and NumericalFailure from a level's QP;
