@@ -26,7 +26,7 @@ int PivotedQr::compute(const Eigen::Ref<const Eigen::MatrixXd>& M, double thresh
   return factor(threshold);
 }
 
-void PivotedQr::computeTransposeFull(const Eigen::Ref<const Eigen::MatrixXd>& M) {
+int PivotedQr::computeTranspose(const Eigen::Ref<const Eigen::MatrixXd>& M, double threshold) {
   rows_ = static_cast<int>(M.cols());
   cols_ = static_cast<int>(M.rows());
   if (rows_ > qr_.rows() || cols_ > qr_.cols()) reserve(std::max<int>(rows_, qr_.rows()), std::max<int>(cols_, qr_.cols()));
@@ -47,7 +47,7 @@ void PivotedQr::computeTransposeFull(const Eigen::Ref<const Eigen::MatrixXd>& M)
   } else {
     qr_.topLeftCorner(rows_, cols_) = M.transpose();
   }
-  factor(0.0);
+  return factor(threshold);
 }
 
 int PivotedQr::pivotsAbove(double threshold) const {

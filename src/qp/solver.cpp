@@ -412,7 +412,7 @@ bool Solver::prepareFactor(const Data& data) {
     ls_mu_ = ls_lambda_ + settings_.regularization;
     if (!(ls_mu_ > 0.0) || !std::isfinite(ls_mu_)) return false;
     ls_scale_ = 1.0 / std::sqrt(ls_mu_);
-    lsqr_.computeTransposeFull(data.H);
+    lsqr_.computeTranspose(data.H, 0.0);
     const int p = ls_p_ = lsqr_.rank();
     if (p == 0) return true;
     auto Rf = rf_.topLeftCorner(p, lsqr_.cols());

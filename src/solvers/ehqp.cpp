@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "null_space_update.h"
+#include "sparse_product.h"
 #include "weight_root.h"
 
 namespace mot::solvers {
@@ -35,9 +37,12 @@ void Ehqp::init(const Problem& problem) {
   qr_.reserve(n, rows_cap_);
   qr_ls_.reserve(rows_cap_ + n, n);
   Z_.setZero(n, n);
+  Zs_.setZero(n, n);
+  N_.setZero(n, n);
+  sparse_ = std::make_unique<detail::SparseProduct>();
+  sparse_->reserve(rows_cap_, n);
   M_.setZero(rows_cap_, n);
   AZ_.setZero(rows_cap_, n);
-  T_.setZero(n, rows_cap_);
   S_.setZero(rows_cap_ + n, n);
   xbar_.setZero(n);
   y_.setZero(n);
@@ -53,13 +58,12 @@ bool Ehqp::shapeMatches(const Problem& p) const {
   return levelShapesMatch(p, n_, level_rows_, level_constraint_rows_, global_rows_);
 }
 
-void Ehqp::step(int r, double scale) {
+void Ehqp::step(int r, double scale, bool freeze) {
   const int k = k_;
   if (r == 0 || k == 0) return;
   auto M = M_.topLeftCorner(r, k);
-  auto Mt = T_.topLeftCorner(k, r);
-  Mt = M.transpose();
-  const int rank = qr_.compute(Mt, options_.rank_tolerance * scale);
+  // The QR of Mᵀ leaves out the variables M does not touch (see PivotedQr::computeTranspose).
+  const int rank = qr_.computeTranspose(M, options_.rank_tolerance * scale);
   if (rank == 0) return;
   // Mᵀ P = Q R: with y = Q₁w the residual is ‖R₁ᵀw − Pᵀt‖; R₁ᵀ (r × ρ, full column rank) is solved by a
   // second QR, with μI stacked below it when damped.
@@ -89,14 +93,13 @@ void Ehqp::step(int r, double scale) {
   auto xbar = xbar_.head(n_);
   if (identity_) xbar += y;
   else xbar.noalias() += Z_.leftCols(k) * y;
-  // Freeze the retained directions: Z ← Z Q₂.
-  if (identity_) {
-    Z_.setIdentity();
-    identity_ = false;
+  // Freeze the retained directions: Z ← (Z Q)(:, rank…).
+  if (!freeze) {
+    k_ = k - rank;
+    return;
   }
-  qr_.applyQOnTheRight(Z_.leftCols(k), work_);
-  for (int c = 0; c < k - rank; ++c) Z_.col(c) = Z_.col(c + rank);
-  k_ = k - rank;
+  k_ = detail::freezeLevel(qr_, rank, k, identity_, Z_, Zs_, N_, work_);
+  identity_ = false;
 }
 
 Status Ehqp::solve(const Problem& problem, Eigen::VectorXd& x) {
@@ -124,7 +127,7 @@ Status Ehqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   if (!gather(problem.global)) return Status::InvalidProblem;
   for (const Level& L : problem.levels)
     if (!gather(L.constraints)) return Status::InvalidProblem;
-  step(me, M_.topRows(me).norm());  // x̄ = 0 and Z = I here, so M and t are already C and b
+  step(me, M_.topRows(me).norm(), levels > 0);  // x̄ = 0 and Z = I here, so M and t are already C and b
 
   for (int i = 0; i < levels; ++i) {
     const Level& L = problem.levels[i];
@@ -138,14 +141,14 @@ Status Ehqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       auto M = M_.topLeftCorner(r, k);
       auto AZ = root.identity() ? M : AZ_.topLeftCorner(r, k);
       if (identity_) AZ = L.A;
-      else AZ.noalias() = L.A * Z_.leftCols(k);
+      else sparse_->multiply(L.A, Z_.leftCols(k), AZ);
       if (!root.identity()) {
         M.noalias() = root.F() * AZ;
         auto tw = tw_.head(r);
         tw.noalias() = root.F() * t;
         t = tw;
       }
-      step(r, root.norm() * L.A.norm());
+      step(r, root.norm() * L.A.norm(), i + 1 < levels);
     }
     freedom_[i] = k_;
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "null_space_update.h"
+#include "sparse_product.h"
 #include "weight_root.h"
 
 namespace mot::solvers {
@@ -61,9 +63,8 @@ void Ihqp::init(const Problem& problem) {
   Z_.setZero(n, n);
   Zs_.setZero(n, n);
   H_.setZero(n, n);
-  sparse_start_.assign(n + 1, 0);
-  sparse_row_.assign(std::max(max_level_rows_ * n, 1), 0);
-  sparse_value_.setZero(std::max(max_level_rows_ * n, 1));
+  sparse_ = std::make_unique<detail::SparseProduct>();
+  sparse_->reserve(max_level_rows_, n);
   qr_.reserve(std::max(n, 1), std::max(max_level_rows_, 1));
   N_.setZero(n, n);
   AZ_.setZero(max_level_rows_, n);
@@ -76,33 +77,6 @@ void Ihqp::init(const Problem& problem) {
   hi_.setZero(rows_cap);
   if (solution_.size() != n) solution_.setZero(n);
   freedom_.assign(levels, n);
-}
-
-// out = A · Z_(:, 0:k). Task Jacobians are sparse in the whole-body variables (a foot does not move the
-// arms, a posture row touches one joint): when most of A is exactly zero, only its nonzeros are used
-// (compressed by columns in sparse_*), else the dense product.
-void Ihqp::multiplyByZ(const Eigen::MatrixXd& A, int k, Eigen::Ref<Eigen::MatrixXd> out) {
-  const int r = static_cast<int>(A.rows()), n = n_;
-  int count = 0;
-  for (int l = 0; l < n; ++l) {
-    sparse_start_[l] = count;
-    const double* a = A.col(l).data();
-    for (int t = 0; t < r; ++t)
-      if (a[t] != 0.0) {
-        sparse_row_[count] = t;
-        sparse_value_[count++] = a[t];
-      }
-  }
-  sparse_start_[n] = count;
-  if (2 * count > r * n) {
-    out.noalias() = A * Z_.leftCols(k);
-    return;
-  }
-  // Row i of out gathers a · (row l of Z) for each nonzero a = A(i, l).
-  out.setZero();
-  for (int l = 0; l < n; ++l)
-    for (int p = sparse_start_[l]; p < sparse_start_[l + 1]; ++p)
-      out.row(sparse_row_[p]) += sparse_value_[p] * Z_.row(l).head(k);
 }
 
 bool Ihqp::shapeMatches(const Problem& p) const {
@@ -151,11 +125,11 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       e -= L.b;
       if (root.identity()) {
         if (identity) M = L.A;
-        else multiplyByZ(L.A, k, M);
+        else sparse_->multiply(L.A, Z_.leftCols(k), M);
       } else {
         auto AZ = AZ_.topLeftCorner(r, k);
         if (identity) AZ = L.A;
-        else multiplyByZ(L.A, k, AZ);
+        else sparse_->multiply(L.A, Z_.leftCols(k), AZ);
         M.noalias() = root.F() * AZ;
         auto Fe = ew_.head(r);
         Fe.noalias() = root.F() * e;
@@ -254,27 +228,12 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
     // Freeze this level: Z ← Z · null(M), from the QP's QR of Mᵀ (MᵀP = QR, complete; the pivots above
     // the rank tolerance count, and Q's columns after them span null(M)).
     if (i + 1 < levels && r > 0 && k > 0) {
-      if (form_h) qr_.computeTransposeFull(M);
+      if (form_h) qr_.computeTranspose(M, 0.0);
       const qp::PivotedQr& qr = form_h ? qr_ : qps_[i].leastSquaresQr();
       const int rank = qr.pivotsAbove(options_.rank_tolerance * root.norm() * L.A.norm());
       if (rank > 0) {
-        // Three ways to the same basis, by cost: with Z = I it is Q's trailing columns; otherwise
-        // either the reflectors applied to all of Z, or the trailing columns first and then one product.
-        const int left = k - rank;
-        if (identity) {
-          qr.trailingColumns(rank, Z_.topLeftCorner(n, left));
-          identity = false;
-        } else if (qr.trailingColumnsCost(rank) + double(n) * k * left < qr.applyOnTheRightCost(n)) {
-          auto N = N_.topLeftCorner(k, left);
-          qr.trailingColumns(rank, N);
-          Zs_.leftCols(left).noalias() = Z_.leftCols(k) * N;
-          Z_.swap(Zs_);
-        } else {
-          qr.applyQOnTheRight(Z_.leftCols(k), Zs_.leftCols(k), work_);
-          Z_.swap(Zs_);
-          for (int c = 0; c < left; ++c) Z_.col(c) = Z_.col(c + rank);
-        }
-        k = left;
+        k = detail::freezeLevel(qr, rank, k, identity, Z_, Zs_, N_, work_);
+        identity = false;
       }
     }
     freedom_[i] = k;

@@ -9,8 +9,8 @@
 // as rank 0). The columns ρ… of Q then span the orthogonal complement of range(M) — the null space of
 // Mᵀ — which the hierarchical solvers use as the freedom left to lower priorities.
 //
-// computeTransposeFull() factors Mᵀ completely (the least-squares QP needs all of R), after moving the
-// exactly-zero rows of Mᵀ to the end (Π): a task that touches few variables (a foot: the legs and the
+// computeTranspose() factors Mᵀ (completely with threshold 0, as the least-squares QP needs all of R),
+// after moving the exactly-zero rows of Mᵀ to the end (Π): a task that touches few variables (a foot: the legs and the
 // floating base, not the arms) then has reflectors only as long as the variables it touches, and Q is
 // the identity on the rest. Every apply*() below includes Π, so callers see the orthogonal factor
 // Q̂ = Π·diag(Q, I) of Mᵀ P = Q̂ R; its coordinates are R's rows first.
@@ -27,10 +27,10 @@ class PivotedQr {
   void reserve(int rows, int cols);
   /// Factors M (rows × cols ≤ capacity); returns the numerical rank ρ (pivots > threshold).
   int compute(const Eigen::Ref<const Eigen::MatrixXd>& M, double threshold);
-  /// Factors Mᵀ completely: every step whose remaining column is not exactly zero, so that
-  /// MᵀP = Q̂R holds with all of R. rank() is then the number of reflectors; pivotsAbove(t) gives the
-  /// numerical rank at threshold t.
-  void computeTransposeFull(const Eigen::Ref<const Eigen::MatrixXd>& M);
+  /// Factors Mᵀ (MᵀP = Q̂R), stopping as compute() does; with threshold 0, completely: every step whose
+  /// remaining column is not exactly zero. rank() is the number of reflectors; pivotsAbove(t) gives
+  /// the numerical rank at a larger threshold t.
+  int computeTranspose(const Eigen::Ref<const Eigen::MatrixXd>& M, double threshold);
   /// The number of leading pivots |R_kk| > threshold (pivots do not increase: column pivoting).
   int pivotsAbove(double threshold) const;
   int rank() const { return rank_; }

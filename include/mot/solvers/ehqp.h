@@ -25,6 +25,7 @@
 // the result is not finite. On failure x and solution() keep the last good solution.
 // Memory: init(problem) sizes every workspace; solve() does not allocate afterwards.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "mot/qp/pivoted_qr.h"
@@ -34,6 +35,7 @@ namespace mot::solvers {
 
 namespace detail {
 class WeightRoot;
+class SparseProduct;
 }
 
 struct EhqpOptions {
@@ -60,7 +62,8 @@ class Ehqp {
 
  private:
   // One level of the recursion with M = Ã Z (r × k) and target t = b̃ − Ã x̄.
-  void step(int r, double scale);
+  // freeze: also form the basis left for the levels below (not needed after the last one).
+  void step(int r, double scale, bool freeze);
   bool shapeMatches(const Problem& problem) const;
 
   EhqpOptions options_;
@@ -70,7 +73,8 @@ class Ehqp {
   int global_rows_ = 0;
   std::vector<detail::WeightRoot> weights_;
   qp::PivotedQr qr_, qr_ls_;
-  Eigen::MatrixXd Z_, M_, T_, S_, AZ_;
+  Eigen::MatrixXd Z_, Zs_, N_, M_, S_, AZ_;  // Zs_, N_: room for the next Z
+  std::unique_ptr<detail::SparseProduct> sparse_;
   Eigen::VectorXd xbar_, t_, tw_, rhs_, y_, work_, solution_;
   std::vector<int> freedom_;
 };

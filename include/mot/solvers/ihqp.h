@@ -60,6 +60,7 @@ namespace mot::solvers {
 
 namespace detail {
 class WeightRoot;
+class SparseProduct;
 }
 
 struct IhqpOptions {
@@ -104,7 +105,6 @@ class Ihqp {
  private:
   bool shapeMatches(const Problem& problem) const;
   bool dataValid(const Problem& problem) const;
-  void multiplyByZ(const Eigen::MatrixXd& A, int k, Eigen::Ref<Eigen::MatrixXd> out);
 
   IhqpOptions options_;
   int n_ = 0;
@@ -116,8 +116,7 @@ class Ihqp {
   std::vector<detail::WeightRoot> weights_;
   Eigen::MatrixXd Z_, Zs_, N_, AZ_, M_, H_, C_;  // Zs_, N_: room for the next Z
   qp::PivotedQr qr_;  // a level's QR of Mᵀ when its QP had H formed
-  std::vector<int> sparse_start_, sparse_row_;  // A's nonzeros by column (multiplyByZ)
-  Eigen::VectorXd sparse_value_;
+  std::unique_ptr<detail::SparseProduct> sparse_;
   Eigen::VectorXd xbar_, e_, ew_, g_, lo_, hi_, lb_, ub_, work_, solution_;
   std::vector<int> freedom_;
   int iterations_ = 0, failed_level_ = -1;
