@@ -34,6 +34,32 @@ TEST(QpNoAlloc, SolveAfterTheFirstDoesNotAllocate) {
   }
 }
 
+TEST(QpNoAlloc, LeastSquaresFormDoesNotAllocate) {
+  // H = MᵀM + λI given by M, with fewer and with more rows than variables, and with variables M
+  // does not touch (the QR's compressed path): warm, cold, with a changed M, and after resize().
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  for (int n : {8, 35}) {
+    for (int r : {n / 3, 2 * n}) {
+      auto qp = mot::testing::randomQp(rng, n, mot::testing::QpKind::Mixed, false);
+      Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(r, n, [&] { return normal(rng); });
+      M.col(1).setZero();
+      Solver solver;
+      solver.resize(n, qp.m(), r);
+      AllocationCounter counter;
+      const Status first = solver.solveLeastSquares(M, 1e-6, qp.g, qp.A, qp.lA, qp.uA, qp.l, qp.u);
+      M *= 1.01;
+      const Status warm = solver.solveLeastSquares(M, 1e-6, qp.g, qp.A, qp.lA, qp.uA, qp.l, qp.u);
+      solver.resetWarmStart();
+      const Status cold = solver.solveLeastSquares(M, 1e-6, qp.g, qp.A, qp.lA, qp.uA, qp.l, qp.u);
+      EXPECT_EQ(counter.count(), 0u) << "n " << n << " r " << r;
+      EXPECT_EQ(first, Status::Optimal);
+      EXPECT_EQ(warm, Status::Optimal);
+      EXPECT_EQ(cold, Status::Optimal);
+    }
+  }
+}
+
 TEST(QpNoAlloc, ResizeThenSmallerProblemsAndFailuresDoNotAllocate) {
   std::mt19937 rng(10);
   Solver solver(60, 120);
