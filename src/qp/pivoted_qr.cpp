@@ -120,6 +120,13 @@ void PivotedQr::applyQOnTheRight(const Eigen::Ref<const Eigen::MatrixXd>& Z, Eig
   applyQOnTheRight(out.leftCols(active_), w);
 }
 
+void PivotedQr::formQ(Eigen::Ref<Eigen::MatrixXd> Q, Eigen::Ref<Eigen::VectorXd> w) const {
+  auto out = Q.topLeftCorner(rows_, rows_);
+  out.setZero();
+  for (int i = 0; i < rows_; ++i) out(permuted_ ? row_order_[i] : i, i) = 1.0;
+  applyQOnTheRight(out.leftCols(active_), w);  // Π diag(Q, I): the reflectors act on Π's first columns
+}
+
 void PivotedQr::trailingColumns(int from, Eigen::Ref<Eigen::MatrixXd> N) const {
   // Columns from… of diag(Q, I) in Q's own coordinates, then Π puts the rows in place. The first
   // `dense` of them have a Q part: Q = H₀…H_{ρ−1} applied to the identity's columns, last reflector

@@ -32,6 +32,7 @@ bool sameLowerTriangle(const Eigen::MatrixXd& saved, const Eigen::Ref<const Eige
 
 struct Solver::Data {
   const Eigen::Ref<const Eigen::MatrixXd>& H;  // H, or M in least-squares form (H = MᵀM + λI)
+  const Eigen::Ref<const Eigen::MatrixXd>& A;  // the caller's rows (At_ holds them transposed)
   const Eigen::Ref<const Eigen::VectorXd>& g;
   const Eigen::Ref<const Eigen::VectorXd>& lA;
   const Eigen::Ref<const Eigen::VectorXd>& uA;
@@ -294,8 +295,10 @@ bool Solver::addActiveBlock(const Data& data, int id, double dep_tol) {
 // Forms J for the dual iterations (which update J in place): J = L⁻ᵀ, then the active rows enter again
 // one by one with Jᵀn from this J, so that JᵀN = [R; 0] holds to rounding for the J that the steps use
 // (an explicit L⁻ᵀ and the triangular solves of the block differ by cond(L)·eps, which a semi-definite
-// H makes large). Returns false if J is not finite; a row whose normal now tests dependent leaves the
-// active set (sets *changed).
+// H makes large). In least-squares form J₀ = Q·diag(L_r⁻ᵀ, μ^{-1/2}I) is orthogonal but for an r x r
+// triangle, so the block's reflectors are applied to the explicit J₀ as they stand (J = J₀H₀…H_{q−1},
+// R unchanged), without re-entering the rows. Returns false if J is not finite; a row whose normal now
+// tests dependent leaves the active set (sets *changed).
 bool Solver::materializeJ(const Data& data, bool* changed) {
   const int n = n_;
   auto J = J_.topLeftCorner(n, n);
@@ -303,12 +306,29 @@ bool Solver::materializeJ(const Data& data, bool* changed) {
   if (!ls_) {
     L_.topLeftCorner(n, n).triangularView<Eigen::Lower>().transpose().solveInPlace(J);  // J = L⁻ᵀ
   } else {
+    // J = Q̂·diag(L_r⁻ᵀ, μ^{-1/2}I): Q̂ formed, its first p columns times L_r⁻ᵀ, the others scaled.
     const int p = ls_p_;
-    if (p > 0) L_.topLeftCorner(p, p).triangularView<Eigen::Lower>().transpose().solveInPlace(J.topLeftCorner(p, p));
-    J.bottomRightCorner(n - p, n - p).diagonal().setConstant(ls_scale_);
-    lsqr_.applyQOnTheLeft(J);  // J = Q·diag(L_r⁻ᵀ, μ^{-1/2}I)
+    lsqr_.formQ(J, hw_.head(n));
+    if (p > 0)
+      L_.topLeftCorner(p, p).transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(J.leftCols(p));
+    J.rightCols(n - p) *= ls_scale_;
   }
   j_ready_ = true;
+  if (ls_) {
+    for (int k = 0; k < q_; ++k) {
+      const int len = n - k;
+      if (len < 2 || tau_[k] == 0.0) continue;
+      const auto v = V_.col(k).segment(k + 1, len - 1);
+      auto block = J.rightCols(len);
+      auto w = hw_.head(n);
+      w = block.col(0);
+      w.noalias() += block.rightCols(len - 1) * v;
+      w *= tau_[k];
+      block.col(0) -= w;
+      block.rightCols(len - 1).noalias() -= w * v.transpose();
+    }
+    return J.allFinite();
+  }
   if (!J.allFinite()) return false;
   const int count = q_;
   const int equalities = me_;
@@ -507,7 +527,7 @@ Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_
   m_ = static_cast<int>(m);
   ls_ = least_squares;
   if (m > 0 && !same_factor_inputs_) At_.topLeftCorner(n, m) = A.transpose();
-  Data data{H, g, lA, uA, l, u, bounds, least_squares};
+  Data data{H, A, g, lA, uA, l, u, bounds, least_squares};
   const Status status = run(data);
   status_ = status;
   if (status == Status::Optimal) {
@@ -650,7 +670,9 @@ Status Solver::run(const Data& data) {
   auto x = x_.head(n);
   int refinements = 0, rescues = 0;
   for (;;) {
-    if (m > 0) s_.head(m).noalias() = At_.topLeftCorner(n, m).transpose() * x;
+    // A x from the caller's column-major A: a column-by-column product, which Eigen does several
+    // times faster at these sizes than the dot products of Aᵀ's columns.
+    if (m > 0) s_.head(m).noalias() = data.A * x;
     int p = -1;
     double worst = 0.0;
     for (int j = first; j < total; ++j) {

@@ -49,6 +49,8 @@ class PivotedQr {
   /// N ← columns from…rows()−1 of Q̂ (rows() × (rows() − from)): the null-space basis for rank `from`,
   /// formed from the reflectors alone (cheaper than applying them to an identity).
   void trailingColumns(int from, Eigen::Ref<Eigen::MatrixXd> N) const;
+  /// Q ← Q̂ (rows() × rows()), formed by its reflectors applied to Π.
+  void formQ(Eigen::Ref<Eigen::MatrixXd> Q, Eigen::Ref<Eigen::VectorXd> workspace) const;
   /// X ← Q̂ X for X with rows() rows.
   void applyQOnTheLeft(Eigen::Ref<Eigen::MatrixXd> X) const;
   /// v ← Q̂ v and v ← Q̂ᵀ v for v of size rows().
