@@ -32,8 +32,11 @@
 // every hierarchical level. Then no n x n Cholesky is formed: MᵀP = Q[R; 0] (PivotedQr, complete) and
 // L_r L_rᵀ = RRᵀ + μI (μ = λ + ε, an r x r or n x n factor, whichever is smaller) give
 // H = Q·diag(RRᵀ + μI, μI)·Qᵀ and the starting J = Q·diag(L_r⁻ᵀ, μ^{-1/2}I); x = −H⁻¹g costs a few
-// reflector sweeps when nothing is active. The QR stays readable (leastSquaresQr()), so a cascade
-// reuses it for the null space of M. The method, statuses and guarantees are otherwise the same.
+// reflector sweeps when nothing is active. When a dual step needs J, it is formed from Q and the warm
+// block's stored reflectors (J₀ is orthogonal but for the r x r triangle, so the rows need not enter
+// again). The QR stays readable (leastSquaresQr()), so a cascade reuses it for the null space of M.
+// The method, statuses and guarantees are otherwise the same. A cold start without equalities forms
+// no J until its first dual step, in either form.
 //
 // Statuses (mot::solvers::Status): Optimal; Infeasible (l > u, contradictory equalities, or the dual
 // becomes unbounded); IterationLimit (Settings::max_iterations active-set changes); NumericalFailure
