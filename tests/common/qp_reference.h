@@ -15,6 +15,9 @@ struct DenseQp {
 };
 
 enum class QpKind { EqualityOnly, Inequality, BoundsOnly, Degenerate, RankDeficient, Duplicated, Mixed };
+inline constexpr QpKind kAllQpKinds[] = {QpKind::EqualityOnly, QpKind::Inequality,    QpKind::BoundsOnly,
+                                         QpKind::Degenerate,   QpKind::RankDeficient, QpKind::Duplicated,
+                                         QpKind::Mixed};
 
 /// A random feasible problem of the given kind (feasible by construction: the sides are placed
 /// around A x₀ for a random x₀ inside the bounds). `strictly_pd` false gives a rank-deficient H

@@ -13,9 +13,7 @@ using mot::qp::Solver;
 using mot::solvers::Status;
 using mot::testing::DenseQp;
 using mot::testing::QpKind;
-
-constexpr QpKind kKinds[] = {QpKind::EqualityOnly, QpKind::Inequality, QpKind::BoundsOnly, QpKind::Degenerate,
-                             QpKind::RankDeficient, QpKind::Duplicated, QpKind::Mixed};
+constexpr auto& kKinds = mot::testing::kAllQpKinds;
 
 Status solve(Solver& solver, const DenseQp& qp) {
   return solver.solve(qp.H, qp.g, qp.A, qp.lA, qp.uA, qp.l, qp.u);

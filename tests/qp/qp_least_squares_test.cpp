@@ -14,9 +14,6 @@ using mot::solvers::Status;
 using mot::testing::DenseQp;
 using mot::testing::QpKind;
 
-constexpr QpKind kKinds[] = {QpKind::EqualityOnly, QpKind::Inequality, QpKind::BoundsOnly, QpKind::Degenerate,
-                             QpKind::RankDeficient, QpKind::Duplicated, QpKind::Mixed};
-
 // M with r rows (fewer or more than n, some of them repeated or zero), and H = MᵀM + λI in qp.
 Eigen::MatrixXd randomM(std::mt19937& rng, int r, int n) {
   std::normal_distribution<double> normal;
@@ -39,7 +36,7 @@ TEST(QpLeastSquares, KktAndAgreementWithTheDenseFormAndAlglib) {
   for (int trial = 0; trial < 1400; ++trial) {
     const int n = 5 + static_cast<int>(rng() % 56);
     const int r = static_cast<int>(rng() % (2 * n + 1));
-    const QpKind kind = kKinds[trial % 7];
+    const QpKind kind = mot::testing::kAllQpKinds[trial % 7];
     const double lambda = lambdas[(trial / 7) % 3];
     // Every variable bounded unless λ keeps x moderate: then the problem is well posed for any M.
     DenseQp qp = mot::testing::randomQp(rng, n, kind, lambda < 1.0 ? false : true);
