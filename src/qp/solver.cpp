@@ -177,7 +177,18 @@ void Solver::primalDualFromFactor(const Data& data) {
   applyJ(y, x_.head(n));
 }
 
-// Jᵀv and Jy, from J_ once formed, else from J = L⁻ᵀ H₀…H_{q−1}.
+// v ← H_k v for the k-th reflector of a block entered with J implicit (V_'s column k below the diagonal,
+// unit leading entry implied, τ in tau_): it acts on v's entries k….
+void Solver::applyBlockReflector(int k, Eigen::Ref<Eigen::VectorXd> v) const {
+  const int len = n_ - k;
+  auto s = v.segment(k, len);
+  const auto v_k = V_.col(k).segment(k + 1, len - 1);
+  const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
+  s[0] -= f;
+  s.tail(len - 1) -= f * v_k;
+}
+
+// Jᵀv and Jy, from J_ once formed, else from J = J₀ H₀…H_{q−1}.
 void Solver::applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) {
   const int n = n_;
   if (j_ready_) {
@@ -186,14 +197,7 @@ void Solver::applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eige
   }
   out = v;
   applyJ0t(out);
-  for (int k = 0; k < q_; ++k) {
-    const int len = n - k;
-    auto s = out.segment(k, len);
-    const auto v_k = V_.col(k).segment(k + 1, len - 1);
-    const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
-    s[0] -= f;
-    s.tail(len - 1) -= f * v_k;
-  }
+  for (int k = 0; k < q_; ++k) applyBlockReflector(k, out);
 }
 
 void Solver::applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> out) {
@@ -202,14 +206,7 @@ void Solver::applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> o
     out.noalias() = J_.topLeftCorner(n, n) * y;
     return;
   }
-  for (int k = q_ - 1; k >= 0; --k) {
-    const int len = n - k;
-    auto s = y.segment(k, len);
-    const auto v_k = V_.col(k).segment(k + 1, len - 1);
-    const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
-    s[0] -= f;
-    s.tail(len - 1) -= f * v_k;
-  }
+  for (int k = q_ - 1; k >= 0; --k) applyBlockReflector(k, y);
   out = y;
   applyJ0(out);
 }
@@ -263,14 +260,7 @@ bool Solver::addActiveBlock(const Data& data, int id, double dep_tol) {
     }
     applyJ0t(d);
   }
-  for (int k = 0; k < q_; ++k) {
-    const int len = n - k;
-    auto s = d.segment(k, len);
-    const auto v_k = V_.col(k).segment(k + 1, len - 1);
-    const double f = tau_[k] * (s[0] + v_k.dot(s.tail(len - 1)));
-    s[0] -= f;
-    s.tail(len - 1) -= f * v_k;
-  }
+  for (int k = 0; k < q_; ++k) applyBlockReflector(k, d);
   (void)data;
   const int len = n - q_;
   auto tail = d.segment(q_, len);

@@ -121,6 +121,7 @@ class Solver {
   void applyJt(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out);  // out = Jᵀv
   void applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> out);                // out = Jy (y destroyed)
   void applyJ0t(Eigen::Ref<Eigen::VectorXd> v) const;  // v ← J₀ᵀv, J₀ the J before any row enters
+  void applyBlockReflector(int k, Eigen::Ref<Eigen::VectorXd> v) const;  // v ← H_k v (implicit J's reflectors)
   void applyJ0(Eigen::Ref<Eigen::VectorXd> y) const;   // y ← J₀y
   void computeD(const Data& data, int id);
   double normalDot(const Data& data, int id, const Eigen::Ref<const Eigen::VectorXd>& v) const;
