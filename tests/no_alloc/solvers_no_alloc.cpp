@@ -41,11 +41,9 @@ Problem wholeBodyLike(std::mt19937& rng) {
   return p;
 }
 
-TEST(SolversNoAlloc, IhqpSolveDoesNotAllocate) {
-  std::mt19937 rng(1);
-  Problem p = wholeBodyLike(rng);
-  mot::solvers::Ihqp solver(p);
-  Eigen::VectorXd x;
+// A first solve sizes everything; the next five cycles (targets moving) must not touch the heap.
+template <class Solver>
+void expectCyclesDoNotAllocate(Solver& solver, Problem& p, Eigen::VectorXd& x) {
   ASSERT_EQ(solver.solve(p, x), Status::Optimal);
   for (int cycle = 0; cycle < 5; ++cycle) {
     for (auto& level : p.levels) level.b *= 1.01;
@@ -54,6 +52,14 @@ TEST(SolversNoAlloc, IhqpSolveDoesNotAllocate) {
     EXPECT_EQ(counter.count(), 0u) << "cycle " << cycle;
     EXPECT_EQ(status, Status::Optimal);
   }
+}
+
+TEST(SolversNoAlloc, IhqpSolveDoesNotAllocate) {
+  std::mt19937 rng(1);
+  Problem p = wholeBodyLike(rng);
+  mot::solvers::Ihqp solver(p);
+  Eigen::VectorXd x;
+  expectCyclesDoNotAllocate(solver, p, x);
   // A failing cycle does not allocate either.
   p.lower_bound[0] = 1.0;
   AllocationCounter counter;
@@ -67,14 +73,7 @@ TEST(SolversNoAlloc, EhqpSolveDoesNotAllocate) {
   for (mot::solvers::EhqpOptions options : {mot::solvers::EhqpOptions{}, mot::solvers::EhqpOptions{1e-9, 0.1}}) {
     mot::solvers::Ehqp solver(p, options);
     Eigen::VectorXd x;
-    ASSERT_EQ(solver.solve(p, x), Status::Optimal);
-    for (int cycle = 0; cycle < 5; ++cycle) {
-      for (auto& level : p.levels) level.b *= 1.01;
-      AllocationCounter counter;
-      const Status status = solver.solve(p, x);
-      EXPECT_EQ(counter.count(), 0u) << "cycle " << cycle;
-      EXPECT_EQ(status, Status::Optimal);
-    }
+    expectCyclesDoNotAllocate(solver, p, x);
   }
 }
 
