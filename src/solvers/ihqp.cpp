@@ -56,7 +56,8 @@ void Ihqp::init(const Problem& problem) {
   int rows_so_far = global_rows_;
   for (int i = 0; i < levels; ++i) {
     rows_so_far += level_constraint_rows_[i];
-    qps_.emplace_back(n, rows_so_far + n, options_.qp);
+    qps_.emplace_back();  // sized once below, with room for the level's M (the least-squares form)
+    qps_.back().settings() = options_.qp;
     qps_.back().resize(n, rows_so_far + n, level_rows_[i]);
     weights_[i].reserve(level_rows_[i]);
   }
