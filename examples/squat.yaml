@@ -1,13 +1,23 @@
-# The founding paper's whole-body velocity IK, exactly as examples/squat.cpp: COMAN (floating base) squats 0.2 m.
-# Feet fixed in the world, CoM lowered 0.2 m over 4 s by a minimum-jerk ramp (then held 1 s), wrists kept
-# w.r.t. the Waist, posture last, joint position and velocity limits on every level; 1 kHz.
+# The squat one would run on COMAN (floating base, 1 kHz): the founding paper's four levels (feet / CoM /
+# wrists / posture, examples/squat_paper.yaml has the paper's literal Listing 1) plus what a robot needs to
+# move smoothly and safely. COMAN squats 0.2 m from a crouched start, pushing its knees into their limit.
 #
-#     mot solve examples/squat.yaml
-#     mot run examples/squat.yaml --out out/squat --mat
-#     mot run examples/squat.yaml --out out/squat_ehqp --solver eHQP    # eHQP ignores the limits
+#     mot run examples/squat.yaml --out out/squat --mat       # kinematic closed loop
+#     mot sim examples/squat.yaml --out out/squat_sim         # MuJoCo physics, position-servoed joints
+#
+# What differs from the paper's stack, and why:
+#  - a_max = 20 rad/s² on every joint, three ways that cannot contradict each other (see
+#    mot/constraints/velocity/acceleration_limits.h): AccelerationLimits |v − v_prev| ≤ a_max·dt yields to
+#    JointLimits, whose viability bounds (a_max: the same value) keep every joint able to brake before its
+#    limit, and to VelocityLimits. 20 rad/s² moves the squat's joints (≤ 1 rad/s², peak) unhindered; it
+#    removes only the cycle-to-cycle jumps (0.02 rad/s per cycle at most instead of 8).
+#  - the CoM level may not use the arms (disabled_joints): the arms belong to the wrists level, so that a
+#    CoM the knees can no longer lower does not swing them.
+#  - the posture level carries a small MinimumAcceleration term (weight 1e-2): where the higher levels
+#    leave freedom, the motion continues the previous one instead of jumping to the posture's target.
 model:
   urdf: ../../shared/models/coman/coman_floating_base.urdf
-  initial_configuration:        # a crouched start (knees bent 1 rad): the squat pushes the knees into their limit
+  initial_configuration:        # a crouched start (knees bent 1 rad)
     LKneeSag: 1.0
     RKneeSag: 1.0
     LHipSag: -0.5
@@ -18,16 +28,23 @@ model:
 tasks:
   LFoot:   {type: Cartesian, link: l_sole, lambda: 50}
   RFoot:   {type: Cartesian, link: r_sole, lambda: 50}
-  CoM:     {type: CoM, lambda: 50}
+  CoM:
+    type: CoM
+    lambda: 50
+    disabled_joints: [WaistLat, WaistSag, WaistYaw,
+                      LShSag, LShLat, LShYaw, LElbj, LForearmPlate, LWrj1, LWrj2,
+                      RShSag, RShLat, RShYaw, RElbj, RForearmPlate, RWrj1, RWrj2]
   LWrist:  {type: Cartesian, link: l_wrist, base_link: Waist, lambda: 50}
   RWrist:  {type: Cartesian, link: r_wrist, base_link: Waist, lambda: 50}
   Posture: {type: Postural, lambda: 5}
+  Smooth:  {type: MinimumAcceleration, weight: 1.0e-2}
 
 constraints:
-  JointLimits:    {type: JointLimits}        # dt: run.dt
-  VelocityLimits: {type: VelocityLimits}
+  JointLimits:        {type: JointLimits, a_max: 20}
+  VelocityLimits:     {type: VelocityLimits}
+  AccelerationLimits: {type: AccelerationLimits, a_max: 20, within: [JointLimits, VelocityLimits]}
 
-stack: "((LFoot + RFoot) / CoM / (LWrist + RWrist) / Posture) << JointLimits << VelocityLimits"
+stack: "((LFoot + RFoot) / CoM / (LWrist + RWrist) / (Posture + Smooth)) << JointLimits << VelocityLimits << AccelerationLimits"
 
 solver: {type: iHQP}
 

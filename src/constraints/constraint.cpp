@@ -31,6 +31,8 @@ const std::vector<tasks::Task::Ptr>& Constraint::childTasks() const {
   return none;
 }
 
+void Constraint::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {}
+
 void Constraint::update() {
   for (const auto& t : childTasks()) t->update();
   for (const auto& c : childConstraints()) c->update();

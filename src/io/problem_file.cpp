@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -251,7 +252,17 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     p.contacts_ = attempt(c, [&] { return std::make_unique<force::Contacts>(model, links, type); });
   }
 
-  const detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt")};
+  detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt"), {}};
+  context.earlier_constraint = [&p](const Reader& at) -> constraints::Constraint::Ptr {
+    const std::string name = at.string();
+    const auto it = std::find(p.constraint_names_.begin(), p.constraint_names_.end(), name);
+    if (it == p.constraint_names_.end()) {
+      if (p.constraint_names_.empty()) at.fail("unknown constraint '" + name + "': name a constraint defined above this one");
+      attempt(at, [&] { return findNameOrThrow(name, p.constraint_names_, "constraint (defined above this one)"); });
+      at.fail("unknown constraint '" + name + "'");
+    }
+    return p.constraints_[static_cast<std::size_t>(it - p.constraint_names_.begin())];
+  };
   StackSymbols symbols;
   std::map<const tasks::Task*, std::string> labels;
   auto checkName = [&](const std::string& name, const Reader& at) {

@@ -12,7 +12,6 @@
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
-#include "mot/tasks/velocity/minimum_acceleration.h"
 #include "mot/tasks/velocity/postural.h"
 
 namespace mot::io {
@@ -141,7 +140,7 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   const int margin_column = static_cast<int>(columns.size());
   for (const auto& name : p.constraintNames()) columns.push_back(name + "_margin");
   const int tail = static_cast<int>(columns.size());
-  for (const char* c : {"q_limit_margin", "violation", "solve_us", "status"}) columns.push_back(c);
+  for (const char* c : {"q_limit_margin", "violation", "solve_us", "status", "fallback"}) columns.push_back(c);
 
   RunResult result;
   result.log = Log(columns);
@@ -152,6 +151,8 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   times.reserve(static_cast<std::size_t>(result.cycles));
   const double dt = p.run().dt;
   const int first_joint_q = model.isFloatingBase() ? 7 : 0;
+  const int first_joint_v = model.isFloatingBase() ? 6 : 0;
+  result.smoothness = SmoothnessMeter(first_joint_v, nv - first_joint_v);
 
   for (int k = 0; k < result.cycles; ++k) {
     const double t = k * dt;
@@ -163,6 +164,11 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     const double us = elapsedUs(t0);
     times.push_back(us);
     ++result.status_counts[static_cast<std::size_t>(status)];
+    // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
+    // memory get what was applied.
+    const bool fallback = p.autoStack().afterSolve(status, v);
+    result.fallbacks += fallback ? 1 : 0;
+    result.smoothness.add(v);
 
     row.setConstant(std::numeric_limits<double>::quiet_NaN());
     row[0] = t;
@@ -195,10 +201,8 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     row[tail + 1] = p.autoStack().constraintViolation(v);
     row[tail + 2] = us;
     row[tail + 3] = static_cast<double>(static_cast<int>(status));
+    row[tail + 4] = fallback ? 1.0 : 0.0;
     result.log.append(row);
-    // MinimumAcceleration tracks the previous solution: the loop owns that value, so it passes it on.
-    for (const auto& tc : task_columns)
-      if (auto* smooth = dynamic_cast<tasks::velocity::MinimumAcceleration*>(tc.task)) smooth->setPreviousSolution(v);
     model.integrate(q, v, dt, q);
     if (progress) progress(k + 1, result.cycles);
   }
@@ -310,6 +314,16 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
     for (int k = 0; k < r.log.rows(); ++k) worst = std::max(worst, r.log.at(k, violation));
     std::snprintf(line, sizeof line, "  largest constraint violation by a solution %.3g\n", worst);
     out << line;
+    if (r.fallbacks > 0) {
+      int first_failure = -1;
+      const int fb = r.log.column("fallback");
+      for (int k = 0; k < r.log.rows() && first_failure < 0; ++k)
+        if (r.log.at(k, fb) != 0) first_failure = k;
+      std::snprintf(line, sizeof line, "  failed cycles %d, each given the safe fallback (first at t = %.3f s)\n",
+                    r.fallbacks, r.log.at(first_failure, 0));
+      out << line;
+    }
+    out << summarizeSmoothness(r.smoothness, coordinateNames(model, true));
   }
   return out.str();
 }

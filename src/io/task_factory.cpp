@@ -2,16 +2,19 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <limits>
 
 #include "mot/common/names.h"
 #include "mot/constraints/force/cop.h"
 #include "mot/constraints/force/friction_cones.h"
 #include "mot/constraints/force/normal_torque.h"
 #include "mot/constraints/force/wrench_limits.h"
+#include "mot/constraints/velocity/acceleration_limits.h"
 #include "mot/constraints/velocity/cartesian_position.h"
 #include "mot/constraints/velocity/cartesian_velocity.h"
 #include "mot/constraints/velocity/com_velocity.h"
 #include "mot/constraints/velocity/convex_hull.h"
+#include "mot/constraints/velocity/jerk_limits.h"
 #include "mot/constraints/velocity/joint_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
 #include "mot/tasks/force/com.h"
@@ -57,6 +60,43 @@ double dtOf(const Reader& spec, const BuildContext& c) {
 }
 
 Eigen::Vector3d vector3(const Reader& r) { return r.vector(3); }
+
+// A per-joint limit: one number for every joint, or {joint: value, ..., default: value} (joints not named
+// take `default`, or +∞ = free). The floating base's coordinates are free. Size nv.
+Eigen::VectorXd perJoint(const Reader& r, const model::ModelInterface& model) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(model.nv(), inf);
+  const int first = model.isFloatingBase() ? 6 : 0;
+  if (!r.isMap()) {
+    const double x = r.number();
+    if (!(x > 0)) r.fail("must be > 0");
+    out.tail(model.nv() - first).setConstant(x);
+    return out;
+  }
+  if (r.has("default")) {
+    const double x = r["default"].number();
+    if (!(x > 0)) r["default"].fail("must be > 0");
+    out.tail(model.nv() - first).setConstant(x);
+  }
+  for (const auto& [joint, value] : r.entries()) {
+    if (joint == "default") continue;
+    const int iv = attempt(value, [&] { return model.jointIndexV(joint); });
+    if (iv < first) value.fail("the floating base has no joint limits");
+    const double x = value.number();
+    if (!(x > 0)) value.fail("must be > 0");
+    out[iv] = x;
+  }
+  return out;
+}
+
+std::vector<constraints::Constraint::Ptr> withinOf(const Reader& s, const BuildContext& c) {
+  std::vector<constraints::Constraint::Ptr> within;
+  if (!s.has("within")) return within;
+  const Reader w = s["within"];
+  if (!w.isSequence()) w.fail("expected a list of constraint names");
+  for (std::size_t i = 0; i < w.size(); ++i) within.push_back(c.earlier_constraint(w[i]));
+  return within;
+}
 
 // ---- velocity tasks ----
 const std::vector<TaskType>& velocityTasks() {
@@ -215,10 +255,38 @@ const std::vector<TaskType>& forceTasks() {
 const std::vector<ConstraintType>& velocityConstraints() {
   static const std::vector<ConstraintType> types = {
       {"JointLimits",
-       {"dt", "gain"},
+       {"dt", "gain", "a_max"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
-         return attempt(s, [&] { return std::make_shared<vc::JointLimits>(c.model, dt, s.number("gain", 1.0), name); });
+         auto k = attempt(s, [&] { return std::make_shared<vc::JointLimits>(c.model, dt, s.number("gain", 1.0), name); });
+         if (s.has("a_max")) k->setAccelerationLimits(perJoint(s["a_max"], c.model));
+         return k;
+       }},
+      {"AccelerationLimits",
+       {"dt", "a_max", "within"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double dt = dtOf(s, c);
+         const Eigen::VectorXd a = perJoint(s.required("a_max"), c.model);
+         auto within = withinOf(s, c);
+         auto k = attempt(s, [&] { return std::make_shared<vc::AccelerationLimits>(c.model, dt, 1.0, within, name); });
+         attempt(s["a_max"], [&] {
+           k->setLimits(a);
+           return 0;
+         });
+         return k;
+       }},
+      {"JerkLimits",
+       {"dt", "j_max", "within"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double dt = dtOf(s, c);
+         const Eigen::VectorXd j = perJoint(s.required("j_max"), c.model);
+         auto within = withinOf(s, c);
+         auto k = attempt(s, [&] { return std::make_shared<vc::JerkLimits>(c.model, dt, 1.0, within, name); });
+         attempt(s["j_max"], [&] {
+           k->setLimits(j);
+           return 0;
+         });
+         return k;
        }},
       {"VelocityLimits",
        {"scale", "limits"},

@@ -2,6 +2,7 @@
 // The task and constraint types a problem file may name, each with its own keys (see mot/io/problem_file.h for
 // the schema). One table per family (velocity, force) maps a type name to its keys and to a builder, so an
 // unknown type or key is reported with the closest valid names. Private to src/io.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct BuildContext {
   const Eigen::VectorXd& q0;        ///< the initial configuration (the model's state while building)
   double dt;                        ///< run.dt, the default of the constraints that predict one period ahead
   bool has_dt;                      ///< whether the file gave run.dt
+  /// A constraint defined earlier in the file, by the name at `at` (throws at `at` otherwise): for the
+  /// constraints that yield to others (AccelerationLimits' `within`).
+  std::function<constraints::Constraint::Ptr(const Reader& at)> earlier_constraint;
 };
 
 /// Keys every task accepts besides its own.

@@ -71,6 +71,8 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
                                   " variables, the first level has " + std::to_string(n));
   tasks_ = std::move(collector.tasks);
   constraints_ = std::move(collector.constraints);
+  for (auto* c : constraints_)
+    if (c->hasBounds()) all_bounds_.push_back(c);
 
   problem_.n = n;
   problem_.levels.resize(stack_.levels().size());
@@ -135,6 +137,33 @@ void AutoStack::fill() {
       problem_.upper_bound = problem_.upper_bound.cwiseMin(c->upperBound());
     }
   }
+}
+
+void AutoStack::safeFallback(Eigen::Ref<Eigen::VectorXd> x) const {
+  if (x.size() != n()) throw std::invalid_argument("AutoStack::safeFallback: x must have size n = " + std::to_string(n()));
+  for (int i = 0; i < n(); ++i) {
+    double lo = -kInf, hi = kInf;
+    for (const auto* c : all_bounds_) {
+      lo = std::max(lo, c->lowerBound()[i]);
+      hi = std::min(hi, c->upperBound()[i]);
+    }
+    if (!(lo <= hi) && !all_bounds_.empty()) {
+      // Contradictory bounds: the last one in update order (a constraint that yields to the others, when
+      // there is one) decides.
+      lo = all_bounds_.back()->lowerBound()[i];
+      hi = all_bounds_.back()->upperBound()[i];
+    }
+    x[i] = lo <= hi ? std::clamp(0.0, lo, hi) : 0.0;
+  }
+}
+
+bool AutoStack::afterSolve(solvers::Status status, Eigen::VectorXd& x) {
+  const bool failed = status != solvers::Status::Optimal || x.size() != n() || !x.allFinite();
+  if (x.size() != n()) x.setZero(n());
+  if (failed) safeFallback(x);
+  for (tasks::Task* t : tasks_) t->afterSolve(x);
+  for (constraints::Constraint* c : constraints_) c->afterSolve(x);
+  return failed;
 }
 
 double AutoStack::computeCost(int level, const Eigen::Ref<const Eigen::VectorXd>& x) const {

@@ -25,6 +25,8 @@ const std::vector<Task::Ptr>& Task::children() const {
   return none;
 }
 
+void Task::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {}
+
 void Task::update() {
   for (const Ptr& child : children()) child->update();
   updateNode();

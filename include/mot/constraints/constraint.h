@@ -57,6 +57,10 @@ class Constraint {
   /// Largest violation of the last update's constraint by x (0 when satisfied). No allocation.
   double violation(const Eigen::Ref<const Eigen::VectorXd>& x) const;
 
+  /// The after-solve hook, as Task::afterSolve: the x applied this cycle, for constraints with memory
+  /// (AccelerationLimits, JerkLimits). AutoStack::afterSolve() calls it once per cycle. Default: nothing.
+  virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);
+
  protected:
   /// Fills A_, lA_, uA_ and/or lower_, upper_ (never resizes them).
   virtual void computeConstraint() = 0;

@@ -6,8 +6,12 @@
 // ‖A x − b‖ of the level's task, and the largest constraint violation.
 //
 // runClosedLoop (velocity problems), for k = 0 … cycles−1, t = k·dt:
-//     p.setTime(t); model.setJointPosition(q); p.update(); v = solve(); log the row; q ← integrate(q, v, dt)
-// (the loop of examples/squat.cpp). Columns of the log, in this order:
+//     p.setTime(t); model.setJointPosition(q); p.update(); status = solve(v);
+//     p.autoStack().afterSolve(status, v)   (the safe fallback on a failed cycle; the previous solution
+//                                           of MinimumAcceleration, AccelerationLimits, ...)
+//     log the row; q ← integrate(q, v, dt)
+// (the loop of examples/squat.cpp). v is what was applied: the solution, or the fallback. Columns of the
+// log, in this order:
 //     t                      s
 //     q_<joint>              nq coordinates (a free joint: q_<joint>_0 … _6 = x y z qw qx qy qz)
 //     v_<joint>              the solution, nv coordinates (a free joint: v_<joint>_0 … _5)
@@ -19,6 +23,7 @@
 //     q_limit_margin         smallest distance of a joint to its position limit at q (rad or m; < 0: outside)
 //     violation              AutoStack::constraintViolation(v)
 //     solve_us               wall time of the solve, µs
+//     fallback               1 when the cycle failed and the safe fallback was applied, else 0
 //     status                 solvers::Status as a number: 0 Optimal, 1 Infeasible, 2 IterationLimit,
 //                            3 NumericalFailure, 4 InvalidProblem
 // jointTable: one row per joint coordinate (q index, q_min, q_max, v_max) — the limits the plots draw.
@@ -30,6 +35,7 @@
 
 #include "mot/io/log_writer.h"
 #include "mot/io/problem_file.h"
+#include "mot/io/smoothness.h"
 
 namespace mot::io {
 
@@ -55,6 +61,8 @@ struct RunResult {
   std::vector<int> status_counts = std::vector<int>(5, 0);  ///< per solvers::Status value
   double median_us = 0, max_us = 0, total_us = 0;
   Eigen::VectorXd q_final;
+  int fallbacks = 0;           ///< failed cycles, each given the safe fallback
+  SmoothnessMeter smoothness;  ///< on the applied joint velocities (mot/io/smoothness.h)
 };
 
 /// `progress(k, cycles)` is called after every cycle (may be empty). Velocity problems only (throws otherwise).

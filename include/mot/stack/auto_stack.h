@@ -14,7 +14,8 @@
 //
 //     model.setJointPosition(q); model.update();
 //     auto_stack.update();
-//     solver.solve(auto_stack.problem(), v);
+//     const auto status = solver.solve(auto_stack.problem(), v);
+//     auto_stack.afterSolve(status, v);      // safe fallback on failure; feeds v to tasks with memory
 //     model.integrate(q, v, dt, q);
 //
 // The same AutoStack goes to any hierarchical solver (eHQP, iHQP) built for problem()'s sizes.
@@ -48,6 +49,21 @@ class AutoStack {
   const std::vector<tasks::Task*>& tasksInUpdateOrder() const { return tasks_; }
   const std::vector<constraints::Constraint*>& constraintsInUpdateOrder() const { return constraints_; }
 
+  /// Call once per cycle after the solve, with its status and x (resized to n if needed, i.e. when a first
+  /// solve failed before any solution existed):
+  ///  - a failed solve (status ≠ Optimal) replaces x by the SAFE FALLBACK: per coordinate, the point nearest
+  ///    to zero of this cycle's bounds, intersected over every bound constraint of the stack (local, global
+  ///    and the ones AccelerationLimits/JerkLimits yield to). With AccelerationLimits built within
+  ///    JointLimits and VelocityLimits, that is braking toward zero by at most a_max·dt, never toward or past
+  ///    a position limit beyond what the limit bounds allow; without bounds it is a stop (x = 0). General
+  ///    rows (e.g. ConvexHull) are not re-checked by the fallback.
+  ///  - then every task's and constraint's after-solve hook gets x (MinimumAcceleration's and
+  ///    AccelerationLimits' previous solution, ...), so no caller feeds them by hand.
+  /// Returns true when the fallback was applied. No allocation once x has size n.
+  bool afterSolve(solvers::Status status, Eigen::VectorXd& x);
+  /// The safe fallback alone (see afterSolve), written into x (size n).
+  void safeFallback(Eigen::Ref<Eigen::VectorXd> x) const;
+
   /// Cost of level i's task at x (½ ‖A x − b‖²_W + cᵀx, with the last update's data).
   double computeCost(int level, const Eigen::Ref<const Eigen::VectorXd>& x) const;
   /// Largest violation at x of every constraint (local and global) and bound, last update's data.
@@ -61,6 +77,7 @@ class AutoStack {
   std::vector<tasks::Task*> tasks_;
   std::vector<constraints::Constraint*> constraints_;
   std::vector<constraints::Constraint*> global_bounds_;  // global constraints that have bounds
+  std::vector<constraints::Constraint*> all_bounds_;     // every reachable constraint with bounds, update order
 };
 
 }  // namespace mot::stack

@@ -77,6 +77,11 @@ class Task {
   /// ½ ‖A x − b‖²_W + cᵀx with the A, b of the last update (no allocation).
   double computeCost(const Eigen::Ref<const Eigen::VectorXd>& x) const;
 
+  /// The after-solve hook: the x the caller applied this cycle (the solution, or the safe fallback after a
+  /// failed solve). AutoStack::afterSolve() calls it once per cycle on every task of the stack; a task with
+  /// memory (MinimumAcceleration) keeps what it needs for its next update. Default: nothing. No allocation.
+  virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);
+
  protected:
   /// Fills A_ (r x n) and b_ (r), and c_ (n) when the task has a linear term. Never resize them.
   virtual void computeAB() = 0;

@@ -1,5 +1,8 @@
 #include "mot/constraints/velocity/joint_limits.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mot::constraints::velocity {
@@ -10,6 +13,18 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, double g
   setGain(gain);
   q_min_ = model.qMin();
   q_max_ = model.qMax();
+  a_max_.setConstant(model.nv(), std::numeric_limits<double>::infinity());
+}
+
+void JointLimits::setAccelerationLimits(const Eigen::Ref<const Eigen::VectorXd>& a_max) {
+  if (a_max.size() != model_.nv() || !(a_max.array() > 0).all() || a_max.hasNaN())
+    throw std::invalid_argument("JointLimits '" + name() + "': acceleration limits must have size nv = " +
+                                std::to_string(model_.nv()) + " and be > 0 (+inf for none)");
+  a_max_ = a_max;
+}
+
+void JointLimits::setAccelerationLimits(double a_max) {
+  setAccelerationLimits(Eigen::VectorXd::Constant(model_.nv(), a_max));
 }
 
 void JointLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max) {
@@ -36,8 +51,19 @@ void JointLimits::computeConstraint() {
   const double k = gain_ / dt_;
   for (int i = first; i < model_.nv(); ++i) {
     // ±∞ limits stay ±∞.
-    lower_[i] = k * (q_min_[i + offset] - q[i + offset]);
-    upper_[i] = k * (q_max_[i + offset] - q[i + offset]);
+    const double to_max = q_max_[i + offset] - q[i + offset], to_min = q[i + offset] - q_min_[i + offset];
+    lower_[i] = -k * to_min;
+    upper_[i] = k * to_max;
+    const double a = a_max_[i];
+    if (std::isfinite(a)) {
+      // Stoppable before the limit braking at a from the next cycle (see the header); a joint already past
+      // a limit keeps the push-back bound above.
+      const double ad = a * dt_;
+      if (std::isfinite(to_max)) upper_[i] = std::min(upper_[i], -ad + std::sqrt(ad * ad + 2.0 * a * std::max(to_max, 0.0)));
+      if (std::isfinite(to_min)) lower_[i] = std::max(lower_[i], ad - std::sqrt(ad * ad + 2.0 * a * std::max(to_min, 0.0)));
+      // Past a limit both sides point back: keep the interval non-empty.
+      if (lower_[i] > upper_[i]) (to_max < 0 ? lower_[i] : upper_[i]) = to_max < 0 ? upper_[i] : lower_[i];
+    }
   }
 }
 

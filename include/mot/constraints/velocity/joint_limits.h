@@ -7,6 +7,17 @@
 // one step. Floating-base coordinates are unbounded. Joints are 1-DoF (URDF revolute/prismatic): velocity
 // coordinate i ≥ 6 (floating) or ≥ 0 (fixed base) maps to q coordinate i + (nq − nv). If q is already
 // outside its limits, the bounds push it back (the interval stays non-empty).
+//
+// Viability (setAccelerationLimits, a_max > 0 per coordinate): the joint must also be able to stop before
+// its limit when it brakes at a_max from the next cycle on (OpenSoT's JointLimitsInvariance, Del Prete 2018):
+//
+//     v·dt + v²/(2 a_max) ≤ q_max − q   ⇔   v ≤ −a_max·dt + sqrt((a_max·dt)² + 2 a_max (q_max − q))
+//
+// and symmetrically at q_min. v²/(2a) bounds the discrete braking distance (v − a·dt)dt + (v − 2a·dt)dt + …
+// from above, so the bound is conservative. Why it matters: a state reached with a viable v always keeps a
+// viable successor inside the acceleration box, the braking step v − a_max·dt (its braking distance shrinks
+// by exactly the step taken, minus a·dt²/2), so these bounds and AccelerationLimits with the same a_max never
+// contradict each other along an integrated trajectory.
 #include "mot/constraints/constraint.h"
 #include "mot/model/model_interface.h"
 
@@ -22,6 +33,12 @@ class JointLimits : public Constraint {
   void setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max);
   void setGain(double gain);
   void setDt(double dt);
+  /// Viability bounds (see above): a_max per velocity coordinate (size nv, > 0, +∞ = none; the floating
+  /// base's entries are ignored), rad/s² or m/s². Default: none.
+  void setAccelerationLimits(const Eigen::Ref<const Eigen::VectorXd>& a_max);
+  /// The same a_max (> 0) for every joint.
+  void setAccelerationLimits(double a_max);
+  const Eigen::VectorXd& accelerationLimits() const { return a_max_; }
 
  protected:
   void computeConstraint() override;
@@ -30,6 +47,7 @@ class JointLimits : public Constraint {
   const model::ModelInterface& model_;
   double dt_, gain_;
   Eigen::VectorXd q_min_, q_max_;
+  Eigen::VectorXd a_max_;  // nv, +∞ where no viability bound
 };
 
 }  // namespace mot::constraints::velocity

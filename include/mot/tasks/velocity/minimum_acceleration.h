@@ -3,8 +3,9 @@
 //
 //     A = I (n x n),  b = x_prev          cost ½ ‖v − v_prev‖² = ½ dt² ‖v̇‖²  (first-order)
 //
-// x_prev is the previous cycle's solution: pass it with setPreviousSolution() after each solve (it starts
-// at zero). It is not read from the model, whose velocity may be a measured one.
+// x_prev is the previous cycle's applied solution. It reaches the task through the after-solve hook
+// (AutoStack::afterSolve, once per cycle; it starts at zero), so no loop has to feed it by hand. It is not
+// read from the model, whose velocity may be a measured one.
 #include "mot/model/model_interface.h"
 #include "mot/tasks/task.h"
 
@@ -18,8 +19,9 @@ class MinimumAcceleration : public Task {
   explicit MinimumAcceleration(const model::ModelInterface& model, std::string name = "minimum_acceleration")
       : MinimumAcceleration(model.nv(), std::move(name)) {}
 
-  /// Size n (throws otherwise). Takes effect at the next update().
+  /// Size n (throws otherwise). Takes effect at the next update(). The after-solve hook calls it.
   void setPreviousSolution(const Eigen::Ref<const Eigen::VectorXd>& x);
+  void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override { setPreviousSolution(x); }
   const Eigen::VectorXd& previousSolution() const { return previous_; }
 
  protected:
