@@ -11,6 +11,11 @@
 #    JointLimits, whose viability bounds (a_max: the same value) keep every joint able to brake before its
 #    limit, and to VelocityLimits. 20 rad/s² moves the squat's joints (≤ 1 rad/s², peak) unhindered; it
 #    removes only the cycle-to-cycle jumps (0.02 rad/s per cycle at most instead of 8).
+#  - JointLimits keeps 0.02 rad from the URDF's limits (a servo deflects by ~7 mrad under the knee's load)
+#    and bounds the COMMAND (the integrated IK output the servos track), not the measured joint: in mot sim
+#    the servo's lag would otherwise let the command run past a limit. In mot run both are the same.
+#  - the trunk stays upright (Upright, with the feet): with the knees at their limit, a CoM reference
+#    below what the legs reach cannot be chased by pitching the trunk forward, which topples the robot.
 #  - the CoM level may not use the arms (disabled_joints): the arms belong to the wrists level, so that a
 #    CoM the knees can no longer lower does not swing them.
 #  - the posture level carries a small MinimumAcceleration term (weight 1e-2): where the higher levels
@@ -34,19 +39,26 @@ tasks:
     disabled_joints: [WaistLat, WaistSag, WaistYaw,
                       LShSag, LShLat, LShYaw, LElbj, LForearmPlate, LWrj1, LWrj2,
                       RShSag, RShLat, RShYaw, RElbj, RForearmPlate, RWrj1, RWrj2]
+  Upright: {type: Cartesian, link: Waist, lambda: 50, indices: [3, 4, 5]}   # the trunk's orientation only
   LWrist:  {type: Cartesian, link: l_wrist, base_link: Waist, lambda: 50}
   RWrist:  {type: Cartesian, link: r_wrist, base_link: Waist, lambda: 50}
   Posture: {type: Postural, lambda: 5}
   Smooth:  {type: MinimumAcceleration, weight: 1.0e-2}
 
 constraints:
-  JointLimits:        {type: JointLimits, a_max: 20}
+  JointLimits:        {type: JointLimits, a_max: 20, margin: 0.02, bound: command}
   VelocityLimits:     {type: VelocityLimits}
   AccelerationLimits: {type: AccelerationLimits, a_max: 20, within: [JointLimits, VelocityLimits]}
 
-stack: "((LFoot + RFoot) / CoM / (LWrist + RWrist) / (Posture + Smooth)) << JointLimits << VelocityLimits << AccelerationLimits"
+stack: "((LFoot + RFoot + Upright) / CoM / (LWrist + RWrist) / (Posture + Smooth)) << JointLimits << VelocityLimits << AccelerationLimits"
 
 solver: {type: iHQP}
+
+sim:                     # mot sim: MuJoCo physics, one position servo per joint (URDF collision boxes: the feet)
+  substeps: 2
+  contacts: [l_sole, r_sole]
+  kp: 3000               # N m/rad, torques saturated at the URDF effort (50 N m; wrists 5 N m)
+  kd: 30                 # N m s/rad
 
 run:
   dt: 0.001

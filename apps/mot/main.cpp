@@ -9,8 +9,12 @@
 //          /usr/bin/python3 has matplotlib), and prints a one-screen summary; a progress bar on stderr once
 //          the run has taken more than a second.
 //        force problem: one solve; writes DIR/<stem>_wrenches.csv (and .mat with --mat) and prints the table.
+//   mot sim FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot]
+//        velocity problem in MuJoCo's physics (the file's sim and world sections; mot/io/sim_run.h): the same
+//        files as mot run (the log has the simulator's columns too) and a summary with falls, slip, lift-off,
+//        tracking and the real-time factor. A diverging simulation or a fall stops it, keeping the log.
 // Problem files: mot/io/problem_file.h. Exit status: 0 success, 1 error (message on stderr), 2 usage,
-// 3 a solve did not return Optimal.
+// 3 a solve did not return Optimal, 4 the simulation diverged or the robot fell.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,6 +31,7 @@
 
 #include "mot/io/problem_file.h"
 #include "mot/io/run.h"
+#include "mot/io/sim_run.h"
 #include "mot/model/model_interface.h"
 
 namespace {
@@ -35,6 +40,8 @@ int usage(std::ostream& out, int code) {
   out << "usage: mot info MODEL.urdf|MODEL.xml [--srdf FILE.srdf] [--floating-base]\n"
          "       mot solve FILE.yaml [--solver iHQP|eHQP] [--stack EXPR]\n"
          "       mot run FILE.yaml --out DIR [--mat] [--solver iHQP|eHQP] [--stack EXPR] [--joints J1,J2,...] "
+         "[--no-plot]\n"
+         "       mot sim FILE.yaml --out DIR [--mat] [--solver iHQP|eHQP] [--stack EXPR] [--joints J1,J2,...] "
          "[--no-plot]\n";
   return code;
 }
@@ -230,6 +237,55 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
+// The files of a closed loop: the log (CSV, .mat with --mat) and the joint limits the plots draw.
+void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::Log& log, const ProblemArgs& a, const std::string& base,
+                   std::vector<std::string>& written) {
+  log.writeCsv(base + ".csv");
+  written.push_back(base + ".csv");
+  std::vector<std::string> joint_names;
+  const auto joints = mot::io::jointTable(p.model(), joint_names);
+  {
+    std::FILE* f = std::fopen((base + "_joints.csv").c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + base + "_joints.csv");
+    std::fprintf(f, "name,q_index,q_min,q_max,v_max\n");
+    for (int r = 0; r < joints.rows(); ++r)
+      std::fprintf(f, "%s,%d,%.12g,%.12g,%.12g\n", joint_names[static_cast<std::size_t>(r)].c_str(),
+                   static_cast<int>(joints.at(r, 0)), joints.at(r, 1), joints.at(r, 2), joints.at(r, 3));
+    std::fclose(f);
+    written.push_back(base + "_joints.csv");
+  }
+  if (a.mat) {
+    log.writeMat(base + ".mat", "log");
+    written.push_back(base + ".mat");
+  }
+}
+
+void plotAndList(const ProblemArgs& a, const std::string& base, std::vector<std::string>& written) {
+  if (a.plot) {
+    const std::string script = plotScript();
+    if (!std::filesystem::exists("/usr/bin/python3")) {
+      std::cout << "  plots: skipped (no /usr/bin/python3)\n";
+    } else if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+      std::cout << "  plots: skipped (/usr/bin/python3 has no matplotlib: apt-get install python3-matplotlib)\n";
+    } else if (!std::filesystem::exists(script)) {
+      std::cout << "  plots: skipped (plot script not found: " << script << "; set MOT_PLOT_SCRIPT)\n";
+    } else {
+      std::string command = "/usr/bin/python3 " + shellQuote(script) + " " + shellQuote(base + ".csv");
+      if (!a.joints.empty()) command += " --joints " + shellQuote(a.joints);
+      command += " >/dev/null";
+      if (std::system(command.c_str()) == 0) {
+        written.push_back(base + "_q.png");
+        written.push_back(base + "_tasks.png");
+      } else {
+        std::cout << "  plots: the plot script failed (" << command << ")\n";
+      }
+    }
+  }
+  std::cout << "  files      ";
+  for (const auto& f : written) std::cout << " " << f;
+  std::cout << "\n";
+}
+
 int run(int argc, char** argv) {
   ProblemArgs a;
   if (!parseProblemArgs(argc, argv, true, a)) return usage(std::cerr, 2);
@@ -269,50 +325,31 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "mot: %s has no run section: running 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
   ProgressBar bar;
   const auto result = mot::io::runClosedLoop(p, [&bar](int done, int total) { bar(done, total); });
-  result.log.writeCsv(base + ".csv");
-  written.push_back(base + ".csv");
-  std::vector<std::string> joint_names;
-  const auto joints = mot::io::jointTable(p.model(), joint_names);
-  {
-    std::FILE* f = std::fopen((base + "_joints.csv").c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + base + "_joints.csv");
-    std::fprintf(f, "name,q_index,q_min,q_max,v_max\n");
-    for (int r = 0; r < joints.rows(); ++r)
-      std::fprintf(f, "%s,%d,%.12g,%.12g,%.12g\n", joint_names[static_cast<std::size_t>(r)].c_str(),
-                   static_cast<int>(joints.at(r, 0)), joints.at(r, 1), joints.at(r, 2), joints.at(r, 3));
-    std::fclose(f);
-    written.push_back(base + "_joints.csv");
-  }
-  if (a.mat) {
-    result.log.writeMat(base + ".mat", "log");
-    written.push_back(base + ".mat");
-  }
+  writeRunFiles(p, result.log, a, base, written);
   std::cout << mot::io::summarize(p, result);
-  if (a.plot) {
-    const std::string script = plotScript();
-    if (!std::filesystem::exists("/usr/bin/python3")) {
-      std::cout << "  plots: skipped (no /usr/bin/python3)\n";
-    } else if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
-      std::cout << "  plots: skipped (/usr/bin/python3 has no matplotlib: apt-get install python3-matplotlib)\n";
-    } else if (!std::filesystem::exists(script)) {
-      std::cout << "  plots: skipped (plot script not found: " << script << "; set MOT_PLOT_SCRIPT)\n";
-    } else {
-      std::string command = "/usr/bin/python3 " + shellQuote(script) + " " + shellQuote(base + ".csv");
-      if (!a.joints.empty()) command += " --joints " + shellQuote(a.joints);
-      command += " >/dev/null";
-      if (std::system(command.c_str()) == 0) {
-        written.push_back(base + "_q.png");
-        written.push_back(base + "_tasks.png");
-      } else {
-        std::cout << "  plots: the plot script failed (" << command << ")\n";
-      }
-    }
-  }
-  std::cout << "  files      ";
-  for (const auto& f : written) std::cout << " " << f;
-  std::cout << "\n";
+  plotAndList(a, base, written);
   const bool all_optimal = result.status_counts[0] == result.cycles;
   return all_optimal ? 0 : 3;
+}
+
+int simulate(int argc, char** argv) {
+  ProblemArgs a;
+  if (!parseProblemArgs(argc, argv, true, a)) return usage(std::cerr, 2);
+  auto p = mot::io::loadProblem(a.file, a.overrides);
+  if (p.isForceProblem()) throw std::invalid_argument(a.file + ": mot sim needs a velocity problem (no contacts section)");
+  std::filesystem::create_directories(a.out);
+  const std::string stem = std::filesystem::path(a.file).stem().string();
+  const std::string base = (std::filesystem::path(a.out) / stem).string();
+  std::vector<std::string> written;
+  if (!p.run().present)
+    std::fprintf(stderr, "mot: %s has no run section: simulating 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
+  ProgressBar bar;
+  const auto result = mot::io::runSimulation(p, [&bar](int done, int total) { bar(done, total); });
+  writeRunFiles(p, result.run.log, a, base, written);
+  std::cout << mot::io::summarizeSimulation(p, result);
+  plotAndList(a, base, written);
+  if (!result.error.empty() || result.fell) return 4;
+  return result.run.status_counts[0] == result.run.log.rows() ? 0 : 3;
 }
 
 }  // namespace
@@ -324,6 +361,7 @@ int main(int argc, char** argv) {
     if (command == "info") return info(argc - 2, argv + 2);
     if (command == "solve") return solve(argc - 2, argv + 2);
     if (command == "run") return run(argc - 2, argv + 2);
+    if (command == "sim") return simulate(argc - 2, argv + 2);
     if (command == "--help" || command == "-h") return usage(std::cout, 0);
     std::cerr << "mot: unknown command '" << command << "'\n";
     return usage(std::cerr, 2);

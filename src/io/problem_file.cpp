@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -179,6 +181,148 @@ RunSettings readRun(const Reader& run) {
   return out;
 }
 
+// A per-joint value: one number for every joint, or {joint: value, ..., default: value}. Size nv.
+Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model, double fallback) {
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(model.nv(), fallback);
+  const int first = model.isFloatingBase() ? 6 : 0;
+  auto value = [](const Reader& x) {
+    const double v = x.number();
+    if (!(v >= 0) || !std::isfinite(v)) x.fail("must be finite and >= 0");
+    return v;
+  };
+  if (!r.isMap()) {
+    out.setConstant(value(r));
+    return out;
+  }
+  if (r.has("default")) out.setConstant(value(r["default"]));
+  for (const auto& [joint, x] : r.entries()) {
+    if (joint == "default") continue;
+    const int iv = attempt(x, [&] { return model.jointIndexV(joint); });
+    if (iv < first) x.fail("the floating base has no servo");
+    out[iv] = value(x);
+  }
+  return out;
+}
+
+Eigen::Isometry3d poseOf(const Reader& r) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (r.has("position")) T.translation() = r["position"].vector(3);
+  if (r.has("rpy") && r.has("orientation")) r["rpy"].fail("give either 'rpy' or 'orientation', not both");
+  if (r.has("rpy")) {
+    const Eigen::VectorXd a = r["rpy"].vector(3);  // fixed axes x, y, z (URDF's convention): R = Rz Ry Rx
+    T.linear() = (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  }
+  if (r.has("orientation")) {
+    const Eigen::VectorXd wxyz = r["orientation"].vector(4);
+    if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
+    T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+  }
+  return T;
+}
+
+double friction(const Reader& r) {
+  const double f = r.number("friction", 1.0);
+  if (!(f >= 0) || !std::isfinite(f)) r["friction"].fail("friction must be finite and >= 0");
+  return f;
+}
+
+void readSim(const Reader& sim, const Reader& world, const model::ModelInterface& model, double dt, SimSettings& out) {
+  out.options.dt = dt;
+  if (sim.defined()) {
+    sim.checkKeys({"substeps", "model_state", "contacts", "foot_size", "foot_thickness", "kp", "kd", "armature",
+                   "friction", "self_collision", "max_velocity", "fall"},
+                  "the sim section");
+    out.present = true;
+    auto& o = out.options;
+    if (sim.has("substeps")) {
+      const double s = sim["substeps"].number();
+      if (!(s >= 1 && s <= 1000 && s == std::floor(s))) sim["substeps"].fail("substeps must be an integer in [1, 1000]");
+      o.substeps = static_cast<int>(s);
+    }
+    if (sim.has("model_state")) {
+      const Reader m = sim["model_state"];
+      const int i = attempt(m, [&] { return findNameOrThrow(m.string(), {"measured", "reference"}, "model state"); });
+      out.model_state = i == 0 ? SimSettings::ModelState::Measured : SimSettings::ModelState::Reference;
+    }
+    if (sim.has("contacts")) {
+      const Reader c = sim["contacts"];
+      o.contact_links = c.strings();
+      for (std::size_t i = 0; i < o.contact_links.size(); ++i) c[i].link(model);
+    }
+    if (sim.has("foot_size")) {
+      const Eigen::VectorXd f = sim["foot_size"].vector(2);
+      if (!(f.minCoeff() > 0)) sim["foot_size"].fail("foot_size must be > 0");
+      o.foot_size = f;
+    }
+    o.foot_thickness = sim.number("foot_thickness", o.foot_thickness);
+    if (!(o.foot_thickness > 0)) sim["foot_thickness"].fail("foot_thickness must be > 0");
+    if (sim.has("kp")) o.kp = jointValues(sim["kp"], model, sim::kDefaultKp);
+    if (sim.has("kd")) o.kd = jointValues(sim["kd"], model, sim::kDefaultKd);
+    if (o.kp.size() && !o.kd.size()) o.kd = Eigen::VectorXd::Constant(model.nv(), sim::kDefaultKd);
+    if (o.kd.size() && !o.kp.size()) o.kp = Eigen::VectorXd::Constant(model.nv(), sim::kDefaultKp);
+    o.armature = sim.number("armature", o.armature);
+    if (!(o.armature >= 0)) sim["armature"].fail("armature must be >= 0");
+    o.friction = friction(sim);
+    o.self_collision = sim.boolean("self_collision", false);
+    o.max_velocity = sim.number("max_velocity", o.max_velocity);
+    if (!(o.max_velocity > 0)) sim["max_velocity"].fail("max_velocity must be > 0");
+    if (sim.has("fall")) {
+      const Reader f = sim["fall"];
+      f.checkKeys({"height_ratio", "tilt", "stop"}, "the fall detection");
+      out.fall_height_ratio = f.number("height_ratio", out.fall_height_ratio);
+      out.fall_tilt = f.number("tilt", out.fall_tilt);
+      out.stop_on_fall = f.boolean("stop", out.stop_on_fall);
+      if (!(out.fall_height_ratio >= 0 && out.fall_height_ratio < 1)) f["height_ratio"].fail("height_ratio must be in [0, 1)");
+      if (!(out.fall_tilt > 0)) f["tilt"].fail("tilt must be > 0 (rad)");
+    }
+  }
+  if (world.defined()) {
+    world.checkKeys({"ground", "boxes", "planes"}, "the world section");
+    auto& w = out.options.world;
+    if (world.has("ground")) {
+      const Reader g = world["ground"];
+      if (g.isScalar()) {
+        w.ground = g.boolean();
+      } else {
+        g.checkKeys({"height", "friction"}, "the ground");
+        if (g.has("height") && !(g["height"].isScalar() && g["height"].string() == "auto")) w.ground_height = g["height"].number();
+        w.ground_friction = friction(g);
+      }
+    }
+    for (const char* kind : {"boxes", "planes"}) {
+      if (!world.has(kind)) continue;
+      const Reader list = world[kind];
+      if (!list.isSequence()) list.fail("expected a list");
+      const bool box = std::string(kind) == "boxes";
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const Reader e = list[i];
+        if (box)
+          e.checkKeys({"name", "size", "position", "rpy", "orientation", "friction"}, "a box");
+        else
+          e.checkKeys({"name", "position", "rpy", "orientation", "friction"}, "a plane");
+        const std::string name = e.string("name", std::string(box ? "box" : "plane") + std::to_string(i));
+        if (box) {
+          sim::Box b;
+          b.name = name;
+          b.size = e.required("size").vector(3);
+          if (!(b.size.minCoeff() > 0)) e["size"].fail("a box's size must be > 0");
+          b.pose = poseOf(e);
+          b.friction = friction(e);
+          w.boxes.push_back(b);
+        } else {
+          sim::Plane pl;
+          pl.name = name;
+          pl.pose = poseOf(e);
+          pl.friction = friction(e);
+          w.planes.push_back(pl);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides) {
@@ -195,7 +339,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     throw FileError(path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }
   const Reader root(file, document);
-  root.checkKeys({"model", "contacts", "tasks", "constraints", "stack", "solver", "run"}, "a problem file");
+  root.checkKeys({"model", "contacts", "tasks", "constraints", "stack", "solver", "run", "sim", "world"}, "a problem file");
 
   LoadedProblem p;
   p.path_ = path;
@@ -215,6 +359,8 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     if (!std::filesystem::is_regular_file(options.srdf_path)) srdf.fail("SRDF file not found: " + options.srdf_path);
   }
   p.model_ = attempt(urdf, [&] { return model::loadModel(urdf_path, options); });
+  p.model_path_ = urdf_path;
+  p.load_options_ = options;
   auto& model = *p.model_;
   p.q0_.resize(model.nq());
   model.neutral(p.q0_);
@@ -435,6 +581,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       p.run_.trajectories.push_back(ramp);
     }
   }
+  readSim(root["sim"], root["world"], p.model(), p.run_.dt, p.sim_);
   return p;
 }
 

@@ -1,5 +1,7 @@
 #include "mot/io/run.h"
 
+#include "problem_columns.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,30 +25,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 double elapsedUs(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
 }
-
-// Smallest slack of a constraint at x over its finite sides (bounds and general rows).
-double margin(const constraints::Constraint& c, const Eigen::VectorXd& x) {
-  double m = kInf;
-  if (c.hasBounds())
-    for (Eigen::Index i = 0; i < x.size(); ++i) {
-      if (std::isfinite(c.upperBound()[i])) m = std::min(m, c.upperBound()[i] - x[i]);
-      if (std::isfinite(c.lowerBound()[i])) m = std::min(m, x[i] - c.lowerBound()[i]);
-    }
-  if (c.rows() > 0) {
-    const Eigen::VectorXd y = c.A() * x;
-    for (Eigen::Index i = 0; i < y.size(); ++i) {
-      if (std::isfinite(c.upperA()[i])) m = std::min(m, c.upperA()[i] - y[i]);
-      if (std::isfinite(c.lowerA()[i])) m = std::min(m, y[i] - c.lowerA()[i]);
-    }
-  }
-  return m;
-}
-
-// Where a task's log columns come from.
-struct TaskColumns {
-  tasks::Task* task = nullptr;
-  int cost = -1, error = -1, position = -1;  // first of 6 (actual xyz, ref xyz)
-};
 
 }  // namespace
 
@@ -115,32 +93,9 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   std::vector<std::string> columns = {"t"};
   for (const auto& n : coordinateNames(model, false)) columns.push_back(n);
   for (const auto& n : coordinateNames(model, true)) columns.push_back(n);
-  std::vector<TaskColumns> task_columns;
-  for (std::size_t i = 0; i < p.taskNames().size(); ++i) {
-    const std::string& name = p.taskNames()[i];
-    TaskColumns tc;
-    tc.task = p.task(name).get();
-    tc.cost = static_cast<int>(columns.size());
-    columns.push_back(name + "_cost");
-    const bool has_error = dynamic_cast<tasks::velocity::Com*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Cartesian*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Postural*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Gaze*>(tc.task);
-    if (has_error) {
-      tc.error = static_cast<int>(columns.size());
-      columns.push_back(name + "_error");
-    }
-    if (dynamic_cast<tasks::velocity::Com*>(tc.task) || dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
-      tc.position = static_cast<int>(columns.size());
-      for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
-      for (const char* axis : {"_ref_x", "_ref_y", "_ref_z"}) columns.push_back(name + axis);
-    }
-    task_columns.push_back(tc);
-  }
-  const int margin_column = static_cast<int>(columns.size());
-  for (const auto& name : p.constraintNames()) columns.push_back(name + "_margin");
+  const detail::ProblemColumns problem_columns(p, columns);
   const int tail = static_cast<int>(columns.size());
-  for (const char* c : {"q_limit_margin", "violation", "solve_us", "status", "fallback"}) columns.push_back(c);
+  for (const char* c : {"solve_us", "status", "fallback"}) columns.push_back(c);
 
   RunResult result;
   result.log = Log(columns);
@@ -150,7 +105,6 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   std::vector<double> times;
   times.reserve(static_cast<std::size_t>(result.cycles));
   const double dt = p.run().dt;
-  const int first_joint_q = model.isFloatingBase() ? 7 : 0;
   const int first_joint_v = model.isFloatingBase() ? 6 : 0;
   result.smoothness = SmoothnessMeter(first_joint_v, nv - first_joint_v);
 
@@ -174,34 +128,10 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     row[0] = t;
     row.segment(1, nq) = q;
     row.segment(1 + nq, nv) = v;
-    for (const auto& tc : task_columns) {
-      row[tc.cost] = tc.task->computeCost(v);
-      if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {
-        row[tc.error] = com->error().norm();
-        row.segment<3>(tc.position) = com->actualPosition();
-        row.segment<3>(tc.position + 3) = com->reference();
-      } else if (auto* cart = dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
-        row[tc.error] = cart->error().norm();
-        row.segment<3>(tc.position) = cart->actualPose().translation();
-        row.segment<3>(tc.position + 3) = cart->reference().translation();
-      } else if (auto* post = dynamic_cast<tasks::velocity::Postural*>(tc.task)) {
-        row[tc.error] = post->error().norm();
-      } else if (auto* gaze = dynamic_cast<tasks::velocity::Gaze*>(tc.task)) {
-        row[tc.error] = gaze->error().norm();
-      }
-    }
-    for (std::size_t i = 0; i < p.constraintNames().size(); ++i)
-      row[margin_column + static_cast<int>(i)] = margin(*p.constraint(p.constraintNames()[i]), v);
-    double q_margin = kInf;
-    for (int i = first_joint_q; i < nq; ++i) {
-      if (std::isfinite(model.qMax()[i])) q_margin = std::min(q_margin, model.qMax()[i] - q[i]);
-      if (std::isfinite(model.qMin()[i])) q_margin = std::min(q_margin, q[i] - model.qMin()[i]);
-    }
-    row[tail] = q_margin;
-    row[tail + 1] = p.autoStack().constraintViolation(v);
-    row[tail + 2] = us;
-    row[tail + 3] = static_cast<double>(static_cast<int>(status));
-    row[tail + 4] = fallback ? 1.0 : 0.0;
+    problem_columns.fill(row, q, v);
+    row[tail] = us;
+    row[tail + 1] = static_cast<double>(static_cast<int>(status));
+    row[tail + 2] = fallback ? 1.0 : 0.0;
     result.log.append(row);
     model.integrate(q, v, dt, q);
     if (progress) progress(k + 1, result.cycles);

@@ -255,11 +255,29 @@ const std::vector<TaskType>& forceTasks() {
 const std::vector<ConstraintType>& velocityConstraints() {
   static const std::vector<ConstraintType> types = {
       {"JointLimits",
-       {"dt", "gain", "a_max"},
+       {"dt", "gain", "a_max", "margin", "bound"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
          auto k = attempt(s, [&] { return std::make_shared<vc::JointLimits>(c.model, dt, s.number("gain", 1.0), name); });
          if (s.has("a_max")) k->setAccelerationLimits(perJoint(s["a_max"], c.model));
+         if (s.has("margin")) {
+           // Soft limits inside the URDF's: room for a servo's deflection under load.
+           const double m = s["margin"].number();
+           if (!(m >= 0) || !std::isfinite(m)) s["margin"].fail("margin must be finite and >= 0 (rad or m)");
+           Eigen::VectorXd lo = c.model.qMin(), hi = c.model.qMax();
+           for (Eigen::Index i = c.model.isFloatingBase() ? 7 : 0; i < lo.size(); ++i) {
+             if (std::isfinite(lo[i]) && std::isfinite(hi[i]) && hi[i] - lo[i] <= 2 * m)
+               s["margin"].fail("margin leaves no range for coordinate " + std::to_string(i) + " of q");
+             lo[i] += m;
+             hi[i] -= m;
+           }
+           k->setLimits(lo, hi);
+         }
+         if (s.has("bound")) {
+           const Reader b = s["bound"];
+           const int i = attempt(b, [&] { return findNameOrThrow(b.string(), {"model", "command"}, "JointLimits bound"); });
+           k->setBoundCommand(i == 1);
+         }
          return k;
        }},
       {"AccelerationLimits",

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Geometry>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -34,6 +35,73 @@ JointType toJointType(const urdf::Joint& joint, const std::string& origin) {
   }
 }
 
+// Numbers of an attribute ("0.1 0.2 0.3"); throws naming the element's line. The text is data: it is
+// never handed to a printf-style function.
+std::vector<double> numbers(const tinyxml2::XMLElement* e, const char* attribute, std::size_t count,
+                            const std::string& origin, const std::string& link) {
+  std::vector<double> out;
+  const char* text = e->Attribute(attribute);
+  if (!text) {
+    if (count == 3 && (std::string(attribute) == "xyz" || std::string(attribute) == "rpy")) return {0, 0, 0};
+    throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(e->GetLineNum()) + ": <" + e->Name() +
+                                "> of link '" + link + "' needs attribute '" + attribute + "'");
+  }
+  std::istringstream in(text);
+  double x;
+  while (in >> x) out.push_back(x);
+  if (!in.eof() || out.size() != count) {
+    throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(e->GetLineNum()) + ": attribute '" +
+                                attribute + "' of <" + e->Name() + "> in link '" + link + "' must be " +
+                                std::to_string(count) + " numbers, got '" + text + "'");
+  }
+  return out;
+}
+
+// <collision> primitives of one link (tinyxml2, before urdfdom: urdfdom needs meshes to exist only for
+// visuals, but MoT parses collisions itself so that line numbers reach the messages).
+std::vector<CollisionShape> readCollisions(const tinyxml2::XMLElement* link, const std::string& origin) {
+  std::vector<CollisionShape> out;
+  const std::string name = link->Attribute("name") ? link->Attribute("name") : "";
+  for (auto* c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+    CollisionShape shape;
+    if (const auto* o = c->FirstChildElement("origin")) {
+      const auto xyz = numbers(o, "xyz", 3, origin, name), rpy = numbers(o, "rpy", 3, origin, name);
+      shape.link_T_shape.translation() << xyz[0], xyz[1], xyz[2];
+      // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z: R = Rz Ry Rx.
+      shape.link_T_shape.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                                     Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                                     Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                                        .toRotationMatrix();
+    }
+    const auto* g = c->FirstChildElement("geometry");
+    if (!g) continue;
+    if (const auto* e = g->FirstChildElement("box")) {
+      shape.type = CollisionShape::Type::Box;
+      const auto v = numbers(e, "size", 3, origin, name);
+      shape.size << v[0], v[1], v[2];
+    } else if (const auto* e = g->FirstChildElement("cylinder")) {
+      shape.type = CollisionShape::Type::Cylinder;
+      shape.size << numbers(e, "radius", 1, origin, name)[0], numbers(e, "length", 1, origin, name)[0], 0;
+    } else if (const auto* e = g->FirstChildElement("capsule")) {
+      shape.type = CollisionShape::Type::Capsule;
+      shape.size << numbers(e, "radius", 1, origin, name)[0], numbers(e, "length", 1, origin, name)[0], 0;
+    } else if (const auto* e = g->FirstChildElement("sphere")) {
+      shape.type = CollisionShape::Type::Sphere;
+      shape.size << numbers(e, "radius", 1, origin, name)[0], 0, 0;
+    } else if (const auto* e = g->FirstChildElement("mesh")) {
+      shape.type = CollisionShape::Type::Mesh;
+      shape.mesh = e->Attribute("filename") ? e->Attribute("filename") : "";
+    } else {
+      continue;
+    }
+    if (shape.type != CollisionShape::Type::Mesh && !(shape.size.minCoeff() >= 0 && shape.size.allFinite()))
+      throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(g->GetLineNum()) + ": collision of link '" +
+                                  name + "' has a negative or non-finite size");
+    out.push_back(shape);
+  }
+  return out;
+}
+
 }  // namespace
 
 UrdfDescription readUrdfString(const std::string& text, const std::string& origin) {
@@ -49,8 +117,11 @@ UrdfDescription readUrdfString(const std::string& text, const std::string& origi
     if (const char* n = e->Attribute("name")) joint_order.emplace(n, static_cast<int>(joint_order.size()));
 
   // Geometry is not needed for control: drop it before urdfdom sees it, so that missing meshes and
-  // undefined materials neither stop the load nor fill the console.
+  // undefined materials neither stop the load nor fill the console. Collision primitives are kept for the
+  // simulator (mot/sim).
+  std::map<std::string, std::vector<CollisionShape>> collisions;
   for (auto* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+    if (const char* n = link->Attribute("name")) collisions[n] = readCollisions(link, origin);
     while (auto* e = link->FirstChildElement("visual")) link->DeleteChild(e);
     while (auto* e = link->FirstChildElement("collision")) link->DeleteChild(e);
   }
@@ -101,6 +172,7 @@ UrdfDescription readUrdfString(const std::string& text, const std::string& origi
       link.com = T.translation();
       link.inertia = T.linear() * I * T.linear().transpose();
     }
+    if (auto it = collisions.find(link.name); it != collisions.end()) link.collisions = it->second;
     const int index = static_cast<int>(out.links.size());
     if (item.parent >= 0) out.links[static_cast<std::size_t>(item.parent)].children.push_back(index);
     out.links.push_back(std::move(link));

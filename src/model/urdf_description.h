@@ -11,6 +11,16 @@ namespace mot::model::detail {
 
 enum class JointType { Fixed, Revolute, Continuous, Prismatic, Floating };
 
+/// A URDF <collision> element reduced to what a physics engine needs. Meshes are kept by file name only
+/// (the shared models ship none; a backend may skip them).
+struct CollisionShape {
+  enum class Type { Box, Cylinder, Sphere, Capsule, Mesh };
+  Type type = Type::Box;
+  Eigen::Isometry3d link_T_shape = Eigen::Isometry3d::Identity();  ///< <origin>, in the link frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: full extents; cylinder/capsule: (radius, length, 0); sphere: (radius, 0, 0)
+  std::string mesh;                                ///< the mesh file name (Mesh only)
+};
+
 struct UrdfLink {
   std::string name;
   int parent = -1;                  ///< index of the parent link, −1 for the root
@@ -26,6 +36,7 @@ struct UrdfLink {
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the CoM, link-frame axes
+  std::vector<CollisionShape> collisions;              ///< in the file's order
 };
 
 struct UrdfDescription {

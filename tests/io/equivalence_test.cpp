@@ -34,7 +34,7 @@ void expectSquatMatches(mot::io::SolverType type) {
   CppSquat cpp;
   mot::io::LoadOverrides overrides;
   overrides.solver = type;
-  auto yaml = mot::io::loadProblem(kExamples + "squat.yaml", overrides);
+  auto yaml = mot::io::loadProblem(kExamples + "squat_paper.yaml", overrides);
   ASSERT_EQ(yaml.model().nq(), cpp.model->nq());
   EXPECT_EQ(yaml.initialConfiguration(), cpp.model->getJointPosition());
   ASSERT_EQ(yaml.autoStack().levels(), 4);
@@ -84,7 +84,7 @@ TEST(YamlEquivalence, SquatEhqpMatchesCppAt20RandomConfigurations) {
 }
 
 TEST(YamlEquivalence, SquatRampReproducesTheMinimumJerkReference) {
-  auto p = mot::io::loadProblem(kExamples + "squat.yaml");
+  auto p = mot::io::loadProblem(kExamples + "squat_paper.yaml");
   ASSERT_EQ(p.run().cycles(), 5001);
   auto com = std::dynamic_pointer_cast<mot::tasks::velocity::Com>(p.task("CoM"));
   ASSERT_TRUE(com);

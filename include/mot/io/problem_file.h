@@ -31,7 +31,26 @@
 //     iHQP: regularization (1e-8), rank_tolerance (1e-9), max_iterations (1000), warm_start (true),
 //           feasibility_tolerance (1e-9)                                     see mot/solvers/ihqp.h
 //     eHQP: rank_tolerance (1e-9), damping (0)                               see mot/solvers/ehqp.h
-//   run:                                     optional (mot run)
+//   sim:                                     optional (mot sim; mot/sim/simulator.h, mot/io/sim_run.h)
+//     substeps: 2                            physics steps per control period
+//     model_state: measured | reference      the model's configuration each cycle: the simulator's
+//                                            measured state (default; the "sense" step), or the IK's
+//                                            integrated reference (the servos then only follow it)
+//     contacts: [l_sole, r_sole]             links whose wrench, slip and lift-off are reported
+//     foot_size: [0.2, 0.1]                  optional: a box of these x, y extents under each contact link
+//     foot_thickness: 0.02                   m
+//     kp: 3000 | {default: 3000, LWrj1: 100} servo stiffness per joint (N m/rad);  kd: 30 | {...} (N m s/rad)
+//     armature: 0.01                         kg m² per joint;   friction: 1 (robot geoms)
+//     self_collision: false                  max_velocity: 100 (rad/s: beyond = diverged)
+//     fall: {height_ratio: 0.5, tilt: 0.6, stop: true}   a fall: the base's height above the ground below
+//                                            height_ratio × its initial one, or its z axis tilted beyond
+//                                            `tilt` rad from the initial; `stop` ends the run there
+//   world:                                   optional (mot sim): the environment
+//     ground: {height: auto | NUMBER, friction: 1}        `ground: false` for none; auto = the robot's
+//                                            lowest point at the initial configuration
+//     boxes:  [{name: rock, size: [x, y, z], position: [3], rpy: [3] | orientation: [w, x, y, z], friction}]
+//     planes: [{name, position: [3], rpy | orientation, friction}]   (the plane is the pose's xy-plane)
+//   run:                                     optional (mot run, mot sim)
 //     dt: 0.001                              s, the control period (also JointLimits' dt by default)
 //     duration: 5                            s; the run has round(duration/dt) + 1 cycles, t = k dt
 //     trajectories:                          mot/io/reference_trajectory.h
@@ -53,7 +72,10 @@
 //   Manipulability   link (req.), base_link (world), step
 //   MinimumEffort    step                   MinimumVelocity, MinimumAcceleration   (no options)
 // Velocity constraint types (mot/constraints/velocity/):
-//   JointLimits        dt (run.dt), gain (1)
+//   JointLimits        dt (run.dt), gain (1), a_max (viability: NUMBER or {joint: value, default: value})
+//   AccelerationLimits a_max (req., as above), within [constraint names defined above] (its box yields to
+//                      their bounds), dt (run.dt)
+//   JerkLimits         j_max (req.), within [...], dt (run.dt)
 //   VelocityLimits     scale (1), limits [nv] (default the URDF's)
 //   CartesianPosition  link | com: true, normals [[3] x k], offsets [k], dt (run.dt), base_link (world), gain
 //   CartesianVelocity  link (req.), limits [6], base_link (world)
@@ -84,6 +106,7 @@
 #include "mot/io/file_error.h"
 #include "mot/io/reference_trajectory.h"
 #include "mot/model/model_interface.h"
+#include "mot/sim/simulator.h"
 #include "mot/solvers/problem.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/tasks/task.h"
@@ -100,6 +123,15 @@ struct RunSettings {
   std::vector<Ramp> trajectories;
   /// Number of control cycles: round(duration / dt) + 1 (t = 0, dt, …, duration).
   int cycles() const;
+};
+
+/// The `sim` and `world` sections (mot sim).
+struct SimSettings {
+  bool present = false;  ///< the file has a `sim` section
+  enum class ModelState { Measured, Reference } model_state = ModelState::Measured;
+  sim::Options options;  ///< dt is run.dt
+  double fall_height_ratio = 0.5, fall_tilt = 0.6;
+  bool stop_on_fall = true;
 };
 
 /// Overrides applied while loading (the `mot` command's --solver and --stack).
@@ -141,6 +173,10 @@ class LoadedProblem {
   SolverType solverType() const { return solver_type_; }
   const char* solverName() const { return solver_type_ == SolverType::Ihqp ? "iHQP" : "eHQP"; }
   const RunSettings& run() const { return run_; }
+  const SimSettings& sim() const { return sim_; }
+  /// The model file and how it was loaded (the simulator builds its scene from the same file).
+  const std::string& modelPath() const { return model_path_; }
+  const model::LoadOptions& loadOptions() const { return load_options_; }
 
   /// Sets the references of the run's trajectories at time t (s). Call before update().
   void setTime(double t);
@@ -170,6 +206,9 @@ class LoadedProblem {
   std::vector<std::string> level_labels_;
   SolverType solver_type_ = SolverType::Ihqp;
   RunSettings run_;
+  SimSettings sim_;
+  std::string model_path_;
+  model::LoadOptions load_options_;
   std::unique_ptr<Impl> impl_;  // the solver and the trajectories' bookkeeping
 };
 

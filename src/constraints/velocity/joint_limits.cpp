@@ -14,6 +14,7 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, double g
   q_min_ = model.qMin();
   q_max_ = model.qMax();
   a_max_.setConstant(model.nv(), std::numeric_limits<double>::infinity());
+  q_cmd_ = model.getJointPosition();
 }
 
 void JointLimits::setAccelerationLimits(const Eigen::Ref<const Eigen::VectorXd>& a_max) {
@@ -21,6 +22,18 @@ void JointLimits::setAccelerationLimits(const Eigen::Ref<const Eigen::VectorXd>&
     throw std::invalid_argument("JointLimits '" + name() + "': acceleration limits must have size nv = " +
                                 std::to_string(model_.nv()) + " and be > 0 (+inf for none)");
   a_max_ = a_max;
+}
+
+void JointLimits::setBoundCommand(bool on) {
+  bound_command_ = on;
+  command_synced_ = false;
+}
+
+void JointLimits::afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (!bound_command_ || !command_synced_) return;
+  if (x.size() != model_.nv()) throw std::invalid_argument("JointLimits '" + name() + "': the applied x must have size nv");
+  const int first = model_.isFloatingBase() ? 6 : 0, offset = model_.nq() - model_.nv();
+  for (int i = first; i < model_.nv(); ++i) q_cmd_[i + offset] += x[i] * dt_;
 }
 
 void JointLimits::setAccelerationLimits(double a_max) {
@@ -45,7 +58,11 @@ void JointLimits::setDt(double dt) {
 }
 
 void JointLimits::computeConstraint() {
-  const Eigen::VectorXd& q = model_.getJointPosition();
+  if (bound_command_ && !command_synced_) {
+    q_cmd_ = model_.getJointPosition();
+    command_synced_ = true;
+  }
+  const Eigen::VectorXd& q = bound_command_ ? q_cmd_ : model_.getJointPosition();
   const int first = model_.isFloatingBase() ? 6 : 0;
   const int offset = model_.nq() - model_.nv();
   const double k = gain_ / dt_;
@@ -61,8 +78,14 @@ void JointLimits::computeConstraint() {
       const double ad = a * dt_;
       if (std::isfinite(to_max)) upper_[i] = std::min(upper_[i], -ad + std::sqrt(ad * ad + 2.0 * a * std::max(to_max, 0.0)));
       if (std::isfinite(to_min)) lower_[i] = std::max(lower_[i], ad - std::sqrt(ad * ad + 2.0 * a * std::max(to_min, 0.0)));
-      // Past a limit both sides point back: keep the interval non-empty.
-      if (lower_[i] > upper_[i]) (to_max < 0 ? lower_[i] : upper_[i]) = to_max < 0 ? upper_[i] : lower_[i];
+      // Past a limit (a measured state: servo overshoot, sensor noise) the push-back is gentle, at most
+      // a·dt in speed: returning within one cycle would kick the joint by far more than a_max.
+      if (to_max < 0) upper_[i] = std::max(upper_[i], -ad);
+      if (to_min < 0) lower_[i] = std::min(lower_[i], ad);
+      if (lower_[i] > upper_[i]) {  // past both (a limit range narrower than the overshoot): stay
+        lower_[i] = std::min(lower_[i], 0.0);
+        upper_[i] = std::max(upper_[i], 0.0);
+      }
     }
   }
 }

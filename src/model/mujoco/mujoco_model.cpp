@@ -60,16 +60,27 @@ std::string xmlEscape(const std::string& s) {
 
 class MjcfWriter {
  public:
-  MjcfWriter(const detail::UrdfDescription& urdf, const LoadOptions& options, const std::string& origin)
-      : urdf_(urdf), options_(options), origin_(origin) {
+  MjcfWriter(const detail::UrdfDescription& urdf, const LoadOptions& options, const std::string& origin,
+             const PhysicsMjcf* physics = nullptr)
+      : urdf_(urdf), options_(options), origin_(origin), physics_(physics) {
     out_ << std::setprecision(17);
+    if (physics_)
+      for (const auto& [link, xml] : physics_->body_xml) {
+        (void)xml;
+        bool found = false;
+        for (const auto& l : urdf_.links) found = found || l.name == link;
+        if (!found) throw std::invalid_argument("URDF " + origin_ + ": no link '" + link + "' to attach geometry to");
+      }
   }
+
+  int skippedMeshes() const { return skipped_meshes_; }
 
   std::string write() {
     out_ << "<mujoco model=\"" << xmlEscape(urdf_.name) << "\">\n"
          << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-         << "  <option gravity=\"0 0 -9.81\"/>\n"
-         << "  <worldbody>\n";
+         << "  <option gravity=\"0 0 -9.81\"/>\n";
+    if (physics_) out_ << physics_->head_xml;
+    out_ << "  <worldbody>\n";
     const detail::UrdfLink& root = urdf_.links[0];
     if (root.name == "world") {
       // The URDF's "world" link is MuJoCo's world body; its children hang from it.
@@ -79,7 +90,10 @@ class MjcfWriter {
     } else {
       writeBody(0, 2, options_.floating_base);
     }
-    out_ << "  </worldbody>\n</mujoco>\n";
+    if (physics_) out_ << physics_->worldbody_xml;
+    out_ << "  </worldbody>\n";
+    if (physics_) out_ << physics_->tail_xml;
+    out_ << "</mujoco>\n";
     return out_.str();
   }
 
@@ -117,17 +131,50 @@ class MjcfWriter {
                                       "' is attached by a moving joint");
         const char* type = link.joint_type == detail::JointType::Prismatic ? "slide" : "hinge";
         out_ << pad << "  <joint name=\"" << joint << "\" type=\"" << type << "\" axis=\"" << link.axis.x() << ' '
-             << link.axis.y() << ' ' << link.axis.z() << "\" limited=\"false\"/>\n";
+             << link.axis.y() << ' ' << link.axis.z() << "\" limited=\"false\"";
+        if (physics_ && physics_->armature > 0) out_ << " armature=\"" << physics_->armature << "\"";
+        out_ << "/>\n";
         break;
       }
     }
+    if (physics_) writeGeoms(link, pad + "  ");
     for (int child : link.children) writeBody(child, indent + 2, false);
     out_ << pad << "</body>\n";
+  }
+
+  void writeGeoms(const detail::UrdfLink& link, const std::string& pad) {
+    using Type = detail::CollisionShape::Type;
+    if (physics_->collision_geometry) {
+      int k = 0;
+      for (const auto& shape : link.collisions) {
+        if (shape.type == Type::Mesh) {
+          ++skipped_meshes_;
+          continue;
+        }
+        const Eigen::Vector3d p = shape.link_T_shape.translation();
+        const Eigen::Quaterniond r(shape.link_T_shape.linear());
+        out_ << pad << "<geom name=\"" << xmlEscape(link.name) << "_collision_" << k++ << "\" type=\"";
+        switch (shape.type) {
+          case Type::Box: out_ << "box\" size=\"" << shape.size.x() / 2 << ' ' << shape.size.y() / 2 << ' ' << shape.size.z() / 2; break;
+          case Type::Cylinder: out_ << "cylinder\" size=\"" << shape.size.x() << ' ' << shape.size.y() / 2; break;
+          case Type::Capsule: out_ << "capsule\" size=\"" << shape.size.x() << ' ' << shape.size.y() / 2; break;
+          case Type::Sphere: out_ << "sphere\" size=\"" << shape.size.x(); break;
+          case Type::Mesh: break;
+        }
+        out_ << "\" pos=\"" << p.x() << ' ' << p.y() << ' ' << p.z() << "\" quat=\"" << r.w() << ' ' << r.x() << ' ' << r.y()
+             << ' ' << r.z() << "\" contype=\"" << physics_->robot_contype << "\" conaffinity=\""
+             << physics_->robot_conaffinity << "\" friction=\"" << physics_->friction[0] << ' ' << physics_->friction[1]
+             << ' ' << physics_->friction[2] << "\"/>\n";
+      }
+    }
+    if (auto it = physics_->body_xml.find(link.name); it != physics_->body_xml.end()) out_ << it->second;
   }
 
   const detail::UrdfDescription& urdf_;
   const LoadOptions& options_;
   std::string origin_;
+  const PhysicsMjcf* physics_ = nullptr;
+  int skipped_meshes_ = 0;
   std::ostringstream out_;
 };
 
@@ -184,8 +231,7 @@ std::unique_ptr<MujocoModel> MujocoModel::fromMjcfString(const std::string& xml,
   return fromMjcfText(xml, "<MJCF string>", "", options);
 }
 
-std::unique_ptr<MujocoModel> MujocoModel::fromMjcfText(const std::string& xml, const std::string& origin,
-                                                       std::string generated, const LoadOptions& options) {
+mjModel* loadMjcfText(const std::string& xml, const std::string& origin) {
   installHandlers();
   auto vfs = std::make_unique<mjVFS>();  // large struct: keep it off the stack
   mj_defaultVFS(vfs.get());
@@ -197,6 +243,22 @@ std::unique_ptr<MujocoModel> MujocoModel::fromMjcfText(const std::string& xml, c
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
   if (!m) throw std::invalid_argument("cannot load model " + origin + ": " + error);
+  return m;
+}
+
+std::string urdfToPhysicsMjcf(const std::string& path, const LoadOptions& options, const PhysicsMjcf& physics,
+                              int* skipped_meshes) {
+  const std::string text = readFile(path, "URDF");
+  const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
+  MjcfWriter writer(urdf, options, "'" + path + "'", &physics);
+  std::string xml = writer.write();
+  if (skipped_meshes) *skipped_meshes = writer.skippedMeshes();
+  return xml;
+}
+
+std::unique_ptr<MujocoModel> MujocoModel::fromMjcfText(const std::string& xml, const std::string& origin,
+                                                       std::string generated, const LoadOptions& options) {
+  mjModel* m = loadMjcfText(xml, origin);
   return std::unique_ptr<MujocoModel>(new MujocoModel(m, std::move(generated), options));
 }
 

@@ -17,7 +17,16 @@
 // from above, so the bound is conservative. Why it matters: a state reached with a viable v always keeps a
 // viable successor inside the acceleration box, the braking step v − a_max·dt (its braking distance shrinks
 // by exactly the step taken, minus a·dt²/2), so these bounds and AccelerationLimits with the same a_max never
-// contradict each other along an integrated trajectory.
+// contradict each other along an integrated trajectory. A joint found past a limit (a measured state:
+// servo overshoot, sensor noise) is pushed back at most at a_max·dt per cycle, not within one cycle,
+// so that the recovery itself does not kick it.
+//
+// What q is (setBoundCommand): the model's configuration (default), or the COMMAND, i.e. the positions
+// integrated from the applied solutions (after-solve hook: q_cmd ← q_cmd + v·dt, starting at the model's
+// configuration at the first update). Bound the command when the model's q is measured and servos track
+// the command (mot sim, a position-controlled robot): the servo lag then cannot let the command run past
+// a limit, and the bounds stay viable for the motion actually commanded. In a kinematic loop (mot run)
+// both are the same q.
 #include "mot/constraints/constraint.h"
 #include "mot/model/model_interface.h"
 
@@ -39,6 +48,13 @@ class JointLimits : public Constraint {
   /// The same a_max (> 0) for every joint.
   void setAccelerationLimits(double a_max);
   const Eigen::VectorXd& accelerationLimits() const { return a_max_; }
+  /// Bound the integrated command instead of the model's configuration (see above). Re-synchronises the
+  /// command with the model at the next update.
+  void setBoundCommand(bool on);
+  bool boundsCommand() const { return bound_command_; }
+  /// The command (size nq; the model's q until the first update).
+  const Eigen::VectorXd& command() const { return q_cmd_; }
+  void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
 
  protected:
   void computeConstraint() override;
@@ -48,6 +64,8 @@ class JointLimits : public Constraint {
   double dt_, gain_;
   Eigen::VectorXd q_min_, q_max_;
   Eigen::VectorXd a_max_;  // nv, +∞ where no viability bound
+  bool bound_command_ = false, command_synced_ = false;
+  Eigen::VectorXd q_cmd_;  // nq
 };
 
 }  // namespace mot::constraints::velocity

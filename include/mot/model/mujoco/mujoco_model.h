@@ -12,8 +12,10 @@
 // Mimic joints (e.g. Panda's second finger) are independent degrees of freedom here.
 // Lazy dynamics: update() runs kinematics and the CoM pass; the velocity pass (for J̇v, h, momentum) and the
 // composite-inertia pass (for M and A_G) run on the first query that needs them.
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mot/model/model_interface.h"
 
@@ -21,6 +23,35 @@ struct mjModel_;
 struct mjData_;
 
 namespace mot::model::mujoco {
+
+/// What a physics simulation adds to the MJCF MoT writes from a URDF (used by mot/sim). The body tree, joint
+/// order and inertials are those of the control model, so q and v have the same layout.
+struct PhysicsMjcf {
+  /// URDF <collision> boxes, cylinders, spheres and capsules become geoms (meshes are skipped and counted).
+  bool collision_geometry = true;
+  /// contype / conaffinity of the robot's geoms (the world's are written by the caller).
+  int robot_contype = 2, robot_conaffinity = 1;
+  /// Geom friction (sliding, torsional, rolling) of the robot's geoms.
+  double friction[3] = {1.0, 0.005, 0.0001};
+  /// Joint armature (kg m², reflected motor inertia) on every 1-DoF joint; 0 for none.
+  double armature = 0.0;
+  /// Extra MJCF inside a link's body (e.g. a sole box), by link name; unknown names are an error.
+  std::map<std::string, std::string> body_xml;
+  /// Extra MJCF inside <worldbody> (ground, obstacles), after the robot.
+  std::string worldbody_xml;
+  /// Extra top-level MJCF after <worldbody> (option, actuator, sensor, contact).
+  std::string tail_xml;
+  /// Top-level MJCF before <worldbody> (option, default, size).
+  std::string head_xml;
+};
+
+/// The physics MJCF of a URDF (see PhysicsMjcf); `skipped_meshes` receives the number of mesh collisions
+/// left out. Throws std::invalid_argument like MujocoModel::fromUrdf.
+std::string urdfToPhysicsMjcf(const std::string& urdf_path, const LoadOptions& options, const PhysicsMjcf& physics,
+                              int* skipped_meshes = nullptr);
+/// Loads MJCF text into a raw mjModel (MuJoCo's errors as std::invalid_argument naming `origin`). The caller
+/// owns it (mj_deleteModel).
+mjModel_* loadMjcfText(const std::string& xml, const std::string& origin);
 
 class MujocoModel final : public ModelInterface {
  public:

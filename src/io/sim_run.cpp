@@ -1,0 +1,234 @@
+#include "mot/io/sim_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "mot/sim/simulator.h"
+#include "problem_columns.h"
+
+namespace mot::io {
+
+namespace {
+
+double elapsedUs(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> x) {
+  if (x.empty()) return 0.0;
+  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+  return x[x.size() / 2];
+}
+
+}  // namespace
+
+SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& progress) {
+  if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": mot sim needs a velocity problem (no contacts section)");
+  auto& model = p.model();
+  const int nq = model.nq(), nv = model.nv();
+  const int first_v = model.isFloatingBase() ? 6 : 0, first_q = model.isFloatingBase() ? 7 : 0;
+  const SimSettings& settings = p.sim();
+  sim::Options options = settings.options;
+  options.dt = p.run().dt;
+  sim::Simulator simulator(p.modelPath(), p.loadOptions(), options, model);
+  simulator.reset(p.initialConfiguration());
+
+  SimResult result;
+  result.run_dt = options.dt;
+  result.ground_height = simulator.groundHeight();
+  result.skipped_meshes = simulator.skippedMeshes();
+  const int nc = simulator.contacts();
+  for (int i = 0; i < nc; ++i) result.contact_links.push_back(simulator.contactLink(i));
+
+  std::vector<std::string> columns = {"t"};
+  for (const auto& n : coordinateNames(model, false)) columns.push_back(n);
+  for (const auto& n : coordinateNames(model, true)) columns.push_back(n);
+  const detail::ProblemColumns problem_columns(p, columns);
+  const int tail = static_cast<int>(columns.size());
+  for (const char* c : {"solve_us", "status", "fallback"}) columns.push_back(c);
+  const int ref_col = static_cast<int>(columns.size());
+  const auto qnames = coordinateNames(model, false), vnames = coordinateNames(model, true);
+  for (int i = first_q; i < nq; ++i) columns.push_back("qref_" + qnames[static_cast<std::size_t>(i)].substr(2));
+  const int tau_col = static_cast<int>(columns.size());
+  for (int i = first_v; i < nv; ++i) columns.push_back("tau_" + vnames[static_cast<std::size_t>(i)].substr(2));
+  const int contact_col = static_cast<int>(columns.size());
+  for (const auto& link : result.contact_links) {
+    for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz", "_contact", "_slip_mm"}) columns.push_back(link + a);
+  }
+  const int sim_col = static_cast<int>(columns.size());
+  columns.push_back("sim_us");
+
+  RunResult& run = result.run;
+  run.log = Log(columns);
+  run.cycles = p.run().cycles();
+  run.smoothness = SmoothnessMeter(first_v, nv - first_v);
+  result.max_slip_mm.setZero(nc);
+  result.lift_off_cycles.setZero(nc);
+  result.max_tracking.setZero(nv);
+
+  Eigen::VectorXd q_ref = p.initialConfiguration(), v = Eigen::VectorXd::Zero(nv), row(columns.size());
+  Eigen::VectorXd q_model(nq), tracking(nv);
+  std::vector<double> solve_times, cycle_times;
+  std::vector<Eigen::Vector2d> contact_start(static_cast<std::size_t>(nc), Eigen::Vector2d::Zero());
+  std::vector<char> touching(static_cast<std::size_t>(nc), 0), touched_at_start(static_cast<std::size_t>(nc), 0);
+  for (int i = 0; i < nc; ++i) {
+    contact_start[static_cast<std::size_t>(i)] = simulator.contactPose(i).translation().head<2>();
+  }
+  const double dt = options.dt;
+  // Fall detection: the base's height above the ground and its z axis, against their initial values.
+  const double base_height0 = model.isFloatingBase() ? simulator.q()[2] - simulator.groundHeight() : 0.0;
+  const Eigen::Vector3d base_z0 =
+      model.isFloatingBase()
+          ? Eigen::Vector3d(Eigen::Quaterniond(simulator.q()[3], simulator.q()[4], simulator.q()[5], simulator.q()[6])
+                                .toRotationMatrix()
+                                .col(2))
+          : Eigen::Vector3d(Eigen::Vector3d::UnitZ());
+
+  for (int k = 0; k < run.cycles; ++k) {
+    const double t = k * dt;
+    const auto c0 = std::chrono::steady_clock::now();
+    // sense, update
+    q_model = settings.model_state == SimSettings::ModelState::Measured ? simulator.q() : q_ref;
+    p.setTime(t);
+    model.setJointPosition(q_model);
+    model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? simulator.v() : v);
+    p.update();
+    // solve
+    const auto t0 = std::chrono::steady_clock::now();
+    const solvers::Status status = p.solve(v);
+    const double us = elapsedUs(t0);
+    solve_times.push_back(us);
+    ++run.status_counts[static_cast<std::size_t>(status)];
+    const bool fallback = p.autoStack().afterSolve(status, v);
+    run.fallbacks += fallback ? 1 : 0;
+    run.smoothness.add(v);
+    // act
+    simulator.setReference(q_ref, v);
+    const auto s0 = std::chrono::steady_clock::now();
+    bool stop = false;
+    try {
+      simulator.step();
+    } catch (const sim::SimulationError& e) {
+      result.error = e.what();
+      stop = true;
+    }
+    const double sim_us = elapsedUs(s0);
+    model.integrate(q_ref, v, dt, q_ref);
+    // The servo reference stays within the URDF's position limits, as a joint controller keeps it: with
+    // the model at the measured state, the servo's lag would otherwise let the integrated reference run
+    // past a limit by the tracking error.
+    for (int i = first_q; i < nq; ++i) q_ref[i] = std::clamp(q_ref[i], model.qMin()[i], model.qMax()[i]);
+    cycle_times.push_back(elapsedUs(c0));
+
+    // log (the measured state at the start of the cycle: what the controller saw)
+    row.setConstant(std::numeric_limits<double>::quiet_NaN());
+    row[0] = t;
+    row.segment(1, nq) = q_model;
+    row.segment(1 + nq, nv) = v;
+    problem_columns.fill(row, q_model, v);
+    row[tail] = us;
+    row[tail + 1] = static_cast<double>(static_cast<int>(status));
+    row[tail + 2] = fallback ? 1.0 : 0.0;
+    row.segment(ref_col, nq - first_q) = q_ref.tail(nq - first_q);
+    row.segment(tau_col, nv - first_v) = simulator.jointTorque().tail(nv - first_v);
+    model.difference(q_ref, simulator.q(), tracking);
+    for (int i = first_v; i < nv; ++i) result.max_tracking[i] = std::max(result.max_tracking[i], std::abs(tracking[i]));
+    for (int i = 0; i < nc; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      const int c = contact_col + 8 * i;
+      row.segment<6>(c) = simulator.contactWrench(i);
+      const bool now = simulator.inContact(i);
+      if (k == 0) touched_at_start[si] = now;
+      if (now && !touching[si]) contact_start[si] = simulator.contactPose(i).translation().head<2>();
+      touching[si] = now;
+      double slip = 0.0;
+      if (now) {
+        slip = 1e3 * (simulator.contactPose(i).translation().head<2>() - contact_start[si]).norm();
+        result.max_slip_mm[i] = std::max(result.max_slip_mm[i], slip);
+      } else if (touched_at_start[si]) {
+        ++result.lift_off_cycles[i];
+      }
+      row[c + 6] = now ? 1.0 : 0.0;
+      row[c + 7] = slip;
+    }
+    row[sim_col] = sim_us;
+    run.log.append(row);
+
+    if (model.isFloatingBase() && !result.fell && result.error.empty()) {
+      const Eigen::VectorXd& qm = simulator.q();
+      const double height = qm[2] - simulator.groundHeight();
+      const Eigen::Vector3d z = Eigen::Quaterniond(qm[3], qm[4], qm[5], qm[6]).normalized().toRotationMatrix().col(2);
+      const double tilt = std::acos(std::clamp(z.dot(base_z0), -1.0, 1.0));
+      char why[160] = "";
+      if (height < settings.fall_height_ratio * base_height0)
+        std::snprintf(why, sizeof why, "base %.3f m above the ground (started at %.3f m)", height, base_height0);
+      else if (tilt > settings.fall_tilt)
+        std::snprintf(why, sizeof why, "base tilted %.2f rad", tilt);
+      if (why[0]) {
+        result.fell = true;
+        result.fall_time = simulator.time();
+        result.fall_reason = why;
+        stop = stop || settings.stop_on_fall;
+      }
+    }
+    if (progress) progress(k + 1, run.cycles);
+    if (stop) break;
+  }
+  run.q_final = simulator.q();
+  for (const double us : solve_times) run.total_us += us;
+  if (!solve_times.empty()) run.max_us = *std::max_element(solve_times.begin(), solve_times.end());
+  run.median_us = median(solve_times);
+  result.median_cycle_us = median(cycle_times);
+  result.mean_cycle_us =
+      cycle_times.empty() ? 0.0 : std::accumulate(cycle_times.begin(), cycle_times.end(), 0.0) / static_cast<double>(cycle_times.size());
+  return result;
+}
+
+std::string summarizeSimulation(const LoadedProblem& p, const SimResult& r) {
+  std::ostringstream out;
+  char line[320];
+  std::string run = summarize(p, r.run);
+  // mot run's summary says "velocity problem"; this one is in physics.
+  if (const auto at = run.find("velocity problem"); at != std::string::npos) run.replace(at, 16, "velocity problem in MuJoCo");
+  out << run;
+  const int logged = r.run.log.rows();
+  std::snprintf(line, sizeof line, "  simulated   %d of %d cycles, ground at z = %.4f m, model from the %s state%s\n", logged,
+                r.run.cycles, r.ground_height,
+                p.sim().model_state == SimSettings::ModelState::Measured ? "measured" : "reference",
+                r.skipped_meshes ? (", " + std::to_string(r.skipped_meshes) + " mesh collisions skipped").c_str() : "");
+  out << line;
+  if (!r.error.empty()) out << "  ** STOPPED: " << r.error << " **\n";
+  if (p.model().isFloatingBase()) {
+    if (r.fell)
+      std::snprintf(line, sizeof line, "  fall        ** FELL at t = %.3f s: %s **\n", r.fall_time, r.fall_reason.c_str());
+    else
+      std::snprintf(line, sizeof line, "  fall        none (base above %.0f%% of its initial height, tilt below %.2f rad)\n",
+                    100 * p.sim().fall_height_ratio, p.sim().fall_tilt);
+    out << line;
+  }
+  for (std::size_t i = 0; i < r.contact_links.size(); ++i) {
+    std::snprintf(line, sizeof line, "  contact     %-10s max slip %.3f mm, lift-off %d cycles\n", r.contact_links[i].c_str(),
+                  r.max_slip_mm[static_cast<Eigen::Index>(i)], r.lift_off_cycles[static_cast<Eigen::Index>(i)]);
+    out << line;
+  }
+  if (r.max_tracking.size() > 0) {
+    Eigen::Index worst = 0;
+    r.max_tracking.maxCoeff(&worst);
+    const auto names = coordinateNames(p.model(), true);
+    std::snprintf(line, sizeof line, "  tracking    worst |q_ref - q| %.4g rad (%s)\n", r.max_tracking[worst],
+                  names[static_cast<std::size_t>(worst)].substr(2).c_str());
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "  real time   %.2fx (simulator step + controller: median %.1f us, mean %.1f us per %.0f us cycle)\n",
+                r.realTimeFactor(), r.median_cycle_us, r.mean_cycle_us, r.run_dt * 1e6);
+  out << line;
+  return out.str();
+}
+
+}  // namespace mot::io

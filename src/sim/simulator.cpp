@@ -1,0 +1,345 @@
+#include "mot/sim/simulator.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+
+#include "mot/model/mujoco/mujoco_model.h"
+
+namespace mot::sim {
+
+namespace {
+
+constexpr int kRobotType = 2, kWorldType = 1;  // contype bits: robot geoms touch world geoms (see the header)
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string poseXml(const Eigen::Isometry3d& T) {
+  std::ostringstream o;
+  o << std::setprecision(17);
+  const Eigen::Quaterniond r(T.linear());
+  o << "pos=\"" << T.translation().x() << ' ' << T.translation().y() << ' ' << T.translation().z() << "\" quat=\""
+    << r.w() << ' ' << r.x() << ' ' << r.y() << ' ' << r.z() << "\"";
+  return o.str();
+}
+
+void checkPositive(double x, const char* what) {
+  if (!(x > 0) || !std::isfinite(x)) throw std::invalid_argument(std::string("sim: ") + what + " must be finite and > 0");
+}
+
+// Lowest world z of a geom (box, sphere, capsule, cylinder; planes and others: +inf).
+double lowestPoint(const mjModel* m, const mjData* d, int g) {
+  const double* p = d->geom_xpos + 3 * g;
+  const double* R = d->geom_xmat + 9 * g;  // row-major; column k = the geom's axis k in world
+  const double* s = m->geom_size + 3 * g;
+  const double zx = R[6], zy = R[7], zz = R[8];  // z components of the geom's axes
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX: return p[2] - std::abs(zx) * s[0] - std::abs(zy) * s[1] - std::abs(zz) * s[2];
+    case mjGEOM_SPHERE: return p[2] - s[0];
+    case mjGEOM_CAPSULE: return p[2] - std::abs(zz) * s[1] - s[0];
+    case mjGEOM_CYLINDER: return p[2] - std::abs(zz) * s[1] - s[0] * std::sqrt(std::max(0.0, 1.0 - zz * zz));
+    default: return std::numeric_limits<double>::infinity();
+  }
+}
+
+}  // namespace
+
+Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& load, const Options& options,
+                     const model::ModelInterface& control)
+    : options_(options) {
+  checkPositive(options.dt, "dt");
+  if (options.substeps < 1) throw std::invalid_argument("sim: substeps must be >= 1");
+  checkPositive(options.max_velocity, "max_velocity");
+  if (!(options.armature >= 0)) throw std::invalid_argument("sim: armature must be >= 0");
+  if (!(options.friction >= 0)) throw std::invalid_argument("sim: friction must be >= 0");
+  const bool feet = options.foot_size.allFinite();
+  if (feet) {
+    checkPositive(options.foot_size.x(), "foot_size");
+    checkPositive(options.foot_size.y(), "foot_size");
+    checkPositive(options.foot_thickness, "foot_thickness");
+  }
+  nq_ = control.nq();
+  nv_ = control.nv();
+  first_joint_v_ = control.isFloatingBase() ? 6 : 0;
+  for (const auto& link : options.contact_links) control.linkId(link);  // unknown names: suggestions
+
+  model::mujoco::PhysicsMjcf physics;
+  physics.robot_contype = kRobotType;
+  physics.robot_conaffinity = kWorldType | (options.self_collision ? kRobotType : 0);
+  physics.friction[0] = options.friction;
+  physics.armature = options.armature;
+  std::ostringstream xml;
+  xml << std::setprecision(17);
+  if (feet) {
+    for (const auto& link : options.contact_links) {
+      std::ostringstream g;
+      g << std::setprecision(17) << "<geom name=\"" << xmlEscape(link) << "_sole\" type=\"box\" size=\""
+        << options.foot_size.x() / 2 << ' ' << options.foot_size.y() / 2 << ' ' << options.foot_thickness / 2
+        << "\" pos=\"0 0 " << options.foot_thickness / 2 << "\" contype=\"" << physics.robot_contype
+        << "\" conaffinity=\"" << physics.robot_conaffinity << "\" friction=\"" << options.friction
+        << " 0.005 0.0001\"/>\n";
+      physics.body_xml[link] += g.str();
+    }
+  }
+  const World& w = options.world;
+  if (w.ground) {
+    if (!(w.ground_friction >= 0)) throw std::invalid_argument("sim: world ground friction must be >= 0");
+    xml << "    <geom name=\"mot_ground\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 0\" contype=\"" << kWorldType
+        << "\" conaffinity=\"" << kRobotType << "\" friction=\"" << w.ground_friction << " 0.005 0.0001\"/>\n";
+  }
+  for (std::size_t i = 0; i < w.boxes.size(); ++i) {
+    const Box& b = w.boxes[i];
+    if (!(b.size.minCoeff() > 0) || !b.size.allFinite())
+      throw std::invalid_argument("sim: world box '" + b.name + "' needs a positive, finite size");
+    if (!(b.friction >= 0)) throw std::invalid_argument("sim: world box '" + b.name + "' friction must be >= 0");
+    const std::string name = b.name.empty() ? "box" + std::to_string(i) : b.name;
+    xml << "    <geom name=\"world_" << xmlEscape(name) << "\" type=\"box\" size=\"" << b.size.x() / 2 << ' '
+        << b.size.y() / 2 << ' ' << b.size.z() / 2 << "\" " << poseXml(b.pose) << " contype=\"" << kWorldType
+        << "\" conaffinity=\"" << kRobotType << "\" friction=\"" << b.friction << " 0.005 0.0001\"/>\n";
+  }
+  for (std::size_t i = 0; i < w.planes.size(); ++i) {
+    const Plane& p = w.planes[i];
+    const std::string name = p.name.empty() ? "plane" + std::to_string(i) : p.name;
+    xml << "    <geom name=\"world_" << xmlEscape(name) << "\" type=\"plane\" size=\"0 0 1\" " << poseXml(p.pose)
+        << " contype=\"" << kWorldType << "\" conaffinity=\"" << kRobotType << "\" friction=\"" << p.friction
+        << " 0.005 0.0001\"/>\n";
+  }
+  physics.worldbody_xml = xml.str();
+
+  // One servo per 1-DoF joint, as a general actuator: force = kp·ctrl − kp·q − kd·q̇ (ctrl carries the
+  // reference and the kd·v_ref feed-forward, see step()).
+  kp_ = options.kp.size() ? options.kp : Eigen::VectorXd::Constant(nv_, kDefaultKp);
+  kd_ = options.kd.size() ? options.kd : Eigen::VectorXd::Constant(nv_, kDefaultKd);
+  if (kp_.size() != nv_ || kd_.size() != nv_)
+    throw std::invalid_argument("sim: kp and kd must have size nv = " + std::to_string(nv_));
+  for (int i = first_joint_v_; i < nv_; ++i)
+    if (!(kp_[i] >= 0) || !(kd_[i] >= 0) || !std::isfinite(kp_[i]) || !std::isfinite(kd_[i]))
+      throw std::invalid_argument("sim: servo gains of '" + control.jointNameOfV(i) + "' must be finite and >= 0");
+  std::ostringstream act;
+  act << std::setprecision(17) << "  <actuator>\n";
+  for (int i = first_joint_v_; i < nv_; ++i) {
+    const double e = control.effortMax()[i];
+    act << "    <general name=\"servo_" << xmlEscape(control.jointNameOfV(i)) << "\" joint=\""
+        << xmlEscape(control.jointNameOfV(i)) << "\" gaintype=\"fixed\" biastype=\"affine\" gainprm=\"" << kp_[i]
+        << "\" biasprm=\"0 " << -kp_[i] << ' ' << -kd_[i] << "\"";
+    if (std::isfinite(e) && e > 0) act << " forcelimited=\"true\" forcerange=\"" << -e << ' ' << e << "\"";
+    act << "/>\n";
+  }
+  act << "  </actuator>\n";
+  physics.tail_xml = act.str();
+
+  mjcf_ = model::mujoco::urdfToPhysicsMjcf(urdf_path, load, physics, &skipped_meshes_);
+  m_ = model::mujoco::loadMjcfText(mjcf_, "'" + urdf_path + "' (simulation scene)");
+  m_->opt.timestep = options.dt / options.substeps;
+  m_->opt.integrator = mjINT_IMPLICIT;
+  d_ = mj_makeData(m_);
+  if (!d_) {
+    mj_deleteModel(m_);
+    throw std::runtime_error("sim: MuJoCo cannot allocate its data");
+  }
+  try {
+    if (m_->nq != nq_ || m_->nv != nv_ || m_->nu != nv_ - first_joint_v_)
+      throw std::invalid_argument("sim: the scene has nq/nv " + std::to_string(m_->nq) + "/" + std::to_string(m_->nv) +
+                                  ", the control model " + std::to_string(nq_) + "/" + std::to_string(nv_));
+    for (int j = 0; j < m_->njnt; ++j) {
+      const char* n = mj_id2name(m_, mjOBJ_JOINT, j);
+      joint_names_.emplace_back(n ? n : "joint" + std::to_string(j));
+    }
+    if (joint_names_ != control.jointNames())
+      throw std::invalid_argument("sim: the scene's joints differ from the control model's (same URDF and options?)");
+    dof_joint_.assign(static_cast<std::size_t>(nv_), 0);
+    for (int i = 0; i < nv_; ++i) dof_joint_[static_cast<std::size_t>(i)] = m_->dof_jntid[i];
+    for (int a = 0; a < m_->nu; ++a) {
+      const int j = m_->actuator_trnid[2 * a];
+      actuator_dof_.push_back(m_->jnt_dofadr[j]);
+      actuator_qpos_.push_back(m_->jnt_qposadr[j]);
+    }
+    ground_geom_ = w.ground ? mj_name2id(m_, mjOBJ_GEOM, "mot_ground") : -1;
+
+    // Rigid groups: a body without a joint moves with its parent (a sole frame with its foot).
+    body_group_.assign(static_cast<std::size_t>(m_->nbody), 0);
+    for (int b = 1; b < m_->nbody; ++b)
+      body_group_[static_cast<std::size_t>(b)] =
+          m_->body_jntnum[b] > 0 ? b : body_group_[static_cast<std::size_t>(m_->body_parentid[b])];
+    for (const auto& link : options.contact_links) {
+      const int b = mj_name2id(m_, mjOBJ_BODY, link.c_str());
+      const int group = body_group_[static_cast<std::size_t>(b)];
+      bool has_geom = false;
+      for (int g = 0; g < m_->ngeom; ++g)
+        has_geom = has_geom || (m_->geom_bodyid[g] > 0 && body_group_[static_cast<std::size_t>(m_->geom_bodyid[g])] == group);
+      if (!has_geom || group == 0)
+        throw std::invalid_argument("sim: contact link '" + link +
+                                    "' has no collision geometry (neither its own nor a rigidly attached link's URDF "
+                                    "<collision> box, cylinder or sphere): give sim.foot_size");
+      contact_links_.push_back(b);
+      contact_group_.push_back(group);
+      contact_names_.push_back(link);
+    }
+  } catch (...) {
+    mj_deleteData(d_);
+    mj_deleteModel(m_);
+    throw;
+  }
+  wrenches_.assign(contact_links_.size(), Vector6d::Zero());
+  poses_.assign(contact_links_.size(), Eigen::Isometry3d::Identity());
+  in_contact_.assign(contact_links_.size(), 0);
+  q_.setZero(nq_);
+  v_.setZero(nv_);
+  tau_.setZero(nv_);
+  q_ref_.setZero(nq_);
+  q_ref_end_.setZero(nq_);
+  v_ref_.setZero(nv_);
+  Eigen::VectorXd q0(nq_);
+  control.neutral(q0);
+  reset(q0);
+  ground_placed_ = false;  // the first reset() the user makes places the ground
+}
+
+Simulator::~Simulator() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0) {
+  if (q0.size() != nq_ || !q0.allFinite())
+    throw std::invalid_argument("Simulator::reset: q0 must be finite, of size nq = " + std::to_string(nq_));
+  mj_resetData(m_, d_);
+  Eigen::Map<Eigen::VectorXd>(d_->qpos, nq_) = q0;
+  if (first_joint_v_ == 6) Eigen::Map<Eigen::Vector4d>(d_->qpos + 3).normalize();
+  mj_kinematics(m_, d_);
+  if (ground_geom_ >= 0 && !ground_placed_) {
+    double h = options_.world.ground_height;
+    if (std::isnan(h)) {
+      h = std::numeric_limits<double>::infinity();
+      for (int g = 0; g < m_->ngeom; ++g)
+        if (m_->geom_bodyid[g] > 0) h = std::min(h, lowestPoint(m_, d_, g));
+      if (!std::isfinite(h)) h = 0.0;
+    }
+    ground_height_ = h;
+    m_->geom_pos[3 * ground_geom_ + 2] = h;
+    // The compiler marked the plane as sharing the world's frame (it was written at z = 0), and MuJoCo
+    // then copies the world's pose instead of reading geom_pos.
+    m_->geom_sameframe[ground_geom_] = 0;
+    ground_placed_ = true;
+  }
+  mj_forward(m_, d_);
+  for (int k = 0; k < 3; ++k) warnings_at_reset_[k] = 0;
+  time_ = 0.0;
+  q_ref_ = Eigen::Map<const Eigen::VectorXd>(d_->qpos, nq_);
+  q_ref_end_ = q_ref_;
+  v_ref_.setZero();
+  sense();
+}
+
+void Simulator::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref, const Eigen::Ref<const Eigen::VectorXd>& v_ref) {
+  if (q_ref.size() != nq_ || v_ref.size() != nv_ || !q_ref.allFinite() || !v_ref.allFinite())
+    throw std::invalid_argument("Simulator::setReference: q_ref (size nq = " + std::to_string(nq_) + ") and v_ref (size nv = " +
+                                std::to_string(nv_) + ") must be finite");
+  q_ref_ = q_ref;
+  v_ref_ = v_ref;
+}
+
+void Simulator::diverged(const std::string& why, int dof, double t) const {
+  const std::string joint = dof >= 0 ? joint_names_[static_cast<std::size_t>(dof_joint_[static_cast<std::size_t>(dof)])] : "";
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "%.4f", t);
+  throw SimulationError("simulation diverged at t = " + std::string(buffer) + " s" +
+                            (joint.empty() ? "" : ", joint '" + joint + "'") + ": " + why,
+                        t, joint);
+}
+
+void Simulator::checkFinite(double t) const {
+  for (int i = 0; i < nv_; ++i) {
+    const double x = d_->qvel[i];
+    if (!std::isfinite(x)) diverged("non-finite velocity", i, t);
+    if (std::abs(x) > options_.max_velocity) {
+      char buffer[96];
+      std::snprintf(buffer, sizeof buffer, "velocity %.3g beyond the bound %.3g (sim.max_velocity)", x, options_.max_velocity);
+      diverged(buffer, i, t);
+    }
+  }
+  for (int i = 0; i < nq_; ++i)
+    if (!std::isfinite(d_->qpos[i])) diverged("non-finite position", -1, t);
+}
+
+void Simulator::step() {
+  const double h = m_->opt.timestep;
+  const int bad[3] = {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS};
+  for (int s = 0; s < options_.substeps; ++s) {
+    const double tau = (s + 1) * h;
+    for (std::size_t a = 0; a < actuator_dof_.size(); ++a) {
+      const int dof = actuator_dof_[a], iq = actuator_qpos_[a];
+      const double kp = kp_[dof];
+      // kp·ctrl − kp·q − kd·q̇ = kp (q_ref(t) − q) + kd (v_ref − q̇)
+      d_->ctrl[a] = q_ref_[iq] + v_ref_[dof] * tau + (kp > 0 ? kd_[dof] / kp * v_ref_[dof] : 0.0);
+    }
+    mj_step(m_, d_);
+    for (int k = 0; k < 3; ++k)
+      if (d_->warning[bad[k]].number > warnings_at_reset_[k]) {
+        warnings_at_reset_[k] = d_->warning[bad[k]].number;
+        diverged("MuJoCo reports a bad acceleration, velocity or position (it would reset the state)",
+                 d_->warning[bad[k]].lastinfo < nv_ ? d_->warning[bad[k]].lastinfo : -1, time_ + tau);
+      }
+    checkFinite(time_ + tau);
+  }
+  time_ += options_.dt;
+  for (std::size_t a = 0; a < actuator_dof_.size(); ++a)
+    q_ref_end_[actuator_qpos_[a]] = q_ref_[actuator_qpos_[a]] + v_ref_[actuator_dof_[a]] * options_.dt;
+  sense();
+}
+
+void Simulator::sense() {
+  q_ = Eigen::Map<const Eigen::VectorXd>(d_->qpos, nq_);
+  v_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, nv_);
+  tau_.setZero();
+  for (std::size_t a = 0; a < actuator_dof_.size(); ++a) tau_[actuator_dof_[a]] = d_->actuator_force[a];
+  for (std::size_t i = 0; i < contact_links_.size(); ++i) {
+    const int b = contact_links_[i];
+    poses_[i].setIdentity();
+    poses_[i].translation() = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * b);
+    poses_[i].linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * b);
+    wrenches_[i].setZero();
+    in_contact_[i] = 0;
+  }
+  for (int c = 0; c < d_->ncon; ++c) {
+    const mjContact& con = d_->contact[c];
+    const int b1 = body_group_[static_cast<std::size_t>(m_->geom_bodyid[con.geom1])];
+    const int b2 = body_group_[static_cast<std::size_t>(m_->geom_bodyid[con.geom2])];
+    double f6[6];
+    mj_contactForce(m_, d_, c, f6);
+    // The contact frame's rows are its axes in world coordinates, the first the normal (from geom1 to
+    // geom2); f6 is the force on geom2 (geom1 gets the opposite).
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(con.frame);
+    const Eigen::Vector3d f = frame.transpose() * Eigen::Vector3d(f6[0], f6[1], f6[2]);
+    const Eigen::Vector3d t = frame.transpose() * Eigen::Vector3d(f6[3], f6[4], f6[5]);
+    const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
+    for (std::size_t i = 0; i < contact_links_.size(); ++i) {
+      const int g = contact_group_[i];
+      if (g != b1 && g != b2) continue;
+      const double sign = g == b2 ? 1.0 : -1.0;
+      const Eigen::Matrix3d& R = poses_[i].linear();
+      const Eigen::Vector3d r = p - poses_[i].translation();
+      wrenches_[i].head<3>() += sign * R.transpose() * f;
+      wrenches_[i].tail<3>() += sign * R.transpose() * (r.cross(f) + t);
+      if (f6[0] > 0) in_contact_[i] = 1;
+    }
+  }
+}
+
+}  // namespace mot::sim
