@@ -18,6 +18,10 @@
 #    below what the legs reach cannot be chased by pitching the trunk forward, which topples the robot.
 #  - the CoM level may not use the arms (disabled_joints): the arms belong to the wrists level, so that a
 #    CoM the knees can no longer lower does not swing them.
+#  - regularization 1e-3 (the paper's 1e-8 is only a tie-breaker): every level is damped where its task
+#    is near-singular (a straight knee), instead of swinging the joint through the singularity at the
+#    acceleration limit. It changes nothing measurable in this squat; on random whole-body targets it
+#    raises the rate of convergence from 88 % to 92 % (tests/scenarios/random_targets_test.cpp).
 #  - the posture level carries a small MinimumAcceleration term (weight 1e-2): where the higher levels
 #    leave freedom, the motion continues the previous one instead of jumping to the posture's target.
 model:
@@ -52,7 +56,7 @@ constraints:
 
 stack: "((LFoot + RFoot + Upright) / CoM / (LWrist + RWrist) / (Posture + Smooth)) << JointLimits << VelocityLimits << AccelerationLimits"
 
-solver: {type: iHQP}
+solver: {type: iHQP, regularization: 1.0e-3}   # damped near singularities (straight knees), see below
 
 sim:                     # mot sim: MuJoCo physics, one position servo per joint (URDF collision boxes: the feet)
   substeps: 2

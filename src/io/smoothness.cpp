@@ -19,6 +19,8 @@ SmoothnessMeter::SmoothnessMeter(int first, int count, double threshold) : first
   sum_dv_.setZero(count);
   alternations_.setZero(count);
   acc_alternations_.setZero(count);
+  sustained_.setZero(count);
+  run_.setZero(count);
 }
 
 void SmoothnessMeter::add(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -28,8 +30,14 @@ void SmoothnessMeter::add(const Eigen::Ref<const Eigen::VectorXd>& v) {
     const double x = v[first_ + i], dv = x - v1_[i], adv = std::abs(dv);
     max_dv_[i] = std::max(max_dv_[i], adv);
     sum_dv_[i] += adv;
-    if (cycles_ >= 2 && adv > threshold_ && x * v1_[i] < 0 && v1_[i] * v2_[i] < 0) ++alternations_[i];
-    if (cycles_ >= 2 && adv > threshold_ && dv * dv1_[i] < 0 && dv1_[i] * dv2_[i] < 0) ++acc_alternations_[i];
+    const bool jumps = cycles_ >= 2 && adv > threshold_ && std::abs(dv1_[i]) > threshold_;
+    if (jumps && x * v1_[i] < 0 && v1_[i] * v2_[i] < 0) {
+      ++alternations_[i];
+      if (++run_[i] >= 3) ++sustained_[i];
+    } else {
+      run_[i] = 0;
+    }
+    if (jumps && std::abs(dv2_[i]) > threshold_ && dv * dv1_[i] < 0 && dv1_[i] * dv2_[i] < 0) ++acc_alternations_[i];
     v2_[i] = v1_[i];
     v1_[i] = x;
     dv2_[i] = dv1_[i];
@@ -50,10 +58,10 @@ std::string summarizeSmoothness(const SmoothnessMeter& m, const std::vector<std:
   const Eigen::VectorXd mean = m.meanDv();
   auto name = [&](Eigen::Index i) { return names[static_cast<std::size_t>(m.first() + i)].c_str(); };
   std::snprintf(line, sizeof line,
-                "  smoothness  max |dv| per cycle %.4g rad/s (%s), mean %.3g; two-cycle sign alternations %d, of dv %d "
-                "(|dv| > %g)\n",
-                m.maxDv()[worst], name(worst), mean.mean(), m.alternations().sum(), m.accelerationAlternations().sum(),
-                m.threshold());
+                "  smoothness  max |dv| per cycle %.4g rad/s (%s), mean %.3g; two-cycle sign alternations %d (sustained %d), "
+                "of dv %d (|dv| > %g)\n",
+                m.maxDv()[worst], name(worst), mean.mean(), m.alternations().sum(), m.sustainedAlternations().sum(),
+                m.accelerationAlternations().sum(), m.threshold());
   out << line;
   std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);

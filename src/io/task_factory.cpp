@@ -265,11 +265,11 @@ const std::vector<ConstraintType>& velocityConstraints() {
            const double m = s["margin"].number();
            if (!(m >= 0) || !std::isfinite(m)) s["margin"].fail("margin must be finite and >= 0 (rad or m)");
            Eigen::VectorXd lo = c.model.qMin(), hi = c.model.qMax();
+           // At most a quarter of a joint's range on each side (a gripper's 4 cm keeps 2 cm).
            for (Eigen::Index i = c.model.isFloatingBase() ? 7 : 0; i < lo.size(); ++i) {
-             if (std::isfinite(lo[i]) && std::isfinite(hi[i]) && hi[i] - lo[i] <= 2 * m)
-               s["margin"].fail("margin leaves no range for coordinate " + std::to_string(i) + " of q");
-             lo[i] += m;
-             hi[i] -= m;
+             const double mi = std::isfinite(hi[i] - lo[i]) ? std::min(m, 0.25 * (hi[i] - lo[i])) : m;
+             lo[i] += mi;
+             hi[i] -= mi;
            }
            k->setLimits(lo, hi);
          }

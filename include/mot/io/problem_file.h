@@ -72,7 +72,9 @@
 //   Manipulability   link (req.), base_link (world), step
 //   MinimumEffort    step                   MinimumVelocity, MinimumAcceleration   (no options)
 // Velocity constraint types (mot/constraints/velocity/):
-//   JointLimits        dt (run.dt), gain (1), a_max (viability: NUMBER or {joint: value, default: value})
+//   JointLimits        dt (run.dt), gain (1), a_max (viability: NUMBER or {joint: value, default: value}),
+//                      margin (rad or m inside the URDF limits, at most a quarter of a range), bound:
+//                      model | command (see joint_limits.h)
 //   AccelerationLimits a_max (req., as above), within [constraint names defined above] (its box yields to
 //                      their bounds), dt (run.dt)
 //   JerkLimits         j_max (req.), within [...], dt (run.dt)

@@ -58,9 +58,17 @@ void JointLimits::setDt(double dt) {
 }
 
 void JointLimits::computeConstraint() {
-  if (bound_command_ && !command_synced_) {
-    q_cmd_ = model_.getJointPosition();
-    command_synced_ = true;
+  if (bound_command_) {
+    const Eigen::VectorXd& q_model = model_.getJointPosition();
+    const int start = model_.isFloatingBase() ? 7 : 0;
+    if (command_synced_) {
+      for (int i = start; i < model_.nq(); ++i)
+        if (std::abs(q_model[i] - q_cmd_[i]) > kResyncDistance) command_synced_ = false;
+    }
+    if (!command_synced_) {
+      q_cmd_ = q_model;
+      command_synced_ = true;
+    }
   }
   const Eigen::VectorXd& q = bound_command_ ? q_cmd_ : model_.getJointPosition();
   const int first = model_.isFloatingBase() ? 6 : 0;

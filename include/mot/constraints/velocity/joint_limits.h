@@ -26,7 +26,9 @@
 // configuration at the first update). Bound the command when the model's q is measured and servos track
 // the command (mot sim, a position-controlled robot): the servo lag then cannot let the command run past
 // a limit, and the bounds stay viable for the motion actually commanded. In a kinematic loop (mot run)
-// both are the same q.
+// both are the same q. The command re-synchronises with the model's configuration when any joint of the
+// two differs by more than 0.1 rad (kResyncDistance): the servos are then not tracking this command
+// (a new run started elsewhere, the robot was moved), and bounding a phantom would be wrong.
 #include "mot/constraints/constraint.h"
 #include "mot/model/model_interface.h"
 
@@ -35,6 +37,7 @@ namespace mot::constraints::velocity {
 class JointLimits : public Constraint {
  public:
   using Ptr = std::shared_ptr<JointLimits>;
+  static constexpr double kResyncDistance = 0.1;
 
   /// Limits from the model (URDF). Throws std::invalid_argument unless dt > 0 and 0 < gain ≤ 1.
   JointLimits(const model::ModelInterface& model, double dt, double gain = 1.0, std::string name = "joint_limits");
