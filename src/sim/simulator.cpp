@@ -122,6 +122,25 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
   }
   physics.worldbody_xml = xml.str();
 
+  // The scene without actuators first: its joints must be the control model's (same URDF and options),
+  // or the servos below would name joints the scene does not have.
+  {
+    const std::string bare = model::mujoco::urdfToPhysicsMjcf(urdf_path, load, physics);
+    mjModel* check = model::mujoco::loadMjcfText(bare, "'" + urdf_path + "' (simulation scene)");
+    std::vector<std::string> names;
+    for (int j = 0; j < check->njnt; ++j) {
+      const char* n = mj_id2name(check, mjOBJ_JOINT, j);
+      names.emplace_back(n ? n : "joint" + std::to_string(j));
+    }
+    const int nq = check->nq, nv = check->nv;
+    mj_deleteModel(check);
+    if (nq != nq_ || nv != nv_ || names != control.jointNames())
+      throw std::invalid_argument("sim: the scene of '" + urdf_path + "' has nq/nv " + std::to_string(nq) + "/" +
+                                  std::to_string(nv) + " and " + std::to_string(names.size()) +
+                                  " joints, the control model " + std::to_string(nq_) + "/" + std::to_string(nv_) + " and " +
+                                  std::to_string(control.jointNames().size()) + " (not the same URDF and options?)");
+  }
+
   // One servo per 1-DoF joint, as a general actuator: force = kp·ctrl − kp·q − kd·q̇ (ctrl carries the
   // reference and the kd·v_ref feed-forward, see step()).
   kp_ = options.kp.size() ? options.kp : Eigen::VectorXd::Constant(nv_, kDefaultKp);

@@ -1,0 +1,235 @@
+// mot::sim::Simulator and the closed loop in MuJoCo's physics (mot/io/sim_run.h): COMAN stands on its URDF
+// foot boxes with its weight on the ground, the robot squat runs without falling, slipping or chattering,
+// and every bad input or fault is named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/test_utils.h"
+#include "mot/io/problem_file.h"
+#include "mot/io/sim_run.h"
+#include "mot/model/model_interface.h"
+#include "mot/sim/simulator.h"
+
+namespace {
+
+using Eigen::VectorXd;
+
+std::string comanPath() { return mot::testing::modelPath("coman/coman_floating_base.urdf"); }
+
+std::unique_ptr<mot::model::ModelInterface> coman() { return mot::model::loadModel(comanPath()); }
+
+// The crouched start of the squat examples (knees 1 rad).
+VectorXd crouched(const mot::model::ModelInterface& m) {
+  VectorXd q(m.nq());
+  m.neutral(q);
+  for (const char* j : {"LKneeSag", "RKneeSag"}) q[m.jointIndexQ(j)] = 1.0;
+  for (const char* j : {"LHipSag", "RHipSag", "LAnkSag", "RAnkSag"}) q[m.jointIndexQ(j)] = -0.5;
+  return q;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string writeYaml(const std::string& name, std::string text) {
+  for (std::size_t at; (at = text.find("../../shared/models/coman/coman_floating_base.urdf")) != std::string::npos;)
+    text.replace(at, std::string("../../shared/models/coman/coman_floating_base.urdf").size(), comanPath());
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+void expectThrowsWith(const std::function<void()>& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception, expected one with '" << part << "'";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(Simulator, ComanStandsWithItsWeightOnTheGround) {
+  auto m = coman();
+  mot::sim::Options o;
+  o.contact_links = {"l_sole", "r_sole"};
+  mot::sim::Simulator sim(comanPath(), {}, o, *m);
+  const VectorXd q0 = crouched(*m);
+  sim.reset(q0);
+  EXPECT_EQ(sim.skippedMeshes(), 30);  // COMAN's collision meshes; its feet are boxes
+  const Eigen::Vector3d l0 = sim.contactPose(0).translation(), r0 = sim.contactPose(1).translation();
+  EXPECT_NEAR(sim.groundHeight(), l0.z(), 1e-9);  // the ground under the soles
+  double fz = 0, fx = 0;
+  int samples = 0;
+  for (int k = 0; k < 2000; ++k) {
+    sim.setReference(q0, VectorXd::Zero(m->nv()));
+    sim.step();
+    ASSERT_TRUE(sim.q().allFinite());
+    if (k >= 1500) {
+      for (int i = 0; i < 2; ++i) {
+        // World vertical force: the sole frames stay level, so the local z is the world's.
+        fz += sim.contactWrench(i)[2];
+        fx += sim.contactWrench(i)[0];
+      }
+      ++samples;
+    }
+  }
+  const double weight = m->getMass() * 9.81;
+  EXPECT_NEAR(fz / samples, weight, 0.005 * weight);  // the soles carry the robot, to 0.5 %
+  EXPECT_NEAR(fx / samples, 0.0, 0.01 * weight);
+  EXPECT_TRUE(sim.inContact(0) && sim.inContact(1));
+  EXPECT_LT((sim.contactPose(0).translation() - l0).head<2>().norm(), 1e-3);
+  EXPECT_LT((sim.contactPose(1).translation() - r0).head<2>().norm(), 1e-3);
+  EXPECT_NEAR(sim.time(), 2.0, 1e-9);
+  // The servos hold the crouch within a few mrad (the knees carry the load).
+  for (int i = 7; i < m->nq(); ++i) EXPECT_LT(std::abs(sim.q()[i] - q0[i]), 0.02) << m->jointNames()[i - 6];
+}
+
+TEST(Simulator, FootSizeBoxesCarryTheRobotToo) {
+  auto m = coman();
+  mot::sim::Options o;
+  o.contact_links = {"l_sole", "r_sole"};
+  o.foot_size = Eigen::Vector2d(0.2, 0.1);
+  mot::sim::Simulator sim(comanPath(), {}, o, *m);
+  sim.reset(crouched(*m));
+  for (int k = 0; k < 500; ++k) {
+    sim.setReference(crouched(*m), VectorXd::Zero(m->nv()));
+    sim.step();
+  }
+  EXPECT_NEAR(sim.contactWrench(0)[2] + sim.contactWrench(1)[2], m->getMass() * 9.81, 0.05 * m->getMass() * 9.81);
+  EXPECT_NE(sim.mjcf().find("l_sole_sole"), std::string::npos);
+}
+
+TEST(Simulator, BadInputAndFaultsAreNamed) {
+  auto m = coman();
+  mot::sim::Options o;
+  o.contact_links = {"l_sol"};
+  expectThrowsWith([&] { mot::sim::Simulator(comanPath(), {}, o, *m); }, "l_sole");  // a suggestion
+  o.contact_links = {"l_wrist"};
+  expectThrowsWith([&] { mot::sim::Simulator(comanPath(), {}, o, *m); }, "contact link 'l_wrist' has no collision geometry");
+  o.contact_links = {};
+  o.kp = VectorXd::Constant(3, 1.0);
+  expectThrowsWith([&] { mot::sim::Simulator(comanPath(), {}, o, *m); }, "kp and kd must have size nv");
+  o.kp.resize(0);
+  o.world.boxes.push_back({"rock", Eigen::Vector3d(1, -1, 1), Eigen::Isometry3d::Identity(), 1.0});
+  expectThrowsWith([&] { mot::sim::Simulator(comanPath(), {}, o, *m); }, "world box 'rock'");
+  o.world.boxes.clear();
+  o.substeps = 0;
+  expectThrowsWith([&] { mot::sim::Simulator(comanPath(), {}, o, *m); }, "substeps");
+  o.substeps = 2;
+  auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
+  expectThrowsWith([&] { mot::sim::Simulator(comanPath(), {}, o, *panda); }, "nq/nv");
+
+  mot::sim::Simulator sim(comanPath(), {}, o, *m);
+  expectThrowsWith([&] { sim.reset(VectorXd::Zero(3)); }, "size nq");
+  VectorXd bad = crouched(*m);
+  bad[10] = std::nan("");
+  expectThrowsWith([&] { sim.setReference(bad, VectorXd::Zero(m->nv())); }, "must be finite");
+
+  // A diverging simulation stops with the time and the joint.
+  o.max_velocity = 1e-3;
+  mot::sim::Simulator fragile(comanPath(), {}, o, *m);
+  fragile.reset(crouched(*m));
+  try {
+    for (int k = 0; k < 100; ++k) fragile.step();
+    FAIL() << "no divergence reported";
+  } catch (const mot::sim::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation diverged at t = "), std::string::npos) << e.what();
+    EXPECT_FALSE(e.joint().empty());
+    EXPECT_GT(e.time(), 0.0);
+  }
+}
+
+TEST(Simulator, ModelMujocoRefusesIsNamed) {
+  // A collision cylinder of zero length and radius: MuJoCo refuses the scene, the control model is fine.
+  const std::string urdf = ::testing::TempDir() + "zero_cylinder.urdf";
+  std::ofstream(urdf) << "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" "
+                         "iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+                         "<link name=\"arm\"><inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" "
+                         "ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry><cylinder radius=\"0\" "
+                         "length=\"0\"/></geometry></collision></link>"
+                         "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 0 1\"/>"
+                         "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint></robot>";
+  auto m = mot::model::loadModel(urdf);
+  expectThrowsWith([&] { mot::sim::Simulator(urdf, {}, {}, *m); }, "simulation scene");
+}
+
+TEST(Simulator, RobotSquatStandsSmoothAndTracks) {
+  auto p = mot::io::loadProblem(MOT_SOURCE_DIR "/examples/squat.yaml");
+  const auto r = mot::io::runSimulation(p);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  ASSERT_EQ(r.run.log.rows(), r.run.cycles);
+  EXPECT_EQ(r.run.status_counts[0], r.run.cycles);  // every cycle Optimal
+  ASSERT_EQ(r.contact_links.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(r.max_slip_mm[i], 1.0) << r.contact_links[static_cast<std::size_t>(i)];
+    EXPECT_EQ(r.lift_off_cycles[i], 0) << r.contact_links[static_cast<std::size_t>(i)];
+  }
+  EXPECT_LE(r.max_tracking.maxCoeff(), 0.02);
+  const auto& m = p.model();
+  EXPECT_LE(r.run.smoothness.maxDv().maxCoeff(), 20.0 * p.run().dt + 1e-9);  // a_max·dt
+  EXPECT_EQ(r.run.smoothness.alternations().sum(), 0);
+  // The measured knees never pass their URDF limit; the wrists hold within 1 cm of their reference.
+  const auto& log = r.run.log;
+  for (const char* knee : {"q_LKneeSag", "q_RKneeSag"}) {
+    const int c = log.column(knee);
+    const double limit = m.qMax()[m.jointIndexQ(std::string(knee).substr(2))];
+    for (int k = 0; k < log.rows(); ++k) ASSERT_LE(log.at(k, c), limit) << knee << " at t = " << log.at(k, 0);
+  }
+  for (const char* wrist : {"LWrist_error", "RWrist_error"}) {
+    const int c = log.column(wrist);
+    for (int k = 0; k < log.rows(); ++k) ASSERT_LE(log.at(k, c), 0.01) << wrist << " at t = " << log.at(k, 0);
+  }
+  // The contact wrenches carry the robot once it has settled.
+  const int lz = log.column("l_sole_fz"), rz = log.column("r_sole_fz");
+  EXPECT_NEAR(log.at(log.rows() - 1, lz) + log.at(log.rows() - 1, rz), m.getMass() * 9.81, 0.1 * m.getMass() * 9.81);
+}
+
+TEST(Simulator, FallsAndDivergenceStopTheRunAndKeepTheLog) {
+  std::string yaml = readFile(MOT_SOURCE_DIR "/examples/squat.yaml");
+  // Limp servos: the robot collapses.
+  std::string limp = yaml;
+  limp.replace(limp.find("kp: 3000"), 8, "kp: 0");
+  limp.replace(limp.find("kd: 30"), 6, "kd: 0.1");
+  auto p = mot::io::loadProblem(writeYaml("limp.yaml", limp));
+  const auto r = mot::io::runSimulation(p);
+  EXPECT_TRUE(r.fell);
+  EXPECT_GT(r.fall_time, 0.0);
+  EXPECT_LT(r.run.log.rows(), r.run.cycles);  // stopped at the fall (sim.fall.stop defaults to true)
+  EXPECT_GT(r.run.log.rows(), 0);
+  EXPECT_NE(mot::io::summarizeSimulation(p, r).find("FELL at t = "), std::string::npos);
+  // A velocity bound no motion can respect: diverged, named, the log kept up to there.
+  std::string fragile = yaml;
+  fragile.replace(fragile.find("  substeps: 2"), 13, "  substeps: 2\n  max_velocity: 1.0e-3");
+  auto q = mot::io::loadProblem(writeYaml("fragile.yaml", fragile));
+  const auto d = mot::io::runSimulation(q);
+  EXPECT_NE(d.error.find("simulation diverged at t = "), std::string::npos) << d.error;
+  EXPECT_GT(d.run.log.rows(), 0);
+  EXPECT_LT(d.run.log.rows(), d.run.cycles);
+}
+
+TEST(Simulator, YamlErrorsAreNamed) {
+  const std::string yaml = readFile(MOT_SOURCE_DIR "/examples/squat.yaml");
+  auto expectFileError = [&](const std::string& from, const std::string& to, const std::string& part) {
+    std::string text = yaml;
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    expectThrowsWith([&] { mot::io::loadProblem(writeYaml("bad_sim.yaml", text)); }, part);
+  };
+  expectFileError("  substeps: 2", "  substep: 2", "did you mean 'substeps'");
+  expectFileError("  substeps: 2", "  substeps: 0", "sim.substeps");
+  expectFileError("contacts: [l_sole, r_sole]", "contacts: [l_sole, r_sol]", "r_sole");
+  expectFileError("  kp: 3000 ", "  kp: {default: 3000, LKnee: 10}", "LKneeSag");
+  expectFileError("  kp: 3000 ", "  kp: -1 ", "sim.kp");
+  expectFileError("sim:", "world: {boxes: [{name: rock, size: [1, 1]}]}\nsim:", "world.boxes[0].size");
+  expectFileError("sim:", "world: {ground: {height: high}}\nsim:", "world.ground.height");
+}
