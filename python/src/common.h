@@ -80,6 +80,7 @@ inline void recordTemporary(py::handle h, bool left) {
 
 void bindModel(py::module_& m);
 void bindForce(py::module_& m);
+void bindSim(py::module_& m);
 void bindTasks(py::module_& m);
 void bindConstraints(py::module_& m);
 void bindStack(py::module_& m);

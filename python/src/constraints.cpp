@@ -12,10 +12,12 @@
 #include "mot/constraints/force/wrench_limits.h"
 #include "mot/constraints/sub_constraint.h"
 #include "mot/constraints/task_to_constraint.h"
+#include "mot/constraints/velocity/acceleration_limits.h"
 #include "mot/constraints/velocity/cartesian_position.h"
 #include "mot/constraints/velocity/cartesian_velocity.h"
 #include "mot/constraints/velocity/com_velocity.h"
 #include "mot/constraints/velocity/convex_hull.h"
+#include "mot/constraints/velocity/jerk_limits.h"
 #include "mot/constraints/velocity/joint_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
 
@@ -60,6 +62,7 @@ void bindBase(py::module_& m) {
       .def("hasBounds", &Constraint::hasBounds)
       .def("update", &Constraint::update)
       .def("updateNode", &Constraint::updateNode)
+      .def("afterSolve", &Constraint::afterSolve, py::arg("x"), "The after-solve hook (AutoStack.afterSolve calls it).")
       .def("childConstraints", &Constraint::childConstraints)
       .def("childTasks", &Constraint::childTasks)
       .def("A", &Constraint::A, kView)
@@ -175,7 +178,42 @@ void bindVelocity(py::module_& m) {
            py::arg("model"), py::arg("dt"), py::arg("gain") = 1.0, py::arg("name") = "joint_limits")
       .def("setLimits", &JointLimits::setLimits, py::arg("q_min"), py::arg("q_max"))
       .def("setGain", &JointLimits::setGain, py::arg("gain"))
-      .def("setDt", &JointLimits::setDt, py::arg("dt"));
+      .def("setDt", &JointLimits::setDt, py::arg("dt"))
+      .def("setAccelerationLimits", py::overload_cast<double>(&JointLimits::setAccelerationLimits), py::arg("a_max"),
+           "Viability bounds: every joint can brake to a stop before its limit at a_max.")
+      .def("setAccelerationLimits", py::overload_cast<CRef>(&JointLimits::setAccelerationLimits), py::arg("a_max"))
+      .def("accelerationLimits", &JointLimits::accelerationLimits, kCopy)
+      .def("setBoundCommand", &JointLimits::setBoundCommand, py::arg("on"),
+           "Bound the integrated command instead of the model's (measured) configuration.")
+      .def("boundsCommand", &JointLimits::boundsCommand)
+      .def("command", &JointLimits::command, kCopy);
+
+  py::class_<AccelerationLimits, Constraint, AccelerationLimits::Ptr>(
+      m, "AccelerationLimits", "|v − v_prev| ≤ a_max·dt, yielding to the bounds it is built within (acceleration_limits.h).")
+      .def(py::init([](const ModelPtr& model, double dt, double a_max, std::vector<Constraint::Ptr> within,
+                       std::string name) {
+             checkNotNull(model.get(), "AccelerationLimits: model");
+             return std::make_shared<AccelerationLimits>(*model, dt, a_max, std::move(within), std::move(name));
+           }),
+           py::arg("model"), py::arg("dt"), py::arg("a_max"), py::arg("within") = std::vector<Constraint::Ptr>{},
+           py::arg("name") = "acceleration_limits")
+      .def("setLimits", &AccelerationLimits::setLimits, py::arg("a_max"))
+      .def("limits", &AccelerationLimits::limits, kCopy)
+      .def("setPreviousSolution", &AccelerationLimits::setPreviousSolution, py::arg("x"))
+      .def("previousSolution", &AccelerationLimits::previousSolution, kCopy)
+      .def("exceeded", &AccelerationLimits::exceeded);
+
+  py::class_<JerkLimits, Constraint, JerkLimits::Ptr>(m, "JerkLimits", "|Δv − Δv_prev| ≤ j_max·dt² (jerk_limits.h).")
+      .def(py::init([](const ModelPtr& model, double dt, double j_max, std::vector<Constraint::Ptr> within,
+                       std::string name) {
+             checkNotNull(model.get(), "JerkLimits: model");
+             return std::make_shared<JerkLimits>(*model, dt, j_max, std::move(within), std::move(name));
+           }),
+           py::arg("model"), py::arg("dt"), py::arg("j_max"), py::arg("within") = std::vector<Constraint::Ptr>{},
+           py::arg("name") = "jerk_limits")
+      .def("setLimits", &JerkLimits::setLimits, py::arg("j_max"))
+      .def("limits", &JerkLimits::limits, kCopy)
+      .def("exceeded", &JerkLimits::exceeded);
 
   py::class_<VelocityLimits, Constraint, VelocityLimits::Ptr>(m, "VelocityLimits")
       .def(py::init([](const ModelPtr& model, double scale, std::string name) {

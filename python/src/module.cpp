@@ -1,6 +1,6 @@
 // The `mot` Python module: the C++ API with the same names, one submodule per C++ namespace
 // (mot.model, mot.force, mot.tasks[.velocity|.force], mot.constraints[.velocity|.force], mot.stack,
-// mot.solvers, mot.qp). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
+// mot.solvers, mot.qp, mot.sim). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
 #include <pybind11/eval.h>
 
 #include "common.h"
@@ -48,5 +48,6 @@ PYBIND11_MODULE(mot, m) {
   bindStack(m);
   bindSolvers(m);
   bindReference(m);
+  bindSim(m);
   calibrateTemporaries(m);
 }

@@ -111,6 +111,23 @@ void bindAutoStack(py::module_& m) {
                                         "A Stack as the solvers' Problem; update() refills it every cycle.")
       .def(py::init<Stack>(), py::arg("stack"), "From a Stack, a Level or a task.")
       .def("update", &AutoStack::update, "Updates every task and constraint once, then refills problem().")
+      .def(
+          "afterSolve",
+          [](AutoStack& s, solvers::Status status, Eigen::VectorXd x) {
+            const bool fallback = s.afterSolve(status, x);
+            return py::make_tuple(x, fallback);
+          },
+          py::arg("status"), py::arg("x"),
+          "Once per cycle after the solve: returns (x to apply, fallback). On a failed solve x is the safe "
+          "fallback (brake toward zero within the bounds); then every task and constraint with memory gets x.")
+      .def(
+          "safeFallback",
+          [](const AutoStack& s) {
+            Eigen::VectorXd x(s.n());
+            s.safeFallback(x);
+            return x;
+          },
+          "The safe fallback of this cycle's bounds (see afterSolve).")
       .def("problem", &AutoStack::problem, py::return_value_policy::reference_internal,
            "The solvers' Problem (read-only views, refilled in place by update()).")
       .def("stack", &AutoStack::stack, py::return_value_policy::copy)

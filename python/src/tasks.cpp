@@ -61,6 +61,7 @@ void bindTaskBase(py::module_& m) {
       .def("n", &Task::n)
       .def("update", &Task::update, "Updates the task and the tasks it is built from (after model.update()).")
       .def("updateNode", &Task::updateNode)
+      .def("afterSolve", &Task::afterSolve, py::arg("x"), "The after-solve hook (AutoStack.afterSolve calls it).")
       .def("children", &Task::children)
       .def("A", &Task::A, kView)
       .def("b", &Task::b, kView)
