@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/squat_problem.h"
+#include "cycle_stats.h"
 #include "mot/solvers/ehqp.h"
 #include "mot/solvers/ihqp.h"
 
@@ -35,20 +36,7 @@ const std::vector<Eigen::VectorXd>& trajectory() {
   return qs;
 }
 
-// Google Benchmark's own figure is the mean over a repetition; a controller cares about the typical
-// cycle and the bad ones, so each cycle is also timed alone: median_us, p90_us and max_us are over the
-// repetition's cycles (the clock reads add about 0.05 µs), mean_us is the same set's mean.
-void reportCycles(benchmark::State& state, std::vector<double>& us) {
-  if (us.empty()) return;
-  std::sort(us.begin(), us.end());
-  auto at = [&](double f) { return us[static_cast<std::size_t>(f * static_cast<double>(us.size() - 1))]; };
-  double sum = 0;
-  for (double t : us) sum += t;
-  state.counters["median_us"] = at(0.5);
-  state.counters["p90_us"] = at(0.9);
-  state.counters["max_us"] = us.back();
-  state.counters["mean_us"] = sum / static_cast<double>(us.size());
-}
+using mot::bench::reportCycles;
 
 template <class Solver>
 void BM_SquatCycle(benchmark::State& state) {

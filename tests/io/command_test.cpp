@@ -250,3 +250,50 @@ TEST(MotCommand, RunOfAForceProblemWritesTheWrenchTable) {
 }
 
 }  // namespace
+
+TEST(MotCommand, SimWritesTheLogWithTheSimulatorsColumns) {
+  std::ifstream in(kExamples + "squat.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("../../shared/models/coman/coman_floating_base.urdf"),
+               std::string("../../shared/models/coman/coman_floating_base.urdf").size(), "@COMAN@");
+  yaml.replace(yaml.find("duration: 5"), std::string("duration: 5").size(), "duration: 0.2");
+  const std::string path = writeYaml("short_sim.yaml", yaml);
+  const std::string out_dir = ::testing::TempDir() + "mot_io_sim";
+  std::filesystem::remove_all(out_dir);
+  int status = 0;
+  const std::string out = runCommand(kApp + " sim '" + path + "' --out '" + out_dir + "' --no-plot", status);
+  EXPECT_EQ(status, 0) << out;
+  for (const char* part : {"velocity problem in MuJoCo", "201 of 201 cycles", "fall        none", "contact     l_sole",
+                           "tracking    worst", "real time", "smoothness"})
+    EXPECT_NE(out.find(part), std::string::npos) << part << "\n" << out;
+  std::ifstream csv(out_dir + "/short_sim.csv");
+  ASSERT_TRUE(csv.good());
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"qref_LKneeSag", "tau_LKneeSag", "l_sole_fz", "r_sole_tz", "l_sole_contact", "l_sole_slip_mm",
+                             "sim_us", "fallback", "LWrist_error"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 201);
+
+  // A diverging simulation: exit status 4, the reason on stdout, and the log written up to there.
+  std::string fragile = yaml;
+  fragile.replace(fragile.find("  substeps: 2"), 13, "  substeps: 2\n  max_velocity: 1.0e-3");
+  const std::string bad = writeYaml("fragile_sim.yaml", fragile);
+  const std::string out2 = runCommand(kApp + " sim '" + bad + "' --out '" + out_dir + "' --no-plot", status);
+  EXPECT_EQ(status, 4) << out2;
+  EXPECT_NE(out2.find("STOPPED: simulation diverged at t = "), std::string::npos) << out2;
+  std::ifstream csv2(out_dir + "/fragile_sim.csv");
+  ASSERT_TRUE(csv2.good());
+  int rows2 = -1;
+  for (std::string line; std::getline(csv2, line);) ++rows2;
+  EXPECT_GT(rows2, 0);
+  EXPECT_LT(rows2, 201);
+  // A force problem is refused by name.
+  const std::string out3 = runCommand(kApp + " sim '" + kExamples + "two_rocks.yaml' --out '" + out_dir + "' 2>&1", status);
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(out3.find("needs a velocity problem"), std::string::npos) << out3;
+}
