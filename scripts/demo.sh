@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The main job: installs the Debian packages, builds Release, and reproduces the founding paper's two use
-# cases from their YAML files (examples/squat.yaml, examples/two_rocks.yaml) with the `mot` command, into one
-# folder (default out/demo): the squat under eHQP and iHQP (logs as CSV and .mat, the knee against its limit
-# and CoM tracking as PNG) and COMAN on two rocks (the contact-wrench table, with and without friction cones).
+# cases from their YAML files with the `mot` command, into one folder (default out/demo):
+#  - the squat: the paper's stack (examples/squat_paper.yaml) under eHQP and iHQP, and the robot stack
+#    (examples/squat.yaml: acceleration and viability limits, smooth) with `mot run` and in MuJoCo's physics
+#    with `mot sim`, the paper's stack in `mot sim` too; logs as CSV and .mat, the knee against its limit and
+#    CoM tracking as PNG, the summaries (smoothness, falls, slip, tracking) in squat.txt;
+#  - COMAN on two rocks (the contact-wrench table, with and without friction cones).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
@@ -16,13 +19,22 @@ mkdir -p "$out"
 echo "=== the model: mot info (COMAN, floating base) ==="
 "$mot" info "$models/coman/coman_floating_base.urdf" --srdf "$models/coman/coman_floating_base.srdf" | tee "$out/coman_info.txt"
 
-echo && echo "=== use case 1: whole-body velocity IK, the squat (examples/squat.yaml) ==="
-for solver in eHQP iHQP; do
-  dir="$out/$(echo "$solver" | tr 'A-Z' 'a-z')"
-  echo "--- $solver"
-  # exit code 3 means some solve was not Optimal: the summary says which; the demo goes on
-  "$mot" run examples/squat.yaml --solver "$solver" --out "$dir" --mat --joints LKneeSag,RKneeSag || [[ $? -eq 3 ]]
-done
+echo && echo "=== use case 1: whole-body velocity IK, the squat ==="
+# exit code 3: some solve was not Optimal; 4: the simulation stopped (diverged or fell). The summary says
+# which, and the demo goes on: the paper's stack is expected to chatter.
+run() { "$mot" "$@" --mat --joints LKneeSag,RKneeSag || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }; }
+{
+  for solver in eHQP iHQP; do
+    echo "--- the paper's stack (examples/squat_paper.yaml), $solver, mot run"
+    run run examples/squat_paper.yaml --solver "$solver" --out "$out/paper_$(echo "$solver" | tr 'A-Z' 'a-z')"
+  done
+  echo "--- the robot stack (examples/squat.yaml), iHQP, mot run"
+  run run examples/squat.yaml --out "$out/robot_run"
+  echo "--- the robot stack, iHQP, mot sim (MuJoCo physics, position servos, the model from the measured state)"
+  run sim examples/squat.yaml --out "$out/robot_sim"
+  echo "--- the paper's stack, iHQP, mot sim"
+  run sim examples/squat_paper.yaml --out "$out/paper_sim"
+} | tee "$out/squat.txt"
 /usr/bin/python3 examples/plot_squat.py "$out"
 
 echo && echo "=== use case 2: contact forces, COMAN on two rocks (examples/two_rocks.yaml) ==="
