@@ -218,12 +218,18 @@ std::string summarizeSimulation(const LoadedProblem& p, const SimResult& r) {
     out << line;
   }
   if (r.max_tracking.size() > 0) {
-    Eigen::Index worst = 0;
-    r.max_tracking.maxCoeff(&worst);
+    // The worst joints by their largest |q_ref − q| over the run.
     const auto names = coordinateNames(p.model(), true);
-    std::snprintf(line, sizeof line, "  tracking    worst |q_ref - q| %.4g rad (%s)\n", r.max_tracking[worst],
-                  names[static_cast<std::size_t>(worst)].substr(2).c_str());
-    out << line;
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(r.max_tracking.size()));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return r.max_tracking[a] > r.max_tracking[b]; });
+    out << "  tracking    worst |q_ref - q| per joint:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, order.size()); ++k) {
+      std::snprintf(line, sizeof line, " %s %.3g rad%s", names[static_cast<std::size_t>(order[k])].substr(2).c_str(),
+                    r.max_tracking[order[k]], k + 1 < std::min<std::size_t>(5, order.size()) ? "," : "");
+      out << line;
+    }
+    out << "\n";
   }
   std::snprintf(line, sizeof line, "  real time   %.2fx (simulator step + controller: median %.1f us, mean %.1f us per %.0f us cycle)\n",
                 r.realTimeFactor(), r.median_cycle_us, r.mean_cycle_us, r.run_dt * 1e6);

@@ -4,6 +4,7 @@
 
 #include "common/squat_problem.h"
 #include "mot/solvers/ehqp.h"
+#include "mot/io/run.h"
 #include "mot/solvers/ihqp.h"
 
 namespace {
@@ -65,3 +66,28 @@ TEST(Squat, EhqpTracksTheComButPassesTheKneeLimit) {
 }
 
 }  // namespace
+
+// The robot stack (examples/squat.yaml) in mot run's closed loop: smooth (|Δv| ≤ a_max·dt, no two-cycle
+// alternation), every joint inside its limits, the wrists within 1 cm, every cycle Optimal.
+TEST(Squat, RobotStackIsSmoothAndSafeInTheKinematicLoop) {
+  auto p = mot::io::loadProblem(MOT_SOURCE_DIR "/examples/squat.yaml");
+  const auto r = mot::io::runClosedLoop(p);
+  EXPECT_EQ(r.status_counts[0], r.cycles);
+  EXPECT_EQ(r.fallbacks, 0);
+  EXPECT_LE(r.smoothness.maxDv().maxCoeff(), 20.0 * p.run().dt + 1e-9);
+  EXPECT_EQ(r.smoothness.alternations().sum(), 0);
+  const auto& m = p.model();
+  const auto& log = r.log;
+  double worst = 0, knee_max = 0;
+  const int knee = log.column("q_LKneeSag");
+  for (int k = 0; k < log.rows(); ++k) {
+    for (int i = 7; i < m.nq(); ++i)
+      worst = std::max({worst, log.at(k, 1 + i) - m.qMax()[i], m.qMin()[i] - log.at(k, 1 + i)});
+    knee_max = std::max(knee_max, log.at(k, knee));
+    ASSERT_LE(log.at(k, log.column("LWrist_error")), 0.01);
+    ASSERT_LE(log.at(k, log.column("RWrist_error")), 0.01);
+  }
+  EXPECT_LE(worst, 1e-9);
+  // The knee reaches its (soft, 0.02 rad inside the URDF's) limit: the squat is the paper's scenario.
+  EXPECT_GT(knee_max, m.qMax()[m.jointIndexQ("LKneeSag")] - 0.02 - 1e-3);
+}
