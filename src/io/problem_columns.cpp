@@ -1,6 +1,7 @@
 #include "problem_columns.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +14,20 @@ namespace mot::io::detail {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, std::vector<double>& solve_times) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CycleSolve c{p.solve(v), 0.0, false};
+  c.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  solve_times.push_back(c.solve_us);
+  ++run.status_counts[static_cast<std::size_t>(c.status)];
+  // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
+  // memory get what was applied.
+  c.fallback = p.autoStack().afterSolve(c.status, v);
+  run.fallbacks += c.fallback ? 1 : 0;
+  run.smoothness.add(v);
+  return c;
 }
 
 double margin(const constraints::Constraint& c, const Eigen::VectorXd& x) {
@@ -33,6 +48,9 @@ double margin(const constraints::Constraint& c, const Eigen::VectorXd& x) {
 }
 
 ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& columns) : p_(p) {
+  columns.push_back("t");
+  for (const auto& n : coordinateNames(p.model(), false)) columns.push_back(n);
+  for (const auto& n : coordinateNames(p.model(), true)) columns.push_back(n);
   for (const std::string& name : p.taskNames()) {
     TaskColumns tc;
     tc.task = p.task(name).get();
@@ -58,9 +76,19 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
   q_margin_ = static_cast<int>(columns.size());
   columns.push_back("q_limit_margin");
   columns.push_back("violation");
+  solve_ = static_cast<int>(columns.size());
+  for (const char* c : {"solve_us", "status", "fallback"}) columns.push_back(c);
 }
 
-void ProblemColumns::fill(Eigen::VectorXd& row, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                          const CycleSolve& solve) const {
+  row.setConstant(std::numeric_limits<double>::quiet_NaN());
+  row[0] = t;
+  row.segment(1, q.size()) = q;
+  row.segment(1 + q.size(), v.size()) = v;
+  row[solve_] = solve.solve_us;
+  row[solve_ + 1] = static_cast<double>(static_cast<int>(solve.status));
+  row[solve_ + 2] = solve.fallback ? 1.0 : 0.0;
   for (const auto& tc : tasks_) {
     row[tc.cost] = tc.task->computeCost(v);
     if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {

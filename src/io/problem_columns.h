@@ -1,21 +1,34 @@
 #pragma once
-// The log columns every closed loop of a problem file writes (mot run, mot sim), between the state and the
-// runner's own columns: per task its cost, error and position/reference, per constraint its margin, then
-// q_limit_margin and violation (see mot/io/run.h). Private to src/io.
+// The log columns every closed loop of a problem file writes (mot run, mot sim), before the runner's own:
+// t, q, v, per task its cost, error and position/reference, per constraint its margin, q_limit_margin,
+// violation, solve_us, status, fallback (see mot/io/run.h). And the one solve of a cycle both loops make.
+// Private to src/io.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "mot/io/problem_file.h"
+#include "mot/io/run.h"
 
 namespace mot::io::detail {
+
+/// One solve of a closed loop, as mot run and mot sim make it: the solver, then AutoStack::afterSolve (the
+/// safe fallback on a failure, the after-solve hooks), then the run's bookkeeping (status counts, failed
+/// cycles, smoothness, solve time in `solve_times`).
+struct CycleSolve {
+  solvers::Status status;
+  double solve_us;
+  bool fallback;
+};
+CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, std::vector<double>& solve_times);
 
 class ProblemColumns {
  public:
   /// Appends the names to `columns`, remembering where each goes.
   ProblemColumns(LoadedProblem& problem, std::vector<std::string>& columns);
-  /// Fills this cycle's values at q (the model's configuration) and v (the applied solution).
-  void fill(Eigen::VectorXd& row, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// Sets the whole row to NaN, then fills this cycle's values: time t, q (the model's configuration), v (the
+  /// applied solution) and the solve's outcome.
+  void fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const CycleSolve& solve) const;
 
  private:
   struct TaskColumns {
@@ -24,7 +37,7 @@ class ProblemColumns {
   };
   LoadedProblem& p_;
   std::vector<TaskColumns> tasks_;
-  int margins_ = 0, q_margin_ = 0;
+  int margins_ = 0, q_margin_ = 0, solve_ = 0;
 };
 
 /// Smallest slack of a constraint at x over its finite sides (bounds and general rows).

@@ -88,14 +88,10 @@ SolveReport solveOnce(LoadedProblem& p) {
 RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& progress) {
   if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity problem");
   auto& model = p.model();
-  const int nq = model.nq(), nv = model.nv();
+  const int nv = model.nv();
 
-  std::vector<std::string> columns = {"t"};
-  for (const auto& n : coordinateNames(model, false)) columns.push_back(n);
-  for (const auto& n : coordinateNames(model, true)) columns.push_back(n);
+  std::vector<std::string> columns;
   const detail::ProblemColumns problem_columns(p, columns);
-  const int tail = static_cast<int>(columns.size());
-  for (const char* c : {"solve_us", "status", "fallback"}) columns.push_back(c);
 
   RunResult result;
   result.log = Log(columns);
@@ -113,25 +109,9 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     p.setTime(t);
     model.setJointPosition(q);
     p.update();
-    const auto t0 = std::chrono::steady_clock::now();
-    const solvers::Status status = p.solve(v);
-    const double us = elapsedUs(t0);
-    times.push_back(us);
-    ++result.status_counts[static_cast<std::size_t>(status)];
-    // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
-    // memory get what was applied.
-    const bool fallback = p.autoStack().afterSolve(status, v);
-    result.fallbacks += fallback ? 1 : 0;
-    result.smoothness.add(v);
+    const auto solve = detail::solveAndApply(p, v, result, times);
 
-    row.setConstant(std::numeric_limits<double>::quiet_NaN());
-    row[0] = t;
-    row.segment(1, nq) = q;
-    row.segment(1 + nq, nv) = v;
-    problem_columns.fill(row, q, v);
-    row[tail] = us;
-    row[tail + 1] = static_cast<double>(static_cast<int>(status));
-    row[tail + 2] = fallback ? 1.0 : 0.0;
+    problem_columns.fill(row, t, q, v, solve);
     result.log.append(row);
     model.integrate(q, v, dt, q);
     if (progress) progress(k + 1, result.cycles);

@@ -46,12 +46,8 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
   const int nc = simulator.contacts();
   for (int i = 0; i < nc; ++i) result.contact_links.push_back(simulator.contactLink(i));
 
-  std::vector<std::string> columns = {"t"};
-  for (const auto& n : coordinateNames(model, false)) columns.push_back(n);
-  for (const auto& n : coordinateNames(model, true)) columns.push_back(n);
+  std::vector<std::string> columns;
   const detail::ProblemColumns problem_columns(p, columns);
-  const int tail = static_cast<int>(columns.size());
-  for (const char* c : {"solve_us", "status", "fallback"}) columns.push_back(c);
   const int ref_col = static_cast<int>(columns.size());
   const auto qnames = coordinateNames(model, false), vnames = coordinateNames(model, true);
   for (int i = first_q; i < nq; ++i) columns.push_back("qref_" + qnames[static_cast<std::size_t>(i)].substr(2));
@@ -99,15 +95,8 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
     model.setJointPosition(q_model);
     model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? simulator.v() : v);
     p.update();
-    // solve
-    const auto t0 = std::chrono::steady_clock::now();
-    const solvers::Status status = p.solve(v);
-    const double us = elapsedUs(t0);
-    solve_times.push_back(us);
-    ++run.status_counts[static_cast<std::size_t>(status)];
-    const bool fallback = p.autoStack().afterSolve(status, v);
-    run.fallbacks += fallback ? 1 : 0;
-    run.smoothness.add(v);
+    // solve (and the safe fallback on a failure)
+    const auto solve = detail::solveAndApply(p, v, run, solve_times);
     // act
     simulator.setReference(q_ref, v);
     const auto s0 = std::chrono::steady_clock::now();
@@ -127,14 +116,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
     cycle_times.push_back(elapsedUs(c0));
 
     // log (the measured state at the start of the cycle: what the controller saw)
-    row.setConstant(std::numeric_limits<double>::quiet_NaN());
-    row[0] = t;
-    row.segment(1, nq) = q_model;
-    row.segment(1 + nq, nv) = v;
-    problem_columns.fill(row, q_model, v);
-    row[tail] = us;
-    row[tail + 1] = static_cast<double>(static_cast<int>(status));
-    row[tail + 2] = fallback ? 1.0 : 0.0;
+    problem_columns.fill(row, t, q_model, v, solve);
     row.segment(ref_col, nq - first_q) = q_ref.tail(nq - first_q);
     row.segment(tau_col, nv - first_v) = simulator.jointTorque().tail(nv - first_v);
     model.difference(q_ref, simulator.q(), tracking);

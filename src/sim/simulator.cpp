@@ -12,23 +12,11 @@
 
 namespace mot::sim {
 
+using model::mujoco::xmlEscape;
+
 namespace {
 
 constexpr int kRobotType = 2, kWorldType = 1;  // contype bits: robot geoms touch world geoms (see the header)
-
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string poseXml(const Eigen::Isometry3d& T) {
   std::ostringstream o;

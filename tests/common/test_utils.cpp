@@ -1,5 +1,9 @@
 #include "common/test_utils.h"
 
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
 #include <cmath>
 
 namespace mot::testing {
@@ -24,6 +28,25 @@ Eigen::VectorXd randomConfiguration(const mot::model::ModelInterface& model, std
     q[i] = lo + (hi - lo) * unit(rng);
   }
   return q;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string exampleText(const std::string& name, const std::vector<std::pair<std::string, std::string>>& replacements) {
+  std::string text = readText(std::string(MOT_SOURCE_DIR) + "/examples/" + name);
+  const std::string relative = "../../shared/models/";
+  for (std::size_t at; (at = text.find(relative)) != std::string::npos;) text.replace(at, relative.size(), modelPath(""));
+  for (const auto& [from, to] : replacements) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("exampleText(" + name + "): no '" + from + "'");
+    text.replace(at, from.size(), to);
+  }
+  return text;
 }
 
 }  // namespace mot::testing

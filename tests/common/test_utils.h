@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mot/common/math.h"
 #include "mot/model/model_interface.h"
@@ -16,6 +18,12 @@ std::string modelPath(const std::string& relative);
 /// A configuration drawn uniformly inside the joint limits (±π where unbounded), with a random base
 /// pose (position in a 1 m cube, uniform random unit quaternion) on a floating base.
 Eigen::VectorXd randomConfiguration(const mot::model::ModelInterface& model, std::mt19937& rng);
+
+/// The whole text of a file (empty if it cannot be read).
+std::string readText(const std::string& path);
+/// examples/<name> with its relative model paths (../../shared/models/...) made absolute, so that the text
+/// can be edited and written anywhere. Throws if a `replacements` pair's first text is not found.
+std::string exampleText(const std::string& name, const std::vector<std::pair<std::string, std::string>>& replacements = {});
 
 using mot::rotationLog;
 

@@ -164,14 +164,7 @@ TEST(MotCommand, SolveReportsFileErrors) {
 }
 
 TEST(MotCommand, RunWritesCsvMatAndPlots) {
-  std::ifstream in(kExamples + "squat.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  yaml.replace(yaml.find("../../shared/models/coman/coman_floating_base.urdf"),
-               std::string("../../shared/models/coman/coman_floating_base.urdf").size(), "@COMAN@");
-  yaml.replace(yaml.find("duration: 5"), std::string("duration: 5").size(), "duration: 0.25");
-  const std::string path = writeYaml("short_squat.yaml", yaml);
+  const std::string path = writeYaml("short_squat.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 0.25"}}));
   const std::string out_dir = ::testing::TempDir() + "mot_io_run";
   std::filesystem::remove_all(out_dir);
 
@@ -252,13 +245,7 @@ TEST(MotCommand, RunOfAForceProblemWritesTheWrenchTable) {
 }  // namespace
 
 TEST(MotCommand, SimWritesTheLogWithTheSimulatorsColumns) {
-  std::ifstream in(kExamples + "squat.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  yaml.replace(yaml.find("../../shared/models/coman/coman_floating_base.urdf"),
-               std::string("../../shared/models/coman/coman_floating_base.urdf").size(), "@COMAN@");
-  yaml.replace(yaml.find("duration: 5"), std::string("duration: 5").size(), "duration: 0.2");
+  const std::string yaml = mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 0.2"}});
   const std::string path = writeYaml("short_sim.yaml", yaml);
   const std::string out_dir = ::testing::TempDir() + "mot_io_sim";
   std::filesystem::remove_all(out_dir);

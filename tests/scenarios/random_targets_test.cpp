@@ -49,17 +49,11 @@ std::string writeFile(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void replace(std::string& text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  ASSERT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
+// A squat file at dt = 0.01 s, its gains 50/s → 10/s and 5/s → 1/s (λ·dt = 0.1).
+std::string comanAt100Hz(const std::string& example) {
+  std::string yaml = mot::testing::exampleText(example, {{"dt: 0.001", "dt: 0.01"}, {"lambda: 5}", "lambda: 1}"}});
+  for (std::size_t at; (at = yaml.find("lambda: 50")) != std::string::npos;) yaml.replace(at, 10, "lambda: 10");
+  return yaml;
 }
 
 // Joints uniform in the middle `span` of their range; the floating base at the neutral pose (upright).
@@ -125,12 +119,7 @@ bool trial(const std::string& file, const std::vector<std::string>& cartesian, b
 
 TEST(RandomTargets, ComanRobotStackConvergesOnAtLeast90Percent) {
   // The robot stack as the repository ships it, at dt = 0.01 s, gains 10/s (λ·dt = 0.1).
-  std::string yaml = readFile(MOT_SOURCE_DIR "/examples/squat.yaml");
-  replace(yaml, "../../shared/models/coman/coman_floating_base.urdf", mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  replace(yaml, "dt: 0.001", "dt: 0.01");
-  for (int k = 0; k < 6; ++k) replace(yaml, "lambda: 50", "lambda: 10");
-  replace(yaml, "lambda: 5}", "lambda: 1}");
-  const std::string file = writeFile("random_targets_coman.yaml", yaml);
+  const std::string file = writeFile("random_targets_coman.yaml", comanAt100Hz("squat.yaml"));
   std::mt19937 rng(7);
   Rate r;
   r.n = trials(80);
@@ -142,12 +131,7 @@ TEST(RandomTargets, ComanRobotStackConvergesOnAtLeast90Percent) {
   std::printf("COMAN robot stack: %d / %d converged (%.0f %%), %d with a sustained alternation, %d single sign blips in all\n",
               r.converged, r.n, 100.0 * r.converged / r.n, r.alternating, r.blips);
   // The paper's stack (examples/squat_paper.yaml) on the same draws, for the record.
-  std::string paper = readFile(MOT_SOURCE_DIR "/examples/squat_paper.yaml");
-  replace(paper, "../../shared/models/coman/coman_floating_base.urdf", mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  replace(paper, "dt: 0.001", "dt: 0.01");
-  for (int k = 0; k < 5; ++k) replace(paper, "lambda: 50", "lambda: 10");
-  replace(paper, "lambda: 5}", "lambda: 1}");
-  const std::string paper_file = writeFile("random_targets_coman_paper.yaml", paper);
+  const std::string paper_file = writeFile("random_targets_coman_paper.yaml", comanAt100Hz("squat_paper.yaml"));
   std::mt19937 rng_paper(7);
   Rate q;
   q.n = r.n;

@@ -30,16 +30,7 @@ VectorXd crouched(const mot::model::ModelInterface& m) {
   return q;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string writeYaml(const std::string& name, std::string text) {
-  for (std::size_t at; (at = text.find("../../shared/models/coman/coman_floating_base.urdf")) != std::string::npos;)
-    text.replace(at, std::string("../../shared/models/coman/coman_floating_base.urdf").size(), comanPath());
+std::string writeYaml(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;
   return path;
@@ -194,7 +185,7 @@ TEST(Simulator, RobotSquatStandsSmoothAndTracks) {
 }
 
 TEST(Simulator, FallsAndDivergenceStopTheRunAndKeepTheLog) {
-  std::string yaml = readFile(MOT_SOURCE_DIR "/examples/squat.yaml");
+  const std::string yaml = mot::testing::exampleText("squat.yaml");
   // Limp servos: the robot collapses.
   std::string limp = yaml;
   limp.replace(limp.find("kp: 3000"), 8, "kp: 0");
@@ -217,7 +208,7 @@ TEST(Simulator, FallsAndDivergenceStopTheRunAndKeepTheLog) {
 }
 
 TEST(Simulator, YamlErrorsAreNamed) {
-  const std::string yaml = readFile(MOT_SOURCE_DIR "/examples/squat.yaml");
+  const std::string yaml = mot::testing::exampleText("squat.yaml");
   auto expectFileError = [&](const std::string& from, const std::string& to, const std::string& part) {
     std::string text = yaml;
     const auto at = text.find(from);

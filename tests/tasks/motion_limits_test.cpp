@@ -209,8 +209,9 @@ TEST(MotionLimits, InjectedFailuresBrakeSafelyInTheRobotSquat) {
       worst_dv = std::max(worst_dv, std::abs(v[i] - prev[i]));
       if (inject) {
         worst_speedup = std::max(worst_speedup, std::abs(v[i]) - std::abs(prev[i]));
-        if (std::abs(v[i]) > 1e-9 && std::abs(prev[i]) > 1e-9)  // a rounding-level sign is no reversal
+        if (std::abs(v[i]) > 1e-9 && std::abs(prev[i]) > 1e-9) {  // a rounding-level sign is no reversal
           EXPECT_GE(v[i] * prev[i], 0.0) << "joint " << m.jointNameOfV(i) << " reversed on a failed cycle " << k;
+        }
       }
     }
     prev = v;

@@ -44,20 +44,6 @@ void installHandlers() {
   });
 }
 
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 class MjcfWriter {
  public:
   MjcfWriter(const detail::UrdfDescription& urdf, const LoadOptions& options, const std::string& origin,
@@ -229,6 +215,20 @@ std::unique_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, cons
 
 std::unique_ptr<MujocoModel> MujocoModel::fromMjcfString(const std::string& xml, const LoadOptions& options) {
   return fromMjcfText(xml, "<MJCF string>", "", options);
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 mjModel* loadMjcfText(const std::string& xml, const std::string& origin) {

@@ -49,6 +49,8 @@ struct PhysicsMjcf {
 /// left out. Throws std::invalid_argument like MujocoModel::fromUrdf.
 std::string urdfToPhysicsMjcf(const std::string& urdf_path, const LoadOptions& options, const PhysicsMjcf& physics,
                               int* skipped_meshes = nullptr);
+/// `s` with &, <, > and " escaped, for an MJCF attribute.
+std::string xmlEscape(const std::string& s);
 /// Loads MJCF text into a raw mjModel (MuJoCo's errors as std::invalid_argument naming `origin`). The caller
 /// owns it (mj_deleteModel).
 mjModel_* loadMjcfText(const std::string& xml, const std::string& origin);
