@@ -224,3 +224,20 @@ TEST(Simulator, YamlErrorsAreNamed) {
   expectFileError("sim:", "world: {boxes: [{name: rock, size: [1, 1]}]}\nsim:", "world.boxes[0].size");
   expectFileError("sim:", "world: {ground: {height: high}}\nsim:", "world.ground.height");
 }
+
+TEST(Simulator, ModelFromTheIntegratedReferenceAlsoStands) {
+  // sim.model_state: reference: the controller never sees the measured state (open loop on the servos).
+  const std::string yaml = mot::testing::exampleText("squat.yaml", {{"  substeps: 2", "  substeps: 2\n  model_state: reference"},
+                                                                     {"duration: 5", "duration: 3"}});
+  auto p = mot::io::loadProblem(writeYaml("reference_state.yaml", yaml));
+  EXPECT_EQ(p.sim().model_state, mot::io::SimSettings::ModelState::Reference);
+  const auto r = mot::io::runSimulation(p);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_FALSE(r.fell);
+  EXPECT_LT(r.max_slip_mm.maxCoeff(), 1.0);
+  EXPECT_LE(r.max_tracking.maxCoeff(), 0.02);
+  // The log's q is the reference the model was given: it equals the servo command of the cycle before.
+  const auto& log = r.run.log;
+  const int q = log.column("q_LKneeSag"), ref = log.column("qref_LKneeSag");
+  for (int k = 1; k < log.rows(); ++k) ASSERT_NEAR(log.at(k, q), log.at(k - 1, ref), 1e-12);
+}
