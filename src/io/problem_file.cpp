@@ -493,10 +493,14 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     if (!overrides.stack && content.compare(pos + (quoted ? 1 : 0), p.stack_expression_.size(), p.stack_expression_) == 0)
       column += (quoted ? 1 : 0) + e.column() - 1;
     const std::string where = overrides.stack ? "stack (from --stack)" : stack_node.key();
+    // The expression with a caret under the column; a long one only around it (60 characters each side).
+    const std::size_t at = static_cast<std::size_t>(std::max(e.column() - 1, 0));
+    const std::size_t from = at > 60 ? at - 60 : 0;
+    const std::string shown = (from > 0 ? "..." : "") + p.stack_expression_.substr(from, 120) +
+                              (from + 120 < p.stack_expression_.size() ? "..." : "");
     throw FileError(path, overrides.stack ? 0 : stack_node.line(), overrides.stack ? 0 : column, where,
                     "in the stack expression at column " + std::to_string(e.column()) + ": " + e.reason() + "\n    " +
-                        p.stack_expression_ + "\n    " + std::string(static_cast<std::size_t>(e.column() - 1), ' ') +
-                        "^");
+                        shown + "\n    " + std::string(at - from + (from > 0 ? 3 : 0), ' ') + "^");
   }
   p.auto_stack_ = attempt(stack_node, [&] { return std::make_unique<stack::AutoStack>(std::move(stack)); });
   p.auto_stack_->update();

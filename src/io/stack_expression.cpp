@@ -93,9 +93,18 @@ std::vector<Token> tokenize(std::string_view s) {
   return out;
 }
 
+// Bounds that keep the recursive parser, the evaluation and the tree's destruction well inside any thread's
+// stack (a stack expression is a few dozen tokens): deeper or longer input is refused by name.
+constexpr int kMaxDepth = 200;
+constexpr std::size_t kMaxTokens = 4000;
+
 class Parser {
  public:
-  explicit Parser(std::string_view text) : tokens_(tokenize(text)) {}
+  explicit Parser(std::string_view text) : tokens_(tokenize(text)) {
+    if (tokens_.size() > kMaxTokens)
+      throw ExpressionError(tokens_[kMaxTokens].column, "the stack expression is longer than " +
+                                                            std::to_string(kMaxTokens) + " names and operators");
+  }
 
   std::unique_ptr<ExpressionNode> parse() {
     if (peek().type == Token::Type::End) throw ExpressionError(peek().column, "empty stack expression");
@@ -158,6 +167,7 @@ class Parser {
       n->kind = ExpressionNode::Kind::Scale;
       n->factor = number.number;
       n->column = number.column;
+      const Nesting nesting(*this, number.column);
       n->left = parseProduct();
       return n;
     }
@@ -176,6 +186,7 @@ class Parser {
     if (t.type == Token::Type::LParen) {
       const int open = next().column;
       if (peek().type == Token::Type::RParen) throw ExpressionError(peek().column, "empty parentheses");
+      const Nesting nesting(*this, open);
       auto inner = parseStack();
       if (peek().type != Token::Type::RParen)
         throw ExpressionError(peek().column, std::string("expected ')' to close the '(' at column ") +
@@ -187,8 +198,20 @@ class Parser {
                                         describe(t.type));
   }
 
+  // One level of parentheses or of `w *`, for as long as it is parsed.
+  struct Nesting {
+    Nesting(Parser& p, int column) : parser(p) {
+      if (++parser.depth_ > kMaxDepth)
+        throw ExpressionError(column, "parentheses (or weights) nested deeper than " + std::to_string(kMaxDepth) +
+                                          " levels");
+    }
+    ~Nesting() { --parser.depth_; }
+    Parser& parser;
+  };
+
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 // What a sub-expression evaluates to: the four kinds of operand of mot/stack/stack.h.

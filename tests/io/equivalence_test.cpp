@@ -198,3 +198,32 @@ TEST(StackExpression, LocalAndGlobalConstraintsAsInCpp) {
 }
 
 }  // namespace
+
+// Deep or long input is refused by name instead of exhausting the stack (a regression: 100,000 nested
+// parentheses made the recursive parser overflow and crash).
+TEST(StackExpression, DepthAndLengthLimitsAreNamed) {
+  using mot::io::ExpressionError;
+  using mot::io::parseStackExpression;
+  auto nested = [](int depth) { return std::string(static_cast<std::size_t>(depth), '(') + "A" + std::string(static_cast<std::size_t>(depth), ')'); };
+  EXPECT_EQ(parseStackExpression(nested(150))->toString(), "A");
+  for (int depth : {201, 1000, 100000}) {
+    try {
+      parseStackExpression(nested(depth));
+      FAIL() << depth;
+    } catch (const ExpressionError& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("nested deeper than 200 levels") != std::string::npos ||
+                  what.find("longer than 4000 names and operators") != std::string::npos)
+          << what;
+    }
+  }
+  std::string weights;
+  for (int k = 0; k < 300; ++k) weights += "2 * ";
+  EXPECT_THROW(parseStackExpression(weights + "A"), ExpressionError);
+  std::string chain = "A";
+  for (int k = 0; k < 3000; ++k) chain += " + A";
+  EXPECT_THROW(parseStackExpression(chain), ExpressionError);  // 6001 tokens
+  std::string fine = "A";
+  for (int k = 0; k < 1000; ++k) fine += " + A";
+  EXPECT_NO_THROW(parseStackExpression(fine));
+}
