@@ -181,9 +181,16 @@ void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport&
       << ", \"residual\": " << number(r.levels[i].residual) << "}";
   o << "\n  ],\n  \"constraint_violation\": " << number(r.violation);
   if (const auto* contacts = p.contacts()) {
+    // A failed first solve has no solution at all: the wrenches are null.
+    const bool have_x = r.x.size() == contacts->n();
     o << ",\n  \"wrenches\": {";
     for (int i = 0; i < contacts->size(); ++i) {
-      o << (i ? "," : "") << "\n    " << quoted(contacts->linkName(i)) << ": [";
+      o << (i ? "," : "") << "\n    " << quoted(contacts->linkName(i)) << ": ";
+      if (!have_x) {
+        o << "null";
+        continue;
+      }
+      o << "[";
       for (int k = 0; k < contacts->wrenchSize(); ++k) o << (k ? ", " : "") << number(r.x[contacts->offset(i) + k]);
       o << "]";
     }
@@ -300,6 +307,10 @@ int run(int argc, char** argv) {
     const auto& contacts = *p.contacts();
     std::printf("%s: %s, force problem, %s, stack %s: %s (%.1f us)\n", p.path().c_str(), p.model().name().c_str(),
                 p.solverName(), p.stackExpression().c_str(), mot::solvers::toString(report.status), report.solve_us);
+    if (report.x.size() != contacts.n()) {
+      std::printf("  no solution: the first solve failed, so there are no wrenches to report or write\n");
+      return 3;
+    }
     std::printf("  %-10s %-52s %s\n", "contact", "world wrench [fx fy fz tx ty tz] (N, N m)", "local force (N)");
     for (int i = 0; i < contacts.size(); ++i) {
       const Eigen::VectorXd local = contacts.localWrench(report.x, i);

@@ -284,3 +284,21 @@ TEST(MotCommand, SimWritesTheLogWithTheSimulatorsColumns) {
   EXPECT_EQ(status, 1);
   EXPECT_NE(out3.find("needs a velocity problem"), std::string::npos) << out3;
 }
+
+// A failed FIRST solve leaves no solution: the reports say so instead of reading wrenches out of range (a
+// regression: `regularization: 0` on the two rocks segfaulted `mot solve`).
+TEST(MotCommand, AFailedFirstSolveIsReportedWithoutASolution) {
+  for (const char* lambda : {"0", "-0.0", "1e-300"}) {
+    const std::string path = writeYaml(
+        "rocks_lambda.yaml", mot::testing::exampleText("two_rocks.yaml", {{"solver: {type: iHQP", std::string("solver: {type: iHQP, regularization: ") + lambda}}));
+    int status = 0;
+    const std::string out = runCommand(kApp + " solve '" + path + "'", status);
+    EXPECT_EQ(status, 3) << lambda << "\n" << out;
+    EXPECT_TRUE(JsonChecker(out).valid()) << out;
+    EXPECT_EQ(stringOf(out, "status"), "NumericalFailure") << out;
+    EXPECT_NE(out.find("\"l_sole\": null"), std::string::npos) << out;
+    const std::string run = runCommand(kApp + " run '" + path + "' --out '" + ::testing::TempDir() + "rocks_lambda'", status);
+    EXPECT_EQ(status, 3) << run;
+    EXPECT_NE(run.find("no solution: the first solve failed"), std::string::npos) << run;
+  }
+}
