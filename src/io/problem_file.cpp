@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -178,6 +179,13 @@ RunSettings readRun(const Reader& run) {
   if (!(out.dt > 0)) run["dt"].fail("dt must be > 0");
   out.duration = run.number("duration", out.duration);
   if (!(out.duration >= 0)) run["duration"].fail("duration must be >= 0");
+  // The cycle count must fit the loop's counter (and a run of 2e9 cycles is weeks of computing anyway).
+  if (!(out.duration / out.dt < 2.0e9)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "duration / dt = %.3g cycles: more than 2e9, the most a run can have",
+                  out.duration / out.dt);
+    run[run.has("duration") ? "duration" : "dt"].fail(text);
+  }
   return out;
 }
 

@@ -28,6 +28,20 @@ double elapsedUs(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+void checkLogSize(const LoadedProblem& p, int cycles, int columns) {
+  // The log is kept in memory until the run ends (streaming it to disk is not implemented yet): refuse a run
+  // whose log cannot fit, by name, instead of failing in the allocator.
+  const double gib = static_cast<double>(cycles) * columns * sizeof(double) / (1024.0 * 1024.0 * 1024.0);
+  if (gib > kMaxLogGiB) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%s: the run's log would take %.1f GiB in memory (%d cycles x %d columns), more than %.0f GiB: "
+                  "shorten run.duration or raise run.dt",
+                  p.path().c_str(), gib, cycles, columns, kMaxLogGiB);
+    throw std::invalid_argument(text);
+  }
+}
+
 std::vector<std::string> coordinateNames(const model::ModelInterface& model, bool velocity) {
   const int total = velocity ? model.nv() : model.nq();
   std::vector<std::string> names(static_cast<std::size_t>(total));
@@ -96,6 +110,7 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   RunResult result;
   result.log = Log(columns);
   result.cycles = p.run().cycles();
+  checkLogSize(p, result.cycles, static_cast<int>(columns.size()));
   result.log.reserve(result.cycles);
   Eigen::VectorXd q = p.initialConfiguration(), v = Eigen::VectorXd::Zero(nv), row(columns.size());
   std::vector<double> times;

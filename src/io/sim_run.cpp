@@ -63,6 +63,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
   RunResult& run = result.run;
   run.log = Log(columns);
   run.cycles = p.run().cycles();
+  checkLogSize(p, run.cycles, static_cast<int>(columns.size()));
   run.smoothness = SmoothnessMeter(first_v, nv - first_v);
   result.max_slip_mm.setZero(nc);
   result.lift_off_cycles.setZero(nc);

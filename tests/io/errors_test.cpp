@@ -3,6 +3,7 @@
 
 #include "io_test_utils.h"
 #include "mot/io/problem_file.h"
+#include "mot/io/run.h"
 
 namespace {
 
@@ -158,3 +159,22 @@ TEST(ProblemFileErrors, UnreadableFileAndYamlSyntax) {
 }
 
 }  // namespace
+
+// An absurd run length is refused by name (a regression: `duration: 1e9` reached std::vector::reserve and
+// printed the library's "vector::reserve"). Logs stay in memory: more than kMaxLogGiB is refused too.
+TEST(ProblemFileErrors, AbsurdRunLengthsAreNamed) {
+  const std::string huge = writeYaml("huge_run.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 1e9"}}));
+  try {
+    mot::io::loadProblem(huge);
+    FAIL();
+  } catch (const mot::io::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.duration: duration / dt = 1e+12 cycles"), std::string::npos) << e.what();
+  }
+  auto p = mot::io::loadProblem(writeYaml("long_run.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 1e5"}})));
+  try {
+    mot::io::runClosedLoop(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("GiB in memory"), std::string::npos) << e.what();
+  }
+}

@@ -65,6 +65,10 @@ struct RunResult {
   SmoothnessMeter smoothness;  ///< on the applied joint velocities (mot/io/smoothness.h)
 };
 
+/// The largest in-memory log a run may make (GiB); checkLogSize() refuses a longer run by name.
+inline constexpr double kMaxLogGiB = 4.0;
+void checkLogSize(const LoadedProblem& problem, int cycles, int columns);
+
 /// `progress(k, cycles)` is called after every cycle (may be empty). Velocity problems only (throws otherwise).
 RunResult runClosedLoop(LoadedProblem& problem, const std::function<void(int, int)>& progress = {});
 
