@@ -102,6 +102,47 @@ std::vector<CollisionShape> readCollisions(const tinyxml2::XMLElement* link, con
   return out;
 }
 
+// urdfdom reports a malformed number through console_bridge with the file's text inside the FORMAT string of
+// a printf-style call: a '%' in an attribute then reaches printf. So every attribute urdfdom reads as a
+// number is checked here first, and a bad one is reported by MoT, naming the line.
+void checkNumericAttributes(const tinyxml2::XMLElement* robot, const std::string& origin) {
+  struct Numeric {
+    const char* element;
+    std::vector<const char*> attributes;
+  };
+  static const std::vector<Numeric> numeric = {
+      {"origin", {"xyz", "rpy"}},
+      {"axis", {"xyz"}},
+      {"mass", {"value"}},
+      {"inertia", {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}},
+      {"limit", {"lower", "upper", "effort", "velocity"}},
+      {"dynamics", {"damping", "friction"}},
+      {"calibration", {"rising", "falling", "reference_position"}},
+      {"safety_controller", {"soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"}},
+      {"mimic", {"multiplier", "offset"}},
+  };
+  std::vector<const tinyxml2::XMLElement*> todo{robot};
+  while (!todo.empty()) {
+    const tinyxml2::XMLElement* e = todo.back();
+    todo.pop_back();
+    for (const auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+    for (const auto& n : numeric) {
+      if (std::string(e->Name()) != n.element) continue;
+      for (const char* a : n.attributes) {
+        const char* text = e->Attribute(a);
+        if (!text) continue;
+        std::istringstream in(text);
+        double x;
+        while (in >> x) {
+        }
+        if (!in.eof())
+          throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(e->GetLineNum()) + ": attribute '" +
+                                      a + "' of <" + n.element + "> is not a number (or list of numbers): '" + text + "'");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 UrdfDescription readUrdfString(const std::string& text, const std::string& origin) {
@@ -125,6 +166,7 @@ UrdfDescription readUrdfString(const std::string& text, const std::string& origi
     while (auto* e = link->FirstChildElement("visual")) link->DeleteChild(e);
     while (auto* e = link->FirstChildElement("collision")) link->DeleteChild(e);
   }
+  checkNumericAttributes(robot, origin);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(printer.CStr());

@@ -128,3 +128,28 @@ TEST_F(ErrorsTest, QueryBeforeUpdateIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// A '%' in a numeric attribute is reported by MoT, naming the line: urdfdom would have passed the text to
+// printf as a format (a regression caught by ASan: `%s%n` in an origin reached console_bridge's printf).
+TEST_F(ErrorsTest, NonNumericAttributesAreNamedBeforeUrdfdomSeesThem) {
+  for (const char* value : {"0 0 %s%s%n", "0.1 abc 0", "1 2"}) {
+    const std::string path = writeTemp("percent.urdf", std::string("<robot name=\"r\">\n<link name=\"a\">\n  <inertial><mass value=\"1\"/>"
+                                                                   "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n</link>\n"
+                                                                   "<link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" "
+                                                                   "iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n"
+                                                                   "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n"
+                                                                   "  <origin xyz=\"") + value + "\"/>\n  <limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n</robot>\n");
+    const std::string message = messageOf([&] { MujocoModel::fromUrdf(path); });
+    if (std::string(value) == "1 2") {
+      // A wrong count is urdfdom's to judge (it refuses it without echoing the text as a format).
+      EXPECT_NE(message, "(no exception)");
+      continue;
+    }
+    EXPECT_NE(message.find("line 7: attribute 'xyz' of <origin> is not a number"), std::string::npos) << message;
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+  }
+}
+
+}  // namespace
