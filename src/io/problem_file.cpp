@@ -189,7 +189,28 @@ RunSettings readRun(const Reader& run) {
   return out;
 }
 
-// A per-joint value: one number for every joint, or {joint: value, ..., default: value}. Size nv.
+// The velocity coordinates of an SRDF group's joints: its named joints, the joints along its chains (those
+// that move the tip relative to the base) and its subgroups'. Empty for an unknown group.
+std::vector<int> groupJoints(const model::ModelInterface& model, const std::string& name, int depth = 0) {
+  std::vector<int> out;
+  const auto* group = model.srdf().findGroup(name);
+  if (!group || depth > 16) return out;
+  for (const auto& j : group->joints)
+    if (std::find(model.jointNames().begin(), model.jointNames().end(), j) != model.jointNames().end())
+      out.push_back(model.jointIndexV(j));
+  Eigen::MatrixXd J(6, model.nv());
+  for (const auto& chain : group->chains) {
+    model.getRelativeJacobian(model.linkId(chain.tip_link), model.linkId(chain.base_link), J);
+    for (int i = model.isFloatingBase() ? 6 : 0; i < model.nv(); ++i)
+      if (J.col(i).norm() > 1e-9) out.push_back(i);
+  }
+  for (const auto& sub : group->subgroups)
+    for (int i : groupJoints(model, sub, depth + 1)) out.push_back(i);
+  return out;
+}
+
+// A per-joint value: one number for every joint, or {joint or SRDF group: value, ..., default: value}
+// (a joint named after a group's entry wins over the group). Size nv.
 Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model, double fallback) {
   Eigen::VectorXd out = Eigen::VectorXd::Constant(model.nv(), fallback);
   const int first = model.isFloatingBase() ? 6 : 0;
@@ -203,9 +224,16 @@ Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model,
     return out;
   }
   if (r.has("default")) out.setConstant(value(r["default"]));
+  const auto& joints = model.jointNames();
+  for (const auto& [name, x] : r.entries()) {  // groups first: a joint's own entry then overrides its group's
+    if (name == "default" || std::find(joints.begin(), joints.end(), name) != joints.end()) continue;
+    const std::vector<int> members = groupJoints(model, name);
+    if (members.empty()) attempt(x, [&] { return model.jointIndexV(name); });  // unknown: suggestions
+    for (int iv : members) out[iv] = value(x);
+  }
   for (const auto& [joint, x] : r.entries()) {
-    if (joint == "default") continue;
-    const int iv = attempt(x, [&] { return model.jointIndexV(joint); });
+    if (joint == "default" || std::find(joints.begin(), joints.end(), joint) == joints.end()) continue;
+    const int iv = model.jointIndexV(joint);
     if (iv < first) x.fail("the floating base has no servo");
     out[iv] = value(x);
   }

@@ -284,7 +284,9 @@ const std::vector<ConstraintType>& velocityConstraints() {
        {"dt", "a_max", "within"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
-         const Eigen::VectorXd a = perJoint(s.required("a_max"), c.model);
+         // Default: every joint may reach its velocity limit in 0.2 s (COMAN: 4 rad/s → 20 rad/s²).
+         Eigen::VectorXd a = s.has("a_max") ? perJoint(s["a_max"], c.model) : Eigen::VectorXd(5.0 * c.model.vMax());
+         if (c.model.isFloatingBase() && !s.has("a_max")) a.head<6>().setConstant(std::numeric_limits<double>::infinity());
          auto within = withinOf(s, c);
          auto k = attempt(s, [&] { return std::make_shared<vc::AccelerationLimits>(c.model, dt, 1.0, within, name); });
          attempt(s["a_max"], [&] {

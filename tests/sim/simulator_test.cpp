@@ -241,3 +241,25 @@ TEST(Simulator, ModelFromTheIntegratedReferenceAlsoStands) {
   const int q = log.column("q_LKneeSag"), ref = log.column("qref_LKneeSag");
   for (int k = 1; k < log.rows(); ++k) ASSERT_NEAR(log.at(k, q), log.at(k - 1, ref), 1e-12);
 }
+
+TEST(Simulator, ServoGainsPerJointAndSrdfGroup) {
+  const std::string yaml = mot::testing::exampleText(
+      "squat.yaml", {{"  urdf: ", "  srdf: " + mot::testing::modelPath("coman/coman_floating_base.srdf") + "\n  urdf: "},
+                     {"  kp: 3000 ", "  kp: {default: 2000, left_arm: 300, LWrj1: 100} "}});
+  auto p = mot::io::loadProblem(writeYaml("group_gains.yaml", yaml));
+  const auto& m = p.model();
+  const Eigen::VectorXd& kp = p.sim().options.kp;
+  ASSERT_EQ(kp.size(), m.nv());
+  for (const char* j : {"LShSag", "LShLat", "LShYaw", "LElbj", "LForearmPlate", "LWrj2"}) EXPECT_EQ(kp[m.jointIndexV(j)], 300.0) << j;
+  EXPECT_EQ(kp[m.jointIndexV("LWrj1")], 100.0);  // the joint's own entry wins over its group's
+  for (const char* j : {"RShSag", "LKneeSag", "WaistYaw"}) EXPECT_EQ(kp[m.jointIndexV(j)], 2000.0) << j;
+  EXPECT_EQ(p.sim().options.kd[m.jointIndexV("LKneeSag")], 30.0);
+  // An unknown name (neither a joint nor a group) is named with suggestions.
+  const std::string bad = mot::testing::exampleText("squat.yaml", {{"  kp: 3000 ", "  kp: {left_armm: 300} "}});
+  try {
+    mot::io::loadProblem(writeYaml("bad_group.yaml", bad));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.kp.left_armm"), std::string::npos) << e.what();
+  }
+}

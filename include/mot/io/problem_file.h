@@ -39,7 +39,9 @@
 //     contacts: [l_sole, r_sole]             links whose wrench, slip and lift-off are reported
 //     foot_size: [0.2, 0.1]                  optional: a box of these x, y extents under each contact link
 //     foot_thickness: 0.02                   m
-//     kp: 3000 | {default: 3000, LWrj1: 100} servo stiffness per joint (N m/rad);  kd: 30 | {...} (N m s/rad)
+//     kp: 3000 | {default: 3000, left_arm: 300, LWrj1: 100}   servo stiffness (N m/rad) per joint or SRDF
+//                                            group (its joints and chains; a joint's own entry wins);
+//                                            kd: 30 | {...} (N m s/rad)
 //     armature: 0.01                         kg m² per joint;   friction: 1 (robot geoms)
 //     self_collision: false                  max_velocity: 100 (rad/s: beyond = diverged)
 //     fall: {height_ratio: 0.5, tilt: 0.6, stop: true}   a fall: the base's height above the ground below
@@ -75,8 +77,8 @@
 //   JointLimits        dt (run.dt), gain (1), a_max (viability: NUMBER or {joint: value, default: value}),
 //                      margin (rad or m inside the URDF limits, at most a quarter of a range), bound:
 //                      model | command (see joint_limits.h)
-//   AccelerationLimits a_max (req., as above), within [constraint names defined above] (its box yields to
-//                      their bounds), dt (run.dt)
+//   AccelerationLimits a_max (as above; default 5·v_max: the velocity limit in 0.2 s), within [constraint
+//                      names defined above] (its box yields to their bounds), dt (run.dt)
 //   JerkLimits         j_max (req.), within [...], dt (run.dt)
 //   VelocityLimits     scale (1), limits [nv] (default the URDF's)
 //   CartesianPosition  link | com: true, normals [[3] x k], offsets [k], dt (run.dt), base_link (world), gain
