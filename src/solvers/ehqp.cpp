@@ -142,7 +142,10 @@ Status Ehqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       auto AZ = root.identity() ? M : AZ_.topLeftCorner(r, k);
       if (identity_) AZ = L.A;
       else sparse_->multiply(L.A, Z_.leftCols(k), AZ);
-      if (!root.identity()) {
+      if (root.diagonal()) {  // row scaling, O(r·k) instead of O(r²·k)
+        M = root.d().head(r).asDiagonal() * AZ;
+        t.array() *= root.d().head(r).array();
+      } else if (!root.identity()) {
         M.noalias() = root.F() * AZ;
         auto tw = tw_.head(r);
         tw.noalias() = root.F() * t;

@@ -131,10 +131,15 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         auto AZ = AZ_.topLeftCorner(r, k);
         if (identity) AZ = L.A;
         else sparse_->multiply(L.A, Z_.leftCols(k), AZ);
-        M.noalias() = root.F() * AZ;
-        auto Fe = ew_.head(r);
-        Fe.noalias() = root.F() * e;
-        e = Fe;
+        if (root.diagonal()) {  // row scaling, O(r·k) instead of O(r²·k)
+          M = root.d().head(r).asDiagonal() * AZ;
+          e.array() *= root.d().head(r).array();
+        } else {
+          M.noalias() = root.F() * AZ;
+          auto Fe = ew_.head(r);
+          Fe.noalias() = root.F() * e;
+          e = Fe;
+        }
       }
     }
     // H = MᵀM + λI. A level with fewer rows than freedom (the usual case) stays in least-squares form:

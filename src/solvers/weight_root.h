@@ -1,8 +1,10 @@
 #pragma once
 // Private to src/solvers: a factor F with FᵀF = W for a task weight, so ‖A x − b‖²_W = ‖F(A x − b)‖².
 // From the pivoted LDLᵀ (W = PᵀLDLᵀP, which handles semi-definite W): F = D^{1/2} Lᵀ P. The identity
-// (the default weight) is detected and skipped. Eigen's LDLT is sized once, so compute() does not
-// allocate (the eigensolver would: its Householder sequence needs a workspace).
+// (the default weight) is detected and skipped; a diagonal W (a scaled task, a per-row weight) gets
+// F = diag(√w_ii) without a factorisation, and callers scale rows instead of multiplying by F. Eigen's
+// LDLT is sized once, so compute() does not allocate (the eigensolver would: its Householder sequence
+// needs a workspace).
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
@@ -19,6 +21,7 @@ class WeightRoot {
     ldlt_.compute(Eigen::MatrixXd::Identity(std::max(rows, 1), std::max(rows, 1)));
     F_.setZero(rows, rows);
     G_.setZero(rows, rows);
+    d_.setZero(rows);
     I_.setIdentity(std::max(rows, 1), std::max(rows, 1));
   }
   /// Returns false if W is not symmetric positive semi-definite (up to rounding).
@@ -30,7 +33,22 @@ class WeightRoot {
     for (Eigen::Index j = 0; j < r && identity_; ++j)
       identity_ = std::memcmp(W.col(j).data(), I_.col(j).data(), sizeof(double) * r) == 0;
     norm_ = 1.0;
+    diagonal_ = false;
     if (identity_ || r == 0) return true;
+    diagonal_ = true;
+    for (Eigen::Index j = 0; j < r && diagonal_; ++j)
+      for (Eigen::Index i = 0; i < r && diagonal_; ++i) diagonal_ = i == j || W(i, j) == 0.0;
+    if (diagonal_) {
+      const double trace = W.trace();
+      for (Eigen::Index k = 0; k < r; ++k) {
+        if (W(k, k) < -1e-12 * std::max(trace, 1e-300)) return false;
+        d_[k] = std::sqrt(std::max(W(k, k), 0.0));
+      }
+      F_.topLeftCorner(r, r).setZero();
+      F_.diagonal().head(r) = d_.head(r);
+      norm_ = std::sqrt(std::max(trace, 0.0));
+      return true;
+    }
     ldlt_.compute(W);
     if (ldlt_.info() != Eigen::Success) return false;
     const double trace = W.trace();
@@ -49,13 +67,17 @@ class WeightRoot {
     return true;
   }
   bool identity() const { return identity_; }
+  /// W diagonal (and not the identity): F = diag(d()).
+  bool diagonal() const { return diagonal_; }
+  const Eigen::VectorXd& d() const { return d_; }
   double norm() const { return norm_; }  ///< an upper bound of ‖F‖₂
   const Eigen::MatrixXd& F() const { return F_; }
 
  private:
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
   Eigen::MatrixXd F_, G_, I_;
-  bool identity_ = true;
+  Eigen::VectorXd d_;
+  bool identity_ = true, diagonal_ = false;
   double norm_ = 1.0;
 };
 

@@ -107,6 +107,9 @@ Problem randomEqualityHierarchy(std::mt19937& rng, int n, int count) {
     if (uni(rng) < 0.4) {
       const Eigen::MatrixXd S = gaussian(rng, r, r);
       L.W = S * S.transpose() / r + 0.1 * Eigen::MatrixXd::Identity(r, r);
+    } else if (uni(rng) < 0.3) {  // diagonal (the solvers' row-scaling path), some rows weighted 0
+      L.W.setZero();
+      for (int t = 0; t < r; ++t) L.W(t, t) = 0.05 + 2.0 * uni(rng);
     }
   }
   return p;

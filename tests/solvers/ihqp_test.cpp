@@ -169,6 +169,9 @@ Problem randomHierarchy(std::mt19937& rng, int n, int levels, bool with_inequali
     if (uni(rng) < 0.3) {
       const Eigen::MatrixXd S = gaussian(rng, r, r);
       L.W = S * S.transpose() / r + 0.1 * Eigen::MatrixXd::Identity(r, r);
+    } else if (uni(rng) < 0.3) {  // diagonal (the solvers' row-scaling path), some rows weighted 0
+      L.W.setZero();
+      for (int t = 0; t < r; ++t) L.W(t, t) = uni(rng) < 0.15 ? 0.0 : 0.05 + 2.0 * uni(rng);
     }
     if (L.constraints.rows() > 0) {
       L.constraints.C = gaussian(rng, L.constraints.rows(), n);
