@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mot/tasks/sub_task.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
@@ -54,6 +55,8 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
   for (const std::string& name : p.taskNames()) {
     TaskColumns tc;
     tc.task = p.task(name).get();
+    tc.node = p.taskNode(name).get();
+    if (const auto* sub = dynamic_cast<const tasks::SubTask*>(tc.node)) tc.rows = sub->selectedRows();
     tc.cost = static_cast<int>(columns.size());
     columns.push_back(name + "_cost");
     const bool has_error = dynamic_cast<tasks::velocity::Com*>(tc.task) ||
@@ -90,19 +93,26 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
   row[solve_ + 1] = static_cast<double>(static_cast<int>(solve.status));
   row[solve_ + 2] = solve.fallback ? 1.0 : 0.0;
   for (const auto& tc : tasks_) {
-    row[tc.cost] = tc.task->computeCost(v);
+    row[tc.cost] = tc.node->computeCost(v);
+    // ‖e‖ over the rows the stack uses (all, or the file's `indices`).
+    auto norm = [&tc](const auto& e) {
+      if (tc.rows.empty()) return e.norm();
+      double s = 0;
+      for (int i : tc.rows) s += e[i] * e[i];
+      return std::sqrt(s);
+    };
     if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {
-      row[tc.error] = com->error().norm();
+      row[tc.error] = norm(com->error());
       row.segment<3>(tc.position) = com->actualPosition();
       row.segment<3>(tc.position + 3) = com->reference();
     } else if (auto* cart = dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
-      row[tc.error] = cart->error().norm();
+      row[tc.error] = norm(cart->error());
       row.segment<3>(tc.position) = cart->actualPose().translation();
       row.segment<3>(tc.position + 3) = cart->reference().translation();
     } else if (auto* post = dynamic_cast<tasks::velocity::Postural*>(tc.task)) {
-      row[tc.error] = post->error().norm();
+      row[tc.error] = norm(post->error());
     } else if (auto* gaze = dynamic_cast<tasks::velocity::Gaze*>(tc.task)) {
-      row[tc.error] = gaze->error().norm();
+      row[tc.error] = norm(gaze->error());
     }
   }
   for (std::size_t i = 0; i < p_.constraintNames().size(); ++i)

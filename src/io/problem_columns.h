@@ -32,7 +32,9 @@ class ProblemColumns {
 
  private:
   struct TaskColumns {
-    tasks::Task* task = nullptr;
+    tasks::Task* task = nullptr;  // the leaf (its error and position)
+    tasks::Task* node = nullptr;  // what the stack uses (its cost): the leaf, or its SubTask
+    std::vector<int> rows;  // the file's `indices` (the error of those rows), empty for all
     int cost = -1, error = -1, position = -1;  // first of 6 (actual xyz, ref xyz)
   };
   LoadedProblem& p_;

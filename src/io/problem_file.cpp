@@ -57,6 +57,10 @@ tasks::Task::Ptr LoadedProblem::task(std::string_view name) const {
   return tasks_[static_cast<std::size_t>(findNameOrThrow(name, task_names_, "task"))];
 }
 
+tasks::Task::Ptr LoadedProblem::taskNode(std::string_view name) const {
+  return task_nodes_[static_cast<std::size_t>(findNameOrThrow(name, task_names_, "task"))];
+}
+
 constraints::Constraint::Ptr LoadedProblem::constraint(std::string_view name) const {
   return constraints_[static_cast<std::size_t>(findNameOrThrow(name, constraint_names_, "constraint"))];
 }
@@ -493,6 +497,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     labels.emplace(node.get(), name);
     p.task_names_.push_back(name);
     p.tasks_.push_back(leaf);
+    p.task_nodes_.push_back(node);
   }
 
   // ---- constraints ----

@@ -86,6 +86,8 @@ TEST(Squat, RobotStackIsSmoothAndSafeInTheKinematicLoop) {
     knee_max = std::max(knee_max, log.at(k, knee));
     ASSERT_LE(log.at(k, log.column("LWrist_error")), 0.01);
     ASSERT_LE(log.at(k, log.column("RWrist_error")), 0.01);
+    // The trunk stays upright: Upright's error is over its rows (the Waist's orientation), not its position.
+    ASSERT_LE(log.at(k, log.column("Upright_error")), 1e-3);
   }
   EXPECT_LE(worst, 1e-9);
   // The knee reaches its (soft, 0.02 rad inside the URDF's) limit: the squat is the paper's scenario.

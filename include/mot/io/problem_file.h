@@ -163,6 +163,8 @@ class LoadedProblem {
   /// A task by the name in the file (the task itself, not its `indices` selection); throws with suggestions.
   tasks::Task::Ptr task(std::string_view name) const;
   constraints::Constraint::Ptr constraint(std::string_view name) const;
+  /// What the stack uses under that name: the task, or its SubTask when the file gives `indices`.
+  tasks::Task::Ptr taskNode(std::string_view name) const;
   /// In file order.
   const std::vector<std::string>& taskNames() const { return task_names_; }
   const std::vector<std::string>& constraintNames() const { return constraint_names_; }
@@ -203,7 +205,7 @@ class LoadedProblem {
   std::unique_ptr<force::Contacts> contacts_;
   Eigen::VectorXd q0_;
   std::vector<std::string> task_names_, constraint_names_;
-  std::vector<tasks::Task::Ptr> tasks_;
+  std::vector<tasks::Task::Ptr> tasks_, task_nodes_;
   std::vector<constraints::Constraint::Ptr> constraints_;
   std::unique_ptr<stack::AutoStack> auto_stack_;
   std::string stack_expression_;

@@ -15,8 +15,10 @@
 //     t                      s
 //     q_<joint>              nq coordinates (a free joint: q_<joint>_0 … _6 = x y z qw qx qy qz)
 //     v_<joint>              the solution, nv coordinates (a free joint: v_<joint>_0 … _5)
-//     <task>_cost            ½‖A v − b‖²_W (+ cᵀv) of each task of the file (its own weight), this cycle
-//     <task>_error           ‖e‖ of the task's error, for CoM, Cartesian, Postural and Gaze tasks
+//     <task>_cost            ½‖A v − b‖²_W (+ cᵀv) of each task of the file as the stack uses it (its own
+//                            weight, its `indices`), this cycle
+//     <task>_error           ‖e‖ of the task's error, for CoM, Cartesian, Postural and Gaze tasks (over the
+//                            file's `indices` when it gives them: the rows the stack uses)
 //     <task>_x/_y/_z, <task>_ref_x/_y/_z     position and reference (CoM: world; Cartesian: base frame)
 //     <constraint>_margin    smallest slack of the constraint at v (min over its finite sides of
 //                            upper − value and value − lower; < 0: violated; inf: nothing bounded)
