@@ -20,42 +20,29 @@
 // a limit changed at run time, and stopping safely takes more than a_max on that joint for that cycle.
 // Along an integrated trajectory with JointLimits' viability at the same a_max this never happens (see
 // joint_limits.h). exceeded() reports it. Adding the "within" constraints to the stack as well is harmless.
-#include <vector>
-
-#include "mot/constraints/constraint.h"
-#include "mot/model/model_interface.h"
+#include "mot/constraints/velocity/box_within.h"
 
 namespace mot::constraints::velocity {
 
-class AccelerationLimits : public Constraint {
+class AccelerationLimits : public BoxWithin {
  public:
   using Ptr = std::shared_ptr<AccelerationLimits>;
 
-  /// a_max > 0 on every joint (the floating base free). `within`: bound constraints of nv variables that
-  /// this one yields to. Throws std::invalid_argument on dt ≤ 0, a_max ≤ 0, or a `within` of another size.
+  /// a_max > 0 on every joint (the floating base free; setLimits() per coordinate). `within`: bound
+  /// constraints of nv variables that this one yields to. Throws std::invalid_argument on dt ≤ 0, a_max ≤ 0,
+  /// or a `within` of another size.
   AccelerationLimits(const model::ModelInterface& model, double dt, double a_max,
                      std::vector<Constraint::Ptr> within = {}, std::string name = "acceleration_limits");
-  /// Per velocity coordinate (size nv, > 0, +∞ = free).
-  void setLimits(const Eigen::Ref<const Eigen::VectorXd>& a_max);
-  const Eigen::VectorXd& limits() const { return a_max_; }
-  double dt() const { return dt_; }
 
   void setPreviousSolution(const Eigen::Ref<const Eigen::VectorXd>& x);
   const Eigen::VectorXd& previousSolution() const { return previous_; }
   void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override { setPreviousSolution(x); }
 
-  const std::vector<Constraint::Ptr>& childConstraints() const override { return within_; }
-  /// Coordinates whose box had to yield to the `within` bounds at the last update.
-  int exceeded() const { return exceeded_; }
-
  protected:
   void computeConstraint() override;
 
  private:
-  double dt_;
-  Eigen::VectorXd a_max_, previous_;
-  std::vector<Constraint::Ptr> within_;
-  int exceeded_ = 0;
+  Eigen::VectorXd previous_;
 };
 
 }  // namespace mot::constraints::velocity

@@ -11,35 +11,26 @@
 // AccelerationLimits, which itself yields to JointLimits and VelocityLimits): its box is clamped into
 // theirs, so it is never contradictory; exceeded() counts the coordinates where it had to yield. Bounded
 // jerk cannot always stop in time where only acceleration was planned for: the position limits win then.
-#include <vector>
-
-#include "mot/constraints/constraint.h"
-#include "mot/model/model_interface.h"
+#include "mot/constraints/velocity/box_within.h"
 
 namespace mot::constraints::velocity {
 
-class JerkLimits : public Constraint {
+class JerkLimits : public BoxWithin {
  public:
   using Ptr = std::shared_ptr<JerkLimits>;
 
+  /// j_max > 0 on every joint (the floating base free; setLimits() per coordinate); `within` as
+  /// AccelerationLimits'.
   JerkLimits(const model::ModelInterface& model, double dt, double j_max, std::vector<Constraint::Ptr> within = {},
              std::string name = "jerk_limits");
-  /// Per velocity coordinate (size nv, > 0, +∞ = free).
-  void setLimits(const Eigen::Ref<const Eigen::VectorXd>& j_max);
-  const Eigen::VectorXd& limits() const { return j_max_; }
 
   void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
-  const std::vector<Constraint::Ptr>& childConstraints() const override { return within_; }
-  int exceeded() const { return exceeded_; }
 
  protected:
   void computeConstraint() override;
 
  private:
-  double dt_;
-  Eigen::VectorXd j_max_, previous_, previous2_;
-  std::vector<Constraint::Ptr> within_;
-  int exceeded_ = 0;
+  Eigen::VectorXd previous_, previous2_, centre_;
 };
 
 }  // namespace mot::constraints::velocity
