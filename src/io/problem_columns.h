@@ -4,6 +4,8 @@
 // violation, solve_us, status, fallback (see mot/io/run.h). And the one solve of a cycle both loops make.
 // Private to src/io.
 #include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,18 @@
 #include "mot/io/run.h"
 
 namespace mot::io::detail {
+
+/// Wall time since t0, µs.
+inline double elapsedUs(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Median of a set of times (0 when empty); reorders them.
+inline double median(std::vector<double>& x) {
+  if (x.empty()) return 0.0;
+  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+  return x[x.size() / 2];
+}
 
 /// One solve of a closed loop, as mot run and mot sim make it: the solver, then AutoStack::afterSolve (the
 /// safe fallback on a failure, the after-solve hooks), then the run's bookkeeping (status counts, failed

@@ -22,10 +22,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double elapsedUs(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 void checkLogSize(const LoadedProblem& p, int cycles, int columns) {
@@ -79,7 +75,7 @@ SolveReport solveOnce(LoadedProblem& p) {
   p.update();
   const auto t0 = std::chrono::steady_clock::now();
   r.status = p.solve(r.x);
-  r.solve_us = elapsedUs(t0);
+  r.solve_us = detail::elapsedUs(t0);
   const auto& problem = p.problem();
   // A failed first solve leaves no solution at all: report the levels without numbers (NaN).
   const bool have_x = r.x.size() == p.autoStack().n();
@@ -135,8 +131,7 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   if (!times.empty()) {
     for (const double us : times) result.total_us += us;
     result.max_us = *std::max_element(times.begin(), times.end());
-    std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
-    result.median_us = times[times.size() / 2];
+    result.median_us = detail::median(times);
   }
   return result;
 }

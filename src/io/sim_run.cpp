@@ -14,19 +14,8 @@
 
 namespace mot::io {
 
-namespace {
-
-double elapsedUs(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> x) {
-  if (x.empty()) return 0.0;
-  std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
-  return x[x.size() / 2];
-}
-
-}  // namespace
+using detail::elapsedUs;
+using detail::median;
 
 SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& progress) {
   if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": mot sim needs a velocity problem (no contacts section)");

@@ -98,6 +98,20 @@ std::vector<constraints::Constraint::Ptr> withinOf(const Reader& s, const BuildC
   return within;
 }
 
+// AccelerationLimits or JerkLimits (a BoxWithin): its limits per coordinate, within the named constraints.
+template <class Box>
+constraints::Constraint::Ptr box(const std::string& name, const Reader& s, const BuildContext& c, const char* key,
+                                 const Eigen::VectorXd& limits) {
+  const double dt = dtOf(s, c);
+  auto within = withinOf(s, c);
+  auto k = attempt(s, [&] { return std::make_shared<Box>(c.model, dt, 1.0, within, name); });
+  attempt(s[key], [&] {
+    k->setLimits(limits);
+    return 0;
+  });
+  return k;
+}
+
 // ---- velocity tasks ----
 const std::vector<TaskType>& velocityTasks() {
   static const std::vector<TaskType> types = {
@@ -283,30 +297,15 @@ const std::vector<ConstraintType>& velocityConstraints() {
       {"AccelerationLimits",
        {"dt", "a_max", "within"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
-         const double dt = dtOf(s, c);
-         // Default: every joint may reach its velocity limit in 0.2 s (COMAN: 4 rad/s → 20 rad/s²).
-         Eigen::VectorXd a = s.has("a_max") ? perJoint(s["a_max"], c.model) : Eigen::VectorXd(5.0 * c.model.vMax());
-         if (c.model.isFloatingBase() && !s.has("a_max")) a.head<6>().setConstant(std::numeric_limits<double>::infinity());
-         auto within = withinOf(s, c);
-         auto k = attempt(s, [&] { return std::make_shared<vc::AccelerationLimits>(c.model, dt, 1.0, within, name); });
-         attempt(s["a_max"], [&] {
-           k->setLimits(a);
-           return 0;
-         });
-         return k;
+         // Default: every joint may reach its velocity limit in 0.2 s (COMAN: 4 rad/s → 20 rad/s²); the
+         // floating base's v_max is +∞, so it stays free.
+         const Eigen::VectorXd a = s.has("a_max") ? perJoint(s["a_max"], c.model) : Eigen::VectorXd(5.0 * c.model.vMax());
+         return box<vc::AccelerationLimits>(name, s, c, "a_max", a);
        }},
       {"JerkLimits",
        {"dt", "j_max", "within"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
-         const double dt = dtOf(s, c);
-         const Eigen::VectorXd j = perJoint(s.required("j_max"), c.model);
-         auto within = withinOf(s, c);
-         auto k = attempt(s, [&] { return std::make_shared<vc::JerkLimits>(c.model, dt, 1.0, within, name); });
-         attempt(s["j_max"], [&] {
-           k->setLimits(j);
-           return 0;
-         });
-         return k;
+         return box<vc::JerkLimits>(name, s, c, "j_max", perJoint(s.required("j_max"), c.model));
        }},
       {"VelocityLimits",
        {"scale", "limits"},
