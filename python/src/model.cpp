@@ -1,6 +1,7 @@
 // mot.model: ModelInterface, loadModel, LoadOptions, the SRDF, the MuJoCo backend.
 // Queries return new numpy arrays (the C++ out-parameters become return values); the limits and the state are
 // read-only views of the model's own vectors. A link is given by id (fast: resolve once with linkId) or by name.
+#include <map>
 #include <optional>
 
 #include "common.h"
@@ -73,7 +74,9 @@ void bindModelInterface(py::module_& m) {
             if (i < 0 || i >= self.nv()) throw py::index_error("jointNameOfV: index out of range");
             return self.jointNameOfV(i);
           },
-          py::arg("i"));
+          py::arg("i"), "Name of v coordinate i (a floating base's: base_x … base_wz).")
+      .def("qNames", &ModelInterface::qNames, "Names of the nq coordinates (a floating base's: base_x … base_qz).")
+      .def("vNames", &ModelInterface::vNames, "Names of the nv coordinates (a floating base's: base_x … base_wz).");
   // limits and SRDF: read-only views, valid while the model lives
   c.def("qMin", &ModelInterface::qMin, kView)
       .def("qMax", &ModelInterface::qMax, kView)
@@ -308,6 +311,47 @@ void bindModel(py::module_& root) {
       py::arg("path"), py::arg("options") = py::none(), py::kw_only(), py::arg("floating_base") = py::none(),
       py::arg("srdf_path") = py::none(),
       "Loads a URDF (.urdf) or MJCF (.xml) model with the default backend (MuJoCo).");
+
+  // Coordinates by name (model_interface.h: qOf, vOf): dicts in, dicts out.
+  using Named = std::map<std::string, double>;
+  auto pairs = [](const Named& values) { return std::vector<std::pair<std::string, double>>(values.begin(), values.end()); };
+  m.def(
+      "q_of",
+      [pairs](const ModelPtr& model, const Named& values, std::optional<Eigen::VectorXd> start) {
+        checkNotNull(model.get(), "q_of: model");
+        return start ? model::qOf(*model, pairs(values), *start) : model::qOf(*model, pairs(values));
+      },
+      py::arg("model"), py::arg("values"), py::arg("start") = py::none(),
+      "q with the named coordinates set ({'LKneeSag': 1.0}), the others from start (default: neutral).");
+  m.def(
+      "v_of",
+      [pairs](const ModelPtr& model, const Named& values) {
+        checkNotNull(model.get(), "v_of: model");
+        return model::vOf(*model, pairs(values));
+      },
+      py::arg("model"), py::arg("values"), "v: zero but the named coordinates.");
+  auto named = [](const std::vector<std::string>& names, const Eigen::VectorXd& x, const char* what) {
+    if (x.size() != static_cast<Eigen::Index>(names.size()))
+      throw std::invalid_argument(std::string(what) + ": expected a vector of size " + std::to_string(names.size()) +
+                                  ", got " + std::to_string(x.size()));
+    py::dict out;  // insertion order = the coordinates' order
+    for (std::size_t i = 0; i < names.size(); ++i) out[py::str(names[i])] = x[static_cast<Eigen::Index>(i)];
+    return out;
+  };
+  m.def(
+      "q_dict",
+      [named](const ModelPtr& model, const Eigen::VectorXd& q) {
+        checkNotNull(model.get(), "q_dict: model");
+        return named(model->qNames(), q, "q_dict");
+      },
+      py::arg("model"), py::arg("q"), "q as {coordinate name: value}, in q's order.");
+  m.def(
+      "v_dict",
+      [named](const ModelPtr& model, const Eigen::VectorXd& v) {
+        checkNotNull(model.get(), "v_dict: model");
+        return named(model->vNames(), v, "v_dict");
+      },
+      py::arg("model"), py::arg("v"), "v as {coordinate name: value}, in v's order.");
 }
 
 }  // namespace mot::python

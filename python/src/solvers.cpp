@@ -85,8 +85,8 @@ void bindProblem(py::module_& m) {
                                return out;
                              })
       .def_property_readonly(
-          "global_", [](const Problem& p) -> const LinearConstraints& { return p.global; }, kView,
-          "The global constraints (C++ `global`, a Python keyword).")
+          "global_constraints", [](const Problem& p) -> const LinearConstraints& { return p.global; }, kView,
+          "The global constraints (C++ Problem::global; `global` is a Python keyword).")
       .def_property_readonly(
           "lower_bound", [](const Problem& p) -> const Eigen::VectorXd& { return p.lower_bound; }, kView)
       .def_property_readonly(
@@ -134,7 +134,20 @@ void bindSolvers(py::module_& root) {
       .def_readwrite("qp", &IhqpOptions::qp);
   bindSolver<solvers::Ihqp, IhqpOptions>(m, "Ihqp", "iHQP: a cascade of QPs with inequality constraints.")
       .def("iterations", &solvers::Ihqp::iterations)
-      .def("failedLevel", &solvers::Ihqp::failedLevel);
+      .def("failedLevel", &solvers::Ihqp::failedLevel)
+      .def("levelSolved", &solvers::Ihqp::levelSolved, py::arg("level"))
+      .def(
+          "levelMultipliers",
+          [](const solvers::Ihqp& s, int level) -> py::object {
+            if (level < 0 || level >= static_cast<int>(s.freedom().size())) throw py::index_error("levelMultipliers: no level " + std::to_string(level));
+            Eigen::VectorXd rows(s.levelMultiplierRows(level)), bounds(s.solution().size());
+            if (!s.levelMultipliers(level, rows, bounds)) return py::none();
+            return py::make_tuple(rows, bounds);
+          },
+          py::arg("level"),
+          "(rows, bounds): the level's QP multipliers at the last solve on the problem's rows (global rows, then "
+          "the local constraints of levels 0…level) and bounds; ≥ 0 at an upper side, ≤ 0 at a lower side. None "
+          "when the level was not solved.");
 }
 
 }  // namespace mot::python

@@ -71,8 +71,9 @@ void bindTaskBase(py::module_& m) {
       .def("setWeight", py::overload_cast<double>(&Task::setWeight), py::arg("w"))
       .def("setWeight", py::overload_cast<const Eigen::Ref<const MatrixXd>&>(&Task::setWeight), py::arg("W"))
       .def("userWeight", &Task::userWeight, kView)
-      .def("lambda_", &Task::lambda, "The gain λ (C++ lambda(); `lambda` is a Python keyword).")
-      .def("setLambda", &Task::setLambda, py::arg("lambda_"))
+      .def_property("gain", &Task::lambda, &Task::setLambda,
+                    "The gain λ (1/s) of b = ẋ_ref + λ e (C++ lambda() / setLambda(); `lambda` is a Python keyword).")
+      .def("setLambda", &Task::setLambda, py::arg("gain"))
       .def("setActive", &Task::setActive, py::arg("active"))
       .def("isActive", &Task::isActive)
       .def("setActiveJointsMask", &Task::setActiveJointsMask, py::arg("mask"))
@@ -222,11 +223,17 @@ void bindVelocity(py::module_& m) {
            py::arg("model"), py::arg("name") = "minimum_velocity");
 
   py::class_<Postural, Task, Postural::Ptr>(m, "Postural")
-      .def(py::init([](const ModelPtr& model, std::string name) {
+      .def(py::init([](const ModelPtr& model, std::string name, const std::string& coordinates) {
              checkNotNull(model.get(), "Postural: model");
-             return makeOwned<Postural>(model, *model, std::move(name));
+             if (coordinates != "all" && coordinates != "joints")
+               throw std::invalid_argument("Postural: coordinates must be 'all' or 'joints', got '" + coordinates + "'");
+             return makeOwned<Postural>(model, *model, std::move(name),
+                                        coordinates == "joints" ? Postural::Coordinates::Joints : Postural::Coordinates::All);
            }),
-           py::arg("model"), py::arg("name") = "postural")
+           py::arg("model"), py::arg("name") = "postural", py::arg("coordinates") = "all",
+           "coordinates: 'all' (a floating base's 6 rows too, the default: OpenSoT's and the paper's task) or "
+           "'joints' (the joints alone).")
+      .def("coordinates", [](const Postural& p) { return p.coordinates() == Postural::Coordinates::Joints ? "joints" : "all"; })
       .def("setReference", py::overload_cast<CRef>(&Postural::setReference), py::arg("q_ref"))
       .def("setReference", py::overload_cast<CRef, CRef>(&Postural::setReference), py::arg("q_ref"), py::arg("v_ref"))
       .def("reference", &Postural::reference, kCopy)

@@ -19,7 +19,8 @@ def test_load_floating_base_with_srdf(models_dir):
     assert model.nq() == model.nv() + 1 and model.nu() == model.nv() - 6
     assert "l_sole" in model.linkNames() and "Waist" in model.linkNames()
     assert len(model.jointNames()) == model.nv() - 5  # the free joint has 6 velocity coordinates
-    assert model.jointNameOfV(0) == model.jointNameOfV(5) == model.jointNames()[0]
+    assert [model.jointNameOfV(i) for i in range(6)] == ["base_x", "base_y", "base_z", "base_wx", "base_wy", "base_wz"]
+    assert model.jointNameOfV(6) == model.jointNames()[1]
     assert len(model.srdf().groups) > 0 and model.srdf().robot_name
     group = model.srdf().groups[0]
     assert model.srdf().findGroup(group.name).name == group.name

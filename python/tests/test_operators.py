@@ -139,7 +139,7 @@ def test_local_and_global_constraints():
     p = auto.problem()
     assert p.n == N and len(p.levels) == 2
     assert p.levels[0].constraints.rows() == 1 and p.levels[1].constraints.rows() == 0
-    assert p.global_.rows() == 3 and p.lower_bound.shape == (N,)
+    assert p.global_constraints.rows() == 3 and p.lower_bound.shape == (N,)
     # `a / b << c` makes c global, `a / (b << c)` local to b (precedence as in C++)
     assert len((a / b << row).globalConstraints()) == 1
     s2 = a / (b << row)

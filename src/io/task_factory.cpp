@@ -148,9 +148,16 @@ const std::vector<TaskType>& velocityTasks() {
          return t;
        }},
       {"Postural",
-       {"reference"},
+       {"reference", "coordinates"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto t = std::make_shared<vt::Postural>(c.model, name);
+         auto coordinates = vt::Postural::Coordinates::All;
+         if (s.has("coordinates")) {
+           const Reader r = s["coordinates"];
+           const std::vector<std::string> names = {"all", "joints"};
+           const int i = attempt(r, [&] { return findNameOrThrow(r.string(), names, "Postural coordinates"); });
+           coordinates = i == 1 ? vt::Postural::Coordinates::Joints : vt::Postural::Coordinates::All;
+         }
+         auto t = std::make_shared<vt::Postural>(c.model, name, coordinates);
          if (s.has("reference")) {
            const Reader r = s["reference"];
            r.requireMap("a posture (joint name: value)");

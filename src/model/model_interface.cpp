@@ -38,6 +38,24 @@ void ModelInterface::initialize(std::string name, bool floating_base, int nq, in
     const int end = j + 1 < joint_names_.size() ? joint_v_index_[j + 1] : nv;
     for (int i = joint_v_index_[j]; i < end; ++i) v_to_joint_[static_cast<std::size_t>(i)] = static_cast<int>(j);
   }
+  // Coordinate names: the base's by axis, a 1-DoF joint's by the joint, other multi-coordinate joints numbered.
+  q_names_.assign(static_cast<std::size_t>(nq), "");
+  v_names_.assign(static_cast<std::size_t>(nv), "");
+  for (std::size_t j = 0; j < joint_names_.size(); ++j) {
+    const int q_end = j + 1 < joint_names_.size() ? joint_q_index_[j + 1] : nq;
+    const int v_end = j + 1 < joint_names_.size() ? joint_v_index_[j + 1] : nv;
+    const bool base = floating_base_ && j == 0;
+    static const char* base_q[] = {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"};
+    static const char* base_v[] = {"base_x", "base_y", "base_z", "base_wx", "base_wy", "base_wz"};
+    for (int i = joint_q_index_[j]; i < q_end; ++i)
+      q_names_[static_cast<std::size_t>(i)] = base ? base_q[i - joint_q_index_[j]]
+                                              : q_end - joint_q_index_[j] == 1 ? joint_names_[j]
+                                                                               : joint_names_[j] + "_" + std::to_string(i - joint_q_index_[j]);
+    for (int i = joint_v_index_[j]; i < v_end; ++i)
+      v_names_[static_cast<std::size_t>(i)] = base ? base_v[i - joint_v_index_[j]]
+                                              : v_end - joint_v_index_[j] == 1 ? joint_names_[j]
+                                                                               : joint_names_[j] + "_" + std::to_string(i - joint_v_index_[j]);
+  }
   const double inf = std::numeric_limits<double>::infinity();
   q_min_.setConstant(nq, -inf);
   q_max_.setConstant(nq, inf);
@@ -261,6 +279,38 @@ Eigen::MatrixXd ModelInterface::getJacobian(std::string_view link) const {
   Eigen::MatrixXd J(6, nv_);
   getJacobian(linkId(link), J);
   return J;
+}
+
+Eigen::VectorXd qOf(const ModelInterface& model, const std::vector<std::pair<std::string, double>>& values,
+                    const Eigen::Ref<const Eigen::VectorXd>& start) {
+  if (start.size() != model.nq())
+    throw std::invalid_argument("qOf: the start configuration has size " + std::to_string(start.size()) + ", nq = " +
+                                std::to_string(model.nq()));
+  Eigen::VectorXd q = start;
+  for (const auto& [name, value] : values) q[findNameOrThrow(name, model.qNames(), "q coordinate")] = value;
+  return q;
+}
+
+Eigen::VectorXd qOf(const ModelInterface& model, const std::vector<std::pair<std::string, double>>& values) {
+  Eigen::VectorXd q0(model.nq());
+  model.neutral(q0);
+  return qOf(model, values, q0);
+}
+
+Eigen::VectorXd vOf(const ModelInterface& model, const std::vector<std::pair<std::string, double>>& values) {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv());
+  for (const auto& [name, value] : values) v[findNameOrThrow(name, model.vNames(), "v coordinate")] = value;
+  return v;
+}
+
+double qAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& q, std::string_view name) {
+  if (q.size() != model.nq()) throw std::invalid_argument("qAt: q has size " + std::to_string(q.size()) + ", nq = " + std::to_string(model.nq()));
+  return q[findNameOrThrow(name, model.qNames(), "q coordinate")];
+}
+
+double vAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& v, std::string_view name) {
+  if (v.size() != model.nv()) throw std::invalid_argument("vAt: v has size " + std::to_string(v.size()) + ", nv = " + std::to_string(model.nv()));
+  return v[findNameOrThrow(name, model.vNames(), "v coordinate")];
 }
 
 }  // namespace mot::model

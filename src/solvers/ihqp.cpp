@@ -78,6 +78,8 @@ void Ihqp::init(const Problem& problem) {
   hi_.setZero(rows_cap);
   if (solution_.size() != n) solution_.setZero(n);
   freedom_.assign(levels, n);
+  solved_.assign(static_cast<std::size_t>(levels), 0);
+  identity_.assign(static_cast<std::size_t>(levels), 1);
 }
 
 bool Ihqp::shapeMatches(const Problem& p) const {
@@ -110,6 +112,7 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   xbar.setZero();
   int k = n;               // free dimension
   bool identity = true;    // Z = I (nothing fixed yet): bounds stay bounds, no products with Z
+  std::fill(solved_.begin(), solved_.end(), 0);
 
   for (int i = 0; i < levels; ++i) {
     const Level& L = problem.levels[i];
@@ -227,6 +230,8 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       failed_level_ = i;
       return status;
     }
+    solved_[static_cast<std::size_t>(i)] = 1;
+    identity_[static_cast<std::size_t>(i)] = identity ? 1 : 0;
     const auto y = qps_[i].solution();
     if (identity) xbar += y;
     else xbar.noalias() += Z_.leftCols(k) * y;
@@ -248,6 +253,29 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   x = xbar;
   solution_ = xbar;
   return Status::Optimal;
+}
+
+int Ihqp::levelMultiplierRows(int level) const {
+  int rows = global_rows_;
+  for (int j = 0; j <= level && j < static_cast<int>(level_constraint_rows_.size()); ++j)
+    rows += level_constraint_rows_[static_cast<std::size_t>(j)];
+  return rows;
+}
+
+bool Ihqp::levelMultipliers(int level, Eigen::Ref<Eigen::VectorXd> rows, Eigen::Ref<Eigen::VectorXd> bounds) const {
+  if (level < 0 || level >= static_cast<int>(qps_.size()) || !solved_[static_cast<std::size_t>(level)]) return false;
+  const int m = levelMultiplierRows(level);
+  if (rows.size() != m || bounds.size() != n_) return false;
+  const qp::Solver& qp = qps_[static_cast<std::size_t>(level)];
+  // The level's QP rows are C Z y for exactly these rows, in this order (solve()), then, once Z ≠ I, the
+  // bounds as rows Z y; with Z = I the bounds are the QP's own bounds.
+  const auto y = qp.rowMultipliers();
+  rows = y.head(m);
+  bounds.setZero();
+  if (!bounds_) return true;
+  if (identity_[static_cast<std::size_t>(level)]) bounds = qp.boundMultipliers();
+  else bounds = y.segment(m, n_);
+  return true;
 }
 
 }  // namespace mot::solvers

@@ -68,7 +68,8 @@
 //   Cartesian        link (req.), base_link (world), offset [3], body_frame (bool),
 //                    reference {position: [3], orientation: [w, x, y, z]} (base frame; default the current pose)
 //   CoM              reference [3] (m, world; default the current CoM)
-//   Postural         reference {joint: value} (others: the initial configuration)
+//   Postural         reference {joint: value} (others: the initial configuration), coordinates all|joints
+//                    (default all: a floating base's 6 rows too, as OpenSoT's; joints: the joints alone)
 //   Gaze             link (req.), axis [3] (x), target [3] (world)
 //   AngularMomentum  reference [3]          LinearMomentum  reference [3]
 //   Manipulability   link (req.), base_link (world), step

@@ -64,8 +64,14 @@ class ModelInterface {
   /// Index in q / in v of the first coordinate of a joint; throws when unknown.
   int jointIndexQ(std::string_view joint) const;
   int jointIndexV(std::string_view joint) const;
-  /// Name of the joint owning velocity coordinate i (the floating base's 6 map to its joint name).
-  const std::string& jointNameOfV(int i) const { return joint_names_[static_cast<std::size_t>(v_to_joint_[static_cast<std::size_t>(i)])]; }
+  /// Name of velocity coordinate i: its joint's name; a floating base's six are base_x, base_y, base_z (world
+  /// velocity of the base origin) and base_wx, base_wy, base_wz (angular velocity, base frame).
+  const std::string& jointNameOfV(int i) const { return v_names_[static_cast<std::size_t>(i)]; }
+  /// Names of the q coordinates (nq: a floating base's are base_x, base_y, base_z, base_qw, base_qx, base_qy,
+  /// base_qz, then the joints) and of the v coordinates (nv, as jointNameOfV). A joint of several coordinates
+  /// other than the base (an MJCF ball joint) is <joint>_0, <joint>_1, ...
+  const std::vector<std::string>& qNames() const { return q_names_; }
+  const std::vector<std::string>& vNames() const { return v_names_; }
 
   // ---- limits, from the URDF (floating-base coordinates unbounded) ----
   const Eigen::VectorXd& qMin() const { return q_min_; }  ///< nq, rad or m
@@ -186,10 +192,23 @@ class ModelInterface {
   Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
   std::vector<std::string> link_names_, joint_names_;
   std::vector<int> joint_q_index_, joint_v_index_, v_to_joint_;
+  std::vector<std::string> q_names_, v_names_;
   Eigen::VectorXd q_, v_;
   bool updated_ = false;
   mutable Eigen::MatrixXd J_scratch_a_, J_scratch_b_;  // 6 x nv, for relative Jacobians and twists
 };
+
+/// A configuration by names: `start` (default: neutral) with the named coordinates set, e.g.
+/// qOf(model, {{"LKneeSag", 1.0}}). Names are those of qNames() (a joint's name for a 1-DoF joint); an unknown
+/// name throws with the closest names. Not for the control loop (it allocates).
+Eigen::VectorXd qOf(const ModelInterface& model, const std::vector<std::pair<std::string, double>>& values);
+Eigen::VectorXd qOf(const ModelInterface& model, const std::vector<std::pair<std::string, double>>& values,
+                    const Eigen::Ref<const Eigen::VectorXd>& start);
+/// A velocity by names (vNames()): zero except the named coordinates.
+Eigen::VectorXd vOf(const ModelInterface& model, const std::vector<std::pair<std::string, double>>& values);
+/// The value of one named coordinate of q (qNames()) or of v (vNames()).
+double qAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& q, std::string_view name);
+double vAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& v, std::string_view name);
 
 /// Loads a model with the default backend (MuJoCo). `path` is a URDF (.urdf) or MJCF (.xml) file.
 std::unique_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options = {});

@@ -102,8 +102,19 @@ class Ihqp {
   int failedLevel() const { return failed_level_; }
   /// The reduced dimension left after each level (n − rank of the levels up to it), last solve.
   const std::vector<int>& freedom() const { return freedom_; }
-  /// The QP of a level (its multipliers, active set, iterations).
+  /// The QP of a level (its multipliers, active set, iterations), in the level's reduced variables.
   const qp::Solver& levelSolver(int level) const { return qps_[level]; }
+  /// Whether `level` was solved (to Optimal) in the last solve: false for the levels from a failed one on.
+  bool levelSolved(int level) const { return solved_[static_cast<std::size_t>(level)] != 0; }
+  /// Rows of levelMultipliers(level): the global rows, then the local constraints of levels 0…level.
+  int levelMultiplierRows(int level) const;
+  /// The multipliers of `level`'s QP at the last solve, on the problem's own rows: `rows` (size
+  /// levelMultiplierRows(level), in that order) and `bounds` (size n; zeros when the problem has none).
+  /// Sign as qp::Solver: ≥ 0 where a row or bound is at its upper side, ≤ 0 at its lower side, 0 when
+  /// inactive. A row's multiplier is its price in that level's cost (the level's optimum would drop by about
+  /// |y|·δ if the side moved outward by δ). False, outputs untouched, when the level was not solved
+  /// (levelSolved) or the sizes are wrong. Allocation-free.
+  bool levelMultipliers(int level, Eigen::Ref<Eigen::VectorXd> rows, Eigen::Ref<Eigen::VectorXd> bounds) const;
 
  private:
   bool shapeMatches(const Problem& problem) const;
@@ -122,6 +133,7 @@ class Ihqp {
   std::unique_ptr<detail::SparseProduct> sparse_;
   Eigen::VectorXd xbar_, e_, ew_, g_, lo_, hi_, lb_, ub_, work_, solution_;
   std::vector<int> freedom_;
+  std::vector<char> solved_, identity_;  // per level, last solve: solved to Optimal; Z = I (bounds were bounds)
   int iterations_ = 0, failed_level_ = -1;
 };
 

@@ -13,7 +13,10 @@ Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::
   resetReference();
 }
 
-void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) { reference_ = base_T_ref; }
+void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) {
+  reference_ = base_T_ref;
+  twist_ref_.setZero();  // a pose alone is a still target: no feed-forward left over from an earlier call
+}
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist_ref) {
   reference_ = base_T_ref;

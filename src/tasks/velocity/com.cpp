@@ -6,7 +6,10 @@ Com::Com(const model::ModelInterface& model, std::string name) : Task(std::move(
   resetReference();
 }
 
-void Com::setReference(const Eigen::Vector3d& position) { reference_ = position; }
+void Com::setReference(const Eigen::Vector3d& position) {
+  reference_ = position;
+  velocity_ref_.setZero();  // a position alone is a still target
+}
 
 void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
   reference_ = position;

@@ -4,12 +4,17 @@
 
 namespace mot::tasks::velocity {
 
-Postural::Postural(const model::ModelInterface& model, std::string name)
-    : Task(std::move(name), model.nv(), model.nv()), model_(model) {
-  A_.setIdentity();
+Postural::Postural(const model::ModelInterface& model, std::string name, Coordinates coordinates)
+    : Task(std::move(name), coordinates == Coordinates::Joints && model.isFloatingBase() ? model.nv() - 6 : model.nv(),
+           model.nv()),
+      model_(model),
+      coordinates_(coordinates) {
+  A_.setZero();
+  A_.rightCols(rows()).setIdentity();
   q_ref_ = model.getJointPosition();
   v_ref_.setZero(model.nv());
-  error_.setZero(model.nv());
+  difference_.setZero(model.nv());
+  error_.setZero(rows());
 }
 
 void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref) {
@@ -18,6 +23,7 @@ void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref) {
                                 std::to_string(model_.nq()));
   if (!q_ref.allFinite()) throw std::invalid_argument("Postural '" + name() + "': reference is not finite");
   q_ref_ = q_ref;
+  v_ref_.setZero();  // a posture alone is a still target
 }
 
 void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref, const Eigen::Ref<const Eigen::VectorXd>& v_ref) {
@@ -25,13 +31,15 @@ void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref, cons
     throw std::invalid_argument("Postural '" + name() + "': velocity reference must have size nv = " +
                                 std::to_string(model_.nv()));
   setReference(q_ref);
-  v_ref_ = v_ref;
+  v_ref_ = v_ref;  // after setReference(q_ref), which zeroes it
 }
 
 void Postural::computeAB() {
-  A_.setIdentity();  // the base class may have zeroed it (inactive, masks)
-  model_.difference(q_ref_, model_.getJointPosition(), error_);
-  b_ = v_ref_ + lambda_ * error_;
+  A_.setZero();  // the base class may have zeroed it (inactive, masks)
+  A_.rightCols(rows()).setIdentity();
+  model_.difference(q_ref_, model_.getJointPosition(), difference_);
+  error_ = difference_.tail(rows());
+  b_ = v_ref_.tail(rows()) + lambda_ * error_;
 }
 
 }  // namespace mot::tasks::velocity

@@ -32,7 +32,8 @@ class Cartesian : public Task {
   Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
             std::string_view base_link = "world");
 
-  /// Reference pose of the point frame (position of the point, orientation of the link) in the base frame.
+  /// Reference pose of the point frame (position of the point, orientation of the link) in the base frame,
+  /// held still: the feed-forward twist becomes 0 (a reused task does not keep moving).
   void setReference(const Eigen::Isometry3d& base_T_ref);
   /// ... and feed-forward twist (base frame, or link frame in body-frame mode), m/s and rad/s.
   void setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist_ref);

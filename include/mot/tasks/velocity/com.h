@@ -16,7 +16,9 @@ class Com : public Task {
 
   explicit Com(const model::ModelInterface& model, std::string name = "com");
 
+  /// A still target (world, m): the feed-forward velocity becomes 0.
   void setReference(const Eigen::Vector3d& position);
+  /// ... moving at `velocity` (m/s, feed-forward).
   void setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
   const Eigen::Vector3d& reference() const { return reference_; }
   const Eigen::Vector3d& referenceVelocity() const { return velocity_ref_; }

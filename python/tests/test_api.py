@@ -1,0 +1,112 @@
+# The API without surprises (what a first IK loop in Python ran into): each fix, tested.
+import numpy as np
+import pytest
+
+import mot
+from mot.tasks.velocity import Cartesian, Com, Postural
+from mot.constraints.velocity import VelocityLimits
+
+
+def test_a_pose_only_reference_means_no_feed_forward(panda):
+    hand = Cartesian("hand", panda, "panda_hand")
+    target = hand.reference()
+    hand.setReference(target, np.array([0.1, 0, 0, 0, 0, 0]))
+    assert np.allclose(hand.referenceTwist(), [0.1, 0, 0, 0, 0, 0])
+    hand.setReference(target)  # a still target: the earlier twist is gone
+    assert np.allclose(hand.referenceTwist(), 0.0)
+    hand.update()
+    assert np.allclose(hand.b(), 0.0, atol=1e-12)  # at the reference, nothing moves
+
+
+def test_com_and_posture_references_alike(coman):
+    com = Com(coman)
+    com.setReference(com.reference(), np.array([0.0, 0.0, -0.1]))
+    com.setReference(com.reference())
+    assert np.allclose(com.referenceVelocity(), 0.0)
+    posture = Postural(coman)
+    posture.setReference(coman.getJointPosition(), np.ones(coman.nv()))
+    posture.setReference(coman.getJointPosition())
+    assert np.allclose(posture.referenceVelocity(), 0.0)
+
+
+def test_coordinates_by_name(coman):
+    names = coman.vNames()
+    assert names[:6] == ["base_x", "base_y", "base_z", "base_wx", "base_wy", "base_wz"]
+    assert coman.qNames()[:7] == ["base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"]
+    q = mot.model.q_of(coman, {"LKneeSag": 1.0, "base_z": 0.5})
+    assert q[coman.jointIndexQ("LKneeSag")] == 1.0 and q[2] == 0.5
+    neutral = coman.neutral()
+    others = [i for i in range(coman.nq()) if i not in (2, coman.jointIndexQ("LKneeSag"))]
+    assert np.array_equal(q[others], neutral[others])
+    start = coman.getJointPosition()
+    q2 = mot.model.q_of(coman, {"RKneeSag": 0.3}, start)
+    assert q2[coman.jointIndexQ("RKneeSag")] == 0.3 and q2[coman.jointIndexQ("LKneeSag")] == start[coman.jointIndexQ("LKneeSag")]
+    v = mot.model.v_of(coman, {"base_wz": 0.2, "LKneeSag": -1.0})
+    assert v[5] == 0.2 and v[coman.jointIndexV("LKneeSag")] == -1.0 and np.count_nonzero(v) == 2
+    d = mot.model.q_dict(coman, q)
+    assert list(d)[:3] == ["base_x", "base_y", "base_z"] and d["LKneeSag"] == 1.0 and len(d) == coman.nq()
+    assert mot.model.v_dict(coman, v)["base_wz"] == 0.2
+    with pytest.raises(ValueError, match="LKneeSag"):  # unknown names suggest the closest
+        mot.model.q_of(coman, {"LKneeSagg": 1.0})
+    with pytest.raises(ValueError, match="size"):
+        mot.model.q_dict(coman, np.zeros(3))
+
+
+def test_postural_joints_only_leaves_the_base_free(coman):
+    all_rows = Postural(coman)
+    joints = Postural(coman, coordinates="joints")
+    assert all_rows.coordinates() == "all" and joints.coordinates() == "joints"
+    assert all_rows.rows() == coman.nv() and joints.rows() == coman.nv() - 6
+    q_ref = coman.getJointPosition().copy()
+    q_ref[2] += 0.1                       # the base 10 cm higher
+    q_ref[coman.jointIndexQ("LKneeSag")] += 0.2
+    for t in (all_rows, joints):
+        t.setReference(q_ref)
+        t.update()
+    assert np.allclose(joints.A()[:, :6], 0.0) and np.allclose(joints.A()[:, 6:], np.eye(coman.nv() - 6))
+    assert np.isclose(all_rows.b()[2], all_rows.gain * 0.1)     # All pulls the base up
+    k = coman.jointIndexV("LKneeSag")
+    assert np.isclose(joints.b()[k - 6], joints.gain * 0.2) and np.isclose(all_rows.b()[k], all_rows.gain * 0.2)
+    assert joints.error().shape == (coman.nv() - 6,)
+    with pytest.raises(ValueError, match="coordinates"):
+        Postural(coman, coordinates="base")
+
+
+def test_readable_names_gain_and_global_constraints(panda):
+    hand = Cartesian("hand", panda, "panda_hand")
+    hand.gain = 3.0
+    assert hand.gain == 3.0
+    hand.setLambda(2.0)
+    assert hand.gain == 2.0
+    assert not hasattr(hand, "lambda_")
+    stack = mot.stack.AutoStack(hand / Postural(panda) << VelocityLimits(panda))
+    p = stack.problem()
+    assert p.global_constraints.rows() == 0 and not hasattr(p, "global_")
+
+
+def test_level_multipliers_are_the_kkt_prices(panda):
+    # One level, a posture asking for 10x the velocity limits: every bound is active, and the multipliers
+    # satisfy the level's stationarity (H x + g + z = 0, H = AᵀA + λI, g = −Aᵀb) with the right signs.
+    posture = Postural(panda)
+    q_ref = panda.getJointPosition() + 10.0 * panda.vMax() / posture.gain
+    posture.setReference(q_ref)
+    stack = mot.stack.AutoStack(posture << VelocityLimits(panda))
+    stack.update()
+    solver = mot.solvers.Ihqp(stack)
+    status, v = solver.solve(stack)
+    assert status == mot.solvers.Status.Optimal
+    assert solver.levelSolved(0)
+    rows, bounds = solver.levelMultipliers(0)
+    p = stack.problem()
+    A, b = p.levels[0].A, p.levels[0].b
+    lam = solver.options().regularization
+    gradient = A.T @ (A @ v - b) + lam * v
+    # rows: the global constraints, then level 0's local ones (VelocityLimits here)
+    C = np.vstack([p.global_constraints.C, p.levels[0].constraints.C])
+    assert C.shape == (rows.shape[0], p.n) and rows.shape[0] == panda.nv()
+    residual = gradient + C.T @ rows + bounds
+    assert np.linalg.norm(residual) < 1e-6 * (1 + np.linalg.norm(gradient))
+    pushed = np.abs(b) > 1e-9
+    # at the side b pushes towards: z ≥ 0 at an upper side (b > 0), ≤ 0 at a lower one
+    assert np.all((bounds[pushed] + (C.T @ rows)[pushed]) * np.sign(b[pushed]) >= -1e-9)
+    assert np.any(np.abs(bounds) + np.abs(C.T @ rows) > 1e-3)
