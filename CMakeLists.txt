@@ -33,6 +33,8 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+# JSON (mot solve's report, the replay's data): nlohmann-json, header-only.
+find_package(nlohmann_json 3.10 REQUIRED)
 
 # The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -46,12 +48,30 @@ target_include_directories(mot PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO)
+target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json)
 set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# Installed programs find libmot through a relative RPATH ($ORIGIN/../lib), so the prefix can move.
+file(RELATIVE_PATH MOT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(MOT_INSTALL_RPATH "$ORIGIN/${MOT_BIN_TO_LIB}")
+
+# share/mot: the plotting script and the replay viewer (template + bundle). The build tree gets the same
+# layout in <build>/share/mot, so that a built and an installed `mot` find them the same way.
+set(MOT_BUILD_SHARE_DIR ${PROJECT_BINARY_DIR}/share/mot)
+add_subdirectory(viewer)
 
 add_subdirectory(apps)
 if(MOT_BUILD_TESTS)
   enable_testing()
+endif()
+# The Python module `mot` (pybind11). Not under the sanitizers: an ASan-instrumented extension cannot be loaded
+# by a non-ASan interpreter.
+option(MOT_BUILD_PYTHON "Python bindings" ON)
+if(MOT_BUILD_PYTHON AND NOT MOT_SANITIZE)
+  add_subdirectory(python)
+endif()
+
+if(MOT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(MOT_BUILD_BENCHMARKS)
@@ -68,16 +88,10 @@ install(TARGETS mot EXPORT motTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mot DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES examples/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mot)
 install(EXPORT motTargets NAMESPACE mot:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)
 configure_package_config_file(cmake/motConfig.cmake.in ${PROJECT_BINARY_DIR}/motConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/motConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/motConfig.cmake ${PROJECT_BINARY_DIR}/motConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mot)
-
-# The Python module `mot` (pybind11). Not under the sanitizers: an ASan-instrumented extension cannot be loaded
-# by a non-ASan interpreter.
-option(MOT_BUILD_PYTHON "Python bindings" ON)
-if(MOT_BUILD_PYTHON AND NOT MOT_SANITIZE)
-  add_subdirectory(python)
-endif()

@@ -25,6 +25,20 @@ set_target_properties(mot_python PROPERTIES
   OUTPUT_NAME mot
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 
+# Installed with the library (`cmake --install`): into <prefix>/lib/python3.X/dist-packages, which Debian's
+# python3 has on sys.path for the prefix /usr/local (for /usr: lib/python3/dist-packages, Debian's own place;
+# any other prefix: PYTHONPATH=<prefix>/lib/python3.X/dist-packages). It finds libmot by a relative RPATH.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(default_dir lib/python3/dist-packages)
+else()
+  set(default_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+endif()
+set(MOT_PYTHON_INSTALL_DIR ${default_dir} CACHE STRING "Where the mot Python module installs, relative to the prefix")
+set(MOT_PYTHON_INSTALL_DIR ${MOT_PYTHON_INSTALL_DIR} PARENT_SCOPE)
+file(RELATIVE_PATH py_to_lib ${CMAKE_INSTALL_PREFIX}/${MOT_PYTHON_INSTALL_DIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(mot_python PROPERTIES INSTALL_RPATH "$ORIGIN/${py_to_lib}")
+install(TARGETS mot_python LIBRARY DESTINATION ${MOT_PYTHON_INSTALL_DIR})
+
 if(MOT_BUILD_TESTS)
   # pytest on the built module; -p no:cacheprovider keeps the source tree free of .pytest_cache.
   add_test(NAME python.pytest

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Installs MoT's Debian 12 packages when any is missing; safe to rerun (does nothing when all are there).
+# Installs what MoT needs on Debian 12 when any of it is missing; safe to rerun (does nothing when all is there):
+#   - Debian packages (the C++ build, Python, the browser test's chromium, node and npm when no node is installed);
+#   - the replay viewer's npm packages (three, esbuild, puppeteer-core), pinned by viewer/package-lock.json,
+#     into viewer/node_modules (`npm ci`, only when the lock file changed since the last install).
 set -euo pipefail
+cd "$(dirname "$0")/.."
 pkgs=(cmake g++ make pkg-config libeigen3-dev libmujoco-dev liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev
-      libqhull-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev
-      pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest)
+      libqhull-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev
+      pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest chromium)
+command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || pkgs+=(nodejs npm)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -13,4 +18,12 @@ if ((${#missing[@]})); then
   SUDO=""; [[ $(id -u) -eq 0 ]] || SUDO="sudo"
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The viewer's packages: reinstalled when package-lock.json differs from the one node_modules was made from.
+stamp=viewer/node_modules/.mot-lock
+if ! cmp -s viewer/package-lock.json "$stamp" 2>/dev/null; then
+  echo "MoT: installing the replay viewer's npm packages (npm ci in viewer/)"
+  (cd viewer && npm ci --no-audit --no-fund --loglevel=error)
+  cp viewer/package-lock.json "$stamp"
 fi

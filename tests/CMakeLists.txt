@@ -27,7 +27,7 @@ endfunction()
 
 file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(child ${children})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND NOT child MATCHES "^(common|no_alloc|consumer)$")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND NOT child MATCHES "^(common|no_alloc|consumer|browser)$")
     mot_add_test_folder(${child})
   endif()
 endforeach()
@@ -36,7 +36,7 @@ endforeach()
 if(TARGET test_io)
   target_compile_definitions(test_io PRIVATE MOT_APP="$<TARGET_FILE:mot_app>")
   add_dependencies(test_io mot_app)
-  target_link_libraries(test_io PRIVATE PkgConfig::MATIO)  # reads back the .mat files `mot run` writes
+  target_link_libraries(test_io PRIVATE PkgConfig::MATIO nlohmann_json::nlohmann_json)  # reads back .mat and JSON
 endif()
 
 # Allocation tests replace malloc/operator new in their binary; sanitizers own malloc, so these run in the
@@ -50,7 +50,22 @@ set(consumer_flags "")
 if(MOT_SANITIZE)
   set(consumer_flags "-fsanitize=address,undefined")  # libmot is instrumented: so must its user be
 endif()
+# The same prefix's `mot` runs (install RPATH, share/mot) and its Python module imports.
+set(consumer_python "")
+if(TARGET mot_python)
+  set(consumer_python -DMOT_PYTHON_INSTALL_DIR=${MOT_PYTHON_INSTALL_DIR} -DPYTHON=${Python3_EXECUTABLE})
+endif()
 add_test(NAME consumer.find_package
-  COMMAND ${CMAKE_COMMAND} -DMOT_BINARY_DIR=${PROJECT_BINARY_DIR} "-DCONSUMER_CXX_FLAGS=${consumer_flags}" -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          -DMOT_MODELS_DIR=${MOT_MODELS_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  COMMAND ${CMAKE_COMMAND} -DMOT_BINARY_DIR=${PROJECT_BINARY_DIR} -DMOT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          "-DCONSUMER_CXX_FLAGS=${consumer_flags}" -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DMOT_MODELS_DIR=${MOT_MODELS_DIR} ${consumer_python} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 600 LABELS consumer)
+
+# The replay in a real browser (Debian's chromium, headless, driven by puppeteer-core from viewer/node_modules):
+# the squat's and the two rocks' pages load without errors, draw, animate, and their plot cursors follow.
+# Release only: it tests the page, which the sanitizers do not change.
+if(NOT MOT_SANITIZE)
+  add_test(NAME browser.replay
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_test.sh $<TARGET_FILE:mot_app> ${PROJECT_BINARY_DIR}/browser-test)
+  set_tests_properties(browser.replay PROPERTIES TIMEOUT 600 LABELS browser WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -2,18 +2,21 @@
 //   mot info MODEL [--srdf SRDF] [--floating-base]   model summary and the time of one model update
 //   mot solve FILE.yaml [--solver iHQP|eHQP] [--stack EXPR]
 //        one solve at the file's initial configuration; prints JSON (see printSolveJson)
-//   mot run FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot]
+//   mot run FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot] [--html]
 //        velocity problem: the closed-loop kinematic run of the file's `run` section; writes
 //          DIR/<stem>.csv (the log, columns in mot/io/run.h), DIR/<stem>_joints.csv (limits),
 //          DIR/<stem>.mat with --mat (struct `log`), DIR/<stem>_q.png and DIR/<stem>_tasks.png (plots, when
 //          /usr/bin/python3 has matplotlib), and prints a one-screen summary; a progress bar on stderr once
-//          the run has taken more than a second.
-//        force problem: one solve; writes DIR/<stem>_wrenches.csv (and .mat with --mat) and prints the table.
-//   mot sim FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot]
+//          the run has taken more than a second; with --html, DIR/<stem>.html, the 3-D replay in one
+//          self-contained page (mot/io/replay.h; the plots show the --joints).
+//        force problem: one solve; writes DIR/<stem>_wrenches.csv (and .mat with --mat, the one-frame replay
+//        with --html) and prints the table.
+//   mot sim FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot] [--html]
 //        velocity problem in MuJoCo's physics (the file's sim and world sections; mot/io/sim_run.h): the same
 //        files as mot run (the log has the simulator's columns too) and a summary with falls, slip, lift-off,
 //        tracking and the real-time factor. A diverging simulation or a fall stops it, keeping the log.
-// Problem files: mot/io/problem_file.h. Exit status: 0 success, 1 error (message on stderr), 2 usage,
+// share/mot (plot script, replay viewer): see shareDir. Problem files: mot/io/problem_file.h.
+// Exit status: 0 success, 1 error (message on stderr), 2 usage,
 // 3 a solve did not return Optimal, 4 the simulation diverged or the robot fell.
 #include <algorithm>
 #include <chrono>
@@ -22,6 +25,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -29,20 +33,27 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "mot/io/problem_file.h"
+#include "mot/io/replay.h"
 #include "mot/io/run.h"
 #include "mot/io/sim_run.h"
 #include "mot/model/model_interface.h"
 
 namespace {
 
+std::filesystem::path shareDir();
+
 int usage(std::ostream& out, int code) {
   out << "usage: mot info MODEL.urdf|MODEL.xml [--srdf FILE.srdf] [--floating-base]\n"
          "       mot solve FILE.yaml [--solver iHQP|eHQP] [--stack EXPR]\n"
          "       mot run FILE.yaml --out DIR [--mat] [--solver iHQP|eHQP] [--stack EXPR] [--joints J1,J2,...] "
-         "[--no-plot]\n"
+         "[--no-plot] [--html]\n"
          "       mot sim FILE.yaml --out DIR [--mat] [--solver iHQP|eHQP] [--stack EXPR] [--joints J1,J2,...] "
-         "[--no-plot]\n";
+         "[--no-plot] [--html]\n"
+         "data files (plot script, replay viewer): "
+      << shareDir().string() << "\n";
   return code;
 }
 
@@ -106,7 +117,7 @@ int info(int argc, char** argv) {
 
 struct ProblemArgs {
   std::string file, out;
-  bool mat = false, plot = true;
+  bool mat = false, plot = true, html = false;
   std::string joints;
   mot::io::LoadOverrides overrides;
 };
@@ -129,6 +140,8 @@ bool parseProblemArgs(int argc, char** argv, bool run, ProblemArgs& a) {
       a.out = argv[++i];
     } else if (run && arg == "--mat") {
       a.mat = true;
+    } else if (run && arg == "--html") {
+      a.html = true;
     } else if (run && arg == "--no-plot") {
       a.plot = false;
     } else if (run && arg == "--joints" && has_value) {
@@ -140,63 +153,47 @@ bool parseProblemArgs(int argc, char** argv, bool run, ProblemArgs& a) {
   return !run || !a.out.empty();
 }
 
-// JSON numbers: shortest round-trip text; non-finite values are not JSON, so null.
-std::string number(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
+// JSON numbers: non-finite values are not JSON, so null.
+nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }
 
 // {"file", "model", "problem": "velocity"|"force", "solver", "stack", "status", "n", "solve_time_us",
 //  "solution": [...], "levels": [{"level", "tasks", "rows", "cost", "residual"}], "constraint_violation",
-//  and for force problems "wrenches": {"<link>": [fx, fy, fz, tx, ty, tz], ...}}
+//  and for force problems "wrenches": {"<link>": [fx, fy, fz, tx, ty, tz] or null, ...}}
 void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport& r) {
-  std::ostream& o = std::cout;
-  o << "{\n  \"file\": " << quoted(p.path()) << ",\n  \"model\": " << quoted(p.model().name())
-    << ",\n  \"problem\": \"" << (p.isForceProblem() ? "force" : "velocity") << "\",\n  \"solver\": \""
-    << p.solverName() << "\",\n  \"stack\": " << quoted(p.stackExpression()) << ",\n  \"status\": \""
-    << mot::solvers::toString(r.status) << "\",\n  \"n\": " << r.x.size()
-    << ",\n  \"solve_time_us\": " << std::fixed << std::setprecision(1) << r.solve_us << std::defaultfloat << ",\n  \"solution\": [";
-  for (Eigen::Index i = 0; i < r.x.size(); ++i) o << (i ? ", " : "") << number(r.x[i]);
-  o << "],\n  \"levels\": [";
+  nlohmann::ordered_json o;
+  o["file"] = p.path();
+  o["model"] = p.model().name();
+  o["problem"] = p.isForceProblem() ? "force" : "velocity";
+  o["solver"] = p.solverName();
+  o["stack"] = p.stackExpression();
+  o["status"] = mot::solvers::toString(r.status);
+  o["n"] = r.x.size();
+  o["solve_time_us"] = std::round(r.solve_us * 10.0) / 10.0;
+  o["solution"] = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < r.x.size(); ++i) o["solution"].push_back(number(r.x[i]));
+  o["levels"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < r.levels.size(); ++i)
-    o << (i ? "," : "") << "\n    {\"level\": " << i << ", \"tasks\": " << quoted(r.levels[i].label)
-      << ", \"rows\": " << r.levels[i].rows << ", \"cost\": " << number(r.levels[i].cost)
-      << ", \"residual\": " << number(r.levels[i].residual) << "}";
-  o << "\n  ],\n  \"constraint_violation\": " << number(r.violation);
+    o["levels"].push_back(nlohmann::ordered_json{{"level", i},
+                                                 {"tasks", r.levels[i].label},
+                                                 {"rows", r.levels[i].rows},
+                                                 {"cost", number(r.levels[i].cost)},
+                                                 {"residual", number(r.levels[i].residual)}});
+  o["constraint_violation"] = number(r.violation);
   if (const auto* contacts = p.contacts()) {
     // A failed first solve has no solution at all: the wrenches are null.
     const bool have_x = r.x.size() == contacts->n();
-    o << ",\n  \"wrenches\": {";
+    nlohmann::ordered_json wrenches = nlohmann::ordered_json::object();
     for (int i = 0; i < contacts->size(); ++i) {
-      o << (i ? "," : "") << "\n    " << quoted(contacts->linkName(i)) << ": ";
-      if (!have_x) {
-        o << "null";
-        continue;
+      nlohmann::ordered_json w = nullptr;
+      if (have_x) {
+        w = nlohmann::ordered_json::array();
+        for (int k = 0; k < contacts->wrenchSize(); ++k) w.push_back(number(r.x[contacts->offset(i) + k]));
       }
-      o << "[";
-      for (int k = 0; k < contacts->wrenchSize(); ++k) o << (k ? ", " : "") << number(r.x[contacts->offset(i) + k]);
-      o << "]";
+      wrenches[contacts->linkName(i)] = w;
     }
-    o << "\n  }";
+    o["wrenches"] = wrenches;
   }
-  o << "\n}\n";
+  std::cout << o.dump(2) << "\n";
 }
 
 int solve(int argc, char** argv) {
@@ -208,12 +205,22 @@ int solve(int argc, char** argv) {
   return report.status == mot::solvers::Status::Optimal ? 0 : 3;
 }
 
-// The plotting script, from the source tree this binary was built from (or $MOT_PLOT_SCRIPT).
+// share/mot (the plotting script, the replay viewer): $MOT_SHARE_DIR; else next to an installed binary
+// (<prefix>/bin/mot -> <prefix>/share/mot); else the build tree's copy of the build this binary came from.
+std::filesystem::path shareDir() {
+  if (const char* env = std::getenv("MOT_SHARE_DIR")) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path() / MOT_BIN_TO_SHARE;
+    if (std::filesystem::exists(installed / "plot_run.py")) return installed.lexically_normal();
+  }
+  return MOT_BUILD_SHARE_DIR;
+}
+
 std::string plotScript() {
   if (const char* env = std::getenv("MOT_PLOT_SCRIPT")) return env;
-  // __FILE__ is <source>/apps/mot/main.cpp (CMake compiles with absolute paths).
-  return (std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "examples" / "plot_run.py")
-      .string();
+  return (shareDir() / "plot_run.py").string();
 }
 
 std::string shellQuote(const std::string& s) {
@@ -265,6 +272,26 @@ void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::Log& log, con
     log.writeMat(base + ".mat", "log");
     written.push_back(base + ".mat");
   }
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// --html: DIR/<stem>.html, the 3-D replay (mot/io/replay.h), written after the log so that a failure here
+// keeps the log.
+void writeReplay(const mot::io::LoadedProblem& p, const ProblemArgs& a, const std::string& base, const char* command,
+                 const std::function<std::string(const mot::io::ReplayOptions&)>& make, std::vector<std::string>& written) {
+  if (!a.html) return;
+  mot::io::ReplayOptions options;
+  options.title = std::filesystem::path(a.file).stem().string() + " (mot " + command + ", " + p.solverName() + ")";
+  options.joints = splitList(a.joints);
+  mot::io::writeReplayHtml(base + ".html", make(options), (shareDir() / "viewer").string());
+  written.push_back(base + ".html");
 }
 
 void plotAndList(const ProblemArgs& a, const std::string& base, std::vector<std::string>& written) {
@@ -326,6 +353,8 @@ int run(int argc, char** argv) {
       mot::io::wrenchTable(contacts, report.x).writeMat(base + "_wrenches.mat", "wrenches");
       written.push_back(base + "_wrenches.mat");
     }
+    writeReplay(p, a, base, "run",
+                [&](const mot::io::ReplayOptions& o) { return mot::io::replayJsonForce(p, report.x, o); }, written);
     std::printf("  files:");
     for (const auto& f : written) std::printf(" %s", f.c_str());
     std::printf("\n");
@@ -338,6 +367,8 @@ int run(int argc, char** argv) {
   const auto result = mot::io::runClosedLoop(p, [&bar](int done, int total) { bar(done, total); });
   writeRunFiles(p, result.log, a, base, written);
   std::cout << mot::io::summarize(p, result);
+  writeReplay(p, a, base, "run", [&](const mot::io::ReplayOptions& o) { return mot::io::replayJson(p, result.log, o); },
+              written);
   plotAndList(a, base, written);
   const bool all_optimal = result.status_counts[0] == result.cycles;
   return all_optimal ? 0 : 3;
@@ -358,6 +389,12 @@ int simulate(int argc, char** argv) {
   const auto result = mot::io::runSimulation(p, [&bar](int done, int total) { bar(done, total); });
   writeRunFiles(p, result.run.log, a, base, written);
   std::cout << mot::io::summarizeSimulation(p, result);
+  writeReplay(p, a, base, "sim",
+              [&](mot::io::ReplayOptions o) {
+                o.ground_height = result.ground_height;
+                return mot::io::replayJson(p, result.run.log, o);
+              },
+              written);
   plotAndList(a, base, written);
   if (!result.error.empty() || result.fell) return 4;
   return result.run.status_counts[0] == result.run.log.rows() ? 0 : 3;

@@ -21,3 +21,32 @@ message(STATUS "consumer printed: ${out}")
 if(rc OR NOT out MATCHES "nv=9")
   message(FATAL_ERROR "the consumer program failed (${rc}): ${out}")
 endif()
+
+# The installed `mot` runs from the prefix (install RPATH), finds its data files under <prefix>/share/mot (it
+# says where in its usage text), plots a run with the installed script and writes the replay from the
+# installed viewer.
+execute_process(COMMAND ${prefix}/bin/mot --help RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "installed mot --help: ${out}${err}")
+if(rc OR NOT out MATCHES "data files \\(plot script, replay viewer\\): ${prefix}/share/mot")
+  message(FATAL_ERROR "the installed mot does not start, or does not use ${prefix}/share/mot (${rc}): ${out}${err}")
+endif()
+set(run_dir ${MOT_BINARY_DIR}/consumer-test/run)
+execute_process(COMMAND ${prefix}/bin/mot run ${MOT_SOURCE_DIR}/examples/squat.yaml --out ${run_dir} --html
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+foreach(f squat.csv squat_q.png squat_tasks.png squat.html)
+  if(NOT EXISTS ${run_dir}/${f})
+    message(FATAL_ERROR "the installed mot run did not write ${f} (${rc}): ${out}${err}")
+  endif()
+endforeach()
+message(STATUS "installed mot run wrote the log, the plots and the replay")
+
+# The installed Python module imports from the prefix with Debian's python3 (and finds libmot by its RPATH).
+if(MOT_PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${MOT_PYTHON_INSTALL_DIR}
+                          ${PYTHON} -c "import mot; m = mot.model.loadModel('${MOT_MODELS_DIR}/panda/panda.urdf'); print(mot.__file__, m.nv())"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "installed Python module: ${out}${err}")
+  if(rc OR NOT out MATCHES "^${prefix}/${MOT_PYTHON_INSTALL_DIR}/mot.*\\.so 9")
+    message(FATAL_ERROR "the installed Python module does not import from ${prefix} (${rc}): ${out}${err}")
+  endif()
+endif()
