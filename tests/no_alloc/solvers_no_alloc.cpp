@@ -60,6 +60,14 @@ TEST(SolversNoAlloc, IhqpSolveDoesNotAllocate) {
   mot::solvers::Ihqp solver(p);
   Eigen::VectorXd x;
   expectCyclesDoNotAllocate(solver, p, x);
+  {  // reading the multipliers of every level into sized vectors does not allocate
+    std::vector<Eigen::VectorXd> rows;
+    for (int l = 0; l < 4; ++l) rows.emplace_back(solver.levelMultiplierRows(l));
+    Eigen::VectorXd bounds(35);
+    AllocationCounter counter;
+    for (int l = 0; l < 4; ++l) EXPECT_TRUE(solver.levelMultipliers(l, rows[static_cast<std::size_t>(l)], bounds));
+    EXPECT_EQ(counter.count(), 0u);
+  }
   // A failing cycle does not allocate either.
   p.lower_bound[0] = 1.0;
   AllocationCounter counter;
