@@ -87,6 +87,7 @@ int run(const std::string& models, const std::string& csv_path, const char* labe
     const auto status = solver.solve(stack.problem(), v);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     if (status != mot::solvers::Status::Optimal) ++failures;
+    stack.afterSolve(status, v);  // the one safe pattern: a failed cycle brakes instead of replaying a stale v
     double violation = 0;  // of the position limits, at this cycle's q
     for (int i = 7; i < model->nq(); ++i)
       violation = std::max({violation, q[i] - model->qMax()[i], model->qMin()[i] - q[i]});

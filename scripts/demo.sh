@@ -5,13 +5,15 @@
 #    (examples/squat.yaml: acceleration and viability limits, smooth) with `mot run` and in MuJoCo's physics
 #    with `mot sim`, the paper's stack in `mot sim` too; logs as CSV and .mat, the knee against its limit and
 #    CoM tracking as PNG, the summaries (smoothness, falls, slip, tracking) in squat.txt;
-#  - COMAN on two rocks (the contact-wrench table, with and without friction cones).
+#  - COMAN on two rocks (the contact-wrench table, with and without friction cones);
+#  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the two to open
+#    first are copied to the top: squat.html (the robot stack in mot sim) and two_rocks.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
 scripts/deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target mot_app
+cmake --build --preset release --target mot_app mot_viewer
 mot=build/release/apps/mot
 models=$(cd ../shared/models && pwd)
 mkdir -p "$out"
@@ -22,7 +24,7 @@ echo "=== the model: mot info (COMAN, floating base) ==="
 echo && echo "=== use case 1: whole-body velocity IK, the squat ==="
 # exit code 3: some solve was not Optimal; 4: the simulation stopped (diverged or fell). The summary says
 # which, and the demo goes on: the paper's stack is expected to chatter.
-run() { "$mot" "$@" --mat --joints LKneeSag,RKneeSag || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }; }
+run() { "$mot" "$@" --mat --html --joints LKneeSag,RKneeSag || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }; }
 {
   for solver in eHQP iHQP; do
     echo "--- the paper's stack (examples/squat_paper.yaml), $solver, mot run"
@@ -40,10 +42,13 @@ run() { "$mot" "$@" --mat --joints LKneeSag,RKneeSag || { rc=$?; [[ $rc -eq 3 ||
 echo && echo "=== use case 2: contact forces, COMAN on two rocks (examples/two_rocks.yaml) ==="
 {
   echo "--- iHQP, (CoM) << (FrictionCones + WrenchLimits)"
-  "$mot" run examples/two_rocks.yaml --out "$out/two_rocks"
+  "$mot" run examples/two_rocks.yaml --out "$out/two_rocks" --html
   echo "--- eHQP, (CoM) without cones"
-  "$mot" run examples/two_rocks.yaml --solver eHQP --stack CoM --out "$out/two_rocks_without_cones"
+  "$mot" run examples/two_rocks.yaml --solver eHQP --stack CoM --out "$out/two_rocks_without_cones" --html
 } | tee "$out/two_rocks.txt"
+cp "$out/robot_sim/squat.html" "$out/squat.html"
+cp "$out/two_rocks/two_rocks.html" "$out/two_rocks.html"
 
 echo && echo "MoT demo: the paper's figures and tables are in $(cd "$out" && pwd)"
 find "$out" -maxdepth 2 -type f \( -name '*.png' -o -name '*.txt' -o -name '*wrenches.csv' \) | sort
+echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html (and one per run)"

@@ -36,7 +36,9 @@ py::class_<S> bindSolver(py::module_& m, const char* name, const char* doc) {
             const Status status = self.solve(p, x);
             return py::make_tuple(status, x);
           },
-          py::arg("problem"), "One control cycle: returns (status, x). On failure x is the last good solution.")
+          py::arg("problem"),
+          "One control cycle: returns (status, x). On failure x is the last good solution: pass both to "
+          "stack.afterSolve(status, x), which returns the x to apply (the safe fallback on a failure).")
       .def(
           "solve",
           [](S& self, const stack::AutoStack& s) {
@@ -44,7 +46,9 @@ py::class_<S> bindSolver(py::module_& m, const char* name, const char* doc) {
             const Status status = self.solve(s.problem(), x);
             return py::make_tuple(status, x);
           },
-          py::arg("stack"))
+          py::arg("stack"),
+          "One control cycle on the stack's problem: (status, x). Apply `x, fallback = stack.afterSolve(status, x)`"
+          " before using x: on a failure x is the last good solution, and afterSolve replaces it by the safe fallback.")
       .def("solution", &S::solution, py::return_value_policy::copy)
       .def("options", py::overload_cast<>(&S::options), kView, "The options (mutable, in place).")
       .def("freedom", &S::freedom);

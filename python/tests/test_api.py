@@ -110,3 +110,24 @@ def test_level_multipliers_are_the_kkt_prices(panda):
     # at the side b pushes towards: z ≥ 0 at an upper side (b > 0), ≤ 0 at a lower one
     assert np.all((bounds[pushed] + (C.T @ rows)[pushed]) * np.sign(b[pushed]) >= -1e-9)
     assert np.any(np.abs(bounds) + np.abs(C.T @ rows) > 1e-3)
+
+
+def test_the_safe_pattern_brakes_on_a_failed_solve(panda):
+    # A hand pose held as a hard equality that needs 100x the velocity limits: the solve fails, solve()
+    # hands back the last good solution, and afterSolve replaces it by the safe fallback (zero here: within
+    # every bound), which is what the README's loop applies.
+    posture = Postural(panda)
+    hand = Cartesian("hand", panda, "panda_hand")
+    stack = mot.stack.AutoStack((posture << VelocityLimits(panda)) << hand)
+    solver = mot.solvers.Ihqp(stack)
+    stack.update()
+    status, v = solver.solve(stack)
+    assert status == mot.solvers.Status.Optimal
+    target = hand.reference()
+    target[:3, 3] += [10.0, 0, 0]
+    hand.setReference(target)
+    stack.update()
+    status, v = solver.solve(stack)
+    assert status != mot.solvers.Status.Optimal
+    applied, fallback = stack.afterSolve(status, v)
+    assert fallback and np.allclose(applied, 0.0)

@@ -67,7 +67,8 @@ json shapeJson(const CollisionShape& s) {
 }
 
 // Capsules from the link origin to each child's joint origin: the skeleton of a link without geometry. Radius
-// from the link's mass spread along its length (density 1000 kg/m³), kept between 1.5 and 6 cm.
+// from the link's mass spread along its length (density 1000 kg/m³), kept between 1.2 and 4.5 cm (a short
+// link carrying a motor would otherwise be drawn as a ball wider than the limb).
 json fittedShapes(const UrdfDescription& urdf, std::size_t i) {
   const auto& link = urdf.links[i];
   json shapes = json::array();
@@ -75,14 +76,14 @@ json fittedShapes(const UrdfDescription& urdf, std::size_t i) {
     const Eigen::Vector3d d = urdf.links[static_cast<std::size_t>(c)].parent_T_joint.translation();
     const double length = d.norm();
     if (length < 0.01) continue;
-    const double r = std::clamp(std::sqrt(std::max(link.mass, 0.1) / (1000.0 * M_PI * length)), 0.015, 0.06);
+    const double r = std::clamp(std::sqrt(std::max(link.mass, 0.1) / (1000.0 * M_PI * length)), 0.012, 0.045);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = 0.5 * d;
     T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / length).toRotationMatrix();
     shapes.push_back({{"type", "capsule"}, {"radius", num(r)}, {"length", num(length)}, {"pose", pose(T)}});
   }
   if (shapes.empty() && link.mass > 0.05) {  // a leaf with mass (a hand): a ball of its mass
-    const double r = std::clamp(std::cbrt(3.0 * link.mass / (4.0 * M_PI * 1000.0)), 0.02, 0.06);
+    const double r = std::clamp(std::cbrt(3.0 * link.mass / (4.0 * M_PI * 1000.0)), 0.02, 0.045);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = link.com;
     shapes.push_back({{"type", "sphere"}, {"radius", num(r)}, {"pose", pose(T)}});
