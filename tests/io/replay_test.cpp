@@ -239,7 +239,7 @@ TEST_F(PageWriter, NamesAMissingAssetOrPlaceholder) {
   }
 }
 
-TEST(MotCommandHtml, RunWritesTheReplayNextToTheLogAndKeepsTheLogWhenTheViewerIsMissing) {
+TEST(MotCommandHtml, RunAndSimWriteTheReplayNextToTheLogAndKeepTheLogWhenTheViewerIsMissing) {
   const std::string path = writeYaml("html_squat.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 0.1"}}));
   const std::string out_dir = ::testing::TempDir() + "mot_io_html";
   std::filesystem::remove_all(out_dir);
@@ -251,6 +251,13 @@ TEST(MotCommandHtml, RunWritesTheReplayNextToTheLogAndKeepsTheLogWhenTheViewerIs
   EXPECT_NE(html.find("\"title\":\"html_squat (mot run, iHQP)\""), std::string::npos);
   EXPECT_GT(html.size(), 300000u);  // the viewer's bundle (three.js) is inside: nothing is fetched at view time
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+
+  // mot sim: the measured contact forces and the simulator's ground come along.
+  out = runCommand(kApp + " sim '" + path + "' --out '" + out_dir + "/sim' --html --no-plot 2>&1", status);
+  EXPECT_TRUE(status == 0 || status == 3) << out;
+  const std::string sim_html = mot::testing::readText(out_dir + "/sim/html_squat.html");
+  EXPECT_NE(sim_html.find("\"title\":\"html_squat (mot sim, iHQP)\""), std::string::npos);
+  EXPECT_NE(sim_html.find("\"wrenches\":[{\"force\""), std::string::npos);
 
   std::filesystem::remove_all(out_dir);
   out = runCommand("MOT_SHARE_DIR=/nonexistent " + kApp + " run '" + path + "' --out '" + out_dir + "' --html --no-plot 2>&1", status);

@@ -1,11 +1,16 @@
 // The 3-D view: renderer, scene and lights, the camera framing the robot's first pose, orbit controls; it
 // holds the robot, the world and the overlays and poses them per frame.
-import { Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Scene, Vector3, WebGLRenderer } from 'three';
+import { Box2, Color, DirectionalLight, HemisphereLight, PerspectiveCamera, Scene, Vector3, WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { COLOR } from './colors.js';
 import { Overlays } from './overlays.js';
 import { Robot } from './robot.js';
 import { buildWorld } from './world.js';
+
+// The initial fit: the share of the view's height that the robot's frame-0 box spans (the robot fills about 90 %
+// of its box), and the most of the view's width it may span, a margin against cropping a wide robot.
+const FIT_HEIGHT = 0.78;
+const FIT_WIDTH = 0.9;
 
 export class SceneView {
   constructor(canvas, d) {
@@ -28,6 +33,7 @@ export class SceneView {
     this.buildLights();
     buildWorld(this.scene, d, box, this.size);
     this.overlays = new Overlays(this.scene, d, this.size);
+    this.resize(canvas.clientWidth, canvas.clientHeight); // the fit depends on the view's aspect
     this.fitCamera();
 
     this.controls = new OrbitControls(this.camera, canvas);
@@ -53,14 +59,37 @@ export class SceneView {
     this.scene.add(fill, fill.target);
   }
 
+  /**
+   * The initial view: from the front diagonal, looking at the centre of the robot's frame-0 box, at the
+   * distance where that box's projection spans FIT_HEIGHT of the view's height and at most FIT_WIDTH of its width.
+   */
   fitCamera() {
+    const cam = this.camera;
     const dir = new Vector3(1.6, -1.2, 0.6).normalize();
-    const dist = 2.2 * this.size;
-    this.camera.position.copy(this.center).addScaledVector(dir, dist);
-    this.camera.near = Math.max(0.001, dist / 200);
-    this.camera.far = dist * 60;
-    this.camera.lookAt(this.center);
-    this.camera.updateProjectionMatrix();
+    const { min, max } = this.box0;
+    const corners = [];
+    for (const x of [min.x, max.x]) for (const y of [min.y, max.y]) for (const z of [min.z, max.z]) corners.push(new Vector3(x, y, z));
+    const ndc = new Box2();
+    const p = new Vector3();
+    let dist = 2 * this.size;
+    // the projection's size goes about as 1 / distance: rescale by it and measure again, as the box's near
+    // corners grow more than its far ones (converges in a few steps; the box's depth is small against dist)
+    for (let k = 0; k < 6; k++) {
+      cam.position.copy(this.center).addScaledVector(dir, dist);
+      cam.lookAt(this.center);
+      cam.updateMatrixWorld();
+      ndc.makeEmpty();
+      for (const c of corners) ndc.expandByPoint(p.copy(c).project(cam));
+      const scale = Math.max((ndc.max.y - ndc.min.y) / 2 / FIT_HEIGHT, (ndc.max.x - ndc.min.x) / 2 / FIT_WIDTH);
+      // never nearer than the box's diagonal: a box that projects small (a point, a rod seen end-on) would
+      // otherwise pull the camera into it
+      dist = Math.max(dist * scale, this.size);
+    }
+    cam.position.copy(this.center).addScaledVector(dir, dist);
+    cam.near = Math.max(0.001, dist / 200);
+    cam.far = dist * 60;
+    cam.lookAt(this.center);
+    cam.updateProjectionMatrix();
   }
 
   applyFrame(f) {
