@@ -1,4 +1,4 @@
-// Reading the replay data (viewer/FORMAT.md) from the page's #mot-data element and validating it, so that
+// Reading the replay data (viewer/README.md) from the page's #mot-data element and validating it, so that
 // a malformed file fails with a message naming the bad entry instead of drawing garbage.
 import { isNum } from './util.js';
 

@@ -1,6 +1,16 @@
 // The robot: one three.js group per link holding its shapes, posed per frame, each link coloured by how near
 // the joints it is the child of are to their limits.
-import { Box3, BoxGeometry, CapsuleGeometry, CylinderGeometry, Group, Mesh, MeshStandardMaterial, SphereGeometry, Vector3 } from 'three';
+import {
+  Box3,
+  BoxGeometry,
+  CapsuleGeometry,
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshStandardMaterial,
+  SphereGeometry,
+  Vector3,
+} from 'three';
 import { COLOR } from './colors.js';
 import { DataError } from './data.js';
 import { isNum, setPose } from './util.js';

@@ -68,10 +68,12 @@ export class SceneView {
     const dir = new Vector3(1.6, -1.2, 0.6).normalize();
     const { min, max } = this.box0;
     const corners = [];
-    for (const x of [min.x, max.x]) for (const y of [min.y, max.y]) for (const z of [min.z, max.z]) corners.push(new Vector3(x, y, z));
+    for (const x of [min.x, max.x]) {
+      for (const y of [min.y, max.y]) for (const z of [min.z, max.z]) corners.push(new Vector3(x, y, z));
+    }
     const ndc = new Box2();
     const p = new Vector3();
-    let dist = 2 * this.size;
+    let dist = 2 * this.size; // a start near the answer for a humanoid's proportions
     // the projection's size goes about as 1 / distance: rescale by it and measure again, as the box's near
     // corners grow more than its far ones (converges in a few steps; the box's depth is small against dist)
     for (let k = 0; k < 6; k++) {

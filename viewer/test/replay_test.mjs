@@ -192,6 +192,23 @@ try {
     check(fr.moved > 0.05, 'c. knee region changes between the first and last frame', `${pct(fr.moved)} of pixels changed (need > 5 %)`);
     check(fr.repeat < 0.005, 'c. rendering is deterministic (last frame twice)', `${pct(fr.repeat)} of pixels changed (need < 0.5 %)`);
 
+    // c. the same through the page's own control, as a user moves it: the slider, by keyboard (Home, End)
+    await page.focus('#slider');
+    await page.keyboard.press('Home');
+    const home = await page.evaluate((rx, ry, side) => {
+      window.__capture('home', rx, ry, side, side);
+      return { frame: window.motReplay.frame(), label: document.getElementById('time').textContent, cursor: window.motReplay.cursorX(0) };
+    }, rx, ry, side);
+    await page.keyboard.press('End');
+    const end = await page.evaluate((rx, ry, side) => {
+      window.__capture('end', rx, ry, side, side);
+      return { frame: window.motReplay.frame(), label: document.getElementById('time').textContent, cursor: window.motReplay.cursorX(0),
+               moved: window.__diff('home', 'end') };
+    }, rx, ry, side);
+    check(home.frame === 0 && end.frame === F - 1, 'c. the slider moves the replay (keyboard Home, End)', `frame ${home.frame} -> ${end.frame}, "${home.label}" -> "${end.label}"`);
+    check(end.moved > 0.05, 'c. the knee region changes when the slider goes from t = 0 to the end', `${pct(end.moved)} of pixels changed (need > 5 %)`);
+    if (state.plots > 0) check(end.cursor - home.cursor > 50, 'c. the plot cursor follows the slider', `x = ${home.cursor.toFixed(1)} -> ${end.cursor.toFixed(1)} px`);
+
     // d. every plot's time cursor follows the frame
     if (state.plots === 0) console.log('note: no plots: skipping d');
     for (let k = 0; k < state.plots; k++) {

@@ -2,7 +2,7 @@
 // Replay: a run drawn in 3-D, in one self-contained HTML file (`mot run|sim FILE --out DIR --html`).
 //
 // The page is viewer/template.html with the viewer's JavaScript bundle (three.js, bundled by esbuild) and the
-// replay data (JSON, format in viewer/FORMAT.md) inlined: no network at view time, openable from disk.
+// replay data (JSON, format in viewer/README.md) inlined: no network at view time, openable from disk.
 //
 // The data of a run are computed from its log, on a private copy of the problem's model:
 //   - the robot: every link posed from the logged q, at ≤ fps frames per second (the last row always kept);
