@@ -35,12 +35,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 # JSON (mot solve's report, the replay's data): nlohmann-json, header-only.
 find_package(nlohmann_json 3.10 REQUIRED)
+# Distances between collision shapes (mot::collision): FCL 0.7, for the pairs without a closed form.
+find_package(fcl 0.7 REQUIRED)
 
 # The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(mot SHARED ${MOT_SOURCES})
 set(MOT_NUMERIC_SOURCES ${MOT_SOURCES})
-list(FILTER MOT_NUMERIC_SOURCES INCLUDE REGEX "/src/(qp|solvers|model|tasks|constraints|stack|force)/")
+list(FILTER MOT_NUMERIC_SOURCES INCLUDE REGEX "/src/(qp|solvers|model|tasks|constraints|stack|force|collision)/")
 set_source_files_properties(${MOT_NUMERIC_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 add_library(mot::mot ALIAS mot)
 target_include_directories(mot PUBLIC
@@ -48,7 +50,7 @@ target_include_directories(mot PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json)
+target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json fcl)
 set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # Installed programs find libmot through a relative RPATH ($ORIGIN/../lib), so the prefix can move.

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 pkgs=(cmake g++ make pkg-config libeigen3-dev libmujoco-dev liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev
-      libqhull-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev
+      libqhull-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev libfcl-dev
       pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest chromium)
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || pkgs+=(nodejs npm)
 missing=()

@@ -39,6 +39,11 @@ if(TARGET test_io)
   target_link_libraries(test_io PRIVATE PkgConfig::MATIO nlohmann_json::nlohmann_json)  # reads back .mat and JSON
 endif()
 
+# test_collision compares MoT's closed-form distances with FCL's own.
+if(TARGET test_collision)
+  target_link_libraries(test_collision PRIVATE fcl)
+endif()
+
 # Allocation tests replace malloc/operator new in their binary; sanitizers own malloc, so these run in the
 # plain (Release) configuration only.
 if(NOT MOT_SANITIZE)

@@ -169,6 +169,7 @@ void bindVelocity(py::module_& m) {
           "Hull vertices (x, y, world), counter-clockwise, at the last update: a k x 2 array.")
       .def("hullSize", &ConvexHull::hullSize)
       .def("setMargin", &ConvexHull::setMargin, py::arg("margin"));
+  m.attr("StaticStability") = m.attr("ConvexHull");  // the founding paper's name
 
   py::class_<JointLimits, Constraint, JointLimits::Ptr>(m, "JointLimits")
       .def(py::init([](const ModelPtr& model, double dt, double gain, std::string name) {

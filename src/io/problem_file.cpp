@@ -438,7 +438,11 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     p.contacts_ = attempt(c, [&] { return std::make_unique<force::Contacts>(model, links, type); });
   }
 
-  detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt"), {}};
+  // The simulator's sections first: the world's objects are also what CollisionAvoidance keeps away from.
+  readSim(root["sim"], root["world"], p.model(), p.run_.dt, p.sim_);
+
+  detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt"), {},
+                               p.model_path_, p.sim_.options.world};
   context.earlier_constraint = [&p](const Reader& at) -> constraints::Constraint::Ptr {
     const std::string name = at.string();
     const auto it = std::find(p.constraint_names_.begin(), p.constraint_names_.end(), name);
@@ -626,7 +630,6 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       p.run_.trajectories.push_back(ramp);
     }
   }
-  readSim(root["sim"], root["world"], p.model(), p.run_.dt, p.sim_);
   return p;
 }
 

@@ -1,6 +1,7 @@
 #include "task_factory.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -12,10 +13,12 @@
 #include "mot/constraints/velocity/acceleration_limits.h"
 #include "mot/constraints/velocity/cartesian_position.h"
 #include "mot/constraints/velocity/cartesian_velocity.h"
+#include "mot/constraints/velocity/collision_avoidance.h"
 #include "mot/constraints/velocity/com_velocity.h"
 #include "mot/constraints/velocity/convex_hull.h"
 #include "mot/constraints/velocity/jerk_limits.h"
 #include "mot/constraints/velocity/joint_limits.h"
+#include "mot/constraints/velocity/self_collision.h"
 #include "mot/constraints/velocity/velocity_limits.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/force/wrench.h"
@@ -272,6 +275,36 @@ const std::vector<TaskType>& forceTasks() {
   return types;
 }
 
+// ---- collision constraints' common keys ----
+vc::DamperOptions damperOptions(const Reader& s) {
+  vc::DamperOptions o;
+  o.d_s = s.number("d_s", o.d_s);
+  o.d_i = s.number("d_i", o.d_i);
+  o.xi = s.number("xi", o.xi);
+  if (s.has("max_rows")) {
+    const double r = s["max_rows"].number();
+    if (!(r >= 1) || r != std::floor(r) || r > 1e4) s["max_rows"].fail("max_rows must be a whole number >= 1");
+    o.max_rows = static_cast<int>(r);
+  }
+  attempt(s, [&] {
+    vc::checkDamperOptions(o, "collision constraint");
+    return 0;
+  });
+  return o;
+}
+
+// The model file's geometry, with the `radius: {link: r}` of the fitted capsules.
+std::shared_ptr<collision::RobotGeometry> collisionGeometry(const Reader& s, const BuildContext& c) {
+  collision::FitOptions fit;
+  if (s.has("radius")) {
+    const Reader r = s["radius"];
+    r.requireMap("link name: radius (m)");
+    for (const auto& [link, value] : r.entries()) fit.radius[link] = value.number();
+  }
+  return attempt(s.has("radius") ? s["radius"] : s,
+                 [&] { return std::make_shared<collision::RobotGeometry>(c.model, c.model_path, fit); });
+}
+
 // ---- velocity constraints ----
 const std::vector<ConstraintType>& velocityConstraints() {
   static const std::vector<ConstraintType> types = {
@@ -377,6 +410,48 @@ const std::vector<ConstraintType>& velocityConstraints() {
          }
          return attempt(s, [&] { return std::make_shared<vc::ConvexHull>(c.model, links, dt, margin, gain, name); });
        }},
+      {"SelfCollision",
+       {"d_s", "d_i", "xi", "max_rows", "pairs", "radius"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const auto geometry = collisionGeometry(s, c);
+         std::vector<std::pair<int, int>> pairs;
+         if (s.has("pairs")) {
+           const Reader list = s["pairs"];
+           std::vector<std::pair<std::string, std::string>> names;
+           for (std::size_t i = 0; i < list.size(); ++i) {
+             const std::vector<std::string> two = list[i].strings();
+             if (two.size() != 2) list[i].fail("a pair is two link names, [link_a, link_b]");
+             names.emplace_back(two[0], two[1]);
+             pairs.push_back(attempt(list[i], [&] { return geometry->pairsOf({names.back()}).front(); }));
+           }
+         }
+         return attempt(s, [&] { return std::make_shared<vc::SelfCollision>(name, c.model, *geometry, damperOptions(s), pairs); });
+       }},
+      {"CollisionAvoidance",
+       {"d_s", "d_i", "xi", "max_rows", "links", "radius"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const auto geometry = collisionGeometry(s, c);
+         std::vector<std::string> links;
+         if (s.has("links")) {
+           const Reader list = s["links"];
+           links = list.strings();
+           for (std::size_t i = 0; i < links.size(); ++i) attempt(list[i], [&] { return geometry->link(links[i]).link_id; });
+         }
+         // The world's boxes and planes (the ground is where the feet stand: not an obstacle).
+         std::vector<collision::Shape> obstacles;
+         for (const auto& b : c.world.boxes) {
+           obstacles.push_back(collision::Shape::box(b.size, b.pose));
+           obstacles.back().name = b.name;
+         }
+         for (const auto& pl : c.world.planes) {
+           obstacles.push_back(collision::Shape::plane(pl.pose));
+           obstacles.back().name = pl.name;
+         }
+         if (obstacles.empty()) s.fail("CollisionAvoidance needs obstacles: the world section has no boxes or planes");
+         return attempt(s, [&] {
+           return std::make_shared<vc::CollisionAvoidance>(name, c.model, *geometry, obstacles, damperOptions(s), links);
+         });
+       }},
   };
   return types;
 }
@@ -436,7 +511,11 @@ const std::vector<ConstraintType>& forceConstraints() {
 template <class T>
 const T& findType(const std::vector<T>& types, const Reader& spec, const std::string& family) {
   const Reader type = spec.required("type");
-  const std::string name = type.string();
+  // Other names of a type: the founding paper's StaticStability is MoT's ConvexHull.
+  static const std::vector<std::pair<std::string, std::string>> aliases = {{"StaticStability", "ConvexHull"}};
+  std::string name = type.string();
+  for (const auto& [alias, primary] : aliases)
+    if (name == alias) name = primary;
   std::vector<std::string> names;
   for (const auto& t : types) names.push_back(t.name);
   const int i = attempt(type, [&] { return findNameOrThrow(name, names, family + " type"); });

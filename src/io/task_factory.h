@@ -9,6 +9,7 @@
 #include "mot/constraints/constraint.h"
 #include "mot/force/contacts.h"
 #include "mot/model/model_interface.h"
+#include "mot/sim/simulator.h"
 #include "mot/tasks/task.h"
 #include "yaml_reader.h"
 
@@ -23,6 +24,8 @@ struct BuildContext {
   /// A constraint defined earlier in the file, by the name at `at` (throws at `at` otherwise): for the
   /// constraints that yield to others (AccelerationLimits' `within`).
   std::function<constraints::Constraint::Ptr(const Reader& at)> earlier_constraint;
+  const std::string& model_path;  ///< the model file (the collision constraints read its URDF geometry)
+  const sim::World& world;        ///< the `world:` section's objects (CollisionAvoidance)
 };
 
 /// Keys every task accepts besides its own.

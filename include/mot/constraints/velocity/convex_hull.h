@@ -1,5 +1,8 @@
 #pragma once
-// ConvexHull: the CoM's ground projection inside the support polygon.
+// ConvexHull: the CoM's ground projection inside the support polygon. The founding paper calls it
+// StaticStability: that name is accepted too (the alias below, YAML `type: StaticStability`, Python
+// mot.constraints.velocity.StaticStability); ConvexHull stays the primary name, because it says what the
+// rows are (static balance is their purpose only on flat ground and slow motion).
 //
 //   polygon: the 2-D convex hull (x, y, world frame) of the contact points — each contact link's origin, or
 //            given points on the links — with each edge moved inwards by a margin (m);
@@ -47,5 +50,8 @@ class ConvexHull : public Constraint {
   int hull_size_ = 0;
   Eigen::MatrixXd Jcom_;
 };
+
+/// The founding paper's name (its Fig. 3).
+using StaticStability = ConvexHull;
 
 }  // namespace mot::constraints::velocity

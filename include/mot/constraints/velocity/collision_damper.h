@@ -1,0 +1,94 @@
+#pragma once
+// CollisionDamper: the velocity damper of Faverjon & Tournassoud, for pairs of shapes (the base of
+// SelfCollision and CollisionAvoidance).
+//
+//     ḋ ≥ −ξ (d − d_s) / (d_i − d_s)      for each pair closer than the influence distance d_i
+//     ḋ = nᵀ (J_b(p_b) − J_a(p_a)) v       one row per pair          (m/s)
+//
+// d: the pair's signed distance (mot/collision/distance.h), p_a and p_b its witness points, n the unit normal
+// from a to b, J_x(p) the world-aligned Jacobian of point p on x's link (0 for the environment). With d = d_s
+// the bound is ḋ ≥ 0: the pair can stop, never come closer; between d_s and d_i it may approach at most at
+// ξ (d − d_s)/(d_i − d_s) m/s, so d decays to d_s exponentially (rate ξ/(d_i − d_s)) and never below it in
+// continuous time. Below d_s (or penetrating), the bound is positive: it pushes the pair apart.
+//
+// Options: d_s (m, ≥ 0), d_i (m, > d_s), ξ (m/s, > 0), max_rows. The constraint has max_rows rows, the
+// closest pairs within d_i each cycle (the others: 0 ≤ ∞); pairs beyond d_i + the sum of the two shapes'
+// bounding radii are culled without a distance query. Nothing allocates in update().
+//
+// After update(): minimumDistance() and the pair that has it, withinInfluence(), penetrating() (pairs with
+// d < 0: a named state, reported by `mot run` as <name>_distance < 0).
+#include <string>
+#include <vector>
+
+#include "mot/collision/distance.h"
+#include "mot/constraints/constraint.h"
+#include "mot/model/model_interface.h"
+
+namespace mot::constraints::velocity {
+
+struct DamperOptions {
+  double d_s = 0.02;   ///< m, the safety distance
+  double d_i = 0.10;   ///< m, the influence distance
+  double xi = 0.20;    ///< m/s, the approach speed at d_i
+  int max_rows = 16;   ///< rows: the closest pairs within d_i
+};
+
+class CollisionDamper : public Constraint {
+ public:
+  using Ptr = std::shared_ptr<CollisionDamper>;
+
+  const DamperOptions& options() const { return options_; }
+  int pairs() const { return static_cast<int>(pairs_.size()); }
+  /// "LForearm/Waist", "l_wrist/table".
+  std::string pairName(int pair) const;
+  /// The last update's smallest distance (m; +∞ when every pair was culled beyond d_i) and its pair (−1).
+  double minimumDistance() const { return min_distance_; }
+  int closestPair() const { return closest_; }
+  int withinInfluence() const { return within_; }
+  int penetrating() const { return penetrating_; }
+  /// The last update's result for a pair (valid when it was within its culling distance).
+  const collision::Proximity& proximity(int pair) const { return proximity_[static_cast<std::size_t>(pair)]; }
+  /// Whether the pair's distance is the closed form (spheres, capsules, planes) or FCL's (to ~2e-4 m).
+  bool analytic(int pair) const;
+  /// The pair behind row r at the last update (rows hold the closest pairs, closest first), −1 if unused.
+  int rowPair(int row) const { return row < used_ ? order_[static_cast<std::size_t>(row)] : -1; }
+  /// The damper's row count per cycle versus the pairs within d_i: more would be needed (rows dropped).
+  int droppedRows() const { return dropped_; }
+
+ protected:
+  struct Pair {
+    int a, b;            // shape indices in the collider
+    int link_a, link_b;  // model link ids; −1: the world
+    std::string name;
+  };
+  /// What a damper works on: the shapes, each shape's link, and the pairs.
+  struct Setup {
+    collision::Collider collider;
+    std::vector<int> shape_link;  // per shape: its model link id, −1 for an obstacle (its pose is the world's)
+    std::vector<Pair> pairs;
+  };
+  CollisionDamper(std::string name, const model::ModelInterface& model, Setup setup, const DamperOptions& options);
+  void computeConstraint() override;
+
+  const model::ModelInterface& model_;
+
+ private:
+  void poseOf(int shape, Eigen::Isometry3d& T) const;
+
+  collision::Collider collider_;
+  std::vector<int> shape_link_;        // per shape: its link (−1: world)
+  std::vector<double> bounding_;       // per shape: radius of a sphere around it, about its pose's origin
+  std::vector<Pair> pairs_;
+  DamperOptions options_;
+  std::vector<collision::Proximity> proximity_;
+  std::vector<double> distance_;       // per pair, +∞ if culled
+  std::vector<int> order_;             // candidate pairs, sorted by distance
+  std::vector<Eigen::Isometry3d> link_pose_;  // per shape, this cycle
+  Eigen::MatrixXd Ja_, Jb_;
+  double min_distance_ = 0;
+  int closest_ = -1, within_ = 0, penetrating_ = 0, dropped_ = 0, used_ = 0;
+};
+
+void checkDamperOptions(const DamperOptions& options, const std::string& who);
+
+}  // namespace mot::constraints::velocity

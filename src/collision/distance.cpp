@@ -1,0 +1,175 @@
+#include "mot/collision/distance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fcl/narrowphase/distance.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <stdexcept>
+
+namespace mot::collision {
+
+namespace {
+
+bool isRound(const Shape& s) { return s.type == Shape::Type::Sphere || s.type == Shape::Type::Capsule; }
+
+// The core segment of a sphere (a point) or a capsule (its axis between the cap centres), in the world.
+void segment(const Shape& s, const Eigen::Isometry3d& T, Eigen::Vector3d& p0, Eigen::Vector3d& p1) {
+  const Eigen::Vector3d c = T.translation();
+  if (s.type == Shape::Type::Sphere) {
+    p0 = p1 = c;
+    return;
+  }
+  const Eigen::Vector3d half = 0.5 * s.size[1] * T.linear().col(2);
+  p0 = c - half;
+  p1 = c + half;
+}
+
+// The point of s deepest along −n (its support point in that direction), in the world.
+Eigen::Vector3d lowestPoint(const Shape& s, const Eigen::Isometry3d& T, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d c = T.translation();
+  const Eigen::Matrix3d& R = T.linear();
+  switch (s.type) {
+    case Shape::Type::Sphere: return c - s.size[0] * n;
+    case Shape::Type::Capsule: {
+      const Eigen::Vector3d half = 0.5 * s.size[1] * R.col(2);
+      return Eigen::Vector3d(n.dot(half) > 0 ? Eigen::Vector3d(c - half) : Eigen::Vector3d(c + half)) - s.size[0] * n;
+    }
+    case Shape::Type::Cylinder: {
+      const Eigen::Vector3d axis = R.col(2), half = 0.5 * s.size[1] * axis;
+      Eigen::Vector3d radial = n - n.dot(axis) * axis;
+      const double norm = radial.norm();
+      radial = norm > 1e-12 ? Eigen::Vector3d(radial / norm) : Eigen::Vector3d::Zero();
+      return Eigen::Vector3d(n.dot(half) > 0 ? Eigen::Vector3d(c - half) : Eigen::Vector3d(c + half)) - s.size[0] * radial;
+    }
+    case Shape::Type::Box: {
+      Eigen::Vector3d p = c;
+      for (int k = 0; k < 3; ++k) p -= (n.dot(R.col(k)) > 0 ? 0.5 : -0.5) * s.size[k] * R.col(k);
+      return p;
+    }
+    case Shape::Type::Plane: break;
+  }
+  throw std::logic_error("collision: two planes have no distance");
+}
+
+}  // namespace
+
+void closestPointsOfSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
+                             const Eigen::Vector3d& q1, Eigen::Vector3d& on_p, Eigen::Vector3d& on_q) {
+  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kTiny = 1e-18;
+  double s = 0, t = 0;
+  if (a <= kTiny && e <= kTiny) {
+    s = t = 0;
+  } else if (a <= kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kTiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > kTiny ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;  // parallel: any s; take 0
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  on_p = p0 + s * d1;
+  on_q = q0 + t * d2;
+}
+
+struct Collider::Fcl {
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;  // null for planes
+  fcl::DistanceRequestd request{true, true};                        // nearest points, signed distance
+};
+
+Collider::Collider(std::vector<Shape> shapes) : shapes_(std::move(shapes)), fcl_(std::make_unique<Fcl>()) {
+  for (const auto& s : shapes_) {
+    if (!s.size.allFinite() || (s.type != Shape::Type::Plane && (s.size.array() < 0).any()))
+      throw std::invalid_argument(std::string("collision: a ") + toString(s.type) + (s.name.empty() ? "" : " '" + s.name + "'") +
+                                  " has negative or non-finite sizes");
+    switch (s.type) {
+      case Shape::Type::Sphere: fcl_->geometry.push_back(std::make_shared<fcl::Sphered>(s.size[0])); break;
+      case Shape::Type::Capsule: fcl_->geometry.push_back(std::make_shared<fcl::Capsuled>(s.size[0], s.size[1])); break;
+      case Shape::Type::Cylinder: fcl_->geometry.push_back(std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1])); break;
+      case Shape::Type::Box: fcl_->geometry.push_back(std::make_shared<fcl::Boxd>(s.size[0], s.size[1], s.size[2])); break;
+      case Shape::Type::Plane: fcl_->geometry.push_back(nullptr); break;
+    }
+  }
+}
+
+Collider::~Collider() = default;
+Collider::Collider(Collider&&) noexcept = default;
+Collider& Collider::operator=(Collider&&) noexcept = default;
+
+bool Collider::analytic(int i, int j) const {
+  const Shape &a = shape(i), &b = shape(j);
+  return (isRound(a) && isRound(b)) || a.type == Shape::Type::Plane || b.type == Shape::Type::Plane;
+}
+
+Proximity Collider::distance(int i, const Eigen::Isometry3d& world_T_i, int j, const Eigen::Isometry3d& world_T_j) const {
+  const Shape &a = shape(i), &b = shape(j);
+  const Eigen::Isometry3d Ta = world_T_i * a.pose, Tb = world_T_j * b.pose;
+  Proximity p;
+  if (isRound(a) && isRound(b)) {
+    Eigen::Vector3d a0, a1, b0, b1, ca, cb;
+    segment(a, Ta, a0, a1);
+    segment(b, Tb, b0, b1);
+    closestPointsOfSegments(a0, a1, b0, b1, ca, cb);
+    const Eigen::Vector3d d = cb - ca;
+    const double norm = d.norm();
+    // Coincident axes: any normal is as good; take one across a's axis so that it is at least a direction.
+    p.normal = norm > 1e-12 ? Eigen::Vector3d(d / norm) : Eigen::Vector3d(Ta.linear().col(0));
+    p.distance = norm - a.size[0] - b.size[0];
+    p.point_a = ca + a.size[0] * p.normal;
+    p.point_b = cb - b.size[0] * p.normal;
+    return p;
+  }
+  if (a.type == Shape::Type::Plane || b.type == Shape::Type::Plane) {
+    const bool plane_first = a.type == Shape::Type::Plane;
+    const Eigen::Isometry3d& Tp = plane_first ? Ta : Tb;
+    const Shape& other = plane_first ? b : a;
+    const Eigen::Isometry3d& To = plane_first ? Tb : Ta;
+    const Eigen::Vector3d n = Tp.linear().col(2);
+    const Eigen::Vector3d low = lowestPoint(other, To, n);
+    const double d = n.dot(low - Tp.translation());
+    const Eigen::Vector3d on_plane = low - d * n;
+    p.distance = d;
+    if (plane_first) {
+      p.point_a = on_plane;
+      p.point_b = low;
+      p.normal = n;
+    } else {
+      p.point_a = low;
+      p.point_b = on_plane;
+      p.normal = -n;
+    }
+    return p;
+  }
+  fcl::DistanceResultd result;
+  fcl::distance(fcl_->geometry[static_cast<std::size_t>(i)].get(), Ta, fcl_->geometry[static_cast<std::size_t>(j)].get(), Tb,
+                fcl_->request, result);
+  p.distance = result.min_distance;
+  p.point_a = result.nearest_points[0];
+  p.point_b = result.nearest_points[1];
+  const Eigen::Vector3d d = p.point_b - p.point_a;
+  const double norm = d.norm();
+  if (norm > 1e-12) {
+    p.normal = (p.distance >= 0 ? 1.0 : -1.0) * d / norm;  // penetrating: b's deepest point is behind a's
+  } else {
+    const Eigen::Vector3d c = Tb.translation() - Ta.translation();  // touching: centre to centre
+    p.normal = c.norm() > 1e-12 ? Eigen::Vector3d(c.normalized()) : Eigen::Vector3d::UnitZ();
+  }
+  return p;
+}
+
+}  // namespace mot::collision

@@ -1,0 +1,143 @@
+#include "mot/collision/robot_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "../model/urdf_description.h"
+#include "mot/common/names.h"
+
+namespace mot::collision {
+
+namespace {
+
+using model::detail::CollisionShape;
+using model::detail::JointType;
+
+bool toShape(const CollisionShape& c, Shape& s) {
+  switch (c.type) {
+    case CollisionShape::Type::Box: s = Shape::box(c.size, c.link_T_shape); return true;
+    case CollisionShape::Type::Sphere: s = Shape::sphere(c.size[0], c.link_T_shape); return true;
+    case CollisionShape::Type::Capsule: s = Shape::capsule(c.size[0], c.size[1], c.link_T_shape); return true;
+    case CollisionShape::Type::Cylinder:
+      s = Shape{Shape::Type::Cylinder, Eigen::Vector3d(c.size[0], c.size[1], 0), c.link_T_shape, ""};
+      return true;
+    case CollisionShape::Type::Mesh: return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::string& urdf_path, const FitOptions& options) {
+  if (!(options.r_min > 0) || !(options.r_max >= options.r_min) || !(options.density > 0))
+    throw std::invalid_argument("collision geometry: r_min > 0, r_max >= r_min and density > 0 are needed");
+  const auto urdf = model::detail::readUrdf(urdf_path);
+  std::vector<std::string> urdf_names;
+  for (const auto& l : urdf.links) urdf_names.push_back(l.name);
+  for (const auto& [name, r] : options.radius) {
+    findNameOrThrow(name, urdf_names, "link (collision radius)");
+    if (!(r > 0) || !std::isfinite(r))
+      throw std::invalid_argument("collision geometry: the radius of link '" + name + "' must be > 0 (got " + std::to_string(r) + ")");
+  }
+  // Bodies: links joined by fixed joints share their parent's body.
+  std::vector<int> body(urdf.links.size(), -1);
+  for (std::size_t i = 0; i < urdf.links.size(); ++i) {  // parents come before children (depth-first order)
+    const auto& l = urdf.links[i];
+    if (l.parent < 0) {
+      body[i] = 0;
+      body_parent_.push_back(-1);
+    } else if (l.joint_type == JointType::Fixed) {
+      body[i] = body[static_cast<std::size_t>(l.parent)];
+    } else {
+      body[i] = static_cast<int>(body_parent_.size());
+      body_parent_.push_back(body[static_cast<std::size_t>(l.parent)]);
+    }
+    link_body_[l.name] = body[i];
+  }
+  for (std::size_t i = 0; i < urdf.links.size(); ++i) {
+    const auto& l = urdf.links[i];
+    const auto& names = model.linkNames();
+    const auto it = std::find(names.begin(), names.end(), l.name);
+    if (it == names.end()) continue;  // the URDF's "world"
+    LinkGeometry g;
+    g.link = l.name;
+    g.link_id = static_cast<int>(it - names.begin());
+    g.body = body[i];
+    for (const auto& c : l.collisions) {
+      Shape s;
+      if (toShape(c, s)) g.shapes.push_back(s);
+      else ++meshes_skipped_;
+    }
+    if (g.shapes.empty()) {
+      g.fitted = true;
+      const auto given = options.radius.find(l.name);
+      for (const int c : l.children) {
+        const Eigen::Vector3d d = urdf.links[static_cast<std::size_t>(c)].parent_T_joint.translation();
+        const double length = d.norm();
+        if (length < 0.01) continue;  // a joint at the link's origin: nothing to draw between them
+        const double r = given != options.radius.end()
+                             ? given->second
+                             : std::clamp(std::sqrt(std::max(l.mass, 0.1) / (options.density * M_PI * length)), options.r_min,
+                                          options.r_max);
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = 0.5 * d;
+        T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / length).toRotationMatrix();
+        g.shapes.push_back(Shape::capsule(r, length, T));
+      }
+      if (g.shapes.empty() && l.mass > 0.05) {  // a leaf with mass (a hand): a ball of its mass
+        const double r = given != options.radius.end()
+                             ? given->second
+                             : std::clamp(std::cbrt(3.0 * l.mass / (4.0 * M_PI * options.density)), options.r_min, options.r_max);
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = l.com;
+        g.shapes.push_back(Shape::sphere(r, T));
+      }
+    }
+    links_.push_back(std::move(g));
+  }
+}
+
+const LinkGeometry& RobotGeometry::link(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const auto& l : links_) names.push_back(l.link);
+  return links_[static_cast<std::size_t>(findNameOrThrow(name, names, "link"))];
+}
+
+std::vector<std::pair<int, int>> RobotGeometry::selfCollisionPairs(const model::Srdf& srdf) const {
+  std::set<std::pair<int, int>> disabled;  // body pairs
+  for (const auto& [a, b] : srdf.disabled_collisions) {
+    const auto ia = link_body_.find(a), ib = link_body_.find(b);
+    if (ia == link_body_.end() || ib == link_body_.end()) continue;  // an SRDF for a larger model
+    disabled.insert(std::minmax(ia->second, ib->second));
+  }
+  std::vector<std::pair<int, int>> out;
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    for (std::size_t j = i + 1; j < links_.size(); ++j) {
+      const int a = links_[i].body, b = links_[j].body;
+      if (links_[i].shapes.empty() || links_[j].shapes.empty() || a == b) continue;
+      if (body_parent_[static_cast<std::size_t>(a)] == b || body_parent_[static_cast<std::size_t>(b)] == a) continue;
+      if (disabled.count(std::minmax(a, b))) continue;
+      out.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    }
+  return out;
+}
+
+std::vector<std::pair<int, int>> RobotGeometry::pairsOf(const std::vector<std::pair<std::string, std::string>>& names) const {
+  std::vector<std::string> all;
+  for (const auto& l : links_) all.push_back(l.link);
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [a, b] : names) {
+    const int i = findNameOrThrow(a, all, "link (collision pair)"), j = findNameOrThrow(b, all, "link (collision pair)");
+    for (const int k : {i, j})
+      if (links_[static_cast<std::size_t>(k)].shapes.empty())
+        throw std::invalid_argument("collision pair " + a + " / " + b + ": link '" + links_[static_cast<std::size_t>(k)].link +
+                                    "' has no shapes (no URDF primitive, and nothing to fit a capsule to)");
+    if (i == j) throw std::invalid_argument("collision pair " + a + " / " + b + ": a link with itself");
+    out.emplace_back(std::min(i, j), std::max(i, j));
+  }
+  return out;
+}
+
+}  // namespace mot::collision

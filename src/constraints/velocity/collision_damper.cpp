@@ -1,0 +1,129 @@
+#include "mot/constraints/velocity/collision_damper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mot::constraints::velocity {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Radius of a sphere about the shape's own origin that contains it.
+double boundingRadius(const collision::Shape& s) {
+  using T = collision::Shape::Type;
+  switch (s.type) {
+    case T::Sphere: return s.size[0];
+    case T::Capsule: return s.size[0] + 0.5 * s.size[1];
+    case T::Cylinder: return std::hypot(s.size[0], 0.5 * s.size[1]);
+    case T::Box: return 0.5 * s.size.norm();
+    case T::Plane: return kInf;
+  }
+  return kInf;
+}
+
+}  // namespace
+
+void checkDamperOptions(const DamperOptions& o, const std::string& who) {
+  if (!(o.d_s >= 0) || !std::isfinite(o.d_s)) throw std::invalid_argument(who + ": d_s must be >= 0 (m), got " + std::to_string(o.d_s));
+  if (!(o.d_i > o.d_s) || !std::isfinite(o.d_i))
+    throw std::invalid_argument(who + ": d_i must be > d_s (m), got d_i = " + std::to_string(o.d_i) + ", d_s = " + std::to_string(o.d_s));
+  if (!(o.xi > 0) || !std::isfinite(o.xi)) throw std::invalid_argument(who + ": xi must be > 0 (m/s), got " + std::to_string(o.xi));
+  if (o.max_rows < 1) throw std::invalid_argument(who + ": max_rows must be >= 1");
+}
+
+CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& model, Setup setup, const DamperOptions& options)
+    : Constraint(std::move(name), model.nv(), std::max(options.max_rows, 1), false),
+      model_(model),
+      collider_(std::move(setup.collider)),
+      shape_link_(std::move(setup.shape_link)),
+      pairs_(std::move(setup.pairs)),
+      options_(options) {
+  checkDamperOptions(options, "collision constraint '" + this->name() + "'");
+  for (int s = 0; s < collider_.size(); ++s) bounding_.push_back(boundingRadius(collider_.shape(s)));
+  proximity_.resize(pairs_.size());
+  distance_.assign(pairs_.size(), kInf);
+  order_.assign(pairs_.size(), 0);
+  link_pose_.resize(static_cast<std::size_t>(collider_.size()));
+  Ja_.setZero(6, model.nv());
+  Jb_.setZero(6, model.nv());
+}
+
+bool CollisionDamper::analytic(int pair) const {
+  const Pair& p = pairs_.at(static_cast<std::size_t>(pair));
+  return collider_.analytic(p.a, p.b);
+}
+
+std::string CollisionDamper::pairName(int pair) const { return pairs_.at(static_cast<std::size_t>(pair)).name; }
+
+void CollisionDamper::poseOf(int shape, Eigen::Isometry3d& T) const {
+  const int link = shape_link_[static_cast<std::size_t>(shape)];
+  if (link < 0) T.setIdentity();  // an obstacle: its shape's pose is already in the world
+  else model_.getPose(link, T);
+}
+
+void CollisionDamper::computeConstraint() {
+  for (int s = 0; s < collider_.size(); ++s) poseOf(s, link_pose_[static_cast<std::size_t>(s)]);
+  const double d_i = options_.d_i;
+  int candidates = 0;
+  min_distance_ = kInf;
+  closest_ = -1;
+  penetrating_ = 0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const Pair& p = pairs_[k];
+    const Eigen::Isometry3d &Ta = link_pose_[static_cast<std::size_t>(p.a)], &Tb = link_pose_[static_cast<std::size_t>(p.b)];
+    const double ra = bounding_[static_cast<std::size_t>(p.a)], rb = bounding_[static_cast<std::size_t>(p.b)];
+    if (std::isfinite(ra) && std::isfinite(rb)) {
+      const Eigen::Vector3d ca = Ta * collider_.shape(p.a).pose.translation(), cb = Tb * collider_.shape(p.b).pose.translation();
+      if ((cb - ca).norm() - ra - rb > d_i) {  // culled: certainly beyond the influence distance
+        distance_[k] = kInf;
+        continue;
+      }
+    }
+    proximity_[k] = collider_.distance(p.a, Ta, p.b, Tb);
+    const double d = proximity_[k].distance;
+    distance_[k] = d;
+    if (d < min_distance_) {
+      min_distance_ = d;
+      closest_ = static_cast<int>(k);
+    }
+    if (d < 0) ++penetrating_;
+    if (d < d_i) order_[static_cast<std::size_t>(candidates++)] = static_cast<int>(k);
+  }
+  within_ = candidates;
+  const int used = std::min(candidates, rows());
+  dropped_ = candidates - used;
+  used_ = used;
+  std::partial_sort(order_.begin(), order_.begin() + used, order_.begin() + candidates,
+                    [this](int x, int y) { return distance_[static_cast<std::size_t>(x)] < distance_[static_cast<std::size_t>(y)]; });
+  const double scale = options_.xi / (options_.d_i - options_.d_s);
+  for (int r = 0; r < rows(); ++r) {
+    if (r >= used) {
+      A_.row(r).setZero();
+      lA_[r] = -kInf;
+      uA_[r] = kInf;
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(order_[static_cast<std::size_t>(r)]);
+    const Pair& p = pairs_[k];
+    const collision::Proximity& x = proximity_[k];
+    // ḋ = nᵀ (ṗ_b − ṗ_a), each witness point's velocity from its link's point Jacobian (world-aligned).
+    A_.row(r).setZero();
+    if (p.link_a >= 0) {
+      const Eigen::Vector3d offset = link_pose_[static_cast<std::size_t>(p.a)].inverse() * x.point_a;
+      model_.getJacobian(p.link_a, offset, Ja_);
+      A_.row(r).noalias() -= x.normal.transpose() * Ja_.topRows<3>();
+    }
+    if (p.link_b >= 0) {
+      const Eigen::Vector3d offset = link_pose_[static_cast<std::size_t>(p.b)].inverse() * x.point_b;
+      model_.getJacobian(p.link_b, offset, Jb_);
+      A_.row(r).noalias() += x.normal.transpose() * Jb_.topRows<3>();
+    }
+    lA_[r] = -scale * (x.distance - options_.d_s);
+    uA_[r] = kInf;
+  }
+}
+
+}  // namespace mot::constraints::velocity

@@ -1,0 +1,62 @@
+#include "mot/constraints/velocity/self_collision.h"
+
+#include <limits>
+
+namespace mot::constraints::velocity {
+
+SelfCollision::SelfCollision(std::string name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,
+                             const DamperOptions& options, std::vector<std::pair<int, int>> link_pairs)
+    : SelfCollision(name, model, build(name, model, geometry, options, std::move(link_pairs)), options) {}
+
+SelfCollision::SelfCollision(std::string name, const model::ModelInterface& model, Built built, const DamperOptions& options)
+    : CollisionDamper(std::move(name), model, std::move(built.setup), options),
+      dropped_pairs_(std::move(built.dropped)),
+      link_pairs_(built.link_pairs) {}
+
+// The shapes of the links in the pairs, then every shape pair of each link pair, minus the link pairs closer
+// than d_s at the model's current state.
+SelfCollision::Built SelfCollision::build(const std::string& name, const model::ModelInterface& model,
+                                          const collision::RobotGeometry& geometry, const DamperOptions& options,
+                                          std::vector<std::pair<int, int>> link_pairs) {
+  checkDamperOptions(options, "SelfCollision '" + name + "'");
+  if (link_pairs.empty()) link_pairs = geometry.selfCollisionPairs(model.srdf());
+  const auto& links = geometry.links();
+  std::vector<collision::Shape> shapes;
+  std::vector<int> shape_link, first(links.size(), -1);
+  for (const auto& [a, b] : link_pairs)
+    for (const int l : {a, b}) {
+      if (l < 0 || l >= static_cast<int>(links.size()))
+        throw std::invalid_argument("SelfCollision '" + name + "': link pair index " + std::to_string(l) + " out of range");
+      if (first[static_cast<std::size_t>(l)] >= 0) continue;
+      first[static_cast<std::size_t>(l)] = static_cast<int>(shapes.size());
+      for (const auto& s : links[static_cast<std::size_t>(l)].shapes) {
+        shapes.push_back(s);
+        shape_link.push_back(links[static_cast<std::size_t>(l)].link_id);
+      }
+    }
+  Built built{Setup{collision::Collider(shapes), std::move(shape_link), {}}, {}, 0};
+  for (const auto& [a, b] : link_pairs) {
+    const auto &la = links[static_cast<std::size_t>(a)], &lb = links[static_cast<std::size_t>(b)];
+    Eigen::Isometry3d Ta, Tb;
+    model.getPose(la.link_id, Ta);
+    model.getPose(lb.link_id, Tb);
+    double closest = std::numeric_limits<double>::infinity();
+    std::vector<Pair> these;
+    for (std::size_t i = 0; i < la.shapes.size(); ++i)
+      for (std::size_t j = 0; j < lb.shapes.size(); ++j) {
+        const int sa = first[static_cast<std::size_t>(a)] + static_cast<int>(i);
+        const int sb = first[static_cast<std::size_t>(b)] + static_cast<int>(j);
+        closest = std::min(closest, built.setup.collider.distance(sa, Ta, sb, Tb).distance);
+        these.push_back({sa, sb, la.link_id, lb.link_id, la.link + "/" + lb.link});
+      }
+    if (closest < options.d_s) {
+      built.dropped.push_back(la.link + "/" + lb.link);
+      continue;
+    }
+    built.setup.pairs.insert(built.setup.pairs.end(), these.begin(), these.end());
+    ++built.link_pairs;
+  }
+  return built;
+}
+
+}  // namespace mot::constraints::velocity
