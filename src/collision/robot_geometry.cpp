@@ -74,6 +74,8 @@ RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::stri
       g.fitted = true;
       const auto given = options.radius.find(l.name);
       for (const int c : l.children) {
+        // A floating joint's origin is not a place on the link (the world root and its free base).
+        if (urdf.links[static_cast<std::size_t>(c)].joint_type == JointType::Floating) continue;
         const Eigen::Vector3d d = urdf.links[static_cast<std::size_t>(c)].parent_T_joint.translation();
         const double length = d.norm();
         if (length < 0.01) continue;  // a joint at the link's origin: nothing to draw between them

@@ -42,6 +42,7 @@ void Constraint::update() {
 void Constraint::updateNode() {
   if (!active_) {
     deactivate();
+    whileInactive();
     return;
   }
   computeConstraint();

@@ -76,6 +76,12 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
   }
   margins_ = static_cast<int>(columns.size());
   for (const auto& name : p.constraintNames()) columns.push_back(name + "_margin");
+  // Collision constraints: the smallest distance of their pairs (m; < 0 penetrating), at this cycle's q.
+  for (const auto& name : p.constraintNames())
+    if (auto* damper = dynamic_cast<constraints::velocity::CollisionDamper*>(p.constraint(name).get())) {
+      dampers_.emplace_back(damper, static_cast<int>(columns.size()));
+      columns.push_back(name + "_distance");
+    }
   q_margin_ = static_cast<int>(columns.size());
   columns.push_back("q_limit_margin");
   columns.push_back("violation");
@@ -117,6 +123,7 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
   }
   for (std::size_t i = 0; i < p_.constraintNames().size(); ++i)
     row[margins_ + static_cast<int>(i)] = margin(*p_.constraint(p_.constraintNames()[i]), v);
+  for (const auto& [damper, column] : dampers_) row[column] = damper->minimumDistance();
   const auto& model = p_.model();
   double q_margin = kInf;
   for (int i = model.isFloatingBase() ? 7 : 0; i < model.nq(); ++i) {

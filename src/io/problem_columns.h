@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mot/constraints/velocity/collision_damper.h"
 #include "mot/io/problem_file.h"
 #include "mot/io/run.h"
 
@@ -54,6 +55,7 @@ class ProblemColumns {
   LoadedProblem& p_;
   std::vector<TaskColumns> tasks_;
   int margins_ = 0, q_margin_ = 0, solve_ = 0;
+  std::vector<std::pair<const constraints::velocity::CollisionDamper*, int>> dampers_;  // and their column
 };
 
 /// Smallest slack of a constraint at x over its finite sides (bounds and general rows).

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "../model/urdf_description.h"
+#include "mot/collision/robot_geometry.h"
 #include "mot/io/file_error.h"
 #include "mot/io/run.h"
 #include "mot/tasks/sub_task.h"
@@ -21,8 +22,6 @@ namespace mot::io {
 namespace {
 
 using json = nlohmann::json;
-using model::detail::CollisionShape;
-using model::detail::JointType;
 using model::detail::UrdfDescription;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -44,51 +43,17 @@ json pose(const Eigen::Isometry3d& T) {
   return out;
 }
 
-json shapeJson(const CollisionShape& s) {
+json shapeJson(const collision::Shape& s) {
   json j;
   switch (s.type) {
-    case CollisionShape::Type::Box:
-      j = {{"type", "box"}, {"size", vec3(s.size)}};
-      break;
-    case CollisionShape::Type::Cylinder:
-      j = {{"type", "cylinder"}, {"radius", num(s.size[0])}, {"length", num(s.size[1])}};
-      break;
-    case CollisionShape::Type::Capsule:
-      j = {{"type", "capsule"}, {"radius", num(s.size[0])}, {"length", num(s.size[1])}};
-      break;
-    case CollisionShape::Type::Sphere:
-      j = {{"type", "sphere"}, {"radius", num(s.size[0])}};
-      break;
-    case CollisionShape::Type::Mesh:
-      return nullptr;
+    case collision::Shape::Type::Box: j = {{"type", "box"}, {"size", vec3(s.size)}}; break;
+    case collision::Shape::Type::Cylinder: j = {{"type", "cylinder"}, {"radius", num(s.size[0])}, {"length", num(s.size[1])}}; break;
+    case collision::Shape::Type::Capsule: j = {{"type", "capsule"}, {"radius", num(s.size[0])}, {"length", num(s.size[1])}}; break;
+    case collision::Shape::Type::Sphere: j = {{"type", "sphere"}, {"radius", num(s.size[0])}}; break;
+    case collision::Shape::Type::Plane: return nullptr;
   }
-  j["pose"] = pose(s.link_T_shape);
+  j["pose"] = pose(s.pose);
   return j;
-}
-
-// Capsules from the link origin to each child's joint origin: the skeleton of a link without geometry. Radius
-// from the link's mass spread along its length (density 1000 kg/m³), kept between 1.2 and 4.5 cm (a short
-// link carrying a motor would otherwise be drawn as a ball wider than the limb).
-json fittedShapes(const UrdfDescription& urdf, std::size_t i) {
-  const auto& link = urdf.links[i];
-  json shapes = json::array();
-  for (const int c : link.children) {
-    const Eigen::Vector3d d = urdf.links[static_cast<std::size_t>(c)].parent_T_joint.translation();
-    const double length = d.norm();
-    if (length < 0.01) continue;
-    const double r = std::clamp(std::sqrt(std::max(link.mass, 0.1) / (1000.0 * M_PI * length)), 0.012, 0.045);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = 0.5 * d;
-    T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d / length).toRotationMatrix();
-    shapes.push_back({{"type", "capsule"}, {"radius", num(r)}, {"length", num(length)}, {"pose", pose(T)}});
-  }
-  if (shapes.empty() && link.mass > 0.05) {  // a leaf with mass (a hand): a ball of its mass
-    const double r = std::clamp(std::cbrt(3.0 * link.mass / (4.0 * M_PI * 1000.0)), 0.02, 0.045);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = link.com;
-    shapes.push_back({{"type", "sphere"}, {"radius", num(r)}, {"pose", pose(T)}});
-  }
-  return shapes;
 }
 
 // Everything drawn of the robot, and per frame the link poses.
@@ -96,54 +61,53 @@ struct Robot {
   UrdfDescription urdf;            // empty when the model is not a URDF (MJCF): links drawn as balls
   std::vector<std::string> names;  // drawn links
   std::vector<int> ids;            // their model link ids
+  std::vector<int> bodies;         // their rigid bodies (links joined by fixed joints share one)
   json links = json::array();
   // per drawn link: box shapes (for the support polygon), in the link frame
   std::vector<std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>>> boxes;
 };
 
+// The same shapes the collision constraints use (mot/collision/robot_geometry.h: URDF primitives, capsules
+// fitted elsewhere), plus mot sim's sole boxes.
 Robot describeRobot(const LoadedProblem& p) {
   Robot robot;
   const auto& model = p.model();
+  std::unique_ptr<collision::RobotGeometry> geometry;
   try {
     robot.urdf = model::detail::readUrdf(p.modelPath());
+    geometry = std::make_unique<collision::RobotGeometry>(model, p.modelPath());
   } catch (const std::exception&) {
     robot.urdf = {};  // an MJCF model: no URDF tree
   }
   const auto& sim = p.sim().options;
   const bool foot_boxes = sim.foot_size.allFinite();
-  for (std::size_t i = 0; i < robot.urdf.links.size(); ++i) {
-    const auto& link = robot.urdf.links[i];
-    int id = -1;
-    for (std::size_t k = 0; k < model.linkNames().size(); ++k)
-      if (model.linkNames()[k] == link.name) id = static_cast<int>(k);
-    if (id < 0) continue;  // the URDF's "world" root
-    json shapes = json::array();
-    std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> boxes;
-    for (const auto& s : link.collisions) {
-      json j = shapeJson(s);
-      if (j.is_null()) continue;
-      shapes.push_back(j);
-      if (s.type == CollisionShape::Type::Box) boxes.emplace_back(s.link_T_shape, s.size);
+  if (geometry) {
+    for (const auto& link : geometry->links()) {
+      json shapes = json::array();
+      std::vector<std::pair<Eigen::Isometry3d, Eigen::Vector3d>> boxes;
+      for (const auto& s : link.shapes) {
+        shapes.push_back(shapeJson(s));
+        if (s.type == collision::Shape::Type::Box) boxes.emplace_back(s.pose, s.size);
+      }
+      if (foot_boxes && std::find(sim.contact_links.begin(), sim.contact_links.end(), link.link) != sim.contact_links.end()) {
+        // mot sim's sole box (simulator.h: Options::foot_size): its top face at the link origin
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation().z() = -0.5 * sim.foot_thickness;
+        const Eigen::Vector3d size(sim.foot_size.x(), sim.foot_size.y(), sim.foot_thickness);
+        shapes.push_back({{"type", "box"}, {"size", vec3(size)}, {"pose", pose(T)}});
+        boxes.emplace_back(T, size);
+      }
+      robot.names.push_back(link.link);
+      robot.ids.push_back(link.link_id);
+      robot.bodies.push_back(link.body);
+      robot.links.push_back({{"name", link.link}, {"shapes", shapes}, {"fitted", link.fitted && boxes.empty()}});
+      robot.boxes.push_back(std::move(boxes));
     }
-    if (foot_boxes && std::find(sim.contact_links.begin(), sim.contact_links.end(), link.name) != sim.contact_links.end()) {
-      // mot sim's sole box (simulator.h: Options::foot_size): its top face at the link origin
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.translation().z() = -0.5 * sim.foot_thickness;
-      const Eigen::Vector3d size(sim.foot_size.x(), sim.foot_size.y(), sim.foot_thickness);
-      shapes.push_back({{"type", "box"}, {"size", vec3(size)}, {"pose", pose(T)}});
-      boxes.emplace_back(T, size);
-    }
-    const bool fitted = shapes.empty();
-    if (fitted) shapes = fittedShapes(robot.urdf, i);
-    robot.names.push_back(link.name);
-    robot.ids.push_back(id);
-    robot.links.push_back({{"name", link.name}, {"shapes", shapes}, {"fitted", fitted}});
-    robot.boxes.push_back(std::move(boxes));
-  }
-  if (robot.names.empty()) {  // not a URDF: a ball per link
+  } else {  // not a URDF: a ball per link
     for (std::size_t k = 0; k < model.linkNames().size(); ++k) {
       robot.names.push_back(model.linkNames()[k]);
       robot.ids.push_back(static_cast<int>(k));
+      robot.bodies.push_back(static_cast<int>(k));
       json ball = {{"type", "sphere"}, {"radius", 0.025}, {"pose", pose(Eigen::Isometry3d::Identity())}};
       robot.links.push_back({{"name", model.linkNames()[k]}, {"shapes", json::array({ball})}, {"fitted", true}});
       robot.boxes.emplace_back();
@@ -158,24 +122,13 @@ int drawnIndex(const Robot& robot, const std::string& name) {
   return -1;
 }
 
-// The links rigidly attached to `name` (through fixed joints, up and down), as drawn-link indices.
+// The drawn links rigidly attached to `name` (its body's), as drawn-link indices.
 std::vector<int> rigidGroup(const Robot& robot, const std::string& name) {
-  const auto& links = robot.urdf.links;
-  int root = -1;
-  for (std::size_t i = 0; i < links.size(); ++i)
-    if (links[i].name == name) root = static_cast<int>(i);
-  if (root < 0) return {drawnIndex(robot, name)};
-  while (links[static_cast<std::size_t>(root)].parent >= 0 &&
-         links[static_cast<std::size_t>(root)].joint_type == JointType::Fixed)
-    root = links[static_cast<std::size_t>(root)].parent;
-  std::vector<int> out, todo{root};
-  while (!todo.empty()) {
-    const int l = todo.back();
-    todo.pop_back();
-    out.push_back(drawnIndex(robot, links[static_cast<std::size_t>(l)].name));
-    for (const int c : links[static_cast<std::size_t>(l)].children)
-      if (links[static_cast<std::size_t>(c)].joint_type == JointType::Fixed) todo.push_back(c);
-  }
+  const int self = drawnIndex(robot, name);
+  if (self < 0) return {};
+  std::vector<int> out;
+  for (std::size_t i = 0; i < robot.bodies.size(); ++i)
+    if (robot.bodies[i] == robot.bodies[static_cast<std::size_t>(self)]) out.push_back(static_cast<int>(i));
   return out;
 }
 

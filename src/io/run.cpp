@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mot/constraints/velocity/collision_damper.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
@@ -227,6 +228,26 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
     if (!joint.empty()) {
       std::snprintf(line, sizeof line, "  joint limits closest approach %.4g (%s) to the %s limit at t = %.3f s%s\n",
                     best, joint.c_str(), side.c_str(), at_t, best < -1e-9 ? "  ** VIOLATED **" : "");
+      out << line;
+    }
+    // Collision constraints: the closest approach of their pairs over the run.
+    for (const auto& name : p.constraintNames()) {
+      const auto* damper = dynamic_cast<const constraints::velocity::CollisionDamper*>(p.constraint(name).get());
+      if (!damper) continue;
+      const int c = r.log.column(name + "_distance");
+      double closest = kInf, t_closest = 0;
+      int penetrating = 0;
+      for (int k = 0; k < r.log.rows(); ++k) {
+        const double d = r.log.at(k, c);
+        if (d < closest) {
+          closest = d;
+          t_closest = r.log.at(k, 0);
+        }
+        penetrating += d < 0;
+      }
+      std::snprintf(line, sizeof line, "  %s closest approach %.4f m (d_s %.3f) at t = %.3f s, %d cycles penetrating%s\n",
+                    name.c_str(), closest, damper->options().d_s, t_closest, penetrating,
+                    closest < damper->options().d_s - 1e-4 ? "  ** BELOW d_s **" : "");
       out << line;
     }
     double worst = 0;

@@ -293,6 +293,18 @@ vc::DamperOptions damperOptions(const Reader& s) {
   return o;
 }
 
+// `within: [AccelerationLimits, ...]`: the bound constraints (defined earlier in the file) the rows yield to.
+void yieldTo(vc::CollisionDamper& damper, const Reader& s, const BuildContext& c) {
+  if (!s.has("within")) return;
+  const Reader list = s["within"];
+  std::vector<constraints::Constraint::Ptr> within;
+  for (std::size_t i = 0; i < list.size(); ++i) within.push_back(c.earlier_constraint(list[i]));
+  attempt(list, [&] {
+    damper.setWithin(within);
+    return 0;
+  });
+}
+
 // The model file's geometry, with the `radius: {link: r}` of the fitted capsules.
 std::shared_ptr<collision::RobotGeometry> collisionGeometry(const Reader& s, const BuildContext& c) {
   collision::FitOptions fit;
@@ -411,7 +423,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
          return attempt(s, [&] { return std::make_shared<vc::ConvexHull>(c.model, links, dt, margin, gain, name); });
        }},
       {"SelfCollision",
-       {"d_s", "d_i", "xi", "max_rows", "pairs", "radius"},
+       {"d_s", "d_i", "xi", "max_rows", "pairs", "radius", "within"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const auto geometry = collisionGeometry(s, c);
          std::vector<std::pair<int, int>> pairs;
@@ -425,10 +437,12 @@ const std::vector<ConstraintType>& velocityConstraints() {
              pairs.push_back(attempt(list[i], [&] { return geometry->pairsOf({names.back()}).front(); }));
            }
          }
-         return attempt(s, [&] { return std::make_shared<vc::SelfCollision>(name, c.model, *geometry, damperOptions(s), pairs); });
+         auto k = attempt(s, [&] { return std::make_shared<vc::SelfCollision>(name, c.model, *geometry, damperOptions(s), pairs); });
+         yieldTo(*k, s, c);
+         return k;
        }},
       {"CollisionAvoidance",
-       {"d_s", "d_i", "xi", "max_rows", "links", "radius"},
+       {"d_s", "d_i", "xi", "max_rows", "links", "radius", "within"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const auto geometry = collisionGeometry(s, c);
          std::vector<std::string> links;
@@ -448,9 +462,11 @@ const std::vector<ConstraintType>& velocityConstraints() {
            obstacles.back().name = pl.name;
          }
          if (obstacles.empty()) s.fail("CollisionAvoidance needs obstacles: the world section has no boxes or planes");
-         return attempt(s, [&] {
+         auto k = attempt(s, [&] {
            return std::make_shared<vc::CollisionAvoidance>(name, c.model, *geometry, obstacles, damperOptions(s), links);
          });
+         yieldTo(*k, s, c);
+         return k;
        }},
   };
   return types;

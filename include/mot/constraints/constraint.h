@@ -64,6 +64,9 @@ class Constraint {
  protected:
   /// Fills A_, lA_, uA_ and/or lower_, upper_ (never resizes them).
   virtual void computeConstraint() = 0;
+  /// Called by update() instead, while inactive (the rows already unbounded): a constraint that also measures
+  /// something (a collision constraint's distances) keeps measuring. Default: nothing.
+  virtual void whileInactive() {}
 
   Eigen::MatrixXd A_;
   Eigen::VectorXd lA_, uA_;

@@ -6,8 +6,8 @@
 //
 // The data of a run are computed from its log, on a private copy of the problem's model:
 //   - the robot: every link posed from the logged q, at ≤ fps frames per second (the last row always kept);
-//     drawn from its URDF <collision> primitives (box, cylinder, sphere, capsule), or, for a link with none,
-//     capsules fitted from the link origin to its children's joints (radius from mass and length);
+//     drawn with the collision constraints' own shapes (mot/collision/robot_geometry.h: the URDF's
+//     <collision> primitives, and capsules fitted between joint frames for a link with none);
 //   - overlays: the CoM and its reference (CoM tasks), each Cartesian task's position and reference (world;
 //     those restricted by `indices` to orientation rows are skipped), contact wrenches as arrows (mot sim's
 //     <link>_fx… columns, or a force problem's solution), the support polygon (convex hull of the contact

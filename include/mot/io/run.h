@@ -22,6 +22,8 @@
 //     <task>_x/_y/_z, <task>_ref_x/_y/_z     position and reference (CoM: world; Cartesian: base frame)
 //     <constraint>_margin    smallest slack of the constraint at v (min over its finite sides of
 //                            upper − value and value − lower; < 0: violated; inf: nothing bounded)
+//     <constraint>_distance  SelfCollision, CollisionAvoidance: their pairs' smallest distance at q (m; < 0:
+//                            penetrating; inf: every pair beyond d_i)
 //     q_limit_margin         smallest distance of a joint to its position limit at q (rad or m; < 0: outside)
 //     violation              AutoStack::constraintViolation(v)
 //     solve_us               wall time of the solve, µs

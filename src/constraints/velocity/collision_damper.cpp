@@ -49,6 +49,17 @@ CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& 
   link_pose_.resize(static_cast<std::size_t>(collider_.size()));
   Ja_.setZero(6, model.nv());
   Jb_.setZero(6, model.nv());
+  box_lo_.setZero(model.nv());
+  box_hi_.setZero(model.nv());
+
+}
+
+void CollisionDamper::setWithin(std::vector<Constraint::Ptr> within) {
+  for (const auto& c : within)
+    if (!c || !c->hasBounds() || c->n() != n())
+      throw std::invalid_argument("collision constraint '" + name() + "': what it yields to must be bounds on v (" +
+                                  (c ? "'" + c->name() + "' is not" : "null") + ")");
+  within_ = std::move(within);
 }
 
 bool CollisionDamper::analytic(int pair) const {
@@ -64,7 +75,7 @@ void CollisionDamper::poseOf(int shape, Eigen::Isometry3d& T) const {
   else model_.getPose(link, T);
 }
 
-void CollisionDamper::computeConstraint() {
+void CollisionDamper::measure() {
   for (int s = 0; s < collider_.size(); ++s) poseOf(s, link_pose_[static_cast<std::size_t>(s)]);
   const double d_i = options_.d_i;
   int candidates = 0;
@@ -92,13 +103,27 @@ void CollisionDamper::computeConstraint() {
     if (d < 0) ++penetrating_;
     if (d < d_i) order_[static_cast<std::size_t>(candidates++)] = static_cast<int>(k);
   }
-  within_ = candidates;
+  within_count_ = candidates;
   const int used = std::min(candidates, rows());
   dropped_ = candidates - used;
   used_ = used;
   std::partial_sort(order_.begin(), order_.begin() + used, order_.begin() + candidates,
                     [this](int x, int y) { return distance_[static_cast<std::size_t>(x)] < distance_[static_cast<std::size_t>(y)]; });
+}
+
+void CollisionDamper::computeConstraint() {
+  measure();
+  const int used = used_;
   const double scale = options_.xi / (options_.d_i - options_.d_s);
+  yielded_ = 0;
+  if (!within_.empty()) {
+    box_lo_.setConstant(-kInf);
+    box_hi_.setConstant(kInf);
+    for (const auto& c : within_) {
+      box_lo_ = box_lo_.cwiseMax(c->lowerBound());
+      box_hi_ = box_hi_.cwiseMin(c->upperBound());
+    }
+  }
   for (int r = 0; r < rows(); ++r) {
     if (r >= used) {
       A_.row(r).setZero();
@@ -123,6 +148,17 @@ void CollisionDamper::computeConstraint() {
     }
     lA_[r] = -scale * (x.distance - options_.d_s);
     uA_[r] = kInf;
+    if (!within_.empty()) {  // no more than the boxes let this row reach: max over l ≤ v ≤ u of A_r v
+      double reach = 0;
+      for (Eigen::Index j = 0; j < A_.cols(); ++j) {
+        const double a = A_(r, j);
+        if (a != 0) reach += a > 0 ? a * box_hi_[j] : a * box_lo_[j];
+      }
+      if (reach < lA_[r]) {
+        lA_[r] = reach - 1e-9 * (1 + std::abs(reach));  // just inside: the QP meets rows to ~1e-9
+        ++yielded_;
+      }
+    }
   }
 }
 

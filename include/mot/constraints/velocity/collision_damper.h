@@ -11,12 +11,23 @@
 // ξ (d − d_s)/(d_i − d_s) m/s, so d decays to d_s exponentially (rate ξ/(d_i − d_s)) and never below it in
 // continuous time. Below d_s (or penetrating), the bound is positive: it pushes the pair apart.
 //
-// Options: d_s (m, ≥ 0), d_i (m, > d_s), ξ (m/s, > 0), max_rows. The constraint has max_rows rows, the
-// closest pairs within d_i each cycle (the others: 0 ≤ ∞); pairs beyond d_i + the sum of the two shapes'
-// bounding radii are culled without a distance query. Nothing allocates in update().
+// Options: d_s (m, ≥ 0), d_i (m, > d_s), ξ (m/s, > 0), max_rows. A pair is two shapes (a link pair gives
+// one per pair of their shapes: each is constrained, since the closest of them changes as the links move).
+// The constraint has max_rows rows, the closest pairs within d_i each cycle (the other rows: 0 ≤ ∞);
+// droppedRows() counts the pairs within d_i left without a row. Pairs beyond d_i + the sum of the two
+// shapes' bounding radii are culled without a distance query. Nothing allocates in update().
+//
+// Yielding (setWithin, YAML `within: [AccelerationLimits]`): with an acceleration box |v − v_prev| ≤ a·dt as
+// a hard constraint, a pair entering d_i faster than ξ, or pairs the box cannot all turn in one cycle, make
+// the problem infeasible (measured on examples/reach_across.yaml: 305 of 4001 cycles). Given the boxes (bound
+// constraints on v) it must live with, each row's bound is lowered, where needed, to admit the boxes' point
+// nearest zero (the hardest braking they allow): that point meets every row and every box, so the rows and
+// the boxes are never disjoint, and the approach is braked as hard as the boxes allow. The distance may then
+// undershoot d_s by the braking distance of the entry speed (choose d_i with room for it). yielded() counts
+// the rows lowered.
 //
 // After update(): minimumDistance() and the pair that has it, withinInfluence(), penetrating() (pairs with
-// d < 0: a named state, reported by `mot run` as <name>_distance < 0).
+// d < 0: a named state, reported by `mot run` as <name>_distance < 0). An inactive damper still measures.
 #include <string>
 #include <vector>
 
@@ -30,7 +41,7 @@ struct DamperOptions {
   double d_s = 0.02;   ///< m, the safety distance
   double d_i = 0.10;   ///< m, the influence distance
   double xi = 0.20;    ///< m/s, the approach speed at d_i
-  int max_rows = 16;   ///< rows: the closest pairs within d_i
+  int max_rows = 32;   ///< rows: the closest pairs within d_i
 };
 
 class CollisionDamper : public Constraint {
@@ -44,10 +55,17 @@ class CollisionDamper : public Constraint {
   /// The last update's smallest distance (m; +∞ when every pair was culled beyond d_i) and its pair (−1).
   double minimumDistance() const { return min_distance_; }
   int closestPair() const { return closest_; }
-  int withinInfluence() const { return within_; }
+  /// Pairs within d_i at the last update.
+  int withinInfluence() const { return within_count_; }
   int penetrating() const { return penetrating_; }
   /// The last update's result for a pair (valid when it was within its culling distance).
   const collision::Proximity& proximity(int pair) const { return proximity_[static_cast<std::size_t>(pair)]; }
+  /// Bound constraints (AccelerationLimits, ...) the rows yield to; they become children (updated first).
+  /// Throws on one without bounds or of another size.
+  void setWithin(std::vector<Constraint::Ptr> within);
+  const std::vector<Constraint::Ptr>& childConstraints() const override { return within_; }
+  /// Rows whose bound was lowered to what the `within` boxes reach, at the last update.
+  int yielded() const { return yielded_; }
   /// Whether the pair's distance is the closed form (spheres, capsules, planes) or FCL's (to ~2e-4 m).
   bool analytic(int pair) const;
   /// The pair behind row r at the last update (rows hold the closest pairs, closest first), −1 if unused.
@@ -69,11 +87,13 @@ class CollisionDamper : public Constraint {
   };
   CollisionDamper(std::string name, const model::ModelInterface& model, Setup setup, const DamperOptions& options);
   void computeConstraint() override;
+  void whileInactive() override { measure(); }  // inactive (YAML active: false), it still reports distances
 
   const model::ModelInterface& model_;
 
  private:
   void poseOf(int shape, Eigen::Isometry3d& T) const;
+  void measure();  // the distances, and the closest pairs within d_i in order_[0, used_)
 
   collision::Collider collider_;
   std::vector<int> shape_link_;        // per shape: its link (−1: world)
@@ -86,7 +106,9 @@ class CollisionDamper : public Constraint {
   std::vector<Eigen::Isometry3d> link_pose_;  // per shape, this cycle
   Eigen::MatrixXd Ja_, Jb_;
   double min_distance_ = 0;
-  int closest_ = -1, within_ = 0, penetrating_ = 0, dropped_ = 0, used_ = 0;
+  int closest_ = -1, within_count_ = 0, penetrating_ = 0, dropped_ = 0, used_ = 0, yielded_ = 0;
+  std::vector<Constraint::Ptr> within_;
+  Eigen::VectorXd box_lo_, box_hi_;  // the within boxes' intersection, this cycle
 };
 
 void checkDamperOptions(const DamperOptions& options, const std::string& who);
