@@ -54,6 +54,72 @@ Eigen::Vector3d lowestPoint(const Shape& s, const Eigen::Isometry3d& T, const Ei
   throw std::logic_error("collision: two planes have no distance");
 }
 
+// Signed distance from a point (box frame) to a box of half extents h, the box's closest (or, inside, its nearest
+// face's) point, and the outward normal there. Convex in the point, so its minimum along a segment is unimodal.
+double pointBox(const Eigen::Vector3d& p, const Eigen::Vector3d& h, Eigen::Vector3d& on_box, Eigen::Vector3d& normal) {
+  const Eigen::Vector3d q = p.cwiseAbs() - h;
+  if ((q.array() > 0).any()) {
+    on_box = p.cwiseMax(-h).cwiseMin(h);
+    const Eigen::Vector3d d = p - on_box;
+    const double norm = d.norm();
+    normal = d / norm;
+    return norm;
+  }
+  int k = 0;  // inside: the nearest face
+  q.maxCoeff(&k);
+  on_box = p;
+  on_box[k] = p[k] >= 0 ? h[k] : -h[k];
+  normal.setZero();
+  normal[k] = p[k] >= 0 ? 1.0 : -1.0;
+  return q[k];
+}
+
+// A sphere or capsule (its core segment p0–p1 and radius r, world) against a box: the segment's point of
+// smallest signed distance to the box by golden-section search (the distance is convex along the segment), to
+// 1e-12 of the segment's length.
+Proximity roundBox(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double r, const Shape& box, const Eigen::Isometry3d& Tb) {
+  const Eigen::Isometry3d inv = Tb.inverse();
+  const Eigen::Vector3d a = inv * p0, b = inv * p1, h = 0.5 * box.size;
+  Eigen::Vector3d on_box, normal;
+  auto f = [&](double t) { return pointBox(a + t * (b - a), h, on_box, normal); };
+  double lo = 0, hi = 1;
+  if ((b - a).squaredNorm() > 1e-24) {
+    constexpr double g = 0.6180339887498949;
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+    for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+      if (f1 <= f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - g * (hi - lo);
+        f1 = f(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + g * (hi - lo);
+        f2 = f(x2);
+      }
+    }
+  }
+  // The minimum may sit at an end (the search only narrows towards it).
+  double t = 0.5 * (lo + hi);
+  double best = f(t);
+  for (const double end : {0.0, 1.0})
+    if (const double fe = f(end); fe < best) {
+      best = fe;
+      t = end;
+    }
+  const Eigen::Vector3d c = a + t * (b - a);
+  best = f(t);  // on_box and normal at t
+  Proximity p;
+  p.distance = best - r;
+  p.normal = -(Tb.linear() * normal);  // from the round shape (a) towards the box (b)
+  p.point_b = Tb * on_box;
+  p.point_a = Tb * c + r * p.normal;  // the round shape's surface point, towards the box
+  return p;
+}
+
 }  // namespace
 
 void closestPointsOfSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
@@ -113,7 +179,8 @@ Collider& Collider::operator=(Collider&&) noexcept = default;
 
 bool Collider::analytic(int i, int j) const {
   const Shape &a = shape(i), &b = shape(j);
-  return (isRound(a) && isRound(b)) || a.type == Shape::Type::Plane || b.type == Shape::Type::Plane;
+  const bool box_round = (isRound(a) && b.type == Shape::Type::Box) || (isRound(b) && a.type == Shape::Type::Box);
+  return (isRound(a) && isRound(b)) || box_round || a.type == Shape::Type::Plane || b.type == Shape::Type::Plane;
 }
 
 Proximity Collider::distance(int i, const Eigen::Isometry3d& world_T_i, int j, const Eigen::Isometry3d& world_T_j) const {
@@ -133,6 +200,18 @@ Proximity Collider::distance(int i, const Eigen::Isometry3d& world_T_i, int j, c
     p.point_a = ca + a.size[0] * p.normal;
     p.point_b = cb - b.size[0] * p.normal;
     return p;
+  }
+  if ((isRound(a) && b.type == Shape::Type::Box) || (isRound(b) && a.type == Shape::Type::Box)) {
+    const bool round_first = isRound(a);
+    const Shape& round = round_first ? a : b;
+    Eigen::Vector3d s0, s1;
+    segment(round, round_first ? Ta : Tb, s0, s1);
+    Proximity q = roundBox(s0, s1, round.size[0], round_first ? b : a, round_first ? Tb : Ta);
+    if (!round_first) {  // report from the box (a) to the round shape (b)
+      std::swap(q.point_a, q.point_b);
+      q.normal = -q.normal;
+    }
+    return q;
   }
   if (a.type == Shape::Type::Plane || b.type == Shape::Type::Plane) {
     const bool plane_first = a.type == Shape::Type::Plane;

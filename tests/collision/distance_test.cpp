@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
@@ -85,7 +86,7 @@ TEST(Distance, CapsulesAndSpheresInClosedFormAgreeWithFcl) {
   }
 }
 
-TEST(Distance, BoxesGoThroughFclAndMatchSampling) {
+TEST(Distance, SpheresAndCapsulesAgainstBoxesInClosedFormAgreeWithTheFormulaAndFcl) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> s(0.05, 0.4), r(0.02, 0.1);
   int apart = 0;
@@ -94,7 +95,7 @@ TEST(Distance, BoxesGoThroughFclAndMatchSampling) {
     const Shape ball = Shape::sphere(r(rng));
     const Eigen::Isometry3d Tb = randomPose(rng, 0.1), Ts = randomPose(rng, 0.6);
     Collider collider({box, ball});
-    ASSERT_FALSE(collider.analytic(0, 1));
+    ASSERT_TRUE(collider.analytic(0, 1));
     const auto p = collider.distance(0, Tb, 1, Ts);
     // Exact for a sphere: the distance from its centre to the box, minus its radius.
     const Eigen::Vector3d c = Tb.inverse() * Ts.translation();
@@ -109,6 +110,28 @@ TEST(Distance, BoxesGoThroughFclAndMatchSampling) {
     }
   }
   EXPECT_GT(apart, 50);
+  // Capsules against boxes: the golden-section search against FCL (called directly) and the other order.
+  for (int trial = 0; trial < 200; ++trial) {
+    const Shape box = Shape::box(Eigen::Vector3d(s(rng), s(rng), s(rng)));
+    const Shape cap = Shape::capsule(r(rng), s(rng));
+    const Eigen::Isometry3d Tb = randomPose(rng, 0.1), Tc = randomPose(rng, 0.5);
+    Collider collider({box, cap});
+    const auto p = collider.distance(0, Tb, 1, Tc), q = collider.distance(1, Tc, 0, Tb);
+    EXPECT_NEAR(p.distance, q.distance, 1e-12);
+    EXPECT_NEAR((p.normal + q.normal).norm(), 0.0, 1e-12);
+    fcl::Boxd fb(box.size[0], box.size[1], box.size[2]);
+    fcl::Capsuled fc(cap.size[0], cap.size[1]);
+    fcl::DistanceRequestd request(true, true);
+    fcl::DistanceResultd result;
+    fcl::distance(&fb, Tb, &fc, Tc, request, result);
+    if (p.distance > 1e-3) {
+      EXPECT_NEAR(p.distance, result.min_distance, 5e-4) << trial;
+      EXPECT_LE(p.distance, result.min_distance + 1e-9) << trial;  // the exact one is the smaller
+      EXPECT_NEAR((p.point_b - p.point_a).dot(p.normal), p.distance, 1e-9) << trial;
+    } else if (p.distance < -1e-3) {
+      EXPECT_LT(result.min_distance, 0.0) << trial;
+    }
+  }
 }
 
 TEST(Distance, PlanesByTheirFormulaAndPenetrationIsNegative) {

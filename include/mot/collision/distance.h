@@ -6,8 +6,11 @@
 //   normal: unit, from a towards b, so that moving b along it by δ increases d by δ
 //
 // Spheres and capsules (the fitted robot links) use an exact closed form: the closest points of two segments
-// (a sphere is a segment of zero length), then the radii. Every other pair goes through FCL 0.7 (GJK, and EPA
-// when penetrating), on geometry built once per shape (Collider), so a query allocates nothing of ours.
+// (a sphere is a segment of zero length), then the radii. A sphere or capsule against a box: the box's signed
+// distance is convex along the capsule's segment, so a golden-section search finds its minimum to 1e-12 (and
+// its point and normal exactly). Planes: the shape's lowest point along the normal. Every other pair (boxes
+// with boxes, cylinders) goes through FCL 0.7 (libccd's GJK, stopped at ~2e-4 m; EPA when penetrating), on
+// geometry built once per shape (Collider); FCL allocates twice per such query (its libccd shapes).
 #include <memory>
 #include <vector>
 

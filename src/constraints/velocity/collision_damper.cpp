@@ -47,8 +47,14 @@ CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& 
   distance_.assign(pairs_.size(), kInf);
   order_.assign(pairs_.size(), 0);
   link_pose_.resize(static_cast<std::size_t>(collider_.size()));
-  Ja_.setZero(6, model.nv());
-  Jb_.setZero(6, model.nv());
+  centre_.resize(static_cast<std::size_t>(collider_.size()));
+  slot_of_link_.assign(model.linkNames().size(), -1);
+  for (const int link : shape_link_)
+    if (link >= 0 && slot_of_link_[static_cast<std::size_t>(link)] < 0) {
+      slot_of_link_[static_cast<std::size_t>(link)] = static_cast<int>(slot_J_.size());
+      slot_J_.push_back(Eigen::MatrixXd::Zero(6, model.nv()));
+      slot_cycle_.push_back(-1);
+    }
   box_lo_.setZero(model.nv());
   box_hi_.setZero(model.nv());
 
@@ -75,8 +81,29 @@ void CollisionDamper::poseOf(int shape, Eigen::Isometry3d& T) const {
   else model_.getPose(link, T);
 }
 
+void CollisionDamper::addPointRow(int row, int link, const Eigen::Isometry3d& link_pose, const Eigen::Vector3d& point,
+                                  const Eigen::Vector3d& direction) {
+  const auto slot = static_cast<std::size_t>(slot_of_link_[static_cast<std::size_t>(link)]);
+  if (slot_cycle_[slot] != cycle_) {
+    model_.getJacobian(link, slot_J_[slot]);
+    slot_cycle_[slot] = cycle_;
+  }
+  const Eigen::MatrixXd& J = slot_J_[slot];
+  // The point's velocity is v_o + ω × r (r from the link's origin): nᵀ(ω × r) = (r × n)ᵀ ω.
+  const Eigen::Vector3d r_x_n = (point - link_pose.translation()).cross(direction);
+  A_.row(row).noalias() += direction.transpose() * J.topRows<3>();
+  A_.row(row).noalias() += r_x_n.transpose() * J.bottomRows<3>();
+}
+
 void CollisionDamper::measure() {
-  for (int s = 0; s < collider_.size(); ++s) poseOf(s, link_pose_[static_cast<std::size_t>(s)]);
+  ++cycle_;
+  for (int s = 0; s < collider_.size(); ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    const int link = shape_link_[i];
+    if (s > 0 && link >= 0 && link == shape_link_[i - 1]) link_pose_[i] = link_pose_[i - 1];  // a link's shapes are consecutive
+    else poseOf(s, link_pose_[i]);
+    centre_[i] = link_pose_[i] * collider_.shape(s).pose.translation();
+  }
   const double d_i = options_.d_i;
   int candidates = 0;
   min_distance_ = kInf;
@@ -87,8 +114,9 @@ void CollisionDamper::measure() {
     const Eigen::Isometry3d &Ta = link_pose_[static_cast<std::size_t>(p.a)], &Tb = link_pose_[static_cast<std::size_t>(p.b)];
     const double ra = bounding_[static_cast<std::size_t>(p.a)], rb = bounding_[static_cast<std::size_t>(p.b)];
     if (std::isfinite(ra) && std::isfinite(rb)) {
-      const Eigen::Vector3d ca = Ta * collider_.shape(p.a).pose.translation(), cb = Tb * collider_.shape(p.b).pose.translation();
-      if ((cb - ca).norm() - ra - rb > d_i) {  // culled: certainly beyond the influence distance
+      const double reach = d_i + ra + rb;
+      if ((centre_[static_cast<std::size_t>(p.b)] - centre_[static_cast<std::size_t>(p.a)]).squaredNorm() > reach * reach) {
+        // culled: certainly beyond the influence distance
         distance_[k] = kInf;
         continue;
       }
@@ -136,16 +164,8 @@ void CollisionDamper::computeConstraint() {
     const collision::Proximity& x = proximity_[k];
     // ḋ = nᵀ (ṗ_b − ṗ_a), each witness point's velocity from its link's point Jacobian (world-aligned).
     A_.row(r).setZero();
-    if (p.link_a >= 0) {
-      const Eigen::Vector3d offset = link_pose_[static_cast<std::size_t>(p.a)].inverse() * x.point_a;
-      model_.getJacobian(p.link_a, offset, Ja_);
-      A_.row(r).noalias() -= x.normal.transpose() * Ja_.topRows<3>();
-    }
-    if (p.link_b >= 0) {
-      const Eigen::Vector3d offset = link_pose_[static_cast<std::size_t>(p.b)].inverse() * x.point_b;
-      model_.getJacobian(p.link_b, offset, Jb_);
-      A_.row(r).noalias() += x.normal.transpose() * Jb_.topRows<3>();
-    }
+    if (p.link_a >= 0) addPointRow(r, p.link_a, link_pose_[static_cast<std::size_t>(p.a)], x.point_a, -x.normal);
+    if (p.link_b >= 0) addPointRow(r, p.link_b, link_pose_[static_cast<std::size_t>(p.b)], x.point_b, x.normal);
     lA_[r] = -scale * (x.distance - options_.d_s);
     uA_[r] = kInf;
     if (!within_.empty()) {  // no more than the boxes let this row reach: max over l ≤ v ≤ u of A_r v

@@ -94,6 +94,9 @@ class CollisionDamper : public Constraint {
  private:
   void poseOf(int shape, Eigen::Isometry3d& T) const;
   void measure();  // the distances, and the closest pairs within d_i in order_[0, used_)
+  /// A_row += directionᵀ (the world velocity Jacobian of `point` on `link`), from the link's cached Jacobian.
+  void addPointRow(int row, int link, const Eigen::Isometry3d& link_pose, const Eigen::Vector3d& point,
+                   const Eigen::Vector3d& direction);
 
   collision::Collider collider_;
   std::vector<int> shape_link_;        // per shape: its link (−1: world)
@@ -103,8 +106,13 @@ class CollisionDamper : public Constraint {
   std::vector<collision::Proximity> proximity_;
   std::vector<double> distance_;       // per pair, +∞ if culled
   std::vector<int> order_;             // candidate pairs, sorted by distance
-  std::vector<Eigen::Isometry3d> link_pose_;  // per shape, this cycle
-  Eigen::MatrixXd Ja_, Jb_;
+  // Per shape, this cycle: its carrier's pose and its bounding sphere's centre (world). Per distinct link (slot):
+  // its origin Jacobian, computed at most once a cycle; a point's row is then nᵀJ_v + (r × n)ᵀJ_ω.
+  std::vector<Eigen::Isometry3d> link_pose_;
+  std::vector<Eigen::Vector3d> centre_;
+  std::vector<int> slot_of_link_, slot_cycle_;  // per model link: its slot (−1: none); per slot: cycle computed
+  std::vector<Eigen::MatrixXd> slot_J_;         // per slot: 6 x nv
+  int cycle_ = 0;
   double min_distance_ = 0;
   int closest_ = -1, within_count_ = 0, penetrating_ = 0, dropped_ = 0, used_ = 0, yielded_ = 0;
   std::vector<Constraint::Ptr> within_;
