@@ -6,8 +6,9 @@
 #    with `mot sim`, the paper's stack in `mot sim` too; logs as CSV and .mat, the knee against its limit and
 #    CoM tracking as PNG, the summaries (smoothness, falls, slip, tracking) in squat.txt;
 #  - COMAN on two rocks (the contact-wrench table, with and without friction cones);
-#  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the two to open
-#    first are copied to the top: squat.html (the robot stack in mot sim) and two_rocks.html.
+#  - COMAN's left hand reaching across its body in mot sim, SelfCollision keeping it off the trunk;
+#  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the ones to open
+#    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
@@ -46,9 +47,14 @@ echo && echo "=== use case 2: contact forces, COMAN on two rocks (examples/two_r
   echo "--- eHQP, (CoM) without cones"
   "$mot" run examples/two_rocks.yaml --solver eHQP --stack CoM --out "$out/two_rocks_without_cones" --html
 } | tee "$out/two_rocks.txt"
+
+echo && echo "=== self-collision: COMAN reaches across its body (examples/reach_across.yaml), mot sim ==="
+run sim examples/reach_across.yaml --out "$out/reach_across" | tee "$out/reach_across.txt"
+
 cp "$out/robot_sim/squat.html" "$out/squat.html"
+cp "$out/reach_across/reach_across.html" "$out/reach_across.html"
 cp "$out/two_rocks/two_rocks.html" "$out/two_rocks.html"
 
 echo && echo "MoT demo: the paper's figures and tables are in $(cd "$out" && pwd)"
 find "$out" -maxdepth 2 -type f \( -name '*.png' -o -name '*.txt' -o -name '*wrenches.csv' \) | sort
-echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html (and one per run)"
+echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html $out/reach_across.html (and one per run)"

@@ -83,6 +83,7 @@ void bindForce(py::module_& m);
 void bindSim(py::module_& m);
 void bindTasks(py::module_& m);
 void bindConstraints(py::module_& m);
+void bindCollision(py::module_& m);  // after bindConstraints: its constraints join mot.constraints.velocity
 void bindStack(py::module_& m);
 void bindSolvers(py::module_& m);
 void bindReference(py::module_& m);

@@ -1,5 +1,5 @@
 // The `mot` Python module: the C++ API with the same names, one submodule per C++ namespace
-// (mot.model, mot.force, mot.tasks[.velocity|.force], mot.constraints[.velocity|.force], mot.stack,
+// (mot.model, mot.force, mot.tasks[.velocity|.force], mot.constraints[.velocity|.force], mot.collision, mot.stack,
 // mot.solvers, mot.qp, mot.sim). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
 #include <pybind11/eval.h>
 
@@ -45,6 +45,7 @@ PYBIND11_MODULE(mot, m) {
   bindForce(m);
   bindTasks(m);
   bindConstraints(m);
+  bindCollision(m);
   bindStack(m);
   bindSolvers(m);
   bindReference(m);

@@ -131,3 +131,27 @@ def test_the_safe_pattern_brakes_on_a_failed_solve(panda):
     assert status != mot.solvers.Status.Optimal
     applied, fallback = stack.afterSolve(status, v)
     assert fallback and np.allclose(applied, 0.0)
+
+
+def test_self_collision_and_obstacles_from_python(models_dir):
+    import os
+    urdf = os.path.join(models_dir, "panda", "panda.urdf")
+    panda = mot.model.loadModel(urdf)
+    q = 0.5 * (panda.qMin() + panda.qMax())
+    panda.setJointPosition(q)
+    panda.update()
+    geometry = mot.collision.RobotGeometry(panda, urdf, radius={"panda_link4": 0.05})
+    assert all(s.size[0] == 0.05 for s in geometry.links()["panda_link4"])
+    self = mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.02, d_i=0.3)
+    self.update()
+    assert self.minimumDistance() > 0.02 and self.pairs() > 0
+    hand = panda.getPose("panda_hand")
+    top = np.eye(4)
+    top[:3, 3] = hand[:3, 3] - [0, 0, 0.3]
+    table = mot.collision.Shape.box([0.6, 0.6, 0.05], top)
+    avoid = mot.constraints.velocity.CollisionAvoidance(panda, geometry, [table], links=["panda_hand"], d_i=0.5)
+    avoid.update()
+    assert 0.1 < avoid.minimumDistance() < 0.3 and avoid.closestPair().startswith("panda_hand/")
+    assert mot.constraints.velocity.StaticStability is mot.constraints.velocity.ConvexHull
+    with pytest.raises(ValueError, match="d_i must be > d_s"):
+        mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.2, d_i=0.1)

@@ -56,6 +56,12 @@ RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::stri
     }
     link_body_[l.name] = body[i];
   }
+  // A body with primitives on any of its links (a foot's box) is drawn by them alone: its other links (sole and
+  // toe frames) are not fitted.
+  std::vector<char> has_primitives(body_parent_.size(), 0);
+  for (std::size_t i = 0; i < urdf.links.size(); ++i)
+    for (const auto& c : urdf.links[i].collisions)
+      if (c.type != CollisionShape::Type::Mesh) has_primitives[static_cast<std::size_t>(body[i])] = 1;
   for (std::size_t i = 0; i < urdf.links.size(); ++i) {
     const auto& l = urdf.links[i];
     const auto& names = model.linkNames();
@@ -70,7 +76,7 @@ RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::stri
       if (toShape(c, s)) g.shapes.push_back(s);
       else ++meshes_skipped_;
     }
-    if (g.shapes.empty()) {
+    if (g.shapes.empty() && !has_primitives[static_cast<std::size_t>(g.body)]) {
       g.fitted = true;
       const auto given = options.radius.find(l.name);
       for (const int c : l.children) {

@@ -38,11 +38,16 @@ Robot coman() {  // fixed base: the arms against the trunk
 TEST(RobotGeometry, ComanHasItsFeetBoxesFittedCapsulesAndFilteredPairs) {
   auto r = coman();
   RobotGeometry g(*r.model, r.urdf);
-  EXPECT_EQ(g.link("l_sole").fitted || g.link("LFoot").fitted, true);  // one of them carries the box
-  int boxes = 0, fitted = 0;
+  // The foot's box is its body's only shape: the sole frame on the same body is not fitted.
+  EXPECT_FALSE(g.link("LFoot").fitted);
+  ASSERT_EQ(g.link("LFoot").shapes.size(), 1u);
+  EXPECT_TRUE(g.link("l_sole").shapes.empty());
+  EXPECT_EQ(g.link("l_sole").body, g.link("LFoot").body);
+  int boxes = 0, fitted = 0, with_shapes = 0;
   for (const auto& l : g.links()) {
     for (const auto& s : l.shapes) boxes += s.type == mot::collision::Shape::Type::Box;
     fitted += l.fitted && !l.shapes.empty();
+    with_shapes += !l.shapes.empty();
   }
   EXPECT_EQ(boxes, 2);
   EXPECT_GT(fitted, 10);
@@ -56,7 +61,7 @@ TEST(RobotGeometry, ComanHasItsFeetBoxesFittedCapsulesAndFilteredPairs) {
     const std::string na = g.links()[static_cast<std::size_t>(a)].link, nb = g.links()[static_cast<std::size_t>(b)].link;
     EXPECT_FALSE((na == "LElb" && nb == "LForearm") || (na == "LForearm" && nb == "LElb")) << na << "/" << nb;
   }
-  std::printf("COMAN: %zu links with shapes, %d fitted; %zu pairs after the SRDF filter (%zu before)\n", g.links().size(), fitted,
+  std::printf("COMAN: %d links with shapes, %d fitted; %zu pairs after the SRDF filter (%zu before)\n", with_shapes, fitted,
               pairs.size(), all.size());
   // A radius given per link replaces the default; bad ones are named.
   RobotGeometry thick(*r.model, r.urdf, {{{"LForearm", 0.07}}});

@@ -118,9 +118,10 @@ TEST_F(SquatReplay, OverlaysFollowTheLog) {
   const Eigen::Vector3d ref_base(log.at(0, log.column("LWrist_ref_x")), log.at(0, log.column("LWrist_ref_y")),
                                  log.at(0, log.column("LWrist_ref_z")));
   const Eigen::Vector3d ref_world = model->getPose("Waist") * ref_base;
-  for (const auto& t : data["targets"])
-    if (t["name"] == "LWrist")
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(t["ref"][0][c].get<double>(), ref_world[c], 6e-5);
+  for (const auto& t : data["targets"]) {
+    if (t["name"] != "LWrist") continue;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(t["ref"][0][c].get<double>(), ref_world[c], 6e-5);
+  }
   // The support polygon of the sim section's contacts (both feet, always in contact in a kinematic run):
   // convex, counter-clockwise, and around the CoM of a robot standing still.
   ASSERT_EQ(data["support"].size(), 14u);

@@ -6,7 +6,8 @@
 // child's joint, of radius
 //     r = clamp(√(m / (ρ π L)), r_min, r_max)      m the link's mass, L the segment, ρ = 1000 kg/m³
 // (the mass spread as a water-dense cylinder), or the radius given for that link; a leaf with mass but no
-// child gets a sphere of its mass at its centre of mass. Links attached by fixed joints are one body.
+// child gets a sphere of its mass at its centre of mass. Links attached by fixed joints are one body; a body with
+// primitives on any of its links (a foot's box) gets no fitted shapes on its other links (its sole frame).
 //
 // Self-collision pairs: every two bodies with shapes, minus those adjacent in the tree (a joint between
 // them), minus the SRDF's <disable_collisions> (by link name, applied to the links' bodies). An explicit

@@ -86,7 +86,12 @@
 //   CartesianVelocity  link (req.), limits [6], base_link (world)
 //   CoMVelocity        limits [3]
 //   ConvexHull         links (req.), points [[3] per link] (default the link origins), dt (run.dt),
-//                      margin (0), gain (1)
+//                      margin (0), gain (1); also accepted as type StaticStability (the paper's name)
+//   SelfCollision      d_s (0.02 m), d_i (0.10 m), xi (0.2 m/s), max_rows (32), pairs [[link, link], ...]
+//                      (default: every non-adjacent pair minus the SRDF's disable_collisions), radius {link: m}
+//                      (the fitted capsules'), within [bound constraints defined above] (yield to them)
+//   CollisionAvoidance the same keys but pairs; links [...] (default: every link with shapes); the obstacles
+//                      are the world section's boxes and planes (the ground is not one)
 // Force task types (mot/tasks/force/):
 //   CoM              acceleration_reference [3], reference [3], velocity_reference [3], kp, kd,
 //                    angular_momentum_rate [3]
