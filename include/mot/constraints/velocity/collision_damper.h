@@ -17,14 +17,15 @@
 // droppedRows() counts the pairs within d_i left without a row. Pairs beyond d_i + the sum of the two
 // shapes' bounding radii are culled without a distance query. Nothing allocates in update().
 //
-// Yielding (setWithin, YAML `within: [AccelerationLimits]`): with an acceleration box |v − v_prev| ≤ a·dt as
-// a hard constraint, a pair entering d_i faster than ξ, or pairs the box cannot all turn in one cycle, make
-// the problem infeasible (measured on examples/reach_across.yaml: 305 of 4001 cycles). Given the boxes (bound
-// constraints on v) it must live with, each row's bound is lowered, where needed, to admit the boxes' point
-// nearest zero (the hardest braking they allow): that point meets every row and every box, so the rows and
-// the boxes are never disjoint, and the approach is braked as hard as the boxes allow. The distance may then
-// undershoot d_s by the braking distance of the entry speed (choose d_i with room for it). yielded() counts
-// the rows lowered.
+// Yielding (setWithin, YAML `within: [AccelerationLimits]`): a hard acceleration box |v − v_prev| ≤ a·dt
+// cannot always turn an approach as fast as the damper asks (a pair entering d_i faster than ξ). Given the
+// boxes (bound constraints on v) it must live with, each row's bound is lowered, where needed, to the most the
+// boxes let that row reach (max over the box of the row · v), so that no row alone contradicts them; the
+// approach is then braked as hard as the boxes allow. yielded() counts the rows lowered. This does not make
+// several rows jointly compatible with the box: on examples/reach_across.yaml with a = 20 rad/s², 230 of 4001
+// cycles stay Infeasible with or without it (48 with a = 50, the example's value), and get the stack's safe
+// fallback. (Lowering every row to admit the box's point nearest zero would make every cycle feasible, but
+// it weakened the damper until the hand went 3.6 cm into the trunk: not done.)
 //
 // After update(): minimumDistance() and the pair that has it, withinInfluence(), penetrating() (pairs with
 // d < 0: a named state, reported by `mot run` as <name>_distance < 0). An inactive damper still measures.
