@@ -1,7 +1,10 @@
-# COMAN reaches across its body with its left hand, standing (floating base, 1 kHz): the wrist's target moves
-# 0.4 m to the right, through the trunk. SelfCollision (mot/constraints/velocity/self_collision.h: the URDF's
-# feet boxes, capsules fitted on every other link, pairs filtered by the SRDF) stops the forearm and hand at
-# d_s = 2 cm from the trunk; the wrist task is then unattainable, and the summary says how close it came.
+# COMAN reaches across its body with its left hand, standing (floating base, 1 kHz): the wrist's target (relative
+# to the Waist) moves 0.35 m to the right and 0.2 m back, into the trunk. SelfCollision
+# (mot/constraints/velocity/self_collision.h: the URDF's feet boxes, capsules fitted on every other link, pairs
+# filtered by the SRDF) keeps every pair at least d_s = 2 cm apart: COMAN turns its waist and passes the hand in
+# front of its trunk (closest approach 0.0203 m, in mot run and in mot sim). The acceleration limits are 50 rad/s²:
+# with 20, 230 of the 4001 cycles find the damper and the acceleration box incompatible (48 with 50; each gets
+# the safe fallback, see collision_damper.h).
 #
 #     mot sim examples/reach_across.yaml --out out/reach --html        # MuJoCo physics, and the 3-D replay
 #     mot run examples/reach_across.yaml --out out/reach                # kinematic closed loop
