@@ -71,6 +71,7 @@ RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::stri
     g.link = l.name;
     g.link_id = static_cast<int>(it - names.begin());
     g.body = body[i];
+    g.joint = l.joint_name;
     for (const auto& c : l.collisions) {
       Shape s;
       if (toShape(c, s)) g.shapes.push_back(s);

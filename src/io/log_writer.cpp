@@ -1,5 +1,7 @@
 #include "mot/io/log_writer.h"
 
+#include <algorithm>
+
 #include <matio.h>
 
 #include <cctype>
@@ -15,6 +17,11 @@ namespace mot::io {
 Log::Log(std::vector<std::string> columns) : columns_(std::move(columns)) {}
 
 int Log::column(const std::string& name) const { return findNameOrThrow(name, columns_, "log column"); }
+
+int Log::find(const std::string& name) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), name);
+  return it == columns_.end() ? -1 : static_cast<int>(it - columns_.begin());
+}
 
 void Log::append(const Eigen::Ref<const Eigen::VectorXd>& row) {
   if (row.size() != cols())

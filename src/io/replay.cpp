@@ -10,7 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "../model/urdf_description.h"
 #include "mot/collision/robot_geometry.h"
 #include "mot/io/file_error.h"
 #include "mot/io/run.h"
@@ -22,7 +21,6 @@ namespace mot::io {
 namespace {
 
 using json = nlohmann::json;
-using model::detail::UrdfDescription;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -58,8 +56,8 @@ json shapeJson(const collision::Shape& s) {
 
 // Everything drawn of the robot, and per frame the link poses.
 struct Robot {
-  UrdfDescription urdf;            // empty when the model is not a URDF (MJCF): links drawn as balls
   std::vector<std::string> names;  // drawn links
+  std::vector<std::string> joints;  // the joint from each drawn link's parent ("" at the root, or not a URDF)
   std::vector<int> ids;            // their model link ids
   std::vector<int> bodies;         // their rigid bodies (links joined by fixed joints share one)
   json links = json::array();
@@ -74,10 +72,9 @@ Robot describeRobot(const LoadedProblem& p) {
   const auto& model = p.model();
   std::unique_ptr<collision::RobotGeometry> geometry;
   try {
-    robot.urdf = model::detail::readUrdf(p.modelPath());
     geometry = std::make_unique<collision::RobotGeometry>(model, p.modelPath());
   } catch (const std::exception&) {
-    robot.urdf = {};  // an MJCF model: no URDF tree
+    // an MJCF model: no URDF tree, a ball per link
   }
   const auto& sim = p.sim().options;
   const bool foot_boxes = sim.foot_size.allFinite();
@@ -98,6 +95,7 @@ Robot describeRobot(const LoadedProblem& p) {
         boxes.emplace_back(T, size);
       }
       robot.names.push_back(link.link);
+      robot.joints.push_back(link.joint);
       robot.ids.push_back(link.link_id);
       robot.bodies.push_back(link.body);
       robot.links.push_back({{"name", link.link}, {"shapes", shapes}, {"fitted", link.fitted && boxes.empty()}});
@@ -106,6 +104,7 @@ Robot describeRobot(const LoadedProblem& p) {
   } else {  // not a URDF: a ball per link
     for (std::size_t k = 0; k < model.linkNames().size(); ++k) {
       robot.names.push_back(model.linkNames()[k]);
+      robot.joints.emplace_back();
       robot.ids.push_back(static_cast<int>(k));
       robot.bodies.push_back(static_cast<int>(k));
       json ball = {{"type", "sphere"}, {"radius", 0.025}, {"pose", pose(Eigen::Isometry3d::Identity())}};
@@ -192,8 +191,8 @@ json jointsJson(const model::ModelInterface& model, const Robot& robot, std::vec
     const int iv = model.jointIndexV(name);
     if (model.isFloatingBase() && iv < 6) continue;
     int link = -1;
-    for (const auto& l : robot.urdf.links)
-      if (l.joint_name == name) link = drawnIndex(robot, l.name);
+    for (std::size_t i = 0; i < robot.joints.size(); ++i)
+      if (robot.joints[i] == name) link = static_cast<int>(i);
     joints.push_back({{"name", name}, {"link", link}, {"min", num(model.qMin()[iq])}, {"max", num(model.qMax()[iq])}});
     q_index.push_back(iq);
   }
@@ -213,12 +212,6 @@ void addWorld(json& data, const sim::World& world, double ground_z) {
 }
 
 std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
-
-int columnOr(const Log& log, const std::string& name) {
-  const auto& c = log.columns();
-  const auto it = std::find(c.begin(), c.end(), name);
-  return it == c.end() ? -1 : static_cast<int>(it - c.begin());
-}
 
 }  // namespace
 
@@ -252,7 +245,7 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
   };
   std::vector<Tracked> tracked;
   for (const auto& name : p.taskNames()) {
-    const int col = columnOr(log, name + "_x"), ref_col = columnOr(log, name + "_ref_x");
+    const int col = log.find(name + "_x"), ref_col = log.find(name + "_ref_x");
     if (col < 0) continue;
     const auto task = p.task(name);
     if (dynamic_cast<const tasks::velocity::Com*>(task.get())) {
@@ -275,7 +268,7 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
   for (const auto& link : p.sim().options.contact_links) {
     const int d = drawnIndex(robot, link);
     if (d < 0) continue;
-    contacts.push_back({link, d, columnOr(log, link + "_fx"), columnOr(log, link + "_contact"), rigidGroup(robot, link)});
+    contacts.push_back({link, d, log.find(link + "_fx"), log.find(link + "_contact"), rigidGroup(robot, link)});
   }
 
   json t = json::array(), poses = json::array(), q = json::array(), com_pos = json::array(), com_ref = json::array();
@@ -370,7 +363,7 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
   };
   json errors = json::array();
   for (const auto& name : p.taskNames())
-    if (const int col = columnOr(log, name + "_error"); col >= 0) errors.push_back({{"name", name}, {"values", series(col, 1e-7)}});
+    if (const int col = log.find(name + "_error"); col >= 0) errors.push_back({{"name", name}, {"values", series(col, 1e-7)}});
   json plots = json::array();
   if (!errors.empty()) plots.push_back({{"title", "task errors"}, {"unit", ""}, {"t", pt}, {"series", errors}});
   // Joints: the chosen ones, or the five that came closest to a limit (relative to their range).

@@ -193,9 +193,7 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
     for (const auto& name : p.taskNames()) {
       const int cost = r.log.column(name + "_cost");
       double error_end = std::numeric_limits<double>::quiet_NaN(), error_max = error_end;
-      const auto& cols = r.log.columns();
-      if (std::find(cols.begin(), cols.end(), name + "_error") != cols.end()) {
-        const int e = r.log.column(name + "_error");
+      if (const int e = r.log.find(name + "_error"); e >= 0) {
         error_end = r.log.at(last, e);
         error_max = 0;
         for (int k = 0; k < r.log.rows(); ++k) error_max = std::max(error_max, r.log.at(k, e));

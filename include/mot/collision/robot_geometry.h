@@ -32,6 +32,7 @@ struct LinkGeometry {
   std::string link;  ///< the URDF link that carries the shapes (a body's links share one entry each)
   int link_id = -1;  ///< the model's link id
   int body = -1;     ///< index of the rigid body (links joined by fixed joints share one)
+  std::string joint;  ///< the URDF joint from its parent link ("" at the root)
   std::vector<Shape> shapes;  ///< in the link's frame
   bool fitted = false;        ///< the shapes were fitted (no URDF primitives)
 };

@@ -26,6 +26,8 @@ class Log {
   int rows() const { return cols() ? static_cast<int>(data_.size()) / cols() : 0; }
   /// Index of a column by name (throws, suggesting close names, when unknown).
   int column(const std::string& name) const;
+  /// Index of a column by name, −1 when there is none (for optional columns).
+  int find(const std::string& name) const;
   double at(int row, int col) const { return data_[static_cast<std::size_t>(row * cols() + col)]; }
 
   void reserve(int rows) { data_.reserve(static_cast<std::size_t>(rows * cols())); }
