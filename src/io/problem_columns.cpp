@@ -7,8 +7,10 @@
 
 #include "mot/tasks/sub_task.h"
 #include "mot/tasks/velocity/cartesian.h"
+#include "mot/tasks/velocity/cartesian_admittance.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
+#include "mot/tasks/velocity/joint_admittance.h"
 #include "mot/tasks/velocity/postural.h"
 
 namespace mot::io::detail {
@@ -72,6 +74,15 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
       for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
       for (const char* axis : {"_ref_x", "_ref_y", "_ref_z"}) columns.push_back(name + axis);
     }
+    // The admittances: the wrench a CartesianAdmittance yields to, how far a JointAdmittance has moved.
+    if (dynamic_cast<tasks::velocity::CartesianAdmittance*>(tc.task)) {
+      tc.admittance = static_cast<int>(columns.size());
+      for (const char* a : {"_wrench_fx", "_wrench_fy", "_wrench_fz", "_wrench_tx", "_wrench_ty", "_wrench_tz"})
+        columns.push_back(name + a);
+    } else if (dynamic_cast<tasks::velocity::JointAdmittance*>(tc.task)) {
+      tc.admittance = static_cast<int>(columns.size());
+      columns.push_back(name + "_displacement");
+    }
     tasks_.push_back(tc);
   }
   margins_ = static_cast<int>(columns.size());
@@ -114,9 +125,11 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
     } else if (auto* cart = dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
       row[tc.error] = norm(cart->error());
       row.segment<3>(tc.position) = cart->actualPose().translation();
-      row.segment<3>(tc.position + 3) = cart->reference().translation();
+      row.segment<3>(tc.position + 3) = cart->commandedReference().translation();
+      if (auto* ca = dynamic_cast<tasks::velocity::CartesianAdmittance*>(tc.task)) row.segment<6>(tc.admittance) = ca->taskWrench();
     } else if (auto* post = dynamic_cast<tasks::velocity::Postural*>(tc.task)) {
       row[tc.error] = norm(post->error());
+      if (auto* ja = dynamic_cast<tasks::velocity::JointAdmittance*>(tc.task)) row[tc.admittance] = ja->displacement().norm();
     } else if (auto* gaze = dynamic_cast<tasks::velocity::Gaze*>(tc.task)) {
       row[tc.error] = norm(gaze->error());
     }

@@ -51,6 +51,7 @@ class ProblemColumns {
     tasks::Task* node = nullptr;  // what the stack uses (its cost): the leaf, or its SubTask
     std::vector<int> rows;  // the file's `indices` (the error of those rows), empty for all
     int cost = -1, error = -1, position = -1;  // first of 6 (actual xyz, ref xyz)
+    int admittance = -1;  // CartesianAdmittance: first of 6 (its wrench); JointAdmittance: ‖δ‖
   };
   LoadedProblem& p_;
   std::vector<TaskColumns> tasks_;

@@ -177,7 +177,7 @@ void applyWeight(tasks::Task& task, const Reader& w) {
 RunSettings readRun(const Reader& run) {
   RunSettings out;
   if (!run.defined()) return out;
-  run.checkKeys({"dt", "duration", "trajectories"}, "the run section");
+  run.checkKeys({"dt", "duration", "trajectories", "external_wrenches"}, "the run section");
   out.present = true;
   out.dt = run.number("dt", out.dt);
   if (!(out.dt > 0)) run["dt"].fail("dt must be > 0");
@@ -189,57 +189,6 @@ RunSettings readRun(const Reader& run) {
     std::snprintf(text, sizeof text, "duration / dt = %.3g cycles: more than 2e9, the most a run can have",
                   out.duration / out.dt);
     run[run.has("duration") ? "duration" : "dt"].fail(text);
-  }
-  return out;
-}
-
-// The velocity coordinates of an SRDF group's joints: its named joints, the joints along its chains (those
-// that move the tip relative to the base) and its subgroups'. Empty for an unknown group.
-std::vector<int> groupJoints(const model::ModelInterface& model, const std::string& name, int depth = 0) {
-  std::vector<int> out;
-  const auto* group = model.srdf().findGroup(name);
-  if (!group || depth > 16) return out;
-  for (const auto& j : group->joints)
-    if (std::find(model.jointNames().begin(), model.jointNames().end(), j) != model.jointNames().end())
-      out.push_back(model.jointIndexV(j));
-  Eigen::MatrixXd J(6, model.nv());
-  for (const auto& chain : group->chains) {
-    model.getRelativeJacobian(model.linkId(chain.tip_link), model.linkId(chain.base_link), J);
-    for (int i = model.isFloatingBase() ? 6 : 0; i < model.nv(); ++i)
-      if (J.col(i).norm() > 1e-9) out.push_back(i);
-  }
-  for (const auto& sub : group->subgroups)
-    for (int i : groupJoints(model, sub, depth + 1)) out.push_back(i);
-  return out;
-}
-
-// A per-joint value: one number for every joint, or {joint or SRDF group: value, ..., default: value}
-// (a joint named after a group's entry wins over the group). Size nv.
-Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model, double fallback) {
-  Eigen::VectorXd out = Eigen::VectorXd::Constant(model.nv(), fallback);
-  const int first = model.isFloatingBase() ? 6 : 0;
-  auto value = [](const Reader& x) {
-    const double v = x.number();
-    if (!(v >= 0) || !std::isfinite(v)) x.fail("must be finite and >= 0");
-    return v;
-  };
-  if (!r.isMap()) {
-    out.setConstant(value(r));
-    return out;
-  }
-  if (r.has("default")) out.setConstant(value(r["default"]));
-  const auto& joints = model.jointNames();
-  for (const auto& [name, x] : r.entries()) {  // groups first: a joint's own entry then overrides its group's
-    if (name == "default" || std::find(joints.begin(), joints.end(), name) != joints.end()) continue;
-    const std::vector<int> members = groupJoints(model, name);
-    if (members.empty()) attempt(x, [&] { return model.jointIndexV(name); });  // unknown: suggestions
-    for (int iv : members) out[iv] = value(x);
-  }
-  for (const auto& [joint, x] : r.entries()) {
-    if (joint == "default" || std::find(joints.begin(), joints.end(), joint) == joints.end()) continue;
-    const int iv = model.jointIndexV(joint);
-    if (iv < first) x.fail("the floating base has no servo");
-    out[iv] = value(x);
   }
   return out;
 }
@@ -628,6 +577,27 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       }
       it->ramps.push_back(ramp);
       p.run_.trajectories.push_back(ramp);
+    }
+  }
+
+  // ---- external wrenches (the admittance tasks' measurements in mot run; applied forces in mot sim) ----
+  if (run_node.has("external_wrenches")) {
+    if (p.isForceProblem()) run_node["external_wrenches"].fail("external wrenches act on a velocity problem's robot");
+    const Reader list = run_node["external_wrenches"];
+    if (!list.isSequence()) list.fail("expected a list of wrenches ({link, force, torque, start, duration})");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const Reader r = list[i];
+      r.checkKeys({"link", "force", "torque", "start", "duration"}, "an external wrench");
+      ExternalWrench w;
+      w.link = r.required("link").link(model);
+      if (!r.has("force") && !r.has("torque")) r.fail("an external wrench needs a force [3] or a torque [3] (or both)");
+      if (r.has("force")) w.wrench.head<3>() = r["force"].vector(3);
+      if (r.has("torque")) w.wrench.tail<3>() = r["torque"].vector(3);
+      w.start = r.number("start", 0.0);
+      w.duration = r.number("duration", w.duration);
+      if (!(w.start >= 0) || !std::isfinite(w.start)) r["start"].fail("start must be finite and >= 0 (s)");
+      if (!(w.duration > 0)) r["duration"].fail("duration must be > 0 (s; .inf for the whole run)");
+      p.run_.external_wrenches.push_back(w);
     }
   }
   return p;

@@ -1,5 +1,6 @@
 #include "mot/io/run.h"
 
+#include "measurements.h"
 #include "problem_columns.h"
 
 #include <algorithm>
@@ -103,6 +104,7 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
 
   std::vector<std::string> columns;
   const detail::ProblemColumns problem_columns(p, columns);
+  detail::Measurements measurements(p);
 
   RunResult result;
   result.log = Log(columns);
@@ -120,6 +122,10 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     const double t = k * dt;
     p.setTime(t);
     model.setJointPosition(q);
+    if (measurements.any()) {  // the ideal sensors read the robot at this cycle's state
+      model.update();
+      measurements.readIdeal(t);
+    }
     p.update();
     const auto solve = detail::solveAndApply(p, v, result, times);
 

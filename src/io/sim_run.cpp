@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "mot/sim/simulator.h"
+#include "measurements.h"
 #include "problem_columns.h"
 
 namespace mot::io {
@@ -25,6 +26,8 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
   const SimSettings& settings = p.sim();
   sim::Options options = settings.options;
   options.dt = p.run().dt;
+  detail::Measurements measurements(p);
+  options.ft_sensors = measurements.sensorLinks();  // the admittance tasks' sensors, in its order
   sim::Simulator simulator(p.modelPath(), p.loadOptions(), options, model);
   simulator.reset(p.initialConfiguration());
 
@@ -46,6 +49,9 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
   for (const auto& link : result.contact_links) {
     for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz", "_contact", "_slip_mm"}) columns.push_back(link + a);
   }
+  const int ft_col = static_cast<int>(columns.size());
+  for (const auto& link : options.ft_sensors)
+    for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) columns.push_back("ft_" + link + a);
   const int sim_col = static_cast<int>(columns.size());
   columns.push_back("sim_us");
 
@@ -84,11 +90,16 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
     p.setTime(t);
     model.setJointPosition(q_model);
     model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? simulator.v() : v);
+    if (measurements.any()) {  // the sensors: force-torque at the admittance tasks' links, the servo torques
+      model.update();
+      measurements.readSimulator(simulator);
+    }
     p.update();
     // solve (and the safe fallback on a failure)
     const auto solve = detail::solveAndApply(p, v, run, solve_times);
     // act
     simulator.setReference(q_ref, v);
+    measurements.applyTo(simulator, t);
     const auto s0 = std::chrono::steady_clock::now();
     bool stop = false;
     try {
@@ -129,6 +140,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
       row[c + 6] = now ? 1.0 : 0.0;
       row[c + 7] = slip;
     }
+    for (int i = 0; i < simulator.forceTorqueSensors(); ++i) row.segment<6>(ft_col + 6 * i) = simulator.forceTorque(i);
     row[sim_col] = sim_us;
     run.log.append(row);
 

@@ -25,8 +25,10 @@
 #include "mot/tasks/force/wrenches.h"
 #include "mot/tasks/velocity/angular_momentum.h"
 #include "mot/tasks/velocity/cartesian.h"
+#include "mot/tasks/velocity/cartesian_admittance.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
+#include "mot/tasks/velocity/joint_admittance.h"
 #include "mot/tasks/velocity/linear_momentum.h"
 #include "mot/tasks/velocity/manipulability.h"
 #include "mot/tasks/velocity/minimum_acceleration.h"
@@ -115,6 +117,48 @@ constraints::Constraint::Ptr box(const std::string& name, const Reader& s, const
   return k;
 }
 
+// The keys a Cartesian task and its admittance share: offset, body_frame, reference.
+void cartesianKeys(vt::Cartesian& t, const Reader& s) {
+  if (s.has("offset")) {
+    t.setOffset(vector3(s["offset"]));
+    t.resetReference();  // the reference follows the point, not the link origin
+  }
+  t.setBodyFrame(s.boolean("body_frame", false));
+  if (s.has("reference")) {
+    const Reader r = s["reference"];
+    r.checkKeys({"position", "orientation"}, "a Cartesian reference");
+    Eigen::Isometry3d T = t.reference();
+    if (r.has("position")) T.translation() = vector3(r["position"]);
+    if (r.has("orientation")) {
+      const Eigen::VectorXd wxyz = r["orientation"].vector(4);
+      if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
+      T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+    }
+    t.setReference(T);
+  }
+}
+
+// Postural's `coordinates` and `reference`, shared with JointAdmittance.
+vt::Postural::Coordinates posturalCoordinates(const Reader& s) {
+  if (!s.has("coordinates")) return vt::Postural::Coordinates::All;
+  const Reader r = s["coordinates"];
+  const std::vector<std::string> names = {"all", "joints"};
+  const int i = attempt(r, [&] { return findNameOrThrow(r.string(), names, "Postural coordinates"); });
+  return i == 1 ? vt::Postural::Coordinates::Joints : vt::Postural::Coordinates::All;
+}
+
+void posturalReference(vt::Postural& t, const Reader& s, const BuildContext& c) {
+  if (!s.has("reference")) return;
+  const Reader r = s["reference"];
+  r.requireMap("a posture (joint name: value)");
+  Eigen::VectorXd q = c.q0;
+  for (const auto& [joint, value] : r.entries()) {
+    const int iq = attempt(value, [&] { return c.model.jointIndexQ(joint); });
+    q[iq] = value.number();
+  }
+  t.setReference(q);
+}
+
 // ---- velocity tasks ----
 const std::vector<TaskType>& velocityTasks() {
   static const std::vector<TaskType> types = {
@@ -124,23 +168,39 @@ const std::vector<TaskType>& velocityTasks() {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
          auto t = attempt(s, [&] { return std::make_shared<vt::Cartesian>(name, c.model, link, base); });
-         if (s.has("offset")) {
-           t->setOffset(vector3(s["offset"]));
-           t->resetReference();  // the reference follows the point, not the link origin
-         }
-         t->setBodyFrame(s.boolean("body_frame", false));
-         if (s.has("reference")) {
-           const Reader r = s["reference"];
-           r.checkKeys({"position", "orientation"}, "a Cartesian reference");
-           Eigen::Isometry3d T = t->reference();
-           if (r.has("position")) T.translation() = vector3(r["position"]);
-           if (r.has("orientation")) {
-             const Eigen::VectorXd wxyz = r["orientation"].vector(4);
-             if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
-             T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
-           }
-           t->setReference(T);
-         }
+         cartesianKeys(*t, s);
+         return t;
+       }},
+      {"CartesianAdmittance",
+       {"link", "base_link", "offset", "body_frame", "reference", "sensor", "compliance", "stiffness", "cutoff",
+        "wrench_reference", "dt"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
+         const Reader sensor = s.required("sensor");
+         const std::string sensor_link = sensor.link(c.model);
+         const double dt = dtOf(s, c);
+         auto t = attempt(sensor, [&] {
+           return std::make_shared<vt::CartesianAdmittance>(name, c.model, link, sensor_link, dt, base);
+         });
+         cartesianKeys(*t, s);
+         const Reader compliance = s.required("compliance");
+         attempt(compliance, [&] {
+           t->setCompliance(compliance.vector(6));
+           return 0;
+         });
+         if (s.has("stiffness")) attempt(s["stiffness"], [&] {
+             t->setStiffness(s["stiffness"].vector(6));
+             return 0;
+           });
+         if (s.has("cutoff")) attempt(s["cutoff"], [&] {
+             t->setCutoffFrequency(s["cutoff"].number());
+             return 0;
+           });
+         if (s.has("wrench_reference")) attempt(s["wrench_reference"], [&] {
+             t->setWrenchReference(s["wrench_reference"].vector(6));
+             return 0;
+           });
          return t;
        }},
       {"CoM",
@@ -153,24 +213,41 @@ const std::vector<TaskType>& velocityTasks() {
       {"Postural",
        {"reference", "coordinates"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto coordinates = vt::Postural::Coordinates::All;
-         if (s.has("coordinates")) {
-           const Reader r = s["coordinates"];
-           const std::vector<std::string> names = {"all", "joints"};
-           const int i = attempt(r, [&] { return findNameOrThrow(r.string(), names, "Postural coordinates"); });
-           coordinates = i == 1 ? vt::Postural::Coordinates::Joints : vt::Postural::Coordinates::All;
+         auto t = std::make_shared<vt::Postural>(c.model, name, posturalCoordinates(s));
+         posturalReference(*t, s, c);
+         return t;
+       }},
+      {"JointAdmittance",
+       {"reference", "coordinates", "compliance", "stiffness", "cutoff", "torque_reference", "measurement", "dt"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto measurement = vt::JointAdmittance::Measurement::JointTorque;
+         if (s.has("measurement")) {
+           const Reader r = s["measurement"];
+           const int i = attempt(r, [&] {
+             return findNameOrThrow(r.string(), {"joint_torque", "external_torque"}, "JointAdmittance measurement");
+           });
+           if (i == 1) measurement = vt::JointAdmittance::Measurement::ExternalTorque;
          }
-         auto t = std::make_shared<vt::Postural>(c.model, name, coordinates);
-         if (s.has("reference")) {
-           const Reader r = s["reference"];
-           r.requireMap("a posture (joint name: value)");
-           Eigen::VectorXd q = c.q0;
-           for (const auto& [joint, value] : r.entries()) {
-             const int iq = attempt(value, [&] { return c.model.jointIndexQ(joint); });
-             q[iq] = value.number();
-           }
-           t->setReference(q);
-         }
+         const double dt = dtOf(s, c);
+         auto t = attempt(s, [&] {
+           return std::make_shared<vt::JointAdmittance>(c.model, dt, name, posturalCoordinates(s), measurement);
+         });
+         posturalReference(*t, s, c);
+         const int first = c.model.isFloatingBase() ? 6 : 0;
+         // Per joint (or SRDF group), with `default`; the floating base's entries stay 0.
+         auto joints = [&](const Reader& r) {
+           Eigen::VectorXd x = jointValues(r, c.model, 0.0);
+           x.head(first).setZero();
+           return x;
+         };
+         const Reader compliance = s.required("compliance");
+         t->setCompliance(joints(compliance));
+         if (s.has("stiffness")) t->setStiffness(joints(s["stiffness"]));
+         if (s.has("cutoff")) attempt(s["cutoff"], [&] {
+             t->setCutoffFrequency(s["cutoff"].number());
+             return 0;
+           });
+         if (s.has("torque_reference")) t->setTorqueReference(s["torque_reference"].vector(c.model.nv()));
          return t;
        }},
       {"Gaze",
@@ -545,6 +622,57 @@ std::vector<std::string> concat(const std::vector<std::string>& a, const std::ve
 }
 
 }  // namespace
+
+// The velocity coordinates of an SRDF group's joints: its named joints, the joints along its chains (those
+// that move the tip relative to the base) and its subgroups'. Empty for an unknown group.
+std::vector<int> groupJoints(const model::ModelInterface& model, const std::string& name, int depth) {
+  std::vector<int> out;
+  const auto* group = model.srdf().findGroup(name);
+  if (!group || depth > 16) return out;
+  for (const auto& j : group->joints)
+    if (std::find(model.jointNames().begin(), model.jointNames().end(), j) != model.jointNames().end())
+      out.push_back(model.jointIndexV(j));
+  Eigen::MatrixXd J(6, model.nv());
+  for (const auto& chain : group->chains) {
+    model.getRelativeJacobian(model.linkId(chain.tip_link), model.linkId(chain.base_link), J);
+    for (int i = model.isFloatingBase() ? 6 : 0; i < model.nv(); ++i)
+      if (J.col(i).norm() > 1e-9) out.push_back(i);
+  }
+  for (const auto& sub : group->subgroups)
+    for (int i : groupJoints(model, sub, depth + 1)) out.push_back(i);
+  return out;
+}
+
+// A per-joint value: one number for every joint, or {joint or SRDF group: value, ..., default: value}
+// (a joint named after a group's entry wins over the group). Size nv.
+Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model, double fallback) {
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(model.nv(), fallback);
+  const int first = model.isFloatingBase() ? 6 : 0;
+  auto value = [](const Reader& x) {
+    const double v = x.number();
+    if (!(v >= 0) || !std::isfinite(v)) x.fail("must be finite and >= 0");
+    return v;
+  };
+  if (!r.isMap()) {
+    out.setConstant(value(r));
+    return out;
+  }
+  if (r.has("default")) out.setConstant(value(r["default"]));
+  const auto& joints = model.jointNames();
+  for (const auto& [name, x] : r.entries()) {  // groups first: a joint's own entry then overrides its group's
+    if (name == "default" || std::find(joints.begin(), joints.end(), name) != joints.end()) continue;
+    const std::vector<int> members = groupJoints(model, name);
+    if (members.empty()) attempt(x, [&] { return model.jointIndexV(name); });  // unknown: suggestions
+    for (int iv : members) out[iv] = value(x);
+  }
+  for (const auto& [joint, x] : r.entries()) {
+    if (joint == "default" || std::find(joints.begin(), joints.end(), joint) == joints.end()) continue;
+    const int iv = model.jointIndexV(joint);
+    if (iv < first) x.fail("the floating base takes no per-joint value");
+    out[iv] = value(x);
+  }
+  return out;
+}
 
 const std::vector<std::string>& commonTaskKeys() {
   static const std::vector<std::string> keys = {"type", "lambda", "weight", "active", "indices", "disabled_joints"};

@@ -28,6 +28,13 @@ struct BuildContext {
   const sim::World& world;        ///< the `world:` section's objects (CollisionAvoidance)
 };
 
+/// The velocity coordinates of an SRDF group's joints (its joints, its chains' and its subgroups'); empty for
+/// an unknown group.
+std::vector<int> groupJoints(const model::ModelInterface& model, const std::string& name, int depth = 0);
+/// A per-joint value (size nv, finite, >= 0): one number for every coordinate, or {joint or SRDF group: value,
+/// ..., default: value}; coordinates not named take `fallback` (a joint's own entry wins over its group's).
+Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model, double fallback);
+
 /// Keys every task accepts besides its own.
 const std::vector<std::string>& commonTaskKeys();
 const std::vector<std::string>& commonConstraintKeys();

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "mot/common/names.h"
 #include "mot/model/mujoco/mujoco_model.h"
 
 namespace mot::sim {
@@ -85,6 +86,17 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
       physics.body_xml[link] += g.str();
     }
   }
+  // Force-torque sensors: a site at each sensor link's origin, a force and a torque sensor on it.
+  std::ostringstream sensors;
+  for (const auto& link : options.ft_sensors) {
+    control.linkId(link);  // unknown names: suggestions
+    if (std::find(ft_names_.begin(), ft_names_.end(), link) != ft_names_.end())
+      throw std::invalid_argument("sim: force-torque sensor '" + link + "' is listed twice");
+    ft_names_.push_back(link);
+    physics.body_xml[link] += "<site name=\"mot_ft_" + xmlEscape(link) + "\" size=\"0.005\"/>\n";
+    sensors << "    <force name=\"mot_ft_" << xmlEscape(link) << "_f\" site=\"mot_ft_" << xmlEscape(link) << "\"/>\n"
+            << "    <torque name=\"mot_ft_" << xmlEscape(link) << "_t\" site=\"mot_ft_" << xmlEscape(link) << "\"/>\n";
+  }
   const World& w = options.world;
   if (w.ground) {
     if (!(w.ground_friction >= 0)) throw std::invalid_argument("sim: world ground friction must be >= 0");
@@ -149,6 +161,7 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
     act << "/>\n";
   }
   act << "  </actuator>\n";
+  if (!ft_names_.empty()) act << "  <sensor>\n" << sensors.str() << "  </sensor>\n";
   physics.tail_xml = act.str();
 
   mjcf_ = model::mujoco::urdfToPhysicsMjcf(urdf_path, load, physics, &skipped_meshes_);
@@ -178,6 +191,13 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
       actuator_qpos_.push_back(m_->jnt_qposadr[j]);
     }
     ground_geom_ = w.ground ? mj_name2id(m_, mjOBJ_GEOM, "mot_ground") : -1;
+    for (const auto& link : ft_names_) {
+      const int f = mj_name2id(m_, mjOBJ_SENSOR, ("mot_ft_" + link + "_f").c_str());
+      const int t = mj_name2id(m_, mjOBJ_SENSOR, ("mot_ft_" + link + "_t").c_str());
+      if (f < 0 || t < 0) throw std::invalid_argument("sim: force-torque sensor '" + link + "' is not in the scene (the world link?)");
+      ft_force_adr_.push_back(m_->sensor_adr[f]);
+      ft_torque_adr_.push_back(m_->sensor_adr[t]);
+    }
 
     // Rigid groups: a body without a joint moves with its parent (a sole frame with its foot).
     body_group_.assign(static_cast<std::size_t>(m_->nbody), 0);
@@ -206,6 +226,8 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
   wrenches_.assign(contact_links_.size(), Vector6d::Zero());
   poses_.assign(contact_links_.size(), Eigen::Isometry3d::Identity());
   in_contact_.assign(contact_links_.size(), 0);
+  ft_.assign(ft_names_.size(), Vector6d::Zero());
+  external_.reserve(16);
   q_.setZero(nq_);
   v_.setZero(nv_);
   tau_.setZero(nv_);
@@ -285,8 +307,35 @@ void Simulator::checkFinite(double t) const {
     if (!std::isfinite(d_->qpos[i])) diverged("non-finite position", -1, t);
 }
 
+void Simulator::setExternalWrench(std::string_view link, const Vector6d& wrench) {
+  if (!wrench.allFinite()) throw std::invalid_argument("Simulator::setExternalWrench: the wrench on '" + std::string(link) + "' is not finite");
+  const int b = mj_name2id(m_, mjOBJ_BODY, std::string(link).c_str());
+  if (b <= 0) {
+    std::vector<std::string> bodies;
+    for (int i = 1; i < m_->nbody; ++i) bodies.emplace_back(mj_id2name(m_, mjOBJ_BODY, i) ? mj_id2name(m_, mjOBJ_BODY, i) : "");
+    findNameOrThrow(link, bodies, "link for an external wrench");
+  }
+  for (auto& [body, w] : external_)
+    if (body == b) {
+      w = wrench;
+      return;
+    }
+  external_.emplace_back(b, wrench);
+}
+
+void Simulator::clearExternalWrenches() { external_.clear(); }
+
 void Simulator::step() {
   const double h = m_->opt.timestep;
+  // External wrenches: MuJoCo applies xfrc_applied at the body's centre of mass.
+  mju_zero(d_->xfrc_applied, 6 * m_->nbody);
+  for (const auto& [b, w] : external_) {
+    double* x = d_->xfrc_applied + 6 * b;
+    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * b) - Eigen::Map<const Eigen::Vector3d>(d_->xipos + 3 * b);
+    Eigen::Map<Eigen::Vector3d> force(x), torque(x + 3);
+    force = w.head<3>();
+    torque = w.tail<3>() + r.cross(w.head<3>());
+  }
   const int bad[3] = {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS};
   for (int s = 0; s < options_.substeps; ++s) {
     const double tau = (s + 1) * h;
@@ -316,6 +365,12 @@ void Simulator::sense() {
   v_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, nv_);
   tau_.setZero();
   for (std::size_t a = 0; a < actuator_dof_.size(); ++a) tau_[actuator_dof_[a]] = d_->actuator_force[a];
+  // MuJoCo's force and torque sensors give the wrench the parent exerts on the sensor's subtree (its
+  // cfrc_int), in the site's frame at the site: the opposite of the convention in the header.
+  for (std::size_t i = 0; i < ft_.size(); ++i) {
+    ft_[i].head<3>() = -Eigen::Map<const Eigen::Vector3d>(d_->sensordata + ft_force_adr_[i]);
+    ft_[i].tail<3>() = -Eigen::Map<const Eigen::Vector3d>(d_->sensordata + ft_torque_adr_[i]);
+  }
   for (std::size_t i = 0; i < contact_links_.size(); ++i) {
     const int b = contact_links_[i];
     poses_[i].setIdentity();

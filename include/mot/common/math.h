@@ -18,4 +18,11 @@ inline Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
+/// Rotation of rotation vector w (angle |w|, axis w/|w|): the inverse of rotationLog.
+inline Eigen::Matrix3d rotationExp(const Eigen::Vector3d& w) {
+  const double angle = w.norm();
+  if (angle == 0.0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
 }  // namespace mot

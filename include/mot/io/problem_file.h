@@ -57,6 +57,11 @@
 //     duration: 5                            s; the run has round(duration/dt) + 1 cycles, t = k dt
 //     trajectories:                          mot/io/reference_trajectory.h
 //       - {task: CoM, offset: [0, 0, -0.2], start: 0, duration: 4, profile: minimum_jerk}
+//     external_wrenches:                     pushes on the robot: mot sim applies them to MuJoCo's bodies (the
+//                                            force-torque sensors then feel them); mot run gives the admittance
+//                                            tasks what ideal sensors would read (mot/io/run.h)
+//       - {link: l_arm_ft, force: [10, 0, 0], torque: [0, 0, 0], start: 0.5, duration: 1}
+//                                            world axes, about the link's origin (N, N m); duration .inf
 //
 // Keys of every task: type (required), lambda (gain, 1/s), weight (a number, a list of r numbers = a diagonal,
 // or a list of r lists of r numbers; r = the task's rows after `indices`), active (bool), indices (row
@@ -70,6 +75,12 @@
 //   CoM              reference [3] (m, world; default the current CoM)
 //   Postural         reference {joint: value} (others: the initial configuration), coordinates all|joints
 //                    (default all: a floating base's 6 rows too, as OpenSoT's; joints: the joints alone)
+//   CartesianAdmittance  Cartesian's keys, sensor (req.: a force-torque sensor link, the SRDF group
+//                    force_torque_sensors), compliance [6] (req., m/(N s), rad/(N m s)), stiffness [6] (N/m,
+//                    N m/rad; 0), cutoff (Hz, 10), wrench_reference [6], dt (run.dt)
+//   JointAdmittance  Postural's keys, compliance (req.: NUMBER or {joint or SRDF group: value, default:
+//                    value}, rad/(N m s)), stiffness (the same, N m/rad), cutoff (Hz, 10), torque_reference
+//                    [nv], measurement joint_torque | external_torque, dt (run.dt)
 //   Gaze             link (req.), axis [3] (x), target [3] (world)
 //   AngularMomentum  reference [3]          LinearMomentum  reference [3]
 //   Manipulability   link (req.), base_link (world), step
@@ -105,6 +116,7 @@
 //
 // Errors: every problem in the file throws mot::io::FileError (a std::invalid_argument) naming the FILE, the
 // LINE and column, and the KEY (e.g. `tasks.LFoot.link`), with the closest names for an unknown name.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -125,12 +137,21 @@ namespace mot::io {
 
 enum class SolverType { Ihqp, Ehqp };
 
+/// A wrench on a link during [start, start + duration): world axes, [f ; τ] about the link's origin (N, N m).
+struct ExternalWrench {
+  std::string link;
+  model::Vector6d wrench = model::Vector6d::Zero();
+  double start = 0.0, duration = std::numeric_limits<double>::infinity();
+  bool activeAt(double t) const { return t >= start && t < start + duration; }
+};
+
 /// The `run` section.
 struct RunSettings {
   bool present = false;   ///< the file has a `run` section
   double dt = 0.001;      ///< s
   double duration = 1.0;  ///< s
   std::vector<Ramp> trajectories;
+  std::vector<ExternalWrench> external_wrenches;
   /// Number of control cycles: round(duration / dt) + 1 (t = 0, dt, …, duration).
   int cycles() const;
 };

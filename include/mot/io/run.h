@@ -10,6 +10,8 @@
 //     p.autoStack().afterSolve(status, v)   (the safe fallback on a failed cycle; the previous solution
 //                                           of MinimumAcceleration, AccelerationLimits, ...)
 //     log the row; q ← integrate(q, v, dt)
+// With admittance tasks, each cycle first gives them ideal sensors' readings of run.external_wrenches (the
+// wrenches on a CartesianAdmittance's sensor link, in its frame; τ = h − Σ Jᵀ w for a JointAdmittance).
 // (the loop of examples/squat.cpp). v is what was applied: the solution, or the fallback. Columns of the
 // log, in this order:
 //     t                      s
@@ -20,6 +22,8 @@
 //     <task>_error           ‖e‖ of the task's error, for CoM, Cartesian, Postural and Gaze tasks (over the
 //                            file's `indices` when it gives them: the rows the stack uses)
 //     <task>_x/_y/_z, <task>_ref_x/_y/_z     position and reference (CoM: world; Cartesian: base frame)
+//     <task>_wrench_fx … _tz CartesianAdmittance: the filtered wrench it yields to (task axes, its point)
+//     <task>_displacement    JointAdmittance: ‖δ‖, how far its reference has yielded (rad)
 //     <constraint>_margin    smallest slack of the constraint at v (min over its finite sides of
 //                            upper − value and value − lower; < 0: violated; inf: nothing bounded)
 //     <constraint>_distance  SelfCollision, CollisionAvoidance: their pairs' smallest distance at q (m; < 0:

@@ -8,6 +8,9 @@
 //     solve      v ← the stack's solver; p.autoStack().afterSolve(status, v) (safe fallback on failure)
 //     act        the servos track q_ref → q_ref ⊕ v·dt at velocity v over the period;  q_ref ← q_ref ⊕ v·dt
 //
+// Admittance tasks read, each cycle, the simulator's force-torque sensor at their sensor link
+// (CartesianAdmittance) or the servo torques (JointAdmittance); run.external_wrenches are applied to
+// MuJoCo's bodies.
 // The log has mot run's columns (mot/io/run.h; q_<joint> is the MEASURED configuration, v_<joint> the
 // applied IK velocity), then
 //     qref_<joint>            the servo reference at the end of the cycle (the IK's integrated output)
@@ -15,6 +18,7 @@
 //     <link>_fx … _tz         each contact link's simulated wrench (sim.contacts; link frame, at its origin)
 //     <link>_contact          1 while the link touches something
 //     <link>_slip_mm          horizontal displacement of the link since its contact began (mm)
+//     ft_<link>_fx … _tz      each force-torque sensor the admittance tasks read (link frame, at its origin)
 //     sim_us                  wall time of the simulator's step, µs
 //
 // Faults never lose the log: a diverging simulation stops the run at that cycle; the log keeps

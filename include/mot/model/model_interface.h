@@ -80,6 +80,10 @@ class ModelInterface {
   const Eigen::VectorXd& effortMax() const { return effort_max_; }  ///< nv, N m or N (symmetric)
   /// SRDF groups, chains and group states (empty if none was given).
   const Srdf& srdf() const { return srdf_; }
+  /// Force-torque sensor frames: the links of the SRDF group `force_torque_sensors`, i.e. the child link of
+  /// each of its joints (COMAN's l_arm_ft_joint → l_arm_ft), then its links, in the group's order. Empty
+  /// when the SRDF has no such group. A sensor measures the wrench between its link's side and the parent.
+  const std::vector<std::string>& forceTorqueSensors() const { return ft_sensors_; }
 
   // ---- state ----
   /// Sets q (size nq, finite, non-zero quaternion). Stored as given; takes effect at update().
@@ -178,6 +182,7 @@ class ModelInterface {
 
   Eigen::VectorXd q_min_, q_max_, v_max_, effort_max_;
   Srdf srdf_;
+  std::vector<std::string> ft_sensors_;
 
  private:
   void checkUpdated(const char* what) const;

@@ -9,6 +9,8 @@
 //     face at the link origin (a sole frame);
 //   - the world: a ground plane (at the lowest point of the robot's geometry at reset() unless a height
 //     is given), and boxes and planes at poses (World);
+//   - sensors: a MuJoCo force and torque sensor at the origin of each Options::ft_sensors link (the model's
+//     force-torque sensor frames, e.g. COMAN's l_arm_ft), read as forceTorque(i);
 //   - actuators: one servo per 1-DoF joint, the torque
 //         τ = kp (q_ref(t) − q) + kd (v_ref − q̇),  saturated at ±effort (the URDF's effort limit)
 //     with q_ref(t) moving linearly at v_ref over the control period (setReference). MuJoCo's implicit
@@ -29,6 +31,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mot/model/model_interface.h"
@@ -78,6 +82,9 @@ struct Options {
   double armature = 0.01;      ///< kg m², reflected motor inertia on every joint
   double friction = 1.0;       ///< sliding friction of the robot's geoms (MuJoCo takes the larger of a pair)
   bool self_collision = false;  ///< robot geoms also touch each other (parent-child pairs never do)
+  /// Links with a force-torque sensor at their origin (forceTorque(i)); typically the model's
+  /// forceTorqueSensors() that a controller reads.
+  std::vector<std::string> ft_sensors;
   double max_velocity = 100.0;  ///< rad/s or m/s: a faster coordinate means the simulation diverged
 };
 
@@ -135,6 +142,20 @@ class Simulator {
   /// World pose of contact link i.
   const Eigen::Isometry3d& contactPose(int i) const { return poses_[static_cast<std::size_t>(i)]; }
 
+  int forceTorqueSensors() const { return static_cast<int>(ft_names_.size()); }
+  const std::string& forceTorqueSensorLink(int i) const { return ft_names_[static_cast<std::size_t>(i)]; }
+  /// Sensor i's reading at the last physics step: the wrench [f ; τ] (N, N m) that the sensor link's side of
+  /// the robot (the link and its subtree) exerts on its parent, in the link's frame at its origin: a force
+  /// F pushing on a massless hand beyond the sensor reads [Rᵀ F ; …] (the convention of
+  /// mot/tasks/velocity/cartesian_admittance.h). Includes the weight and inertia of the subtree.
+  const Vector6d& forceTorque(int i) const { return ft_[static_cast<std::size_t>(i)]; }
+
+  /// An external wrench on `link` (world axes, [f ; τ] about the link's origin, N and N m), applied from the
+  /// next step() on until changed (MuJoCo's xfrc_applied on the link's body). Unknown links throw.
+  void setExternalWrench(std::string_view link, const Vector6d& wrench);
+  /// Removes every external wrench.
+  void clearExternalWrenches();
+
   double groundHeight() const { return ground_height_; }
   /// The MJCF of the scene (with the ground at z = 0 before reset() places it).
   const std::string& mjcf() const { return mjcf_; }
@@ -165,6 +186,10 @@ class Simulator {
   std::vector<Vector6d> wrenches_;
   std::vector<Eigen::Isometry3d> poses_;
   std::vector<char> in_contact_;
+  std::vector<std::string> ft_names_;
+  std::vector<int> ft_force_adr_, ft_torque_adr_;
+  std::vector<Vector6d> ft_;
+  std::vector<std::pair<int, Vector6d>> external_;  // body, world wrench about the body's origin
   int warnings_at_reset_[3] = {0, 0, 0};
 };
 

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 
 #include "../urdf_description.h"
+#include "mot/common/names.h"
 
 namespace mot::model::mujoco {
 
@@ -191,6 +193,22 @@ std::unique_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, cons
   const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
   std::string mjcf = MjcfWriter(urdf, options, "'" + path + "'").write();
   auto model = fromMjcfText(mjcf, "'" + path + "' (as MJCF)", mjcf, options);
+  // The SRDF's force-torque sensor joints are usually fixed joints: their child links are the sensor frames.
+  std::vector<std::string> joints;
+  for (const auto& link : urdf.links) joints.push_back(link.joint_name);
+  auto slot = model->ft_sensors_.begin();
+  for (const auto& joint : model->ft_pending_) {
+    int i = -1;
+    try {
+      i = findNameOrThrow(joint, joints, "joint");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("SRDF '" + options.srdf_path + "', group 'force_torque_sensors': " + e.what() +
+                                  " (not in '" + path + "')");
+    }
+    slot = std::find(slot, model->ft_sensors_.end(), std::string());
+    *slot = urdf.links[static_cast<std::size_t>(i)].name;
+  }
+  model->ft_pending_.clear();
 
   // Limits from the URDF, by joint name (MuJoCo keeps no velocity limits).
   for (const auto& link : urdf.links) {
@@ -209,12 +227,24 @@ std::unique_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, cons
   return model;
 }
 
+namespace {
+void checkNoPendingSensors(const std::vector<std::string>& pending, const LoadOptions& options) {
+  if (!pending.empty())
+    throw std::invalid_argument("SRDF '" + options.srdf_path + "', group 'force_torque_sensors': joint '" +
+                                pending.front() + "' is not a joint of the MJCF model (name the sensor's link instead)");
+}
+}  // namespace
+
 std::unique_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, const LoadOptions& options) {
-  return fromMjcfText(readFile(path, "MJCF"), "'" + path + "'", "", options);
+  auto model = fromMjcfText(readFile(path, "MJCF"), "'" + path + "'", "", options);
+  checkNoPendingSensors(model->ft_pending_, options);
+  return model;
 }
 
 std::unique_ptr<MujocoModel> MujocoModel::fromMjcfString(const std::string& xml, const LoadOptions& options) {
-  return fromMjcfText(xml, "<MJCF string>", "", options);
+  auto model = fromMjcfText(xml, "<MJCF string>", "", options);
+  checkNoPendingSensors(model->ft_pending_, options);
+  return model;
 }
 
 std::string xmlEscape(const std::string& s) {
@@ -320,6 +350,18 @@ void MujocoModel::build(const LoadOptions& options) {
     for (const auto& g : srdf_.groups) {
       for (const auto& l : g.links) check(l, g.name);
       for (const auto& c : g.chains) check(c.base_link, g.name), check(c.tip_link, g.name);
+    }
+    if (const SrdfGroup* g = srdf_.findGroup("force_torque_sensors")) {
+      for (const auto& joint : g->joints) {
+        const int j = mj_name2id(m_, mjOBJ_JOINT, joint.c_str());
+        if (j >= 0)
+          ft_sensors_.push_back(linkNames()[static_cast<std::size_t>(m_->jnt_bodyid[j])]);
+        else {
+          ft_pending_.push_back(joint);  // a fixed joint: only the URDF knows its child link
+          ft_sensors_.emplace_back();    // its place in the group's order, filled by fromUrdf
+        }
+      }
+      for (const auto& l : g->links) ft_sensors_.push_back(l);
     }
   }
   jacp_.setZero(3, m_->nv);

@@ -15,17 +15,20 @@ Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) {
   reference_ = base_T_ref;
+  commanded_ = reference_;
   twist_ref_.setZero();  // a pose alone is a still target: no feed-forward left over from an earlier call
 }
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist_ref) {
   reference_ = base_T_ref;
+  commanded_ = reference_;
   twist_ref_ = twist_ref;
 }
 
 void Cartesian::resetReference() {
   readPose(reference_);
   twist_ref_.setZero();
+  commanded_ = reference_;
 }
 
 void Cartesian::setOffset(const Eigen::Vector3d& offset) { offset_ = offset; }
@@ -48,18 +51,24 @@ void Cartesian::computeAB() {
   const Eigen::Vector3d r = pose_.linear() * offset_;
   if (!offset_.isZero(0.0)) J_.topRows<3>().noalias() -= skew(r) * J_.bottomRows<3>();
 
-  error_.head<3>() = reference_.translation() - pose_.translation();
-  error_.tail<3>() = rotationLog(reference_.linear() * pose_.linear().transpose());
+  commanded_ = reference_;
+  if (!delta_.isZero(0.0)) {
+    commanded_.translation() += delta_.head<3>();
+    commanded_.linear() = rotationExp(delta_.tail<3>()) * reference_.linear();
+  }
+  error_.head<3>() = commanded_.translation() - pose_.translation();
+  error_.tail<3>() = rotationLog(commanded_.linear() * pose_.linear().transpose());
 
   if (!body_frame_) {
     A_ = J_;
-    b_ = twist_ref_ + lambda_ * error_;
+    b_ = twist_ref_ + delta_rate_ + lambda_ * error_;
   } else {
     const Eigen::Matrix3d Rt = pose_.linear().transpose();
     A_.topRows<3>().noalias() = Rt * J_.topRows<3>();
     A_.bottomRows<3>().noalias() = Rt * J_.bottomRows<3>();
-    b_.head<3>() = twist_ref_.head<3>() + lambda_ * (Rt * error_.head<3>());
-    b_.tail<3>() = twist_ref_.tail<3>() + lambda_ * (Rt * error_.tail<3>());
+    // The displacement's rate is in the base frame, the body-frame feed-forward in the link's.
+    b_.head<3>() = twist_ref_.head<3>() + Rt * (delta_rate_.head<3>() + lambda_ * error_.head<3>());
+    b_.tail<3>() = twist_ref_.tail<3>() + Rt * (delta_rate_.tail<3>() + lambda_ * error_.tail<3>());
   }
 }
 

@@ -15,6 +15,16 @@ Postural::Postural(const model::ModelInterface& model, std::string name, Coordin
   v_ref_.setZero(model.nv());
   difference_.setZero(model.nv());
   error_.setZero(rows());
+  delta_.setZero(model.nv());
+  delta_rate_.setZero(model.nv());
+  q_commanded_ = q_ref_;
+}
+
+void Postural::setReferenceDisplacement(const Eigen::Ref<const Eigen::VectorXd>& delta,
+                                        const Eigen::Ref<const Eigen::VectorXd>& rate) {
+  delta_ = delta;
+  delta_rate_ = rate;
+  displaced_ = !delta_.isZero(0.0) || !delta_rate_.isZero(0.0);
 }
 
 void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref) {
@@ -23,6 +33,7 @@ void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref) {
                                 std::to_string(model_.nq()));
   if (!q_ref.allFinite()) throw std::invalid_argument("Postural '" + name() + "': reference is not finite");
   q_ref_ = q_ref;
+  q_commanded_ = q_ref;
   v_ref_.setZero();  // a posture alone is a still target
 }
 
@@ -37,9 +48,14 @@ void Postural::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref, cons
 void Postural::computeAB() {
   A_.setZero();  // the base class may have zeroed it (inactive, masks)
   A_.rightCols(rows()).setIdentity();
-  model_.difference(q_ref_, model_.getJointPosition(), difference_);
+  if (displaced_)
+    model_.integrate(q_ref_, delta_, 1.0, q_commanded_);
+  else
+    q_commanded_ = q_ref_;
+  model_.difference(q_commanded_, model_.getJointPosition(), difference_);
   error_ = difference_.tail(rows());
   b_ = v_ref_.tail(rows()) + lambda_ * error_;
+  if (displaced_) b_ += delta_rate_.tail(rows());
 }
 
 }  // namespace mot::tasks::velocity

@@ -9,6 +9,7 @@
 
 namespace mot::tasks::velocity {
 
+using mot::rotationExp;
 using mot::rotationLog;
 using mot::skew;
 

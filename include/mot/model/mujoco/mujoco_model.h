@@ -107,6 +107,8 @@ class MujocoModel final : public ModelInterface {
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
   std::string mjcf_;
+  // SRDF force_torque_sensors joints that are not MuJoCo joints (URDF fixed joints): fromUrdf resolves them.
+  std::vector<std::string> ft_pending_;
   mutable bool velocity_done_ = false, crb_done_ = false, bias_done_ = false;
   mutable RowMatrix jacp_, jacr_, mass_matrix_;  // MuJoCo's row-major outputs
   mutable Eigen::Matrix<double, 6, Eigen::Dynamic> cacc_;  // [α ; a] per body, at the c-frame point

@@ -39,6 +39,9 @@ class Cartesian : public Task {
   void setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist_ref);
   const Eigen::Isometry3d& reference() const { return reference_; }
   const model::Vector6d& referenceTwist() const { return twist_ref_; }
+  /// The reference the task tracked at the last update: reference() moved by a derived task's displacement
+  /// (CartesianAdmittance's), else reference() itself.
+  const Eigen::Isometry3d& commandedReference() const { return commanded_; }
   /// Reference = current pose, feed-forward twist = 0 (reads the model as last updated).
   void resetReference();
 
@@ -57,16 +60,26 @@ class Cartesian : public Task {
 
  protected:
   void computeAB() override;
+  /// For derived tasks that move the reference (CartesianAdmittance): before Cartesian::computeAB(), a
+  /// displacement δ = [δp ; δθ] (base frame, m and rad) and its rate δ̇; the task then tracks
+  /// p_ref + δp, exp(δθ) R_ref with feed-forward ξ_ref + δ̇.
+  void setReferenceDisplacement(const model::Vector6d& delta, const model::Vector6d& rate) {
+    delta_ = delta;
+    delta_rate_ = rate;
+  }
+  /// Pose of the point frame in the base frame, as computeAB() reads it (for derived tasks, before it).
+  void readPose(Eigen::Isometry3d& pose) const;
+  const model::ModelInterface& model() const { return model_; }
 
  private:
-  void readPose(Eigen::Isometry3d& pose) const;
-
   const model::ModelInterface& model_;
   int distal_ = -1, base_ = -1;
   Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
   bool body_frame_ = false;
   Eigen::Isometry3d reference_ = Eigen::Isometry3d::Identity(), pose_ = Eigen::Isometry3d::Identity();
   model::Vector6d twist_ref_ = model::Vector6d::Zero(), error_ = model::Vector6d::Zero();
+  Eigen::Isometry3d commanded_ = Eigen::Isometry3d::Identity();
+  model::Vector6d delta_ = model::Vector6d::Zero(), delta_rate_ = model::Vector6d::Zero();
   Eigen::MatrixXd J_;  // 6 x nv
 };
 

@@ -36,14 +36,24 @@ class Postural : public Task {
   const Eigen::VectorXd& referenceVelocity() const { return v_ref_; }
   /// difference(q_ref, q) at the last update, the task's rows (nv, or the joints' nv − 6).
   const Eigen::VectorXd& error() const { return error_; }
+  /// The posture tracked at the last update: reference() moved by a derived task's displacement
+  /// (JointAdmittance's), else reference() itself.
+  const Eigen::VectorXd& commandedReference() const { return q_commanded_; }
 
  protected:
   void computeAB() override;
+  /// For derived tasks that move the reference (JointAdmittance), before Postural::computeAB(): the task
+  /// then tracks q_ref ⊕ δ (integrate(q_ref, δ, 1)) with feed-forward v_ref + δ̇. Sizes nv (unchecked).
+  void setReferenceDisplacement(const Eigen::Ref<const Eigen::VectorXd>& delta,
+                                const Eigen::Ref<const Eigen::VectorXd>& rate);
+  const model::ModelInterface& model() const { return model_; }
 
  private:
   const model::ModelInterface& model_;
   Coordinates coordinates_;
   Eigen::VectorXd q_ref_, v_ref_, difference_, error_;  // difference_: nv, error_: its task rows
+  Eigen::VectorXd delta_, delta_rate_, q_commanded_;    // nv, nv, nq
+  bool displaced_ = false;
 };
 
 }  // namespace mot::tasks::velocity

@@ -1,0 +1,70 @@
+#pragma once
+// JointAdmittance: a Postural task (postural.h) whose reference yields to the external joint torques: the
+// joint-space Admittance task of the founding paper (OpenSoT's JointAdmittance), with a stiffness.
+//
+//     τ_e = h(q, v) − τ_m               Measurement::JointTorque (default): τ_m the joint torque sensors'
+//                                       reading (what the motors exert), h = C(q, v) v + g(q) the model's
+//     τ_e = the input                   Measurement::ExternalTorque: an external-torque estimate given directly
+//     τ_f ← τ_f + α (τ_e − τ_f)         α = 1 − exp(−2π f_c dt): first-order low-pass, cut-off f_c (Hz)
+//     δ_i ← (δ_i + dt c_i (τ_f,i − τ_ref,i)) / (1 + dt c_i k_i)      per joint, implicit Euler
+//     then Postural on the reference q_ref ⊕ δ, feed-forward v_ref + δ̇
+//
+//  - τ in N m (N for prismatic joints); c_i the compliance, rad/(N m s) (≥ 0; 0: a plain posture row);
+//    k_i the stiffness, N m/rad (≥ 0): with k = 0 the joint drifts at c·Δτ while the torque acts, with k > 0
+//    it settles at δ = Δτ / k and comes back when the torque is released.
+//  - The JointTorque estimate is quasi-static: the motion's own M q̈ is not known at the velocity level, so
+//    a fast motion reads as an external torque of M q̈; the filter and small gains keep that small.
+//  - A floating base's six coordinates have no compliance (their δ is 0).
+//  - Each update() advances the admittance by dt: update the task once per control cycle (AutoStack does).
+// No allocation in update().
+#include "mot/tasks/velocity/postural.h"
+
+namespace mot::tasks::velocity {
+
+class JointAdmittance : public Postural {
+ public:
+  using Ptr = std::shared_ptr<JointAdmittance>;
+  enum class Measurement { JointTorque, ExternalTorque };
+
+  /// dt: the control period (s, > 0).
+  JointAdmittance(const model::ModelInterface& model, double dt, std::string name = "joint_admittance",
+                  Coordinates coordinates = Coordinates::All, Measurement measurement = Measurement::JointTorque);
+
+  /// Compliance per velocity coordinate (size nv, ≥ 0, finite; the floating base's entries must be 0),
+  /// rad/(N m s). Default 0.
+  void setCompliance(const Eigen::Ref<const Eigen::VectorXd>& compliance);
+  const Eigen::VectorXd& compliance() const { return c_joint_; }
+  /// Stiffness per velocity coordinate (size nv, ≥ 0, finite), N m/rad. Default 0.
+  void setStiffness(const Eigen::Ref<const Eigen::VectorXd>& stiffness);
+  const Eigen::VectorXd& stiffness() const { return k_joint_; }
+  /// Cut-off frequency of the torque filter, Hz (> 0; +∞: no filter). Default 10 Hz.
+  void setCutoffFrequency(double hz);
+  double cutoffFrequency() const { return cutoff_; }
+  /// The external torque the task yields to none of (size nv). Default 0.
+  void setTorqueReference(const Eigen::Ref<const Eigen::VectorXd>& tau_ref);
+  Measurement measurement() const { return measurement_; }
+
+  /// This cycle's reading (size nv, finite; the floating base's entries are ignored): τ_m, or τ_e.
+  void setMeasuredTorque(const Eigen::Ref<const Eigen::VectorXd>& tau);
+  const Eigen::VectorXd& measuredTorque() const { return tau_meas_; }
+  /// The filtered external torque τ_f at the last update.
+  const Eigen::VectorXd& externalTorque() const { return tau_filtered_; }
+  /// δ at the last update (size nv).
+  const Eigen::VectorXd& displacement() const { return delta_; }
+  /// δ = 0 and the filter's state 0.
+  void resetAdmittance();
+  double dt() const { return dt_; }
+
+ protected:
+  void computeAB() override;
+
+ private:
+  void checkSize(const Eigen::Ref<const Eigen::VectorXd>& x, const char* what) const;
+
+  double dt_, cutoff_ = 10.0, alpha_ = 1.0;
+  Measurement measurement_;
+  int first_ = 0;  // first joint coordinate (6 on a floating base)
+  Eigen::VectorXd c_joint_, k_joint_, tau_ref_, tau_meas_, tau_filtered_, h_, delta_, rate_;
+};
+
+}  // namespace mot::tasks::velocity

@@ -1,0 +1,92 @@
+#include "measurements.h"
+
+#include <algorithm>
+
+namespace mot::io::detail {
+
+namespace vt = mot::tasks::velocity;
+
+Measurements::Measurements(LoadedProblem& p) : p_(p) {
+  for (const auto& name : p.taskNames()) {
+    auto* task = p.task(name).get();
+    if (auto* c = dynamic_cast<vt::CartesianAdmittance*>(task)) {
+      auto it = std::find(sensor_links_.begin(), sensor_links_.end(), c->sensorName());
+      if (it == sensor_links_.end()) it = sensor_links_.insert(sensor_links_.end(), c->sensorName());
+      cartesian_.push_back({c, static_cast<int>(it - sensor_links_.begin())});
+    } else if (auto* j = dynamic_cast<vt::JointAdmittance*>(task)) {
+      joint_.push_back(j);
+    }
+  }
+  for (const auto& w : p.run().external_wrenches) wrench_links_.push_back(p.model().linkId(w.link));
+  J_.setZero(6, p.model().nv());
+  tau_.setZero(p.model().nv());
+  h_.setZero(p.model().nv());
+}
+
+std::vector<std::string> Measurements::sensorLinks() const { return sensor_links_; }
+
+void Measurements::readIdeal(double t) {
+  if (!any()) return;
+  const auto& model = p_.model();
+  const auto& wrenches = p_.run().external_wrenches;
+  for (const auto& c : cartesian_) {
+    // The wrenches on the sensor's link, about the sensor's origin, in its frame.
+    Eigen::Isometry3d world_T_sensor;
+    model.getPose(c.task->sensorLink(), world_T_sensor);
+    model::Vector6d w = model::Vector6d::Zero();
+    for (std::size_t i = 0; i < wrenches.size(); ++i) {
+      if (wrench_links_[i] != c.task->sensorLink() || !wrenches[i].activeAt(t)) continue;
+      const Eigen::Matrix3d Rt = world_T_sensor.linear().transpose();
+      w.head<3>() += Rt * wrenches[i].wrench.head<3>();
+      w.tail<3>() += Rt * wrenches[i].wrench.tail<3>();
+    }
+    c.task->setMeasuredWrench(w);
+  }
+  if (joint_.empty()) return;
+  tau_.setZero();  // Σ Jᵀ w
+  for (std::size_t i = 0; i < wrenches.size(); ++i) {
+    if (!wrenches[i].activeAt(t)) continue;
+    model.getJacobian(wrench_links_[i], J_);
+    tau_.noalias() += J_.transpose() * wrenches[i].wrench;
+  }
+  model.getNonlinearTerms(h_);
+  for (auto* j : joint_) {
+    if (j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque) {
+      j->setMeasuredTorque(tau_);
+    } else {
+      h_ -= tau_;  // what ideal joint torque sensors read holding the robot against the wrenches
+      j->setMeasuredTorque(h_);
+      h_ += tau_;
+    }
+  }
+}
+
+void Measurements::applyTo(sim::Simulator& simulator, double t) const {
+  const auto& wrenches = p_.run().external_wrenches;
+  // The sum on each link (several entries may share one).
+  for (std::size_t i = 0; i < wrenches.size(); ++i) {
+    bool first = true;
+    for (std::size_t k = 0; k < i; ++k) first = first && wrench_links_[k] != wrench_links_[i];
+    if (!first) continue;
+    model::Vector6d sum = model::Vector6d::Zero();
+    for (std::size_t k = i; k < wrenches.size(); ++k)
+      if (wrench_links_[k] == wrench_links_[i] && wrenches[k].activeAt(t)) sum += wrenches[k].wrench;
+    simulator.setExternalWrench(wrenches[i].link, sum);
+  }
+}
+
+void Measurements::readSimulator(const sim::Simulator& simulator) {
+  for (const auto& c : cartesian_) c.task->setMeasuredWrench(simulator.forceTorque(c.sensor_index));
+  if (joint_.empty()) return;
+  for (auto* j : joint_) {
+    if (j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque) {
+      p_.model().getNonlinearTerms(h_);
+      h_ -= simulator.jointTorque();
+      j->setMeasuredTorque(h_);
+    } else {
+      j->setMeasuredTorque(simulator.jointTorque());
+    }
+  }
+}
+
+}  // namespace mot::io::detail

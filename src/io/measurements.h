@@ -1,0 +1,53 @@
+#pragma once
+// What a closed loop of a problem file gives its admittance tasks each cycle (mot run, mot sim), and the
+// run's external wrenches (run.external_wrenches). Private to src/io.
+//
+//  - mot run (no physics): ideal sensors of the wrenches active at t. A CartesianAdmittance reads the
+//    wrenches on its sensor link, in the sensor's frame; a JointAdmittance reads τ_m = h − Σ Jᵀ w (ideal joint
+//    torque sensors holding the robot against them; external_torque: Σ Jᵀ w). Wrenches on other links touch
+//    no sensor: a kinematic run has nothing else they could move.
+//  - mot sim: the wrenches are applied to MuJoCo's bodies; a CartesianAdmittance reads the simulator's
+//    force-torque sensor at its sensor link, a JointAdmittance the servo torques (external_torque: the
+//    simulator's h − τ_servo as that estimate).
+// No allocation per cycle.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mot/io/problem_file.h"
+#include "mot/sim/simulator.h"
+#include "mot/tasks/velocity/cartesian_admittance.h"
+#include "mot/tasks/velocity/joint_admittance.h"
+
+namespace mot::io::detail {
+
+class Measurements {
+ public:
+  explicit Measurements(LoadedProblem& problem);
+  /// Whether any task reads a measurement (else every call below does nothing).
+  bool any() const { return !cartesian_.empty() || !joint_.empty(); }
+  /// The links whose force-torque sensor the simulator must have (the CartesianAdmittance tasks' sensors).
+  std::vector<std::string> sensorLinks() const;
+
+  /// mot run, after model.update() at this cycle's state and before the stack's update.
+  void readIdeal(double t);
+  /// mot sim: the run's wrenches active at t onto the simulator (before its step).
+  void applyTo(sim::Simulator& simulator, double t) const;
+  /// mot sim, after model.update() at the measured state and before the stack's update.
+  void readSimulator(const sim::Simulator& simulator);
+
+ private:
+  struct Cartesian {
+    tasks::velocity::CartesianAdmittance* task;
+    int sensor_index;  // in the simulator's force-torque sensors (sensorLinks() order)
+  };
+  LoadedProblem& p_;
+  std::vector<Cartesian> cartesian_;
+  std::vector<tasks::velocity::JointAdmittance*> joint_;
+  std::vector<int> wrench_links_;  // per external wrench: its link id
+  std::vector<std::string> sensor_links_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd tau_, h_;
+};
+
+}  // namespace mot::io::detail
