@@ -13,7 +13,9 @@
 //    k_i the stiffness, N m/rad (≥ 0): with k = 0 the joint drifts at c·Δτ while the torque acts, with k > 0
 //    it settles at δ = Δτ / k and comes back when the torque is released.
 //  - The JointTorque estimate is quasi-static: the motion's own M q̈ is not known at the velocity level, so
-//    a fast motion reads as an external torque of M q̈; the filter and small gains keep that small.
+//    it reads as an external torque −M q̈. Closed around the robot, each joint then behaves as a
+//    mass-spring-damper c M q̈ + q̇ + c k q = c τ_ext: keep c small enough for c²·k·M < 1/4 (overdamped; Panda's
+//    shoulder, M ≈ 2.5 kg m²: c = 0.02 with k = 200 is, c = 0.1 with k = 40 rings).
 //  - A floating base's six coordinates have no compliance (their δ is 0).
 //  - Each update() advances the admittance by dt: update the task once per control cycle (AutoStack does).
 // No allocation in update().
