@@ -82,7 +82,9 @@ void bindModelInterface(py::module_& m) {
       .def("qMax", &ModelInterface::qMax, kView)
       .def("vMax", &ModelInterface::vMax, kView)
       .def("effortMax", &ModelInterface::effortMax, kView)
-      .def("srdf", &ModelInterface::srdf, kView);
+      .def("srdf", &ModelInterface::srdf, kView)
+      .def("forceTorqueSensors", &ModelInterface::forceTorqueSensors,
+           "Force-torque sensor links (the SRDF group force_torque_sensors).");
   // state
   c.def("setJointPosition", &ModelInterface::setJointPosition, py::arg("q"))
       .def("setJointVelocity", &ModelInterface::setJointVelocity, py::arg("v"))

@@ -48,7 +48,8 @@ void bindSim(py::module_& root) {
       .def_readwrite("armature", &Options::armature)
       .def_readwrite("friction", &Options::friction)
       .def_readwrite("self_collision", &Options::self_collision)
-      .def_readwrite("max_velocity", &Options::max_velocity);
+      .def_readwrite("max_velocity", &Options::max_velocity)
+      .def_readwrite("ft_sensors", &Options::ft_sensors);
 
   py::class_<Simulator>(m, "Simulator",
                         "MuJoCo scene of a URDF with position servos; q, v in the control model's layout.")
@@ -81,6 +82,18 @@ void bindSim(py::module_& root) {
              if (i < 0 || i >= s.contacts()) throw py::index_error("Simulator.contactPose: no contact " + std::to_string(i));
              return toMatrix(s.contactPose(i));
            }, py::arg("i"))
+      .def("forceTorqueSensors", &Simulator::forceTorqueSensors)
+      .def("forceTorqueSensorLink", [](const Simulator& s, int i) {
+             if (i < 0 || i >= s.forceTorqueSensors()) throw py::index_error("Simulator.forceTorqueSensorLink: no sensor " + std::to_string(i));
+             return s.forceTorqueSensorLink(i);
+           }, py::arg("i"))
+      .def("forceTorque", [](const Simulator& s, int i) {
+             if (i < 0 || i >= s.forceTorqueSensors()) throw py::index_error("Simulator.forceTorque: no sensor " + std::to_string(i));
+             return Eigen::VectorXd(s.forceTorque(i));
+           }, py::arg("i"), "[f ; τ] the sensor link's side exerts on its parent, in the link's frame, at its origin.")
+      .def("setExternalWrench", &Simulator::setExternalWrench, py::arg("link"), py::arg("wrench"),
+           "A wrench on a link (world axes, about its origin), applied until changed.")
+      .def("clearExternalWrenches", &Simulator::clearExternalWrenches)
       .def("groundHeight", &Simulator::groundHeight)
       .def("mjcf", &Simulator::mjcf)
       .def("skippedMeshes", &Simulator::skippedMeshes);

@@ -11,8 +11,10 @@
 #include "mot/tasks/sub_task.h"
 #include "mot/tasks/velocity/angular_momentum.h"
 #include "mot/tasks/velocity/cartesian.h"
+#include "mot/tasks/velocity/cartesian_admittance.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
+#include "mot/tasks/velocity/joint_admittance.h"
 #include "mot/tasks/velocity/linear_momentum.h"
 #include "mot/tasks/velocity/manipulability.h"
 #include "mot/tasks/velocity/minimum_acceleration.h"
@@ -136,7 +138,31 @@ void bindVelocity(py::module_& m) {
       .def("actualPose", [](const Cartesian& t) { return toMatrix(t.actualPose()); })
       .def("error", &Cartesian::error, kCopy)
       .def("distalLink", &Cartesian::distalLink)
-      .def("baseLink", &Cartesian::baseLink);
+      .def("baseLink", &Cartesian::baseLink)
+      .def("commandedReference", [](const Cartesian& t) { return toMatrix(t.commandedReference()); });
+
+  py::class_<CartesianAdmittance, Cartesian, CartesianAdmittance::Ptr>(
+      m, "CartesianAdmittance", "Cartesian whose reference yields to a force-torque sensor (mot/tasks/velocity/cartesian_admittance.h).")
+      .def(py::init([](std::string name, const ModelPtr& model, const std::string& distal, const std::string& sensor,
+                       double dt, const std::string& base) {
+             checkNotNull(model.get(), "CartesianAdmittance: model");
+             return makeOwned<CartesianAdmittance>(model, std::move(name), *model, distal, sensor, dt, base);
+           }),
+           py::arg("name"), py::arg("model"), py::arg("distal_link"), py::arg("sensor_link"), py::arg("dt"),
+           py::arg("base_link") = "world")
+      .def("setCompliance", &CartesianAdmittance::setCompliance, py::arg("compliance"))
+      .def("compliance", &CartesianAdmittance::compliance, kCopy)
+      .def("setStiffness", &CartesianAdmittance::setStiffness, py::arg("stiffness"))
+      .def("stiffness", &CartesianAdmittance::stiffness, kCopy)
+      .def("setCutoffFrequency", &CartesianAdmittance::setCutoffFrequency, py::arg("hz"))
+      .def("cutoffFrequency", &CartesianAdmittance::cutoffFrequency)
+      .def("setWrenchReference", &CartesianAdmittance::setWrenchReference, py::arg("w_ref"))
+      .def("setMeasuredWrench", &CartesianAdmittance::setMeasuredWrench, py::arg("w_sensor"))
+      .def("measuredWrench", &CartesianAdmittance::measuredWrench, kCopy)
+      .def("taskWrench", &CartesianAdmittance::taskWrench, kCopy)
+      .def("displacement", &CartesianAdmittance::displacement, kCopy)
+      .def("resetAdmittance", &CartesianAdmittance::resetAdmittance)
+      .def("sensorName", &CartesianAdmittance::sensorName);
 
   py::class_<Com, Task, Com::Ptr>(m, "Com")
       .def(py::init([](const ModelPtr& model, std::string name) {
@@ -238,7 +264,40 @@ void bindVelocity(py::module_& m) {
       .def("setReference", py::overload_cast<CRef, CRef>(&Postural::setReference), py::arg("q_ref"), py::arg("v_ref"))
       .def("reference", &Postural::reference, kCopy)
       .def("referenceVelocity", &Postural::referenceVelocity, kCopy)
+      .def("commandedReference", &Postural::commandedReference, kCopy)
       .def("error", &Postural::error, kCopy);
+
+  py::class_<JointAdmittance, Postural, JointAdmittance::Ptr>(m, "JointAdmittance",
+                                                            "Postural whose reference yields to external joint torques "
+                                                            "(mot/tasks/velocity/joint_admittance.h).")
+      .def(py::init([](const ModelPtr& model, double dt, std::string name, const std::string& coordinates,
+                       const std::string& measurement) {
+             checkNotNull(model.get(), "JointAdmittance: model");
+             if (coordinates != "all" && coordinates != "joints")
+               throw std::invalid_argument("JointAdmittance: coordinates must be 'all' or 'joints', got '" + coordinates + "'");
+             if (measurement != "joint_torque" && measurement != "external_torque")
+               throw std::invalid_argument("JointAdmittance: measurement must be 'joint_torque' or 'external_torque', got '" +
+                                           measurement + "'");
+             return makeOwned<JointAdmittance>(
+                 model, *model, dt, std::move(name),
+                 coordinates == "joints" ? Postural::Coordinates::Joints : Postural::Coordinates::All,
+                 measurement == "joint_torque" ? JointAdmittance::Measurement::JointTorque
+                                               : JointAdmittance::Measurement::ExternalTorque);
+           }),
+           py::arg("model"), py::arg("dt"), py::arg("name") = "joint_admittance", py::arg("coordinates") = "all",
+           py::arg("measurement") = "joint_torque")
+      .def("setCompliance", &JointAdmittance::setCompliance, py::arg("compliance"))
+      .def("compliance", &JointAdmittance::compliance, kCopy)
+      .def("setStiffness", &JointAdmittance::setStiffness, py::arg("stiffness"))
+      .def("stiffness", &JointAdmittance::stiffness, kCopy)
+      .def("setCutoffFrequency", &JointAdmittance::setCutoffFrequency, py::arg("hz"))
+      .def("cutoffFrequency", &JointAdmittance::cutoffFrequency)
+      .def("setTorqueReference", &JointAdmittance::setTorqueReference, py::arg("tau_ref"))
+      .def("setMeasuredTorque", &JointAdmittance::setMeasuredTorque, py::arg("tau"))
+      .def("measuredTorque", &JointAdmittance::measuredTorque, kCopy)
+      .def("externalTorque", &JointAdmittance::externalTorque, kCopy)
+      .def("displacement", &JointAdmittance::displacement, kCopy)
+      .def("resetAdmittance", &JointAdmittance::resetAdmittance);
 }
 
 void bindForceTasks(py::module_& m) {

@@ -155,3 +155,52 @@ def test_self_collision_and_obstacles_from_python(models_dir):
     assert mot.constraints.velocity.StaticStability is mot.constraints.velocity.ConvexHull
     with pytest.raises(ValueError, match="d_i must be > d_s"):
         mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.2, d_i=0.1)
+
+
+def test_admittance_from_python(models_dir):
+    import os
+    coman = mot.model.loadModel(os.path.join(models_dir, "coman", "coman.urdf"),
+                                srdf_path=os.path.join(models_dir, "coman", "coman.srdf"))
+    assert coman.forceTorqueSensors() == ["l_leg_ft", "r_leg_ft", "l_arm_ft", "r_arm_ft"]
+    q = coman.neutral()
+    coman.setJointPosition(q)
+    coman.update()
+    hand = mot.tasks.velocity.CartesianAdmittance("hand", coman, "l_arm_ft", "l_arm_ft", 1e-3)
+    hand.setCompliance([0.002, 0.002, 0.002, 0, 0, 0])
+    hand.setCutoffFrequency(float("inf"))
+    hand.setLambda(0.0)
+    R = coman.getPose("l_arm_ft")[:3, :3]
+    hand.setMeasuredWrench(np.concatenate([R.T @ [10.0, 0, 0], [0, 0, 0]]))
+    hand.update()
+    assert np.allclose(hand.b(), [0.02, 0, 0, 0, 0, 0], atol=1e-12)  # C·F, world axes
+    assert np.allclose(hand.taskWrench()[:3], [10, 0, 0], atol=1e-12)
+    with pytest.raises(ValueError, match="l_arm_ft"):
+        mot.tasks.velocity.CartesianAdmittance("bad", coman, "l_arm_ft", "l_arm_fx", 1e-3)
+    with pytest.raises(ValueError, match="compliance"):
+        hand.setCompliance([-1, 0, 0, 0, 0, 0])
+
+    arm = mot.tasks.velocity.JointAdmittance(coman, 1e-3, measurement="external_torque")
+    c = np.zeros(coman.nv())
+    c[coman.jointIndexV("LElbj")] = 0.1
+    arm.setCompliance(c)
+    arm.setCutoffFrequency(float("inf"))
+    arm.setLambda(0.0)
+    tau = np.zeros(coman.nv())
+    tau[coman.jointIndexV("LElbj")] = 2.0
+    arm.setMeasuredTorque(tau)
+    arm.update()
+    assert abs(arm.b()[coman.jointIndexV("LElbj")] - 0.2) < 1e-12
+
+    options = mot.sim.Options()
+    options.ft_sensors = ["l_arm_ft"]
+    sim = mot.sim.Simulator(os.path.join(models_dir, "coman", "coman.urdf"), options, coman)
+    sim.reset(q)
+    sim.setExternalWrench("l_arm_ft", [0, 0, -5.0, 0, 0, 0])
+    for _ in range(200):
+        sim.setReference(q, np.zeros(coman.nv()))
+        sim.step()
+    assert sim.forceTorqueSensors() == 1 and sim.forceTorqueSensorLink(0) == "l_arm_ft"
+    coman.setJointPosition(sim.q())
+    coman.update()
+    R = coman.getPose("l_arm_ft")[:3, :3]
+    assert np.allclose(sim.forceTorque(0)[:3], R.T @ [0, 0, -5.0], atol=1e-5)

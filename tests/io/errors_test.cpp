@@ -178,3 +178,55 @@ TEST(ProblemFileErrors, AbsurdRunLengthsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("GiB in memory"), std::string::npos) << e.what();
   }
 }
+
+TEST(ProblemFileErrors, AdmittanceTasksNameTheirBadInput) {
+  const std::string head = "model:\n  urdf: @COMAN@\n  srdf: @COMAN_SRDF@\ntasks:\n";
+  {  // an unknown sensor: the group's closest names
+    const auto path = writeYaml("adm_sensor.yaml", head + R"(  Hand: {type: CartesianAdmittance, link: l_wrist, sensor: l_arm_fx, compliance: [1, 1, 1, 0, 0, 0]}
+stack: "Hand"
+run: {dt: 0.001}
+)");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 5, "tasks.Hand.sensor");
+    EXPECT_NE(std::string(e.what()).find("did you mean 'l_arm_ft'"), std::string::npos) << e.what();
+  }
+  {  // a link that is not one of the SRDF's sensors
+    const auto path = writeYaml("adm_not_sensor.yaml", head + R"(  Hand: {type: CartesianAdmittance, link: l_wrist, sensor: LForearm, compliance: [1, 1, 1, 0, 0, 0]}
+stack: "Hand"
+run: {dt: 0.001}
+)");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 5, "tasks.Hand.sensor");
+    EXPECT_NE(std::string(e.what()).find("force_torque_sensors"), std::string::npos) << e.what();
+  }
+  {  // a negative compliance
+    const auto path = writeYaml("adm_negative.yaml", head + R"(  Hand: {type: CartesianAdmittance, link: l_wrist, sensor: l_arm_ft,
+         compliance: [1, -1, 1, 0, 0, 0]}
+stack: "Hand"
+run: {dt: 0.001}
+)");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 6, "tasks.Hand.compliance");
+    EXPECT_NE(std::string(e.what()).find(">= 0"), std::string::npos) << e.what();
+  }
+  {  // JointAdmittance: an unknown joint in the compliance
+    const auto path = writeYaml("adm_joint.yaml", head + R"(  Arm: {type: JointAdmittance, compliance: {LElbjj: 0.1}}
+stack: "Arm"
+run: {dt: 0.001}
+)");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 5, "tasks.Arm.compliance.LElbjj");
+    EXPECT_NE(std::string(e.what()).find("did you mean 'LElbj'"), std::string::npos) << e.what();
+  }
+  {  // an external wrench on a link the model lacks
+    const auto path = writeYaml("adm_wrench.yaml", head + R"(  Arm: {type: JointAdmittance, compliance: 0.1}
+stack: "Arm"
+run:
+  dt: 0.001
+  external_wrenches:
+    - {link: l_arm_fx, force: [1, 0, 0]}
+)");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 10, "run.external_wrenches[0].link");
+  }
+}

@@ -12,9 +12,12 @@
 
 namespace mot::io::testing {
 
-/// Writes `text` to TempDir()/name and returns the path. "@COMAN@" is replaced by the COMAN URDF's path.
+/// Writes `text` to TempDir()/name and returns the path. "@COMAN@" is replaced by the COMAN URDF's path,
+/// "@COMAN_SRDF@" by its SRDF's.
 inline std::string writeYaml(const std::string& name, std::string text) {
   const std::string coman = mot::testing::modelPath("coman/coman_floating_base.urdf");
+  const std::string srdf = mot::testing::modelPath("coman/coman_floating_base.srdf");
+  for (std::size_t pos; (pos = text.find("@COMAN_SRDF@")) != std::string::npos;) text.replace(pos, 12, srdf);
   for (std::size_t pos; (pos = text.find("@COMAN@")) != std::string::npos;) text.replace(pos, 7, coman);
   const std::string dir = ::testing::TempDir() + "mot_io";
   std::filesystem::create_directories(dir);
