@@ -19,6 +19,7 @@
 #include "mot/constraints/velocity/convex_hull.h"
 #include "mot/constraints/velocity/jerk_limits.h"
 #include "mot/constraints/velocity/joint_limits.h"
+#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
 
 namespace mot::python {
@@ -224,6 +225,33 @@ void bindVelocity(py::module_& m) {
            py::arg("model"), py::arg("scale") = 1.0, py::arg("name") = "velocity_limits")
       .def("setLimits", &VelocityLimits::setLimits, py::arg("v_max"))
       .def("limits", &VelocityLimits::limits, kCopy);
+
+  py::class_<TorqueLimits, Constraint, TorqueLimits::Ptr>(
+      m, "TorqueLimits", "Joint torques of the one-period inverse dynamics within the effort limits "
+                         "(mot/constraints/velocity/torque_limits.h).")
+      .def(py::init([](const ModelPtr& model, double dt, double scale, std::vector<std::string> links, std::string name,
+                       bool require_urdf_limits) {
+             checkNotNull(model.get(), "TorqueLimits: model");
+             return makeOwned<TorqueLimits>(model, *model, dt, scale, std::move(links), std::move(name), require_urdf_limits);
+           }),
+           py::arg("model"), py::arg("dt"), py::arg("scale") = 1.0, py::arg("wrench_links") = std::vector<std::string>{},
+           py::arg("name") = "torque_limits", py::arg("require_urdf_limits") = true)
+      .def("setLimits", &TorqueLimits::setLimits, py::arg("limits"))
+      .def("limits", &TorqueLimits::limits, kCopy)
+      .def("setPreviousSolution", &TorqueLimits::setPreviousSolution, py::arg("x"))
+      .def("previousSolution", &TorqueLimits::previousSolution, kCopy)
+      .def("wrenchLinks", &TorqueLimits::wrenchLinks)
+      .def("setExternalWrench", &TorqueLimits::setExternalWrench, py::arg("i"), py::arg("wrench"))
+      .def("torque", [](const TorqueLimits& k, const Eigen::VectorXd& v) {
+             if (v.size() != k.n()) throw std::invalid_argument("TorqueLimits.torque: v must have size nv");
+             Eigen::VectorXd tau(v.size());
+             k.torque(v, tau);
+             return tau;
+           }, py::arg("v"))
+      .def("load", [](const TorqueLimits& k, const Eigen::VectorXd& v) {
+             if (v.size() != k.n()) throw std::invalid_argument("TorqueLimits.load: v must have size nv");
+             return k.load(v);
+           }, py::arg("v"));
 }
 
 void bindForceConstraints(py::module_& m) {

@@ -204,3 +204,17 @@ def test_admittance_from_python(models_dir):
     coman.update()
     R = coman.getPose("l_arm_ft")[:3, :3]
     assert np.allclose(sim.forceTorque(0)[:3], R.T @ [0, 0, -5.0], atol=1e-5)
+
+
+def test_torque_limits_from_python(panda):
+    k = mot.constraints.velocity.TorqueLimits(panda, 1e-3, scale=0.5, wrench_links=["panda_hand"])
+    k.update()
+    v = np.zeros(panda.nv())
+    M = panda.getInertiaMatrix()
+    h = panda.getNonlinearTerms()
+    assert np.allclose(k.torque(v), h, atol=1e-9)
+    v[1] = 0.01
+    assert np.allclose(k.torque(v), M @ v / 1e-3 + h, atol=1e-9)
+    assert abs(k.load(v) - np.max(np.abs(k.torque(v))[:7] / (0.5 * panda.effortMax()[:7]))) < 1e-12
+    with pytest.raises(ValueError, match="scale"):
+        mot.constraints.velocity.TorqueLimits(panda, 1e-3, scale=0.0)

@@ -17,6 +17,17 @@ Measurements::Measurements(LoadedProblem& p) : p_(p) {
       joint_.push_back(j);
     }
   }
+  for (const auto& name : p.constraintNames())
+    if (auto* t = dynamic_cast<constraints::velocity::TorqueLimits*>(p.constraint(name).get())) {
+      Torque entry{t, {}, {}};
+      const auto& contacts = p.sim().options.contact_links;
+      for (const auto& link : t->wrenchLinks()) {
+        const auto it = std::find(contacts.begin(), contacts.end(), link);
+        entry.contact.push_back(it == contacts.end() ? -1 : static_cast<int>(it - contacts.begin()));
+        entry.link.push_back(p.model().linkId(link));
+      }
+      torque_.push_back(std::move(entry));
+    }
   for (const auto& w : p.run().external_wrenches) wrench_links_.push_back(p.model().linkId(w.link));
   J_.setZero(6, p.model().nv());
   tau_.setZero(p.model().nv());
@@ -42,6 +53,13 @@ void Measurements::readIdeal(double t) {
     }
     c.task->setMeasuredWrench(w);
   }
+  for (const auto& tl : torque_)
+    for (std::size_t i = 0; i < tl.link.size(); ++i) {
+      model::Vector6d w = model::Vector6d::Zero();
+      for (std::size_t k = 0; k < wrenches.size(); ++k)
+        if (wrench_links_[k] == tl.link[i] && wrenches[k].activeAt(t)) w += wrenches[k].wrench;
+      tl.constraint->setExternalWrench(static_cast<int>(i), w);
+    }
   if (joint_.empty()) return;
   tau_.setZero();  // Σ Jᵀ w
   for (std::size_t i = 0; i < wrenches.size(); ++i) {
@@ -76,6 +94,16 @@ void Measurements::applyTo(sim::Simulator& simulator, double t) const {
 }
 
 void Measurements::readSimulator(const sim::Simulator& simulator) {
+  for (const auto& t : torque_)
+    for (std::size_t i = 0; i < t.contact.size(); ++i) {
+      if (t.contact[i] < 0) continue;
+      // The simulator's wrench is in the link's frame, at its origin: rotate it to world axes.
+      const auto& R = simulator.contactPose(t.contact[i]).linear();
+      const auto& w = simulator.contactWrench(t.contact[i]);
+      model::Vector6d world;
+      world << R * w.head<3>(), R * w.tail<3>();
+      t.constraint->setExternalWrench(static_cast<int>(i), world);
+    }
   for (const auto& c : cartesian_) c.task->setMeasuredWrench(simulator.forceTorque(c.sensor_index));
   if (joint_.empty()) return;
   for (auto* j : joint_) {

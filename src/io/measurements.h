@@ -5,15 +5,18 @@
 //  - mot run (no physics): ideal sensors of the wrenches active at t. A CartesianAdmittance reads the
 //    wrenches on its sensor link, in the sensor's frame; a JointAdmittance reads τ_m = h − Σ Jᵀ w (ideal joint
 //    torque sensors holding the robot against them; external_torque: Σ Jᵀ w). Wrenches on other links touch
-//    no sensor: a kinematic run has nothing else they could move.
+//    no sensor: a kinematic run has nothing else they could move. A TorqueLimits gets the wrenches on its
+//    links.
 //  - mot sim: the wrenches are applied to MuJoCo's bodies; a CartesianAdmittance reads the simulator's
 //    force-torque sensor at its sensor link, a JointAdmittance the servo torques (external_torque: the
-//    simulator's h − τ_servo as that estimate).
+//    simulator's h − τ_servo as that estimate); a TorqueLimits gets the simulator's contact wrench of each
+//    of its links that is one of sim.contacts (in world axes; the others stay 0).
 // No allocation per cycle.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/io/problem_file.h"
 #include "mot/sim/simulator.h"
 #include "mot/tasks/velocity/cartesian_admittance.h"
@@ -25,7 +28,7 @@ class Measurements {
  public:
   explicit Measurements(LoadedProblem& problem);
   /// Whether any task reads a measurement (else every call below does nothing).
-  bool any() const { return !cartesian_.empty() || !joint_.empty(); }
+  bool any() const { return !cartesian_.empty() || !joint_.empty() || !torque_.empty(); }
   /// The links whose force-torque sensor the simulator must have (the CartesianAdmittance tasks' sensors).
   std::vector<std::string> sensorLinks() const;
 
@@ -44,6 +47,12 @@ class Measurements {
   LoadedProblem& p_;
   std::vector<Cartesian> cartesian_;
   std::vector<tasks::velocity::JointAdmittance*> joint_;
+  struct Torque {
+    constraints::velocity::TorqueLimits* constraint;
+    std::vector<int> contact;  // per wrench link: its index among the simulator's contacts, or −1
+    std::vector<int> link;     // per wrench link: its link id
+  };
+  std::vector<Torque> torque_;
   std::vector<int> wrench_links_;  // per external wrench: its link id
   std::vector<std::string> sensor_links_;
   Eigen::MatrixXd J_;

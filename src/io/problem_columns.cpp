@@ -93,6 +93,12 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
       dampers_.emplace_back(damper, static_cast<int>(columns.size()));
       columns.push_back(name + "_distance");
     }
+  // TorqueLimits: the largest |τ_i(v)| / τ_max,i of the estimate at the applied v.
+  for (const auto& name : p.constraintNames())
+    if (auto* torque = dynamic_cast<constraints::velocity::TorqueLimits*>(p.constraint(name).get())) {
+      torques_.emplace_back(torque, static_cast<int>(columns.size()));
+      columns.push_back(name + "_load");
+    }
   q_margin_ = static_cast<int>(columns.size());
   columns.push_back("q_limit_margin");
   columns.push_back("violation");
@@ -137,6 +143,7 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
   for (std::size_t i = 0; i < p_.constraintNames().size(); ++i)
     row[margins_ + static_cast<int>(i)] = margin(*p_.constraint(p_.constraintNames()[i]), v);
   for (const auto& [damper, column] : dampers_) row[column] = damper->minimumDistance();
+  for (const auto& [torque, column] : torques_) row[column] = torque->load(v);
   const auto& model = p_.model();
   double q_margin = kInf;
   for (int i = model.isFloatingBase() ? 7 : 0; i < model.nq(); ++i) {

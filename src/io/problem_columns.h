@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mot/constraints/velocity/collision_damper.h"
+#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/io/problem_file.h"
 #include "mot/io/run.h"
 
@@ -57,6 +58,7 @@ class ProblemColumns {
   std::vector<TaskColumns> tasks_;
   int margins_ = 0, q_margin_ = 0, solve_ = 0;
   std::vector<std::pair<const constraints::velocity::CollisionDamper*, int>> dampers_;  // and their column
+  std::vector<std::pair<const constraints::velocity::TorqueLimits*, int>> torques_;
 };
 
 /// Smallest slack of a constraint at x over its finite sides (bounds and general rows).

@@ -122,6 +122,7 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     const double t = k * dt;
     p.setTime(t);
     model.setJointPosition(q);
+    model.setJointVelocity(v);  // the robot moves at the velocity applied last cycle (h(q, v), twists)
     if (measurements.any()) {  // the ideal sensors read the robot at this cycle's state
       model.update();
       measurements.readIdeal(t);

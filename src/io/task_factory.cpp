@@ -19,6 +19,7 @@
 #include "mot/constraints/velocity/jerk_limits.h"
 #include "mot/constraints/velocity/joint_limits.h"
 #include "mot/constraints/velocity/self_collision.h"
+#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/force/wrench.h"
@@ -445,6 +446,40 @@ const std::vector<ConstraintType>& velocityConstraints() {
            const Eigen::VectorXd v = r.vector(c.model.nv());
            attempt(r, [&] {
              k->setLimits(v);
+             return 0;
+           });
+         }
+         return k;
+       }},
+      {"TorqueLimits",
+       {"dt", "scale", "limits", "links"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double dt = dtOf(s, c), scale = s.number("scale", 1.0);
+         std::vector<std::string> links;
+         if (s.has("links")) {
+           const Reader list = s["links"];
+           links = list.strings();
+           for (std::size_t i = 0; i < links.size(); ++i) list[i].link(c.model);
+         }
+         // With `limits` the URDF's may be missing: every joint then needs one, from the file or the URDF.
+         const bool given = s.has("limits");
+         auto k = attempt(s.has("scale") ? s["scale"] : s, [&] {
+           return std::make_shared<vc::TorqueLimits>(c.model, dt, scale, links, name, !given);
+         });
+         if (given) {
+           const Reader r = s["limits"];
+           // Named joints (or groups, or `default`) take the file's value; the others keep the URDF's.
+           Eigen::VectorXd limits = jointValues(r, c.model, -1.0);
+           for (int i = 0; i < c.model.nv(); ++i)
+             if (limits[i] < 0) {
+               const double e = c.model.effortMax()[i];
+               limits[i] = std::isfinite(e) && e > 0 ? e : -1.0;
+             }
+           for (int i = c.model.isFloatingBase() ? 6 : 0; i < c.model.nv(); ++i)
+             if (!(limits[i] > 0))
+               r.fail("joint '" + c.model.jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
+           attempt(r, [&] {
+             k->setLimits(limits);
              return 0;
            });
          }

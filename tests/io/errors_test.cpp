@@ -230,3 +230,24 @@ run:
     expectWhere(e, path, 10, "run.external_wrenches[0].link");
   }
 }
+
+TEST(ProblemFileErrors, TorqueLimitsNameTheirBadInput) {
+  const std::string head = "model:\n  urdf: @COMAN@\ntasks:\n  Posture: {type: Postural}\nconstraints:\n";
+  {
+    const auto path = writeYaml("tl_scale.yaml", head + "  Torque: {type: TorqueLimits, scale: -1}\nstack: \"Posture << Torque\"\nrun: {dt: 0.001}\n");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 6, "constraints.Torque.scale");
+  }
+  {
+    const auto path = writeYaml("tl_link.yaml", head + "  Torque: {type: TorqueLimits, links: [l_sol]}\nstack: \"Posture << Torque\"\nrun: {dt: 0.001}\n");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 6, "constraints.Torque.links[0]");
+    EXPECT_NE(std::string(e.what()).find("l_sole"), std::string::npos) << e.what();
+  }
+  {
+    const auto path = writeYaml("tl_joint.yaml", head + "  Torque: {type: TorqueLimits, limits: {LKneeSagg: 10}}\nstack: \"Posture << Torque\"\nrun: {dt: 0.001}\n");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 6, "constraints.Torque.limits.LKneeSagg");
+    EXPECT_NE(std::string(e.what()).find("LKneeSag"), std::string::npos) << e.what();
+  }
+}

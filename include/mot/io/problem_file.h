@@ -93,6 +93,9 @@
 //                      names defined above] (its box yields to their bounds), dt (run.dt)
 //   JerkLimits         j_max (req.), within [...], dt (run.dt)
 //   VelocityLimits     scale (1), limits [nv] (default the URDF's)
+//   TorqueLimits       scale (1), limits (NUMBER or {joint or SRDF group: N m, default: N m}; others: the URDF's
+//                      effort, which a joint must then have), links [...] (whose wrenches enter: in mot sim
+//                      the simulator's contact wrenches of sim.contacts), dt (run.dt); see torque_limits.h
 //   CartesianPosition  link | com: true, normals [[3] x k], offsets [k], dt (run.dt), base_link (world), gain
 //   CartesianVelocity  link (req.), limits [6], base_link (world)
 //   CoMVelocity        limits [3]
