@@ -7,8 +7,11 @@
 #    CoM tracking as PNG, the summaries (smoothness, falls, slip, tracking) in squat.txt;
 #  - COMAN on two rocks (the contact-wrench table, with and without friction cones);
 #  - COMAN's left hand reaching across its body in mot sim, SelfCollision keeping it off the trunk;
+#  - COMAN standing while its left hand is pushed down (examples/push_hand.yaml): the simulated force-torque
+#    sensor feels it, CartesianAdmittance gives way by F/K and comes back;
 #  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the ones to open
-#    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html.
+#    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html,
+#    push_hand.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
@@ -51,10 +54,14 @@ echo && echo "=== use case 2: contact forces, COMAN on two rocks (examples/two_r
 echo && echo "=== self-collision: COMAN reaches across its body (examples/reach_across.yaml), mot sim ==="
 run sim examples/reach_across.yaml --out "$out/reach_across" | tee "$out/reach_across.txt"
 
+echo && echo "=== admittance: COMAN's left hand pushed down 15 N (examples/push_hand.yaml), mot sim ==="
+run sim examples/push_hand.yaml --out "$out/push_hand" | tee "$out/push_hand.txt"
+
 cp "$out/robot_sim/squat.html" "$out/squat.html"
 cp "$out/reach_across/reach_across.html" "$out/reach_across.html"
 cp "$out/two_rocks/two_rocks.html" "$out/two_rocks.html"
+cp "$out/push_hand/push_hand.html" "$out/push_hand.html"
 
 echo && echo "MoT demo: the paper's figures and tables are in $(cd "$out" && pwd)"
 find "$out" -maxdepth 2 -type f \( -name '*.png' -o -name '*.txt' -o -name '*wrenches.csv' \) | sort
-echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html $out/reach_across.html (and one per run)"
+echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html $out/reach_across.html $out/push_hand.html (and one per run)"

@@ -270,11 +270,21 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
     if (d < 0) continue;
     contacts.push_back({link, d, log.find(link + "_fx"), log.find(link + "_contact"), rigidGroup(robot, link)});
   }
+  // Force-torque sensors (mot sim's ft_<link>_* columns): what the sensor's side pushes with, drawn like a
+  // contact's force but in no support polygon.
+  std::vector<ContactCols> sensors;
+  for (const auto& name : log.columns()) {
+    if (name.rfind("ft_", 0) != 0 || name.size() < 7 || name.compare(name.size() - 3, 3, "_fx") != 0) continue;
+    const std::string link = name.substr(3, name.size() - 6);
+    const int d = drawnIndex(robot, link);
+    if (d >= 0) sensors.push_back({link, d, log.find(name), -1, {}});
+  }
 
   json t = json::array(), poses = json::array(), q = json::array(), com_pos = json::array(), com_ref = json::array();
   json support = json::array(), support_z = json::array();
   std::vector<json> target_pos(tracked.size(), json::array()), target_ref(tracked.size(), json::array());
   std::vector<json> wrench_point(contacts.size(), json::array()), wrench_force(contacts.size(), json::array());
+  std::vector<json> sensor_point(sensors.size(), json::array()), sensor_force(sensors.size(), json::array());
   Eigen::VectorXd qr(model->nq());
   double ground_z = kNaN;
   for (const int r : rows) {
@@ -297,6 +307,12 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
       };
       (tr.com ? com_pos : target_pos[k]).push_back(vec3(read(tr.col)));
       (tr.com ? com_ref : target_ref[k]).push_back(vec3(read(tr.ref_col)));
+    }
+    for (std::size_t k = 0; k < sensors.size(); ++k) {
+      const Eigen::Isometry3d& T = f.T[static_cast<std::size_t>(sensors[k].drawn)];
+      const int c = sensors[k].fx;
+      sensor_point[k].push_back(vec3(T.translation()));
+      sensor_force[k].push_back(vec3(T.linear() * Eigen::Vector3d(log.at(r, c), log.at(r, c + 1), log.at(r, c + 2))));
     }
     std::vector<Eigen::Vector2d> corners;
     double lowest = std::numeric_limits<double>::infinity();
@@ -345,6 +361,9 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
   for (std::size_t k = 0; k < contacts.size(); ++k)
     if (contacts[k].fx >= 0)
       data["wrenches"].push_back({{"link", contacts[k].link}, {"point", wrench_point[k]}, {"force", wrench_force[k]}});
+  for (std::size_t k = 0; k < sensors.size(); ++k)
+    data["wrenches"].push_back({{"link", sensors[k].link + " (force-torque sensor)"}, {"point", sensor_point[k]},
+                                {"force", sensor_force[k]}});
   if (!contacts.empty()) {
     data["support"] = support;
     data["support_z"] = support_z;

@@ -205,3 +205,21 @@ TEST(SimAdmittance, JointAdmittanceOnPandaYieldsToTheServoTorques) {
     EXPECT_LT(std::abs(log.at(3499, 1 + i) - q0[i]), 0.05 * std::abs(log.at(k, 1 + i) - q0[i])) << joint;
   }
 }
+
+TEST(SimAdmittance, StandingComanYieldsToAPushAndComesBack) {
+  // examples/push_hand.yaml: a 15 N downward push on the left forearm for 1.5 s, K = 500 N/m: the hand gives
+  // 3 cm and comes back, COMAN stands, its feet do not slip.
+  const std::string path = writeYaml("push_hand.yaml", mot::testing::exampleText("push_hand.yaml"));
+  auto p = mot::io::loadProblem(path);
+  const auto r = mot::io::runSimulation(p);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+  EXPECT_EQ(r.run.status_counts[0], r.run.cycles);
+  const auto& log = r.run.log;
+  const int z = log.column("LHand_z");
+  const double z0 = log.at(0, z);
+  EXPECT_NEAR(log.at(1990, z) - z0, -15.0 / 500.0, 0.05 * 0.03);  // settled under the push (1.49 s = 7.5 time constants)
+  EXPECT_LT(std::abs(log.at(log.rows() - 1, z) - z0), 0.05 * 0.03);  // back, 1 s after
+  for (int i = 0; i < 2; ++i) EXPECT_LT(r.max_slip_mm[i], 1.0) << r.contact_links[static_cast<std::size_t>(i)];
+  EXPECT_EQ(r.lift_off_cycles.sum(), 0);
+}
