@@ -28,14 +28,16 @@ tasks:
                       LShSag, LShLat, LShYaw, LElbj, LForearmPlate, LWrj1, LWrj2,
                       RShSag, RShLat, RShYaw, RElbj, RForearmPlate, RWrj1, RWrj2]
   Upright: {type: Cartesian, link: Waist, lambda: 50, indices: [3, 4, 5]}
-  # The hand's position yields: C = 0.01 m/(N s), K = 500 N/m (time constant 1/(C K) = 0.2 s); its
-  # orientation is a plain Cartesian row (C = 0).
+  # The hand's position yields: C = 0.01 m/(N s), K = 500 N/m (time constant 1/(C K) = 0.2 s). Its
+  # position rows only (indices): the sensor frame is on the forearm, behind 5 arm joints, too few to hold
+  # its orientation too without bending the waist.
   LHand:
     type: CartesianAdmittance
     link: l_arm_ft
     sensor: l_arm_ft
     base_link: Waist
     lambda: 20
+    indices: [0, 1, 2]
     compliance: [0.01, 0.01, 0.01, 0, 0, 0]
     stiffness: [500, 500, 500, 0, 0, 0]
     cutoff: 10
