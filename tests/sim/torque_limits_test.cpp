@@ -1,13 +1,20 @@
 // TorqueLimits closed loop on Panda: a fast reach (the hand 18 cm in 0.4 s) under torque limits at 40 % of
 // the URDF's. In mot run every cycle's torque, recomputed here from the log with the model's inverse
 // dynamics, stays within the limits; without the constraint the same reach needs 1.3 times them. In mot sim
-// the servos' actuator torques are measured: the constraint bounds the rigid-body torque of the commanded
-// motion, and a position servo adds its own transient on top (measured: at most 10 % of the limit, where
-// the acceleration switches); without the constraint the servos exceed the limits by a third.
+// (model_state: reference, the servos following the IK's own integrated motion) the motion the physics made
+// (the simulated trajectory's own inverse dynamics, from its positions' second differences) stays within
+// the limits too, and 1.3 times without. From the measured state instead, the loop's motion needs 1.09
+// times them: the IK then re-plans from positions that lag the reference by the servo's deflection τ/kp,
+// whose changes the torque estimate does not see. The servos' reported actuator forces
+// are measured beside: they sit up to 11 % above the rigid-body torque of the same motion (MuJoCo's
+// implicit position servo: its force is not the inverse dynamics of the step it makes; an isolated
+// constant-acceleration probe of one joint shows 1-10 % either way, with kd and the substeps), and a third
+// above the limits without the constraint.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <vector>
 
 #include "common/test_utils.h"
 #include "mot/io/problem_file.h"
@@ -38,7 +45,7 @@ std::string reachYaml(bool torque_limits) {
          "  duration: 1.5\n"
          "  trajectories:\n"
          "    - {task: Hand, offset: [0.1, 0.15, 0.0], start: 0.1, duration: 0.4, profile: minimum_jerk}\n"
-         "sim: {kd: 100}\n"
+         "sim: {kd: 100, model_state: reference}\n"
          "world: {ground: false}\n";
   return path;
 }
@@ -61,6 +68,30 @@ double logLoad(mot::io::LoadedProblem& p, const mot::io::Log& log) {
     const VectorXd tau = M * (v - v_prev) / 1e-3 + h;
     for (int i = 0; i < 7; ++i) worst = std::max(worst, std::abs(tau[i]) / (0.4 * m.effortMax()[i]));
     v_prev = v;
+  }
+  return worst;
+}
+
+// max |τ_i| / τ_max,i of the simulated motion: τ = M(q_k) a_k + h(q_k, v_k) with a_k, v_k the second and first
+// central differences of the logged (measured) positions.
+double motionLoad(mot::io::LoadedProblem& p, const mot::io::Log& log) {
+  auto& m = p.model();
+  const int nq = m.nq(), nv = m.nv();
+  const double dt = 1e-3;
+  std::vector<VectorXd> Q(static_cast<std::size_t>(log.rows()), VectorXd(nq));
+  for (int k = 0; k < log.rows(); ++k)
+    for (int i = 0; i < nq; ++i) Q[static_cast<std::size_t>(k)][i] = log.at(k, 1 + i);  // fixed base: q = v layout
+  Eigen::MatrixXd M(nv, nv);
+  VectorXd h(nv);
+  double worst = 0.0;
+  for (std::size_t k = 1; k + 1 < Q.size(); ++k) {
+    m.setJointPosition(Q[k]);
+    m.setJointVelocity((Q[k + 1] - Q[k - 1]) / (2 * dt));
+    m.update();
+    m.getInertiaMatrix(M);
+    m.getNonlinearTerms(h);
+    const VectorXd tau = M * ((Q[k + 1] - 2 * Q[k] + Q[k - 1]) / (dt * dt)) + h;
+    for (int i = 0; i < 7; ++i) worst = std::max(worst, std::abs(tau[i]) / (0.4 * m.effortMax()[i]));
   }
   return worst;
 }
@@ -104,9 +135,12 @@ TEST(SimTorqueLimits, ServoTorquesInPhysics) {
   auto without = mot::io::loadProblem(reachYaml(false));
   const auto f = mot::io::runSimulation(without);
   ASSERT_TRUE(f.error.empty()) << f.error;
+  // The simulated motion's own torques (measured 1.0005 and 1.30).
+  const double motion = motionLoad(with, r.run.log), motion_free = motionLoad(without, f.run.log);
+  EXPECT_LT(motion, 1.005) << "the simulated motion needs " << motion << " of the limits";
+  EXPECT_GT(motion_free, 1.25) << "without the constraint: " << motion_free;
+  // The servos' reported forces (measured 1.11 and 1.39).
   const double limited = servoLoad(with, r.run.log), free = servoLoad(without, f.run.log);
-  // Measured 1.10 and 1.36: the servo's transient on top of the bounded rigid-body torque, and a third
-  // beyond the limits without the bound.
   EXPECT_LT(limited, 1.15) << "servo torque " << limited << " of the limit";
   EXPECT_GT(free, 1.3) << "servo torque " << free << " of the limit";
   EXPECT_LT(limited, free - 0.2);

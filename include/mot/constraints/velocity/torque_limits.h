@@ -18,8 +18,12 @@
 //    joint torques depend on the contact wrenches: without them (all w_i = 0) the estimate is that of a
 //    robot in the air, so a standing robot's legs must give their contacts (mot sim feeds the simulator's
 //    contact wrenches for the links that are sim.contacts). Fixed-base arms need none.
-//  - The estimate is what a servo tracking v must produce if it realises the period's acceleration
-//    (v − v_prev)/dt: a stiff position servo's own transients come on top (tests/sim measure them).
+//  - The estimate is the rigid-body torque of the motion v commands, if the robot realises the period's
+//    acceleration (v − v_prev)/dt. Measured on Panda in mot sim (tests/sim/torque_limits_test.cpp): with the
+//    servos following the IK's reference, the simulated motion's own torque stays within 0.05 % of the
+//    limits; the position servos' reported forces sit up to 11 % above it (MuJoCo's implicit servo), and
+//    from the measured state (re-planning from positions that lag by the servos' deflection) the motion
+//    needs up to 9 % more. Leave that margin on a position-servoed robot.
 // Rows can contradict others (gravity alone beyond τ_max, a JointLimits brake needing more torque): the
 // solver then says Infeasible and the loop applies its safe fallback. No allocation in update().
 #include <string>
