@@ -29,6 +29,18 @@ void bindCollision(py::module_& root) {
           py::arg("size"), py::arg("pose") = Eigen::Matrix4d::Identity())
       .def_static("plane", [](const Eigen::Matrix4d& pose) { return Shape::plane(toIsometry(pose, "Shape.plane")); },
                   py::arg("pose") = Eigen::Matrix4d::Identity())
+      .def_static(
+          "mesh",
+          [](const std::string& path, const Eigen::Vector3d& scale, const Eigen::Matrix4d& pose) {
+            return Shape::convexMesh(collision::readMesh(path, scale), toIsometry(pose, "Shape.mesh"));
+          },
+          py::arg("path"), py::arg("scale") = Eigen::Vector3d::Ones(), py::arg("pose") = Eigen::Matrix4d::Identity(),
+          "A mesh file (.stl, .obj, .dae), colliding as its convex hull (mot/collision/mesh.h).")
+      .def_property_readonly("vertices", [](const Shape& s) {
+        Eigen::MatrixXd V(s.mesh ? static_cast<Eigen::Index>(s.mesh->vertices.size()) : 0, 3);
+        for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = s.mesh->vertices[static_cast<std::size_t>(i)].transpose();
+        return V;
+      }, "A mesh's vertices (n x 3, its frame); empty for the primitives.")
       .def_property_readonly("type", [](const Shape& s) { return std::string(collision::toString(s.type)); })
       .def_readwrite("size", &Shape::size)
       .def_property_readonly("pose", [](const Shape& s) { return toMatrix(s.pose); })
@@ -43,6 +55,8 @@ void bindCollision(py::module_& root) {
              return std::make_shared<collision::RobotGeometry>(*model, urdf, fit);
            }),
            py::arg("model"), py::arg("urdf"), py::arg("radius") = std::map<std::string, double>{})
+      .def("meshesLoaded", &collision::RobotGeometry::meshesLoaded)
+      .def("meshesSkipped", &collision::RobotGeometry::meshesSkipped)
       .def("links", [](const collision::RobotGeometry& g) {
         py::dict out;
         for (const auto& l : g.links()) out[py::str(l.link)] = py::cast(l.shapes);

@@ -5,6 +5,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <stdexcept>
@@ -48,6 +49,13 @@ Eigen::Vector3d lowestPoint(const Shape& s, const Eigen::Isometry3d& T, const Ei
       Eigen::Vector3d p = c;
       for (int k = 0; k < 3; ++k) p -= (n.dot(R.col(k)) > 0 ? 0.5 : -0.5) * s.size[k] * R.col(k);
       return p;
+    }
+    case Shape::Type::Mesh: {  // the hull's lowest vertex
+      const Eigen::Vector3d n_local = R.transpose() * n;
+      const Eigen::Vector3d* low = &s.mesh->vertices.front();
+      for (const auto& v : s.mesh->vertices)
+        if (v.dot(n_local) < low->dot(n_local)) low = &v;
+      return T * *low;
     }
     case Shape::Type::Plane: break;
   }
@@ -169,6 +177,15 @@ Collider::Collider(std::vector<Shape> shapes) : shapes_(std::move(shapes)), fcl_
       case Shape::Type::Cylinder: fcl_->geometry.push_back(std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1])); break;
       case Shape::Type::Box: fcl_->geometry.push_back(std::make_shared<fcl::Boxd>(s.size[0], s.size[1], s.size[2])); break;
       case Shape::Type::Plane: fcl_->geometry.push_back(nullptr); break;
+      case Shape::Type::Mesh: {
+        // Zero faces on purpose: FCL then finds support points by scanning every vertex, i.e. GJK/EPA
+        // measure the vertices' convex hull exactly. With the mesh's own faces FCL 0.7 walks the edges of
+        // any watertight mesh of more than 32 vertices, which is only right for a convex one.
+        if (!s.mesh || s.mesh->vertices.empty()) throw std::invalid_argument("collision: a mesh shape without vertices");
+        auto vertices = std::make_shared<const std::vector<Eigen::Vector3d>>(s.mesh->vertices);
+        fcl_->geometry.push_back(std::make_shared<fcl::Convexd>(vertices, 0, std::make_shared<const std::vector<int>>()));
+        break;
+      }
     }
   }
 }

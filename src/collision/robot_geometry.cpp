@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "../model/urdf_description.h"
@@ -15,15 +16,26 @@ namespace {
 using model::detail::CollisionShape;
 using model::detail::JointType;
 
-bool toShape(const CollisionShape& c, Shape& s) {
+// A URDF collision as a shape: primitives always; a mesh when its file exists (read once per file and scale).
+bool toShape(const CollisionShape& c, Shape& s, const std::string& urdf_path,
+             std::map<std::string, std::shared_ptr<const TriangleMesh>>& cache) {
   switch (c.type) {
     case CollisionShape::Type::Box: s = Shape::box(c.size, c.link_T_shape); return true;
     case CollisionShape::Type::Sphere: s = Shape::sphere(c.size[0], c.link_T_shape); return true;
     case CollisionShape::Type::Capsule: s = Shape::capsule(c.size[0], c.size[1], c.link_T_shape); return true;
     case CollisionShape::Type::Cylinder:
-      s = Shape{Shape::Type::Cylinder, Eigen::Vector3d(c.size[0], c.size[1], 0), c.link_T_shape, ""};
+      s = Shape{Shape::Type::Cylinder, Eigen::Vector3d(c.size[0], c.size[1], 0), c.link_T_shape, "", nullptr};
       return true;
-    case CollisionShape::Type::Mesh: return false;
+    case CollisionShape::Type::Mesh: {
+      const std::string path = resolveMeshPath(c.mesh, urdf_path);
+      if (path.empty()) return false;  // absent (the shared models ship none): the link is fitted instead
+      std::ostringstream key;
+      key << path << '|' << c.size.transpose();
+      auto& mesh = cache[key.str()];
+      if (!mesh) mesh = readMesh(path, c.size);
+      s = Shape::convexMesh(mesh, c.link_T_shape);
+      return true;
+    }
   }
   return false;
 }
@@ -56,12 +68,24 @@ RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::stri
     }
     link_body_[l.name] = body[i];
   }
-  // A body with primitives on any of its links (a foot's box) is drawn by them alone: its other links (sole and
-  // toe frames) are not fitted.
+  // Every link's URDF shapes (primitives, and the meshes whose files exist).
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes;
+  std::vector<std::vector<Shape>> urdf_shapes(urdf.links.size());
+  for (std::size_t i = 0; i < urdf.links.size(); ++i)
+    for (const auto& c : urdf.links[i].collisions) {
+      Shape s;
+      if (toShape(c, s, urdf_path, meshes)) {
+        urdf_shapes[i].push_back(s);
+        if (c.type == CollisionShape::Type::Mesh) ++meshes_loaded_;
+      } else {
+        ++meshes_skipped_;
+      }
+    }
+  // A body with URDF shapes on any of its links (a foot's box) is drawn by them alone: its other links (sole
+  // and toe frames) are not fitted.
   std::vector<char> has_primitives(body_parent_.size(), 0);
   for (std::size_t i = 0; i < urdf.links.size(); ++i)
-    for (const auto& c : urdf.links[i].collisions)
-      if (c.type != CollisionShape::Type::Mesh) has_primitives[static_cast<std::size_t>(body[i])] = 1;
+    if (!urdf_shapes[i].empty()) has_primitives[static_cast<std::size_t>(body[i])] = 1;
   for (std::size_t i = 0; i < urdf.links.size(); ++i) {
     const auto& l = urdf.links[i];
     const auto& names = model.linkNames();
@@ -72,11 +96,7 @@ RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::stri
     g.link_id = static_cast<int>(it - names.begin());
     g.body = body[i];
     g.joint = l.joint_name;
-    for (const auto& c : l.collisions) {
-      Shape s;
-      if (toShape(c, s)) g.shapes.push_back(s);
-      else ++meshes_skipped_;
-    }
+    g.shapes = urdf_shapes[i];
     if (g.shapes.empty() && !has_primitives[static_cast<std::size_t>(g.body)]) {
       g.fitted = true;
       const auto given = options.radius.find(l.name);

@@ -49,6 +49,15 @@ json shapeJson(const collision::Shape& s) {
     case collision::Shape::Type::Capsule: j = {{"type", "capsule"}, {"radius", num(s.size[0])}, {"length", num(s.size[1])}}; break;
     case collision::Shape::Type::Sphere: j = {{"type", "sphere"}, {"radius", num(s.size[0])}}; break;
     case collision::Shape::Type::Plane: return nullptr;
+    case collision::Shape::Type::Mesh: {  // the mesh itself (the constraints collide with its hull)
+      json v = json::array(), f = json::array();
+      for (const auto& p : s.mesh->vertices)
+        for (int k = 0; k < 3; ++k) v.push_back(num(p[k]));
+      for (const auto& t : s.mesh->triangles)
+        for (int k = 0; k < 3; ++k) f.push_back(t[k]);
+      j = {{"type", "mesh"}, {"vertices", v}, {"triangles", f}};
+      break;
+    }
   }
   j["pose"] = pose(s.pose);
   return j;

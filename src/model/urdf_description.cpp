@@ -91,10 +91,11 @@ std::vector<CollisionShape> readCollisions(const tinyxml2::XMLElement* link, con
     } else if (const auto* e = g->FirstChildElement("mesh")) {
       shape.type = CollisionShape::Type::Mesh;
       shape.mesh = e->Attribute("filename") ? e->Attribute("filename") : "";
+      shape.size = e->Attribute("scale") ? Eigen::Vector3d(numbers(e, "scale", 3, origin, name).data()) : Eigen::Vector3d::Ones();
     } else {
       continue;
     }
-    if (shape.type != CollisionShape::Type::Mesh && !(shape.size.minCoeff() >= 0 && shape.size.allFinite()))
+    if (!(shape.size.minCoeff() >= 0 && shape.size.allFinite()))
       throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(g->GetLineNum()) + ": collision of link '" +
                                   name + "' has a negative or non-finite size");
     out.push_back(shape);

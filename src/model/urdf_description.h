@@ -17,7 +17,7 @@ struct CollisionShape {
   enum class Type { Box, Cylinder, Sphere, Capsule, Mesh };
   Type type = Type::Box;
   Eigen::Isometry3d link_T_shape = Eigen::Isometry3d::Identity();  ///< <origin>, in the link frame
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: full extents; cylinder/capsule: (radius, length, 0); sphere: (radius, 0, 0)
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: full extents; cylinder/capsule: (radius, length, 0); sphere: (radius, 0, 0); mesh: its scale
   std::string mesh;                                ///< the mesh file name (Mesh only)
 };
 

@@ -112,6 +112,12 @@ function checkShape(s, what) {
     case 'capsule':
       if (!isNum(s.radius) || !isNum(s.length)) fail(what + '.radius/length missing');
       break;
-    default: fail(`${what}.type "${s.type}" is not box, cylinder, sphere or capsule`);
+    case 'mesh':
+      if (!Array.isArray(s.vertices) || s.vertices.length % 3 || !s.vertices.every(isNum)) fail(what + '.vertices must be x y z triples');
+      if (!Array.isArray(s.triangles) || s.triangles.length % 3 ||
+          !s.triangles.every((i) => Number.isInteger(i) && i >= 0 && i < s.vertices.length / 3))
+        fail(what + '.triangles must be index triples into the vertices');
+      break;
+    default: fail(`${what}.type "${s.type}" is not box, cylinder, sphere, capsule or mesh`);
   }
 }

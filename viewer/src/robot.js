@@ -3,8 +3,10 @@
 import {
   Box3,
   BoxGeometry,
+  BufferGeometry,
   CapsuleGeometry,
   CylinderGeometry,
+  Float32BufferAttribute,
   Group,
   Mesh,
   MeshStandardMaterial,
@@ -104,6 +106,12 @@ function shapeGeometry(s) {
     case 'capsule':
       g = new CapsuleGeometry(s.radius, s.length, 6, 16);
       g.rotateX(Math.PI / 2);
+      return g;
+    case 'mesh':
+      g = new BufferGeometry();
+      g.setAttribute('position', new Float32BufferAttribute(s.vertices, 3));
+      g.setIndex(s.triangles);
+      g.computeVertexNormals();
       return g;
   }
   throw new DataError('unknown shape ' + s.type);

@@ -1,8 +1,9 @@
 #pragma once
 // RobotGeometry: what each link of a robot occupies, and which pairs of links may collide.
 //
-// A link's shapes are its URDF <collision> primitives (box, cylinder, sphere, capsule; meshes are skipped and
-// counted). A link without any is fitted: a capsule along each segment from the link's origin (its joint) to a
+// A link's shapes are its URDF <collision> primitives (box, cylinder, sphere, capsule) and meshes (.stl, .obj,
+// .dae, as their convex hulls: mot/collision/mesh.h) whose files exist; meshes whose files are absent are
+// skipped and counted (the shared models ship none). A link without any shape is fitted: a capsule along each segment from the link's origin (its joint) to a
 // child's joint, of radius
 //     r = clamp(√(m / (ρ π L)), r_min, r_max)      m the link's mass, L the segment, ρ = 1000 kg/m³
 // (the mass spread as a water-dense cylinder), or the radius given for that link; a leaf with mass but no
@@ -47,6 +48,7 @@ class RobotGeometry {
   /// The entry of a link (throws, with suggestions, when it has none).
   const LinkGeometry& link(const std::string& name) const;
   int meshesSkipped() const { return meshes_skipped_; }
+  int meshesLoaded() const { return meshes_loaded_; }
 
   /// Link pairs (indices into links()) that may collide: see the header. Both orders never appear.
   std::vector<std::pair<int, int>> selfCollisionPairs(const model::Srdf& srdf) const;
@@ -57,7 +59,7 @@ class RobotGeometry {
   std::vector<LinkGeometry> links_;
   std::vector<int> body_parent_;          // per body: the body its root joint hangs from (−1 at the root)
   std::map<std::string, int> link_body_;  // every URDF link's body
-  int meshes_skipped_ = 0;
+  int meshes_skipped_ = 0, meshes_loaded_ = 0;
 };
 
 }  // namespace mot::collision

@@ -20,6 +20,11 @@ double boundingRadius(const collision::Shape& s) {
     case T::Cylinder: return std::hypot(s.size[0], 0.5 * s.size[1]);
     case T::Box: return 0.5 * s.size.norm();
     case T::Plane: return kInf;
+    case T::Mesh: {
+      double r = 0.0;
+      for (const auto& v : s.mesh->vertices) r = std::max(r, v.norm());
+      return r;
+    }
   }
   return kInf;
 }
