@@ -207,7 +207,7 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path
 }
 
 std::shared_ptr<const TriangleMesh> readMesh(const std::string& path, const Eigen::Vector3d& scale) {
-  if (!scale.allFinite() || !(scale.array() > 0).all()) fail(path, "the scale must be finite and > 0");
+  if (!scale.allFinite() || !(scale.array() != 0).all()) fail(path, "the scale must be finite and non-zero (negative: mirrored)");
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(path, "cannot be read");
   std::ostringstream buffer;

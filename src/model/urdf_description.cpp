@@ -95,7 +95,9 @@ std::vector<CollisionShape> readCollisions(const tinyxml2::XMLElement* link, con
     } else {
       continue;
     }
-    if (!(shape.size.minCoeff() >= 0 && shape.size.allFinite()))
+    // A mesh's scale may be negative (a mirrored part: COMAN's right leg), never zero.
+    if (shape.type == CollisionShape::Type::Mesh ? !(shape.size.allFinite() && (shape.size.array() != 0).all())
+                                                 : !(shape.size.minCoeff() >= 0 && shape.size.allFinite()))
       throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(g->GetLineNum()) + ": collision of link '" +
                                   name + "' has a negative or non-finite size");
     out.push_back(shape);

@@ -127,6 +127,9 @@ TEST(Meshes, EveryFormatReadsTheSameCube) {
     const Shape s = Shape::convexMesh(mesh);
     EXPECT_LT((s.size - Eigen::Vector3d(0.2, 0.4, 0.2)).norm(), 1e-6) << path;  // the scale applied
   }
+  // A negative scale mirrors (COMAN's right-leg meshes): accepted, the extents positive.
+  const auto mirrored = mot::collision::readMesh(paths[2], Eigen::Vector3d(1, -1, 1));
+  EXPECT_LT((Shape::convexMesh(mirrored).size - Eigen::Vector3d::Constant(0.2)).norm(), 1e-9);
 }
 
 TEST(Meshes, ACubeMeshMeasuresLikeTheBox) {
@@ -230,5 +233,5 @@ TEST(Meshes, BadFilesAreNamed) {
   expectThrowsWith([] { mot::collision::readMesh(writeText("empty.obj", "v 0 0 0\n")); }, "no triangles");
   expectThrowsWith([] { mot::collision::readMesh(writeText("bad.dae", "<COLLADA><library_geometries>")); }, "bad.dae");
   expectThrowsWith([] { mot::collision::readMesh(dir() + "/none.stl"); }, "cannot be read");
-  expectThrowsWith([] { mot::collision::readMesh(writeText("c.obj", objCube(1)), Eigen::Vector3d(1, 0, 1)); }, "scale");
+  expectThrowsWith([] { mot::collision::readMesh(writeText("c.obj", objCube(1)), Eigen::Vector3d(1, 0, 1)); }, "non-zero");
 }

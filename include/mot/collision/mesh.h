@@ -22,7 +22,8 @@ struct TriangleMesh {
 /// The file `uri` names, resolved as above from the URDF at `urdf_path`; "" when no such file exists.
 std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path);
 
-/// Reads a mesh file (by extension: .stl, .obj, .dae, any case) and scales it. Throws std::invalid_argument
+/// Reads a mesh file (by extension: .stl, .obj, .dae, any case) and scales it (per axis, non-zero; negative
+/// mirrors). Throws std::invalid_argument
 /// naming the file (and the line for OBJ) on an unreadable or malformed file, an unknown extension, or a mesh
 /// without triangles.
 std::shared_ptr<const TriangleMesh> readMesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
