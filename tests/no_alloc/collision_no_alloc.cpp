@@ -7,6 +7,7 @@
 #include "common/alloc_counter.h"
 #include "common/test_utils.h"
 #include "mot/constraints/velocity/collision_avoidance.h"
+#include "mot/collision/distance.h"
 #include "mot/constraints/velocity/self_collision.h"
 
 namespace {
@@ -70,6 +71,26 @@ TEST(CollisionNoAlloc, WhatFclAllocatesPerBoxQuery) {
   EXPECT_EQ(table.withinInfluence(), table.pairs());  // d_i 0.5 m: every pair is queried (none culled)
   EXPECT_GT(fcl_pairs, 0);
   EXPECT_EQ(allocations, 2u * static_cast<std::size_t>(fcl_pairs));
+}
+
+TEST(CollisionNoAlloc, WhatFclAllocatesPerMeshQuery) {
+  // A mesh (its convex hull, through FCL's Convex) against a sphere: measured and pinned like the boxes.
+  // FCL 0.7 builds libccd's view of a Convex at every query: 10 allocations (an 8-vertex hull).
+  std::vector<Eigen::Vector3d> v;
+  for (int i = 0; i < 8; ++i) v.emplace_back(i & 1 ? 0.1 : -0.1, i & 2 ? 0.1 : -0.1, i & 4 ? 0.1 : -0.1);
+  auto mesh = std::make_shared<mot::collision::TriangleMesh>();
+  mesh->vertices = v;
+  mesh->triangles = {{0, 1, 2}};
+  mot::collision::Collider c({mot::collision::Shape::convexMesh(mesh), mot::collision::Shape::sphere(0.05)});
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.3, 0.1, 0.05);
+  c.distance(0, Eigen::Isometry3d::Identity(), 1, T);
+  AllocationCounter counter;
+  const double d = c.distance(0, Eigen::Isometry3d::Identity(), 1, T).distance;
+  const auto allocations = counter.count();
+  std::printf("FCL: %zu heap allocations per mesh-sphere query\n", allocations);
+  EXPECT_NEAR(d, 0.2 - 0.05, 3e-4);
+  EXPECT_EQ(allocations, 10u);
 }
 
 }  // namespace

@@ -10,7 +10,8 @@
 // distance is convex along the capsule's segment, so a golden-section search finds its minimum to 1e-12 (and
 // its point and normal exactly). Planes: the shape's lowest point along the normal. Every other pair (boxes
 // with boxes, cylinders) goes through FCL 0.7 (libccd's GJK, stopped at ~2e-4 m; EPA when penetrating), on
-// geometry built once per shape (Collider); FCL allocates twice per such query (its libccd shapes).
+// geometry built once per shape (Collider); FCL allocates twice per such query (its libccd shapes), ten times
+// for a mesh (a Convex's libccd view; tests/no_alloc pins both). Meshes collide as their convex hull.
 #include <memory>
 #include <vector>
 
