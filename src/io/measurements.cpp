@@ -36,31 +36,31 @@ Measurements::Measurements(LoadedProblem& p) : p_(p) {
 
 std::vector<std::string> Measurements::sensorLinks() const { return sensor_links_; }
 
+model::Vector6d Measurements::wrenchOn(int link, double t) const {
+  const auto& wrenches = p_.run().external_wrenches;
+  model::Vector6d sum = model::Vector6d::Zero();
+  for (std::size_t k = 0; k < wrenches.size(); ++k)
+    if (wrench_links_[k] == link && wrenches[k].activeAt(t)) sum += wrenches[k].wrench;
+  return sum;
+}
+
 void Measurements::readIdeal(double t) {
   if (!any()) return;
   const auto& model = p_.model();
-  const auto& wrenches = p_.run().external_wrenches;
   for (const auto& c : cartesian_) {
     // The wrenches on the sensor's link, about the sensor's origin, in its frame.
     Eigen::Isometry3d world_T_sensor;
     model.getPose(c.task->sensorLink(), world_T_sensor);
-    model::Vector6d w = model::Vector6d::Zero();
-    for (std::size_t i = 0; i < wrenches.size(); ++i) {
-      if (wrench_links_[i] != c.task->sensorLink() || !wrenches[i].activeAt(t)) continue;
-      const Eigen::Matrix3d Rt = world_T_sensor.linear().transpose();
-      w.head<3>() += Rt * wrenches[i].wrench.head<3>();
-      w.tail<3>() += Rt * wrenches[i].wrench.tail<3>();
-    }
-    c.task->setMeasuredWrench(w);
+    const model::Vector6d w = wrenchOn(c.task->sensorLink(), t);
+    const Eigen::Matrix3d Rt = world_T_sensor.linear().transpose();
+    model::Vector6d local;
+    local << Rt * w.head<3>(), Rt * w.tail<3>();
+    c.task->setMeasuredWrench(local);
   }
   for (const auto& tl : torque_)
-    for (std::size_t i = 0; i < tl.link.size(); ++i) {
-      model::Vector6d w = model::Vector6d::Zero();
-      for (std::size_t k = 0; k < wrenches.size(); ++k)
-        if (wrench_links_[k] == tl.link[i] && wrenches[k].activeAt(t)) w += wrenches[k].wrench;
-      tl.constraint->setExternalWrench(static_cast<int>(i), w);
-    }
+    for (std::size_t i = 0; i < tl.link.size(); ++i) tl.constraint->setExternalWrench(static_cast<int>(i), wrenchOn(tl.link[i], t));
   if (joint_.empty()) return;
+  const auto& wrenches = p_.run().external_wrenches;
   tau_.setZero();  // Σ Jᵀ w
   for (std::size_t i = 0; i < wrenches.size(); ++i) {
     if (!wrenches[i].activeAt(t)) continue;
@@ -68,29 +68,18 @@ void Measurements::readIdeal(double t) {
     tau_.noalias() += J_.transpose() * wrenches[i].wrench;
   }
   model.getNonlinearTerms(h_);
-  for (auto* j : joint_) {
-    if (j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque) {
-      j->setMeasuredTorque(tau_);
-    } else {
-      h_ -= tau_;  // what ideal joint torque sensors read holding the robot against the wrenches
-      j->setMeasuredTorque(h_);
-      h_ += tau_;
-    }
-  }
+  h_ -= tau_;  // what ideal joint torque sensors read, holding the robot against the wrenches
+  for (auto* j : joint_)
+    j->setMeasuredTorque(j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque ? tau_ : h_);
 }
 
 void Measurements::applyTo(sim::Simulator& simulator, double t) const {
   const auto& wrenches = p_.run().external_wrenches;
-  // The sum on each link (several entries may share one).
-  for (std::size_t i = 0; i < wrenches.size(); ++i) {
-    bool first = true;
-    for (std::size_t k = 0; k < i; ++k) first = first && wrench_links_[k] != wrench_links_[i];
-    if (!first) continue;
-    model::Vector6d sum = model::Vector6d::Zero();
-    for (std::size_t k = i; k < wrenches.size(); ++k)
-      if (wrench_links_[k] == wrench_links_[i] && wrenches[k].activeAt(t)) sum += wrenches[k].wrench;
-    simulator.setExternalWrench(wrenches[i].link, sum);
-  }
+  // Once per link, the sum of its entries (several may share one).
+  for (std::size_t i = 0; i < wrenches.size(); ++i)
+    if (std::find(wrench_links_.begin(), wrench_links_.begin() + static_cast<std::ptrdiff_t>(i), wrench_links_[i]) ==
+        wrench_links_.begin() + static_cast<std::ptrdiff_t>(i))
+      simulator.setExternalWrench(wrenches[i].link, wrenchOn(wrench_links_[i], t));
 }
 
 void Measurements::readSimulator(const sim::Simulator& simulator) {
@@ -106,15 +95,10 @@ void Measurements::readSimulator(const sim::Simulator& simulator) {
     }
   for (const auto& c : cartesian_) c.task->setMeasuredWrench(simulator.forceTorque(c.sensor_index));
   if (joint_.empty()) return;
-  for (auto* j : joint_) {
-    if (j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque) {
-      p_.model().getNonlinearTerms(h_);
-      h_ -= simulator.jointTorque();
-      j->setMeasuredTorque(h_);
-    } else {
-      j->setMeasuredTorque(simulator.jointTorque());
-    }
-  }
+  p_.model().getNonlinearTerms(h_);
+  h_ -= simulator.jointTorque();  // the external-torque estimate, for the tasks that take one
+  for (auto* j : joint_)
+    j->setMeasuredTorque(j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque ? h_ : simulator.jointTorque());
 }
 
 }  // namespace mot::io::detail

@@ -40,6 +40,9 @@ class Measurements {
   void readSimulator(const sim::Simulator& simulator);
 
  private:
+  /// The sum of the run's wrenches on `link` active at t (world axes, about the link's origin).
+  model::Vector6d wrenchOn(int link, double t) const;
+
   struct Cartesian {
     tasks::velocity::CartesianAdmittance* task;
     int sensor_index;  // in the simulator's force-torque sensors (sensorLinks() order)
