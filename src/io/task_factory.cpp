@@ -242,13 +242,29 @@ const std::vector<TaskType>& velocityTasks() {
            return x;
          };
          const Reader compliance = s.required("compliance");
-         t->setCompliance(joints(compliance));
-         if (s.has("stiffness")) t->setStiffness(joints(s["stiffness"]));
+         const Eigen::VectorXd c_joint = joints(compliance);
+         attempt(compliance, [&] {
+           t->setCompliance(c_joint);
+           return 0;
+         });
+         if (s.has("stiffness")) {
+           const Eigen::VectorXd k_joint = joints(s["stiffness"]);
+           attempt(s["stiffness"], [&] {
+             t->setStiffness(k_joint);
+             return 0;
+           });
+         }
          if (s.has("cutoff")) attempt(s["cutoff"], [&] {
              t->setCutoffFrequency(s["cutoff"].number());
              return 0;
            });
-         if (s.has("torque_reference")) t->setTorqueReference(s["torque_reference"].vector(c.model.nv()));
+         if (s.has("torque_reference")) {
+           const Eigen::VectorXd tau_ref = s["torque_reference"].vector(c.model.nv());
+           attempt(s["torque_reference"], [&] {
+             t->setTorqueReference(tau_ref);
+             return 0;
+           });
+         }
          return t;
        }},
       {"Gaze",
