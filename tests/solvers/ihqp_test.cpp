@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "common/hierarchy_reference.h"
 #include "common/qp_reference.h"
 #include "mot/solvers/ihqp.h"
 
@@ -13,6 +14,8 @@ namespace {
 using mot::solvers::Ihqp;
 using mot::solvers::Problem;
 using mot::solvers::Status;
+using mot::testing::referenceHierarchy;
+using mot::testing::taskValue;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Problem threeVariables(std::initializer_list<int> level_rows) {
@@ -198,88 +201,6 @@ Problem randomHierarchy(std::mt19937& rng, int n, int levels, bool with_inequali
     p.upper_bound = x0.array() + 0.3 + Eigen::ArrayXd::NullaryExpr(n, [&] { return uni(rng); });
   }
   return p;
-}
-
-double taskValue(const mot::solvers::Level& L, const Eigen::VectorXd& x) {
-  const Eigen::VectorXd r = L.A * x - L.b;
-  return 0.5 * r.dot(L.W * r) + (L.c.size() ? L.c.dot(x) : 0.0);
-}
-
-// Reference: level i as its own QP in ALGLIB, higher levels as equalities U x = U x_{i−1}^ref with U
-// an orthonormal basis (from an SVD, independently of the solver) of the stacked W^{1/2}A rows above.
-// Returns the level ALGLIB failed at (−1: all solved).
-int referenceHierarchy(const Problem& p, double lambda, std::vector<Eigen::VectorXd>& optima,
-                       std::vector<double>* violations = nullptr, bool exact_equalities = false) {
-  const int n = p.n;
-  Eigen::MatrixXd stacked(0, n);
-  Eigen::VectorXd previous = Eigen::VectorXd::Zero(n);
-  optima.clear();
-  for (size_t i = 0; i < p.levels.size(); ++i) {
-    const auto& L = p.levels[i];
-    mot::testing::DenseQp qp;
-    qp.H = L.A.transpose() * L.W * L.A + lambda * Eigen::MatrixXd::Identity(n, n);
-    qp.g = -L.A.transpose() * L.W * L.b;
-    if (L.c.size()) qp.g += L.c;
-    // Rows: global, local of levels ≤ i, then the equalities of the levels above.
-    int rows = p.global.rows();
-    for (size_t j = 0; j <= i; ++j) rows += p.levels[j].constraints.rows();
-    Eigen::MatrixXd U;
-    if (stacked.rows() > 0) {
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(stacked, Eigen::ComputeFullV);
-      const auto& s = svd.singularValues();
-      int rank = 0;
-      while (rank < s.size() && s[rank] > 1e-9 * s[0]) ++rank;
-      U = svd.matrixV().leftCols(rank).transpose();
-    }
-    qp.A.resize(rows + U.rows(), n);
-    qp.lA.resize(rows + U.rows());
-    qp.uA.resize(rows + U.rows());
-    int row = 0;
-    auto add = [&](const mot::solvers::LinearConstraints& c) {
-      qp.A.middleRows(row, c.rows()) = c.C;
-      qp.lA.segment(row, c.rows()) = c.lower;
-      qp.uA.segment(row, c.rows()) = c.upper;
-      row += c.rows();
-    };
-    add(p.global);
-    for (size_t j = 0; j <= i; ++j) add(p.levels[j].constraints);
-    if (U.rows() > 0) {
-      qp.A.bottomRows(U.rows()) = U;
-      qp.lA.tail(U.rows()) = qp.uA.tail(U.rows()) = U * previous;
-    }
-    qp.l = p.lower_bound;
-    qp.u = p.upper_bound;
-    Eigen::VectorXd x;
-    if (exact_equalities) {
-      // Only equality rows and no bounds: the KKT system, solved directly.
-      const int me = static_cast<int>(qp.A.rows());
-      Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + me, n + me);
-      K.topLeftCorner(n, n) = qp.H;
-      K.topRightCorner(n, me) = qp.A.transpose();
-      K.bottomLeftCorner(me, n) = qp.A;
-      Eigen::VectorXd rhs(n + me);
-      rhs << -qp.g, qp.lA;
-      x = K.fullPivLu().solve(rhs).head(n);
-    } else if (!mot::testing::alglibSolve(qp, x)) {
-      return static_cast<int>(i);
-    }
-    optima.push_back(x);
-    previous = x;
-    if (violations) {
-      double v = 0;
-      const Eigen::VectorXd Ax = qp.A * x;
-      for (int t = 0; t < qp.A.rows(); ++t) v = std::max({v, qp.lA[t] - Ax[t], Ax[t] - qp.uA[t]});
-      for (int t = 0; t < qp.l.size(); ++t) v = std::max({v, qp.l[t] - x[t], x[t] - qp.u[t]});
-      violations->push_back(v);
-    }
-    // W^{1/2} A: the symmetric root.
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(L.W);
-    const Eigen::MatrixXd F = es.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal() * es.eigenvectors().transpose();
-    Eigen::MatrixXd next(stacked.rows() + L.rows(), n);
-    next << stacked, F * L.A;
-    stacked = next;
-  }
-  return -1;
 }
 
 // exact: the reference levels are solved through their KKT systems (equality-only problems) instead
