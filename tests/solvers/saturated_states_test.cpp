@@ -5,12 +5,14 @@
 // above held exactly at x's values (x + Z y, Z from an SVD), ALGLIB finds no step that lowers a level's
 // value by more than 1e-5 (relative), and every bound and row holds to 1e-9 (tests/common/hierarchy_reference.h).
 //
-// Measured (seed 2026, 10,000 states, 9,993 of them with >= 20 active bounds): 9,989 certified; in 4 the
+// Measured (seed 2026, 10,000 states, 9,993 of them with >= 20 active bounds): 9,989 certified. In 4 the
 // wrists' level (level 2) is beaten by 2e-4 to 4.4e-4 of its value by a step that keeps the levels above
-// exactly (|W^½A Z y| ~ 1e-17, smallest singular value kept 0.05) and the constraints to ALGLIB's 5e-8.
-// The same 4 remain with dependency_tolerance 1e-8 or 1e-12, rank_tolerance 1e-6 or 1e-12, λ 1e-10: an
-// open iHQP defect (issue 10). The test pins that count and size, so that more or worse lies fail it,
-// and the fix turns these bounds into zero. The states where iHQP says Optimal and the certificate disagrees are counted and printed.
+// exactly (|W^½A Z y| ~ 1e-17, smallest singular value kept 0.05) but leaves the constraints by 1.5e-8 to
+// 5e-8 (ALGLIB's IPM stops outside): more than the 1e-9 the solver works to. Whether an exactly feasible
+// step does as well is not settled: these states have more active bounds than freedom, where a nearly
+// feasible direction need not be near a feasible one. The same 4 remain with dependency_tolerance 1e-8 or
+// 1e-12, rank_tolerance 1e-6 or 1e-12, λ 1e-10, a cold start, the QP's ε 1e-9 or 100,000 iterations.
+// The test pins that count and size (issue 10), so that more or worse answers fail it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,6 +119,6 @@ TEST(SaturatedStates, OptimalAnswersAreCertifiedByAnIndependentSolverAndTheKnown
   EXPECT_GT(saturated, states * 9 / 10);
   EXPECT_EQ(reference_failed, 0);
   EXPECT_LE(worst_violation, 1e-9);
-  EXPECT_LE(wrong, states / 2500) << "more Optimal answers beaten than the 4 in 10,000 known";
+  EXPECT_LE(wrong, states / 2500) << "more Optimal answers beaten than the 4 in 10,000 flagged before";
   EXPECT_LT(worst, 5e-4) << "an Optimal level beaten by more than the known 4.4e-4";
 }
