@@ -218,3 +218,16 @@ def test_torque_limits_from_python(panda):
     assert abs(k.load(v) - np.max(np.abs(k.torque(v))[:7] / (0.5 * panda.effortMax()[:7]))) < 1e-12
     with pytest.raises(ValueError, match="scale"):
         mot.constraints.velocity.TorqueLimits(panda, 1e-3, scale=0.0)
+
+
+def test_mesh_shapes_from_python(tmp_path, panda):
+    obj = tmp_path / "cube.obj"
+    corners = [(x, y, z) for z in (-0.05, 0.05) for y in (-0.05, 0.05) for x in (-0.05, 0.05)]
+    obj.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in corners) +
+                   "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n")
+    cube = mot.collision.Shape.mesh(str(obj), scale=[2, 1, 1])
+    assert cube.type == "mesh" and cube.vertices.shape == (8, 3)
+    assert np.allclose(cube.size, [0.2, 0.1, 0.1])
+    (tmp_path / "cube.ply").write_text("ply\n")
+    with pytest.raises(ValueError, match="unknown mesh format"):
+        mot.collision.Shape.mesh(str(tmp_path / "cube.ply"))
