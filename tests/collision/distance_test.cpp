@@ -10,20 +10,15 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "common/test_utils.h"
 #include "mot/collision/distance.h"
 
 namespace {
 
+using mot::testing::randomPose;
+
 using mot::collision::Collider;
 using mot::collision::Shape;
-
-Eigen::Isometry3d randomPose(std::mt19937& rng, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  T.linear() = Eigen::Quaterniond(Eigen::Vector4d::NullaryExpr([&](Eigen::Index) { return u(rng); }).normalized()).toRotationMatrix();
-  return T;
-}
 
 TEST(Segments, ClosestPointsBeatEveryOtherSampledPair) {
   std::mt19937 rng(1);

@@ -19,6 +19,8 @@
 
 namespace {
 
+using mot::testing::randomPose;
+
 using mot::collision::Collider;
 using mot::collision::Shape;
 namespace fs = std::filesystem;
@@ -106,14 +108,6 @@ std::string daeCube(double a) {  // centimetres: <unit meter="0.01">
   for (const auto& tri : t) o << tri[0] << ' ' << tri[1] << ' ' << tri[2] << ' ';
   o << "</p></triangles></mesh></geometry></library_geometries></COLLADA>\n";
   return o.str();
-}
-
-Eigen::Isometry3d randomPose(std::mt19937& rng, double spread) {
-  std::uniform_real_distribution<double> u(-spread, spread);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  T.linear() = Eigen::Quaterniond(Eigen::Vector4d::NullaryExpr([&](Eigen::Index) { return u(rng); }).normalized()).toRotationMatrix();
-  return T;
 }
 
 }  // namespace
@@ -220,18 +214,10 @@ TEST(Meshes, UrdfMeshesLoadWhereTheirFilesExist) {
 }
 
 TEST(Meshes, BadFilesAreNamed) {
-  auto expectThrowsWith = [](const std::function<void()>& f, const std::string& part) {
-    try {
-      f();
-      ADD_FAILURE() << "no exception, expected one with '" << part << "'";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  };
-  expectThrowsWith([] { mot::collision::readMesh(writeText("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n")); }, "line 3");
-  expectThrowsWith([] { mot::collision::readMesh(writeText("bad.ply", "ply\n")); }, "unknown mesh format '.ply'");
-  expectThrowsWith([] { mot::collision::readMesh(writeText("empty.obj", "v 0 0 0\n")); }, "no triangles");
-  expectThrowsWith([] { mot::collision::readMesh(writeText("bad.dae", "<COLLADA><library_geometries>")); }, "bad.dae");
-  expectThrowsWith([] { mot::collision::readMesh(dir() + "/none.stl"); }, "cannot be read");
-  expectThrowsWith([] { mot::collision::readMesh(writeText("c.obj", objCube(1)), Eigen::Vector3d(1, 0, 1)); }, "non-zero");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n")); }, "line 3");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.ply", "ply\n")); }, "unknown mesh format '.ply'");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("empty.obj", "v 0 0 0\n")); }, "no triangles");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.dae", "<COLLADA><library_geometries>")); }, "bad.dae");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(dir() + "/none.stl"); }, "cannot be read");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("c.obj", objCube(1)), Eigen::Vector3d(1, 0, 1)); }, "non-zero");
 }

@@ -1,5 +1,7 @@
 #include "common/test_utils.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -7,6 +9,23 @@
 #include <cmath>
 
 namespace mot::testing {
+
+Eigen::Isometry3d randomPose(std::mt19937& rng, double spread) {
+  std::uniform_real_distribution<double> u(-spread, spread);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  T.linear() = Eigen::Quaterniond(Eigen::Vector4d::NullaryExpr([&](Eigen::Index) { return u(rng); }).normalized()).toRotationMatrix();
+  return T;
+}
+
+void expectInvalidArgument(const std::function<void()>& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception, expected one with '" << part << "'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
 
 std::string modelPath(const std::string& relative) { return std::string(MOT_MODELS_DIR) + "/" + relative; }
 

@@ -2,6 +2,7 @@
 // Shared test helpers: where the robot models are, random configurations, rotation error.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <random>
 #include <string>
 #include <utility>
@@ -24,6 +25,12 @@ std::string readText(const std::string& path);
 /// examples/<name> with its relative model paths (../../shared/models/...) made absolute, so that the text
 /// can be edited and written anywhere. Throws if a `replacements` pair's first text is not found.
 std::string exampleText(const std::string& name, const std::vector<std::pair<std::string, std::string>>& replacements = {});
+
+/// A pose with its position in the cube [−spread, spread]³ and a random orientation.
+Eigen::Isometry3d randomPose(std::mt19937& rng, double spread);
+
+/// Runs f, expecting std::invalid_argument whose message contains `part` (a GoogleTest failure otherwise).
+void expectInvalidArgument(const std::function<void()>& f, const std::string& part);
 
 using mot::rotationLog;
 

@@ -32,6 +32,11 @@ TEST(AdmittanceNoAlloc, UpdatesDoNotAllocate) {
   const Eigen::VectorXd tau = Eigen::VectorXd::Constant(model->nv(), 0.5);
   mot::model::Vector6d w;
   w << 1, 2, 3, 0.1, 0.2, 0.3;
+  // Built: one update first (the model's dynamics workspace, which JointAdmittance's h needs, is made on its
+  // first use; without this the first counted cycle sees it in some link orders of the test binary).
+  hand.update();
+  body.update();
+  arm.update();
   for (int cycle = 0; cycle < 5; ++cycle) {
     q[model->jointIndexQ("LElbj")] -= 0.05;
     model->setJointPosition(q);

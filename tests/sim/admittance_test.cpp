@@ -118,7 +118,9 @@ TEST(SimAdmittance, ConstantForceMovesTheHandAtComplianceTimesForce) {
   for (int k = 0; k < 500; ++k) {
     EXPECT_EQ(t.x_ref[k], t.x_ref[0]) << "t = " << k * 1e-3;
     EXPECT_LT(std::abs(t.x[k] - t.x[0]), 3e-4) << "t = " << k * 1e-3;
-    if (k >= 300) EXPECT_LT(std::abs(t.x[k] - t.x[0]), 2e-5) << "t = " << k * 1e-3;
+    if (k >= 300) {
+      EXPECT_LT(std::abs(t.x[k] - t.x[0]), 2e-5) << "t = " << k * 1e-3;
+    }
   }
   // The simulated sensor, moved to the hand, reads the 10 N.
   EXPECT_NEAR(t.fx_task[1500], 10.0, 0.05);

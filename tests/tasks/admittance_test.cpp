@@ -25,18 +25,10 @@ namespace {
 
 using mot::testing::coman;
 using mot::testing::panda;
+using mot::testing::expectInvalidArgument;
 using mot::testing::setState;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-void expectThrowsWith(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one with '" << part << "'";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
 
 Vector6d vec6(double a, double b, double c, double d, double e, double f) {
   Vector6d v;
@@ -230,21 +222,21 @@ TEST(Admittance, JointAdmittanceYieldsToTheExternalTorque) {
 
 TEST(Admittance, BadInputIsNamed) {
   auto m = coman();
-  expectThrowsWith([&] { CartesianAdmittance("a", *m, "l_wrist", "l_arm_fx", 1e-3); }, "l_arm_ft");  // suggestion
-  expectThrowsWith([&] { CartesianAdmittance("a", *m, "l_wrist", "LForearm", 1e-3); }, "force_torque_sensors");
-  expectThrowsWith([&] { CartesianAdmittance("a", *m, "l_wrst", "l_arm_ft", 1e-3); }, "l_wrist");
-  expectThrowsWith([&] { CartesianAdmittance("a", *m, "l_wrist", "l_arm_ft", 0.0); }, "dt");
+  expectInvalidArgument([&] { CartesianAdmittance("a", *m, "l_wrist", "l_arm_fx", 1e-3); }, "l_arm_ft");  // suggestion
+  expectInvalidArgument([&] { CartesianAdmittance("a", *m, "l_wrist", "LForearm", 1e-3); }, "force_torque_sensors");
+  expectInvalidArgument([&] { CartesianAdmittance("a", *m, "l_wrst", "l_arm_ft", 1e-3); }, "l_wrist");
+  expectInvalidArgument([&] { CartesianAdmittance("a", *m, "l_wrist", "l_arm_ft", 0.0); }, "dt");
   CartesianAdmittance a("a", *m, "l_wrist", "l_arm_ft", 1e-3);
-  expectThrowsWith([&] { a.setCompliance(Vector6d::Constant(-1)); }, "compliance");
-  expectThrowsWith([&] { a.setStiffness(Vector6d::Constant(std::nan(""))); }, "stiffness");
-  expectThrowsWith([&] { a.setCutoffFrequency(0); }, "cut-off");
-  expectThrowsWith([&] { a.setMeasuredWrench(Vector6d::Constant(std::nan(""))); }, "l_arm_ft");
+  expectInvalidArgument([&] { a.setCompliance(Vector6d::Constant(-1)); }, "compliance");
+  expectInvalidArgument([&] { a.setStiffness(Vector6d::Constant(std::nan(""))); }, "stiffness");
+  expectInvalidArgument([&] { a.setCutoffFrequency(0); }, "cut-off");
+  expectInvalidArgument([&] { a.setMeasuredWrench(Vector6d::Constant(std::nan(""))); }, "l_arm_ft");
   JointAdmittance j(*m, 1e-3);
-  expectThrowsWith([&] { j.setCompliance(VectorXd::Zero(3)); }, "size nv");
+  expectInvalidArgument([&] { j.setCompliance(VectorXd::Zero(3)); }, "size nv");
   VectorXd base = VectorXd::Zero(m->nv());
   base[0] = 1;
-  expectThrowsWith([&] { j.setCompliance(base); }, "floating base");
-  expectThrowsWith([&] { j.setCompliance(-VectorXd::Ones(m->nv()) + base); }, ">= 0");
-  expectThrowsWith([&] { j.setMeasuredTorque(VectorXd::Constant(m->nv(), std::nan(""))); }, "not finite");
-  expectThrowsWith([&] { JointAdmittance(*m, -1); }, "dt");
+  expectInvalidArgument([&] { j.setCompliance(base); }, "floating base");
+  expectInvalidArgument([&] { j.setCompliance(-VectorXd::Ones(m->nv()) + base); }, ">= 0");
+  expectInvalidArgument([&] { j.setMeasuredTorque(VectorXd::Constant(m->nv(), std::nan(""))); }, "not finite");
+  expectInvalidArgument([&] { JointAdmittance(*m, -1); }, "dt");
 }

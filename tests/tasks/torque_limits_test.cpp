@@ -19,14 +19,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-void expectThrowsWith(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one with '" << part << "'";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
+using mot::testing::expectInvalidArgument;
 
 }  // namespace
 
@@ -133,20 +126,20 @@ TEST(TorqueLimits, FloatingBaseConstrainsTheJointsOnly) {
 
 TEST(TorqueLimits, BadInputIsNamed) {
   auto panda = mot::testing::panda();
-  expectThrowsWith([&] { TorqueLimits(*panda, 0.0); }, "dt");
-  expectThrowsWith([&] { TorqueLimits(*panda, 1e-3, -1.0); }, "scale");
-  expectThrowsWith([&] { TorqueLimits(*panda, 1e-3, 1.0, {"panda_hnd"}); }, "panda_hand");
+  expectInvalidArgument([&] { TorqueLimits(*panda, 0.0); }, "dt");
+  expectInvalidArgument([&] { TorqueLimits(*panda, 1e-3, -1.0); }, "scale");
+  expectInvalidArgument([&] { TorqueLimits(*panda, 1e-3, 1.0, {"panda_hnd"}); }, "panda_hand");
   TorqueLimits k(*panda, 1e-3);
-  expectThrowsWith([&] { k.setLimits(VectorXd::Ones(3)); }, "size nv");
+  expectInvalidArgument([&] { k.setLimits(VectorXd::Ones(3)); }, "size nv");
   VectorXd bad = VectorXd::Ones(panda->nv());
   bad[2] = 0.0;
-  expectThrowsWith([&] { k.setLimits(bad); }, "panda_joint3");
-  expectThrowsWith([&] { k.setExternalWrench(0, model::Vector6d::Zero()); }, "no wrench link");
+  expectInvalidArgument([&] { k.setLimits(bad); }, "panda_joint3");
+  expectInvalidArgument([&] { k.setExternalWrench(0, model::Vector6d::Zero()); }, "no wrench link");
   // A model without effort limits: named, unless the limits are given.
   const std::string mjcf = R"(<mujoco><worldbody><body name="a"><joint name="j" type="hinge"/>
       <geom type="sphere" size="0.1" mass="1"/></body></worldbody></mujoco>)";
   auto bare = model::mujoco::MujocoModel::fromMjcfString(mjcf);
-  expectThrowsWith([&] { TorqueLimits(*bare, 1e-3); }, "'j' has no effort limit");
+  expectInvalidArgument([&] { TorqueLimits(*bare, 1e-3); }, "'j' has no effort limit");
   TorqueLimits given(*bare, 1e-3, 1.0, {}, "torque_limits", false);
   given.setLimits(VectorXd::Constant(1, 2.0));
   EXPECT_EQ(given.limits()[0], 2.0);
