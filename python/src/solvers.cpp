@@ -61,7 +61,8 @@ void bindProblem(py::module_& m) {
       .value("Infeasible", Status::Infeasible)
       .value("IterationLimit", Status::IterationLimit)
       .value("NumericalFailure", Status::NumericalFailure)
-      .value("InvalidProblem", Status::InvalidProblem);
+      .value("InvalidProblem", Status::InvalidProblem)
+      .value("Unbounded", Status::Unbounded);
   m.def("toString", &solvers::toString, py::arg("status"));
 
   using solvers::LinearConstraints;

@@ -62,7 +62,7 @@ void Solver::resize(int n, int m, int ls_rows) {
   mv_.setZero(ls_rows_cap_);
   factor_valid_ = false;
   At_.setZero(n, m);
-  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_})
+  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_, &gk_, &xk_})
     v->setZero(n);
   u_.setZero(n + 1);
   s_.setZero(m);
@@ -368,7 +368,7 @@ void Solver::multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>
     }
     out[j] += sum;
   }
-  out += settings_.regularization * v;
+  out += shift_ * v;
 }
 
 void Solver::addNormalTo(const Data&, int id, double alpha, Eigen::Ref<Eigen::VectorXd> v) const {
@@ -419,7 +419,9 @@ bool Solver::prepareFactor(const Data& data) {
   j_ready_ = false;  // J = J₀ (times the reflectors of the rows entered) is formed when needed
   if (data.least_squares) {
     // MᵀP = Q[R; 0], then L_r = chol(RRᵀ + μI) in L_'s top-left p × p corner.
+    // μ = λ + ε; shift_ = ε is what the proximal passes remove.
     ls_mu_ = ls_lambda_ + settings_.regularization;
+    shift_ = settings_.regularization;
     if (!(ls_mu_ > 0.0) || !std::isfinite(ls_mu_)) return false;
     ls_scale_ = 1.0 / std::sqrt(ls_mu_);
     lsqr_.computeTranspose(data.H, 0.0);
@@ -437,7 +439,8 @@ bool Solver::prepareFactor(const Data& data) {
   }
   auto L = L_.topLeftCorner(n, n);
   L.triangularView<Eigen::Lower>() = data.H.triangularView<Eigen::Lower>();
-  L.diagonal().array() += settings_.regularization;
+  shift_ = settings_.regularization;
+  L.diagonal().array() += shift_;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
   if (llt.info() != Eigen::Success) return false;
   return L.diagonal().allFinite();
@@ -518,31 +521,121 @@ Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_
   ls_ = least_squares;
   if (m > 0 && !same_factor_inputs_) At_.topLeftCorner(n, m) = A.transpose();
   Data data{H, A, g, lA, uA, l, u, bounds, least_squares};
-  const Status status = run(data);
-  status_ = status;
+  Status status = run(data);
+  passes_ = 0;
   if (status == Status::Optimal) {
-    storeResults(data);
-    if (!same_factor_inputs_) {
-      if (least_squares)
-        Hc_.topLeftCorner(rows_h, n) = H;
-      else
-        Hc_.topLeftCorner(n, n).triangularView<Eigen::Lower>() = H.triangularView<Eigen::Lower>();
-    }
-    factor_valid_ = true;
-    factor_ls_ = least_squares;
-    factor_rows_ = static_cast<int>(rows_h);
-    factor_lambda_ = ls_lambda_;
-    factor_eps_ = settings_.regularization;
-    factor_dep_tol_ = settings_.dependency_tolerance;
-    // The next solve of the same shape starts from this active set.
-    warm_count_ = 0;
-    for (int k = me_; k < q_; ++k) warm_[warm_count_++] = active_[k];
-    have_warm_ = true;
-    warm_n_ = n_;
-    warm_m_ = m_;
-    warm_bounds_ = static_cast<int>(bounds);
+    keepFactor(data);
+    status = proximalPasses(data);
   }
+  status_ = status;
+  if (status == Status::Optimal) storeResults(data);
   return status;
+}
+
+// After an Optimal run: the factors, H (or M) and the active set stay for the next solve of the same
+// shape (factor reuse and warm start) and for the proximal passes of this one.
+void Solver::keepFactor(const Data& data) {
+  const int rows_h = static_cast<int>(data.H.rows());
+  if (!same_factor_inputs_) {
+    if (data.least_squares)
+      Hc_.topLeftCorner(rows_h, n_) = data.H;
+    else
+      Hc_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>() = data.H.triangularView<Eigen::Lower>();
+  }
+  factor_valid_ = true;
+  factor_ls_ = data.least_squares;
+  factor_rows_ = rows_h;
+  factor_lambda_ = ls_lambda_;
+  factor_eps_ = settings_.regularization;
+  factor_dep_tol_ = settings_.dependency_tolerance;
+  warm_count_ = 0;
+  for (int k = me_; k < q_; ++k) warm_[warm_count_++] = active_[k];
+  have_warm_ = true;
+  warm_n_ = n_;
+  warm_m_ = m_;
+  warm_bounds_ = static_cast<int>(data.bounds);
+}
+
+// The run solved the factored problem, whose H carries shift_ = ε more curvature than the real one.
+// Proximal point: x_{k+1} = argmin ½xᵀ(H + εI)x + (g − εx_k)ᵀx over the same constraints has the real
+// problem's solutions as fixed points, and its real dual residual is exactly ε(x_k − x_{k+1}). Each pass
+// reuses the factors and starts from the last active set, so it costs a back-substitution when the active
+// set holds. The passes stop when the real problem's check passes (finalCheck).
+Status Solver::proximalPasses(const Data& data) {
+  double previous_step = kInf;
+  int stalled = 0;
+  for (;;) {
+    if (finalCheck(data)) return Status::Optimal;
+    if (passes_ >= settings_.max_proximal_passes) return Status::NumericalFailure;
+    const int n = n_;
+    xk_.head(n) = x_.head(n);
+    gk_.head(n) = data.g - shift_ * x_.head(n);
+    const Eigen::Ref<const Eigen::VectorXd> gk(gk_.head(n));
+    const Data pass{data.H, data.A, gk, data.lA, data.uA, data.l, data.u, data.bounds, data.least_squares};
+    ++passes_;
+    in_pass_ = true;
+    same_factor_inputs_ = true;
+    const Status status = run(pass);
+    in_pass_ = false;
+    if (status != Status::Optimal) return status;
+    keepFactor(pass);
+    // Proximal steps never grow (the proximal map is firmly non-expansive); steps that stop shrinking while
+    // the check still fails are a drift along a direction of zero curvature: the real problem is unbounded.
+    const double step = (x_.head(n) - xk_.head(n)).lpNorm<Eigen::Infinity>();
+    stalled = step >= 0.999 * previous_step && step > 0.0 ? stalled + 1 : 0;
+    previous_step = step;
+    if (stalled >= 3 && !finalCheck(data)) return Status::Unbounded;
+  }
+}
+
+// The real problem's optimality conditions at (x_, u_): every side within the feasibility tolerance (active
+// ones too: an active row is assumed met, refinement may leave it off), and the dual residual
+// Hx + g + Aᵀy + z (the real H) within the optimality tolerance; in absolute mode also the duality gap.
+// Multipliers are ≥ 0 on active sides and 0 elsewhere by construction.
+bool Solver::finalCheck(const Data& data) {
+  const int n = n_, m = m_;
+  const bool absolute = settings_.absolute_tolerances;
+  const double feas_tol = settings_.feasibility_tolerance;
+  auto x = x_.head(n);
+  auto side = [&](double b) { return absolute ? feas_tol : feas_tol * std::max(1.0, std::abs(b)); };
+  if (m > 0) s_.head(m).noalias() = data.A * x;
+  const int first = data.bounds ? 0 : n;
+  for (int j = first; j < n + m; ++j) {
+    if (state_[j] == kSkipped) continue;  // checked for consistency at the end of run()
+    const double value = j < n ? x[j] : s_[j - n];
+    const double lo = data.lower(j, n), hi = data.upper(j, n);
+    if (lo > -kInf && lo - value > side(lo)) return false;
+    if (hi < kInf && value - hi > side(hi)) return false;
+  }
+  auto hx = rd_.head(n);
+  multiplyH(data, x, hx);
+  hx -= shift_ * x;  // the real H
+  auto normals = hw_.head(n);
+  normals.setZero();
+  double complementarity = 0.0, multiplier_size = 0.0;
+  for (int k = 0; k < q_; ++k) {
+    addNormalTo(data, active_[k], -u_[k], normals);  // Aᵀy + z
+    const int j = active_[k] >> 1;
+    multiplier_size = std::max(multiplier_size, std::abs(u_[k]) * (j < n ? 1.0 : At_.col(j - n).head(n).lpNorm<Eigen::Infinity>()));
+    // y_k (b_k − a_kᵀx) with y = −σu, b = σ·rhs, aᵀx = σ·normalDot: u (normalDot − rhs).
+    complementarity += u_[k] * (normalDot(data, active_[k], x) - rhs(data, active_[k]));
+  }
+  const double scale = absolute ? 1.0
+                                : std::max({1.0, hx.lpNorm<Eigen::Infinity>(), data.g.lpNorm<Eigen::Infinity>(),
+                                            multiplier_size});
+  // Σ|x_i|(|Hx|_i + |g_i| + |Aᵀy + z|_i): what rounding of the dual residual's terms can reach the gap.
+  const double reach = (x.cwiseAbs().array() * (hx.cwiseAbs() + data.g.cwiseAbs() + normals.cwiseAbs()).array()).sum();
+  hx += data.g + normals;
+  if (!(hx.lpNorm<Eigen::Infinity>() <= settings_.optimality_tolerance * scale)) return false;
+  if (!absolute) return true;
+  // The duality gap xᵀHx + gᵀx + Σ y·b equals xᵀ(Hx + g + Aᵀy + z) + Σ y_k (b_k − a_kᵀx) at any x: computed
+  // that way it is a sum of small terms, not a difference of ones as large as xᵀHx. What rounding leaves
+  // in the dual residual (eps times its terms) still reaches the gap through x: Optimal only where the
+  // gap is below the tolerance with that margin (without it, 9 of 40 large-norm answers read 1e-9 here
+  // and 1e-9 to 1.5e-8 in a long-double evaluation).
+  const double gap = x.dot(hx) + complementarity;
+  const double margin = 4.0 * std::numeric_limits<double>::epsilon() * reach;
+  return std::abs(gap) + margin <= settings_.optimality_tolerance;
 }
 
 Status Solver::run(const Data& data) {
@@ -550,8 +643,9 @@ Status Solver::run(const Data& data) {
   const int total = n + m;  // constraint index j: bounds first (if any), then rows
   const double feas_tol = settings_.feasibility_tolerance;
   const double dep_tol = settings_.dependency_tolerance;
+  const bool absolute = settings_.absolute_tolerances;  // the scan measures violations as the final check does
   const int first = data.bounds ? 0 : n;
-  const bool warm = settings_.warm_start && have_warm_ && warm_n_ == n && warm_m_ == m &&
+  const bool warm = (settings_.warm_start || in_pass_) && have_warm_ && warm_n_ == n && warm_m_ == m &&
                     warm_bounds_ == static_cast<int>(data.bounds);
 
   // Same H and A as the last Optimal solve, same equality pattern, every warm row still finite: its
@@ -669,8 +763,8 @@ Status Solver::run(const Data& data) {
       if (state_[j] != kFree) continue;
       const double value = j < n ? x[j] : s_[j - n];
       const double lo = data.lower(j, n), hi = data.upper(j, n);
-      const double vl = lo > -kInf ? (lo - value) / std::max(1.0, std::abs(lo)) : 0.0;
-      const double vu = hi < kInf ? (value - hi) / std::max(1.0, std::abs(hi)) : 0.0;
+      const double vl = lo > -kInf ? (lo - value) / (absolute ? 1.0 : std::max(1.0, std::abs(lo))) : 0.0;
+      const double vu = hi < kInf ? (value - hi) / (absolute ? 1.0 : std::max(1.0, std::abs(hi))) : 0.0;
       if (vl > feas_tol && vl > worst) {
         worst = vl;
         p = 2 * j;
@@ -783,6 +877,7 @@ void Solver::storeResults(const Data& data) {
   }
   auto Hx = work_.head(n);
   multiplyH(data, x_.head(n), Hx);
+  Hx -= shift_ * x_.head(n);  // the real H
   objective_ = 0.5 * x_.head(n).dot(Hx) + data.g.dot(x_.head(n));
   n_out_ = n;
   m_out_ = m;

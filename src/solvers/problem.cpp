@@ -9,6 +9,7 @@ const char* toString(Status status) {
     case Status::IterationLimit: return "IterationLimit";
     case Status::NumericalFailure: return "NumericalFailure";
     case Status::InvalidProblem: return "InvalidProblem";
+    case Status::Unbounded: return "Unbounded";
   }
   return "Unknown";
 }

@@ -152,9 +152,28 @@ TEST(QpLeastSquares, BadInputsAreRefused) {
   Eigen::MatrixXd bad = M;
   bad(1, 2) = std::numeric_limits<double>::infinity();
   EXPECT_EQ(s.solveLeastSquares(bad, 1.0, g, none, none), Status::InvalidProblem);
-  // λ = ε = 0 with a singular MᵀM: no definite H, reported, not a crash.
+  // λ = ε = 0 with a singular MᵀM: no definite factor, reported, not a crash.
   s.settings().regularization = 0.0;
   EXPECT_EQ(s.solveLeastSquares(M, 0.0, g, none, none), Status::NumericalFailure);
+}
+
+TEST(QpLeastSquares, SemiDefiniteProblemsAreSolvedOrUnbounded) {
+  // λ = 0, singular MᵀM, the default ε: ε is only in the factor, the proximal passes remove it.
+  Solver s;
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Ones(2, 3);
+  const Eigen::VectorXd none(0);
+  // g = 0: x = 0 is optimal.
+  ASSERT_EQ(s.solveLeastSquares(M, 0.0, Eigen::VectorXd::Zero(3), none, none), Status::Optimal);
+  EXPECT_LT(s.solution().norm(), 1e-12);
+  // g off the range of Mᵀ: the objective falls without bound along (−1, 1, 0).
+  const Eigen::Vector3d tilted(1.0, -1.0, 0.0);
+  EXPECT_EQ(s.solveLeastSquares(M, 0.0, tilted, none, none), Status::Unbounded);
+  // In a box it has a solution again, at the box along that direction, and no ε bias: (−1, 1, 0) exactly.
+  const Eigen::Vector3d lo = Eigen::Vector3d::Constant(-1.0), hi = Eigen::Vector3d::Constant(1.0);
+  ASSERT_EQ(s.solveLeastSquares(M, 0.0, tilted, lo, hi), Status::Optimal);
+  EXPECT_NEAR(s.solution()[0], -1.0, 1e-12);
+  EXPECT_NEAR(s.solution()[2], 0.0, 1e-12);
+  EXPECT_NEAR(s.solution()[1], 1.0, 1e-12);
 }
 
 }  // namespace

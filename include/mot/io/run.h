@@ -33,7 +33,7 @@
 //     solve_us               wall time of the solve, µs
 //     fallback               1 when the cycle failed and the safe fallback was applied, else 0
 //     status                 solvers::Status as a number: 0 Optimal, 1 Infeasible, 2 IterationLimit,
-//                            3 NumericalFailure, 4 InvalidProblem
+//                            3 NumericalFailure, 4 InvalidProblem, 5 Unbounded
 // jointTable: one row per joint coordinate (q index, q_min, q_max, v_max) — the limits the plots draw.
 // wrenchTable (force problems): one row per contact, world and local (contact frame) wrench.
 #include <Eigen/Core>

@@ -1,17 +1,30 @@
 #pragma once
 // Dense convex QP by the Goldfarb–Idnani dual active-set method.
 //
-//   min_x  ½ xᵀ(H + εI)x + gᵀx   s.t.  l ≤ x ≤ u,   lA ≤ A x ≤ uA
+//   min_x  ½ xᵀHx + gᵀx   s.t.  l ≤ x ≤ u,   lA ≤ A x ≤ uA
 //
-// H is n x n symmetric positive semi-definite (only its lower triangle is read); ε is
-// Settings::regularization (default 1e-9), added to the diagonal at every solve. A is m x n.
+// H is n x n symmetric positive semi-definite (only its lower triangle is read). A is m x n.
 // Every row and bound is two-sided, ±infinity marks a missing side, lower = upper makes an equality.
 // l and u may be empty (no bounds).
 //
 // Multipliers are returned in the convention
-//   (H + εI) x + g + Aᵀ y + z = 0,
+//   H x + g + Aᵀ y + z = 0,
 //   y_i ≥ 0 only where row i is at its upper side, y_i ≤ 0 only where it is at its lower side
 //   (free sign on equalities), and likewise z for the bounds.
+//
+// What Optimal certifies (Settings): every side within feasibility_tolerance·max(1, |side|), active ones
+// included; ‖Hx + g + Aᵀy + z‖∞ ≤ optimality_tolerance·max(1, ‖Hx‖∞, ‖g‖∞, ‖Aᵀy + z‖∞); multipliers of the
+// right sign and only on sides that hold with equality. Settings::absolute_tolerances judges the same
+// residuals, and the duality gap, unscaled (as the qpbenchmark suite does). The check is made on the
+// answer, after the method, so that no bookkeeping of the method can make it pass.
+//
+// The factored H is H + εI (Settings::regularization; in least-squares form μ = λ + ε): the dual method
+// needs a positive definite factor. ε is not part of the problem: proximal passes re-solve with g − εx_k
+// (same factors, from the last active set) until the real problem's check passes, since the real dual
+// residual of a pass is ε(x_k − x_{k+1}). A pass also re-runs the final refinement from the kept active set,
+// which is what mends an answer whose active rows refinement left off (λ = 1e-12 on forces of 100 N made
+// one 7.6e-4 N off a friction cone). Control problems (ε‖x‖ below the tolerance) need no pass; a pass that
+// keeps the active set costs a back-substitution.
 //
 // Method: Goldfarb & Idnani (1983). The Cholesky factor H = LLᵀ gives J = L⁻ᵀ; the active normals N are
 // kept as JᵀN = Q[R; 0] with J ← JQ updated by a Householder reflector when a row enters and by Givens
@@ -38,9 +51,11 @@
 // The method, statuses and guarantees are otherwise the same. A cold start without equalities forms
 // no J until its first dual step, in either form.
 //
-// Statuses (mot::solvers::Status): Optimal; Infeasible (l > u, contradictory equalities, or the dual
-// becomes unbounded); IterationLimit (Settings::max_iterations active-set changes); NumericalFailure
-// (H + εI not positive definite); InvalidProblem (mismatched sizes, NaN). On anything but Optimal the
+// Statuses (mot::solvers::Status): Optimal (the check above passed); Infeasible (l > u, contradictory
+// equalities, or the dual becomes unbounded); Unbounded (the proximal passes drift without shrinking: the
+// objective decreases along a direction of zero curvature); IterationLimit (Settings::max_iterations
+// active-set changes); NumericalFailure (H + εI not positive definite, or the answer still fails the check
+// after Settings::max_proximal_passes); InvalidProblem (mismatched sizes, NaN). On anything but Optimal the
 // previous solution, multipliers and active set are kept. solve() never throws.
 //
 // Memory: resize(n, m) (or the first solve) allocates for up to n variables and m rows; later solves
@@ -81,7 +96,7 @@ class Solver {
   /// Bounds only.
   Status solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
                const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
-  /// The same problem with H = MᵀM + λI (M is r x n, λ ≥ 0 finite; ε is still added).
+  /// The same problem with H = MᵀM + λI (M is r x n, λ ≥ 0 finite; the factor carries μ = λ + ε, see above).
   Status solveLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& M, double lambda,
                            const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
                            const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
@@ -96,7 +111,7 @@ class Solver {
   Eigen::Ref<const Eigen::VectorXd> solution() const { return x_out_.head(n_out_); }
   Eigen::Ref<const Eigen::VectorXd> rowMultipliers() const { return y_out_.head(m_out_); }    ///< y
   Eigen::Ref<const Eigen::VectorXd> boundMultipliers() const { return z_out_.head(n_out_); }  ///< z
-  double objective() const { return objective_; }  ///< ½xᵀ(H+εI)x + gᵀx at the solution
+  double objective() const { return objective_; }  ///< ½xᵀHx + gᵀx at the solution (the real H)
   const Activity* rowActivity() const { return activity_.data() + n_cap_; }  ///< m entries
   const Activity* boundActivity() const { return activity_.data(); }         ///< n entries
   int activeCount() const { return active_out_; }
@@ -104,6 +119,8 @@ class Solver {
   /// warm rows dropped for a wrong-sign multiplier; the initial block of equalities and warm rows,
   /// entered without a step, is not counted.
   int iterations() const { return iterations_; }
+  /// Proximal passes of the last solve (0: the first answer already passed the real problem's check).
+  int proximalPasses() const { return passes_; }
   Status status() const { return status_; }
 
  private:
@@ -134,6 +151,9 @@ class Solver {
   double refine(const Data& data);  // returns the scaled KKT residual before the correction
   void multiplyH(const Data& data, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out);
   void storeResults(const Data& data);
+  void keepFactor(const Data& data);
+  Status proximalPasses(const Data& data);
+  bool finalCheck(const Data& data);
 
   Settings settings_;
   int n_cap_ = 0, m_cap_ = 0;
@@ -159,6 +179,11 @@ class Solver {
   int ls_rows_cap_ = 0, ls_p_ = 0;
   double ls_lambda_ = 0.0, ls_mu_ = 0.0, ls_scale_ = 1.0;
   Eigen::VectorXd x_, d_, z_, r_, u_, work_, rd_, s_, hv_, hw_;
+  // Proximal passes: shift_ = ε (the factored curvature beyond the real H), g − εx_k, x_k.
+  double shift_ = 0.0;
+  Eigen::VectorXd gk_, xk_;
+  bool in_pass_ = false;
+  int passes_ = 0;
   std::vector<int> active_, warm_, skipped_;
   std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality
 

@@ -63,6 +63,7 @@ enum class Status {
   IterationLimit,   ///< the active-set iteration cap was reached
   NumericalFailure, ///< a factorisation broke down (e.g. not positive definite after regularisation)
   InvalidProblem,   ///< sizes do not match the ones the solver was built for, or NaN/Inf in the data
+  Unbounded,        ///< the objective decreases without bound on the feasible set (H only semi-definite)
 };
 
 const char* toString(Status status);

@@ -1,0 +1,35 @@
+#pragma once
+// A benchmark of hard dense QPs, in the spirit of the Maros–Meszaros set (which cannot be downloaded here):
+// large-norm solutions, LP-like problems with many two-sided rows, semi-definite H, badly scaled data,
+// degenerate rows (duplicated, nearly parallel, zero, more active than variables), and infeasible ones.
+// Each problem is judged as the qpbenchmark suite judges answers: the real problem's absolute primal
+// residual, dual residual and duality gap. The judge shares no code with the solver.
+#include <Eigen/Core>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common/qp_reference.h"
+
+namespace mot::testing {
+
+struct SuiteQp {
+  std::string family;  ///< large_norm, lp_like, semidefinite, badly_scaled, degenerate, infeasible
+  DenseQp qp;
+  bool feasible = true;  ///< by construction (infeasible ones are infeasible by construction too)
+};
+
+/// `count` problems per family, n in [10, max_n], seeded.
+std::vector<SuiteQp> hardQpSuite(unsigned seed, int count, int max_n);
+
+/// qpbenchmark's residuals of (x, y, z) in the convention H x + g + Aᵀy + z = 0 (the real H):
+/// primal = the largest absolute violation of a side, dual = ‖Hx + g + Aᵀy + z‖∞,
+/// gap = |xᵀHx + gᵀx + Σ_i (uA_i y_i⁺ + lA_i y_i⁻) + Σ_j (u_j z_j⁺ + l_j z_j⁻)| (infinite when a multiplier
+/// pushes against a missing side).
+struct Residuals {
+  double primal = 0, dual = 0, gap = 0;
+  bool within(double accuracy) const { return primal <= accuracy && dual <= accuracy && gap <= accuracy; }
+};
+Residuals judge(const DenseQp& qp, const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& z);
+
+}  // namespace mot::testing
