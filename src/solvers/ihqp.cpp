@@ -61,6 +61,9 @@ void Ihqp::init(const Problem& problem) {
     qps_.back().resize(n, rows_so_far + n, level_rows_[i]);
     weights_[i].reserve(level_rows_[i]);
   }
+  qps_.emplace_back();  // the least-norm stage: every row, H = I
+  qps_.back().settings() = options_.qp;
+  qps_.back().resize(n, rows_so_far + n);
   Z_.setZero(n, n);
   Zs_.setZero(n, n);
   H_.setZero(n, n);
@@ -114,14 +117,20 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   bool identity = true;    // Z = I (nothing fixed yet): bounds stay bounds, no products with Z
   std::fill(solved_.begin(), solved_.end(), 0);
 
-  for (int i = 0; i < levels; ++i) {
-    const Level& L = problem.levels[i];
-    const int r = level_rows_[i];
+  // The least-norm stage after the last level (IhqpOptions::least_norm): min ½‖x̄ + Z y‖² over what the
+  // levels left free, every constraint kept. It is i == levels in this loop, a level with H = ZᵀZ = I.
+  for (int i = 0; i <= levels; ++i) {
+    const bool stage = i == levels;
+    if (stage && (!options_.least_norm || k == 0 || levels == 0)) break;
+    static const Level kNoLevel;
+    const Level& L = stage ? kNoLevel : problem.levels[i];
+    const int r = stage ? 0 : level_rows_[i];
     qps_[i].settings() = options_.qp;
 
     // Reduced task: M = F A Z, e = F (A x̄ − b).
     auto M = M_.topLeftCorner(r, k);
     auto e = e_.head(r);
+    if (!stage) {
     auto& root = weights_[i];
     if (!root.compute(L.W)) return Status::InvalidProblem;
     if (r > 0) {
@@ -145,15 +154,17 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
         }
       }
     }
+    }  // !stage
     // H = MᵀM + λI. A level with fewer rows than freedom (the usual case) stays in least-squares form:
     // the QP factors Mᵀ by QR, which also gives this level's null space below, instead of forming and
     // factoring H. With at least as many rows as freedom (a posture at the bottom), the k x k H is the
     // smaller object: it is formed, and the QR only made if a level below needs the null space.
-    const bool form_h = r >= k;
+    const bool form_h = r >= k || stage;
     if (form_h) {
       auto H = H_.topLeftCorner(k, k);
       H.setZero();
-      H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
+      if (stage) H.diagonal().setOnes();  // ZᵀZ, Z orthonormal
+      else H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
       H.diagonal().array() += lambda;
     }
     auto g = g_.head(k);
@@ -161,7 +172,11 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       g.noalias() = M.transpose() * e;
     else
       g.setZero();
-    if (identity) {
+    if (stage) {  // ½‖x̄ + Zy‖²: g = Zᵀx̄ (λ folded in: (1 + λ)·, the same minimiser)
+      if (identity) g = xbar;
+      else g.noalias() = Z_.leftCols(k).transpose() * xbar;
+      g *= 1.0 + lambda;
+    } else if (identity) {
       g += lambda * xbar;
       if (L.c.size() == n) g += L.c;
     } else {
@@ -194,7 +209,7 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       row += cr;
     };
     addBlock(problem.global, i > 0);
-    for (int j = 0; j <= i; ++j) addBlock(problem.levels[j].constraints, j < i);
+    for (int j = 0; j <= i && j < levels; ++j) addBlock(problem.levels[j].constraints, j < i);
     Eigen::Index nb = 0;
     bool bounds_only = false;
     if (bounds_) {
@@ -226,9 +241,16 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
                : qps_[i].solveLeastSquares(M, lambda, g, rows_block, lo_.head(row), hi_.head(row), lb_.head(nb),
                                            ub_.head(nb));
     iterations_ += qps_[i].iterations();
+    // The stage only breaks ties: if its QP fails, x̄ still holds every level at its optimum.
+    if (stage && status != Status::Optimal) break;
     if (status != Status::Optimal) {
       failed_level_ = i;
       return status;
+    }
+    if (stage) {
+      if (identity) xbar += qps_[i].solution();
+      else xbar.noalias() += Z_.leftCols(k) * qps_[i].solution();
+      break;
     }
     solved_[static_cast<std::size_t>(i)] = 1;
     identity_[static_cast<std::size_t>(i)] = identity ? 1 : 0;
@@ -238,10 +260,10 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
 
     // Freeze this level: Z ← Z · null(M), from the QP's QR of Mᵀ (MᵀP = QR, complete; the pivots above
     // the rank tolerance count, and Q's columns after them span null(M)).
-    if (i + 1 < levels && r > 0 && k > 0) {
+    if ((i + 1 < levels || options_.least_norm) && r > 0 && k > 0) {
       if (form_h) qr_.computeTranspose(M, 0.0);
       const qp::PivotedQr& qr = form_h ? qr_ : qps_[i].leastSquaresQr();
-      const int rank = qr.pivotsAbove(options_.rank_tolerance * root.norm() * L.A.norm());
+      const int rank = qr.pivotsAbove(options_.rank_tolerance * weights_[i].norm() * L.A.norm());
       if (rank > 0) {
         k = detail::freezeLevel(qr, rank, k, identity, Z_, Zs_, N_, work_);
         identity = false;

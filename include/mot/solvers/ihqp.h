@@ -69,6 +69,11 @@ class SparseProduct;
 struct IhqpOptions {
   double regularization = 1e-8;   ///< λ in ½λ‖x‖², every level
   double rank_tolerance = 1e-9;   ///< rank decision: pivots ≤ tol·‖W^{1/2}‖‖A_i‖_F are zero
+  /// After the last level, the least-norm point among the hierarchy's optima (a QP in what the levels left
+  /// free, H = I, every constraint kept). λ alone picks it only approximately: at λ = 1e-12 the level's QP
+  /// resolves its tie directions no better than tolerance/λ, and mirror-symmetric force problems came out
+  /// 2e-4 (relative) asymmetric. Costs one more QP when freedom remains (none below a full-rank posture).
+  bool least_norm = true;
   /// Each level's QP (warm start, iteration cap, tolerances). Its ε is 0 here: λ already makes every
   /// level definite, and an extra ε would shift ill-conditioned levels' optima by O(ε/λ).
   qp::Settings qp = noExtraRegularization();
