@@ -392,12 +392,16 @@ double Solver::refine(const Data& data) {
   rd += data.g;
   for (int k = 0; k < q; ++k) addNormalTo(data, active_[k], -u_[k], rd);
   double residual = rd.lpNorm<Eigen::Infinity>() / scale;
+  refine_scale_ = scale;
   auto y = work_.head(n);
   for (int k = 0; k < q; ++k) {
     const double b = rhs(data, active_[k]);
     y[k] = b - normalDot(data, active_[k], x);
     residual = std::max(residual, std::abs(y[k]) / std::max(1.0, std::abs(b)));
   }
+  // At rounding level x stays as measured: a correction from a residual this small is noise, and on an
+  // ill-conditioned H (‖J‖ ~ μ^{-1/2}) noise that can move an active row by 1e-4 after its last check.
+  if (residual <= 1e-14) return residual;
   if (q > 0) R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().transpose().solveInPlace(y.head(q));
   auto w = jw_.head(n);
   applyJt(rd, w);
@@ -521,6 +525,7 @@ Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_
   ls_ = least_squares;
   if (m > 0 && !same_factor_inputs_) At_.topLeftCorner(n, m) = A.transpose();
   Data data{H, A, g, lA, uA, l, u, bounds, least_squares};
+  refined_ = false;
   Status status = run(data);
   passes_ = 0;
   if (status == Status::Optimal) {
@@ -575,6 +580,7 @@ Status Solver::proximalPasses(const Data& data) {
     ++passes_;
     in_pass_ = true;
     same_factor_inputs_ = true;
+    refined_ = false;
     const Status status = run(pass);
     in_pass_ = false;
     if (status != Status::Optimal) return status;
@@ -595,6 +601,13 @@ Status Solver::proximalPasses(const Data& data) {
 bool Solver::finalCheck(const Data& data) {
   const int n = n_, m = m_;
   const bool absolute = settings_.absolute_tolerances;
+  // Fast path (the usual control cycle): refinement measured the factored problem's KKT residual, active
+  // rows included, at ≤ 1e-14·s (s = 1 + ‖(H+εI)x‖∞ + ‖g‖∞, at most 3 times the scale below), and the
+  // last scan found no free side violated. The real dual residual then differs by εx alone.
+  if (!absolute && refined_) {
+    const double bound = 1e-14 * refine_scale_ + shift_ * x_.head(n).lpNorm<Eigen::Infinity>();
+    if (bound <= settings_.optimality_tolerance * refine_scale_ / 3.0) return true;
+  }
   const double feas_tol = settings_.feasibility_tolerance;
   auto x = x_.head(n);
   auto side = [&](double b) { return absolute ? feas_tol : feas_tol * std::max(1.0, std::abs(b)); };
@@ -777,9 +790,11 @@ Status Solver::run(const Data& data) {
       // Converged: polish x and u, then look again (a polished x may reveal a violated row).
       // A residual already at rounding level means the correction just applied changed nothing
       // that a new scan could see; otherwise scan again (up to 4 corrections for semi-definite H).
-      const double residual = refinements < 4 ? refine(data) : 0.0;
+      const bool measured = refinements < 4;
+      const double residual = measured ? refine(data) : 0.0;
       ++refinements;
       if (residual > 1e-14) continue;
+      refined_ = measured;  // finalCheck's fast path: the KKT residual was measured at rounding level
       for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
       if (!x.allFinite() || !u_.head(q_).allFinite()) return Status::NumericalFailure;
       return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;

@@ -119,9 +119,10 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
 
   // The least-norm stage after the last level (IhqpOptions::least_norm): min ½‖x̄ + Z y‖² over what the
   // levels left free, every constraint kept. It is i == levels in this loop, a level with H = ZᵀZ = I.
+  bool last_form_h = false;
   for (int i = 0; i <= levels; ++i) {
     const bool stage = i == levels;
-    if (stage && (!options_.least_norm || k == 0 || levels == 0)) break;
+    if (stage && (!options_.least_norm || k == 0 || levels == 0 || last_form_h)) break;
     static const Level kNoLevel;
     const Level& L = stage ? kNoLevel : problem.levels[i];
     const int r = stage ? 0 : level_rows_[i];
@@ -260,7 +261,9 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
 
     // Freeze this level: Z ← Z · null(M), from the QP's QR of Mᵀ (MᵀP = QR, complete; the pivots above
     // the rank tolerance count, and Q's columns after them span null(M)).
-    if ((i + 1 < levels || options_.least_norm) && r > 0 && k > 0) {
+    // The last level is frozen too when the least-norm stage follows, unless it has at least as many rows
+    // as freedom (a posture): its QR is not otherwise made, and such a level fixes what is left.
+    if ((i + 1 < levels || (options_.least_norm && !form_h)) && r > 0 && k > 0) {
       if (form_h) qr_.computeTranspose(M, 0.0);
       const qp::PivotedQr& qr = form_h ? qr_ : qps_[i].leastSquaresQr();
       const int rank = qr.pivotsAbove(options_.rank_tolerance * weights_[i].norm() * L.A.norm());
@@ -270,6 +273,7 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       }
     }
     freedom_[i] = k;
+    last_form_h = form_h;
   }
   if (x.size() != n) x.resize(n);
   x = xbar;

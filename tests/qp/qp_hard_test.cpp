@@ -79,3 +79,37 @@ TEST(QpHard, StatusesAreTrueAtEveryAccuracy) {
 }
 
 }  // namespace
+
+// The default (scaled) tolerances on the same suite: an Optimal answer meets the real problem's KKT
+// conditions, judged by the test-side checker with ε = 0 (not the engine's ε-problem).
+TEST(QpHard, DefaultStatusesAreTrue) {
+#if defined(__SANITIZE_ADDRESS__)
+  const int count = 8;
+#else
+  const int count = 40;
+#endif
+  const auto suite = mot::testing::hardQpSuite(7, count, 120);
+  int optimal = 0, feasible = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < suite.size(); ++k) {
+    const auto& p = suite[k];
+    Solver solver;
+    solver.settings().max_iterations = 10000;
+    const Status status = solver.solve(p.qp.H, p.qp.g, p.qp.A, p.qp.lA, p.qp.uA, p.qp.l, p.qp.u);
+    if (!p.feasible) {
+      EXPECT_EQ(status, Status::Infeasible) << p.family << " #" << k;
+      continue;
+    }
+    ++feasible;
+    EXPECT_NE(status, Status::Infeasible) << p.family << " #" << k;
+    EXPECT_NE(status, Status::Unbounded) << p.family << " #" << k;
+    if (status != Status::Optimal) continue;
+    ++optimal;
+    const auto e = mot::testing::kktError(p.qp, 0.0, solver.solution(), solver.rowMultipliers(), solver.boundMultipliers());
+    worst = std::max(worst, e.worst());
+    EXPECT_LT(e.worst(), 1e-8) << p.family << " #" << k << ": stationarity " << e.stationarity << " primal " << e.primal
+                               << " dual " << e.dual << " complementarity " << e.complementarity;
+  }
+  std::printf("default tolerances: %d of %d feasible problems Optimal, worst scaled KKT error %.3g\n", optimal, feasible, worst);
+  EXPECT_GE(optimal, feasible * 95 / 100);
+}

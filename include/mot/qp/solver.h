@@ -183,6 +183,8 @@ class Solver {
   double shift_ = 0.0;
   Eigen::VectorXd gk_, xk_;
   bool in_pass_ = false;
+  bool refined_ = false;        // the run ended on a measured KKT residual ≤ 1e-14 (relative to refine_scale_)
+  double refine_scale_ = 1.0;
   int passes_ = 0;
   std::vector<int> active_, warm_, skipped_;
   std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality

@@ -72,7 +72,9 @@ struct IhqpOptions {
   /// After the last level, the least-norm point among the hierarchy's optima (a QP in what the levels left
   /// free, H = I, every constraint kept). λ alone picks it only approximately: at λ = 1e-12 the level's QP
   /// resolves its tie directions no better than tolerance/λ, and mirror-symmetric force problems came out
-  /// 2e-4 (relative) asymmetric. Costs one more QP when freedom remains (none below a full-rank posture).
+  /// 2e-4 (relative) asymmetric. Costs one more QP when freedom remains. Skipped when the last level has at
+  /// least as many rows as the freedom it gets (a posture at the bottom): it fixes what is left when of full
+  /// rank, and its rank would need a QR that the cycle otherwise skips.
   bool least_norm = true;
   /// Each level's QP (warm start, iteration cap, tolerances). Its ε is 0 here: λ already makes every
   /// level definite, and an extra ε would shift ill-conditioned levels' optima by O(ε/λ).
