@@ -157,7 +157,8 @@ bool parseProblemArgs(int argc, char** argv, bool run, ProblemArgs& a) {
 nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }
 
 // {"file", "model", "problem": "velocity"|"force", "solver", "stack", "status", "n", "solve_time_us",
-//  "solution": [...], "levels": [{"level", "tasks", "rows", "cost", "residual"}], "constraint_violation",
+//  "solution": [...], "levels": [{"level", "tasks", "rows", "cost", "residual", and with iHQP "status", "attained",
+//  "active": [{"row", "multiplier"}], "conflict": [row names]}], "constraint_violation",
 //  and for force problems "wrenches": {"<link>": [fx, fy, fz, tx, ty, tz] or null, ...}}
 void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport& r) {
   nlohmann::ordered_json o;
@@ -172,12 +173,22 @@ void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport&
   o["solution"] = nlohmann::ordered_json::array();
   for (Eigen::Index i = 0; i < r.x.size(); ++i) o["solution"].push_back(number(r.x[i]));
   o["levels"] = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < r.levels.size(); ++i)
-    o["levels"].push_back(nlohmann::ordered_json{{"level", i},
-                                                 {"tasks", r.levels[i].label},
-                                                 {"rows", r.levels[i].rows},
-                                                 {"cost", number(r.levels[i].cost)},
-                                                 {"residual", number(r.levels[i].residual)}});
+  for (std::size_t i = 0; i < r.levels.size(); ++i) {
+    nlohmann::ordered_json level{{"level", i},
+                                 {"tasks", r.levels[i].label},
+                                 {"rows", r.levels[i].rows},
+                                 {"cost", number(r.levels[i].cost)},
+                                 {"residual", number(r.levels[i].residual)}};
+    if (i < r.diagnosis.size()) {  // iHQP: what blocks the level, by name
+      const auto& d = r.diagnosis[i];
+      level["status"] = d.solved ? "Optimal" : (d.status == mot::solvers::Status::Optimal ? "not solved" : mot::solvers::toString(d.status));
+      level["attained"] = d.attained;
+      level["active"] = nlohmann::ordered_json::array();
+      for (const auto& row : d.active) level["active"].push_back({{"row", row.name}, {"multiplier", number(row.multiplier)}});
+      level["conflict"] = d.conflict;
+    }
+    o["levels"].push_back(level);
+  }
   o["constraint_violation"] = number(r.violation);
   if (const auto* contacts = p.contacts()) {
     // A failed first solve has no solution at all: the wrenches are null.

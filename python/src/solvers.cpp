@@ -108,7 +108,10 @@ void bindSolvers(py::module_& root) {
       .def_readwrite("max_iterations", &qp::Settings::max_iterations)
       .def_readwrite("warm_start", &qp::Settings::warm_start)
       .def_readwrite("feasibility_tolerance", &qp::Settings::feasibility_tolerance)
-      .def_readwrite("dependency_tolerance", &qp::Settings::dependency_tolerance);
+      .def_readwrite("dependency_tolerance", &qp::Settings::dependency_tolerance)
+      .def_readwrite("optimality_tolerance", &qp::Settings::optimality_tolerance)
+      .def_readwrite("absolute_tolerances", &qp::Settings::absolute_tolerances)
+      .def_readwrite("max_proximal_passes", &qp::Settings::max_proximal_passes);
 
   py::module_ m = root.def_submodule("solvers", "Hierarchical solvers eHQP and iHQP (mot::solvers).");
   bindProblem(m);
@@ -136,6 +139,7 @@ void bindSolvers(py::module_& root) {
            py::arg("rank_tolerance") = IhqpOptions{}.rank_tolerance, py::arg("qp") = py::none())
       .def_readwrite("regularization", &IhqpOptions::regularization)
       .def_readwrite("rank_tolerance", &IhqpOptions::rank_tolerance)
+      .def_readwrite("least_norm", &IhqpOptions::least_norm)
       .def_readwrite("qp", &IhqpOptions::qp);
   bindSolver<solvers::Ihqp, IhqpOptions>(m, "Ihqp", "iHQP: a cascade of QPs with inequality constraints.")
       .def("iterations", &solvers::Ihqp::iterations)

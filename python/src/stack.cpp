@@ -7,7 +7,9 @@
 #include <unordered_map>
 
 #include "common.h"
+#include "mot/solvers/ihqp.h"
 #include "mot/stack/auto_stack.h"
+#include "mot/stack/diagnostics.h"
 
 namespace mot::python {
 namespace {
@@ -170,10 +172,40 @@ void bindAutoStack(py::module_& m) {
 
 }  // namespace
 
+// diagnose() as a list of dicts, one per level (mot/stack/diagnostics.h).
+void bindDiagnostics(py::module_& m) {
+  m.def(
+      "diagnose",
+      [](const AutoStack& stack, const solvers::Ihqp& solver, solvers::Status status, const Eigen::VectorXd& x,
+         const std::vector<std::string>& labels, const std::vector<std::string>& variable_names) {
+        py::list out;
+        for (const auto& d : stack::diagnose(stack, solver, status, x, labels, variable_names)) {
+          py::list active;
+          for (const auto& row : d.active) active.append(py::make_tuple(row.name, row.multiplier));
+          py::dict level;
+          level["level"] = d.level;
+          level["label"] = d.label;
+          level["status"] = d.status;
+          level["solved"] = d.solved;
+          level["cost"] = d.cost;
+          level["attained"] = d.attained;
+          level["active"] = active;
+          level["conflict"] = d.conflict;
+          out.append(level);
+        }
+        return out;
+      },
+      py::arg("stack"), py::arg("solver"), py::arg("status"), py::arg("x"), py::arg("labels") = std::vector<std::string>{},
+      py::arg("variable_names") = std::vector<std::string>{},
+      "Per level after an iHQP solve: status, cost, attained, the blocking rows by name [(name, multiplier)] and, "
+      "for an Infeasible level, the conflicting rows.");
+}
+
 void bindStack(py::module_& root) {
   py::module_ m = root.def_submodule("stack", "The Math of Tasks: Level, Stack, AutoStack (mot::stack).");
   bindLevelAndStack(m);
   bindAutoStack(m);
+  bindDiagnostics(m);
 }
 
 }  // namespace mot::python

@@ -237,3 +237,25 @@ def test_generic_classes_and_activity(panda):
     level = mot.stack.Level(task, [c])
     stack = mot.stack.Stack(level).addLevel(mot.stack.Level(agg)).addGlobal(rows)
     assert len(stack.levels()) == 2 and len(stack.globalConstraints()) == 1
+
+
+def test_diagnostics_name_the_conflicting_rows(coman):
+    """A knee equality beyond the velocity limits: Infeasible, and diagnose() names exactly those two rows."""
+    import mot.constraints.velocity as cv
+    import mot.tasks.velocity as tv
+
+    nv, knee = coman.nv(), coman.jointIndexV("LKneeSag")
+    v_max = coman.vMax()[knee]
+    posture = tv.Postural(coman)
+    limits = cv.VelocityLimits(coman, 0.1, "VelocityLimits")
+    a = np.zeros((1, nv))
+    a[0, knee] = 1.0
+    equality = mot.constraints.Constant("KneeEquality", a, [0.5 * v_max], [0.5 * v_max])
+    stack = mot.stack.AutoStack((posture << equality) << limits)
+    stack.update()
+    solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions())
+    status, x = solver.solve(stack)
+    assert status == mot.solvers.Status.Infeasible
+    report = mot.stack.diagnose(stack, solver, status, x, ["Posture"], coman.vNames())
+    assert report[0]["conflict"] == ["KneeEquality[0]", "VelocityLimits[LKneeSag].upper"]
+    assert not report[0]["solved"]

@@ -77,4 +77,12 @@ Aggregated::Ptr aggregate(Constraint::Ptr a, Constraint::Ptr b) {
   return std::make_shared<Aggregated>(std::move(cs));
 }
 
+std::string Aggregated::rowName(int row) const {
+  for (const auto& c : constraints_) {
+    if (row < c->rows()) return c->rowName(row);
+    row -= c->rows();
+  }
+  return Constraint::rowName(row);
+}
+
 }  // namespace mot::constraints

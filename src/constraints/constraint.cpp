@@ -67,4 +67,6 @@ double Constraint::violation(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   return v;
 }
 
+std::string Constraint::rowName(int row) const { return name_ + "[" + std::to_string(row) + "]"; }
+
 }  // namespace mot::constraints

@@ -60,4 +60,9 @@ void SubConstraint::computeConstraint() {
   }
 }
 
+std::string SubConstraint::rowName(int row) const {
+  if (row >= 0 && row < static_cast<int>(general_rows_.size())) return child_[0]->rowName(general_rows_[row]);
+  return Constraint::rowName(row);
+}
+
 }  // namespace mot::constraints

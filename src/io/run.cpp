@@ -94,6 +94,7 @@ SolveReport solveOnce(LoadedProblem& p) {
     r.levels.push_back(level);
   }
   r.violation = have_x ? p.autoStack().constraintViolation(r.x) : std::nan("");
+  r.diagnosis = p.diagnose(r.status, r.x);
   return r;
 }
 

@@ -21,6 +21,8 @@ class Aggregated : public Constraint {
   explicit Aggregated(std::vector<Constraint::Ptr> constraints, std::string name = "");
 
   const std::vector<Constraint::Ptr>& childConstraints() const override { return constraints_; }
+  /// The row's own constraint names it.
+  std::string rowName(int row) const override;
 
  protected:
   void computeConstraint() override;

@@ -57,6 +57,11 @@ class Constraint {
   /// Largest violation of the last update's constraint by x (0 when satisfied). No allocation.
   double violation(const Eigen::Ref<const Eigen::VectorXd>& x) const;
 
+  /// A name for general row `row`, for diagnostics ("FrictionCones[l_sole].fx+"): the constraint's name and
+  /// the row, unless the constraint knows better. Aggregates and sub-constraints pass their children's names
+  /// on. Bounds are named by the reporter after the variable they bound. Allocates (diagnostics only).
+  virtual std::string rowName(int row) const;
+
   /// The after-solve hook, as Task::afterSolve: the x applied this cycle, for constraints with memory
   /// (AccelerationLimits, JerkLimits). AutoStack::afterSolve() calls it once per cycle. Default: nothing.
   virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);

@@ -21,6 +21,7 @@ class SubConstraint : public Constraint {
   SubConstraint(Constraint::Ptr constraint, std::vector<int> rows, std::string name = "");
 
   const std::vector<Constraint::Ptr>& childConstraints() const override { return child_; }
+  std::string rowName(int row) const override;
 
  protected:
   void computeConstraint() override;

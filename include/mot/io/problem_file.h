@@ -134,6 +134,7 @@
 #include "mot/sim/simulator.h"
 #include "mot/solvers/problem.h"
 #include "mot/stack/auto_stack.h"
+#include "mot/stack/diagnostics.h"
 #include "mot/tasks/task.h"
 
 namespace mot::io {
@@ -223,6 +224,10 @@ class LoadedProblem {
   solvers::Status solve(Eigen::VectorXd& x);
   /// Re-initialises the solver's workspace (drops its warm start), e.g. before an independent solve.
   void resetSolver();
+  /// Per level, after solve(x) returned `status`: status, cost, attained, the rows that block it and, for an
+  /// Infeasible level, the rows that conflict, all by name (mot/stack/diagnostics.h). iHQP only: empty for
+  /// eHQP. Bounds are named after the variables (the model's velocity coordinates, or <link>.fx … <link>.tz).
+  std::vector<stack::LevelDiagnosis> diagnose(solvers::Status status, const Eigen::VectorXd& x) const;
 
  private:
   friend LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides);

@@ -59,6 +59,9 @@ struct SolveReport {
   double solve_us = 0;
   double violation = 0;
   std::vector<LevelReport> levels;
+  /// Per level, by name: the rows that block it and, for an Infeasible level, the conflict (iHQP; empty for
+  /// eHQP). See LoadedProblem::diagnose.
+  std::vector<stack::LevelDiagnosis> diagnosis;
 };
 
 SolveReport solveOnce(LoadedProblem& problem);

@@ -107,6 +107,9 @@ class Ihqp {
   int iterations() const { return iterations_; }
   /// The level whose QP failed in the last solve, −1 if none.
   int failedLevel() const { return failed_level_; }
+  /// The point the levels above the failed one reached (x̄, the last solve; the whole answer when none
+  /// failed): a failed level's higher optima are A_j x = A_j x̄, j < failedLevel().
+  const Eigen::VectorXd& levelStart() const { return xbar_; }
   /// The reduced dimension left after each level (n − rank of the levels up to it), last solve.
   const std::vector<int>& freedom() const { return freedom_; }
   /// The QP of a level (its multipliers, active set, iterations), in the level's reduced variables.

@@ -43,4 +43,10 @@ void CoP::computeConstraint() {
   }
 }
 
+std::string CoP::rowName(int row) const {
+  static const char* const kSides[4] = {"x_max", "x_min", "y_max", "y_min"};
+  if (row < 0 || row >= rows()) return Constraint::rowName(row);
+  return name() + "[" + contacts_.linkName(row / 4) + "]." + kSides[row % 4];
+}
+
 }  // namespace mot::constraints::force

@@ -62,4 +62,10 @@ void FrictionCones::computeConstraint() {
   }
 }
 
+std::string FrictionCones::rowName(int row) const {
+  static const char* const kFaces[5] = {"fx+", "fx-", "fy+", "fy-", "fz_min"};
+  if (row < 0 || row >= rows()) return Constraint::rowName(row);
+  return name() + "[" + contacts_.linkName(row / 5) + "]." + kFaces[row % 5];
+}
+
 }  // namespace mot::constraints::force

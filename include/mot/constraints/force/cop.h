@@ -23,6 +23,8 @@ class CoP : public Constraint {
   CoP(const mot::force::Contacts& contacts, const Rectangle& rectangle, std::string name = "cop");
   void setRectangle(std::string_view link, const Rectangle& rectangle);
   const Rectangle& rectangle(int contact) const { return rectangles_[static_cast<std::size_t>(contact)]; }
+  /// "<name>[<link>].<face>", e.g. "cop[l_sole].x_max".
+  std::string rowName(int row) const override;
 
  protected:
   void computeConstraint() override;

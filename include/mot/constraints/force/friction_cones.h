@@ -34,6 +34,8 @@ class FrictionCones : public Constraint {
   double pyramidCoefficient(int contact) const;
   void setMinimumNormalForce(double f_min);
   ConeLinearization linearization() const { return linearization_; }
+  /// "<name>[<link>].<face>", e.g. "friction_cones[l_sole].fx+".
+  std::string rowName(int row) const override;
 
  protected:
   void computeConstraint() override;
