@@ -356,8 +356,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   if (model_node.has("initial_configuration")) {
     const Reader ic = model_node["initial_configuration"];
     ic.requireMap("the initial configuration (joint name: value)");
+    // A structured binding enters a lambda through an init-capture ([&, &joint = joint]): clang before 16 cannot
+    // capture one directly, and the fuzz preset builds with clang 14.
     for (const auto& [joint, value] : ic.entries()) {
-      const int iq = attempt(value, [&] { return model.jointIndexQ(joint); });
+      const int iq = attempt(value, [&, &joint = joint] { return model.jointIndexQ(joint); });
       const int size = jointSize(model, joint, true);
       if (size == 1)
         p.q0_[iq] = value.number();
@@ -442,7 +444,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     if (spec.has("indices")) {
       const Reader idx = spec["indices"];
       const std::vector<int> rows = idx.integers();
-      node = attempt(idx, [&] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
+      node = attempt(idx, [&, &name = name] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
     }
     if (spec.has("weight")) applyWeight(*node, spec["weight"]);
     node->setActive(spec.boolean("active", true));
@@ -464,7 +466,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       if (spec.has("indices")) {
         const Reader idx = spec["indices"];
         const std::vector<int> rows = idx.integers();
-        node = attempt(idx, [&] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
+        node = attempt(idx, [&, &name = name] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
       }
       node->setActive(spec.boolean("active", true));
       symbols.constraints.emplace(name, node);

@@ -84,9 +84,11 @@ Eigen::VectorXd perJoint(const Reader& r, const model::ModelInterface& model) {
     if (!(x > 0)) r["default"].fail("must be > 0");
     out.tail(model.nv() - first).setConstant(x);
   }
+  // A structured binding enters a lambda through an init-capture ([&, &joint = joint]): clang before 16 cannot
+  // capture one directly, and the fuzz preset builds with clang 14.
   for (const auto& [joint, value] : r.entries()) {
     if (joint == "default") continue;
-    const int iv = attempt(value, [&] { return model.jointIndexV(joint); });
+    const int iv = attempt(value, [&, &joint = joint] { return model.jointIndexV(joint); });
     if (iv < first) value.fail("the floating base has no joint limits");
     const double x = value.number();
     if (!(x > 0)) value.fail("must be > 0");
@@ -154,7 +156,7 @@ void posturalReference(vt::Postural& t, const Reader& s, const BuildContext& c) 
   r.requireMap("a posture (joint name: value)");
   Eigen::VectorXd q = c.q0;
   for (const auto& [joint, value] : r.entries()) {
-    const int iq = attempt(value, [&] { return c.model.jointIndexQ(joint); });
+    const int iq = attempt(value, [&, &joint = joint] { return c.model.jointIndexQ(joint); });
     q[iq] = value.number();
   }
   t.setReference(q);
@@ -713,7 +715,7 @@ Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model,
   for (const auto& [name, x] : r.entries()) {  // groups first: a joint's own entry then overrides its group's
     if (name == "default" || std::find(joints.begin(), joints.end(), name) != joints.end()) continue;
     const std::vector<int> members = groupJoints(model, name);
-    if (members.empty()) attempt(x, [&] { return model.jointIndexV(name); });  // unknown: suggestions
+    if (members.empty()) attempt(x, [&, &name = name] { return model.jointIndexV(name); });  // unknown: suggestions
     for (int iv : members) out[iv] = value(x);
   }
   for (const auto& [joint, x] : r.entries()) {
