@@ -347,7 +347,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     options.srdf_path = resolvePath(path, srdf.string());
     if (!std::filesystem::is_regular_file(options.srdf_path)) srdf.fail("SRDF file not found: " + options.srdf_path);
   }
-  p.model_ = attempt(urdf, [&] { return model::loadModel(urdf_path, options); });
+  p.model_ = attempt(urdf, [&] {
+    return overrides.load_model ? overrides.load_model(urdf_path, options) : model::loadModel(urdf_path, options);
+  });
+  if (!p.model_) urdf.fail("the model loader returned no model");
   p.model_path_ = urdf_path;
   p.load_options_ = options;
   auto& model = *p.model_;

@@ -104,6 +104,20 @@ void ModelInterface::checkLink(int link, const char* what) const {
                                 std::to_string(link_names_.size()) + ")");
 }
 
+std::unique_ptr<ModelInterface> ModelInterface::clone() const {
+  std::unique_ptr<ModelInterface> copy = doClone();
+  copy->q_min_ = q_min_;
+  copy->q_max_ = q_max_;
+  copy->v_max_ = v_max_;
+  copy->effort_max_ = effort_max_;
+  copy->srdf_ = srdf_;
+  copy->ft_sensors_ = ft_sensors_;
+  if (q_.size() == nq_) copy->setJointPosition(q_);
+  if (v_.size() == nv_) copy->setJointVelocity(v_);
+  if (updated_) copy->update();
+  return copy;
+}
+
 void ModelInterface::setJointPosition(const Eigen::Ref<const Eigen::VectorXd>& q) {
   checkVector(q, nq_, "setJointPosition");
   if (floating_base_ && q.segment<4>(3).norm() < 1e-9)

@@ -119,6 +119,7 @@
 //
 // Errors: every problem in the file throws mot::io::FileError (a std::invalid_argument) naming the FILE, the
 // LINE and column, and the KEY (e.g. `tasks.LFoot.link`), with the closest names for an unknown name.
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -172,6 +173,11 @@ struct SimSettings {
 struct LoadOverrides {
   std::optional<SolverType> solver;
   std::optional<std::string> stack;
+  /// Loads the file's model: called with the resolved model path and options (default: model::loadModel). A
+  /// caller that loads many files naming one model can return clones of a model it loaded once
+  /// (ModelInterface::clone): the fuzzer does, as a MuJoCo compile per file would dominate its time.
+  std::function<std::unique_ptr<model::ModelInterface>(const std::string& path, const model::LoadOptions& options)>
+      load_model;
 };
 
 class LoadedProblem {

@@ -148,6 +148,11 @@ class ModelInterface {
   void difference(const Eigen::Ref<const Eigen::VectorXd>& q1, const Eigen::Ref<const Eigen::VectorXd>& q0,
                   Eigen::Ref<Eigen::VectorXd> v_out) const;
 
+  /// An independent copy of this model: the same robot, limits, SRDF and state (q, v; updated if this one is),
+  /// without reading or compiling the file again (a MuJoCo compile costs milliseconds, a copy microseconds):
+  /// for a caller that needs many models of one file, e.g. the problem-file fuzzer, one per input.
+  std::unique_ptr<ModelInterface> clone() const;
+
   // ---- name-based conveniences (resolve the name on every call: not for the control loop) ----
   Eigen::Isometry3d getPose(std::string_view link) const;
   Eigen::Isometry3d getPose(std::string_view link, std::string_view base) const;
@@ -157,6 +162,8 @@ class ModelInterface {
   ModelInterface() = default;
 
   // ---- what a backend implements (sizes and ids checked by the caller) ----
+  /// A copy of the backend's model with initialize() done; clone() copies the rest (limits, SRDF, state).
+  virtual std::unique_ptr<ModelInterface> doClone() const = 0;
   virtual void doUpdate() = 0;
   virtual void doPose(int link, Eigen::Isometry3d& world_T_link) const = 0;
   /// Jacobian of the world point `point_world` attached to `link`, world-aligned.

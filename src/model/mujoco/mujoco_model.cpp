@@ -376,6 +376,13 @@ void MujocoModel::build(const LoadOptions& options) {
   update();
 }
 
+std::unique_ptr<ModelInterface> MujocoModel::doClone() const {
+  mjModel* m = mj_copyModel(nullptr, m_);
+  if (!m) throw std::runtime_error("MuJoCo: cannot copy the model");
+  // No SRDF here: ModelInterface::clone copies the parsed one (and the sensors fromUrdf resolved).
+  return std::unique_ptr<MujocoModel>(new MujocoModel(m, mjcf_, LoadOptions{}));
+}
+
 MujocoModel::~MujocoModel() {
   mj_deleteData(d_);
   mj_deleteModel(m_);

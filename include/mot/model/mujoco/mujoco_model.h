@@ -81,6 +81,7 @@ class MujocoModel final : public ModelInterface {
   static std::unique_ptr<MujocoModel> fromMjcfText(const std::string& xml, const std::string& origin,
                                                    std::string generated, const LoadOptions& options);
 
+  std::unique_ptr<ModelInterface> doClone() const override;
   void doUpdate() override;
   void doPose(int link, Eigen::Isometry3d& world_T_link) const override;
   void doPointJacobian(int link, const Eigen::Vector3d& point_world, Eigen::Ref<Eigen::MatrixXd> J) const override;
