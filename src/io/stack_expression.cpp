@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <utility>
 
@@ -61,8 +62,11 @@ std::vector<Token> tokenize(std::string_view s) {
       const std::string literal(s.substr(i, j - i));
       char* end = nullptr;
       t.number = std::strtod(literal.c_str(), &end);
-      if (end != literal.c_str() + literal.size())
+      // strtod also reads hexadecimal ("0x1p3"); the grammar, and toString's output, are decimal.
+      if (end != literal.c_str() + literal.size() || literal.find_first_of("xX") != std::string::npos)
         throw ExpressionError(column, "malformed number '" + literal + "'");
+      // An overflow gives inf (a weight no task can take, and text toString cannot write back as a number).
+      if (!std::isfinite(t.number)) throw ExpressionError(column, "number '" + literal + "' is out of range");
       t.type = Token::Type::Number;
       t.text = literal;
       i = j;
