@@ -1,0 +1,78 @@
+// KNOWN DEFECTS of mot::qp::Solver found by the libFuzzer harness tests/fuzz/qp_fuzzer.cpp, as regression tests.
+// They fail today, so they are DISABLED_ (the suite stays green; ctest lists them as disabled): remove the
+// prefix once src/qp is fixed. The harness counts inputs that hit them instead of crashing on them
+// (MOT_QP_FUZZ_STRICT=1 makes it crash again). Each test is the minimal reproducer.
+#include <gtest/gtest.h>
+
+#include "mot/qp/solver.h"
+
+namespace {
+
+using mot::qp::Solver;
+using mot::solvers::Status;
+
+// KNOWN DEFECT 1: one equality twice, H singular (only εI regularises it): Infeasible, though x = (0, 0, 0.5)
+// satisfies it. Once, or with H = I, it is Optimal. Likely the dependent row's test a·x = b with a tolerance
+// relative to |b| while x ~ ‖g‖/ε = 1e9 along H's null space (a·x carries rounding ~ eps·‖a‖‖x‖).
+TEST(QpFuzzFindings, DISABLED_DuplicatedEqualityWithSingularHessianIsFeasible) {
+  const Eigen::MatrixXd H = Eigen::Vector3d(1, 0, 0).asDiagonal();
+  const Eigen::VectorXd g = Eigen::VectorXd::Ones(3);
+  Eigen::MatrixXd A(2, 3);
+  A << 0.25, 1.125, 2.0, 0.25, 1.125, 2.0;
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(2), none;
+  Solver solver;
+  ASSERT_EQ(solver.solve(H, g, A.topRows(1), b.head(1), b.head(1), none, none), Status::Optimal);  // once: fine
+  Solver twice;
+  EXPECT_EQ(twice.solve(H, g, A, b, b, none, none), Status::Optimal);
+  Solver least_squares;  // the same in the least-squares form, M = [1 0 0]
+  const Eigen::MatrixXd M = Eigen::RowVector3d(1, 0, 0);
+  EXPECT_EQ(least_squares.solveLeastSquares(M, 0.0, g, A, b, b, none, none), Status::Optimal);
+}
+
+// KNOWN DEFECT 2: the second solve has the same H and A as the first (Optimal) one, so it reuses its factors and
+// active set (solver.h, warm start), and returns Optimal with x(0) = −1.3125031 below l(0) = −1.3125: off by
+// 3.1e-6, where feasibility_tolerance allows 1.3e-9. A cold solve of the same problem is within its bounds.
+TEST(QpFuzzFindings, DISABLED_WarmSolveWithReusedFactorsKeepsTheBounds) {
+  const Eigen::MatrixXd H = Eigen::MatrixXd::Constant(2, 2, 16.173828125);  // rank 1
+  Eigen::MatrixXd A(3, 2);
+  A << -2.84375, -2.84375, 8.53125, 8.53125, -25.59375, -25.59375;  // three parallel rows
+  Eigen::VectorXd g1 = Eigen::VectorXd::Constant(2, -2.84375), lA1(3), uA1(3), l1(2), u1(2);
+  lA1 << 13.861328125, -50.833984375, 145.564453125;
+  uA1 << 18.486328125, -43.146484375, 150.939453125;
+  l1 << -2.84375, -2.84375;
+  u1 << 2.53125, 2.53125;
+  Eigen::VectorXd g2 = Eigen::VectorXd::Constant(2, -1.3125), lA2(3), uA2(3), l2(2), u2(2);
+  lA2 << 7.46484375, -22.39453125, 67.18359375;
+  uA2 << 12.83984375, -17.01953125, 72.55859375;
+  l2 << -1.3125, -3.625;
+  u2 << 1, 1;
+  auto boundExcess = [](const Eigen::VectorXd& x, const Eigen::VectorXd& l, const Eigen::VectorXd& u) {
+    return std::max((l - x).maxCoeff(), (x - u).maxCoeff());
+  };
+  Solver cold;
+  ASSERT_EQ(cold.solve(H, g2, A, lA2, uA2, l2, u2), Status::Optimal);
+  ASSERT_LE(boundExcess(cold.solution(), l2, u2), 1e-9);  // the cold answer is feasible
+
+  Solver warm;
+  ASSERT_EQ(warm.solve(H, g1, A, lA1, uA1, l1, u1), Status::Optimal);
+  ASSERT_EQ(warm.solve(H, g2, A, lA2, uA2, l2, u2), Status::Optimal);
+  EXPECT_LE(boundExcess(warm.solution(), l2, u2), 1e-9) << "x = " << warm.solution().transpose();
+}
+
+// KNOWN DEFECT 3 (solver.h: "On anything but Optimal the previous solution, multipliers and active set are
+// kept"): a failing solve larger than the solver's room resizes it first, which empties solution() (size 0).
+TEST(QpFuzzFindings, DISABLED_FailedSolveThatGrowsKeepsThePreviousSolution) {
+  Solver solver;
+  const Eigen::MatrixXd H = Eigen::MatrixXd::Identity(3, 3), A(0, 3);
+  const Eigen::VectorXd g = Eigen::VectorXd::Ones(3), none;
+  ASSERT_EQ(solver.solve(H, g, A, none, none, none, none), Status::Optimal);
+  const Eigen::VectorXd x = solver.solution();
+  // 9 variables with a crossed bound: Infeasible.
+  const Eigen::MatrixXd H9 = Eigen::MatrixXd::Identity(9, 9), A9(0, 9);
+  const Eigen::VectorXd g9 = Eigen::VectorXd::Ones(9), l9 = Eigen::VectorXd::Ones(9), u9 = Eigen::VectorXd::Zero(9);
+  ASSERT_EQ(solver.solve(H9, g9, A9, none, none, l9, u9), Status::Infeasible);
+  ASSERT_EQ(solver.solution().size(), 3);
+  EXPECT_EQ(solver.solution(), x);
+}
+
+}  // namespace
