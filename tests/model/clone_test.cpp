@@ -33,7 +33,7 @@ TEST(ModelClone, SameRobotLimitsSrdfAndStateThenIndependent) {
   EXPECT_EQ(copy->getJointPosition(), model->getJointPosition());
   EXPECT_EQ(copy->getJointVelocity(), model->getJointVelocity());
   // Updated like the original: queries work at once and agree bitwise (same MuJoCo model, same state).
-  const int hand = model->linkId("LSoftHand");
+  const std::string hand = "LSoftHand";
   EXPECT_EQ(copy->getPose(hand).matrix(), model->getPose(hand).matrix());
   EXPECT_EQ(copy->getJacobian(hand), model->getJacobian(hand));
 
