@@ -339,13 +339,17 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   model_node.checkKeys({"urdf", "srdf", "floating_base", "initial_configuration"}, "the model section");
   const Reader urdf = model_node.required("urdf");
   const std::string urdf_path = resolvePath(path, urdf.string());
-  if (!std::filesystem::is_regular_file(urdf_path)) urdf.fail("model file not found: " + urdf_path);
+  // The error_code overloads: the throwing ones throw filesystem_error on a name too long for the system
+  // (fuzz_problem_file found it), which is one more way for the file not to be found.
+  std::error_code no_file;
+  if (!std::filesystem::is_regular_file(urdf_path, no_file)) urdf.fail("model file not found: " + urdf_path);
   model::LoadOptions options;
   options.floating_base = model_node.boolean("floating_base", false);
   if (model_node.has("srdf")) {
     const Reader srdf = model_node["srdf"];
     options.srdf_path = resolvePath(path, srdf.string());
-    if (!std::filesystem::is_regular_file(options.srdf_path)) srdf.fail("SRDF file not found: " + options.srdf_path);
+    if (!std::filesystem::is_regular_file(options.srdf_path, no_file))
+      srdf.fail("SRDF file not found: " + options.srdf_path);
   }
   p.model_ = attempt(urdf, [&] {
     return overrides.load_model ? overrides.load_model(urdf_path, options) : model::loadModel(urdf_path, options);

@@ -78,16 +78,20 @@ std::vector<CollisionShape> readCollisions(const tinyxml2::XMLElement* link, con
     if (const auto* e = g->FirstChildElement("box")) {
       shape.type = CollisionShape::Type::Box;
       const auto v = numbers(e, "size", 3, origin, name);
-      shape.size << v[0], v[1], v[2];
+      shape.size = Eigen::Vector3d(v[0], v[1], v[2]);
     } else if (const auto* e = g->FirstChildElement("cylinder")) {
+      // The numbers are read before they are assigned: an Eigen comma initializer left unfinished by an
+      // exception asserts in its destructor (fuzz_model found it: a cylinder without 'length').
       shape.type = CollisionShape::Type::Cylinder;
-      shape.size << numbers(e, "radius", 1, origin, name)[0], numbers(e, "length", 1, origin, name)[0], 0;
+      const double radius = numbers(e, "radius", 1, origin, name)[0], length = numbers(e, "length", 1, origin, name)[0];
+      shape.size = Eigen::Vector3d(radius, length, 0);
     } else if (const auto* e = g->FirstChildElement("capsule")) {
       shape.type = CollisionShape::Type::Capsule;
-      shape.size << numbers(e, "radius", 1, origin, name)[0], numbers(e, "length", 1, origin, name)[0], 0;
+      const double radius = numbers(e, "radius", 1, origin, name)[0], length = numbers(e, "length", 1, origin, name)[0];
+      shape.size = Eigen::Vector3d(radius, length, 0);
     } else if (const auto* e = g->FirstChildElement("sphere")) {
       shape.type = CollisionShape::Type::Sphere;
-      shape.size << numbers(e, "radius", 1, origin, name)[0], 0, 0;
+      shape.size = Eigen::Vector3d(numbers(e, "radius", 1, origin, name)[0], 0, 0);
     } else if (const auto* e = g->FirstChildElement("mesh")) {
       shape.type = CollisionShape::Type::Mesh;
       shape.mesh = e->Attribute("filename") ? e->Attribute("filename") : "";

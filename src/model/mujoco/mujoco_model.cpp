@@ -178,7 +178,9 @@ void mulInertVec(double res[6], const double i[10], const double v[6]) {
 }
 
 std::string readFile(const std::string& path, const char* what) {
-  if (!std::filesystem::exists(path)) throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
+  std::error_code no_file;  // not the throwing overload: a name too long for the system is a missing file too
+  if (!std::filesystem::exists(path, no_file))
+    throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(std::string(what) + " file '" + path + "' cannot be read");
   std::stringstream buffer;
