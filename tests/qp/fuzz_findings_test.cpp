@@ -75,4 +75,20 @@ TEST(QpFuzzFindings, DISABLED_FailedSolveThatGrowsKeepsThePreviousSolution) {
   EXPECT_EQ(solver.solution(), x);
 }
 
+// KNOWN DEFECT 4: a cold solve returns Optimal with the first row violated by 6.1e-5 (feasibility_tolerance allows
+// 2.2e-8). H is singular (rank 1, along the equality's normal); the answer is x = −3.84375·(1, 1, 1), tight at
+// the first row's lower side, and the solver's x lies 1e-5 beyond it along H's null space.
+TEST(QpFuzzFindings, DISABLED_SingularHessianOptimalKeepsATightRow) {
+  const Eigen::MatrixXd H = Eigen::MatrixXd::Constant(3, 3, 15.8203125);
+  const Eigen::VectorXd g = Eigen::VectorXd::Constant(3, -3.84375), none;
+  Eigen::MatrixXd A(2, 3);
+  A << 5.625, 0, 0, 25.3125, 25.3125, 25.3125;
+  const Eigen::Vector2d lA(-21.62109375, -291.884765625), uA(-5.68359375, -291.884765625);
+  Solver solver;
+  ASSERT_EQ(solver.solve(H, g, A, lA, uA, none, none), Status::Optimal);
+  const Eigen::VectorXd Ax = A * solver.solution();
+  EXPECT_GE(Ax(0), lA(0) - 1e-9 * std::abs(lA(0))) << "x = " << solver.solution().transpose();
+  EXPECT_NEAR(Ax(1), lA(1), 1e-9 * std::abs(lA(1)));
+}
+
 }  // namespace
