@@ -24,7 +24,8 @@ function(mot_add_fuzzer name)
     list(APPEND options -dict=${CMAKE_CURRENT_SOURCE_DIR}/${F_DICT})
   endif()
   add_test(NAME fuzz.${name} COMMAND ${target} ${options} ${dir}/corpus ${dir}/seeds)
-  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 600 LABELS fuzz)
+  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 600 LABELS fuzz
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   set(MOT_FUZZ_DIR ${dir} PARENT_SCOPE)
 endfunction()
 
