@@ -352,15 +352,22 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   model_node.checkKeys({"urdf", "srdf", "floating_base", "initial_configuration"}, "the model section");
   const Reader urdf = model_node.required("urdf");
   const std::string urdf_path = resolvePath(path, urdf.string());
-  if (!std::filesystem::is_regular_file(urdf_path)) urdf.fail("model file not found: " + urdf_path);
+  // The error_code overloads: the throwing ones throw filesystem_error on a name too long for the system
+  // (fuzz_problem_file found it), which is one more way for the file not to be found.
+  std::error_code no_file;
+  if (!std::filesystem::is_regular_file(urdf_path, no_file)) urdf.fail("model file not found: " + urdf_path);
   model::LoadOptions options;
   options.floating_base = model_node.boolean("floating_base", false);
   if (model_node.has("srdf")) {
     const Reader srdf = model_node["srdf"];
     options.srdf_path = resolvePath(path, srdf.string());
-    if (!std::filesystem::is_regular_file(options.srdf_path)) srdf.fail("SRDF file not found: " + options.srdf_path);
+    if (!std::filesystem::is_regular_file(options.srdf_path, no_file))
+      srdf.fail("SRDF file not found: " + options.srdf_path);
   }
-  p.model_ = attempt(urdf, [&] { return model::loadModel(urdf_path, options); });
+  p.model_ = attempt(urdf, [&] {
+    return overrides.load_model ? overrides.load_model(urdf_path, options) : model::loadModel(urdf_path, options);
+  });
+  if (!p.model_) urdf.fail("the model loader returned no model");
   p.model_path_ = urdf_path;
   p.load_options_ = options;
   auto& model = *p.model_;
@@ -369,8 +376,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   if (model_node.has("initial_configuration")) {
     const Reader ic = model_node["initial_configuration"];
     ic.requireMap("the initial configuration (joint name: value)");
+    // A structured binding enters a lambda through an init-capture ([&, &joint = joint]): clang before 16 cannot
+    // capture one directly, and the fuzz preset builds with clang 14.
     for (const auto& [joint, value] : ic.entries()) {
-      const int iq = attempt(value, [&] { return model.jointIndexQ(joint); });
+      const int iq = attempt(value, [&, &joint = joint] { return model.jointIndexQ(joint); });
       const int size = jointSize(model, joint, true);
       if (size == 1)
         p.q0_[iq] = value.number();
@@ -455,7 +464,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     if (spec.has("indices")) {
       const Reader idx = spec["indices"];
       const std::vector<int> rows = idx.integers();
-      node = attempt(idx, [&] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
+      node = attempt(idx, [&, &name = name] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
     }
     if (spec.has("weight")) applyWeight(*node, spec["weight"]);
     node->setActive(spec.boolean("active", true));
@@ -477,7 +486,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       if (spec.has("indices")) {
         const Reader idx = spec["indices"];
         const std::vector<int> rows = idx.integers();
-        node = attempt(idx, [&] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
+        node = attempt(idx, [&, &name = name] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
       }
       node->setActive(spec.boolean("active", true));
       symbols.constraints.emplace(name, node);

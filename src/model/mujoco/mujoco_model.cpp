@@ -178,7 +178,9 @@ void mulInertVec(double res[6], const double i[10], const double v[6]) {
 }
 
 std::string readFile(const std::string& path, const char* what) {
-  if (!std::filesystem::exists(path)) throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
+  std::error_code no_file;  // not the throwing overload: a name too long for the system is a missing file too
+  if (!std::filesystem::exists(path, no_file))
+    throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(std::string(what) + " file '" + path + "' cannot be read");
   std::stringstream buffer;
@@ -374,6 +376,13 @@ void MujocoModel::build(const LoadOptions& options) {
   doNeutral(q0);
   setJointPosition(q0);
   update();
+}
+
+std::unique_ptr<ModelInterface> MujocoModel::doClone() const {
+  mjModel* m = mj_copyModel(nullptr, m_);
+  if (!m) throw std::runtime_error("MuJoCo: cannot copy the model");
+  // No SRDF here: ModelInterface::clone copies the parsed one (and the sensors fromUrdf resolved).
+  return std::unique_ptr<MujocoModel>(new MujocoModel(m, mjcf_, LoadOptions{}));
 }
 
 MujocoModel::~MujocoModel() {
