@@ -27,7 +27,7 @@ endfunction()
 
 file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(child ${children})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND NOT child MATCHES "^(common|no_alloc|consumer|browser)$")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND NOT child MATCHES "^(common|no_alloc|consumer|browser|fuzz)$")
     mot_add_test_folder(${child})
   endif()
 endforeach()

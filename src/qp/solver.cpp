@@ -62,6 +62,9 @@ void Solver::resize(int n, int m, int ls_rows) {
   mv_.setZero(ls_rows_cap_);
   factor_valid_ = false;
   At_.setZero(n, m);
+  // The last Optimal solve's results survive a resize (a failing solve larger than the room grows it first,
+  // and solve() keeps the previous solution on failure); the warm start does not.
+  const Eigen::VectorXd x_keep = x_out_.head(n_out_), z_keep = z_out_.head(n_out_), y_keep = y_out_.head(m_out_);
   for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_, &gk_, &xk_})
     v->setZero(n);
   u_.setZero(n + 1);
@@ -73,7 +76,13 @@ void Solver::resize(int n, int m, int ls_rows) {
   state_.assign(n + m, kFree);
   activity_.assign(n + m, Activity::Inactive);
   have_warm_ = false;
-  n_out_ = m_out_ = active_out_ = 0;
+  if (n_out_ <= n && m_out_ <= m) {
+    x_out_.head(n_out_) = x_keep;
+    z_out_.head(n_out_) = z_keep;
+    y_out_.head(m_out_) = y_keep;
+  } else {
+    n_out_ = m_out_ = active_out_ = 0;
+  }
 }
 
 double Solver::rhs(const Data& data, int id) const {

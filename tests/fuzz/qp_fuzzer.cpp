@@ -8,7 +8,7 @@
 // Asserts, with a certificate computed here and sharing no code with the solver:
 //  - no crash, no ASan/UBSan report;
 //  - Optimal ⇒ x, y, z finite; lA − tol ≤ A x ≤ uA + tol and l − tol ≤ x ≤ u + tol; stationarity
-//    (H + εI) x + g + Aᵀy + z = 0 (ε = settings().regularization); y_i > 0 only at an upper side, y_i < 0 only
+//    H x + g + Aᵀy + z = 0 (the real H: ε is only in the engine's factor); y_i > 0 only at an upper side, y_i < 0 only
 //    at a lower side (either sign on an equality), the same for z; objective() = ½xᵀ(H+εI)x + gᵀx.
 //    Tolerances are kTol times the magnitudes involved, so they scale with the data: a row's ‖a_i‖₁‖x‖∞ + |side|,
 //    a bound's ‖x‖∞ + |side| (plus the solver's own feasibility_tolerance·max(1, |side|), settings.h), and for stationarity the largest component of |H+εI||x| + |g| + |A|ᵀ|y| + |z|
@@ -16,29 +16,9 @@
 //  - NaN in H, g or A ⇒ InvalidProblem;
 //  - Infeasible on a problem made feasible by construction (rows and bounds built around a point x0: equalities
 //    through A x0, sides on the right side of it; exact arithmetic, see generate()) is a lie;
-//  - after any other status than Optimal, solution() and the multipliers are those of the last Optimal solve,
-//    except after a solve that grew the solver (n, m or M's rows beyond what it had room for): such a solve
-//    resizes, which forgets the results (a known deviation from solver.h, reported; the disabled test
-//    QpFuzzFindings.DISABLED_FailedSolveThatGrowsKeepsThePreviousSolution in tests/qp/fuzz_findings_test.cpp).
-// Known defects of src/qp, found by this harness and reported (each has a DISABLED_ regression test in
-// tests/qp/fuzz_findings_test.cpp): an input that hits one is counted, not a crash, so the bounded runs of the
-// suite keep looking for new ones. MOT_QP_FUZZ_STRICT=1 makes them crash again (to check a fix).
-//  - KNOWN DEFECT 2: a warm solve with the same H and A as the previous Optimal one (factor and active-set
-//    reuse) returns Optimal with a bound violated by ~3e-6 where a cold solve of the same problem is certified.
-//    Minimal: n = 2, H = 16.173828125·[1 1; 1 1], parallel rows; see the regression test. Recognised here as:
-//    the certificate fails on a warm solve and holds for a fresh Solver's cold solve of the same problem.
-//  - KNOWN DEFECT 4: Optimal with a row violated by ~6e-5 on a cold solve, H singular: n = 3,
-//    H = 15.8203125·ones(3, 3), g = −3.84375·(1, 1, 1), rows [5.625 0 0] x ∈ [−21.62109375, −5.68359375] and
-//    [25.3125 25.3125 25.3125] x = −291.884765625 (the answer −3.84375·(1, 1, 1) is tight at the first row's
-//    lower side; the solver's x is 1e-5 beyond it along H's null space). Recognised here as: a row or bound
-//    violated, H singular (the warm/cold test of defect 2 does not apply).
-//  - KNOWN DEFECT 1: Infeasible on a feasible problem whose rows and bounds tight at the point x0 it was built
-//    around (equalities among them) are linearly dependent, e.g. one equality twice, when ‖a‖‖x‖ is large
-//    against the sides: H singular (only εI makes it definite, so x grows like ‖g‖/ε along its null space) or
-//    data scaled up. Minimal: n = 3, H = diag(1, 0, 0), g = (1, 1, 1), the row [0.25 1.125 2] x = 1 twice
-//    (once: Optimal); and, H definite, an equality row r with side 0 and r/4 with side 0 when ‖r‖‖x‖ ~ 1e11.
-//    Likely the test of a dependent row: a·x against its side with the tolerance ftol·max(1, |side|), while
-//    a·x carries rounding of order eps·‖a‖‖x‖.
+//  - after any other status than Optimal, solution() and the multipliers are those of the last Optimal solve.
+// The four defects this harness found in src/qp (tests/qp/fuzz_findings_test.cpp) are fixed: every violation is
+// a crash again. MOT_QP_FUZZ_LENIENT=1 restores the old exemptions (counted, not crashed) for comparison.
 // Set MOT_QP_FUZZ_STATS=1 to print, at exit, the status counts, the known defects hit and the worst certificate
 // ratios seen.
 #include <Eigen/Core>
@@ -229,15 +209,15 @@ Problem generate(Bytes& b, Scale& s, const Problem* previous) {
 }
 
 struct Stats {
-  long solves = 0, by_status[5] = {0, 0, 0, 0, 0}, known_defect_1 = 0, known_defect_2 = 0, known_defect_4 = 0;
+  long solves = 0, by_status[6] = {0, 0, 0, 0, 0, 0}, known_defect_1 = 0, known_defect_2 = 0, known_defect_4 = 0;
   double worst_primal = 0, worst_stationarity = 0, worst_sign = 0, worst_objective = 0;
   ~Stats() {
     if (!std::getenv("MOT_QP_FUZZ_STATS")) return;
     std::fprintf(stderr,
                  "qp_fuzzer: %ld solves: Optimal %ld, Infeasible %ld, IterationLimit %ld, NumericalFailure %ld, "
-                 "InvalidProblem %ld; known defect 1 hit %ld times, 2 %ld, 4 %ld\n  worst ratios to the tolerance (1 = limit): primal %.3g, stationarity %.3g, "
+                 "InvalidProblem %ld, Unbounded %ld; known defect 1 hit %ld times, 2 %ld, 4 %ld\n  worst ratios to the tolerance (1 = limit): primal %.3g, stationarity %.3g, "
                  "multiplier sign %.3g, objective %.3g (tolerance %.0e relative)\n",
-                 solves, by_status[0], by_status[1], by_status[2], by_status[3], by_status[4], known_defect_1, known_defect_2, known_defect_4, worst_primal,
+                 solves, by_status[0], by_status[1], by_status[2], by_status[3], by_status[4], by_status[5], known_defect_1, known_defect_2, known_defect_4, worst_primal,
                  worst_stationarity, worst_sign, worst_objective, kTol);
   }
 };
@@ -320,7 +300,7 @@ void certify(const Solver& solver, const Problem& p) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j <= i; ++j) Hf(i, j) = Hf(j, i) = p.H(i, j);
   }
-  Hf.diagonal().array() += eps;
+  (void)eps;  // the real H: the proximal passes remove ε (qp/solver.h)
 
   // Primal feasibility, each side against the magnitudes in its row.
   const VectorXd Ax = p.A * x;
@@ -408,7 +388,7 @@ bool singularHessian(const Problem& p) {
 
 // KNOWN DEFECT 1 (see the header): the rows tight at x0 dependent, and H singular or the data scaled up.
 bool knownDefect1(const Problem& p, const Scale& scale) {
-  if (std::getenv("MOT_QP_FUZZ_STRICT")) return false;
+  if (!std::getenv("MOT_QP_FUZZ_LENIENT")) return false;
   MatrixXd E(0, p.n);
   auto addRow = [&](const Eigen::RowVectorXd& row) {
     E.conservativeResize(E.rows() + 1, Eigen::NoChange);
@@ -485,7 +465,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       cap_m = std::max(cap_m, p.m);
       if (p.least_squares) cap_rows = std::max(cap_rows, static_cast<int>(p.M.rows()));
     }
-    if (grew) had_optimal = false;  // the known deviation (see the header)
+    (void)grew;
     ++g_stats.solves;
     ++g_stats.by_status[static_cast<int>(status)];
     if (p.has_nan && status != Status::InvalidProblem)
@@ -497,7 +477,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         } catch (const CertificateFailure& warm) {
           // KNOWN DEFECT 2 (see the header): only a warm solve fails, and a cold one of the same problem holds.
           bool cold_holds = false;
-          if (k > 0 && solver.settings().warm_start && !std::getenv("MOT_QP_FUZZ_STRICT")) {
+          if (k > 0 && solver.settings().warm_start && std::getenv("MOT_QP_FUZZ_LENIENT")) {
             Solver cold;
             cold.settings() = solver.settings();
             try {
@@ -507,7 +487,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           }
           // KNOWN DEFECT 4: a primal violation with H singular.
           const bool primal = std::string(warm.what) == "row violated" || std::string(warm.what) == "bound violated";
-          const bool defect_4 = !cold_holds && primal && singularHessian(p) && !std::getenv("MOT_QP_FUZZ_STRICT");
+          const bool defect_4 = !cold_holds && primal && singularHessian(p) && std::getenv("MOT_QP_FUZZ_LENIENT");
           if (!cold_holds && !defect_4) fail(warm.what, p, warm.index, warm.value, warm.limit);
           ++(cold_holds ? g_stats.known_defect_2 : g_stats.known_defect_4);
         }

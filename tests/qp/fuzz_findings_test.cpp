@@ -1,7 +1,5 @@
-// KNOWN DEFECTS of mot::qp::Solver found by the libFuzzer harness tests/fuzz/qp_fuzzer.cpp, as regression tests.
-// They fail today, so they are DISABLED_ (the suite stays green; ctest lists them as disabled): remove the
-// prefix once src/qp is fixed. The harness counts inputs that hit them instead of crashing on them
-// (MOT_QP_FUZZ_STRICT=1 makes it crash again). Each test is the minimal reproducer.
+// Defects of mot::qp::Solver found by the libFuzzer harness tests/fuzz/qp_fuzzer.cpp, each as its minimal
+// reproducer and regression test (all four fixed).
 #include <gtest/gtest.h>
 
 #include "mot/qp/solver.h"
@@ -11,28 +9,33 @@ namespace {
 using mot::qp::Solver;
 using mot::solvers::Status;
 
-// KNOWN DEFECT 1: one equality twice, H singular (only εI regularises it): Infeasible, though x = (0, 0, 0.5)
-// satisfies it. Once, or with H = I, it is Optimal. Likely the dependent row's test a·x = b with a tolerance
-// relative to |b| while x ~ ‖g‖/ε = 1e9 along H's null space (a·x carries rounding ~ eps·‖a‖‖x‖).
-TEST(QpFuzzFindings, DISABLED_DuplicatedEqualityWithSingularHessianIsFeasible) {
+// FOUND 1 (fixed): one equality, H singular (only εI regularised it). The harness took it for feasible and
+// bounded; it is feasible but unbounded: on the plane 0.25x₁ + 1.125x₂ + 2x₃ = 1, d = (0, 2, −1.125) has Hd = 0
+// and gᵀd = 0.875, so the objective falls without bound along −d. The engine answered Optimal once (the
+// ε-problem's minimiser, at ‖x‖ ~ 1e9) and Infeasible with the row twice: both untrue. Now: Unbounded, in
+// every form.
+TEST(QpFuzzFindings, DuplicatedEqualityWithSingularHessianIsUnbounded) {
   const Eigen::MatrixXd H = Eigen::Vector3d(1, 0, 0).asDiagonal();
   const Eigen::VectorXd g = Eigen::VectorXd::Ones(3);
   Eigen::MatrixXd A(2, 3);
   A << 0.25, 1.125, 2.0, 0.25, 1.125, 2.0;
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(2), none;
-  Solver solver;
-  ASSERT_EQ(solver.solve(H, g, A.topRows(1), b.head(1), b.head(1), none, none), Status::Optimal);  // once: fine
+  Solver once;
+  EXPECT_EQ(once.solve(H, g, A.topRows(1), b.head(1), b.head(1), none, none), Status::Unbounded);
   Solver twice;
-  EXPECT_EQ(twice.solve(H, g, A, b, b, none, none), Status::Optimal);
+  EXPECT_EQ(twice.solve(H, g, A, b, b, none, none), Status::Unbounded);
   Solver least_squares;  // the same in the least-squares form, M = [1 0 0]
   const Eigen::MatrixXd M = Eigen::RowVector3d(1, 0, 0);
-  EXPECT_EQ(least_squares.solveLeastSquares(M, 0.0, g, A, b, b, none, none), Status::Optimal);
+  EXPECT_EQ(least_squares.solveLeastSquares(M, 0.0, g, A, b, b, none, none), Status::Unbounded);
+  // With g orthogonal to d (g = (1, 2, 1.125)·t for the plane's normal direction mix) it is bounded: Optimal.
+  const Eigen::Vector3d g_bounded = A.row(0).transpose() + Eigen::Vector3d(1, 0, 0);
+  EXPECT_EQ(twice.solve(H, g_bounded, A, b, b, none, none), Status::Optimal);
 }
 
-// KNOWN DEFECT 2: the second solve has the same H and A as the first (Optimal) one, so it reuses its factors and
+// FOUND 2 (fixed by the final check and the proximal passes): the second solve has the same H and A as the first (Optimal) one, so it reuses its factors and
 // active set (solver.h, warm start), and returns Optimal with x(0) = −1.3125031 below l(0) = −1.3125: off by
 // 3.1e-6, where feasibility_tolerance allows 1.3e-9. A cold solve of the same problem is within its bounds.
-TEST(QpFuzzFindings, DISABLED_WarmSolveWithReusedFactorsKeepsTheBounds) {
+TEST(QpFuzzFindings, WarmSolveWithReusedFactorsKeepsTheBounds) {
   const Eigen::MatrixXd H = Eigen::MatrixXd::Constant(2, 2, 16.173828125);  // rank 1
   Eigen::MatrixXd A(3, 2);
   A << -2.84375, -2.84375, 8.53125, 8.53125, -25.59375, -25.59375;  // three parallel rows
@@ -59,9 +62,9 @@ TEST(QpFuzzFindings, DISABLED_WarmSolveWithReusedFactorsKeepsTheBounds) {
   EXPECT_LE(boundExcess(warm.solution(), l2, u2), 1e-9) << "x = " << warm.solution().transpose();
 }
 
-// KNOWN DEFECT 3 (solver.h: "On anything but Optimal the previous solution, multipliers and active set are
+// FOUND 3 (fixed: resize keeps the last results; solver.h: "On anything but Optimal the previous solution, multipliers and active set are
 // kept"): a failing solve larger than the solver's room resizes it first, which empties solution() (size 0).
-TEST(QpFuzzFindings, DISABLED_FailedSolveThatGrowsKeepsThePreviousSolution) {
+TEST(QpFuzzFindings, FailedSolveThatGrowsKeepsThePreviousSolution) {
   Solver solver;
   const Eigen::MatrixXd H = Eigen::MatrixXd::Identity(3, 3), A(0, 3);
   const Eigen::VectorXd g = Eigen::VectorXd::Ones(3), none;
@@ -75,10 +78,10 @@ TEST(QpFuzzFindings, DISABLED_FailedSolveThatGrowsKeepsThePreviousSolution) {
   EXPECT_EQ(solver.solution(), x);
 }
 
-// KNOWN DEFECT 4: a cold solve returns Optimal with the first row violated by 6.1e-5 (feasibility_tolerance allows
+// FOUND 4 (fixed by the final check and the proximal passes): a cold solve returns Optimal with the first row violated by 6.1e-5 (feasibility_tolerance allows
 // 2.2e-8). H is singular (rank 1, along the equality's normal); the answer is x = −3.84375·(1, 1, 1), tight at
 // the first row's lower side, and the solver's x lies 1e-5 beyond it along H's null space.
-TEST(QpFuzzFindings, DISABLED_SingularHessianOptimalKeepsATightRow) {
+TEST(QpFuzzFindings, SingularHessianOptimalKeepsATightRow) {
   const Eigen::MatrixXd H = Eigen::MatrixXd::Constant(3, 3, 15.8203125);
   const Eigen::VectorXd g = Eigen::VectorXd::Constant(3, -3.84375), none;
   Eigen::MatrixXd A(2, 3);

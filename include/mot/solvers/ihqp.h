@@ -9,7 +9,9 @@
 //                A_j x = A_j x_j*      for j < i   (every higher level stays at its optimum)
 //
 // λ = IhqpOptions::regularization (one value for the whole solver, default 1e-8) makes every level
-// strictly convex, so x_i* is unique and the minimum-norm choice among a level's optima. λ = 0 (or a
+// strictly convex, so x_i* is unique; the minimum-norm choice among the hierarchy's optima is then made
+// exactly by a last stage (IhqpOptions::least_norm), not left to λ. Every level's QP certifies its Optimal
+// on its real problem (qp/solver.h). λ = 0 (or a
 // denormal λ) is accepted: a level whose reduced Hessian MᵀM is then singular returns NumericalFailure,
 // and on a first solve there is no solution yet (every consumer handles that: AutoStack::afterSolve gives
 // the safe fallback, `mot solve` and `mot run` report no wrenches).
