@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Plots of any `mot run` log (columns: mot/io/run.h): joint positions against their limits, and task costs/errors.
 
-    /usr/bin/python3 examples/plot_run.py OUT/NAME.csv [--joints J1,J2,...] [--out DIR]
+    /usr/bin/python3 examples/plot_run.py OUT/NAME.csv [--joints J1,J2,...] [--out DIR] [--every N]
 
 Reads OUT/NAME.csv and, for the limits, OUT/NAME_joints.csv (written next to it by `mot run`). Without --joints
 it plots the four joints that came closest to a limit. Writes DIR/NAME_q.png and DIR/NAME_tasks.png (DIR
-defaults to the CSV's folder) and prints their paths.
+defaults to the CSV's folder) and prints their paths. --every N reads every N-th row (and the last) only, so that
+a long run's CSV is plotted in bounded memory (`mot run` passes it when the run's log was too long to keep in
+memory: mot/io/run.h, RunOptions).
 """
 import argparse
 import csv
@@ -18,11 +20,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_columns(path):
+def read_columns(path, every=1):
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
-        rows = [[float(x) for x in r] for r in reader if r]
+        if every <= 1:
+            rows = [[float(x) for x in r] for r in reader if r]
+        else:
+            rows, last, kept = [], None, False
+            for k, r in enumerate(r for r in reader if r):
+                last, kept = r, k % every == 0
+                if kept:
+                    rows.append([float(x) for x in r])
+            if last is not None and not kept:
+                rows.append([float(x) for x in last])
     return {name: [r[i] for r in rows] for i, name in enumerate(header)}, header
 
 
@@ -40,9 +51,10 @@ def main():
     parser.add_argument("csv")
     parser.add_argument("--joints", default="", help="comma-separated joint names (default: closest to a limit)")
     parser.add_argument("--out", default="")
+    parser.add_argument("--every", type=int, default=1, help="read every N-th row (and the last)")
     args = parser.parse_args()
 
-    data, header = read_columns(args.csv)
+    data, header = read_columns(args.csv, args.every)
     stem = os.path.splitext(os.path.basename(args.csv))[0]
     out = args.out or os.path.dirname(os.path.abspath(args.csv))
     limits = read_limits(os.path.join(os.path.dirname(os.path.abspath(args.csv)), stem + "_joints.csv"))

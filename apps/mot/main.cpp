@@ -4,7 +4,8 @@
 //        one solve at the file's initial configuration; prints JSON (see printSolveJson)
 //   mot run FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot] [--html]
 //        velocity problem: the closed-loop kinematic run of the file's `run` section; writes
-//          DIR/<stem>.csv (the log, columns in mot/io/run.h), DIR/<stem>_joints.csv (limits),
+//          DIR/<stem>.csv (the log, columns in mot/io/run.h, streamed as the run goes: a failing run keeps its
+//          rows so far), DIR/<stem>_joints.csv (limits),
 //          DIR/<stem>.mat with --mat (struct `log`), DIR/<stem>_q.png and DIR/<stem>_tasks.png (plots, when
 //          /usr/bin/python3 has matplotlib), and prints a one-screen summary; a progress bar on stderr once
 //          the run has taken more than a second; with --html, DIR/<stem>.html, the 3-D replay in one
@@ -16,7 +17,8 @@
 //        files as mot run (the log has the simulator's columns too) and a summary with falls, slip, lift-off,
 //        tracking and the real-time factor. A diverging simulation or a fall stops it, keeping the log.
 // share/mot (plot script, replay viewer): see shareDir. Problem files: mot/io/problem_file.h.
-// Exit status: 0 success, 1 error (message on stderr), 2 usage,
+// Exit status: 0 success, 1 error (message on stderr; also a --mat too large for a level-5 .mat, after every
+// other file is written), 2 usage,
 // 3 a solve did not return Optimal, 4 the simulation diverged or the robot fell.
 #include <algorithm>
 #include <chrono>
@@ -251,10 +253,20 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
-// The files of a closed loop: the log (CSV, .mat with --mat) and the joint limits the plots draw.
-void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::Log& log, const ProblemArgs& a, const std::string& base,
-                   std::vector<std::string>& written) {
-  log.writeCsv(base + ".csv");
+// Where a closed loop streams its log: DIR/<stem>.csv, and DIR/<stem>.mat with --mat (mot/io/run.h: RunOptions).
+mot::io::RunOptions runOptions(const ProblemArgs& a, const std::string& base, ProgressBar& bar) {
+  mot::io::RunOptions options;
+  options.csv = base + ".csv";
+  if (a.mat) options.mat = base + ".mat";
+  options.progress = [&bar](int done, int total) { bar(done, total); };
+  return options;
+}
+
+// The files of a closed loop: the log (streamed by the run: CSV, .mat with --mat) and the joint limits the
+// plots draw. A .mat too large for MATLAB's level-5 format is reported (stderr) and `mat_failed` set; the
+// CSV has every row.
+void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::RunResult& result, const ProblemArgs& a,
+                   const std::string& base, std::vector<std::string>& written, bool& mat_failed) {
   written.push_back(base + ".csv");
   std::vector<std::string> joint_names;
   const auto joints = mot::io::jointTable(p.model(), joint_names);
@@ -268,10 +280,15 @@ void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::Log& log, con
     std::fclose(f);
     written.push_back(base + "_joints.csv");
   }
-  if (a.mat) {
-    log.writeMat(base + ".mat", "log");
-    written.push_back(base + ".mat");
-  }
+  if (a.mat && result.mat_error.empty()) written.push_back(base + ".mat");
+  mat_failed = a.mat && !result.mat_error.empty();
+  if (mat_failed) std::cerr << "mot: " << result.mat_error << "\n";
+}
+
+// The plots of a log kept whole in memory read every row; of a longer one, about as many as the replay's frames.
+long long plotEvery(const mot::io::RunResult& result) {
+  if (result.log_complete) return 1;
+  return std::max<long long>(1, (result.rows + mot::io::RunOptions::kReplayFrames - 1) / mot::io::RunOptions::kReplayFrames);
 }
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -294,7 +311,9 @@ void writeReplay(const mot::io::LoadedProblem& p, const ProblemArgs& a, const st
   written.push_back(base + ".html");
 }
 
-void plotAndList(const ProblemArgs& a, const std::string& base, std::vector<std::string>& written) {
+// `every`: plot every N-th row of the CSV only (a run whose log was too long to keep in memory, so that the plot
+// script's memory stays bounded too); 1 reads them all.
+void plotAndList(const ProblemArgs& a, const std::string& base, std::vector<std::string>& written, long long every = 1) {
   if (a.plot) {
     const std::string script = plotScript();
     if (!std::filesystem::exists("/usr/bin/python3")) {
@@ -306,6 +325,7 @@ void plotAndList(const ProblemArgs& a, const std::string& base, std::vector<std:
     } else {
       std::string command = "/usr/bin/python3 " + shellQuote(script) + " " + shellQuote(base + ".csv");
       if (!a.joints.empty()) command += " --joints " + shellQuote(a.joints);
+      if (every > 1) command += " --every " + std::to_string(every);
       command += " >/dev/null";
       if (std::system(command.c_str()) == 0) {
         written.push_back(base + "_q.png");
@@ -364,12 +384,14 @@ int run(int argc, char** argv) {
   if (!p.run().present)
     std::fprintf(stderr, "mot: %s has no run section: running 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
   ProgressBar bar;
-  const auto result = mot::io::runClosedLoop(p, [&bar](int done, int total) { bar(done, total); });
-  writeRunFiles(p, result.log, a, base, written);
+  const auto result = mot::io::runClosedLoop(p, runOptions(a, base, bar));
+  bool mat_failed = false;
+  writeRunFiles(p, result, a, base, written, mat_failed);
   std::cout << mot::io::summarize(p, result);
   writeReplay(p, a, base, "run", [&](const mot::io::ReplayOptions& o) { return mot::io::replayJson(p, result.log, o); },
               written);
-  plotAndList(a, base, written);
+  plotAndList(a, base, written, plotEvery(result));
+  if (mat_failed) return 1;
   const bool all_optimal = result.status_counts[0] == result.cycles;
   return all_optimal ? 0 : 3;
 }
@@ -386,8 +408,9 @@ int simulate(int argc, char** argv) {
   if (!p.run().present)
     std::fprintf(stderr, "mot: %s has no run section: simulating 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
   ProgressBar bar;
-  const auto result = mot::io::runSimulation(p, [&bar](int done, int total) { bar(done, total); });
-  writeRunFiles(p, result.run.log, a, base, written);
+  const auto result = mot::io::runSimulation(p, runOptions(a, base, bar));
+  bool mat_failed = false;
+  writeRunFiles(p, result.run, a, base, written, mat_failed);
   std::cout << mot::io::summarizeSimulation(p, result);
   writeReplay(p, a, base, "sim",
               [&](mot::io::ReplayOptions o) {
@@ -395,9 +418,10 @@ int simulate(int argc, char** argv) {
                 return mot::io::replayJson(p, result.run.log, o);
               },
               written);
-  plotAndList(a, base, written);
+  plotAndList(a, base, written, plotEvery(result.run));
+  if (mat_failed) return 1;
   if (!result.error.empty() || result.fell) return 4;
-  return result.run.status_counts[0] == result.run.log.rows() ? 0 : 3;
+  return result.run.status_counts[0] == result.run.rows ? 0 : 3;
 }
 
 }  // namespace

@@ -19,11 +19,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, std::vector<double>& solve_times) {
+CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times) {
   const auto t0 = std::chrono::steady_clock::now();
   CycleSolve c{p.solve(v), 0.0, false};
   c.solve_us = elapsedUs(t0);
-  solve_times.push_back(c.solve_us);
+  solve_times.add(c.solve_us);
   ++run.status_counts[static_cast<std::size_t>(c.status)];
   // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
   // memory get what was applied.

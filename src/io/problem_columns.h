@@ -30,13 +30,13 @@ inline double median(std::vector<double>& x) {
 
 /// One solve of a closed loop, as mot run and mot sim make it: the solver, then AutoStack::afterSolve (the
 /// safe fallback on a failure, the after-solve hooks), then the run's bookkeeping (status counts, failed
-/// cycles, smoothness, solve time in `solve_times`).
+/// cycles, smoothness, solve time in `solve_times`). No allocation.
 struct CycleSolve {
   solvers::Status status;
   double solve_us;
   bool fallback;
 };
-CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, std::vector<double>& solve_times);
+CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times);
 
 class ProblemColumns {
  public:

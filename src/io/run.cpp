@@ -2,6 +2,7 @@
 
 #include "measurements.h"
 #include "problem_columns.h"
+#include "run_recorder.h"
 
 #include <algorithm>
 #include <chrono>
@@ -26,18 +27,105 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-void checkLogSize(const LoadedProblem& p, int cycles, int columns) {
-  // The log is kept in memory until the run ends (streaming it to disk is not implemented yet): refuse a run
-  // whose log cannot fit, by name, instead of failing in the allocator.
-  const double gib = static_cast<double>(cycles) * columns * sizeof(double) / (1024.0 * 1024.0 * 1024.0);
-  if (gib > kMaxLogGiB) {
-    char text[320];
-    std::snprintf(text, sizeof text,
-                  "%s: the run's log would take %.1f GiB in memory (%d cycles x %d columns), more than %.0f GiB: "
-                  "shorten run.duration or raise run.dt",
-                  p.path().c_str(), gib, cycles, columns, kMaxLogGiB);
-    throw std::invalid_argument(text);
+TimeStats::TimeStats(std::int64_t expected) {
+  if (expected <= kExactTimes) times_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(expected, 0)));
+  else bins_.assign(kBins, 0);
+}
+
+namespace {
+constexpr double kBinLow = 1e-3, kBinRatio = 1.001;
+}  // namespace
+
+void TimeStats::add(double us) {
+  ++count_;
+  total_ += us;
+  max_ = count_ == 1 ? us : std::max(max_, us);
+  if (bins_.empty()) {
+    if (static_cast<std::int64_t>(times_.size()) < kExactTimes) {
+      times_.push_back(us);
+      return;
+    }
+    bins_.assign(kBins, 0);  // more times than announced: from here on, the histogram (one allocation)
+    for (const double t : times_) bin(t);
+    times_.clear();
+    times_.shrink_to_fit();
   }
+  bin(us);
+}
+
+void TimeStats::bin(double us) {
+  const double x = us > kBinLow ? std::log(us / kBinLow) / std::log(kBinRatio) : 0.0;
+  ++bins_[static_cast<std::size_t>(std::clamp(x, 0.0, static_cast<double>(kBins - 1)))];
+}
+
+double TimeStats::median() {
+  if (count_ == 0) return 0.0;
+  if (bins_.empty()) return detail::median(times_);
+  const std::int64_t rank = count_ / 2;
+  std::int64_t seen = 0;
+  for (std::size_t b = 0; b < bins_.size(); ++b)
+    if ((seen += bins_[b]) > rank) return kBinLow * std::pow(kBinRatio, static_cast<double>(b) + 0.5);
+  return max_;
+}
+
+RunStatistics::RunStatistics(const LoadedProblem& p, const std::vector<std::string>& columns) {
+  auto find = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  };
+  last = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(columns.size()), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& name : p.taskNames()) {
+    task_cost.push_back(find(name + "_cost"));
+    task_error.push_back(find(name + "_error"));
+    error_max.push_back(task_error.back() >= 0 ? 0.0 : std::numeric_limits<double>::quiet_NaN());
+  }
+  const auto& model = p.model();
+  first_q_ = model.isFloatingBase() ? 7 : 0;
+  nq_ = model.nq();
+  q_min_ = model.qMin();
+  q_max_ = model.qMax();
+  for (const auto& name : p.constraintNames())
+    if (dynamic_cast<const constraints::velocity::CollisionDamper*>(p.constraint(name).get())) {
+      dampers.push_back(name);
+      damper_col.push_back(find(name + "_distance"));
+      damper_closest.push_back(kInf);
+      damper_closest_t.push_back(0.0);
+      damper_penetrating.push_back(0);
+    }
+  violation_ = find("violation");
+  fallback_ = find("fallback");
+}
+
+void RunStatistics::add(const Eigen::Ref<const Eigen::VectorXd>& row) {
+  ++rows;
+  last = row;
+  for (std::size_t i = 0; i < task_error.size(); ++i)
+    if (task_error[i] >= 0) error_max[i] = std::max(error_max[i], row[task_error[i]]);
+  for (int i = first_q_; i < nq_; ++i) {  // the closest approach to a position limit: first row, joint, side
+    const double qi = row[1 + i];
+    if (std::isfinite(q_max_[i]) && q_max_[i] - qi < joint_closest) {
+      joint_closest = q_max_[i] - qi;
+      joint_closest_q = i;
+      joint_closest_upper = true;
+      joint_closest_t = row[0];
+    }
+    if (std::isfinite(q_min_[i]) && qi - q_min_[i] < joint_closest) {
+      joint_closest = qi - q_min_[i];
+      joint_closest_q = i;
+      joint_closest_upper = false;
+      joint_closest_t = row[0];
+    }
+  }
+  for (std::size_t k = 0; k < damper_col.size(); ++k) {
+    const double d = row[damper_col[k]];
+    if (d < damper_closest[k]) {
+      damper_closest[k] = d;
+      damper_closest_t[k] = row[0];
+    }
+    damper_penetrating[k] += d < 0;
+  }
+  if (violation_ >= 0) worst_violation = std::max(worst_violation, row[violation_]);
+  if (fallback_ >= 0 && std::isnan(first_failure_t) && row[fallback_] != 0) first_failure_t = row[0];
 }
 
 std::vector<std::string> coordinateNames(const model::ModelInterface& model, bool velocity) {
@@ -98,6 +186,12 @@ SolveReport solveOnce(LoadedProblem& p) {
 }
 
 RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& progress) {
+  RunOptions options;
+  options.progress = progress;
+  return runClosedLoop(p, options);
+}
+
+RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
   if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity problem");
   auto& model = p.model();
   const int nv = model.nv();
@@ -107,13 +201,10 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
   detail::Measurements measurements(p);
 
   RunResult result;
-  result.log = Log(columns);
   result.cycles = p.run().cycles();
-  checkLogSize(p, result.cycles, static_cast<int>(columns.size()));
-  result.log.reserve(result.cycles);
+  detail::RunRecorder recorder(p, columns, result.cycles, options, result);
   Eigen::VectorXd q = p.initialConfiguration(), v = Eigen::VectorXd::Zero(nv), row(columns.size());
-  std::vector<double> times;
-  times.reserve(static_cast<std::size_t>(result.cycles));
+  TimeStats times(result.cycles);
   const double dt = p.run().dt;
   const int first_joint_v = model.isFloatingBase() ? 6 : 0;
   result.smoothness = SmoothnessMeter(first_joint_v, nv - first_joint_v);
@@ -131,15 +222,16 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
     const auto solve = detail::solveAndApply(p, v, result, times);
 
     problem_columns.fill(row, t, q, v, solve);
-    result.log.append(row);
+    recorder.append(k, row);
     model.integrate(q, v, dt, q);
-    if (progress) progress(k + 1, result.cycles);
+    if (options.progress) options.progress(k + 1, result.cycles);
   }
+  recorder.finish();
   result.q_final = q;
-  if (!times.empty()) {
-    for (const double us : times) result.total_us += us;
-    result.max_us = *std::max_element(times.begin(), times.end());
-    result.median_us = detail::median(times);
+  if (times.count() > 0) {
+    result.total_us = times.total();
+    result.max_us = times.max();
+    result.median_us = times.median();
   }
   return result;
 }
@@ -194,79 +286,41 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
   std::snprintf(line, sizeof line, "  solve time  median %.1f us, max %.1f us, total %.3f s\n", r.median_us, r.max_us,
                 r.total_us * 1e-6);
   out << line;
-  const int last = r.log.rows() - 1;
-  if (last >= 0) {
+  const RunStatistics& st = r.statistics;
+  if (st.rows > 0) {
     out << "  task                       cost (end)      error (end)     error (max)\n";
-    for (const auto& name : p.taskNames()) {
-      const int cost = r.log.column(name + "_cost");
-      double error_end = std::numeric_limits<double>::quiet_NaN(), error_max = error_end;
-      if (const int e = r.log.find(name + "_error"); e >= 0) {
-        error_end = r.log.at(last, e);
-        error_max = 0;
-        for (int k = 0; k < r.log.rows(); ++k) error_max = std::max(error_max, r.log.at(k, e));
-      }
-      std::snprintf(line, sizeof line, "  %-26s %-15.4g %-15.4g %-15.4g\n", name.c_str(), r.log.at(last, cost), error_end,
-                    error_max);
+    for (std::size_t i = 0; i < p.taskNames().size(); ++i) {
+      const std::string& name = p.taskNames()[i];
+      const int e = st.task_error[i];
+      const double error_end = e >= 0 ? st.last[e] : std::numeric_limits<double>::quiet_NaN();
+      std::snprintf(line, sizeof line, "  %-26s %-15.4g %-15.4g %-15.4g\n", name.c_str(), st.last[st.task_cost[i]], error_end,
+                    st.error_max[i]);
       out << line;
     }
     // Closest approach of any joint to a position limit, over the run.
-    const auto names = coordinateNames(model, false);
-    const int first = model.isFloatingBase() ? 7 : 0;
-    double best = kInf, at_t = 0;
-    std::string joint, side;
-    for (int k = 0; k < r.log.rows(); ++k)
-      for (int i = first; i < model.nq(); ++i) {
-        const double qi = r.log.at(k, 1 + i);
-        if (std::isfinite(model.qMax()[i]) && model.qMax()[i] - qi < best) {
-          best = model.qMax()[i] - qi;
-          joint = names[static_cast<std::size_t>(i)];
-          side = "upper";
-          at_t = r.log.at(k, 0);
-        }
-        if (std::isfinite(model.qMin()[i]) && qi - model.qMin()[i] < best) {
-          best = qi - model.qMin()[i];
-          joint = names[static_cast<std::size_t>(i)];
-          side = "lower";
-          at_t = r.log.at(k, 0);
-        }
-      }
-    if (!joint.empty()) {
+    if (st.joint_closest_q >= 0) {
+      const auto names = coordinateNames(model, false);
+      const double best = st.joint_closest;
       std::snprintf(line, sizeof line, "  joint limits closest approach %.4g (%s) to the %s limit at t = %.3f s%s\n",
-                    best, joint.c_str(), side.c_str(), at_t, best < -1e-9 ? "  ** VIOLATED **" : "");
+                    best, names[static_cast<std::size_t>(st.joint_closest_q)].c_str(),
+                    st.joint_closest_upper ? "upper" : "lower", st.joint_closest_t, best < -1e-9 ? "  ** VIOLATED **" : "");
       out << line;
     }
     // Collision constraints: the closest approach of their pairs over the run.
-    for (const auto& name : p.constraintNames()) {
-      const auto* damper = dynamic_cast<const constraints::velocity::CollisionDamper*>(p.constraint(name).get());
-      if (!damper) continue;
-      const int c = r.log.column(name + "_distance");
-      double closest = kInf, t_closest = 0;
-      int penetrating = 0;
-      for (int k = 0; k < r.log.rows(); ++k) {
-        const double d = r.log.at(k, c);
-        if (d < closest) {
-          closest = d;
-          t_closest = r.log.at(k, 0);
-        }
-        penetrating += d < 0;
-      }
-      std::snprintf(line, sizeof line, "  %s closest approach %.4f m (d_s %.3f) at t = %.3f s, %d cycles penetrating%s\n",
-                    name.c_str(), closest, damper->options().d_s, t_closest, penetrating,
+    for (std::size_t k = 0; k < st.dampers.size(); ++k) {
+      const auto* damper = dynamic_cast<const constraints::velocity::CollisionDamper*>(p.constraint(st.dampers[k]).get());
+      const double closest = st.damper_closest[k];
+      std::snprintf(line, sizeof line, "  %s closest approach %.4f m (d_s %.3f) at t = %.3f s, %lld cycles penetrating%s\n",
+                    st.dampers[k].c_str(), closest, damper->options().d_s, st.damper_closest_t[k],
+                    static_cast<long long>(st.damper_penetrating[k]),
                     closest < damper->options().d_s - 1e-4 ? "  ** BELOW d_s **" : "");
       out << line;
     }
-    double worst = 0;
-    const int violation = r.log.column("violation");
-    for (int k = 0; k < r.log.rows(); ++k) worst = std::max(worst, r.log.at(k, violation));
-    std::snprintf(line, sizeof line, "  largest constraint violation by a solution %.3g\n", worst);
+    std::snprintf(line, sizeof line, "  largest constraint violation by a solution %.3g\n", st.worst_violation);
     out << line;
     if (r.fallbacks > 0) {
-      int first_failure = -1;
-      const int fb = r.log.column("fallback");
-      for (int k = 0; k < r.log.rows() && first_failure < 0; ++k)
-        if (r.log.at(k, fb) != 0) first_failure = k;
       std::snprintf(line, sizeof line, "  failed cycles %d, each given the safe fallback (first at t = %.3f s)\n",
-                    r.fallbacks, r.log.at(first_failure, 0));
+                    r.fallbacks, st.first_failure_t);
       out << line;
     }
     out << summarizeSmoothness(r.smoothness, coordinateNames(model, true));

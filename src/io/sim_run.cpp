@@ -12,13 +12,19 @@
 #include "mot/sim/simulator.h"
 #include "measurements.h"
 #include "problem_columns.h"
+#include "run_recorder.h"
 
 namespace mot::io {
 
 using detail::elapsedUs;
-using detail::median;
 
 SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& progress) {
+  RunOptions options;
+  options.progress = progress;
+  return runSimulation(p, options);
+}
+
+SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
   if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": mot sim needs a velocity problem (no contacts section)");
   auto& model = p.model();
   const int nq = model.nq(), nv = model.nv();
@@ -56,9 +62,8 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
   columns.push_back("sim_us");
 
   RunResult& run = result.run;
-  run.log = Log(columns);
   run.cycles = p.run().cycles();
-  checkLogSize(p, run.cycles, static_cast<int>(columns.size()));
+  detail::RunRecorder recorder(p, columns, run.cycles, run_options, run);
   run.smoothness = SmoothnessMeter(first_v, nv - first_v);
   result.max_slip_mm.setZero(nc);
   result.lift_off_cycles.setZero(nc);
@@ -66,7 +71,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
 
   Eigen::VectorXd q_ref = p.initialConfiguration(), v = Eigen::VectorXd::Zero(nv), row(columns.size());
   Eigen::VectorXd q_model(nq), tracking(nv);
-  std::vector<double> solve_times, cycle_times;
+  TimeStats solve_times(run.cycles), cycle_times(run.cycles);
   std::vector<Eigen::Vector2d> contact_start(static_cast<std::size_t>(nc), Eigen::Vector2d::Zero());
   std::vector<char> touching(static_cast<std::size_t>(nc), 0), touched_at_start(static_cast<std::size_t>(nc), 0);
   for (int i = 0; i < nc; ++i) {
@@ -114,7 +119,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
     // the model at the measured state, the servo's lag would otherwise let the integrated reference run
     // past a limit by the tracking error.
     for (int i = first_q; i < nq; ++i) q_ref[i] = std::clamp(q_ref[i], model.qMin()[i], model.qMax()[i]);
-    cycle_times.push_back(elapsedUs(c0));
+    cycle_times.add(elapsedUs(c0));
 
     // log (the measured state at the start of the cycle: what the controller saw)
     problem_columns.fill(row, t, q_model, v, solve);
@@ -142,7 +147,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
     }
     for (int i = 0; i < simulator.forceTorqueSensors(); ++i) row.segment<6>(ft_col + 6 * i) = simulator.forceTorque(i);
     row[sim_col] = sim_us;
-    run.log.append(row);
+    recorder.append(k, row);
 
     if (model.isFloatingBase() && !result.fell && result.error.empty()) {
       const Eigen::VectorXd& qm = simulator.q();
@@ -161,16 +166,16 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
         stop = stop || settings.stop_on_fall;
       }
     }
-    if (progress) progress(k + 1, run.cycles);
+    if (run_options.progress) run_options.progress(k + 1, run.cycles);
     if (stop) break;
   }
+  recorder.finish();
   run.q_final = simulator.q();
-  for (const double us : solve_times) run.total_us += us;
-  if (!solve_times.empty()) run.max_us = *std::max_element(solve_times.begin(), solve_times.end());
-  run.median_us = median(solve_times);
-  result.median_cycle_us = median(cycle_times);
-  result.mean_cycle_us =
-      cycle_times.empty() ? 0.0 : std::accumulate(cycle_times.begin(), cycle_times.end(), 0.0) / static_cast<double>(cycle_times.size());
+  run.total_us = solve_times.total();
+  run.max_us = solve_times.max();
+  run.median_us = solve_times.median();
+  result.median_cycle_us = cycle_times.median();
+  result.mean_cycle_us = cycle_times.mean();
   return result;
 }
 
@@ -181,8 +186,8 @@ std::string summarizeSimulation(const LoadedProblem& p, const SimResult& r) {
   // mot run's summary says "velocity problem"; this one is in physics.
   if (const auto at = run.find("velocity problem"); at != std::string::npos) run.replace(at, 16, "velocity problem in MuJoCo");
   out << run;
-  const int logged = r.run.log.rows();
-  std::snprintf(line, sizeof line, "  simulated   %d of %d cycles, ground at z = %.4f m, model from the %s state%s\n", logged,
+  const long long logged = r.run.rows;
+  std::snprintf(line, sizeof line, "  simulated   %lld of %d cycles, ground at z = %.4f m, model from the %s state%s\n", logged,
                 r.run.cycles, r.ground_height,
                 p.sim().model_state == SimSettings::ModelState::Measured ? "measured" : "reference",
                 r.skipped_meshes ? (", " + std::to_string(r.skipped_meshes) + " mesh collisions skipped").c_str() : "");

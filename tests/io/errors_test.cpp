@@ -161,7 +161,9 @@ TEST(ProblemFileErrors, UnreadableFileAndYamlSyntax) {
 }  // namespace
 
 // An absurd run length is refused by name (a regression: `duration: 1e9` reached std::vector::reserve and
-// printed the library's "vector::reserve"). Logs stay in memory: more than kMaxLogGiB is refused too.
+// printed the library's "vector::reserve"): more cycles than the loop's counter holds (2e9). Logs stream to disk
+// (mot/io/run.h), so a long run is no longer refused for its log's size: 1e8 cycles of the squat (formerly
+// "GiB in memory") and a 1e9 s run at dt = 1 s start (stopped here after a few cycles).
 TEST(ProblemFileErrors, AbsurdRunLengthsAreNamed) {
   const std::string huge = writeYaml("huge_run.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 1e9"}}));
   try {
@@ -170,12 +172,17 @@ TEST(ProblemFileErrors, AbsurdRunLengthsAreNamed) {
   } catch (const mot::io::FileError& e) {
     EXPECT_NE(std::string(e.what()).find("run.duration: duration / dt = 1e+12 cycles"), std::string::npos) << e.what();
   }
-  auto p = mot::io::loadProblem(writeYaml("long_run.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 1e5"}})));
-  try {
-    mot::io::runClosedLoop(p);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("GiB in memory"), std::string::npos) << e.what();
+  struct Stop {};
+  for (const auto& [name, edit] : std::vector<std::pair<std::string, std::pair<std::string, std::string>>>{
+           {"long_run.yaml", {"duration: 5", "duration: 1e5"}},
+           {"long_dt_run.yaml", {"dt: 0.001\n  duration: 5", "dt: 1\n  duration: 1e9"}}}) {
+    auto p = mot::io::loadProblem(writeYaml(name, mot::testing::exampleText("squat.yaml", {edit})));
+    EXPECT_GT(p.run().cycles(), 99999999) << name;
+    mot::io::RunOptions options;
+    options.progress = [](int done, int) {
+      if (done == 3) throw Stop{};
+    };
+    EXPECT_THROW(mot::io::runClosedLoop(p, options), Stop) << name;
   }
 }
 

@@ -16,7 +16,9 @@
 //     frames);
 //   - plots beside the view, linked to the time cursor: the tasks' errors (<task>_error), and the joints chosen
 //     with `--joints` (or, by default, the five that came closest to a limit), with their limits.
-// A force problem gives a one-frame replay of its initial configuration and solution.
+// A force problem gives a one-frame replay of its initial configuration and solution. A run too long to keep
+// its whole log in memory hands over its decimated rows (mot/io/run.h: RunOptions, at most 10,001 evenly spaced
+// rows and the last): the frames and plots are drawn from those, the joints closest to a limit chosen among them.
 #include <Eigen/Core>
 #include <limits>
 #include <string>

@@ -34,10 +34,14 @@
 //     fallback               1 when the cycle failed and the safe fallback was applied, else 0
 //     status                 solvers::Status as a number: 0 Optimal, 1 Infeasible, 2 IterationLimit,
 //                            3 NumericalFailure, 4 InvalidProblem, 5 Unbounded
+// The log streams to disk as the loop runs and memory stays bounded whatever the duration (RunOptions below):
+// a run is refused only for a cycle count its counter cannot hold (problem_file.h: 2e9), never for its log.
 // jointTable: one row per joint coordinate (q index, q_min, q_max, v_max) — the limits the plots draw.
 // wrenchTable (force problems): one row per contact, world and local (contact frame) wrench.
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -63,22 +67,107 @@ struct SolveReport {
 
 SolveReport solveOnce(LoadedProblem& problem);
 
+/// Solve (or cycle) times of a run: total, max and median. The median is exact (every time kept) for runs of
+/// up to kExactTimes cycles; a longer run's is read from a histogram of log-spaced bins (a ratio of 1.001 from
+/// 1e-3 µs to 1e8 µs: within 0.05 %), so that memory does not grow with the run. add() does not allocate.
+class TimeStats {
+ public:
+  static constexpr std::int64_t kExactTimes = 1 << 20;
+  static constexpr std::size_t kBins = 25340;  ///< ln(1e11) / ln(1.001)
+  /// `expected`: the number of times the run will add (chooses exact or histogram, and reserves).
+  explicit TimeStats(std::int64_t expected = 0);
+  void add(double us);
+  std::int64_t count() const { return count_; }
+  double total() const { return total_; }
+  double max() const { return max_; }
+  double mean() const { return count_ ? total_ / static_cast<double>(count_) : 0.0; }
+  /// The element of rank count/2 (upper median), 0 when empty; reorders the kept times.
+  double median();
+
+ private:
+  void bin(double us);
+  std::vector<double> times_;
+  std::vector<std::int64_t> bins_;  // the histogram, when the run is longer than kExactTimes
+  std::int64_t count_ = 0;
+  double total_ = 0, max_ = 0;
+};
+
+/// What summarize() reports of a run's rows, gathered row by row as they are logged (so that the log itself
+/// need not be kept): the last row, per task the largest error, the closest approach of a joint to a position
+/// limit (first row and joint reaching it), per collision constraint its closest distance and the cycles
+/// penetrating, the largest violation, the time of the first failed cycle. add() does not allocate.
+class RunStatistics {
+ public:
+  RunStatistics() = default;
+  RunStatistics(const LoadedProblem& problem, const std::vector<std::string>& columns);
+  void add(const Eigen::Ref<const Eigen::VectorXd>& row);
+
+  std::int64_t rows = 0;
+  Eigen::VectorXd last;       ///< the last row logged
+  std::vector<int> task_cost, task_error;  ///< per task (p.taskNames()): its columns (error −1: none)
+  std::vector<double> error_max;           ///< per task: max of its error over the rows (from 0; NaN rows skipped)
+  double joint_closest = std::numeric_limits<double>::infinity(), joint_closest_t = 0;
+  int joint_closest_q = -1;   ///< q index of the joint, −1 when no joint has a finite limit
+  bool joint_closest_upper = false;
+  std::vector<std::string> dampers;        ///< the collision constraints' names
+  std::vector<int> damper_col;
+  std::vector<double> damper_closest, damper_closest_t;
+  std::vector<std::int64_t> damper_penetrating;
+  double worst_violation = 0;
+  double first_failure_t = std::numeric_limits<double>::quiet_NaN();
+
+ private:
+  int first_q_ = 0, nq_ = 0, violation_ = -1, fallback_ = -1;
+  Eigen::VectorXd q_min_, q_max_;
+};
+
+/// How a closed loop keeps its log (runClosedLoop, runSimulation).
+///
+/// The log streams to `csv` (CsvStream: one row per cycle as the loop makes it, flushed at least every second
+/// and on every exit, a failing run included: the rows so far stay). In memory the run keeps the whole log
+/// (RunResult::log, complete) only when the planned one fits memory_log_bytes (cycles × columns × 8 bytes);
+/// otherwise RunResult::log is a DecimatedLog of at most kReplayFrames + 1 rows (for the replay: cycle 0 and
+/// every s-th cycle, s starting at the replay's 50 frames per second, s doubling whenever the copy is full, and
+/// the last row), RunResult::log_complete is false, and the rows are on disk only. The summary
+/// (RunStatistics), the smoothness and the times (TimeStats) are computed in the loop either way. In all, a
+/// run's log holds at most max(memory_log_bytes, (kReplayFrames + 1) rows) plus 2 MiB of write buffers and up
+/// to 8 MiB per time series, whatever the duration. A run too long for its log in memory is therefore never
+/// refused; only a cycle count the loop's counter cannot hold is (problem_file.h).
+/// `mat` non-empty: the .mat is written at the end of a run that did not throw — from the in-memory log when it
+/// is complete (Log::writeMat), otherwise from a raw sidecar (`mat` + ".part", streamed with the CSV and
+/// removed after) by writeMatFromRaw. A log too large for one level-5 variable (matVariableBytes above
+/// kMatMaxVariableBytes) is no reason to refuse the run: RunResult::mat_error says so (MatTooLarge's
+/// message: the CSV is complete) and no sidecar is streamed.
+struct RunOptions {
+  std::string csv;
+  std::string mat;
+  std::size_t memory_log_bytes = kMemoryLogBytes;
+  std::function<void(int, int)> progress;  ///< called after every cycle with (done, cycles); may be empty
+
+  static constexpr std::size_t kMemoryLogBytes = 64u << 20;  ///< 64 MiB: 5 minutes of a 25-column log at 1 kHz
+  static constexpr int kReplayFrames = 10000;
+};
+
 struct RunResult {
-  Log log;
+  Log log;                     ///< every row when log_complete, else the decimated rows (RunOptions)
+  bool log_complete = true;
+  std::string csv_path;        ///< where the log streamed ("" when RunOptions::csv was empty)
+  std::int64_t rows = 0;       ///< rows logged (= cycles unless a simulation stopped early)
   int cycles = 0;
   std::vector<int> status_counts = std::vector<int>(5, 0);  ///< per solvers::Status value
   double median_us = 0, max_us = 0, total_us = 0;
   Eigen::VectorXd q_final;
   int fallbacks = 0;           ///< failed cycles, each given the safe fallback
   SmoothnessMeter smoothness;  ///< on the applied joint velocities (mot/io/smoothness.h)
+  RunStatistics statistics;    ///< what the summary reports, gathered in the loop
+  std::string mat_error;       ///< RunOptions::mat could not be written (MatTooLarge's message), else empty
 };
 
-/// The largest in-memory log a run may make (GiB); checkLogSize() refuses a longer run by name.
-inline constexpr double kMaxLogGiB = 4.0;
-void checkLogSize(const LoadedProblem& problem, int cycles, int columns);
-
 /// `progress(k, cycles)` is called after every cycle (may be empty). Velocity problems only (throws otherwise).
+/// The whole log in memory, no file (a run with more than RunOptions::kMemoryLogBytes of log keeps the
+/// decimated rows only: use the overload with a CSV).
 RunResult runClosedLoop(LoadedProblem& problem, const std::function<void(int, int)>& progress = {});
+RunResult runClosedLoop(LoadedProblem& problem, const RunOptions& options);
 
 /// The joint-limit table (columns: q_index, q_min, q_max, v_max) and the name of each row ("q_<joint>").
 Log jointTable(const model::ModelInterface& model, std::vector<std::string>& names);

@@ -21,8 +21,8 @@
 //     ft_<link>_fx … _tz      each force-torque sensor the admittance tasks read (link frame, at its origin)
 //     sim_us                  wall time of the simulator's step, µs
 //
-// Faults never lose the log: a diverging simulation stops the run at that cycle; the log keeps
-// every row logged before it, with SimResult::error saying when and which joint. A fall (sim.fall) is
+// Faults never lose the log: a diverging simulation stops the run at that cycle; the log (and the streamed CSV)
+// keeps every row logged before it, with SimResult::error saying when and which joint. A fall (sim.fall) is
 // detected and, with `stop`, ends the run the same way.
 #include <functional>
 #include <string>
@@ -52,6 +52,8 @@ struct SimResult {
 /// Throws std::invalid_argument for a force problem or a scene the simulator refuses (named). `progress` as
 /// runClosedLoop's.
 SimResult runSimulation(LoadedProblem& problem, const std::function<void(int, int)>& progress = {});
+/// The log streamed and bounded in memory as runClosedLoop's (mot/io/run.h: RunOptions).
+SimResult runSimulation(LoadedProblem& problem, const RunOptions& options);
 
 /// The summary of mot sim: mot run's, plus falls, slip, lift-off, tracking and the real-time factor.
 std::string summarizeSimulation(const LoadedProblem& problem, const SimResult& result);
