@@ -65,6 +65,9 @@ enum class Status {
   InvalidProblem,   ///< sizes do not match the ones the solver was built for, or NaN/Inf in the data
   Unbounded,        ///< the objective decreases without bound on the feasible set (H only semi-definite)
 };
+/// The number of Status values (per-status counters are this long).
+inline constexpr int kStatusCount = 6;
+static_assert(static_cast<int>(Status::Unbounded) + 1 == kStatusCount, "kStatusCount: one past the last Status");
 
 const char* toString(Status status);
 
