@@ -33,8 +33,12 @@ Eigen::MatrixXd nullSpace(const Eigen::MatrixXd& A) {
 void expectComplementary(const Eigen::VectorXd& y, const Eigen::VectorXd& Cx, const Eigen::VectorXd& lo,
                          const Eigen::VectorXd& hi, const char* what) {
   for (Eigen::Index i = 0; i < y.size(); ++i) {
-    if (y[i] > 1e-9) EXPECT_NEAR(Cx[i], hi[i], 1e-7) << what << " " << i << ": y > 0 off its upper side";
-    if (y[i] < -1e-9) EXPECT_NEAR(Cx[i], lo[i], 1e-7) << what << " " << i << ": y < 0 off its lower side";
+    if (y[i] > 1e-9) {
+      EXPECT_NEAR(Cx[i], hi[i], 1e-7) << what << " " << i << ": y > 0 off its upper side";
+    }
+    if (y[i] < -1e-9) {
+      EXPECT_NEAR(Cx[i], lo[i], 1e-7) << what << " " << i << ": y < 0 off its lower side";
+    }
   }
 }
 

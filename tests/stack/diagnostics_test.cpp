@@ -21,10 +21,6 @@ namespace {
 using mot::solvers::Status;
 using mot::stack::AutoStack;
 
-bool has(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 TEST(Diagnostics, AKneeBoundAgainstAnEqualityNamesExactlyThoseRows) {
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
   Eigen::VectorXd q(model->nq());
