@@ -62,6 +62,7 @@ void Solver::resize(int n, int m, int ls_rows) {
   mv_.setZero(ls_rows_cap_);
   factor_valid_ = false;
   At_.setZero(n, m);
+  row_abs_.setZero(m);
   // The last Optimal solve's results survive a resize (a failing solve larger than the room grows it first,
   // and solve() keeps the previous solution on failure); the warm start does not.
   const Eigen::VectorXd x_keep = x_out_.head(n_out_), z_keep = z_out_.head(n_out_), y_keep = y_out_.head(m_out_);
@@ -532,7 +533,10 @@ Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_
   n_ = static_cast<int>(n);
   m_ = static_cast<int>(m);
   ls_ = least_squares;
-  if (m > 0 && !same_factor_inputs_) At_.topLeftCorner(n, m) = A.transpose();
+  if (m > 0 && !same_factor_inputs_) {
+    At_.topLeftCorner(n, m) = A.transpose();
+    row_abs_.head(m) = At_.topLeftCorner(n, m).cwiseAbs().colwise().sum().transpose();
+  }
   Data data{H, A, g, lA, uA, l, u, bounds, least_squares};
   refined_ = false;
   Status status = run(data);
@@ -756,16 +760,22 @@ Status Solver::run(const Data& data) {
   if (!x_.head(n).allFinite()) return Status::NumericalFailure;
   // A skipped equality depends on earlier ones: consistent or the problem is infeasible. The test is
   // loose here because x can be huge while H is only semi-definite and few rows are active; the strict
-  // test is repeated at the solution.
+  // test is repeated at the solution. Either allows the rounding that a_jᵀx carries at this x: the
+  // active rows it depends on are met to rounding of their own size, and the dot product adds its own,
+  // both about eps·Σ|a_ji x_i| (with ε-bounded H, x can reach 1e9 and that 1e-6: a duplicate read as
+  // inconsistent made a feasible problem Infeasible; tests/qp/fuzz_findings_test.cpp, FOUND 5).
   auto inconsistent = [&](double scale_with_x) {
-    const double x_norm = x_.head(n).lpNorm<Eigen::Infinity>();
+    const auto xv = x_.head(n);
+    const double x_norm = xv.lpNorm<Eigen::Infinity>();
     for (int k = 0; k < skipped_count_; ++k) {
       const int j = skipped_[k];
       const double b = data.lower(j, n);
-      const double value = normalDot(data, 2 * j, x_.head(n));
+      const double value = normalDot(data, 2 * j, xv);
       const double a_norm = j < n ? 1.0 : At_.col(j - n).head(n).lpNorm<Eigen::Infinity>();
       const double scale = std::max({1.0, std::abs(b), scale_with_x * a_norm * x_norm});
-      if (std::abs(value - b) > 10.0 * feas_tol * scale) return true;
+      const double magnitude = j < n ? std::abs(xv[j]) : At_.col(j - n).head(n).cwiseAbs().dot(xv.cwiseAbs());
+      const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * magnitude;
+      if (std::abs(value - b) > 10.0 * feas_tol * scale + rounding) return true;
     }
     return false;
   };
@@ -781,18 +791,30 @@ Status Solver::run(const Data& data) {
     if (m > 0) s_.head(m).noalias() = data.A * x;
     int p = -1;
     double worst = 0.0;
+    // A side violated by no more than a_jᵀx's rounding at this x (about eps·Σ|a_ji|·‖x‖∞ for the product
+    // and for the active rows it may depend on) is not chased: with ε-bounded H x can reach 1e9, where a
+    // row that depends on active ones reads violated by 1e-5, no step exists, and the dual method would
+    // call a feasible problem Infeasible (tests/qp/fuzz_findings_test.cpp, FOUND 6). Such a side is left
+    // to finalCheck (strict), never taken on trust: the fast path is off.
+    const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * x.lpNorm<Eigen::Infinity>();
+    bool rounding_only = false;
     for (int j = first; j < total; ++j) {
       if (state_[j] != kFree) continue;
       const double value = j < n ? x[j] : s_[j - n];
       const double lo = data.lower(j, n), hi = data.upper(j, n);
-      const double vl = lo > -kInf ? (lo - value) / (absolute ? 1.0 : std::max(1.0, std::abs(lo))) : 0.0;
-      const double vu = hi < kInf ? (value - hi) / (absolute ? 1.0 : std::max(1.0, std::abs(hi))) : 0.0;
-      if (vl > feas_tol && vl > worst) {
+      const double sl = absolute ? 1.0 : std::max(1.0, std::abs(lo)), su = absolute ? 1.0 : std::max(1.0, std::abs(hi));
+      const double vl = lo > -kInf ? (lo - value) / sl : 0.0;
+      const double vu = hi < kInf ? (value - hi) / su : 0.0;
+      if (std::max(vl, vu) <= feas_tol) continue;
+      const double allowance = rounding * (j < n ? 1.0 : row_abs_[j - n]);
+      if (vl > feas_tol && vl - allowance / sl > feas_tol && vl > worst) {
         worst = vl;
         p = 2 * j;
-      } else if (vu > feas_tol && vu > worst) {
+      } else if (vu > feas_tol && vu - allowance / su > feas_tol && vu > worst) {
         worst = vu;
         p = 2 * j + 1;
+      } else if (std::max(vl - allowance / sl, vu - allowance / su) <= feas_tol) {
+        rounding_only = true;
       }
     }
     if (p < 0) {
@@ -803,7 +825,7 @@ Status Solver::run(const Data& data) {
       const double residual = measured ? refine(data) : 0.0;
       ++refinements;
       if (residual > 1e-14) continue;
-      refined_ = measured;  // finalCheck's fast path: the KKT residual was measured at rounding level
+      refined_ = measured && !rounding_only;  // finalCheck's fast path: the KKT residual measured at rounding level
       for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
       if (!x.allFinite() || !u_.head(q_).allFinite()) return Status::NumericalFailure;
       return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;

@@ -17,10 +17,8 @@
 //  - Infeasible on a problem made feasible by construction (rows and bounds built around a point x0: equalities
 //    through A x0, sides on the right side of it; exact arithmetic, see generate()) is a lie;
 //  - after any other status than Optimal, solution() and the multipliers are those of the last Optimal solve.
-// Of the defects this harness found in src/qp (tests/qp/fuzz_findings_test.cpp) all but one are fixed, and
-// their violations crash again (MOT_QP_FUZZ_LENIENT=1 restores the old exemptions). STILL OPEN: Infeasible on
-// a feasible problem whose rows tight at x0 are linearly dependent while ‖a‖‖x‖ is large (knownDefect1): counted,
-// not crashed; MOT_QP_FUZZ_STRICT=1 makes it crash.
+// The six defects this harness found in src/qp (tests/qp/fuzz_findings_test.cpp) are fixed, and their
+// violations crash again (MOT_QP_FUZZ_LENIENT=1 restores the old exemptions, to count them instead).
 // Set MOT_QP_FUZZ_STATS=1 to print, at exit, the status counts, the known defects hit and the worst certificate
 // ratios seen.
 #include <Eigen/Core>
@@ -388,9 +386,9 @@ bool singularHessian(const Problem& p) {
   return eig.minCoeff() <= 1e-9 * std::max(1.0, eig.cwiseAbs().maxCoeff());
 }
 
-// KNOWN DEFECT 1 (see the header): the rows tight at x0 dependent, and H singular or the data scaled up.
+// FORMER DEFECT 1 (FOUND 5, fixed): the rows tight at x0 dependent, and H singular or the data scaled up.
 bool knownDefect1(const Problem& p, const Scale& scale) {
-  if (std::getenv("MOT_QP_FUZZ_STRICT")) return false;  // still open: counted, not crashed (see the header)
+  if (!std::getenv("MOT_QP_FUZZ_LENIENT")) return false;  // fixed: a crash again
   MatrixXd E(0, p.n);
   auto addRow = [&](const Eigen::RowVectorXd& row) {
     E.conservativeResize(E.rows() + 1, Eigen::NoChange);

@@ -1,6 +1,10 @@
 // Defects of mot::qp::Solver found by the libFuzzer harness tests/fuzz/qp_fuzzer.cpp, each as its minimal
-// reproducer and regression test (all four fixed).
+// reproducer and regression test (all six fixed).
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "mot/qp/solver.h"
 
@@ -92,6 +96,78 @@ TEST(QpFuzzFindings, SingularHessianOptimalKeepsATightRow) {
   const Eigen::VectorXd Ax = A * solver.solution();
   EXPECT_GE(Ax(0), lA(0) - 1e-9 * std::abs(lA(0))) << "x = " << solver.solution().transpose();
   EXPECT_NEAR(Ax(1), lA(1), 1e-9 * std::abs(lA(1)));
+}
+
+// FOUND 5 (fixed: a skipped dependent equality is judged consistent within the rounding of a_jᵀx, not within
+// an absolute 1e-8): M is 0 × 4 and λ = 0, so H = 0 and only εI = 1e-9·I bounds the problem; the equality
+// row 0 appears three times, with 7 zero rows 0 = 0 and a fourth independent equality. g is not in the rows'
+// span, so the real problem is feasible and unbounded. The ε-problem's minimiser lies at ‖x‖ ≈ 4e9, where
+// a_jᵀx of a duplicate carries ~eps·Σ|a_ji x_i| ≈ 6e-6 of rounding: the duplicate read as inconsistent,
+// and the answer was Infeasible on a feasible problem (the fuzzer's known defect 1).
+TEST(QpFuzzFindings, DuplicatedEqualitiesAtAHugeRegularizedMinimiserAreConsistent) {
+  const Eigen::MatrixXd M(0, 4);
+  const Eigen::VectorXd g = Eigen::VectorXd::Constant(4, -4.0), none;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(11, 4);
+  A.row(0) << 0.15625, -3.78125, 2.375, 0;
+  A.row(1) = A.row(0);
+  A.row(2) = A.row(0);
+  A.row(3) << -0.96875, -0.1875, 0, -2.5625;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(11);
+  b.head(4) << 5, 5, 5, 14.875;
+  Solver solver;
+  EXPECT_EQ(solver.solveLeastSquares(M, 0.0, g, A, b, b, none, none), Status::Unbounded);
+  // The same with H definite (λ = 1): bounded, and the duplicates are met.
+  ASSERT_EQ(solver.solveLeastSquares(M, 1.0, g, A, b, b, none, none), Status::Optimal);
+  EXPECT_LE(((A * solver.solution()) - b).cwiseAbs().maxCoeff(), 1e-12);
+  // Scaled up by 2^20 (the fuzzer's other form: large ‖a‖‖x‖ with H definite): still Optimal.
+  const double s = 1048576.0;
+  ASSERT_EQ(solver.solveLeastSquares(M, 1.0, s * g, s * A, s * b, s * b, none, none), Status::Optimal);
+  EXPECT_LE(((s * A * solver.solution()) - s * b).cwiseAbs().maxCoeff(), 1e-9 * s * 14.875);
+  // A genuinely inconsistent duplicate (5 against 5 + 1e-6) stays Infeasible.
+  Eigen::VectorXd b_bad = b;
+  b_bad(1) += 1e-6;
+  EXPECT_EQ(solver.solveLeastSquares(M, 1.0, g, A, b_bad, b_bad, none, none), Status::Infeasible);
+}
+
+// FOUND 6 (fixed: the dual method does not chase a side violated by less than a_jᵀx's rounding): H = MᵀM has
+// rank 1 of 7 and λ = 0, with five independent equalities, duplicates of one of them (rows 4, 8, 10, and row 5
+// = 0.75·row 4) and a zero row. The real problem is feasible and unbounded; the ε-problem's minimiser lies at
+// ‖x‖ ≈ 5e9. There a duplicate of an active row reads violated by ~1e-5 (rounding: eps·Σ|a|·‖x‖), it depends
+// on the active rows, no step exists, and after two rescues the engine answered Infeasible.
+TEST(QpFuzzFindings, ARowViolatedByRoundingAtAHugeMinimiserIsNotInfeasible) {
+  Eigen::MatrixXd M(1, 7);
+  M << 0, 0, 0.15625, -3.78125, 2.375, 0, 0;
+  Eigen::VectorXd g(7);
+  g << 1.96875, 0.96875, 2.96875, 1.6875, 1.15625, -4, -2.03125;
+  Eigen::MatrixXd A(11, 7);
+  const Eigen::RowVectorXd a4 = (Eigen::RowVectorXd(7) << -3, -0.46875, -1.75, -2.5625, -4, 0, 0).finished();
+  A.row(0) = a4;
+  A.row(1) = -4.0 * a4;
+  A.row(2) = 0.5 * a4;
+  A.row(3) << 0, 0, 0, -2.5, 0, 2.21875, -3.96875;
+  A.row(4) = a4;
+  A.row(5) = 0.75 * a4;
+  A.row(6) << -0.71875, 0.53125, 0, 0, 0.96875, 3.125, 1.6875;
+  A.row(7) << -2.0625, -0.0625, 0, 0, 0, -0.75, -2.28125;
+  A.row(8) = a4;
+  A.row(9).setZero();
+  A.row(10) = a4;
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd lA(11), uA(11);
+  lA << -inf, -inf, -18.9814453125, -14.4462890625, -25.212890625, -18.90966796875, 12.7265625, -16.41015625,
+      -25.212890625, 0, -25.212890625;
+  uA << -15.400390625, 106.2265625, -12.6064453125, -14.4462890625, -25.212890625, -18.90966796875, 12.7265625,
+      -16.41015625, -25.212890625, 0, -25.212890625;
+  const Eigen::VectorXd none;
+  Solver solver;
+  EXPECT_EQ(solver.solveLeastSquares(M, 0.0, g, A, lA, uA, none, none), Status::Unbounded);
+  // Bounded (λ = 1): Optimal, every row met.
+  ASSERT_EQ(solver.solveLeastSquares(M, 1.0, g, A, lA, uA, none, none), Status::Optimal);
+  const Eigen::VectorXd Ax = A * solver.solution();
+  for (int i = 0; i < 11; ++i) {
+    EXPECT_GE(Ax(i), lA(i) - 1e-9 * std::max(1.0, std::abs(lA(i)))) << i;
+    EXPECT_LE(Ax(i), uA(i) + 1e-9 * std::max(1.0, std::abs(uA(i)))) << i;
+  }
 }
 
 }  // namespace

@@ -160,6 +160,7 @@ class Solver {
   int n_ = 0, m_ = 0;        // sizes of the current solve
   int q_ = 0, me_ = 0;       // active rows, of which the first me_ are equalities
   Eigen::MatrixXd L_, J_, R_, At_;  // At_ = Aᵀ, so that a row is a contiguous column
+  Eigen::VectorXd row_abs_;         // Σ_i |a_ji| per row of At_: the scale of a_jᵀx's rounding
   // Until J is needed (a dual step or a drop), J = L⁻ᵀQ is kept implicit: Q = H₀…H_{q−1}, reflector k
   // stored below the diagonal of V_'s column k (unit leading entry implied), its τ in tau_.
   Eigen::MatrixXd V_;
