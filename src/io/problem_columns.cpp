@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mot/stack/diagnostics.h"
 #include "mot/tasks/sub_task.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/cartesian_admittance.h"
@@ -19,17 +20,24 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times) {
+CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times) {
   const auto t0 = std::chrono::steady_clock::now();
   CycleSolve c{p.solve(v), 0.0, false};
   c.solve_us = elapsedUs(t0);
   solve_times.add(c.solve_us);
   ++run.status_counts[static_cast<std::size_t>(c.status)];
+  // The first failure of the run is diagnosed once (it allocates; later cycles only count, RunResult::levels).
+  if (c.status != solvers::Status::Optimal && run.fallbacks == 0 && run.first_failure.empty() && p.ihqp()) {
+    for (const auto& level : p.diagnose(c.status, v))
+      if (level.level == p.ihqp()->failedLevel()) run.first_failure = stack::describe({level});
+    if (!run.first_failure.empty() && run.first_failure.back() == '\n') run.first_failure.pop_back();
+  }
   // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
   // memory get what was applied.
   c.fallback = p.autoStack().afterSolve(c.status, v);
   run.fallbacks += c.fallback ? 1 : 0;
   run.smoothness.add(v);
+  run.levels.add(p.autoStack(), p.ihqp(), c.status, t, v);
   return c;
 }
 

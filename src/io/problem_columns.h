@@ -30,13 +30,14 @@ inline double median(std::vector<double>& x) {
 
 /// One solve of a closed loop, as mot run and mot sim make it: the solver, then AutoStack::afterSolve (the
 /// safe fallback on a failure, the after-solve hooks), then the run's bookkeeping (status counts, failed
-/// cycles, smoothness, solve time in `solve_times`). No allocation.
+/// cycles, smoothness, the levels' attainment, solve time in `solve_times`). No allocation.
 struct CycleSolve {
   solvers::Status status;
   double solve_us;
   bool fallback;
 };
-CycleSolve solveAndApply(LoadedProblem& p, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times);
+/// `t`: the cycle's time (for RunResult::levels).
+CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times);
 
 class ProblemColumns {
  public:

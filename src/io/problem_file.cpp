@@ -97,17 +97,20 @@ solvers::Status LoadedProblem::solve(Eigen::VectorXd& x) {
   return impl_->ehqp->solve(auto_stack_->problem(), x);
 }
 
+std::vector<std::string> LoadedProblem::variableNames() const {
+  if (!contacts_) return model_->vNames();
+  static const char* const kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+  std::vector<std::string> variables;
+  for (int i = 0; i < contacts_->size(); ++i)
+    for (int k = 0; k < contacts_->wrenchSize(); ++k) variables.push_back(contacts_->linkName(i) + "." + kAxes[k]);
+  return variables;
+}
+
+const solvers::Ihqp* LoadedProblem::ihqp() const { return impl_->ihqp ? &*impl_->ihqp : nullptr; }
+
 std::vector<stack::LevelDiagnosis> LoadedProblem::diagnose(solvers::Status status, const Eigen::VectorXd& x) const {
   if (!impl_->ihqp) return {};
-  std::vector<std::string> variables;
-  if (contacts_) {
-    static const char* const kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-    for (int i = 0; i < contacts_->size(); ++i)
-      for (int k = 0; k < contacts_->wrenchSize(); ++k) variables.push_back(contacts_->linkName(i) + "." + kAxes[k]);
-  } else {
-    variables = model_->vNames();
-  }
-  return stack::diagnose(*auto_stack_, *impl_->ihqp, status, x, level_labels_, variables);
+  return stack::diagnose(*auto_stack_, *impl_->ihqp, status, x, level_labels_, variableNames());
 }
 
 void LoadedProblem::resetSolver() {

@@ -220,7 +220,7 @@ RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
       measurements.readIdeal(t);
     }
     p.update();
-    const auto solve = detail::solveAndApply(p, v, result, times);
+    const auto solve = detail::solveAndApply(p, t, v, result, times);
 
     problem_columns.fill(row, t, q, v, solve);
     recorder.append(k, row);
@@ -323,9 +323,13 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
       std::snprintf(line, sizeof line, "  failed cycles %d, each given the safe fallback (first at t = %.3f s)\n",
                     r.fallbacks, st.first_failure_t);
       out << line;
+      if (!r.first_failure.empty()) out << "  first failure: " << r.first_failure << "\n";
     }
     out << summarizeSmoothness(r.smoothness, coordinateNames(model, true));
   }
+  // Per level: when it was not attained and the rows that held it back (mot/stack/level_watch.h).
+  std::istringstream levels(r.levels.summary(p.autoStack(), p.levelLabels(), p.variableNames()));
+  for (std::string level; std::getline(levels, level);) out << "  " << level << "\n";
   return out.str();
 }
 

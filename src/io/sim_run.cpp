@@ -101,7 +101,7 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
     }
     p.update();
     // solve (and the safe fallback on a failure)
-    const auto solve = detail::solveAndApply(p, v, run, solve_times);
+    const auto solve = detail::solveAndApply(p, t, v, run, solve_times);
     // act
     simulator.setReference(q_ref, v);
     measurements.applyTo(simulator, t);

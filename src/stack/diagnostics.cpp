@@ -110,6 +110,17 @@ std::vector<std::string> conflict(const std::vector<Row>& rows, int n, const Eig
 }
 }  // namespace
 
+RowNames levelRowNames(const AutoStack& stack, int level, const std::vector<std::string>& variable_names) {
+  std::vector<Row> rows = levelRows(stack, level, variable_names);
+  for (Row& b : boundRows(stack, variable_names)) rows.push_back(std::move(b));
+  RowNames names;
+  for (const Row& r : rows) {
+    names.lower.push_back(sided(r, -1.0));
+    names.upper.push_back(sided(r, 1.0));
+  }
+  return names;
+}
+
 std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Ihqp& solver, solvers::Status status,
                                      const Eigen::VectorXd& x, const std::vector<std::string>& labels,
                                      const std::vector<std::string>& variable_names) {

@@ -234,6 +234,10 @@ class LoadedProblem {
   /// Infeasible level, the rows that conflict, all by name (mot/stack/diagnostics.h). iHQP only: empty for
   /// eHQP. Bounds are named after the variables (the model's velocity coordinates, or <link>.fx … <link>.tz).
   std::vector<stack::LevelDiagnosis> diagnose(solvers::Status status, const Eigen::VectorXd& x) const;
+  /// The solver when it is iHQP (its per-level multipliers), else null.
+  const solvers::Ihqp* ihqp() const;
+  /// A name per variable: the model's velocity coordinates, or <link>.fx … <link>.tz for a force problem.
+  std::vector<std::string> variableNames() const;
 
  private:
   friend LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides);

@@ -48,6 +48,7 @@
 #include "mot/io/log_writer.h"
 #include "mot/io/problem_file.h"
 #include "mot/io/smoothness.h"
+#include "mot/stack/level_watch.h"
 
 namespace mot::io {
 
@@ -163,6 +164,10 @@ struct RunResult {
   int fallbacks = 0;           ///< failed cycles, each given the safe fallback
   SmoothnessMeter smoothness;  ///< on the applied joint velocities (mot/io/smoothness.h)
   RunStatistics statistics;    ///< what the summary reports, gathered in the loop
+  stack::LevelWatch levels;    ///< per level: when unattained, and the rows that held it (summary: "level 2 (CoM) ...")
+  /// The first failed cycle's diagnosis (iHQP): its failed level, and for an Infeasible one the conflicting rows
+  /// (mot/stack/diagnostics.h; made once per run, at that cycle). Empty when no cycle failed.
+  std::string first_failure;
   std::string mat_error;       ///< RunOptions::mat could not be written (MatTooLarge's message), else empty
 };
 

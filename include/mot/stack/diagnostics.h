@@ -47,6 +47,13 @@ std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Ihqp
                                      const Eigen::VectorXd& x, const std::vector<std::string>& labels = {},
                                      const std::vector<std::string>& variable_names = {});
 
+/// The names of the rows of Ihqp::levelMultipliers(level), then of the n global bounds, per side: row r's
+/// name where its multiplier is < 0 (lower[r]) and where it is > 0 (upper[r]), as diagnose() names them.
+struct RowNames {
+  std::vector<std::string> lower, upper;
+};
+RowNames levelRowNames(const AutoStack& stack, int level, const std::vector<std::string>& variable_names = {});
+
 /// One line per level: "level 2 (CoM): Optimal, unattained, cost 0.012; saturated: JointLimits[LKneeSag].upper
 /// (3.2), ..." and for a failed one "conflict: ...".
 std::string describe(const std::vector<LevelDiagnosis>& levels);

@@ -1,0 +1,133 @@
+#include "mot/stack/level_watch.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+#include "mot/stack/diagnostics.h"
+
+namespace mot::stack {
+
+LevelWatch::LevelWatch(const AutoStack& stack, const solvers::Ihqp* solver) : rows_(solver != nullptr) {
+  const auto& p = stack.problem();
+  const int n = stack.n();
+  int rows = 0, multiplier_rows = 0;
+  levels_.resize(p.levels.size());
+  for (std::size_t i = 0; i < p.levels.size(); ++i) {
+    rows = std::max(rows, p.levels[i].rows());
+    const int m = solver ? solver->levelMultiplierRows(static_cast<int>(i)) : 0;
+    multiplier_rows = std::max(multiplier_rows, m);
+    if (solver) {
+      levels_[i].lower.assign(static_cast<std::size_t>(m + n), 0);
+      levels_[i].upper.assign(static_cast<std::size_t>(m + n), 0);
+    }
+  }
+  residual_.resize(rows);
+  y_.resize(multiplier_rows);
+  z_.resize(n);
+}
+
+void LevelWatch::add(const AutoStack& stack, const solvers::Ihqp* solver, solvers::Status status, double t,
+                     const Eigen::Ref<const Eigen::VectorXd>& x) {
+  const auto& p = stack.problem();
+  if (p.levels.size() != levels_.size() || x.size() != stack.n()) return;  // not the stack it was sized for
+  ++cycles_;
+  last_t_ = t;
+  const int failed = status != solvers::Status::Optimal && solver ? solver->failedLevel() : -1;
+  if (failed >= 0 && failed < static_cast<int>(levels_.size())) {
+    Level& w = levels_[static_cast<std::size_t>(failed)];
+    if (w.failed++ == 0) {
+      w.first_failure = status;
+      w.first_failure_t = t;
+    }
+  }
+  for (std::size_t i = 0; i < levels_.size(); ++i) {
+    const auto& L = p.levels[i];
+    Level& w = levels_[i];
+    if (L.rows() > residual_.size() || L.A.cols() != x.size()) continue;
+    auto r = residual_.head(L.rows());
+    r.noalias() = L.A * x;
+    r -= L.b;
+    if (r.norm() <= 1e-6 * std::max(1.0, L.b.norm())) {
+      w.since = -1;
+      continue;
+    }
+    ++w.unattained;
+    if (w.first < 0) w.first = t;
+    w.last = t;
+    if (w.since < 0) w.since = t;
+    const int level = static_cast<int>(i);
+    if (!rows_ || !solver) continue;
+    if (!solver->levelSolved(level)) {
+      ++w.unsolved;
+      continue;
+    }
+    const int m = solver->levelMultiplierRows(level);
+    if (m + z_.size() != static_cast<Eigen::Index>(w.lower.size()) || m > y_.size()) continue;
+    auto y = y_.head(m);
+    if (!solver->levelMultipliers(level, y, z_)) continue;
+    for (int k = 0; k < m; ++k) {
+      if (y[k] < 0) ++w.lower[static_cast<std::size_t>(k)];
+      if (y[k] > 0) ++w.upper[static_cast<std::size_t>(k)];
+    }
+    for (Eigen::Index j = 0; j < z_.size(); ++j) {
+      if (z_[j] < 0) ++w.lower[static_cast<std::size_t>(m + j)];
+      if (z_[j] > 0) ++w.upper[static_cast<std::size_t>(m + j)];
+    }
+  }
+}
+
+std::string LevelWatch::summary(const AutoStack& stack, const std::vector<std::string>& labels,
+                                const std::vector<std::string>& variable_names, int rows) const {
+  std::string out;
+  char text[160];
+  for (std::size_t i = 0; i < levels_.size(); ++i) {
+    const Level& w = levels_[i];
+    const std::string label = i < labels.size() ? labels[i] : stack.stack().levels()[i].task->name();
+    if (w.failed > 0) {
+      std::snprintf(text, sizeof text, "level %zu (%s) failed at %lld of %lld cycles, the first (t = %.4g s) %s\n", i,
+                    label.c_str(), static_cast<long long>(w.failed), static_cast<long long>(cycles_),
+                    w.first_failure_t, solvers::toString(w.first_failure));
+      out += text;
+    }
+    if (w.unattained == 0) continue;
+    if (w.since >= 0) {
+      std::snprintf(text, sizeof text, "level %zu (%s) unattained from t = %.4g s to the end (%lld of %lld cycles)", i,
+                    label.c_str(), w.since, static_cast<long long>(w.unattained), static_cast<long long>(cycles_));
+    } else {
+      std::snprintf(text, sizeof text, "level %zu (%s) unattained at %lld of %lld cycles, between t = %.4g and %.4g s",
+                    i, label.c_str(), static_cast<long long>(w.unattained), static_cast<long long>(cycles_), w.first,
+                    w.last);
+    }
+    out += text;
+    // The rows by how often they pushed while the level was unattained, each side on its own.
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < 2 * w.lower.size(); ++k)
+      if ((k < w.lower.size() ? w.lower[k] : w.upper[k - w.lower.size()]) > 0) order.push_back(k);
+    auto count = [&](std::size_t k) { return k < w.lower.size() ? w.lower[k] : w.upper[k - w.lower.size()]; };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return count(a) > count(b); });
+    if (!order.empty()) {
+      const RowNames names = levelRowNames(stack, static_cast<int>(i), variable_names);
+      out += "; saturated:";
+      const std::size_t shown = std::min(order.size(), static_cast<std::size_t>(std::max(rows, 0)));
+      for (std::size_t s = 0; s < shown; ++s) {
+        const std::size_t k = order[s];
+        const std::string& name = k < w.lower.size() ? names.lower[k] : names.upper[k - w.lower.size()];
+        std::snprintf(text, sizeof text, " (%lld cycles)", static_cast<long long>(count(k)));
+        out += (s ? ", " : " ") + name + text;
+      }
+      if (shown < order.size()) out += ", and " + std::to_string(order.size() - shown) + " more";
+    }
+    if (rows_ && w.unsolved > 0) {
+      std::snprintf(text, sizeof text, "%s not solved at %lld of those cycles (a failed cycle)", order.empty() ? ";" : ",",
+                    static_cast<long long>(w.unsolved));
+      out += text;
+    } else if (rows_ && order.empty()) {
+      out += "; no row saturated (the levels above, or the task's own rank, hold it)";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace mot::stack
