@@ -34,8 +34,15 @@ if(MOT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MOT_BUILD_FUZZERS needs clang (libFuzzer): use the preset `fuzz` (clang++-14)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # The suite's harnesses run under ASan + UBSan; MOT_FUZZ_SANITIZERS=OFF gives plain libFuzzer binaries,
+  # several times faster, for long offline campaigns (a crash found there is re-run under the sanitizers).
+  option(MOT_FUZZ_SANITIZERS "Build the libFuzzer harnesses with ASan + UBSan" ON)
+  if(MOT_FUZZ_SANITIZERS)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 include(GNUInstallDirs)

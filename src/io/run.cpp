@@ -323,11 +323,12 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
       std::snprintf(line, sizeof line, "  failed cycles %d, each given the safe fallback (first at t = %.3f s)\n",
                     r.fallbacks, st.first_failure_t);
       out << line;
-      if (!r.first_failure.empty()) out << "  first failure: " << r.first_failure << "\n";
     }
     out << summarizeSmoothness(r.smoothness, coordinateNames(model, true));
   }
-  // Per level: when it was not attained and the rows that held it back (mot/stack/level_watch.h).
+  // Why: the first failed cycle's conflict, then per level when it was not attained and the rows that held
+  // it back (mot/stack/level_watch.h).
+  if (!r.first_failure.empty()) out << "  first failure: " << r.first_failure << "\n";
   std::istringstream levels(r.levels.summary(p.autoStack(), p.levelLabels(), p.variableNames()));
   for (std::string level; std::getline(levels, level);) out << "  " << level << "\n";
   return out.str();

@@ -34,7 +34,9 @@ void expectNoAllocation() {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(watch.cycles(), 3000);
   // With iHQP the watch saw the knee stop the CoM (eHQP ignores the limits: attained throughout).
-  if (ihqp) EXPECT_GT(watch.levels().at(1).unattained, 0);
+  if (ihqp) {
+    EXPECT_GT(watch.levels().at(1).unattained, 0);
+  }
 }
 
 TEST(SquatCycleNoAlloc, Ihqp) { expectNoAllocation<mot::solvers::Ihqp>(); }

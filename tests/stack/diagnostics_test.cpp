@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/knee_conflict.h"
 #include "common/test_utils.h"
 #include "common/two_rocks_problem.h"
 #include "mot/constraints/constant.h"
@@ -22,27 +23,14 @@ using mot::solvers::Status;
 using mot::stack::AutoStack;
 
 TEST(Diagnostics, AKneeBoundAgainstAnEqualityNamesExactlyThoseRows) {
-  auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  Eigen::VectorXd q(model->nq());
-  model->neutral(q);
-  model->setJointPosition(q);
-  model->update();
-  const int nv = model->nv(), knee = model->jointIndexV("LKneeSag");
-  const double v_max = model->vMax()[knee];
-  auto posture = std::make_shared<mot::tasks::velocity::Postural>(*model);
-  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model, 0.1, "VelocityLimits");
   // The knee must turn at half its speed limit: 5 times what the limits (at 10 %) allow.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, nv);
-  A(0, knee) = 1.0;
-  auto equality = std::make_shared<mot::constraints::Constant>("KneeEquality", A, Eigen::VectorXd::Constant(1, 0.5 * v_max),
-                                                                 Eigen::VectorXd::Constant(1, 0.5 * v_max));
-  AutoStack stack(mot::stack::Stack(posture << equality) << limits);
-  stack.update();
+  mot::testing::KneeConflict knee(0.5, 0.1);
+  const AutoStack& stack = *knee.stack;
   mot::solvers::Ihqp solver(stack.problem());
   Eigen::VectorXd v;
   const Status status = solver.solve(stack.problem(), v);
   ASSERT_EQ(status, Status::Infeasible);
-  const auto report = mot::stack::diagnose(stack, solver, status, v, {"Posture"}, model->vNames());
+  const auto report = mot::stack::diagnose(stack, solver, status, v, {"Posture"}, knee.model->vNames());
   ASSERT_EQ(report.size(), 1u);
   EXPECT_EQ(report[0].status, Status::Infeasible);
   EXPECT_EQ(report[0].conflict, (std::vector<std::string>{"KneeEquality[0]", "VelocityLimits[LKneeSag].upper"}))
@@ -52,26 +40,14 @@ TEST(Diagnostics, AKneeBoundAgainstAnEqualityNamesExactlyThoseRows) {
 TEST(Diagnostics, SaturatedRowsAreNamedWithTheirMultipliers) {
   // The same knee equality within the limits (20 % of v_max, limits at 30 %): solved, and the posture level
   // is blocked by the equality alone.
-  auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  Eigen::VectorXd q(model->nq());
-  model->neutral(q);
-  model->setJointPosition(q);
-  model->update();
-  const int nv = model->nv(), knee = model->jointIndexV("LKneeSag");
-  const double v_max = model->vMax()[knee];
-  auto posture = std::make_shared<mot::tasks::velocity::Postural>(*model);
-  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model, 0.3, "VelocityLimits");
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, nv);
-  A(0, knee) = 1.0;
-  auto equality = std::make_shared<mot::constraints::Constant>("KneeEquality", A, Eigen::VectorXd::Constant(1, 0.2 * v_max),
-                                                                 Eigen::VectorXd::Constant(1, 0.2 * v_max));
-  AutoStack stack(mot::stack::Stack(posture << equality) << limits);
-  stack.update();
+  mot::testing::KneeConflict knee(0.2, 0.3);
+  const AutoStack& stack = *knee.stack;
+  const double v_max = knee.v_max;
   mot::solvers::Ihqp solver(stack.problem());
   Eigen::VectorXd v;
   const Status status = solver.solve(stack.problem(), v);
   ASSERT_EQ(status, Status::Optimal);
-  const auto report = mot::stack::diagnose(stack, solver, status, v, {"Posture"}, model->vNames());
+  const auto report = mot::stack::diagnose(stack, solver, status, v, {"Posture"}, knee.model->vNames());
   ASSERT_EQ(report[0].active.size(), 1u) << mot::stack::describe(report);
   EXPECT_EQ(report[0].active[0].name, "KneeEquality[0]");
   EXPECT_FALSE(report[0].attained);  // the posture wants the knee still
