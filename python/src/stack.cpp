@@ -10,6 +10,7 @@
 #include "mot/solvers/ihqp.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/diagnostics.h"
+#include "mot/stack/level_watch.h"
 
 namespace mot::python {
 namespace {
@@ -201,11 +202,48 @@ void bindDiagnostics(py::module_& m) {
       "for an Infeasible level, the conflicting rows.");
 }
 
+// LevelWatch (mot/stack/level_watch.h): a closed loop's per-level attainment and saturated rows.
+void bindLevelWatch(py::module_& m) {
+  using stack::LevelWatch;
+  py::class_<LevelWatch>(m, "LevelWatch",
+                         "Per level of a closed loop: the cycles it was unattained and the rows that held it "
+                         "(mot run's summary lines). Sized for a stack and its iHQP solver (None: attainment only).")
+      .def(py::init([](const AutoStack& s, const solvers::Ihqp* solver) { return LevelWatch(s, solver); }),
+           py::arg("stack"), py::arg("solver") = nullptr)
+      .def("add", [](LevelWatch& w, const AutoStack& s, const solvers::Ihqp* solver, solvers::Status status, double t,
+                     const Eigen::VectorXd& x) { w.add(s, solver, status, t, x); },
+           py::arg("stack"), py::arg("solver"), py::arg("status"), py::arg("t"), py::arg("x"),
+           "After a cycle at time t whose solve returned `status` applied x.")
+      .def("cycles", &LevelWatch::cycles)
+      .def(
+          "levels",
+          [](const LevelWatch& w) {
+            py::list out;
+            for (const auto& l : w.levels()) {
+              py::dict d;
+              d["unattained"] = l.unattained;
+              d["unsolved"] = l.unsolved;
+              d["failed"] = l.failed;
+              d["first"] = l.first;
+              d["last"] = l.last;
+              d["since"] = l.since;
+              out.append(d);
+            }
+            return out;
+          },
+          "Per level: unattained and unsolved cycles, failed cycles, the first and last unattained t and the start of "
+          "the current stretch (−1: none).")
+      .def("summary", &LevelWatch::summary, py::arg("stack"), py::arg("labels") = std::vector<std::string>{},
+           py::arg("variable_names") = std::vector<std::string>{}, py::arg("rows") = 6,
+           "One line per level unattained or failed at some cycle, with its saturated rows by name.");
+}
+
 void bindStack(py::module_& root) {
   py::module_ m = root.def_submodule("stack", "The Math of Tasks: Level, Stack, AutoStack (mot::stack).");
   bindLevelAndStack(m);
   bindAutoStack(m);
   bindDiagnostics(m);
+  bindLevelWatch(m);
 }
 
 }  // namespace mot::python

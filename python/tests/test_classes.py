@@ -259,3 +259,29 @@ def test_diagnostics_name_the_conflicting_rows(coman):
     report = mot.stack.diagnose(stack, solver, status, x, ["Posture"], coman.vNames())
     assert report[0]["conflict"] == ["KneeEquality[0]", "VelocityLimits[LKneeSag].upper"]
     assert not report[0]["solved"]
+
+
+def test_level_watch_names_the_bound_that_stops_a_posture(coman):
+    """A posture driving the left knee past its velocity limits: every cycle unattained, the bound counted."""
+    import mot.constraints.velocity as cv
+    import mot.tasks.velocity as tv
+
+    knee = coman.jointIndexV("LKneeSag")
+    posture = tv.Postural(coman)
+    posture.setLambda(10.0)
+    limits = cv.VelocityLimits(coman, 0.1, "VelocityLimits")
+    stack = mot.stack.AutoStack(posture << limits)
+    q = np.array(coman.getJointPosition(), dtype=float)
+    q_ref = q.copy()
+    q_ref[coman.jointIndexQ("LKneeSag")] += 1.0
+    posture.setReference(q_ref)
+    stack.update()
+    solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions())
+    watch = mot.stack.LevelWatch(stack, solver)
+    for k in range(5):
+        status, x = solver.solve(stack)
+        assert status == mot.solvers.Status.Optimal
+        watch.add(stack, solver, status, 0.001 * k, x)
+    assert watch.cycles() == 5
+    assert watch.levels()[0]["unattained"] == 5 and watch.levels()[0]["since"] == 0.0
+    assert "saturated: VelocityLimits[LKneeSag].upper (5 cycles)" in watch.summary(stack, ["Posture"], coman.vNames())
