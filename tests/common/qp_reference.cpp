@@ -10,6 +10,9 @@ namespace mot::testing {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+double toAlglib(double v) { return v == kInf ? alglib::fp_posinf : (v == -kInf ? alglib::fp_neginf : v); }
+}  // namespace
+
 Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols) {
   std::normal_distribution<double> normal;
   Eigen::MatrixXd M(rows, cols);
@@ -17,9 +20,6 @@ Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols) {
     for (int i = 0; i < rows; ++i) M(i, j) = normal(rng);
   return M;
 }
-
-double toAlglib(double v) { return v == kInf ? alglib::fp_posinf : (v == -kInf ? alglib::fp_neginf : v); }
-}  // namespace
 
 double KktError::worst() const { return std::max({stationarity, primal, dual, complementarity}); }
 

@@ -14,6 +14,9 @@ struct DenseQp {
   int m() const { return static_cast<int>(A.rows()); }
 };
 
+/// A rows × cols matrix of standard normal entries, filled column by column (one stream for every generator).
+Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols);
+
 enum class QpKind { EqualityOnly, Inequality, BoundsOnly, Degenerate, RankDeficient, Duplicated, Mixed };
 inline constexpr QpKind kAllQpKinds[] = {QpKind::EqualityOnly, QpKind::Inequality,    QpKind::BoundsOnly,
                                          QpKind::Degenerate,   QpKind::RankDeficient, QpKind::Duplicated,

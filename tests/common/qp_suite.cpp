@@ -1,5 +1,7 @@
 #include "common/qp_suite.h"
 
+#include "common/qp_reference.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -9,14 +11,6 @@ namespace mot::testing {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Eigen::MatrixXd normal(std::mt19937& rng, int rows, int cols) {
-  std::normal_distribution<double> N;
-  Eigen::MatrixXd M(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) M(i, j) = N(rng);
-  return M;
-}
-
 Eigen::VectorXd uniform(std::mt19937& rng, int n, double lo, double hi) {
   std::uniform_real_distribution<double> U(lo, hi);
   Eigen::VectorXd v(n);
@@ -25,7 +19,7 @@ Eigen::VectorXd uniform(std::mt19937& rng, int n, double lo, double hi) {
 }
 
 Eigen::MatrixXd orthonormal(std::mt19937& rng, int n) {
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(normal(rng, n, n));
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(gaussian(rng, n, n));
   return qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
 }
 
@@ -52,9 +46,9 @@ DenseQp largeNorm(std::mt19937& rng, int n) {
   const Eigen::MatrixXd Q = orthonormal(rng, n);
   const Eigen::VectorXd eig = uniform(rng, n, -4.0, -1.0).unaryExpr([](double e) { return std::pow(10.0, e); });
   qp.H = Q * eig.asDiagonal() * Q.transpose();
-  qp.g = -qp.H * (scale * normal(rng, n, 1));
-  qp.A = normal(rng, n / 2, n);
-  sidesAround(rng, qp, scale * normal(rng, n, 1), 0.3 * scale, true);
+  qp.g = -qp.H * (scale * gaussian(rng, n, 1));
+  qp.A = gaussian(rng, n / 2, n);
+  sidesAround(rng, qp, scale * gaussian(rng, n, 1), 0.3 * scale, true);
   return qp;
 }
 
@@ -63,40 +57,40 @@ DenseQp lpLike(std::mt19937& rng, int n) {
   DenseQp qp;
   qp.H = Eigen::MatrixXd::Zero(n, n);
   if (rng() % 2) {
-    const Eigen::VectorXd v = normal(rng, n, 1);
+    const Eigen::VectorXd v = gaussian(rng, n, 1);
     qp.H = 1e-2 * v * v.transpose();
   }
-  qp.g = normal(rng, n, 1);
-  qp.A = normal(rng, 2 * n, n);
-  sidesAround(rng, qp, normal(rng, n, 1), 1.0, true);
+  qp.g = gaussian(rng, n, 1);
+  qp.A = gaussian(rng, 2 * n, n);
+  sidesAround(rng, qp, gaussian(rng, n, 1), 1.0, true);
   return qp;
 }
 
 // H of rank n/4, a box and n rows.
 DenseQp semidefinite(std::mt19937& rng, int n) {
   DenseQp qp;
-  const Eigen::MatrixXd M = normal(rng, std::max(1, n / 4), n);
+  const Eigen::MatrixXd M = gaussian(rng, std::max(1, n / 4), n);
   qp.H = M.transpose() * M;
-  qp.g = 3.0 * normal(rng, n, 1);
-  qp.A = normal(rng, n, n);
-  sidesAround(rng, qp, normal(rng, n, 1), 1.0, true);
+  qp.g = 3.0 * gaussian(rng, n, 1);
+  qp.A = gaussian(rng, n, n);
+  sidesAround(rng, qp, gaussian(rng, n, 1), 1.0, true);
   return qp;
 }
 
 // A well-posed problem in badly scaled units: rows and variables scaled by 10^[−3, 3].
 DenseQp badlyScaled(std::mt19937& rng, int n) {
   DenseQp qp;
-  const Eigen::MatrixXd M = normal(rng, n, n);
+  const Eigen::MatrixXd M = gaussian(rng, n, n);
   const Eigen::MatrixXd H = M.transpose() * M / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
-  const Eigen::VectorXd g = 3.0 * normal(rng, n, 1);
-  const Eigen::MatrixXd A = normal(rng, n, n);
+  const Eigen::VectorXd g = 3.0 * gaussian(rng, n, 1);
+  const Eigen::MatrixXd A = gaussian(rng, n, n);
   const Eigen::VectorXd d_row = uniform(rng, n, -3.0, 3.0).unaryExpr([](double e) { return std::pow(10.0, e); });
   const Eigen::VectorXd d_var = uniform(rng, n, -3.0, 3.0).unaryExpr([](double e) { return std::pow(10.0, e); });
   // x = D x̃: H̃ = D H D, g̃ = D g, Ã = R A D.
   qp.H = d_var.asDiagonal() * H * d_var.asDiagonal();
   qp.g = d_var.asDiagonal() * g;
   qp.A = d_row.asDiagonal() * A * d_var.asDiagonal();
-  const Eigen::VectorXd xf = normal(rng, n, 1).cwiseQuotient(d_var);
+  const Eigen::VectorXd xf = gaussian(rng, n, 1).cwiseQuotient(d_var);
   const Eigen::VectorXd ax = qp.A * xf;
   const Eigen::VectorXd w = uniform(rng, n, 0.0, 1.0);
   qp.lA = ax - d_row.cwiseProduct(w);
@@ -111,16 +105,16 @@ DenseQp badlyScaled(std::mt19937& rng, int n) {
 DenseQp degenerate(std::mt19937& rng, int n) {
   DenseQp qp;
   const bool pd = rng() % 2;
-  const Eigen::MatrixXd M = normal(rng, pd ? n : n / 2, n);
+  const Eigen::MatrixXd M = gaussian(rng, pd ? n : n / 2, n);
   qp.H = M.transpose() * M / n;
   if (pd) qp.H.diagonal().array() += 0.1;
-  const Eigen::VectorXd xs = normal(rng, n, 1);
+  const Eigen::VectorXd xs = gaussian(rng, n, 1);
   const int active = 3 * n / 2, dup = n / 4, parallel = n / 4, zero = 2;
   const int m = active + dup + parallel + zero;
   qp.A.setZero(m, n);
   qp.lA.setConstant(m, -kInf);
   qp.uA.setConstant(m, kInf);
-  qp.A.topRows(active) = normal(rng, active, n);
+  qp.A.topRows(active) = gaussian(rng, active, n);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
   for (int i = 0; i < active; ++i) {
     qp.uA[i] = qp.A.row(i).dot(xs);
@@ -136,7 +130,7 @@ DenseQp degenerate(std::mt19937& rng, int n) {
   }
   for (int i = 0; i < parallel; ++i) {
     const int src = static_cast<int>(rng() % active), row = active + dup + i;
-    qp.A.row(row) = qp.A.row(src) + 1e-10 * normal(rng, 1, n);
+    qp.A.row(row) = qp.A.row(src) + 1e-10 * gaussian(rng, 1, n);
     qp.uA[row] = qp.A.row(row).dot(xs) + 1e-12;  // x* meets it; it does not cut x* off
     qp.lA[row] = qp.uA[row] - 2.0;
   }
@@ -165,8 +159,8 @@ DenseQp infeasible(std::mt19937& rng, int n) {
   qp.lA.conservativeResize(m + 3);
   qp.uA.conservativeResize(m + 3);
   if (rng() % 2) {
-    qp.A.row(m) = normal(rng, 1, n);
-    qp.A.row(m + 1) = normal(rng, 1, n);
+    qp.A.row(m) = gaussian(rng, 1, n);
+    qp.A.row(m + 1) = gaussian(rng, 1, n);
     qp.A.row(m + 2) = qp.A.row(m) + qp.A.row(m + 1);
     qp.lA.segment(m, 2).setConstant(-kInf);
     qp.uA.segment(m, 2).setZero();
