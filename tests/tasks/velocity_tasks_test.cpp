@@ -2,6 +2,8 @@
 // b vanishes at the reference, and b = λ·error away from it.
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 #include <random>
 
 #include "common/finite_difference.h"
@@ -251,7 +253,13 @@ TEST(VelocityTasks, MomentumTasksMatchTheModel) {
   EXPECT_EQ(angular.b(), Eigen::Vector3d(1, 2, 3));
 }
 
-TEST(VelocityTasks, MinimumEffortGradientAndModelRestored) {
+// The finite-difference tasks read the model and never write it: they take it const, and evaluate the
+// perturbed configurations on a private clone.
+static_assert(std::is_constructible_v<tasks::velocity::MinimumEffort, const model::ModelInterface&>);
+static_assert(std::is_constructible_v<tasks::velocity::Manipulability, std::string, const model::ModelInterface&,
+                                      std::string_view>);
+
+TEST(VelocityTasks, MinimumEffortGradientAndModelUntouched) {
   auto model = coman();
   std::mt19937 rng(12);
   const VectorXd q = mot::testing::randomConfiguration(*model, rng);
@@ -267,6 +275,19 @@ TEST(VelocityTasks, MinimumEffortGradientAndModelRestored) {
   task.update();
   model->getPose(model->linkId("l_wrist"), T1);
   EXPECT_TRUE(T0.isApprox(T1, 0.0));
+  // Not even updated: a configuration set but not yet updated stays so (the model refuses to be read until
+  // its owner updates it), and the gradient is the one at the configuration set.
+  std::mt19937 rng2(21);
+  const VectorXd q2 = mot::testing::randomConfiguration(*model, rng2);
+  model->setJointPosition(q2);
+  task.update();
+  EXPECT_THROW(model->getPose(model->linkId("l_wrist"), T1), std::exception) << "the task updated the model";
+  const VectorXd b_stale_model = task.b();
+  setState(*model, q2);
+  task.update();
+  EXPECT_EQ(task.b(), b_stale_model);
+  setState(*model, q);
+  task.update();
   // Independent gradient (larger step, through the test helper).
   const double f0 = task.effort();
   const MatrixXd G = mot::testing::finiteDifference(

@@ -7,24 +7,23 @@
 
 namespace mot::tasks::velocity {
 
-Manipulability::Manipulability(std::string name, model::ModelInterface& model, std::string_view link,
+Manipulability::Manipulability(std::string name, const model::ModelInterface& model, std::string_view link,
                                std::string_view base_link)
-    : Task(std::move(name), model.nv(), model.nv()), model_(model) {
+    : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
   link_ = model.linkId(link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);
   A_.setIdentity();
   J_.setZero(6, model.nv());
   gradient_.setZero(model.nv());
-  q0_.setZero(model.nq());
   qp_.setZero(model.nq());
   dv_.setZero(model.nv());
 }
 
-double Manipulability::manipulability() const {
+double Manipulability::manipulabilityOf(const model::ModelInterface& model) const {
   if (base_ < 0)
-    model_.getJacobian(link_, J_);
+    model.getJacobian(link_, J_);
   else
-    model_.getRelativeJacobian(link_, base_, J_);
+    model.getRelativeJacobian(link_, base_, J_);
   JJt_.noalias() = J_ * J_.transpose();
   return std::sqrt(std::max(0.0, JJt_.determinant()));
 }
@@ -32,7 +31,8 @@ double Manipulability::manipulability() const {
 void Manipulability::computeAB() {
   A_.setIdentity();
   const int first = (base_ >= 0 && model_.isFloatingBase()) ? 6 : 0;
-  configurationGradient(model_, [this] { return manipulability(); }, eps_, first, q0_, dv_, qp_, gradient_);
+  configurationGradient(*workspace_, [this] { return manipulabilityOf(*workspace_); }, eps_, first,
+                        model_.getJointPosition(), dv_, qp_, gradient_);
   b_ = lambda_ * gradient_;
 }
 

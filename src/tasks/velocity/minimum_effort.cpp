@@ -6,8 +6,8 @@
 
 namespace mot::tasks::velocity {
 
-MinimumEffort::MinimumEffort(model::ModelInterface& model, std::string name)
-    : Task(std::move(name), model.nv(), model.nv()), model_(model) {
+MinimumEffort::MinimumEffort(const model::ModelInterface& model, std::string name)
+    : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
   A_.setIdentity();
   const int first = model.isFloatingBase() ? 6 : 0;
   inv_tau_max_.setZero(model.nv());
@@ -17,20 +17,19 @@ MinimumEffort::MinimumEffort(model::ModelInterface& model, std::string name)
   }
   g_.setZero(model.nv());
   gradient_.setZero(model.nv());
-  q0_.setZero(model.nq());
   qp_.setZero(model.nq());
   dv_.setZero(model.nv());
 }
 
-double MinimumEffort::effort() const {
-  model_.getGravity(g_);
+double MinimumEffort::effortOf(const model::ModelInterface& model) const {
+  model.getGravity(g_);
   return g_.cwiseProduct(inv_tau_max_).squaredNorm();
 }
 
 void MinimumEffort::computeAB() {
   A_.setIdentity();
-  configurationGradient(model_, [this] { return effort(); }, eps_, model_.isFloatingBase() ? 6 : 0, q0_, dv_, qp_,
-                        gradient_);
+  configurationGradient(*workspace_, [this] { return effortOf(*workspace_); }, eps_, model_.isFloatingBase() ? 6 : 0,
+                        model_.getJointPosition(), dv_, qp_, gradient_);
   b_ = -lambda_ * gradient_;
 }
 

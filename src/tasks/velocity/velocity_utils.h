@@ -13,14 +13,15 @@ using mot::rotationExp;
 using mot::rotationLog;
 using mot::skew;
 
-/// Central finite-difference gradient of a scalar function f() of the model's configuration, along each
-/// velocity coordinate i ≥ `first` (∂f(q ⊕ ε e_i)/∂ε at 0); coordinates below `first` get 0.
-/// MUTATES the model (sets q, updates) and restores it: q as it was, then model.update(), so the model reads
-/// exactly as before the call. Buffers are the caller's (sized nq, nv, nq): no allocation.
+/// Central finite-difference gradient at q0 of a scalar function f() of `workspace`'s configuration, along
+/// each velocity coordinate i ≥ `first` (∂f(q0 ⊕ ε e_i)/∂ε at 0); coordinates below `first` get 0.
+/// `workspace` is the task's private copy of the model (ModelInterface::clone): it is set to the perturbed
+/// configurations and updated, so that the model the stack reads is never touched. Buffers are the caller's
+/// (sized nv, nq): no allocation.
 template <class F>
-void configurationGradient(model::ModelInterface& model, F&& f, double eps, int first, Eigen::VectorXd& q0,
+void configurationGradient(model::ModelInterface& workspace, F&& f, double eps, int first, const Eigen::VectorXd& q0,
                            Eigen::VectorXd& dv, Eigen::VectorXd& q_perturbed, Eigen::Ref<Eigen::VectorXd> gradient) {
-  q0 = model.getJointPosition();
+  model::ModelInterface& model = workspace;
   dv.setZero();
   gradient.setZero();
   for (int i = first; i < model.nv(); ++i) {
@@ -37,8 +38,6 @@ void configurationGradient(model::ModelInterface& model, F&& f, double eps, int 
     dv[i] = 0.0;
     gradient[i] = (fp - fm) / (2.0 * eps);
   }
-  model.setJointPosition(q0);
-  model.update();
 }
 
 }  // namespace mot::tasks::velocity

@@ -7,8 +7,9 @@
 // ∇f by central finite differences along each velocity coordinate (step 1e-6), 2·nv model updates per
 // cycle (with a base link, the floating-base entries are 0: they do not change the relative Jacobian).
 //
-// NOTE: like MinimumEffort, update() MUTATES the model (perturbs q, updates) and restores it (q as it was,
-// then model.update()): it needs a non-const model and exclusive use of it during update().
+// The perturbed configurations are evaluated on a private copy of the model (ModelInterface::clone, made
+// at construction): the task reads the model, never writes it.
+#include <memory>
 #include <string_view>
 
 #include "mot/model/model_interface.h"
@@ -21,11 +22,11 @@ class Manipulability : public Task {
   using Ptr = std::shared_ptr<Manipulability>;
 
   /// `base_link` = "world" for the world-aligned Jacobian.
-  Manipulability(std::string name, model::ModelInterface& model, std::string_view link,
+  Manipulability(std::string name, const model::ModelInterface& model, std::string_view link,
                  std::string_view base_link = "world");
 
   /// f(q) at the model's current state.
-  double manipulability() const;
+  double manipulability() const { return manipulabilityOf(model_); }
   const Eigen::VectorXd& gradient() const { return gradient_; }
   void setStep(double eps) { eps_ = eps; }
 
@@ -33,12 +34,15 @@ class Manipulability : public Task {
   void computeAB() override;
 
  private:
-  model::ModelInterface& model_;
+  double manipulabilityOf(const model::ModelInterface& model) const;
+
+  const model::ModelInterface& model_;
+  std::unique_ptr<model::ModelInterface> workspace_;  // the finite differences' private copy
   int link_ = -1, base_ = -1;
   double eps_ = 1e-6;
   mutable Eigen::MatrixXd J_;
   mutable Eigen::Matrix<double, 6, 6> JJt_;
-  Eigen::VectorXd gradient_, q0_, dv_, qp_;
+  Eigen::VectorXd gradient_, dv_, qp_;
 };
 
 }  // namespace mot::tasks::velocity

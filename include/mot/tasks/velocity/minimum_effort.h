@@ -8,10 +8,11 @@
 // The gradient is by central finite differences (step 1e-6 rad), 2·nu model updates per cycle; the
 // floating-base entries of ∇f are 0 (the base is left to other tasks).
 //
-// NOTE: this task MUTATES the model during update(): it sets perturbed configurations, updates, and then
-// restores the model's q and calls model.update() again, so that afterwards the model reads exactly as
-// before (the model has no copy, and a second model would be a second owner of the robot's state).
-// It therefore needs a non-const model, and must not run concurrently with other users of the model.
+// The perturbed configurations are evaluated on a private copy of the model (ModelInterface::clone, made
+// at construction, its configuration set from the model each update): the task reads the model, never
+// writes it.
+#include <memory>
+
 #include "mot/model/model_interface.h"
 #include "mot/tasks/task.h"
 
@@ -21,10 +22,10 @@ class MinimumEffort : public Task {
  public:
   using Ptr = std::shared_ptr<MinimumEffort>;
 
-  explicit MinimumEffort(model::ModelInterface& model, std::string name = "minimum_effort");
+  explicit MinimumEffort(const model::ModelInterface& model, std::string name = "minimum_effort");
 
   /// f(q) at the model's current state (updates nothing).
-  double effort() const;
+  double effort() const { return effortOf(model_); }
   /// ∇f at the last update.
   const Eigen::VectorXd& gradient() const { return gradient_; }
   void setStep(double eps) { eps_ = eps; }
@@ -33,11 +34,14 @@ class MinimumEffort : public Task {
   void computeAB() override;
 
  private:
-  model::ModelInterface& model_;
+  double effortOf(const model::ModelInterface& model) const;
+
+  const model::ModelInterface& model_;
+  std::unique_ptr<model::ModelInterface> workspace_;  // the finite differences' private copy
   double eps_ = 1e-6;
   Eigen::VectorXd inv_tau_max_;  // 1/τmax (0 where unbounded or not actuated)
   mutable Eigen::VectorXd g_;
-  Eigen::VectorXd gradient_, q0_, dv_, qp_;
+  Eigen::VectorXd gradient_, dv_, qp_;
 };
 
 }  // namespace mot::tasks::velocity
