@@ -33,7 +33,7 @@ void BM_QpHardSuite(benchmark::State& state) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto status = solver.solve(p.qp.H, p.qp.g, p.qp.A, p.qp.lA, p.qp.uA, p.qp.l, p.qp.u);
       times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-      using mot::solvers::Status;
+      using mot::qp::Status;
       if (!p.feasible) {
         infeasible_right += status == Status::Infeasible;
         lies += status == Status::Optimal;

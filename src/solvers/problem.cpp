@@ -2,18 +2,6 @@
 
 namespace mot::solvers {
 
-const char* toString(Status status) {
-  switch (status) {
-    case Status::Optimal: return "Optimal";
-    case Status::Infeasible: return "Infeasible";
-    case Status::IterationLimit: return "IterationLimit";
-    case Status::NumericalFailure: return "NumericalFailure";
-    case Status::InvalidProblem: return "InvalidProblem";
-    case Status::Unbounded: return "Unbounded";
-  }
-  return "Unknown";
-}
-
 bool levelShapesMatch(const Problem& p, int n, const std::vector<int>& level_rows,
                       const std::vector<int>& level_constraint_rows, int global_rows) {
   if (p.n != n || p.levels.size() != level_rows.size()) return false;

@@ -273,7 +273,7 @@ struct CertificateFailure {
     std::fprintf(stderr, " solve %zu before it (n=%d m=%d least_squares=%d bounds=%d%s) gave %s:\n", k + 1,
                  g_context.earlier[k].n, g_context.earlier[k].m, g_context.earlier[k].least_squares,
                  g_context.earlier[k].has_bounds, g_context.earlier[k].bounds_only_overload ? ", bounds-only overload" : "",
-                 mot::solvers::toString(g_context.earlier_status[k]));
+                 mot::qp::toString(g_context.earlier_status[k]));
     print(g_context.earlier[k]);
   }
   std::abort();

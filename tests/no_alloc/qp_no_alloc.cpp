@@ -9,7 +9,7 @@
 
 namespace {
 using mot::qp::Solver;
-using mot::solvers::Status;
+using mot::qp::Status;
 using mot::testing::AllocationCounter;
 
 TEST(QpNoAlloc, SolveAfterTheFirstDoesNotAllocate) {

@@ -11,7 +11,7 @@
 namespace {
 
 using mot::qp::Solver;
-using mot::solvers::Status;
+using mot::qp::Status;
 
 // FOUND 1 (fixed): one equality, H singular (only εI regularised it). The harness took it for feasible and
 // bounded; it is feasible but unbounded: on the plane 0.25x₁ + 1.125x₂ + 2x₃ = 1, d = (0, 2, −1.125) has Hd = 0

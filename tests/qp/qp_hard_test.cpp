@@ -12,7 +12,7 @@
 
 namespace {
 using mot::qp::Solver;
-using mot::solvers::Status;
+using mot::qp::Status;
 
 struct Tally {
   int problems = 0, success = 0, lies = 0, false_infeasible = 0, other = 0;
@@ -57,7 +57,7 @@ TEST(QpHard, StatusesAreTrueAtEveryAccuracy) {
         if (r.within(accuracy)) ++t.success;
         else ++t.lies;
       } else if (status == Status::Infeasible || status == Status::Unbounded) {
-        ADD_FAILURE() << p.family << " #" << k << " is feasible and bounded, reported " << mot::solvers::toString(status)
+        ADD_FAILURE() << p.family << " #" << k << " is feasible and bounded, reported " << mot::qp::toString(status)
                       << " at " << accuracy;
         ++t.false_infeasible;
       } else {

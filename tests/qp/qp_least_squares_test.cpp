@@ -10,7 +10,7 @@
 
 namespace {
 using mot::qp::Solver;
-using mot::solvers::Status;
+using mot::qp::Status;
 using mot::testing::DenseQp;
 using mot::testing::QpKind;
 

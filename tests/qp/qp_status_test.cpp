@@ -9,7 +9,7 @@
 
 namespace {
 using mot::qp::Solver;
-using mot::solvers::Status;
+using mot::qp::Status;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Small {
@@ -101,7 +101,7 @@ TEST(QpStatus, RandomInfeasibleProblemsTerminate) {
     Eigen::VectorXd lA = Eigen::VectorXd::Constant(m, 5.0), uA = Eigen::VectorXd::Constant(m, kInf);
     Eigen::VectorXd l = Eigen::VectorXd::Constant(n, -1.0), u = Eigen::VectorXd::Constant(n, 1.0);
     const Status status = s.solve(H, g, A, lA, uA, l, u);
-    ASSERT_TRUE(status == Status::Infeasible || status == Status::Optimal) << mot::solvers::toString(status);
+    ASSERT_TRUE(status == Status::Infeasible || status == Status::Optimal) << mot::qp::toString(status);
     EXPECT_LT(s.iterations(), 4 * (n + m));
     infeasible += status == Status::Infeasible;
   }

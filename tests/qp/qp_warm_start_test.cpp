@@ -8,7 +8,7 @@
 
 namespace {
 using mot::qp::Solver;
-using mot::solvers::Status;
+using mot::qp::Status;
 
 TEST(QpWarmStart, SameSolutionFewerIterationsOnSlowlyChangingProblems) {
   std::mt19937 rng(21);

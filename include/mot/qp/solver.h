@@ -51,7 +51,7 @@
 // The method, statuses and guarantees are otherwise the same. A cold start without equalities forms
 // no J until its first dual step, in either form.
 //
-// Statuses (mot::solvers::Status): Optimal (the check above passed); Infeasible (l > u, contradictory
+// Statuses (mot::qp::Status): Optimal (the check above passed); Infeasible (l > u, contradictory
 // equalities, or the dual becomes unbounded); Unbounded (the proximal passes drift without shrinking: the
 // objective decreases along a direction of zero curvature); IterationLimit (Settings::max_iterations
 // active-set changes); NumericalFailure (H + εI not positive definite, or the answer still fails the check
@@ -67,11 +67,11 @@
 
 #include "mot/qp/pivoted_qr.h"
 #include "mot/qp/settings.h"
-#include "mot/solvers/problem.h"
+#include "mot/qp/status.h"
 
 namespace mot::qp {
 
-using mot::solvers::Status;
+// Status: mot/qp/status.h (solvers::Status is the same type).
 
 /// Which side of a bound or row is in the active set.
 enum class Activity : std::int8_t { Inactive = 0, Lower = 1, Upper = 2, Equality = 3 };

@@ -13,6 +13,8 @@
 #include <limits>
 #include <vector>
 
+#include "mot/qp/status.h"
+
 namespace mot::solvers {
 
 /// Two-sided linear constraints lower ≤ C x ≤ upper (rows may be 0).
@@ -56,20 +58,11 @@ struct Problem {
   Eigen::VectorXd upper_bound;      ///< n (+∞ where none); empty = no bounds
 };
 
-/// What solve() reports. On anything but Optimal the solver's solution is the last good one.
-enum class Status {
-  Optimal,
-  Infeasible,       ///< constraints (or higher levels' optima) cannot be met
-  IterationLimit,   ///< the active-set iteration cap was reached
-  NumericalFailure, ///< a factorisation broke down (e.g. not positive definite after regularisation)
-  InvalidProblem,   ///< sizes do not match the ones the solver was built for, or NaN/Inf in the data
-  Unbounded,        ///< the objective decreases without bound on the feasible set (H only semi-definite)
-};
-/// The number of Status values (per-status counters are this long).
-inline constexpr int kStatusCount = 6;
-static_assert(static_cast<int>(Status::Unbounded) + 1 == kStatusCount, "kStatusCount: one past the last Status");
-
-const char* toString(Status status);
+/// What solve() reports (mot/qp/status.h: the QP engine's statuses, one type for every solver). On anything
+/// but Optimal the solver's solution is the last good one.
+using Status = qp::Status;
+using qp::kStatusCount;
+using qp::toString;
 
 /// True when `p` has n variables, the given rows per level (A, b, W) and per local constraint block, and
 /// `global_rows` global rows: the shape a solver was built for. Linear terms and bounds are the solver's own
