@@ -775,7 +775,23 @@ Status Solver::run(const Data& data) {
       const double scale = std::max({1.0, std::abs(b), scale_with_x * a_norm * x_norm});
       const double magnitude = j < n ? std::abs(xv[j]) : At_.col(j - n).head(n).cwiseAbs().dot(xv.cwiseAbs());
       const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * magnitude;
-      if (std::abs(value - b) > 10.0 * feas_tol * scale + rounding) return true;
+      if (std::abs(value - b) <= 10.0 * feas_tol * scale + rounding) continue;
+      // At a huge x the active rows themselves are met only to a conditioning multiple of that rounding, and
+      // x says nothing: judge the data instead. The row is a_j = Σ r_k n_k over the active normals (r = R⁻¹d,
+      // as a dual step computes it), so it is consistent when b_j = Σ r_k b_k (FOUND 7).
+      if (!j_ready_ || q_ == 0) return true;
+      computeD(data, 2 * j);
+      const double tail = q_ < n ? d_.segment(q_, n - q_).norm() : 0.0;
+      if (!(tail <= dep_tol * d_.head(n).norm())) return true;
+      r_.head(q_) = d_.head(q_);
+      R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+      double predicted = 0.0, size = 0.0;
+      for (int i = 0; i < q_; ++i) {
+        const double term = r_[i] * rhs(data, active_[i]);
+        predicted += term;
+        size = std::max(size, std::abs(term));
+      }
+      if (!(std::abs(predicted - b) <= 10.0 * feas_tol * std::max({1.0, std::abs(b), size}))) return true;
     }
     return false;
   };

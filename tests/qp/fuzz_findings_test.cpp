@@ -1,5 +1,5 @@
 // Defects of mot::qp::Solver found by the libFuzzer harness tests/fuzz/qp_fuzzer.cpp, each as its minimal
-// reproducer and regression test (all six fixed).
+// reproducer and regression test (all seven fixed).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -167,6 +167,40 @@ TEST(QpFuzzFindings, ARowViolatedByRoundingAtAHugeMinimiserIsNotInfeasible) {
   for (int i = 0; i < 11; ++i) {
     EXPECT_GE(Ax(i), lA(i) - 1e-9 * std::max(1.0, std::abs(lA(i)))) << i;
     EXPECT_LE(Ax(i), uA(i) + 1e-9 * std::max(1.0, std::abs(uA(i)))) << i;
+  }
+}
+
+// FOUND 7 (fixed: a skipped dependent equality is judged by the data, b_j against Σ r_k b_k over the active
+// rows it is a combination of, when x is too large for a_jᵀx to tell): only equalities, row 1 = ½ row 0 and
+// seven copies of one row, H = MᵀM of rank 1, λ = 0. The real problem is feasible and unbounded; at the
+// ε-problem's minimiser (‖x‖ ≈ 4.6e9) a copy's a_jᵀx missed b_j by more than even its rounding allowance,
+// as the active copy itself is met only to a multiple of it: Infeasible, cold and warm.
+TEST(QpFuzzFindings, DependentEqualitiesAreJudgedByTheirDataAtAHugeMinimiser) {
+  Eigen::MatrixXd M(1, 7);
+  M << 0, 0, 0.15625, -3.78125, 2.375, 0, 0;
+  Eigen::VectorXd g(7);
+  g << -2.46875, -3.3125, 0.90625, 2.28125, -1.28125, -1.3125, -0.375;
+  Eigen::MatrixXd A(11, 7);
+  A.row(0) << 1.6875, 0, 0, 0, 3.1875, 0.875, 0;
+  A.row(1) = 0.5 * A.row(0);
+  A.row(2) << -3.96875, 0.25, 0.25, 0.25, 0.25, 0.25, 0.25;
+  for (int r : {3, 4, 5, 7, 8, 9, 10}) A.row(r).setConstant(0.25);
+  A.row(6) << -3.875, 0, 0, 0, 0, 0, 0;
+  Eigen::VectorXd b(11);
+  b << -22.68359375, -11.341796875, 10.849609375, -5.234375, -5.234375, -5.234375, 14.7734375, -5.234375, -5.234375,
+      -5.234375, -5.234375;
+  const Eigen::VectorXd none;
+  for (const bool warm : {false, true}) {
+    Solver solver;
+    solver.settings().warm_start = warm;
+    EXPECT_EQ(solver.solveLeastSquares(M, 0.0, g, A, b, b, none, none), Status::Unbounded) << "warm " << warm;
+    // Bounded (λ = 1): Optimal with every copy met; one copy moved by 1e-3 is Infeasible.
+    ASSERT_EQ(solver.solveLeastSquares(M, 1.0, g, A, b, b, none, none), Status::Optimal);
+    EXPECT_LE((A * solver.solution() - b).cwiseAbs().maxCoeff(), 1e-9 * 22.7);
+    Eigen::VectorXd b_bad = b;
+    b_bad(9) += 1e-3;
+    EXPECT_EQ(solver.solveLeastSquares(M, 1.0, g, A, b_bad, b_bad, none, none), Status::Infeasible);
+    EXPECT_EQ(solver.solveLeastSquares(M, 0.0, g, A, b_bad, b_bad, none, none), Status::Infeasible);
   }
 }
 
