@@ -333,7 +333,10 @@ void certify(const Solver& solver, const Problem& p) {
   const VectorXd mag = (Hf.cwiseAbs() * x.cwiseAbs()) + p.g.cwiseAbs() + p.A.cwiseAbs().transpose() * y.cwiseAbs() +
                        z.cwiseAbs();
   const double mag_max = n > 0 ? mag.maxCoeff() : 0.0;
-  const double tol = kTol * mag_max;
+  // Relative to the terms' size, with the solver's stated absolute floor (settings.h: the dual residual within
+  // optimality_tolerance·max(1, …)): where every term is tiny (H = 0, g = 0, a bound's multiplier of 1e-9 left
+  // by the proximal passes) a purely relative test would demand an exact 0.
+  const double tol = kTol * mag_max + solver.settings().optimality_tolerance;
   for (int j = 0; j < n; ++j) {
     if (!(std::abs(residual(j)) <= tol)) throw CertificateFailure{"stationarity violated", j, residual(j), tol};
     g_stats.worst_stationarity = std::max(g_stats.worst_stationarity, std::abs(residual(j)) / tol);
@@ -341,7 +344,7 @@ void certify(const Solver& solver, const Problem& p) {
 
   // Signs: a multiplier whose term in the stationarity equation is above its tolerance must sit on the side
   // its sign names (an equality takes either sign), and that side must be tight.
-  const double sign_tol = kTol * mag_max;
+  const double sign_tol = kTol * mag_max + solver.settings().optimality_tolerance;
   auto checkSign = [&](const char* what, int index, double mult, double norm, double value, double lo, double hi,
                        double tol) {
     const double weight = std::abs(mult) * norm;
