@@ -10,6 +10,9 @@ namespace mot::qp {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int8_t kFree = 0, kLowerActive = 1, kUpperActive = 2, kEqualityActive = 3, kSkipped = 4;
+// A side that depends on the active rows and is implied by their data, though x reads it violated (rounding
+// in x, amplified by a semi-definite H): left out of the rest of this solve's scans, judged by finalCheck.
+constexpr std::int8_t kImplied = 5;
 
 bool anyNan(const Eigen::Ref<const Eigen::VectorXd>& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -683,6 +686,9 @@ Status Solver::run(const Data& data) {
     reuse = equality == (state_[j] == kEqualityActive || state_[j] == kSkipped);
   }
   for (int k = me_; k < q_ && reuse; ++k) reuse = std::isfinite(rhs(data, active_[k]));
+  if (reuse)
+    for (int j = first; j < total; ++j)
+      if (state_[j] == kImplied) state_[j] = kFree;  // implied for the last solve's data only
   if (!reuse) {
   if (!prepareFactor(data)) return Status::NumericalFailure;
   for (int j = 0; j < total; ++j) state_[j] = kFree;
@@ -886,8 +892,24 @@ Status Solver::run(const Data& data) {
       const double t = std::min(t1, t2);
       if (t == kInf) {
         // Dual unbounded: no x meets the active rows and p — unless p's violation is rounding in x,
-        // which happens when H is only semi-definite (x = Jy with a large J). Polish and look again
-        // before concluding; this drops p and restarts from the current active set.
+        // which happens when H is only semi-definite (x = Jy with a large J). The data decide first:
+        // p's normal is N r over the active normals, so with the active rows at their sides its value is
+        // Σ r_k b_k; if that meets p, p is implied and x's reading is rounding (FOUND 8: an equality's
+        // copy with a one-sided row at the same value, read violated by 1e-7 at ‖x‖ = 9). Otherwise
+        // polish and look again before concluding; this drops p and restarts from the current active set.
+        if (dependent) {
+          double implied = 0.0, size = 0.0;
+          for (int k = 0; k < q_; ++k) {
+            const double term = r_[k] * rhs(data, active_[k]);
+            implied += term;
+            size = std::max(size, std::abs(term));
+          }
+          if (implied >= bp - 10.0 * feas_tol * std::max({1.0, std::abs(bp), size})) {
+            if (const Status s = startingPair(); s != Status::Optimal) return s;
+            state_[jp] = kImplied;
+            break;
+          }
+        }
         if (rescues >= 2) return Status::Infeasible;
         ++rescues;
         if (const Status s = startingPair(); s != Status::Optimal) return s;

@@ -17,7 +17,7 @@
 //  - Infeasible on a problem made feasible by construction (rows and bounds built around a point x0: equalities
 //    through A x0, sides on the right side of it; exact arithmetic, see generate()) is a lie;
 //  - after any other status than Optimal, solution() and the multipliers are those of the last Optimal solve.
-// The seven defects this harness found in src/qp (tests/qp/fuzz_findings_test.cpp) are fixed, and their
+// The eight defects this harness found in src/qp (tests/qp/fuzz_findings_test.cpp) are fixed, and their
 // violations crash again (MOT_QP_FUZZ_LENIENT=1 restores the old exemptions, to count them instead).
 // Set MOT_QP_FUZZ_STATS=1 to print, at exit, the status counts, the known defects hit and the worst certificate
 // ratios seen.

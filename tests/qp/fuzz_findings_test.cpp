@@ -1,5 +1,5 @@
 // Defects of mot::qp::Solver found by the libFuzzer harness tests/fuzz/qp_fuzzer.cpp, each as its minimal
-// reproducer and regression test (all seven fixed).
+// reproducer and regression test (all eight fixed).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -202,6 +202,43 @@ TEST(QpFuzzFindings, DependentEqualitiesAreJudgedByTheirDataAtAHugeMinimiser) {
     EXPECT_EQ(solver.solveLeastSquares(M, 1.0, g, A, b_bad, b_bad, none, none), Status::Infeasible);
     EXPECT_EQ(solver.solveLeastSquares(M, 0.0, g, A, b_bad, b_bad, none, none), Status::Infeasible);
   }
+}
+
+// FOUND 8 (fixed: a dependent side that the active rows' data imply is not chased): an equality a x = 13.32,
+// eleven copies of its row (one with the upper side 13.32), H = MᵀM of rank 3 of 5, λ = 0. The dual method
+// met the equality only to ~1e-7 (x = Jy, J large with ε-regularised H), read the copy's side violated,
+// found it dependent with no blocking row and, after two rescues, answered Infeasible; the problem is
+// feasible and bounded.
+TEST(QpFuzzFindings, ASideImpliedByTheActiveRowsDataIsNotInfeasible) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd M(3, 5);
+  M << -1.9375, 0, -2.71875, 0, -0.25, 0.375, 0, 2.6875, -2.6875, -2.15625, 1.34375, -0.125, 0, -2.15625, 0;
+  const Eigen::VectorXd g = Eigen::VectorXd::Constant(5, -2.75);
+  Eigen::MatrixXd A(14, 5);
+  for (int r = 0; r < 14; ++r) A.row(r) << 2.8125, -2.40625, -0.5, -2.71875, -2.03125;
+  A.row(1) << 0, -2.15625, 0, 0, -2.625;
+  A.row(12).setConstant(-2.625);
+  Eigen::VectorXd lA = Eigen::VectorXd::Constant(14, -inf), uA = Eigen::VectorXd::Constant(14, inf);
+  lA(10) = uA(10) = 13.3203125;
+  lA(12) = 22.65625;
+  uA(12) = 49.53125;
+  lA(13) = -0.1171875;
+  uA(13) = 13.3203125;
+  const Eigen::VectorXd none;
+  Solver solver;
+  solver.settings().warm_start = false;
+  ASSERT_EQ(solver.solveLeastSquares(M, 0.0, g, A, lA, uA, none, none), Status::Optimal);
+  const Eigen::VectorXd x = solver.solution(), Ax = A * x;
+  for (int i = 0; i < 14; ++i) {
+    EXPECT_GE(Ax(i), lA(i) - 1e-9 * std::max(1.0, std::abs(lA(i)))) << i;
+    EXPECT_LE(Ax(i), uA(i) + 1e-9 * std::max(1.0, std::abs(uA(i)))) << i;
+  }
+  // Stationarity on the real H (λ = 0, no ε), the test's own arithmetic.
+  const Eigen::VectorXd residual = M.transpose() * (M * x) + g + A.transpose() * solver.rowMultipliers();
+  EXPECT_LE(residual.cwiseAbs().maxCoeff(), 1e-8 * (1 + g.cwiseAbs().maxCoeff())) << residual.transpose();
+  // Moving the copy's side below the equality's value makes it Infeasible.
+  uA(13) = 13.3;
+  EXPECT_EQ(solver.solveLeastSquares(M, 0.0, g, A, lA, uA, none, none), Status::Infeasible);
 }
 
 }  // namespace
