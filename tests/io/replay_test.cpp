@@ -198,7 +198,9 @@ TEST(ForceReplay, DrawsTheSolutionsForcesOnTiltedRocks) {
 class PageWriter : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = ::testing::TempDir() + "mot_replay_viewer";
+    // One folder per test: ctest runs the tests of this fixture in parallel processes, and a shared folder
+    // removed by one while the other writes into it made SetUp fail ("Directory not empty").
+    dir_ = ::testing::TempDir() + "mot_replay_viewer_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
