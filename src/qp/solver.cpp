@@ -770,6 +770,20 @@ Status Solver::run(const Data& data) {
   // active rows it depends on are met to rounding of their own size, and the dot product adds its own,
   // both about eps·Σ|a_ji x_i| (with ε-bounded H, x can reach 1e9 and that 1e-6: a duplicate read as
   // inconsistent made a feasible problem Infeasible; tests/qp/fuzz_findings_test.cpp, FOUND 5).
+  // A normal that depends on the active ones is N r over their normals (r = R⁻¹d, in r_ after computeD and
+  // the triangular solve, as a dual step computes it): with the active rows at their sides its value is
+  // Σ r_k b_k. Whether b_p is within the tolerance of that value (`at_least`: or above it) is a question of
+  // the data, which x cannot answer once it is huge or carries amplified rounding (FOUND 7, 8).
+  auto impliedByActive = [&](double b, bool at_least) {
+    double value = 0.0, size = 0.0;
+    for (int i = 0; i < q_; ++i) {
+      const double term = r_[i] * rhs(data, active_[i]);
+      value += term;
+      size = std::max(size, std::abs(term));
+    }
+    const double tol = 10.0 * feas_tol * std::max({1.0, std::abs(b), size});
+    return at_least ? value >= b - tol : std::abs(value - b) <= tol;
+  };
   auto inconsistent = [&](double scale_with_x) {
     const auto xv = x_.head(n);
     const double x_norm = xv.lpNorm<Eigen::Infinity>();
@@ -791,13 +805,7 @@ Status Solver::run(const Data& data) {
       if (!(tail <= dep_tol * d_.head(n).norm())) return true;
       r_.head(q_) = d_.head(q_);
       R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
-      double predicted = 0.0, size = 0.0;
-      for (int i = 0; i < q_; ++i) {
-        const double term = r_[i] * rhs(data, active_[i]);
-        predicted += term;
-        size = std::max(size, std::abs(term));
-      }
-      if (!(std::abs(predicted - b) <= 10.0 * feas_tol * std::max({1.0, std::abs(b), size}))) return true;
+      if (!impliedByActive(b, false)) return true;
     }
     return false;
   };
@@ -897,18 +905,10 @@ Status Solver::run(const Data& data) {
         // Σ r_k b_k; if that meets p, p is implied and x's reading is rounding (FOUND 8: an equality's
         // copy with a one-sided row at the same value, read violated by 1e-7 at ‖x‖ = 9). Otherwise
         // polish and look again before concluding; this drops p and restarts from the current active set.
-        if (dependent) {
-          double implied = 0.0, size = 0.0;
-          for (int k = 0; k < q_; ++k) {
-            const double term = r_[k] * rhs(data, active_[k]);
-            implied += term;
-            size = std::max(size, std::abs(term));
-          }
-          if (implied >= bp - 10.0 * feas_tol * std::max({1.0, std::abs(bp), size})) {
-            if (const Status s = startingPair(); s != Status::Optimal) return s;
-            state_[jp] = kImplied;
-            break;
-          }
+        if (dependent && impliedByActive(bp, true)) {
+          if (const Status s = startingPair(); s != Status::Optimal) return s;
+          state_[jp] = kImplied;
+          break;
         }
         if (rescues >= 2) return Status::Infeasible;
         ++rescues;
