@@ -137,7 +137,8 @@ std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Ihqp
     d.status = d.solved ? solvers::Status::Optimal : (i == solver.failedLevel() ? status : solvers::Status::Optimal);
     d.cost = have_x ? stack.computeCost(i, x) : std::nan("");
     const auto& L = p.levels[static_cast<std::size_t>(i)];
-    d.attained = have_x && (L.A * x - L.b).norm() <= 1e-6 * std::max(1.0, L.b.norm());
+    Eigen::VectorXd residual(L.rows());
+    d.attained = have_x && levelAttained(L, x, residual);
     if (d.solved) {
       // The QP's multipliers: levelMultipliers' rows are levelRows' rows, its bounds the global bounds.
       const std::vector<Row> rows = levelRows(stack, i, variable_names), bounds = boundRows(stack, variable_names);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <numeric>
 
 #include "mot/stack/diagnostics.h"
 
@@ -45,10 +44,7 @@ void LevelWatch::add(const AutoStack& stack, const solvers::Ihqp* solver, solver
     const auto& L = p.levels[i];
     Level& w = levels_[i];
     if (L.rows() > residual_.size() || L.A.cols() != x.size()) continue;
-    auto r = residual_.head(L.rows());
-    r.noalias() = L.A * x;
-    r -= L.b;
-    if (r.norm() <= 1e-6 * std::max(1.0, L.b.norm())) {
+    if (levelAttained(L, x, residual_)) {
       w.since = -1;
       continue;
     }

@@ -17,6 +17,7 @@
 // Cost: diagnostics allocate, and an Infeasible level costs one more QP (n + rows variables); nothing
 // here runs unless called, so a solve without diagnostics is unchanged (and allocation-free).
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,16 @@
 #include "mot/stack/auto_stack.h"
 
 namespace mot::stack {
+
+/// Whether level L's task is attained at x: ‖A x − b‖ ≤ 1e-6·max(1, ‖b‖), the one definition diagnose() and
+/// LevelWatch use. `residual` (at least L.rows() long) is the workspace: no allocation.
+inline bool levelAttained(const solvers::Level& L, const Eigen::Ref<const Eigen::VectorXd>& x,
+                          Eigen::Ref<Eigen::VectorXd> residual) {
+  auto r = residual.head(L.rows());
+  r.noalias() = L.A * x;
+  r -= L.b;
+  return r.norm() <= 1e-6 * std::max(1.0, L.b.norm());
+}
 
 struct NamedRow {
   std::string name;
