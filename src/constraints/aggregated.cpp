@@ -14,6 +14,10 @@ const std::vector<Constraint::Ptr>& checked(const std::vector<Constraint::Ptr>& 
     if (c->n() != cs.front()->n())
       throw std::invalid_argument("Aggregated constraint: '" + c->name() + "' has " + std::to_string(c->n()) +
                                   " variables, '" + cs.front()->name() + "' has " + std::to_string(cs.front()->n()));
+    if (!sameBlocks(c->blocks(), cs.front()->blocks()))
+      throw std::invalid_argument("Aggregated constraint: '" + c->name() + "' acts on " + describeBlocks(c->blocks()) +
+                                  ", '" + cs.front()->name() + "' on " + describeBlocks(cs.front()->blocks()) +
+                                  " (place both in one layout first: mot/stack/layout.h)");
   }
   return cs;
 }
@@ -39,7 +43,9 @@ std::string joinNames(const std::vector<Constraint::Ptr>& cs) {
 Aggregated::Aggregated(std::vector<Constraint::Ptr> constraints, std::string name)
     : Constraint(name.empty() ? joinNames(constraints) : name, checked(constraints).front()->n(),
                  totalRows(constraints), anyBounds(constraints)),
-      constraints_(std::move(constraints)) {}
+      constraints_(std::move(constraints)) {
+  if (!constraints_.front()->blocks().empty()) setBlocks(constraints_.front()->blocks());
+}
 
 void Aggregated::computeConstraint() {
   constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -21,6 +21,19 @@ Constraint::Constraint(std::string name, int n, int rows, bool has_bounds) : nam
   }
 }
 
+void Constraint::setBlocks(Blocks blocks) {
+  int total = 0;
+  for (const Block& b : blocks) {
+    if (b.size <= 0 || b.name.empty())
+      throw std::invalid_argument("constraint '" + name_ + "': block '" + b.name + "' needs a name and a positive size");
+    total += b.size;
+  }
+  if (total != n_)
+    throw std::invalid_argument("constraint '" + name_ + "': its blocks have " + std::to_string(total) +
+                                " variables, the constraint " + std::to_string(n_));
+  blocks_ = std::move(blocks);
+}
+
 const std::vector<Constraint::Ptr>& Constraint::childConstraints() const {
   static const std::vector<Ptr> none;
   return none;

@@ -30,6 +30,7 @@ SubConstraint::SubConstraint(Constraint::Ptr constraint, std::vector<int> rows, 
                  countGeneral(constraint, rows), constraint->hasBounds()),
       child_{std::move(constraint)} {
   const Constraint& c = *child_[0];
+  if (!c.blocks().empty()) setBlocks(c.blocks());
   const int nb = c.hasBounds() ? c.n() : 0;
   keep_bound_.assign(static_cast<std::size_t>(nb), false);
   std::vector<bool> seen(static_cast<std::size_t>(nb + c.rows()), false);

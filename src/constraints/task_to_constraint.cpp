@@ -14,7 +14,9 @@ const tasks::Task::Ptr& checked(const tasks::Task::Ptr& t) {
 TaskToConstraint::TaskToConstraint(tasks::Task::Ptr task, Type type)
     : Constraint("constraint(" + checked(task)->name() + ")", task->n(), task->rows(), false),
       task_{std::move(task)},
-      type_(type) {}
+      type_(type) {
+  if (!task_[0]->blocks().empty()) setBlocks(task_[0]->blocks());
+}
 
 void TaskToConstraint::computeConstraint() {
   constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -40,4 +40,10 @@ Eigen::VectorXd Contacts::localWrench(const Eigen::Ref<const Eigen::VectorXd>& x
   return w;
 }
 
+Blocks Contacts::blocks() const {
+  Blocks blocks;
+  for (const auto& link : links_) blocks.push_back({wrenchBlock(link), wrenchSize()});
+  return blocks;
+}
+
 }  // namespace mot::force

@@ -154,9 +154,13 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
   act << std::setprecision(17) << "  <actuator>\n";
   for (int i = first_joint_v_; i < nv_; ++i) {
     const double e = control.effortMax()[i];
-    act << "    <general name=\"servo_" << xmlEscape(control.jointNameOfV(i)) << "\" joint=\""
-        << xmlEscape(control.jointNameOfV(i)) << "\" gaintype=\"fixed\" biastype=\"affine\" gainprm=\"" << kp_[i]
-        << "\" biasprm=\"0 " << -kp_[i] << ' ' << -kd_[i] << "\"";
+    if (options.actuation == Actuation::Torque)  // force = ctrl
+      act << "    <general name=\"motor_" << xmlEscape(control.jointNameOfV(i)) << "\" joint=\""
+          << xmlEscape(control.jointNameOfV(i)) << "\" gaintype=\"fixed\" biastype=\"none\" gainprm=\"1\"";
+    else
+      act << "    <general name=\"servo_" << xmlEscape(control.jointNameOfV(i)) << "\" joint=\""
+          << xmlEscape(control.jointNameOfV(i)) << "\" gaintype=\"fixed\" biastype=\"affine\" gainprm=\"" << kp_[i]
+          << "\" biasprm=\"0 " << -kp_[i] << ' ' << -kd_[i] << "\"";
     if (std::isfinite(e) && e > 0) act << " forcelimited=\"true\" forcerange=\"" << -e << ' ' << e << "\"";
     act << "/>\n";
   }
@@ -277,6 +281,8 @@ void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0) {
 }
 
 void Simulator::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref, const Eigen::Ref<const Eigen::VectorXd>& v_ref) {
+  if (options_.actuation != Actuation::Servo)
+    throw std::logic_error("sim: setReference drives position servos; these joints are torque motors (setTorque)");
   if (q_ref.size() != nq_ || v_ref.size() != nv_ || !q_ref.allFinite() || !v_ref.allFinite())
     throw std::invalid_argument("Simulator::setReference: q_ref (size nq = " + std::to_string(nq_) + ") and v_ref (size nv = " +
                                 std::to_string(nv_) + ") must be finite");
@@ -325,6 +331,14 @@ void Simulator::setExternalWrench(std::string_view link, const Vector6d& wrench)
 
 void Simulator::clearExternalWrenches() { external_.clear(); }
 
+void Simulator::setTorque(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  if (options_.actuation != Actuation::Torque)
+    throw std::logic_error("sim: setTorque needs Options::actuation = Torque (the joints are position servos)");
+  if (tau.size() != nv_ || !tau.allFinite())
+    throw std::invalid_argument("sim: setTorque needs a finite torque of size nv = " + std::to_string(nv_));
+  for (std::size_t a = 0; a < actuator_dof_.size(); ++a) d_->ctrl[a] = tau[actuator_dof_[a]];
+}
+
 void Simulator::step() {
   const double h = m_->opt.timestep;
   // External wrenches: MuJoCo applies xfrc_applied at the body's centre of mass.
@@ -339,12 +353,13 @@ void Simulator::step() {
   const int bad[3] = {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS};
   for (int s = 0; s < options_.substeps; ++s) {
     const double tau = (s + 1) * h;
-    for (std::size_t a = 0; a < actuator_dof_.size(); ++a) {
-      const int dof = actuator_dof_[a], iq = actuator_qpos_[a];
-      const double kp = kp_[dof];
-      // kp·ctrl − kp·q − kd·q̇ = kp (q_ref(t) − q) + kd (v_ref − q̇)
-      d_->ctrl[a] = q_ref_[iq] + v_ref_[dof] * tau + (kp > 0 ? kd_[dof] / kp * v_ref_[dof] : 0.0);
-    }
+    if (options_.actuation == Actuation::Servo)
+      for (std::size_t a = 0; a < actuator_dof_.size(); ++a) {
+        const int dof = actuator_dof_[a], iq = actuator_qpos_[a];
+        const double kp = kp_[dof];
+        // kp·ctrl − kp·q − kd·q̇ = kp (q_ref(t) − q) + kd (v_ref − q̇)
+        d_->ctrl[a] = q_ref_[iq] + v_ref_[dof] * tau + (kp > 0 ? kd_[dof] / kp * v_ref_[dof] : 0.0);
+      }
     mj_step(m_, d_);
     for (int k = 0; k < 3; ++k)
       if (d_->warning[bad[k]].number > warnings_at_reset_[k]) {

@@ -17,6 +17,7 @@ Ehqp& Ehqp::operator=(Ehqp&&) noexcept = default;
 
 void Ehqp::init(const Problem& problem) {
   n_ = problem.n;
+  blocks_ = problem.blocks;
   const int levels = static_cast<int>(problem.levels.size());
   level_rows_.resize(levels);
   level_constraint_rows_.resize(levels);
@@ -55,7 +56,7 @@ void Ehqp::init(const Problem& problem) {
 }
 
 bool Ehqp::shapeMatches(const Problem& p) const {
-  return levelShapesMatch(p, n_, level_rows_, level_constraint_rows_, global_rows_);
+  return levelShapesMatch(p, n_, blocks_, level_rows_, level_constraint_rows_, global_rows_);
 }
 
 void Ehqp::step(int r, double scale, bool freeze) {

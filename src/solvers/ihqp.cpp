@@ -37,6 +37,7 @@ Ihqp& Ihqp::operator=(Ihqp&&) noexcept = default;
 
 void Ihqp::init(const Problem& problem) {
   n_ = problem.n;
+  blocks_ = problem.blocks;
   const int levels = static_cast<int>(problem.levels.size());
   level_rows_.resize(levels);
   level_constraint_rows_.resize(levels);
@@ -86,7 +87,7 @@ void Ihqp::init(const Problem& problem) {
 }
 
 bool Ihqp::shapeMatches(const Problem& p) const {
-  if (!levelShapesMatch(p, n_, level_rows_, level_constraint_rows_, global_rows_)) return false;
+  if (!levelShapesMatch(p, n_, blocks_, level_rows_, level_constraint_rows_, global_rows_)) return false;
   for (const Level& L : p.levels)
     if (L.c.size() != 0 && L.c.size() != n_) return false;
   const bool bounds = p.lower_bound.size() == n_ && n_ > 0;

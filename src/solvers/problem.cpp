@@ -2,9 +2,10 @@
 
 namespace mot::solvers {
 
-bool levelShapesMatch(const Problem& p, int n, const std::vector<int>& level_rows,
+bool levelShapesMatch(const Problem& p, int n, const Blocks& blocks, const std::vector<int>& level_rows,
                       const std::vector<int>& level_constraint_rows, int global_rows) {
   if (p.n != n || p.levels.size() != level_rows.size()) return false;
+  if (!sameBlocks(p.blocks, blocks)) return false;  // same sizes, another layout: not the problem it was built for
   auto constraintsMatch = [&](const LinearConstraints& c, int rows) {
     return c.rows() == rows && (rows == 0 || c.C.cols() == n) && c.lower.size() == rows && c.upper.size() == rows;
   };

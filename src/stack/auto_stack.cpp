@@ -1,5 +1,9 @@
 #include "mot/stack/auto_stack.h"
 
+#include "mot/constraints/acceleration/torque_limits.h"
+#include "mot/stack/placed.h"
+#include "mot/tasks/acceleration/dynamic_feasibility.h"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -11,21 +15,33 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Post-order, each node once: children before parents, so a single pass updates everything correctly.
+// Nodes under a Placed one live on part of x (their own columns): they are updated like every node, but
+// their n, bounds and after-solve hook are the Placed node's business, not x's.
 struct Collector {
   std::unordered_set<const void*> seen;
   std::vector<tasks::Task*> tasks;
   std::vector<constraints::Constraint*> constraints;
+  std::vector<char> task_on_x, constraint_on_x;
+  bool inner = false;
 
   void visit(const tasks::Task::Ptr& t) {
     if (!seen.insert(t.get()).second) return;
+    const bool was = inner;
+    inner = inner || dynamic_cast<const PlacedTask*>(t.get()) != nullptr;
     for (const auto& child : t->children()) visit(child);
+    inner = was;
     tasks.push_back(t.get());
+    task_on_x.push_back(!inner);
   }
   void visit(const constraints::Constraint::Ptr& c) {
     if (!seen.insert(c.get()).second) return;
+    const bool was = inner;
+    inner = inner || dynamic_cast<const PlacedConstraint*>(c.get()) != nullptr;
     for (const auto& t : c->childTasks()) visit(t);
     for (const auto& child : c->childConstraints()) visit(child);
+    inner = was;
     constraints.push_back(c.get());
+    constraint_on_x.push_back(!inner);
   }
 };
 
@@ -61,18 +77,65 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
     for (const auto& c : level.constraints) collector.visit(c);
   }
   for (const auto& c : stack_.globalConstraints()) collector.visit(c);
-  for (const auto* t : collector.tasks)
+  // x's layout: the blocks every task and constraint that names them agrees on (one that names none spans
+  // all of x). A task on a part of x (an acceleration task on qddot) must be placed first.
+  const Blocks* blocks = nullptr;
+  auto checkBlocks = [&](const Blocks& b, const std::string& what, const std::string& name) {
+    if (b.empty()) return;
+    if (!blocks) blocks = &b;
+    if (!sameBlocks(b, *blocks))
+      throw std::invalid_argument("AutoStack: " + what + " '" + name + "' acts on " + describeBlocks(b) +
+                                  ", another on " + describeBlocks(*blocks) +
+                                  ": place both in one layout (mot/stack/layout.h, Layout::place)");
+  };
+  const std::string hint = " (a task on a part of x is placed in the problem's layout first: Layout::place)";
+  for (std::size_t k = 0; k < collector.tasks.size(); ++k) {
+    const auto* t = collector.tasks[k];
+    if (!collector.task_on_x[k]) continue;
     if (t->n() != n)
       throw std::invalid_argument("AutoStack: task '" + t->name() + "' has " + std::to_string(t->n()) +
-                                  " variables, the first level has " + std::to_string(n));
-  for (const auto* c : collector.constraints)
+                                  " variables, the first level has " + std::to_string(n) + hint);
+    checkBlocks(t->blocks(), "task", t->name());
+  }
+  for (std::size_t k = 0; k < collector.constraints.size(); ++k) {
+    const auto* c = collector.constraints[k];
+    if (!collector.constraint_on_x[k]) continue;
     if (c->n() != n)
       throw std::invalid_argument("AutoStack: constraint '" + c->name() + "' has " + std::to_string(c->n()) +
-                                  " variables, the first level has " + std::to_string(n));
+                                  " variables, the first level has " + std::to_string(n) + hint);
+    checkBlocks(c->blocks(), "constraint", c->name());
+  }
+  if (blocks) problem_.blocks = *blocks;
+  // Inverse dynamics: q̈ and contact wrenches are tied by the equations of motion, or the wrenches are free
+  // and the solution is not a motion the robot can make. A fixed base's torques absorb anything, so
+  // there a TorqueLimits on the fixed-base model (or nothing) is enough.
+  bool qddot = false, wrenches = false;
+  for (const Block& b : problem_.blocks) {
+    qddot = qddot || b.name == kAccelerationBlock;
+    wrenches = wrenches || b.name.rfind("wrench:", 0) == 0;
+  }
+  if (qddot && wrenches) {
+    bool tied = false;
+    for (const auto* t : collector.tasks)
+      tied = tied || dynamic_cast<const tasks::acceleration::DynamicFeasibility*>(t) != nullptr;
+    for (const auto* c : collector.constraints)
+      if (const auto* k = dynamic_cast<const constraints::acceleration::TorqueLimits*>(c))
+        tied = tied || !k->floatingBase();
+    if (!tied)
+      throw std::invalid_argument(
+          "AutoStack: x " + describeBlocks(problem_.blocks) +
+          " is an inverse-dynamics problem without its dynamics: add acceleration::DynamicFeasibility as a "
+          "constraint (stack << layout(constraints::TaskToConstraint(dynamics))), or the wrenches are free");
+  }
+  for (std::size_t k = 0; k < collector.tasks.size(); ++k)
+    if (collector.task_on_x[k]) hook_tasks_.push_back(collector.tasks[k]);
+  for (std::size_t k = 0; k < collector.constraints.size(); ++k)
+    if (collector.constraint_on_x[k]) {
+      hook_constraints_.push_back(collector.constraints[k]);
+      if (collector.constraints[k]->hasBounds()) all_bounds_.push_back(collector.constraints[k]);
+    }
   tasks_ = std::move(collector.tasks);
   constraints_ = std::move(collector.constraints);
-  for (auto* c : constraints_)
-    if (c->hasBounds()) all_bounds_.push_back(c);
 
   problem_.n = n;
   problem_.levels.resize(stack_.levels().size());
@@ -161,8 +224,8 @@ bool AutoStack::afterSolve(solvers::Status status, Eigen::VectorXd& x) {
   const bool failed = status != solvers::Status::Optimal || x.size() != n() || !x.allFinite();
   if (x.size() != n()) x.setZero(n());
   if (failed) safeFallback(x);
-  for (tasks::Task* t : tasks_) t->afterSolve(x);
-  for (constraints::Constraint* c : constraints_) c->afterSolve(x);
+  for (tasks::Task* t : hook_tasks_) t->afterSolve(x);  // a Placed node passes its columns on
+  for (constraints::Constraint* c : hook_constraints_) c->afterSolve(x);
   return failed;
 }
 

@@ -23,6 +23,12 @@ int commonSize(const std::vector<Task::Ptr>& tasks) {
     if (t->n() != n)
       throw std::invalid_argument("Aggregated: task '" + t->name() + "' has " + std::to_string(t->n()) +
                                   " variables, task '" + tasks.front()->name() + "' has " + std::to_string(n));
+  for (const auto& t : tasks)
+    if (!sameBlocks(t->blocks(), tasks.front()->blocks()))
+      throw std::invalid_argument("Aggregated: task '" + t->name() + "' acts on " + describeBlocks(t->blocks()) +
+                                  ", task '" + tasks.front()->name() + "' on " +
+                                  describeBlocks(tasks.front()->blocks()) +
+                                  " (place both in one layout first: mot/stack/layout.h)");
   return n;
 }
 
@@ -46,6 +52,7 @@ Aggregated::Aggregated(std::vector<Task::Ptr> tasks, std::string name)
       tasks_(std::move(tasks)) {
   composite_ = true;
   inner_weight_.setZero(rows(), rows());
+  if (!tasks_.front()->blocks().empty()) setBlocks(tasks_.front()->blocks());
 }
 
 bool Aggregated::isFlattenable() const {

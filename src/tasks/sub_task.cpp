@@ -37,6 +37,7 @@ SubTask::SubTask(Task::Ptr task, std::vector<int> rows, std::string name)
     seen[static_cast<std::size_t>(r)] = true;
   }
   inner_weight_.setZero(this->rows(), this->rows());
+  if (!child_[0]->blocks().empty()) setBlocks(child_[0]->blocks());
 }
 
 void SubTask::computeAB() {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mot/common/blocks.h"
 #include "mot/tasks/task.h"
 
 namespace mot::constraints {
@@ -33,6 +34,8 @@ class Constraint {
 
   const std::string& name() const { return name_; }
   int n() const { return n_; }
+  /// The blocks of x this constraint acts on, as Task::blocks(); empty: all of x.
+  const Blocks& blocks() const { return blocks_; }
   /// Number of general rows (A).
   int rows() const { return static_cast<int>(A_.rows()); }
   bool hasBounds() const { return lower_.size() > 0; }
@@ -69,6 +72,8 @@ class Constraint {
  protected:
   /// Fills A_, lA_, uA_ and/or lower_, upper_ (never resizes them).
   virtual void computeConstraint() = 0;
+  /// Declares the blocks of x that the columns act on (their sizes must add up to n; throws otherwise).
+  void setBlocks(Blocks blocks);
   /// Called by update() instead, while inactive (the rows already unbounded): a constraint that also measures
   /// something (a collision constraint's distances) keeps measuring. Default: nothing.
   virtual void whileInactive() {}
@@ -81,6 +86,7 @@ class Constraint {
   void deactivate();
 
   std::string name_;
+  Blocks blocks_;
   int n_ = 0;
   bool active_ = true;
 };

@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mot/common/blocks.h"
 #include "mot/model/model_interface.h"
 
 namespace mot::force {
@@ -40,6 +41,9 @@ class Contacts {
   int offset(int i) const { return i * wrenchSize(); }
   const std::string& linkName(int i) const { return links_[static_cast<std::size_t>(i)]; }
   int linkId(int i) const { return link_ids_[static_cast<std::size_t>(i)]; }
+  /// The blocks of x these wrenches are ("wrench:<link>", wrenchSize() each, in order): what every force
+  /// task and constraint declares (mot/common/blocks.h), so a layout places them.
+  Blocks blocks() const;
   /// Contact index of a link name; throws with the closest contact names.
   int index(std::string_view link) const;
 

@@ -11,10 +11,13 @@
 //     is given), and boxes and planes at poses (World);
 //   - sensors: a MuJoCo force and torque sensor at the origin of each Options::ft_sensors link (the model's
 //     force-torque sensor frames, e.g. COMAN's l_arm_ft), read as forceTorque(i);
-//   - actuators: one servo per 1-DoF joint, the torque
-//         τ = kp (q_ref(t) − q) + kd (v_ref − q̇),  saturated at ±effort (the URDF's effort limit)
-//     with q_ref(t) moving linearly at v_ref over the control period (setReference). MuJoCo's implicit
-//     integrator treats the kd term implicitly, so stiff servos on light links stay stable.
+//   - actuators (Options::actuation), one per 1-DoF joint:
+//       Servo (default): the torque τ = kp (q_ref(t) − q) + kd (v_ref − q̇),  saturated at ±effort (the
+//         URDF's effort limit), with q_ref(t) moving linearly at v_ref over the control period
+//         (setReference). MuJoCo's implicit integrator treats the kd term implicitly, so stiff servos on
+//         light links stay stable.
+//       Torque: a motor applying the commanded τ (setTorque, held over the control period), saturated at
+//         ±effort: what an inverse-dynamics controller drives (mot/dynamics/inverse_dynamics.h).
 // Contacts: the robot's geoms touch the world only, unless Options::self_collision.
 //
 // Units SI; frames: the world is the control model's world. Contact wrenches are the forces the world
@@ -66,8 +69,11 @@ struct World {
   std::vector<Plane> planes;
 };
 
+enum class Actuation { Servo, Torque };
+
 struct Options {
   double dt = 1e-3;  ///< control period, s
+  Actuation actuation = Actuation::Servo;
   int substeps = 2;  ///< physics steps per control period (MuJoCo timestep = dt / substeps)
   World world;
   /// Links whose contact wrench is reported (feet, sole frames). Each needs geometry on itself or on a link
@@ -115,11 +121,15 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  /// State q0 (size nq), at rest, time 0; the servo reference is q0 at zero velocity.
+  /// State q0 (size nq), at rest, time 0; the servo reference is q0 at zero velocity (motors: zero torque).
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0);
-  /// The servo reference of the next control period: joint positions q_ref (size nq, the joints' entries
+  /// Servos: the reference of the next control period (std::logic_error on torque actuation): joint positions q_ref (size nq, the joints' entries
   /// are used) at its start, moving at v_ref (size nv).
   void setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref, const Eigen::Ref<const Eigen::VectorXd>& v_ref);
+  /// Torque actuation: the motors' torques for the next control period (size nv, the floating base's six
+  /// entries ignored; saturated at ±effort by MuJoCo). Throws std::logic_error on servos,
+  /// std::invalid_argument on a wrong size or NaN. No allocation.
+  void setTorque(const Eigen::Ref<const Eigen::VectorXd>& tau);
   /// One control period (`substeps` physics steps). Throws SimulationError on divergence. No allocation.
   void step();
 

@@ -68,6 +68,7 @@ class Ehqp {
 
   EhqpOptions options_;
   int n_ = 0, k_ = 0, rows_cap_ = 0, equality_cap_ = 0;
+  Blocks blocks_;  // the layout of x it was built for
   bool identity_ = true;
   std::vector<int> level_rows_, level_constraint_rows_;
   int global_rows_ = 0;

@@ -134,6 +134,7 @@ class Ihqp {
 
   IhqpOptions options_;
   int n_ = 0;
+  Blocks blocks_;  // the layout of x it was built for
   std::vector<int> level_rows_, level_constraint_rows_;
   int global_rows_ = 0, max_level_rows_ = 0, total_constraint_rows_ = 0;
   bool bounds_ = false;

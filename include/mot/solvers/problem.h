@@ -13,6 +13,7 @@
 #include <limits>
 #include <vector>
 
+#include "mot/common/blocks.h"
 #include "mot/qp/status.h"
 
 namespace mot::solvers {
@@ -52,6 +53,7 @@ struct Level {
 /// A whole hierarchy: levels (highest priority first), global constraints and bounds.
 struct Problem {
   int n = 0;                        ///< number of variables
+  Blocks blocks;                    ///< x's layout: named blocks (mot/stack/layout.h); empty = unnamed
   std::vector<Level> levels;
   LinearConstraints global;         ///< applies at every level
   Eigen::VectorXd lower_bound;      ///< n (−∞ where none); empty = no bounds
@@ -64,10 +66,10 @@ using Status = qp::Status;
 using qp::kStatusCount;
 using qp::toString;
 
-/// True when `p` has n variables, the given rows per level (A, b, W) and per local constraint block, and
+/// True when `p` has n variables, the layout `blocks`, the given rows per level (A, b, W) and per local constraint block, and
 /// `global_rows` global rows: the shape a solver was built for. Linear terms and bounds are the solver's own
 /// business (eHQP ignores them).
-bool levelShapesMatch(const Problem& p, int n, const std::vector<int>& level_rows,
+bool levelShapesMatch(const Problem& p, int n, const Blocks& blocks, const std::vector<int>& level_rows,
                       const std::vector<int>& level_constraint_rows, int global_rows);
 
 }  // namespace mot::solvers

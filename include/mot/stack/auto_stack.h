@@ -43,6 +43,8 @@ class AutoStack {
   const solvers::Problem& problem() const { return problem_; }
   const Stack& stack() const { return stack_; }
   int n() const { return problem_.n; }
+  /// x's layout, the blocks its tasks name (mot/stack/layout.h); empty when none names any (velocity IK).
+  const Blocks& blocks() const { return problem_.blocks; }
   int levels() const { return static_cast<int>(problem_.levels.size()); }
 
   /// Every task and constraint, in update order (each once).
@@ -77,6 +79,8 @@ class AutoStack {
   std::vector<tasks::Task*> tasks_;
   std::vector<constraints::Constraint*> constraints_;
   std::vector<constraints::Constraint*> global_bounds_;  // global constraints that have bounds
+  std::vector<tasks::Task*> hook_tasks_;                  // the tasks on x (not under a Placed node)
+  std::vector<constraints::Constraint*> hook_constraints_;  // the constraints on x
   std::vector<constraints::Constraint*> all_bounds_;     // every reachable constraint with bounds, update order
 };
 

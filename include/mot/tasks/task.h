@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "mot/common/blocks.h"
+
 namespace mot::tasks {
 
 class Task {
@@ -36,6 +38,9 @@ class Task {
   Task& operator=(const Task&) = delete;
 
   const std::string& name() const { return name_; }
+  /// The blocks of x this task acts on, in column order (mot/common/blocks.h); empty: all of x, whatever the
+  /// problem's layout (every velocity task). A layout places a task that declares blocks (mot/stack/layout.h).
+  const Blocks& blocks() const { return blocks_; }
   int rows() const { return static_cast<int>(A_.rows()); }
   int n() const { return static_cast<int>(A_.cols()); }
 
@@ -90,6 +95,8 @@ class Task {
   void composeWeight(const Eigen::MatrixXd& inner);
   /// Factor applied to the children's linear terms: w for a scalar user weight w, 1 for a matrix weight.
   double linearScale() const { return user_weight_scalar_ ? user_weight_value_ : 1.0; }
+  /// Declares the blocks of x that the columns act on (their sizes must add up to n; throws otherwise).
+  void setBlocks(Blocks blocks);
   /// Composites set this so that setWeight() does not overwrite W_ (they compose it in computeAB()).
   bool composite_ = false;
 
@@ -105,6 +112,7 @@ class Task {
   void setUserWeight(const Eigen::Ref<const Eigen::MatrixXd>& M, bool scalar, double value);
 
   std::string name_;
+  Blocks blocks_;
   bool active_ = true;
   bool masked_ = false;
   std::vector<bool> mask_;

@@ -8,6 +8,7 @@ namespace mot::constraints::force {
 
 CoP::CoP(const mot::force::Contacts& contacts, const Rectangle& rectangle, std::string name)
     : Constraint(std::move(name), contacts.n(), 4 * contacts.size(), false), contacts_(contacts) {
+  setBlocks(contacts.blocks());
   if (contacts.type() != mot::force::ContactType::Surface)
     throw std::invalid_argument("force::CoP '" + this->name() + "': needs surface contacts (force and torque)");
   rectangles_.assign(static_cast<std::size_t>(contacts.size()), rectangle);

@@ -17,6 +17,7 @@ FrictionCones::FrictionCones(const mot::force::Contacts& contacts, const Eigen::
       contacts_(contacts),
       linearization_(linearization),
       min_normal_force_(0) {
+  setBlocks(contacts.blocks());
   setFrictionCoefficient(mu);
   setMinimumNormalForce(min_normal_force);
 }

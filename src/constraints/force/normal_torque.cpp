@@ -12,6 +12,7 @@ NormalTorque::NormalTorque(const mot::force::Contacts& contacts, double half_len
       X_(half_length_x),
       Y_(half_length_y),
       mu_(mu) {
+  setBlocks(contacts.blocks());
   if (contacts.type() != mot::force::ContactType::Surface)
     throw std::invalid_argument("force::NormalTorque '" + this->name() + "': needs surface contacts");
   if (!(X_ > 0) || !(Y_ > 0) || !(mu_ > 0))

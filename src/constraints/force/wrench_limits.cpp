@@ -14,6 +14,7 @@ WrenchLimits::WrenchLimits(const mot::force::Contacts& contacts, const Eigen::Re
       contacts_(contacts),
       lower_limits_(contacts.n()),
       upper_limits_(contacts.n()) {
+  setBlocks(contacts.blocks());
   for (int i = 0; i < contacts.size(); ++i) setLimits(contacts.linkName(i), lower, upper);
 }
 

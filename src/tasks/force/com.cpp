@@ -7,7 +7,9 @@
 namespace mot::tasks::force {
 
 Com::Com(const mot::force::Contacts& contacts, std::string name)
-    : Task(std::move(name), 6, contacts.n()), contacts_(contacts) {}
+    : Task(std::move(name), 6, contacts.n()), contacts_(contacts) {
+  setBlocks(contacts.blocks());
+}
 
 void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
   position_ref_ = position;

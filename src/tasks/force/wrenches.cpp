@@ -5,7 +5,9 @@
 namespace mot::tasks::force {
 
 Wrenches::Wrenches(const mot::force::Contacts& contacts, std::string name)
-    : Task(std::move(name), contacts.n(), contacts.n()), contacts_(contacts), reference_(Eigen::VectorXd::Zero(contacts.n())) {}
+    : Task(std::move(name), contacts.n(), contacts.n()), contacts_(contacts), reference_(Eigen::VectorXd::Zero(contacts.n())) {
+  setBlocks(contacts.blocks());
+}
 
 void Wrenches::setReference(const Eigen::Ref<const Eigen::VectorXd>& wrenches) {
   if (wrenches.size() != reference_.size() || !wrenches.allFinite())

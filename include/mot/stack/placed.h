@@ -1,0 +1,57 @@
+#pragma once
+// Placed: a task or constraint written on some blocks of x, widened to a layout's whole x
+// (mot/stack/layout.h builds them; Layout::place is the way in).
+//
+//     A_x = [ … A_task[:, block 1] … A_task[:, block 2] … ]   zeros at the columns of the other blocks
+//     b, W, rows, names: the task's;  c_x: the task's linear term at the same columns
+//     constraint: general rows as A; bounds at the blocks' columns, ±∞ elsewhere
+//
+// Composite nodes: AutoStack updates the inner task first, then copies its columns (no allocation). The
+// after-solve hook reaches everything under the node with the node's own columns of x.
+#include <vector>
+
+#include "mot/constraints/constraint.h"
+#include "mot/stack/layout.h"
+#include "mot/tasks/task.h"
+
+namespace mot::stack {
+
+class PlacedTask : public tasks::Task {
+ public:
+  PlacedTask(tasks::Task::Ptr task, const Layout& layout);
+  const std::vector<tasks::Task::Ptr>& children() const override { return child_; }
+  const tasks::Task& inner() const { return *child_[0]; }
+  /// Gives every task and constraint under it its own columns of x (no allocation).
+  void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
+
+ protected:
+  void computeAB() override;
+
+ private:
+  std::vector<tasks::Task::Ptr> child_;  // exactly one
+  std::vector<Layout::Segment> segments_;
+  Eigen::VectorXd local_x_;
+  std::vector<tasks::Task*> inner_tasks_;
+  std::vector<constraints::Constraint*> inner_constraints_;
+};
+
+class PlacedConstraint : public constraints::Constraint {
+ public:
+  PlacedConstraint(constraints::Constraint::Ptr constraint, const Layout& layout);
+  const std::vector<constraints::Constraint::Ptr>& childConstraints() const override { return child_; }
+  const constraints::Constraint& inner() const { return *child_[0]; }
+  std::string rowName(int row) const override { return child_[0]->rowName(row); }
+  void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
+
+ protected:
+  void computeConstraint() override;
+
+ private:
+  std::vector<constraints::Constraint::Ptr> child_;  // exactly one
+  std::vector<Layout::Segment> segments_;
+  Eigen::VectorXd local_x_;
+  std::vector<tasks::Task*> inner_tasks_;
+  std::vector<constraints::Constraint*> inner_constraints_;
+};
+
+}  // namespace mot::stack

@@ -1,0 +1,32 @@
+#pragma once
+// acceleration::Com: the centre of mass, at acceleration level (world frame).
+//
+//     A = J_com                                                 3 x nv
+//     b = c̈_ref + K_d (ċ_ref − J_com v) + K_p (c_ref − c) − J̇_com v     m/s²
+//
+// Gains: acceleration_task.h (default K_p = 100/s²). The reference starts at the current CoM, still.
+#include "mot/tasks/acceleration/acceleration_task.h"
+
+namespace mot::tasks::acceleration {
+
+class Com : public AccelerationTask {
+ public:
+  using Ptr = std::shared_ptr<Com>;
+
+  explicit Com(const model::ModelInterface& model, std::string name = "com");
+
+  void setReference(const Eigen::Vector3d& position);
+  void setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                    const Eigen::Vector3d& acceleration);
+  const Eigen::Vector3d& reference() const { return reference_; }
+  /// c_ref − c at the last update.
+  const Eigen::Vector3d& error() const { return error_; }
+
+ protected:
+  void computeAB() override;
+
+ private:
+  Eigen::Vector3d reference_, velocity_ref_, acc_ref_, com_, com_velocity_, jdot_v_, error_;
+};
+
+}  // namespace mot::tasks::acceleration

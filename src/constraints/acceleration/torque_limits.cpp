@@ -1,0 +1,90 @@
+#include "mot/constraints/acceleration/torque_limits.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mot::constraints::acceleration {
+namespace {
+
+int variables(const model::ModelInterface& model, const force::Contacts* contacts) {
+  if (contacts && &contacts->model() != &model)
+    throw std::invalid_argument("acceleration::TorqueLimits: the contacts are built on another model");
+  return model.nv() + (contacts ? contacts->n() : 0);
+}
+
+}  // namespace
+
+TorqueLimits::TorqueLimits(const model::ModelInterface& model, double scale, std::string name)
+    : TorqueLimits(model, nullptr, scale, std::move(name), true) {}
+
+TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Contacts& contacts, double scale,
+                           std::string name)
+    : TorqueLimits(model, &contacts, scale, std::move(name), true) {}
+
+TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts,
+                           const Eigen::Ref<const Eigen::VectorXd>& tau_max, std::string name)
+    : TorqueLimits(model, contacts, 1.0, std::move(name), false) {
+  setLimits(tau_max);
+}
+
+TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts, double scale,
+                           std::string name, bool from_urdf)
+    : Constraint(std::move(name), variables(model, contacts), model.nu(), false),
+      model_(model),
+      contacts_(contacts),
+      first_(model.isFloatingBase() ? 6 : 0),
+      scale_(scale) {
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw std::invalid_argument("acceleration::TorqueLimits '" + this->name() + "': scale must be finite and > 0");
+  Blocks blocks{{kAccelerationBlock, model.nv()}};
+  if (contacts)
+    for (auto& b : contacts->blocks()) blocks.push_back(b);
+  setBlocks(std::move(blocks));
+  tau_max_.setZero(model.nv());
+  h_.setZero(model.nv());
+  M_.setZero(model.nv(), model.nv());
+  J_.setZero(6, model.nv());
+  for (int i = first_; from_urdf && i < model.nv(); ++i) {
+    const double e = model.effortMax()[i];
+    if (!(e > 0) || !std::isfinite(e))
+      throw std::invalid_argument("acceleration::TorqueLimits '" + this->name() + "': joint '" +
+                                  model.jointNameOfV(i) + "' has no effort limit in the URDF; give limits with "
+                                  "setLimits() (or a TorqueLimits built from them)");
+    tau_max_[i] = scale_ * e;
+  }
+}
+
+void TorqueLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& tau_max) {
+  if (tau_max.size() != model_.nv())
+    throw std::invalid_argument("acceleration::TorqueLimits '" + name() + "': limits must have size nv = " +
+                                std::to_string(model_.nv()));
+  for (int i = first_; i < model_.nv(); ++i)
+    if (!(tau_max[i] > 0) || !std::isfinite(tau_max[i]))
+      throw std::invalid_argument("acceleration::TorqueLimits '" + name() + "': the limit of '" +
+                                  model_.jointNameOfV(i) + "' must be finite and > 0");
+  tau_max_.setZero();
+  tau_max_.tail(model_.nv() - first_) = scale_ * tau_max.tail(model_.nv() - first_);
+}
+
+std::string TorqueLimits::rowName(int row) const {
+  if (row < 0 || row >= rows()) return Constraint::rowName(row);
+  return name() + "[" + model_.jointNameOfV(first_ + row) + "]";
+}
+
+void TorqueLimits::computeConstraint() {
+  const int nv = model_.nv(), nu = rows();
+  model_.getInertiaMatrix(M_);
+  model_.getNonlinearTerms(h_);
+  A_.leftCols(nv) = M_.bottomRows(nu);
+  if (contacts_) {
+    const int ws = contacts_->wrenchSize();
+    for (int i = 0; i < contacts_->size(); ++i) {
+      model_.getJacobian(contacts_->linkId(i), J_);
+      A_.middleCols(nv + contacts_->offset(i), ws) = -J_.topRows(ws).rightCols(nu).transpose();
+    }
+  }
+  lA_ = -tau_max_.tail(nu) - h_.tail(nu);
+  uA_ = tau_max_.tail(nu) - h_.tail(nu);
+}
+
+}  // namespace mot::constraints::acceleration

@@ -1,0 +1,120 @@
+#include "mot/stack/layout.h"
+
+#include <memory>
+#include <stdexcept>
+
+#include "mot/common/names.h"
+#include "mot/stack/placed.h"
+
+namespace mot::stack {
+
+Layout::Layout(Blocks blocks) {
+  for (auto& b : blocks) add(std::move(b.name), b.size);
+}
+
+Layout Layout::velocity(const model::ModelInterface& model) { return Layout({{kVelocityBlock, model.nv()}}); }
+
+Layout Layout::forces(const force::Contacts& contacts) { return Layout(contacts.blocks()); }
+
+Layout Layout::inverseDynamics(const model::ModelInterface& model, const force::Contacts& contacts) {
+  if (&contacts.model() != &model)
+    throw std::invalid_argument("Layout::inverseDynamics: the contacts are built on another model");
+  Layout layout({{kAccelerationBlock, model.nv()}});
+  for (auto& b : contacts.blocks()) layout.add(b.name, b.size);
+  return layout;
+}
+
+Layout& Layout::add(std::string name, int size) {
+  if (name.empty()) throw std::invalid_argument("Layout: a block needs a name");
+  if (size <= 0) throw std::invalid_argument("Layout: block '" + name + "' needs a positive size, not " + std::to_string(size));
+  if (has(name)) throw std::invalid_argument("Layout: block '" + name + "' is named twice");
+  offsets_.push_back(n_);
+  n_ += size;
+  names_.push_back(name);
+  blocks_.push_back({std::move(name), size});
+  return *this;
+}
+
+bool Layout::has(std::string_view name) const {
+  for (const auto& b : blocks_)
+    if (b.name == name) return true;
+  return false;
+}
+
+int Layout::index(std::string_view name) const {
+  for (std::size_t i = 0; i < blocks_.size(); ++i)
+    if (blocks_[i].name == name) return static_cast<int>(i);
+  return findNameOrThrow(name, names_, "block of x");
+}
+
+std::vector<std::string> Layout::variableNames(const model::ModelInterface* model) const {
+  std::vector<std::string> names;
+  names.reserve(static_cast<std::size_t>(n_));
+  for (const auto& b : blocks_) {
+    const bool joints = model && b.size == model->nv() && (b.name == kVelocityBlock || b.name == kAccelerationBlock);
+    static const char* const kWrench[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+    for (int i = 0; i < b.size; ++i) {
+      std::string entry = joints ? model->vNames()[static_cast<std::size_t>(i)]
+                          : (b.name.rfind("wrench:", 0) == 0 && b.size <= 6) ? kWrench[i]
+                                                                           : std::to_string(i);
+      names.push_back(b.name + "[" + entry + "]");
+    }
+  }
+  return names;
+}
+
+std::vector<Layout::Segment> Layout::segments(const Blocks& declared, const std::string& owner) const {
+  std::vector<Segment> out;
+  int local = 0;
+  for (std::size_t k = 0; k < declared.size(); ++k) {
+    const Block& d = declared[k];
+    for (std::size_t j = 0; j < k; ++j)
+      if (declared[j].name == d.name) throw std::invalid_argument(owner + ": block '" + d.name + "' is named twice");
+    int i = 0;
+    try {
+      i = index(d.name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(owner + " acts on a block this layout " + describeBlocks(blocks_) +
+                                  " lacks: " + e.what());
+    }
+    const int size = blocks_[static_cast<std::size_t>(i)].size;
+    if (size != d.size)
+      throw std::invalid_argument(owner + ": block '" + d.name + "' has " + std::to_string(d.size) +
+                                  " variables, the layout's " + std::to_string(size));
+    const int global = offsets_[static_cast<std::size_t>(i)];
+    if (!out.empty() && out.back().local + out.back().size == local && out.back().global + out.back().size == global)
+      out.back().size += size;  // adjacent in both: one copy
+    else
+      out.push_back({local, global, size});
+    local += size;
+  }
+  return out;
+}
+
+tasks::Task::Ptr Layout::place(const tasks::Task::Ptr& task) const {
+  if (!task) throw std::invalid_argument("Layout::place: null task");
+  if (sameBlocks(task->blocks(), blocks_)) return task;
+  if (task->blocks().empty()) {
+    if (task->n() == n_) return task;
+    throw std::invalid_argument("Layout::place: task '" + task->name() + "' spans all of x with " +
+                                std::to_string(task->n()) + " variables and names no blocks; this layout " +
+                                describeBlocks(blocks_) + " has " + std::to_string(n_) +
+                                " (a velocity task in an acceleration problem?)");
+  }
+  return std::make_shared<PlacedTask>(task, *this);
+}
+
+constraints::Constraint::Ptr Layout::place(const constraints::Constraint::Ptr& constraint) const {
+  if (!constraint) throw std::invalid_argument("Layout::place: null constraint");
+  if (sameBlocks(constraint->blocks(), blocks_)) return constraint;
+  if (constraint->blocks().empty()) {
+    if (constraint->n() == n_) return constraint;
+    throw std::invalid_argument("Layout::place: constraint '" + constraint->name() + "' spans all of x with " +
+                                std::to_string(constraint->n()) + " variables and names no blocks; this layout " +
+                                describeBlocks(blocks_) + " has " + std::to_string(n_) +
+                                " (a velocity constraint in an acceleration problem?)");
+  }
+  return std::make_shared<PlacedConstraint>(constraint, *this);
+}
+
+}  // namespace mot::stack

@@ -1,0 +1,43 @@
+#include "mot/tasks/acceleration/dynamic_feasibility.h"
+
+#include <stdexcept>
+
+namespace mot::tasks::acceleration {
+namespace {
+
+int checkedSize(const model::ModelInterface& model, const force::Contacts& contacts, const std::string& name) {
+  if (!model.isFloatingBase())
+    throw std::invalid_argument("acceleration::DynamicFeasibility '" + name + "': model '" + model.name() +
+                                "' has a fixed base, so no unactuated dynamics (use acceleration::TorqueLimits)");
+  if (&contacts.model() != &model)
+    throw std::invalid_argument("acceleration::DynamicFeasibility '" + name + "': the contacts are built on another model");
+  return model.nv() + contacts.n();
+}
+
+}  // namespace
+
+DynamicFeasibility::DynamicFeasibility(const model::ModelInterface& model, const force::Contacts& contacts,
+                                       std::string name)
+    : Task(name, 6, checkedSize(model, contacts, name)), model_(model), contacts_(contacts) {
+  Blocks blocks{{kAccelerationBlock, model.nv()}};
+  for (auto& b : contacts.blocks()) blocks.push_back(b);
+  setBlocks(std::move(blocks));
+  M_.setZero(model.nv(), model.nv());
+  J_.setZero(6, model.nv());
+  h_.setZero(model.nv());
+}
+
+void DynamicFeasibility::computeAB() {
+  const int nv = model_.nv();
+  model_.getInertiaMatrix(M_);
+  model_.getNonlinearTerms(h_);
+  A_.leftCols(nv) = M_.topRows<6>();
+  const int ws = contacts_.wrenchSize();
+  for (int i = 0; i < contacts_.size(); ++i) {
+    model_.getJacobian(contacts_.linkId(i), J_);
+    A_.middleCols(nv + contacts_.offset(i), ws) = -J_.topRows(ws).leftCols<6>().transpose();
+  }
+  b_ = -h_.head<6>();
+}
+
+}  // namespace mot::tasks::acceleration

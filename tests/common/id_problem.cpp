@@ -1,0 +1,58 @@
+#include "common/id_problem.h"
+
+#include "common/test_utils.h"
+#include "mot/constraints/task_to_constraint.h"
+#include "mot/stack/stack.h"
+
+namespace mot::testing {
+
+Eigen::VectorXd IdProblem::standingPose(const mot::model::ModelInterface& model) {
+  Eigen::VectorXd q(model.nq());
+  model.neutral(q);
+  const double bend = 0.25;  // rad: hip pitch −bend, knee 2·bend, ankle pitch −bend keeps the soles level
+  q[model.jointIndexQ("LHipSag")] = -bend;
+  q[model.jointIndexQ("RHipSag")] = -bend;
+  q[model.jointIndexQ("LKneeSag")] = 2 * bend;
+  q[model.jointIndexQ("RKneeSag")] = 2 * bend;
+  q[model.jointIndexQ("LAnkSag")] = -bend;
+  q[model.jointIndexQ("RAnkSag")] = -bend;
+  return q;
+}
+
+IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
+  namespace acc = mot::tasks::acceleration;
+  model = mot::model::loadModel(modelPath("coman/coman_floating_base.urdf"));
+  const Eigen::VectorXd q = q0.size() ? q0 : standingPose(*model);
+  model->setJointPosition(q);
+  model->setJointVelocity(Eigen::VectorXd::Zero(model->nv()));
+  model->update();
+  contacts = std::make_unique<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  layout = mot::stack::Layout::inverseDynamics(*model, *contacts);
+
+  left = std::make_shared<acc::Contact>(*model, "l_sole");
+  right = std::make_shared<acc::Contact>(*model, "r_sole");
+  com = std::make_shared<acc::Com>(*model);
+  com->setGains(o.com_kp);
+  posture = std::make_shared<acc::Postural>(*model);
+  posture->setGains(o.posture_kp);
+  dynamics = std::make_shared<acc::DynamicFeasibility>(*model, *contacts);
+  torque_limits = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, *contacts);
+  cones = std::make_shared<mot::constraints::force::FrictionCones>(*contacts, o.mu);
+  cop = std::make_shared<mot::constraints::force::CoP>(
+      *contacts, mot::constraints::force::Rectangle{-o.foot_x / 2, o.foot_x / 2, -o.foot_y / 2, o.foot_y / 2});
+  auto regularization = std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4);
+
+  const auto& x = layout;
+  auto s = (x(left) + x(right)) / x(com) / (x(posture) + x(regularization)) <<
+           x(std::make_shared<mot::constraints::TaskToConstraint>(dynamics)) << x(torque_limits) << x(cop);
+  if (o.cones) s = s << x(cones);
+  stack = std::make_unique<mot::stack::AutoStack>(s);
+}
+
+mot::solvers::IhqpOptions IdProblem::solverOptions() {
+  mot::solvers::IhqpOptions options;
+  options.regularization = 1e-12;
+  return options;
+}
+
+}  // namespace mot::testing

@@ -1,0 +1,129 @@
+// Acceleration tasks: each one's J̇v checked by finite differences of its own Jacobian along v (central,
+// on random COMAN states), its PD law, and DynamicFeasibility's rows against the model's M, h and J.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "common/test_utils.h"
+#include "mot/force/contacts.h"
+#include "mot/tasks/acceleration/cartesian.h"
+#include "mot/tasks/acceleration/com.h"
+#include "mot/tasks/acceleration/contact.h"
+#include "mot/tasks/acceleration/dynamic_feasibility.h"
+#include "mot/tasks/acceleration/postural.h"
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+namespace acc = mot::tasks::acceleration;
+
+namespace {
+
+struct State {
+  std::unique_ptr<mot::model::ModelInterface> model;
+  VectorXd q, v;
+};
+
+State randomState(std::mt19937& rng) {
+  State s{mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf")), {}, {}};
+  s.q = mot::testing::randomConfiguration(*s.model, rng);
+  std::normal_distribution<double> n(0.0, 1.0);
+  s.v.resize(s.model->nv());
+  for (auto& x : s.v) x = n(rng);
+  s.model->setJointPosition(s.q);
+  s.model->setJointVelocity(s.v);
+  s.model->update();
+  return s;
+}
+
+// (A(q ⊕ εv) − A(q ⊖ εv)) v / 2ε for a task whose A is its Jacobian: the J̇v of its rows.
+VectorXd finiteDifferenceJdotV(State& s, mot::tasks::Task& task) {
+  const double eps = 1e-6;
+  VectorXd qp(s.model->nq()), qm(s.model->nq());
+  s.model->integrate(s.q, s.v, eps, qp);
+  s.model->integrate(s.q, s.v, -eps, qm);
+  s.model->setJointPosition(qp);
+  s.model->update();
+  task.update();
+  const VectorXd ap = task.A() * s.v;
+  s.model->setJointPosition(qm);
+  s.model->update();
+  task.update();
+  const VectorXd am = task.A() * s.v;
+  s.model->setJointPosition(s.q);
+  s.model->update();
+  task.update();
+  return (ap - am) / (2 * eps);
+}
+
+}  // namespace
+
+TEST(AccelerationTasks, JdotVMatchesFiniteDifferences) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 8; ++trial) {
+    State s = randomState(rng);
+    auto cart = std::make_shared<acc::Cartesian>("hand", *s.model, "LSoftHand");
+    auto com = std::make_shared<acc::Com>(*s.model);
+    auto contact = std::make_shared<acc::Contact>(*s.model, "r_sole");
+    auto point = std::make_shared<acc::Contact>(*s.model, "l_sole", mot::force::ContactType::Point);
+    for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), com.get(), contact.get(), point.get()}) {
+      // With K_p = K_d = 0 and no feed-forward, b = −J̇v.
+      if (auto* a = dynamic_cast<acc::AccelerationTask*>(t)) a->setGains(0.0, 0.0);
+      t->update();
+      const VectorXd b = t->b();
+      const VectorXd fd = finiteDifferenceJdotV(s, *t);
+      EXPECT_LT((b + fd).norm(), 1e-5 * std::max(1.0, fd.norm())) << t->name() << " trial " << trial;
+    }
+  }
+}
+
+TEST(AccelerationTasks, PdLawsAndBlocks) {
+  std::mt19937 rng(5);
+  State s = randomState(rng);
+  acc::Postural posture(*s.model);
+  EXPECT_EQ(posture.rows(), s.model->nv() - 6);
+  ASSERT_EQ(posture.blocks().size(), 1u);
+  EXPECT_EQ(posture.blocks()[0].name, "qddot");
+  VectorXd q_ref = s.q;
+  q_ref[s.model->jointIndexQ("LKneeSag")] += 0.1;
+  posture.setReference(q_ref);
+  posture.setGains(50.0, 3.0);
+  posture.update();
+  const int knee = s.model->jointIndexV("LKneeSag") - 6;
+  EXPECT_NEAR(posture.b()[knee], 50.0 * 0.1 - 3.0 * s.v[knee + 6], 1e-9);
+  EXPECT_NEAR(acc::Com(*s.model).kd(), 20.0, 1e-12);  // K_d = 2 √K_p by default
+  mot::testing::expectInvalidArgument([&] { posture.setGains(-1.0); }, "gains");
+
+  acc::Com com(*s.model);
+  com.setGains(0.0, 0.0);
+  com.setReference(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 2, 3));
+  com.update();
+  Eigen::Vector3d jdv;
+  s.model->getCOMJdotTimesV(jdv);
+  EXPECT_LT((com.b() - (Eigen::Vector3d(1, 2, 3) - jdv)).norm(), 1e-12);
+}
+
+TEST(AccelerationTasks, DynamicFeasibilityIsTheBaseRowsOfTheEquationsOfMotion) {
+  std::mt19937 rng(9);
+  State s = randomState(rng);
+  mot::force::Contacts contacts(*s.model, {"l_sole", "r_sole"});
+  acc::DynamicFeasibility dyn(*s.model, contacts);
+  dyn.update();
+  const int nv = s.model->nv();
+  ASSERT_EQ(dyn.n(), nv + 12);
+  ASSERT_EQ(dyn.blocks().size(), 3u);
+  EXPECT_EQ(dyn.blocks()[1].name, "wrench:l_sole");
+  std::normal_distribution<double> n(0.0, 1.0);
+  VectorXd x(nv + 12);
+  for (auto& e : x) e = 10 * n(rng);
+  MatrixXd M(nv, nv), J(6, nv);
+  VectorXd h(nv);
+  s.model->getInertiaMatrix(M);
+  s.model->getNonlinearTerms(h);
+  VectorXd f = M * x.head(nv) + h;
+  for (int i = 0; i < 2; ++i) {
+    s.model->getJacobian(contacts.linkId(i), J);
+    f -= J.transpose() * x.segment(nv + 6 * i, 6);
+  }
+  // A x − b = (M q̈ + h − Σ Jᵀw)_base.
+  EXPECT_LT((dyn.A() * x - dyn.b() - f.head<6>()).norm(), 1e-9 * std::max(1.0, f.norm()));
+}
