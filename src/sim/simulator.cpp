@@ -54,6 +54,7 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
     : options_(options) {
   checkPositive(options.dt, "dt");
   if (options.substeps < 1) throw std::invalid_argument("sim: substeps must be >= 1");
+  if (options.noslip_iterations < 0) throw std::invalid_argument("sim: noslip_iterations must be >= 0");
   checkPositive(options.max_velocity, "max_velocity");
   if (!(options.armature >= 0)) throw std::invalid_argument("sim: armature must be >= 0");
   if (!(options.friction >= 0)) throw std::invalid_argument("sim: friction must be >= 0");
@@ -172,6 +173,8 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
   m_ = model::mujoco::loadMjcfText(mjcf_, "'" + urdf_path + "' (simulation scene)");
   m_->opt.timestep = options.dt / options.substeps;
   m_->opt.integrator = mjINT_IMPLICIT;
+  m_->opt.noslip_iterations = options.noslip_iterations;
+  if (options.cone == Cone::Elliptic) m_->opt.cone = mjCONE_ELLIPTIC;
   d_ = mj_makeData(m_);
   if (!d_) {
     mj_deleteModel(m_);

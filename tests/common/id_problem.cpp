@@ -1,5 +1,7 @@
 #include "common/id_problem.h"
 
+#include <cmath>
+
 #include "common/test_utils.h"
 #include "mot/constraints/task_to_constraint.h"
 #include "mot/stack/stack.h"
@@ -16,6 +18,14 @@ Eigen::VectorXd IdProblem::standingPose(const mot::model::ModelInterface& model)
   q[model.jointIndexQ("RKneeSag")] = 2 * bend;
   q[model.jointIndexQ("LAnkSag")] = -bend;
   q[model.jointIndexQ("RAnkSag")] = -bend;
+  return q;
+}
+
+Eigen::VectorXd IdProblem::rocksPose(const mot::model::ModelInterface& model) {
+  Eigen::VectorXd q(model.nq());
+  model.neutral(q);
+  q[model.jointIndexQ("LAnkLat")] = M_PI / 4;
+  q[model.jointIndexQ("RAnkLat")] = -M_PI / 4;
   return q;
 }
 
@@ -37,7 +47,7 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   posture->setGains(o.posture_kp);
   dynamics = std::make_shared<acc::DynamicFeasibility>(*model, *contacts);
   torque_limits = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, *contacts);
-  cones = std::make_shared<mot::constraints::force::FrictionCones>(*contacts, o.mu);
+  cones = std::make_shared<mot::constraints::force::FrictionCones>(*contacts, o.mu, o.cone);
   cop = std::make_shared<mot::constraints::force::CoP>(
       *contacts, mot::constraints::force::Rectangle{-o.foot_x / 2, o.foot_x / 2, -o.foot_y / 2, o.foot_y / 2});
   auto regularization = std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4);

@@ -29,6 +29,7 @@ struct IdProblem {
   struct Options {
     double mu = 0.8;
     bool cones = true;
+    mot::constraints::force::ConeLinearization cone = mot::constraints::force::ConeLinearization::Inscribed;
     /// Foot box (m, the sole frame centred): the CoP rectangle.
     double foot_x = 0.2, foot_y = 0.1;
     double com_kp = 100.0, posture_kp = 100.0;
@@ -50,6 +51,8 @@ struct IdProblem {
   explicit IdProblem(const Options& options, const Eigen::VectorXd& q0 = {});
   IdProblem() : IdProblem(Options()) {}
 
+  /// The founding paper's two rocks: the neutral pose with the ankle rolls at ±45° (TwoRocksProblem).
+  static Eigen::VectorXd rocksPose(const mot::model::ModelInterface& model);
   /// Knees and hips slightly bent, the soles level; base at the origin.
   static Eigen::VectorXd standingPose(const mot::model::ModelInterface& model);
   /// λ small: forces are hundreds of newtons (as TwoRocksProblem).

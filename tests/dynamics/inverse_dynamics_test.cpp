@@ -7,7 +7,10 @@
 
 #include "common/id_problem.h"
 #include "common/test_utils.h"
+#include "mot/constraints/aggregated.h"
+#include "mot/constraints/force/wrench_limits.h"
 #include "mot/constraints/task_to_constraint.h"
+#include "mot/tasks/force/com.h"
 #include "mot/dynamics/inverse_dynamics.h"
 #include "mot/model/mujoco/mujoco_model.h"
 #include "mot/solvers/ihqp.h"
@@ -116,6 +119,39 @@ TEST(InverseDynamics, AtRestTheWrenchesCarryTheWeight) {
   EXPECT_NEAR(x[p.model->nv() + 2] + x[p.model->nv() + 8], weight, 1e-3 * weight);
   // Nothing to do: q̈ = 0, up to the posture's trade with the wrench regularisation at its level (1e-4·‖w‖²).
   EXPECT_LT(x.head(p.model->nv()).lpNorm<Eigen::Infinity>(), 1e-4);
+}
+
+TEST(InverseDynamics, AtRestOnTheTwoRocksTheWrenchesAreThePapersForceSolution) {
+  // The founding paper's second use case is the special case q̈ = 0 of inverse dynamics: the same pose
+  // (ankle rolls ±45°), μ 0.5 per axis. Its force problem, solved here as tests/force/two_rocks_test.cpp
+  // does: the wrenches that hold the CoM, within the cones and ±300 N, least norm.
+  IdProblem::Options o;
+  o.mu = 0.5;
+  o.cone = mot::constraints::force::ConeLinearization::PerAxis;
+  auto m = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
+  IdProblem p(o, IdProblem::rocksPose(*m));
+  p.stack->update();
+  mot::solvers::Ihqp solver(p.stack->problem(), IdProblem::solverOptions());
+  VectorXd x;
+  ASSERT_EQ(solver.solve(p.stack->problem(), x), Status::Optimal);
+  const VectorXd w = x.tail(12);
+
+  auto com = std::make_shared<mot::tasks::force::Com>(*p.contacts);
+  auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
+      *p.contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
+  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(*p.contacts, 300.0);
+  mot::stack::AutoStack force(com << (cones + limits));
+  force.update();
+  mot::solvers::Ihqp force_solver(force.problem(), IdProblem::solverOptions());
+  VectorXd paper;
+  ASSERT_EQ(force_solver.solve(force.problem(), paper), Status::Optimal);
+  for (int i = 0; i < 12; ++i) EXPECT_NEAR(w[i], paper[i], 0.1) << "wrench entry " << i;
+  // The paper's figures: world forces ≈ [0, ∓51.4, 154.3] N.
+  EXPECT_NEAR(w[1], -51.4, 0.1);
+  EXPECT_NEAR(w[2], 154.3, 0.1);
+  EXPECT_NEAR(w[7], 51.4, 0.1);
+  EXPECT_NEAR(w[8], 154.3, 0.1);
+  RecordProperty("largest_difference_N", std::to_string((w - paper).lpNorm<Eigen::Infinity>()));
 }
 
 TEST(InverseDynamics, TorqueLimitsBindWhenTheyMust) {

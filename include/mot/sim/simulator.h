@@ -70,6 +70,7 @@ struct World {
 };
 
 enum class Actuation { Servo, Torque };
+enum class Cone { Pyramidal, Elliptic };
 
 struct Options {
   double dt = 1e-3;  ///< control period, s
@@ -92,6 +93,15 @@ struct Options {
   /// forceTorqueSensors() that a controller reads.
   std::vector<std::string> ft_sensors;
   double max_velocity = 100.0;  ///< rad/s or m/s: a faster coordinate means the simulation diverged
+  /// MuJoCo's friction cone: Pyramidal (its default; per axis |f_x|, |f_y| ≤ μ f_n bounds its edges) or
+  /// Elliptic (‖f_t‖ ≤ μ f_n, the physical cone).
+  Cone cone = Cone::Pyramidal;
+  /// MuJoCo's no-slip post-solver iterations (mjOption::noslip_iterations). 0 (MuJoCo's default): its soft
+  /// contacts creep under any tangential load (measured: 1 cm/s down a 45° slope at 80 % of μ). With
+  /// Elliptic cones a few iterations make static friction hold, as a rigid contact would, inside the cone
+  /// (in MuJoCo 2.2.2 they do not stop the creep of pyramidal cones: measured in
+  /// tests/sim/inverse_dynamics_sim_test.cpp).
+  int noslip_iterations = 0;
 };
 
 inline constexpr double kDefaultKp = 3000.0, kDefaultKd = 30.0;

@@ -1,0 +1,115 @@
+// One inverse-dynamics cycle on COMAN (tests/common/id_problem.h: x = 35 + 12 variables, 3 levels, the
+// dynamics, torque limits, cones and CoP global): model update (M, h, Jacobians, J̇v on first query),
+// stack update, iHQP solve, torques. Over the states of a torque-controlled squat in MuJoCo (recorded once:
+// a 0.2 m CoM drop in 2 s, then held). Compare with BM_SquatCycle_iHQP (the velocity squat) in the same run:
+//   mot_bench --benchmark_filter='BM_IdCycle|BM_SquatCycle_iHQP'
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "common/id_problem.h"
+#include "common/test_utils.h"
+#include "cycle_stats.h"
+#include "mot/dynamics/inverse_dynamics.h"
+#include "mot/sim/simulator.h"
+#include "mot/solvers/ihqp.h"
+
+namespace {
+
+using mot::testing::IdProblem;
+
+struct Sample {
+  Eigen::VectorXd q, v;
+  Eigen::Vector3d com_ref;
+};
+
+Eigen::Vector3d comRef(const Eigen::Vector3d& c0, double t) {
+  const double s = std::min(t / 2.0, 1.0);
+  return c0 - Eigen::Vector3d(0, 0, 0.2 * (10 * std::pow(s, 3) - 15 * std::pow(s, 4) + 6 * std::pow(s, 5)));
+}
+
+const std::vector<Sample>& trajectory() {
+  static const std::vector<Sample> samples = [] {
+    IdProblem p;
+    mot::sim::Options o;
+    o.actuation = mot::sim::Actuation::Torque;
+    o.contact_links = {"l_sole", "r_sole"};
+    o.foot_size = Eigen::Vector2d(0.2, 0.1);
+    mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
+    sim.reset(p.model->getJointPosition());
+    mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+    Eigen::Vector3d c0;
+    p.model->getCOM(c0);
+    p.stack->update();
+    mot::solvers::Ihqp solver(p.stack->problem(), IdProblem::solverOptions());
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
+    std::vector<Sample> out;
+    for (int k = 0; k < 3000; ++k) {
+      const Eigen::Vector3d ref = comRef(c0, k * 1e-3);
+      out.push_back({sim.q(), sim.v(), ref});
+      p.model->setJointPosition(sim.q());
+      p.model->setJointVelocity(sim.v());
+      p.model->update();
+      p.com->setReference(ref);
+      p.stack->update();
+      solver.solve(p.stack->problem(), x);
+      id.compute(x.head(p.model->nv()), x.tail(12));
+      sim.setTorque(id.generalizedForces());
+      sim.step();
+    }
+    return out;
+  }();
+  return samples;
+}
+
+void BM_IdCycle(benchmark::State& state) {
+  const auto& samples = trajectory();
+  IdProblem p;
+  p.stack->update();
+  mot::solvers::Ihqp solver(p.stack->problem(), IdProblem::solverOptions());
+  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(state.max_iterations));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const Sample& s = samples[k++ % samples.size()];
+    p.model->setJointPosition(s.q);
+    p.model->setJointVelocity(s.v);
+    p.model->update();
+    p.com->setReference(s.com_ref);
+    p.stack->update();
+    benchmark::DoNotOptimize(solver.solve(p.stack->problem(), x));
+    id.compute(x.head(p.model->nv()), x.tail(12));
+    benchmark::DoNotOptimize(id.torques()[0]);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  mot::bench::reportCycles(state, us);
+}
+BENCHMARK(BM_IdCycle)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+namespace {
+
+// The same cycle without the solve and the torques: what the model and the stack cost.
+void BM_IdModelAndStackUpdate(benchmark::State& state) {
+  const auto& samples = trajectory();
+  IdProblem p;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Sample& s = samples[k++ % samples.size()];
+    p.model->setJointPosition(s.q);
+    p.model->setJointVelocity(s.v);
+    p.model->update();
+    p.com->setReference(s.com_ref);
+    p.stack->update();
+    benchmark::DoNotOptimize(p.stack->problem().levels[0].A(0, 0));
+  }
+}
+BENCHMARK(BM_IdModelAndStackUpdate)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
+
+}  // namespace

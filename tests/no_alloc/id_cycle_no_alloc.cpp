@@ -1,0 +1,47 @@
+// The inverse-dynamics cycle on COMAN (tests/common/id_problem.h: placed acceleration tasks, the dynamics,
+// torque limits, cones, CoP; iHQP; the torques; the after-solve hook) and the torque-actuated simulator's
+// step allocate nothing once built.
+#include <gtest/gtest.h>
+
+#include "common/alloc_counter.h"
+#include "common/id_problem.h"
+#include "common/test_utils.h"
+#include "mot/dynamics/inverse_dynamics.h"
+#include "mot/sim/simulator.h"
+#include "mot/solvers/ihqp.h"
+
+TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
+  mot::testing::IdProblem p;
+  mot::sim::Options o;
+  o.actuation = mot::sim::Actuation::Torque;
+  o.contact_links = {"l_sole", "r_sole"};
+  o.foot_size = Eigen::Vector2d(0.2, 0.1);
+  mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
+  sim.reset(p.model->getJointPosition());
+  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  p.stack->update();
+  mot::solvers::Ihqp solver(p.stack->problem(), mot::testing::IdProblem::solverOptions());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
+  const int nv = p.model->nv();
+  Eigen::Vector3d c0;
+  p.model->getCOM(c0);
+  auto cycle = [&](int k) {
+    p.model->setJointPosition(sim.q());
+    p.model->setJointVelocity(sim.v());
+    p.model->update();
+    p.com->setReference(c0 - Eigen::Vector3d(0, 0, 0.02 * std::sin(k * 1e-3)));
+    p.stack->update();
+    const auto status = solver.solve(p.stack->problem(), x);
+    p.stack->afterSolve(status, x);
+    id.compute(x.head(nv), x.tail(12));
+    sim.setTorque(id.generalizedForces());
+    sim.step();
+    return status;
+  };
+  for (int k = 0; k < 10; ++k) cycle(k);
+  int optimal = 0;
+  mot::testing::AllocationCounter counter;
+  for (int k = 10; k < 1000; ++k) optimal += cycle(k) == mot::solvers::Status::Optimal;
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(optimal, 990);
+}

@@ -1,0 +1,184 @@
+// Torque-controlled COMAN in MuJoCo: each cycle the inverse-dynamics solution's torques (x = [q̈ ; w_l ; w_r],
+// tests/common/id_problem.h) go to the simulator's motors. Measured: the base's drift, the soles' slip, the
+// torques against the URDF limits, the squat's CoM tracking.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/id_problem.h"
+#include "common/test_utils.h"
+#include "mot/dynamics/inverse_dynamics.h"
+#include "mot/sim/simulator.h"
+#include "mot/solvers/ihqp.h"
+
+using Eigen::VectorXd;
+using mot::testing::IdProblem;
+
+namespace {
+
+struct Measured {
+  double base_drift = 0, slip = 0, torque_load = 0, com_error = 0, min_base_height = 1e9;
+  int failed_cycles = 0;
+  double final_com_z = 0, start_com_z = 0;
+  double diverged_at = -1;  // s, when the simulation blew up (a SimulationError), else −1
+};
+
+// `seconds` of closed loop; com_drop(t) lowers the CoM reference (m) with its velocity and acceleration.
+mot::sim::Options torqueOptions() {
+  mot::sim::Options o;
+  o.actuation = mot::sim::Actuation::Torque;
+  o.contact_links = {"l_sole", "r_sole"};
+  o.foot_size = Eigen::Vector2d(0.2, 0.1);
+  return o;
+}
+
+Eigen::Vector3d still(double) { return Eigen::Vector3d::Zero(); }
+
+template <class Drop>
+Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Options& o = torqueOptions()) {
+  mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
+  const VectorXd q0 = p.model->getJointPosition();
+  sim.reset(q0);
+  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  const int nv = p.model->nv();
+  Eigen::Vector3d c0;
+  p.model->getCOM(c0);
+  const Eigen::Vector3d base0 = q0.head<3>(), l0 = sim.contactPose(0).translation(), r0 = sim.contactPose(1).translation();
+  Measured m;
+  m.start_com_z = c0.z();
+  mot::solvers::Ihqp solver;
+  VectorXd x = VectorXd::Zero(p.layout.n());
+  const int cycles = static_cast<int>(std::lround(seconds / sim.dt()));
+  for (int k = 0; k < cycles; ++k) {
+    const double t = k * sim.dt();
+    if (sim.q()[2] < base0.z() - 0.3) break;  // fallen (or slid off the rocks)
+    p.model->setJointPosition(sim.q());
+    p.model->setJointVelocity(sim.v());
+    p.model->update();
+    const Eigen::Vector3d d = com_drop(t);  // drop, its rate, its acceleration (z)
+    p.com->setReference(c0 - Eigen::Vector3d(0, 0, d[0]), -Eigen::Vector3d(0, 0, d[1]), -Eigen::Vector3d(0, 0, d[2]));
+    p.stack->update();
+    if (k == 0) solver = mot::solvers::Ihqp(p.stack->problem(), IdProblem::solverOptions());
+    const auto status = solver.solve(p.stack->problem(), x);
+    if (status != mot::solvers::Status::Optimal) ++m.failed_cycles;
+    if (x.size() != p.layout.n()) x.setZero(p.layout.n());
+    id.compute(x.head(nv), x.tail(12));
+    sim.setTorque(id.generalizedForces());
+    for (int j = 6; j < nv; ++j) m.torque_load = std::max(m.torque_load, std::abs(id.generalizedForces()[j]) / p.model->effortMax()[j]);
+    try {
+      sim.step();
+    } catch (const mot::sim::SimulationError& e) {
+      m.diverged_at = e.time();
+      break;
+    }
+    m.base_drift = std::max(m.base_drift, (sim.q().head<2>() - base0.head<2>()).norm());
+    m.min_base_height = std::min(m.min_base_height, sim.q()[2]);
+    m.slip = std::max({m.slip, (sim.contactPose(0).translation() - l0).head<2>().norm(),
+                       (sim.contactPose(1).translation() - r0).head<2>().norm()});
+    Eigen::Vector3d c;
+    p.model->getCOM(c);
+    if (t > 0.5) m.com_error = std::max(m.com_error, (c - (c0 - Eigen::Vector3d(0, 0, d[0]))).norm());
+    m.final_com_z = c.z();
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(InverseDynamicsSim, ComanStandsForTenSeconds) {
+  IdProblem p;
+  const Measured m = run(p, 10.0, still);
+  RecordProperty("base_drift_m", std::to_string(m.base_drift));
+  RecordProperty("slip_m", std::to_string(m.slip));
+  RecordProperty("torque_load", std::to_string(m.torque_load));
+  std::printf("stand: base drift %.2e m, slip %.2e m, torque load %.3f, CoM error %.2e m, failed %d\n", m.base_drift,
+              m.slip, m.torque_load, m.com_error, m.failed_cycles);
+  EXPECT_EQ(m.failed_cycles, 0);
+  EXPECT_LT(m.base_drift, 0.01);
+  EXPECT_LT(m.slip, 1e-3);
+  EXPECT_LE(m.torque_load, 1.0 + 1e-9);
+}
+
+TEST(InverseDynamicsSim, ComanSquatsTwentyCentimetres) {
+  IdProblem p;
+  // A 0.2 m drop in 2 s (minimum jerk), then held.
+  const double T = 2.0, D = 0.2;
+  auto drop = [&](double t) {
+    const double s = std::min(t / T, 1.0);
+    const double pos = D * (10 * std::pow(s, 3) - 15 * std::pow(s, 4) + 6 * std::pow(s, 5));
+    const double vel = t < T ? D / T * (30 * s * s - 60 * s * s * s + 30 * std::pow(s, 4)) : 0.0;
+    const double acc = t < T ? D / (T * T) * (60 * s - 180 * s * s + 120 * s * s * s) : 0.0;
+    return Eigen::Vector3d(pos, vel, acc);
+  };
+  const Measured m = run(p, 3.0, drop);
+  std::printf("squat: CoM %.3f -> %.3f m, worst CoM error %.2e m, slip %.2e m, torque load %.3f, failed %d\n",
+              m.start_com_z, m.final_com_z, m.com_error, m.slip, m.torque_load, m.failed_cycles);
+  EXPECT_EQ(m.failed_cycles, 0);
+  EXPECT_NEAR(m.start_com_z - m.final_com_z, 0.2, 0.01);
+  EXPECT_LT(m.com_error, 0.01);
+  EXPECT_LT(m.slip, 1e-3);
+  EXPECT_LE(m.torque_load, 1.0 + 1e-9);
+}
+
+namespace {
+
+// The founding paper's rocks: under each sole a plane, the sole's own (45°), friction μ on both sides of the
+// contact (MuJoCo takes the larger of a pair), no ground. The two planes make a V: each passes below the
+// other foot. (Boxes under the sole boxes chatter: MuJoCo's box-box contacts jump between corners.)
+mot::sim::Options rocks(const IdProblem& p, double mu) {
+  mot::sim::Options o = torqueOptions();
+  o.friction = mu;
+  o.world.ground = false;
+  o.cone = mot::sim::Cone::Elliptic;
+  o.noslip_iterations = 10;
+  for (int i = 0; i < 2; ++i) {
+    mot::sim::Plane plane;
+    plane.name = i == 0 ? "left_rock" : "right_rock";
+    p.model->getPose(p.contacts->linkId(i), plane.pose);
+    plane.friction = mu;
+    o.world.planes.push_back(plane);
+  }
+  return o;
+}
+
+// The paper's pose with the standing pose's bent knees: straight knees make the CoM's height a singular
+// direction of the legs, and the loop then asks the knees for more than their torque.
+Eigen::VectorXd bentRocksPose() {
+  auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
+  Eigen::VectorXd q = IdProblem::standingPose(*model);
+  q[model->jointIndexQ("LAnkLat")] = M_PI / 4;
+  q[model->jointIndexQ("RAnkLat")] = -M_PI / 4;
+  return q;
+}
+
+IdProblem::Options rocksController(bool cones) {
+  IdProblem::Options o;
+  o.mu = 0.5;
+  o.cones = cones;
+  // The pyramid inscribed in the circular cone: inside MuJoCo's elliptic cone of the same μ.
+  o.cone = mot::constraints::force::ConeLinearization::Inscribed;
+  return o;
+}
+
+}  // namespace
+
+TEST(InverseDynamicsSim, OnTheTwoRocksTheConesKeepTheFeetFromSlipping) {
+  IdProblem p(rocksController(true), bentRocksPose());
+  const Measured m = run(p, 5.0, still, rocks(p, 0.5));
+  std::printf("rocks, cones: slip %.2e m, base drift %.2e m, lowest base %.3f m, failed %d\n", m.slip, m.base_drift,
+              m.min_base_height, m.failed_cycles);
+  EXPECT_EQ(m.failed_cycles, 0);
+  EXPECT_LT(m.diverged_at, 0.0);
+  EXPECT_LT(m.slip, 1e-3);
+  EXPECT_LT(m.base_drift, 0.01);
+}
+
+TEST(InverseDynamicsSim, OnTheTwoRocksWithoutConesTheSameControllerSlips) {
+  IdProblem p(rocksController(false), bentRocksPose());
+  const Measured m = run(p, 5.0, still, rocks(p, 0.5));
+  std::printf("rocks, no cones: slip %.2e m, base drift %.2e m, lowest base %.3f m, failed %d, diverged at %.3f s\n",
+              m.slip, m.base_drift, m.min_base_height, m.failed_cycles, m.diverged_at);
+  // The minimum-norm wrenches are vertical: |f_t| = f_n in the soles' frames, twice μ. The feet slide down
+  // the rocks (and the robot falls between them: the simulation blows up soon after).
+  EXPECT_GT(m.slip, 0.05);
+}
