@@ -9,6 +9,9 @@
 #  - COMAN's left hand reaching across its body in mot sim, SelfCollision keeping it off the trunk;
 #  - COMAN standing while its left hand is pushed down (examples/push_hand.yaml): the simulated force-torque
 #    sensor feels it, CartesianAdmittance gives way by F/K and comes back;
+#  - torque-controlled COMAN in MuJoCo (examples/torque_control.cpp): inverse dynamics x = [q̈ ; wrenches],
+#    the torques to the motors: standing, a 0.2 m squat, the paper's two rocks with and without friction
+#    cones (torque_control.txt, torque_control.png, torque_<run>.csv);
 #  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the ones to open
 #    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html,
 #    push_hand.html.
@@ -17,7 +20,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/demo}
 scripts/deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target mot_app mot_viewer
+cmake --build --preset release --target mot_app mot_viewer example_torque_control
 mot=build/release/apps/mot
 models=$(cd ../shared/models && pwd)
 mkdir -p "$out"
@@ -56,6 +59,10 @@ run sim examples/reach_across.yaml --out "$out/reach_across" | tee "$out/reach_a
 
 echo && echo "=== admittance: COMAN's left hand pushed down 15 N (examples/push_hand.yaml), mot sim ==="
 run sim examples/push_hand.yaml --out "$out/push_hand" | tee "$out/push_hand.txt"
+
+echo && echo "=== inverse dynamics: torque-controlled COMAN in MuJoCo (examples/torque_control.cpp) ==="
+build/release/examples/torque_control "$out" "$models" | tee "$out/torque_control.txt"
+/usr/bin/python3 examples/plot_torque.py "$out"
 
 cp "$out/robot_sim/squat.html" "$out/squat.html"
 cp "$out/reach_across/reach_across.html" "$out/reach_across.html"

@@ -44,6 +44,7 @@ Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Option
   Eigen::Vector3d c0;
   p.model->getCOM(c0);
   const Eigen::Vector3d base0 = q0.head<3>(), l0 = sim.contactPose(0).translation(), r0 = sim.contactPose(1).translation();
+  const Eigen::Vector3d n_l = sim.contactPose(0).linear().col(2), n_r = sim.contactPose(1).linear().col(2);
   Measured m;
   m.start_com_z = c0.z();
   mot::solvers::Ihqp solver;
@@ -73,8 +74,9 @@ Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Option
     }
     m.base_drift = std::max(m.base_drift, (sim.q().head<2>() - base0.head<2>()).norm());
     m.min_base_height = std::min(m.min_base_height, sim.q()[2]);
-    m.slip = std::max({m.slip, (sim.contactPose(0).translation() - l0).head<2>().norm(),
-                       (sim.contactPose(1).translation() - r0).head<2>().norm()});
+    // Slip: a sole's displacement within its contact plane (not the settling along the normal).
+    auto slip = [](const Eigen::Vector3d& d, const Eigen::Vector3d& n) { return (d - n * n.dot(d)).norm(); };
+    m.slip = std::max({m.slip, slip(sim.contactPose(0).translation() - l0, n_l), slip(sim.contactPose(1).translation() - r0, n_r)});
     Eigen::Vector3d c;
     p.model->getCOM(c);
     if (t > 0.5) m.com_error = std::max(m.com_error, (c - (c0 - Eigen::Vector3d(0, 0, d[0]))).norm());
