@@ -113,3 +113,38 @@ void BM_IdModelAndStackUpdate(benchmark::State& state) {
 BENCHMARK(BM_IdModelAndStackUpdate)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
+
+namespace {
+
+// Variant: the dynamics and the contacts as the top level's equalities (iHQP projects them out exactly)
+// instead of a global equality constraint that every level's QP carries as active rows.
+void BM_IdCycleDynamicsOnTop(benchmark::State& state) {
+  const auto& samples = trajectory();
+  IdProblem p;
+  const auto& x = p.layout;
+  auto reg = std::make_shared<mot::tasks::force::Regularization>(*p.contacts, 1e-4);
+  auto s = (x(p.dynamics) + x(p.left) + x(p.right)) / x(p.com) / (x(p.posture) + x(reg)) << x(p.torque_limits) << x(p.cop)
+           << x(p.cones);
+  mot::stack::AutoStack stack(s);
+  stack.update();
+  mot::solvers::Ihqp solver(stack.problem(), IdProblem::solverOptions());
+  Eigen::VectorXd sol = Eigen::VectorXd::Zero(x.n());
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(state.max_iterations));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const Sample& smp = samples[k++ % samples.size()];
+    p.model->setJointPosition(smp.q);
+    p.model->setJointVelocity(smp.v);
+    p.model->update();
+    p.com->setReference(smp.com_ref);
+    stack.update();
+    benchmark::DoNotOptimize(solver.solve(stack.problem(), sol));
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  mot::bench::reportCycles(state, us);
+}
+BENCHMARK(BM_IdCycleDynamicsOnTop)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
+
+}  // namespace

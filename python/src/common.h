@@ -16,7 +16,9 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "mot/common/blocks.h"
 #include "mot/force/contacts.h"
 #include "mot/model/model_interface.h"
 
@@ -87,5 +89,13 @@ void bindCollision(py::module_& m);  // after bindConstraints: its constraints j
 void bindStack(py::module_& m);
 void bindSolvers(py::module_& m);
 void bindReference(py::module_& m);
+void bindDynamics(py::module_& m);  // after bindStack: mot.stack.Layout, mot.tasks.acceleration, ...
+
+/// Blocks cross the boundary as a list of (name, size) pairs.
+inline std::vector<std::pair<std::string, int>> blocksToPython(const Blocks& blocks) {
+  std::vector<std::pair<std::string, int>> out;
+  for (const auto& b : blocks) out.emplace_back(b.name, b.size);
+  return out;
+}
 
 }  // namespace mot::python

@@ -58,6 +58,8 @@ void bindBase(py::module_& m) {
   py::class_<Constraint, Constraint::Ptr> c(m, "Constraint",
                                             "lower ≤ x ≤ upper and/or lA ≤ A x ≤ uA (mot/constraints/constraint.h).");
   c.def("name", &Constraint::name)
+      .def("blocks", [](const Constraint& k) { return blocksToPython(k.blocks()); },
+           "The blocks of x it acts on, [(name, size)]; [] means all of x.")
       .def("n", &Constraint::n)
       .def("rows", &Constraint::rows)
       .def("hasBounds", &Constraint::hasBounds)

@@ -1,6 +1,6 @@
 // The `mot` Python module: the C++ API with the same names, one submodule per C++ namespace
-// (mot.model, mot.force, mot.tasks[.velocity|.force], mot.constraints[.velocity|.force], mot.collision, mot.stack,
-// mot.solvers, mot.qp, mot.sim). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
+// (mot.model, mot.force, mot.tasks[.velocity|.force|.acceleration], mot.constraints[.velocity|.force|.acceleration],
+// mot.collision, mot.stack, mot.dynamics, mot.solvers, mot.qp, mot.sim). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
 #include <pybind11/eval.h>
 
 #include "common.h"
@@ -47,6 +47,7 @@ PYBIND11_MODULE(mot, m) {
   bindConstraints(m);
   bindCollision(m);
   bindStack(m);
+  bindDynamics(m);
   bindSolvers(m);
   bindReference(m);
   bindSim(m);

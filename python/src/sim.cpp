@@ -35,8 +35,15 @@ void bindSim(py::module_& root) {
       .def_readwrite("ground_friction", &World::ground_friction)
       .def_readwrite("boxes", &World::boxes)
       .def_readwrite("planes", &World::planes);
+  py::enum_<Actuation>(m, "Actuation")
+      .value("Servo", Actuation::Servo, "position servos (setReference)")
+      .value("Torque", Actuation::Torque, "torque motors (setTorque)");
+  py::enum_<Cone>(m, "Cone").value("Pyramidal", Cone::Pyramidal).value("Elliptic", Cone::Elliptic);
   py::class_<Options>(m, "Options")
       .def(py::init<>())
+      .def_readwrite("actuation", &Options::actuation)
+      .def_readwrite("cone", &Options::cone)
+      .def_readwrite("noslip_iterations", &Options::noslip_iterations)
       .def_readwrite("dt", &Options::dt)
       .def_readwrite("substeps", &Options::substeps)
       .def_readwrite("world", &Options::world)
@@ -61,6 +68,7 @@ void bindSim(py::module_& root) {
            py::arg("urdf"), py::arg("options"), py::arg("model"), py::arg("load_options") = model::LoadOptions{})
       .def("reset", &Simulator::reset, py::arg("q0"))
       .def("setReference", &Simulator::setReference, py::arg("q_ref"), py::arg("v_ref"))
+      .def("setTorque", &Simulator::setTorque, py::arg("tau"), "Torque actuation: the motors' torques (size nv).")
       .def("step", &Simulator::step, "One control period; raises SimulationError on divergence.")
       .def("time", &Simulator::time)
       .def("dt", &Simulator::dt)

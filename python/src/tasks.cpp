@@ -59,6 +59,8 @@ py::object add(py::object self, py::object other) {
 void bindTaskBase(py::module_& m) {
   py::class_<Task, Task::Ptr> c(m, "Task", "½‖A x − b‖²_W (+ cᵀx): the base of every task (mot/tasks/task.h).");
   c.def("name", &Task::name)
+      .def("blocks", [](const Task& t) { return blocksToPython(t.blocks()); },
+           "The blocks of x it acts on, [(name, size)]; [] means all of x (mot/common/blocks.h).")
       .def("rows", &Task::rows)
       .def("n", &Task::n)
       .def("update", &Task::update, "Updates the task and the tasks it is built from (after model.update()).")

@@ -1,0 +1,113 @@
+# The acceleration level from Python: a Layout places the acceleration tasks, the dynamics and the torque
+# limits at their blocks; every solution satisfies the equations of motion (checked here with numpy on the
+# model's M, h and Jacobians); the torques follow; COMAN stands under torque control in the simulator.
+import os
+
+import numpy as np
+import pytest
+
+import mot
+from mot.constraints import TaskToConstraint
+from mot.constraints.acceleration import TorqueLimits
+from mot.constraints.force import FrictionCones
+from mot.tasks import acceleration as acc
+from mot.tasks.force import Regularization
+
+
+def standing(model):
+    q = model.neutral()
+    for j in ("LHipSag", "RHipSag", "LAnkSag", "RAnkSag"):
+        q[model.jointIndexQ(j)] = -0.25
+    for j in ("LKneeSag", "RKneeSag"):
+        q[model.jointIndexQ(j)] = 0.5
+    return q
+
+
+def id_problem(models_dir):
+    model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
+    model.setJointPosition(standing(model))
+    model.setJointVelocity(np.zeros(model.nv()))
+    model.update()
+    contacts = mot.force.Contacts(model, ["l_sole", "r_sole"])
+    x = mot.stack.Layout.inverseDynamics(model, contacts)
+    com = acc.CoM(model)
+    stack = ((x(acc.Contact(model, "l_sole")) + x(acc.Contact(model, "r_sole"))) / x(com)
+             / (x(acc.Postural(model)) + x(Regularization(contacts, 1e-4)))
+             << x(TaskToConstraint(acc.DynamicFeasibility(model, contacts))) << x(TorqueLimits(model, contacts))
+             << x(FrictionCones(contacts, 0.8)))
+    return model, contacts, x, com, mot.stack.AutoStack(stack)
+
+
+def test_layout_places_blocks_and_names_errors(models_dir):
+    model, contacts, x, _, stack = id_problem(models_dir)
+    nv = model.nv()
+    assert x.blocks() == [("qddot", nv), ("wrench:l_sole", 6), ("wrench:r_sole", 6)]
+    assert x.offset("wrench:r_sole") == nv + 6
+    assert stack.n() == nv + 12
+    assert acc.CoM(model).blocks() == [("qddot", nv)]
+    with pytest.raises(ValueError, match="wrench:r_sole"):
+        x.offset("wrench:r_sol")
+    with pytest.raises(ValueError, match="names no blocks"):
+        x(mot.tasks.velocity.Postural(model))
+    with pytest.raises(ValueError, match="without its dynamics"):
+        mot.stack.AutoStack(x(acc.CoM(model)) / x(Regularization(contacts)))
+
+
+def test_solutions_satisfy_the_equations_of_motion(models_dir):
+    model, contacts, x, com, stack = id_problem(models_dir)
+    nv = model.nv()
+    rng = np.random.default_rng(1)
+    solver = None
+    q0 = standing(model)
+    inverse = mot.dynamics.InverseDynamics(model, contacts)
+    for trial in range(5):
+        q = q0.copy()
+        q[7:] += 0.05 * rng.standard_normal(model.nq() - 7)
+        v = 0.2 * rng.standard_normal(nv)
+        model.setJointPosition(q)
+        model.setJointVelocity(v)
+        model.update()
+        com.setReference(model.getCOM() + np.array([0.0, 0.0, -0.02]))
+        stack.update()
+        if solver is None:
+            solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
+        status, sol = solver.solve(stack)
+        assert status == mot.solvers.Status.Optimal
+        qdd, w = x.segment(sol, "qddot"), sol[nv:]
+        f = model.getInertiaMatrix() @ qdd + model.getNonlinearTerms()
+        for i, link in enumerate(["l_sole", "r_sole"]):
+            f -= model.getJacobian(link).T @ w[6 * i:6 * i + 6]
+        scale = max(1.0, np.abs(model.getNonlinearTerms()).max())
+        assert np.abs(f[:6]).max() < 1e-9 * scale
+        assert np.all(np.abs(f[6:]) <= model.effortMax()[6:] * (1 + 1e-9))
+        inverse.compute(qdd, w)
+        np.testing.assert_allclose(inverse.torques(), f[6:], atol=1e-9 * scale)
+
+
+def test_coman_stands_under_torque_control(models_dir):
+    model, contacts, x, _, stack = id_problem(models_dir)
+    options = mot.sim.Options()
+    options.actuation = mot.sim.Actuation.Torque
+    options.contact_links = ["l_sole", "r_sole"]
+    options.foot_size = np.array([0.2, 0.1])
+    sim = mot.sim.Simulator(os.path.join(models_dir, "coman", "coman_floating_base.urdf"), options, model)
+    q0 = model.getJointPosition()
+    sim.reset(q0)
+    inverse = mot.dynamics.InverseDynamics(model, contacts)
+    stack.update()
+    solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
+    nv = model.nv()
+    for _ in range(500):
+        model.setJointPosition(sim.q())
+        model.setJointVelocity(sim.v())
+        model.update()
+        stack.update()
+        status, sol = solver.solve(stack)
+        assert status == mot.solvers.Status.Optimal
+        inverse.compute(sol[:nv], sol[nv:])
+        sim.setTorque(inverse.generalizedForces())
+        sim.step()
+    assert np.linalg.norm(sim.q()[:2] - q0[:2]) < 0.01
+    assert abs(sim.q()[2] - q0[2]) < 0.01
+    with pytest.raises(RuntimeError, match="setReference"):
+        sim.setReference(q0, np.zeros(nv))
