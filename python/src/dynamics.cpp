@@ -2,7 +2,9 @@
 // (Postural, Cartesian, CoM, Contact, DynamicFeasibility), mot.constraints.acceleration.TorqueLimits and
 // mot.dynamics.InverseDynamics. Each object owns what it references (makeOwned): the model, the Contacts.
 #include "common.h"
+#include "mot/constraints/acceleration/joint_limits.h"
 #include "mot/constraints/acceleration/torque_limits.h"
+#include "mot/constraints/acceleration/velocity_limits.h"
 #include "mot/dynamics/inverse_dynamics.h"
 #include "mot/stack/layout.h"
 #include "mot/tasks/acceleration/cartesian.h"
@@ -132,6 +134,23 @@ void bindAccelerationTasks(py::module_ m) {
 }
 
 void bindAccelerationConstraints(py::module_ m) {
+  using constraints::acceleration::JointLimits;
+  using constraints::acceleration::VelocityLimits;
+  py::class_<JointLimits, constraints::Constraint, JointLimits::Ptr>(
+      m, "JointLimits", "Position limits as viable bounds on q̈ (mot/constraints/acceleration/joint_limits.h).")
+      .def(py::init([](const ModelPtr& model, double dt, double a_max, std::string name) {
+             checkNotNull(model.get(), "acceleration.JointLimits: model");
+             return makeOwned<JointLimits>(model, *model, dt, a_max, std::move(name));
+           }),
+           py::arg("model"), py::arg("dt"), py::arg("a_max"), py::arg("name") = "JointLimits")
+      .def("accelerationLimits", &JointLimits::accelerationLimits, kCopy);
+  py::class_<VelocityLimits, constraints::Constraint, VelocityLimits::Ptr>(
+      m, "VelocityLimits", "Velocity limits as bounds on q̈ (mot/constraints/acceleration/velocity_limits.h).")
+      .def(py::init([](const ModelPtr& model, double dt, double scale, std::string name) {
+             checkNotNull(model.get(), "acceleration.VelocityLimits: model");
+             return makeOwned<VelocityLimits>(model, *model, dt, scale, std::move(name));
+           }),
+           py::arg("model"), py::arg("dt"), py::arg("scale") = 1.0, py::arg("name") = "VelocityLimits");
   using constraints::acceleration::TorqueLimits;
   py::class_<TorqueLimits, constraints::Constraint, TorqueLimits::Ptr>(
       m, "TorqueLimits", "τ = S (M q̈ + h − Σ Jᵀw) within the effort limits (mot/constraints/acceleration/torque_limits.h).")

@@ -111,3 +111,24 @@ def test_coman_stands_under_torque_control(models_dir):
     assert abs(sim.q()[2] - q0[2]) < 0.01
     with pytest.raises(RuntimeError, match="setReference"):
         sim.setReference(q0, np.zeros(nv))
+
+
+def test_acceleration_limits_bound_qddot(panda):
+    from mot.constraints.acceleration import JointLimits, VelocityLimits
+    dt = 1e-3
+    q = 0.5 * (panda.qMin() + panda.qMax())
+    j = panda.jointIndexQ("panda_joint4")
+    q[j] = panda.qMax()[j] - 1e-3  # 1 mrad from the limit, moving toward it
+    v = np.zeros(panda.nv())
+    v[j] = 0.5
+    panda.setJointPosition(q)
+    panda.setJointVelocity(v)
+    panda.update()
+    limits, speeds = JointLimits(panda, dt, 10.0), VelocityLimits(panda, dt)
+    limits.update()
+    speeds.update()
+    assert limits.blocks() == [("qddot", panda.nv())]
+    assert limits.upperBound()[j] == pytest.approx(-10.0)  # too fast to stop: brake at a_max
+    assert speeds.upperBound()[j] == pytest.approx((panda.vMax()[j] - 0.5) / dt)
+    with pytest.raises(ValueError, match="dt"):
+        JointLimits(panda, 0.0, 10.0)
