@@ -1,5 +1,6 @@
 // The acceleration level in Python: mot.stack.Layout (x's named blocks, placement), mot.tasks.acceleration
-// (Postural, Cartesian, CoM, Contact, DynamicFeasibility), mot.constraints.acceleration.TorqueLimits and
+// (Postural, Cartesian, CoM, Contact, AngularMomentum, DynamicFeasibility), mot.constraints.acceleration
+// (TorqueLimits, JointLimits, VelocityLimits) and
 // mot.dynamics.InverseDynamics. Each object owns what it references (makeOwned): the model, the Contacts.
 #include "common.h"
 #include "mot/constraints/acceleration/joint_limits.h"
@@ -7,6 +8,7 @@
 #include "mot/constraints/acceleration/velocity_limits.h"
 #include "mot/dynamics/inverse_dynamics.h"
 #include "mot/stack/layout.h"
+#include "mot/tasks/acceleration/angular_momentum.h"
 #include "mot/tasks/acceleration/cartesian.h"
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/contact.h"
@@ -122,6 +124,15 @@ void bindAccelerationTasks(py::module_ m) {
              return makeOwned<acc::Contact>(model, *model, link, type, std::move(name));
            }),
            py::arg("model"), py::arg("link"), py::arg("type") = force::ContactType::Surface, py::arg("name") = "");
+  py::class_<acc::AngularMomentum, acc::AccelerationTask, acc::AngularMomentum::Ptr>(m, "AngularMomentum")
+      .def(py::init([](const ModelPtr& model, std::string name) {
+             checkNotNull(model.get(), "acceleration.AngularMomentum: model");
+             return makeOwned<acc::AngularMomentum>(model, *model, std::move(name));
+           }),
+           py::arg("model"), py::arg("name") = "angular_momentum")
+      .def("setReference", &acc::AngularMomentum::setReference, py::arg("L_ref"),
+           py::arg("L_rate") = Eigen::Vector3d::Zero().eval())
+      .def("bias", &acc::AngularMomentum::bias, kCopy);
   py::class_<acc::DynamicFeasibility, Task, acc::DynamicFeasibility::Ptr>(m, "DynamicFeasibility")
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts, std::string name) {
              checkNotNull(model.get(), "DynamicFeasibility: model");

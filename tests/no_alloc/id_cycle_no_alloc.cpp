@@ -9,6 +9,10 @@
 #include "mot/dynamics/inverse_dynamics.h"
 #include "mot/sim/simulator.h"
 #include "mot/solvers/ihqp.h"
+#include "mot/constraints/acceleration/joint_limits.h"
+#include "mot/constraints/acceleration/velocity_limits.h"
+#include "mot/tasks/acceleration/angular_momentum.h"
+#include "mot/tasks/acceleration/cartesian.h"
 
 TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
   mot::testing::IdProblem p;
@@ -44,4 +48,44 @@ TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
   for (int k = 10; k < 1000; ++k) optimal += cycle(k) == mot::solvers::Status::Optimal;
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(optimal, 990);
+}
+
+TEST(IdCycleNoAlloc, AngularMomentumDifferencesOnItsOwnCopy) {
+  mot::testing::IdProblem p;
+  mot::tasks::acceleration::AngularMomentum task(*p.model);
+  Eigen::VectorXd v = Eigen::VectorXd::Constant(p.model->nv(), 0.1);
+  p.model->setJointVelocity(v);
+  p.model->update();
+  task.update();
+  mot::testing::AllocationCounter counter;
+  for (int k = 0; k < 50; ++k) {
+    v[10] = 0.01 * k;
+    p.model->setJointVelocity(v);
+    p.model->update();
+    task.update();
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(task.bias().norm(), 0.0);
+}
+
+TEST(IdCycleNoAlloc, CartesianAndLimitsUpdate) {
+  mot::testing::IdProblem p;
+  mot::tasks::acceleration::Cartesian hand("hand", *p.model, "LSoftHand");
+  mot::constraints::acceleration::JointLimits limits(*p.model, 1e-3, 10.0);
+  mot::constraints::acceleration::VelocityLimits speeds(*p.model, 1e-3);
+  Eigen::VectorXd v = Eigen::VectorXd::Constant(p.model->nv(), 0.1);
+  auto all = [&] {
+    hand.update();
+    limits.update();
+    speeds.update();
+  };
+  all();
+  mot::testing::AllocationCounter counter;
+  for (int k = 0; k < 50; ++k) {
+    v[12] = 0.01 * k;
+    p.model->setJointVelocity(v);
+    p.model->update();
+    all();
+  }
+  EXPECT_EQ(counter.count(), 0u);
 }

@@ -6,6 +6,7 @@
 
 #include "common/test_utils.h"
 #include "mot/force/contacts.h"
+#include "mot/tasks/acceleration/angular_momentum.h"
 #include "mot/tasks/acceleration/cartesian.h"
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/contact.h"
@@ -126,4 +127,37 @@ TEST(AccelerationTasks, DynamicFeasibilityIsTheBaseRowsOfTheEquationsOfMotion) {
   }
   // A x − b = (M q̈ + h − Σ Jᵀw)_base.
   EXPECT_LT((dyn.A() * x - dyn.b() - f.head<6>()).norm(), 1e-9 * std::max(1.0, f.norm()));
+}
+
+TEST(AccelerationTasks, AngularMomentumRateIsTheDerivativeOfTheMomentum) {
+  // L̇ = A_G q̈ + Ȧ_G v: integrate the model along (v, q̈) and difference L = A_G v (an independent, coarser
+  // difference than the task's own, through the model's centroidal momentum).
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 4; ++trial) {
+    State s = randomState(rng);
+    acc::AngularMomentum task(*s.model);
+    task.setGains(0.0, 0.0);
+    task.update();
+    std::normal_distribution<double> n(0.0, 1.0);
+    VectorXd qdd(s.model->nv());
+    for (auto& e : qdd) e = n(rng);
+    const double h = 1e-5;
+    auto momentum = [&](double t) {
+      VectorXd q(s.model->nq());
+      s.model->integrate(s.q, s.v, t, q);  // q(t) ≈ q ⊕ v t (+ O(t²), whose effect on L is O(t²))
+      s.model->setJointPosition(q);
+      s.model->setJointVelocity(s.v + qdd * t);
+      s.model->update();
+      mot::model::Vector6d hg;
+      s.model->getCentroidalMomentum(hg);
+      return Eigen::Vector3d(hg.tail<3>());
+    };
+    const Eigen::Vector3d rate = (momentum(h) - momentum(-h)) / (2 * h);
+    s.model->setJointPosition(s.q);
+    s.model->setJointVelocity(s.v);
+    s.model->update();
+    const Eigen::Vector3d predicted = task.A() * qdd - task.b();  // b = −Ȧv with the gains at 0
+    EXPECT_LT((predicted - rate).norm(), 1e-4 * std::max(1.0, rate.norm())) << "trial " << trial;
+    EXPECT_EQ(s.model->getJointPosition(), s.q);  // the task's differences ran on its own copy
+  }
 }
