@@ -33,10 +33,7 @@ Eigen::Vector3d comRef(const Eigen::Vector3d& c0, double t) {
 const std::vector<Sample>& trajectory() {
   static const std::vector<Sample> samples = [] {
     IdProblem p;
-    mot::sim::Options o;
-    o.actuation = mot::sim::Actuation::Torque;
-    o.contact_links = {"l_sole", "r_sole"};
-    o.foot_size = Eigen::Vector2d(0.2, 0.1);
+    const mot::sim::Options o = IdProblem::torqueSimOptions();
     mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
     sim.reset(p.model->getJointPosition());
     mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
@@ -64,62 +61,60 @@ const std::vector<Sample>& trajectory() {
   return samples;
 }
 
-void BM_IdCycle(benchmark::State& state) {
+// Sense (the recorded state) and update the model and `stack` (p's own, or another over p's tasks).
+void sense(IdProblem& p, const Sample& s, mot::stack::AutoStack& stack) {
+  p.model->setJointPosition(s.q);
+  p.model->setJointVelocity(s.v);
+  p.model->update();
+  p.com->setReference(s.com_ref);
+  stack.update();
+}
+
+// Times `cycle(sample)` alone, cycle by cycle, over the recorded squat.
+template <class Cycle>
+void timeCycles(benchmark::State& state, Cycle&& cycle) {
   const auto& samples = trajectory();
-  IdProblem p;
-  p.stack->update();
-  mot::solvers::Ihqp solver(p.stack->problem(), IdProblem::solverOptions());
-  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
   std::vector<double> us;
   us.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t k = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const Sample& s = samples[k++ % samples.size()];
-    p.model->setJointPosition(s.q);
-    p.model->setJointVelocity(s.v);
-    p.model->update();
-    p.com->setReference(s.com_ref);
-    p.stack->update();
-    benchmark::DoNotOptimize(solver.solve(p.stack->problem(), x));
-    id.compute(x.head(p.model->nv()), x.tail(12));
-    benchmark::DoNotOptimize(id.torques()[0]);
+    cycle(samples[k++ % samples.size()]);
     us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
   }
   mot::bench::reportCycles(state, us);
 }
+
+void BM_IdCycle(benchmark::State& state) {
+  IdProblem p;
+  p.stack->update();
+  mot::solvers::Ihqp solver(p.stack->problem(), IdProblem::solverOptions());
+  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
+  timeCycles(state, [&](const Sample& s) {
+    sense(p, s, *p.stack);
+    benchmark::DoNotOptimize(solver.solve(p.stack->problem(), x));
+    id.compute(x.head(p.model->nv()), x.tail(12));
+    benchmark::DoNotOptimize(id.torques()[0]);
+  });
+}
 BENCHMARK(BM_IdCycle)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
-
-}  // namespace
-
-namespace {
 
 // The same cycle without the solve and the torques: what the model and the stack cost.
 void BM_IdModelAndStackUpdate(benchmark::State& state) {
-  const auto& samples = trajectory();
   IdProblem p;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const Sample& s = samples[k++ % samples.size()];
-    p.model->setJointPosition(s.q);
-    p.model->setJointVelocity(s.v);
-    p.model->update();
-    p.com->setReference(s.com_ref);
-    p.stack->update();
+  timeCycles(state, [&](const Sample& s) {
+    sense(p, s, *p.stack);
     benchmark::DoNotOptimize(p.stack->problem().levels[0].A(0, 0));
-  }
+  });
 }
 BENCHMARK(BM_IdModelAndStackUpdate)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
 
-}  // namespace
-
-namespace {
-
 // Variant: the dynamics and the contacts as the top level's equalities (iHQP projects them out exactly)
-// instead of a global equality constraint that every level's QP carries as active rows.
+// instead of a global equality constraint that every level's QP carries as active rows. Measured faster,
+// but it changes what a conflict does: with the constraints contradicting them the dynamics become a
+// least-squares level instead of an Infeasible status.
 void BM_IdCycleDynamicsOnTop(benchmark::State& state) {
-  const auto& samples = trajectory();
   IdProblem p;
   const auto& x = p.layout;
   auto reg = std::make_shared<mot::tasks::force::Regularization>(*p.contacts, 1e-4);
@@ -129,21 +124,10 @@ void BM_IdCycleDynamicsOnTop(benchmark::State& state) {
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), IdProblem::solverOptions());
   Eigen::VectorXd sol = Eigen::VectorXd::Zero(x.n());
-  std::vector<double> us;
-  us.reserve(static_cast<std::size_t>(state.max_iterations));
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    const Sample& smp = samples[k++ % samples.size()];
-    p.model->setJointPosition(smp.q);
-    p.model->setJointVelocity(smp.v);
-    p.model->update();
-    p.com->setReference(smp.com_ref);
-    stack.update();
+  timeCycles(state, [&](const Sample& smp) {
+    sense(p, smp, stack);
     benchmark::DoNotOptimize(solver.solve(stack.problem(), sol));
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
-  }
-  mot::bench::reportCycles(state, us);
+  });
 }
 BENCHMARK(BM_IdCycleDynamicsOnTop)->Unit(benchmark::kMicrosecond)->Iterations(9000)->Repetitions(3)->ReportAggregatesOnly(true);
 

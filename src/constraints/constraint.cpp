@@ -22,15 +22,7 @@ Constraint::Constraint(std::string name, int n, int rows, bool has_bounds) : nam
 }
 
 void Constraint::setBlocks(Blocks blocks) {
-  int total = 0;
-  for (const Block& b : blocks) {
-    if (b.size <= 0 || b.name.empty())
-      throw std::invalid_argument("constraint '" + name_ + "': block '" + b.name + "' needs a name and a positive size");
-    total += b.size;
-  }
-  if (total != n_)
-    throw std::invalid_argument("constraint '" + name_ + "': its blocks have " + std::to_string(total) +
-                                " variables, the constraint " + std::to_string(n_));
+  checkBlocks(blocks, n_, "constraint '" + name_ + "'");
   blocks_ = std::move(blocks);
 }
 

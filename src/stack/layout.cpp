@@ -91,30 +91,29 @@ std::vector<Layout::Segment> Layout::segments(const Blocks& declared, const std:
   return out;
 }
 
-tasks::Task::Ptr Layout::place(const tasks::Task::Ptr& task) const {
-  if (!task) throw std::invalid_argument("Layout::place: null task");
-  if (sameBlocks(task->blocks(), blocks_)) return task;
-  if (task->blocks().empty()) {
-    if (task->n() == n_) return task;
-    throw std::invalid_argument("Layout::place: task '" + task->name() + "' spans all of x with " +
-                                std::to_string(task->n()) + " variables and names no blocks; this layout " +
-                                describeBlocks(blocks_) + " has " + std::to_string(n_) +
-                                " (a velocity task in an acceleration problem?)");
+namespace {
+
+// A node on the whole layout (or on all of x, of the layout's size) is itself; one on some blocks is placed.
+template <class Placed, class Ptr>
+Ptr placeNode(const Ptr& node, const Layout& layout, const char* what) {
+  if (!node) throw std::invalid_argument(std::string("Layout::place: null ") + what);
+  if (sameBlocks(node->blocks(), layout.blocks())) return node;
+  if (node->blocks().empty()) {
+    if (node->n() == layout.n()) return node;
+    throw std::invalid_argument(std::string("Layout::place: ") + what + " '" + node->name() + "' spans all of x with " +
+                                std::to_string(node->n()) + " variables and names no blocks; this layout " +
+                                describeBlocks(layout.blocks()) + " has " + std::to_string(layout.n()) + " (a velocity " +
+                                what + " in an acceleration problem?)");
   }
-  return std::make_shared<PlacedTask>(task, *this);
+  return std::make_shared<Placed>(node, layout);
 }
 
+}  // namespace
+
+tasks::Task::Ptr Layout::place(const tasks::Task::Ptr& task) const { return placeNode<PlacedTask>(task, *this, "task"); }
+
 constraints::Constraint::Ptr Layout::place(const constraints::Constraint::Ptr& constraint) const {
-  if (!constraint) throw std::invalid_argument("Layout::place: null constraint");
-  if (sameBlocks(constraint->blocks(), blocks_)) return constraint;
-  if (constraint->blocks().empty()) {
-    if (constraint->n() == n_) return constraint;
-    throw std::invalid_argument("Layout::place: constraint '" + constraint->name() + "' spans all of x with " +
-                                std::to_string(constraint->n()) + " variables and names no blocks; this layout " +
-                                describeBlocks(blocks_) + " has " + std::to_string(n_) +
-                                " (a velocity constraint in an acceleration problem?)");
-  }
-  return std::make_shared<PlacedConstraint>(constraint, *this);
+  return placeNode<PlacedConstraint>(constraint, *this, "constraint");
 }
 
 }  // namespace mot::stack

@@ -21,15 +21,7 @@ Task::Task(std::string name, int rows, int n, bool has_linear_term) : name_(std:
 }
 
 void Task::setBlocks(Blocks blocks) {
-  int total = 0;
-  for (const Block& b : blocks) {
-    if (b.size <= 0 || b.name.empty())
-      throw std::invalid_argument("task '" + name_ + "': block '" + b.name + "' needs a name and a positive size");
-    total += b.size;
-  }
-  if (total != n())
-    throw std::invalid_argument("task '" + name_ + "': its blocks have " + std::to_string(total) +
-                                " variables, the task " + std::to_string(n()));
+  checkBlocks(blocks, n(), "task '" + name_ + "'");
   blocks_ = std::move(blocks);
 }
 

@@ -59,6 +59,14 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   stack = std::make_unique<mot::stack::AutoStack>(s);
 }
 
+mot::sim::Options IdProblem::torqueSimOptions() {
+  mot::sim::Options o;
+  o.actuation = mot::sim::Actuation::Torque;
+  o.contact_links = {"l_sole", "r_sole"};
+  o.foot_size = Eigen::Vector2d(Options().foot_x, Options().foot_y);
+  return o;
+}
+
 mot::solvers::IhqpOptions IdProblem::solverOptions() {
   mot::solvers::IhqpOptions options;
   options.regularization = 1e-12;

@@ -14,6 +14,7 @@
 #include "mot/constraints/force/friction_cones.h"
 #include "mot/force/contacts.h"
 #include "mot/model/model_interface.h"
+#include "mot/sim/simulator.h"
 #include "mot/solvers/ihqp.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/layout.h"
@@ -55,6 +56,8 @@ struct IdProblem {
   static Eigen::VectorXd rocksPose(const mot::model::ModelInterface& model);
   /// Knees and hips slightly bent, the soles level; base at the origin.
   static Eigen::VectorXd standingPose(const mot::model::ModelInterface& model);
+  /// The simulator for it: torque motors, the soles as contact links with foot boxes of the CoP's size.
+  static mot::sim::Options torqueSimOptions();
   /// λ small: forces are hundreds of newtons (as TwoRocksProblem).
   static mot::solvers::IhqpOptions solverOptions();
 };

@@ -16,10 +16,7 @@
 
 TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
   mot::testing::IdProblem p;
-  mot::sim::Options o;
-  o.actuation = mot::sim::Actuation::Torque;
-  o.contact_links = {"l_sole", "r_sole"};
-  o.foot_size = Eigen::Vector2d(0.2, 0.1);
+  const mot::sim::Options o = mot::testing::IdProblem::torqueSimOptions();
   mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
   sim.reset(p.model->getJointPosition());
   mot::dynamics::InverseDynamics id(*p.model, *p.contacts);

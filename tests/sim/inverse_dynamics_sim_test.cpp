@@ -24,18 +24,10 @@ struct Measured {
 };
 
 // `seconds` of closed loop; com_drop(t) lowers the CoM reference (m) with its velocity and acceleration.
-mot::sim::Options torqueOptions() {
-  mot::sim::Options o;
-  o.actuation = mot::sim::Actuation::Torque;
-  o.contact_links = {"l_sole", "r_sole"};
-  o.foot_size = Eigen::Vector2d(0.2, 0.1);
-  return o;
-}
-
 Eigen::Vector3d still(double) { return Eigen::Vector3d::Zero(); }
 
 template <class Drop>
-Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Options& o = torqueOptions()) {
+Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Options& o = IdProblem::torqueSimOptions()) {
   mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
   const VectorXd q0 = p.model->getJointPosition();
   sim.reset(q0);
@@ -128,7 +120,7 @@ namespace {
 // contact (MuJoCo takes the larger of a pair), no ground. The two planes make a V: each passes below the
 // other foot. (Boxes under the sole boxes chatter: MuJoCo's box-box contacts jump between corners.)
 mot::sim::Options rocks(const IdProblem& p, double mu) {
-  mot::sim::Options o = torqueOptions();
+  mot::sim::Options o = IdProblem::torqueSimOptions();
   o.friction = mu;
   o.world.ground = false;
   o.cone = mot::sim::Cone::Elliptic;

@@ -32,6 +32,10 @@ inline bool sameBlocks(const Blocks& a, const Blocks& b) {
   return true;
 }
 
+/// Throws std::invalid_argument unless every block has a name and a positive size and the sizes add up to
+/// n (`owner`: "task 'com'", for the message).
+void checkBlocks(const Blocks& blocks, int n, const std::string& owner);
+
 /// "[qddot (35), wrench:l_sole (6)]", or "all of x" for none: for error messages.
 inline std::string describeBlocks(const Blocks& blocks) {
   if (blocks.empty()) return "all of x";
