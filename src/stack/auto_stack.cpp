@@ -1,49 +1,17 @@
 #include "mot/stack/auto_stack.h"
 
-#include "mot/constraints/acceleration/torque_limits.h"
-#include "mot/stack/placed.h"
-#include "mot/tasks/acceleration/dynamic_feasibility.h"
-
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
-#include <unordered_set>
+
+#include "mot/constraints/acceleration/torque_limits.h"
+#include "mot/tasks/acceleration/dynamic_feasibility.h"
+#include "node_walk.h"
 
 namespace mot::stack {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Post-order, each node once: children before parents, so a single pass updates everything correctly.
-// Nodes under a Placed one live on part of x (their own columns): they are updated like every node, but
-// their n, bounds and after-solve hook are the Placed node's business, not x's.
-struct Collector {
-  std::unordered_set<const void*> seen;
-  std::vector<tasks::Task*> tasks;
-  std::vector<constraints::Constraint*> constraints;
-  std::vector<char> task_on_x, constraint_on_x;
-  bool inner = false;
-
-  void visit(const tasks::Task::Ptr& t) {
-    if (!seen.insert(t.get()).second) return;
-    const bool was = inner;
-    inner = inner || dynamic_cast<const PlacedTask*>(t.get()) != nullptr;
-    for (const auto& child : t->children()) visit(child);
-    inner = was;
-    tasks.push_back(t.get());
-    task_on_x.push_back(!inner);
-  }
-  void visit(const constraints::Constraint::Ptr& c) {
-    if (!seen.insert(c.get()).second) return;
-    const bool was = inner;
-    inner = inner || dynamic_cast<const PlacedConstraint*>(c.get()) != nullptr;
-    for (const auto& t : c->childTasks()) visit(t);
-    for (const auto& child : c->childConstraints()) visit(child);
-    inner = was;
-    constraints.push_back(c.get());
-    constraint_on_x.push_back(!inner);
-  }
-};
 
 int localRows(const Level& level) {
   int rows = 0;
@@ -71,7 +39,7 @@ int writeRows(const constraints::Constraint& c, solvers::LinearConstraints& out,
 AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
   if (stack_.levels().empty()) throw std::invalid_argument("AutoStack: the stack has no level");
   const int n = stack_.levels().front().task->n();
-  Collector collector;
+  detail::NodeWalk collector;
   for (const Level& level : stack_.levels()) {
     collector.visit(level.task);
     for (const auto& c : level.constraints) collector.visit(c);
@@ -127,13 +95,10 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
           " is an inverse-dynamics problem without its dynamics: add acceleration::DynamicFeasibility as a "
           "constraint (stack << layout(constraints::TaskToConstraint(dynamics))), or the wrenches are free");
   }
-  for (std::size_t k = 0; k < collector.tasks.size(); ++k)
-    if (collector.task_on_x[k]) hook_tasks_.push_back(collector.tasks[k]);
-  for (std::size_t k = 0; k < collector.constraints.size(); ++k)
-    if (collector.constraint_on_x[k]) {
-      hook_constraints_.push_back(collector.constraints[k]);
-      if (collector.constraints[k]->hasBounds()) all_bounds_.push_back(collector.constraints[k]);
-    }
+  hook_tasks_ = collector.tasksOnX();
+  hook_constraints_ = collector.constraintsOnX();
+  for (auto* c : hook_constraints_)
+    if (c->hasBounds()) all_bounds_.push_back(c);
   tasks_ = std::move(collector.tasks);
   constraints_ = std::move(collector.constraints);
 

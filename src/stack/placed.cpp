@@ -2,40 +2,34 @@
 
 #include <limits>
 #include <stdexcept>
-#include <unordered_set>
+
+#include "node_walk.h"
 
 namespace mot::stack {
-namespace {
-
-// Every task and constraint under a node, each once: the after-solve hook reaches them with the node's
-// own columns of x (AutoStack gives x only to nodes on the whole layout).
-void collect(const tasks::Task::Ptr& t, std::unordered_set<const void*>& seen, std::vector<tasks::Task*>& ts,
-             std::vector<constraints::Constraint*>& cs);
-void collect(const constraints::Constraint::Ptr& c, std::unordered_set<const void*>& seen,
-             std::vector<tasks::Task*>& ts, std::vector<constraints::Constraint*>& cs) {
-  if (!seen.insert(c.get()).second) return;
-  for (const auto& t : c->childTasks()) collect(t, seen, ts, cs);
-  for (const auto& child : c->childConstraints()) collect(child, seen, ts, cs);
-  cs.push_back(c.get());
-}
-void collect(const tasks::Task::Ptr& t, std::unordered_set<const void*>& seen, std::vector<tasks::Task*>& ts,
-             std::vector<constraints::Constraint*>& cs) {
-  if (!seen.insert(t.get()).second) return;
-  for (const auto& child : t->children()) collect(child, seen, ts, cs);
-  ts.push_back(t.get());
+SubtreeHook::SubtreeHook(const tasks::Task::Ptr* task, const constraints::Constraint::Ptr* constraint,
+                         std::vector<Layout::Segment> segments, int n)
+    : segments_(std::move(segments)) {
+  local_x_.setZero(n);
+  detail::NodeWalk walk;
+  if (task) walk.visit(*task);
+  if (constraint) walk.visit(*constraint);
+  tasks_ = walk.tasksOnX();  // a Placed node further down forwards its own columns in turn
+  constraints_ = walk.constraintsOnX();
 }
 
-}  // namespace
+void SubtreeHook::forward(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  for (const auto& s : segments_) local_x_.segment(s.local, s.size) = x.segment(s.global, s.size);
+  for (tasks::Task* t : tasks_) t->afterSolve(local_x_);
+  for (constraints::Constraint* c : constraints_) c->afterSolve(local_x_);
+}
 
 PlacedTask::PlacedTask(tasks::Task::Ptr task, const Layout& layout)
     : Task(task->name(), task->rows(), layout.n(), task->hasLinearTerm()),
       child_{task},
-      segments_(layout.segments(task->blocks(), "task '" + task->name() + "'")) {
+      segments_(layout.segments(task->blocks(), "task '" + task->name() + "'")),
+      hook_(&task, nullptr, segments_, task->n()) {
   composite_ = true;
   setBlocks(layout.blocks());
-  local_x_.setZero(task->n());
-  std::unordered_set<const void*> seen;
-  collect(task, seen, inner_tasks_, inner_constraints_);
 }
 
 void PlacedTask::computeAB() {
@@ -47,20 +41,14 @@ void PlacedTask::computeAB() {
   composeWeight(t.W());
 }
 
-void PlacedTask::afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) {
-  for (const auto& s : segments_) local_x_.segment(s.local, s.size) = x.segment(s.global, s.size);
-  for (tasks::Task* t : inner_tasks_) t->afterSolve(local_x_);
-  for (constraints::Constraint* c : inner_constraints_) c->afterSolve(local_x_);
-}
+void PlacedTask::afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) { hook_.forward(x); }
 
 PlacedConstraint::PlacedConstraint(constraints::Constraint::Ptr constraint, const Layout& layout)
     : Constraint(constraint->name(), layout.n(), constraint->rows(), constraint->hasBounds()),
       child_{constraint},
-      segments_(layout.segments(constraint->blocks(), "constraint '" + constraint->name() + "'")) {
+      segments_(layout.segments(constraint->blocks(), "constraint '" + constraint->name() + "'")),
+      hook_(nullptr, &constraint, segments_, constraint->n()) {
   setBlocks(layout.blocks());
-  local_x_.setZero(constraint->n());
-  std::unordered_set<const void*> seen;
-  collect(constraint, seen, inner_tasks_, inner_constraints_);
 }
 
 void PlacedConstraint::computeConstraint() {
@@ -77,10 +65,6 @@ void PlacedConstraint::computeConstraint() {
   }
 }
 
-void PlacedConstraint::afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) {
-  for (const auto& s : segments_) local_x_.segment(s.local, s.size) = x.segment(s.global, s.size);
-  for (tasks::Task* t : inner_tasks_) t->afterSolve(local_x_);
-  for (constraints::Constraint* c : inner_constraints_) c->afterSolve(local_x_);
-}
+void PlacedConstraint::afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) { hook_.forward(x); }
 
 }  // namespace mot::stack

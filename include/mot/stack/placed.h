@@ -16,6 +16,22 @@
 
 namespace mot::stack {
 
+/// The after-solve hook of a Placed node: the node's own columns of x, given to every task and constraint
+/// under it that lives on them (a Placed node further down forwards its own columns in turn). No allocation.
+class SubtreeHook {
+ public:
+  /// The subtree of `task` or of `constraint` (one of them non-null), on `n` columns gathered by `segments`.
+  SubtreeHook(const tasks::Task::Ptr* task, const constraints::Constraint::Ptr* constraint,
+              std::vector<Layout::Segment> segments, int n);
+  void forward(const Eigen::Ref<const Eigen::VectorXd>& x);
+
+ private:
+  std::vector<Layout::Segment> segments_;
+  Eigen::VectorXd local_x_;
+  std::vector<tasks::Task*> tasks_;
+  std::vector<constraints::Constraint*> constraints_;
+};
+
 class PlacedTask : public tasks::Task {
  public:
   PlacedTask(tasks::Task::Ptr task, const Layout& layout);
@@ -30,9 +46,7 @@ class PlacedTask : public tasks::Task {
  private:
   std::vector<tasks::Task::Ptr> child_;  // exactly one
   std::vector<Layout::Segment> segments_;
-  Eigen::VectorXd local_x_;
-  std::vector<tasks::Task*> inner_tasks_;
-  std::vector<constraints::Constraint*> inner_constraints_;
+  SubtreeHook hook_;
 };
 
 class PlacedConstraint : public constraints::Constraint {
@@ -49,9 +63,7 @@ class PlacedConstraint : public constraints::Constraint {
  private:
   std::vector<constraints::Constraint::Ptr> child_;  // exactly one
   std::vector<Layout::Segment> segments_;
-  Eigen::VectorXd local_x_;
-  std::vector<tasks::Task*> inner_tasks_;
-  std::vector<constraints::Constraint*> inner_constraints_;
+  SubtreeHook hook_;
 };
 
 }  // namespace mot::stack
