@@ -41,7 +41,7 @@ const Trajectory& trajectory() {
   return t;
 }
 
-void robotCycle(benchmark::State& state, mot::io::SolverType solver) {
+void robotCycle(benchmark::State& state, const std::string& solver) {
   const auto& t = trajectory();
   mot::io::LoadOverrides overrides;
   overrides.solver = solver;
@@ -68,8 +68,8 @@ void robotCycle(benchmark::State& state, mot::io::SolverType solver) {
   reportCycles(state, us);
 }
 
-void BM_RobotSquatCycle_iHQP(benchmark::State& state) { robotCycle(state, mot::io::SolverType::Ihqp); }
-void BM_RobotSquatCycle_eHQP(benchmark::State& state) { robotCycle(state, mot::io::SolverType::Ehqp); }
+void BM_RobotSquatCycle_iHQP(benchmark::State& state) { robotCycle(state, "iHQP"); }
+void BM_RobotSquatCycle_eHQP(benchmark::State& state) { robotCycle(state, "eHQP"); }
 BENCHMARK(BM_RobotSquatCycle_iHQP)->Unit(benchmark::kMicrosecond)->Iterations(12000)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RobotSquatCycle_eHQP)->Unit(benchmark::kMicrosecond)->Iterations(12000)->Repetitions(3)->ReportAggregatesOnly(true);
 

@@ -133,9 +133,9 @@ bool parseProblemArgs(int argc, char** argv, bool run, ProblemArgs& a) {
     const bool has_value = i + 1 < argc;
     if (arg == "--solver" && has_value) {
       const std::string v = argv[++i];
-      if (v == "iHQP") a.overrides.solver = mot::io::SolverType::Ihqp;
-      else if (v == "eHQP") a.overrides.solver = mot::io::SolverType::Ehqp;
-      else return false;
+      const auto& known = mot::solvers::solverNames();
+      if (std::find(known.begin(), known.end(), v) == known.end()) return false;
+      a.overrides.solver = v;
     } else if (arg == "--stack" && has_value) {
       a.overrides.stack = argv[++i];
     } else if (run && arg == "--out" && has_value) {

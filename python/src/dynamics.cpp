@@ -92,11 +92,11 @@ void bindAccelerationTasks(py::module_ m) {
       .def("reference", &acc::Postural::reference, kCopy)
       .def("error", &acc::Postural::error, kCopy);
   py::class_<acc::Cartesian, acc::AccelerationTask, acc::Cartesian::Ptr>(m, "Cartesian")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link) {
+      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const std::string& base_link) {
              checkNotNull(model.get(), "acceleration.Cartesian: model");
-             return makeOwned<acc::Cartesian>(model, std::move(name), *model, link);
+             return makeOwned<acc::Cartesian>(model, std::move(name), *model, link, base_link);
            }),
-           py::arg("name"), py::arg("model"), py::arg("link"))
+           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("base_link") = "world")
       .def("setReference", [](acc::Cartesian& t, const Eigen::Matrix4d& T) { t.setReference(toIsometry(T, "acceleration.Cartesian.setReference")); },
            py::arg("pose"))
       .def("setReference",
@@ -105,6 +105,8 @@ void bindAccelerationTasks(py::module_ m) {
            },
            py::arg("pose"), py::arg("twist"), py::arg("acceleration"))
       .def("reference", [](const acc::Cartesian& t) { return toMatrix(t.reference()); })
+      .def("pose", [](const acc::Cartesian& t) { return toMatrix(t.pose()); }, "The link's pose in the base frame.")
+      .def("baseLink", &acc::Cartesian::baseLink, "−1 for the world.")
       .def("error", &acc::Cartesian::error, kCopy);
   py::class_<acc::Com, acc::AccelerationTask, acc::Com::Ptr>(m, "CoM")
       .def(py::init([](const ModelPtr& model, std::string name) {

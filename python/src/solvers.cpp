@@ -1,13 +1,13 @@
-// mot.solvers (Problem, Status, eHQP, iHQP and their options) and mot.qp (the QP engine's Settings).
+// mot.solvers (Problem, Status, the HierarchicalSolver interface, eHQP, iHQP, their options and makeSolver) and mot.qp (the QP engine's Settings).
 // solve() returns (status, x): the C++ out-parameter becomes a fresh numpy array. A solver accepts the
 // AutoStack itself wherever C++ takes auto_stack.problem().
 // The Problem's matrices are read-only views into the AutoStack that owns them (refilled by update()).
 #include <optional>
+#include <variant>
 
 #include "common.h"
 #include "mot/qp/settings.h"
-#include "mot/solvers/ehqp.h"
-#include "mot/solvers/ihqp.h"
+#include "mot/solvers/make_solver.h"
 #include "mot/solvers/problem.h"
 #include "mot/stack/auto_stack.h"
 
@@ -18,20 +18,19 @@ using solvers::Problem;
 using solvers::Status;
 constexpr auto kView = py::return_value_policy::reference_internal;
 
-// Binds the hierarchical solver S (Ehqp or Ihqp share this shape).
-template <class S, class Options>
-py::class_<S> bindSolver(py::module_& m, const char* name, const char* doc) {
-  py::class_<S> c(m, name, doc);
-  c.def(py::init<>())
-      .def(py::init<const Problem&, const Options&>(), py::arg("problem"), py::arg("options") = Options{})
-      .def(py::init([](const stack::AutoStack& s, const Options& o) { return S(s.problem(), o); }), py::arg("stack"),
-           py::arg("options") = Options{})
-      .def("init", &S::init, py::arg("problem"))
+// The common interface (mot/solvers/hierarchical_solver.h): every solver's solve, reports and multipliers, so
+// that Python code, diagnose() and LevelWatch take any of them.
+void bindHierarchicalSolver(py::module_& m) {
+  using solvers::HierarchicalSolver;
+  py::class_<HierarchicalSolver>(m, "HierarchicalSolver",
+                                 "What every hierarchical solver offers (Ihqp, Ehqp, and what makeSolver builds).")
+      .def("name", &HierarchicalSolver::name)
+      .def("init", &HierarchicalSolver::init, py::arg("problem"))
       .def(
-          "init", [](S& self, const stack::AutoStack& s) { self.init(s.problem()); }, py::arg("stack"))
+          "init", [](HierarchicalSolver& self, const stack::AutoStack& s) { self.init(s.problem()); }, py::arg("stack"))
       .def(
           "solve",
-          [](S& self, const Problem& p) {
+          [](HierarchicalSolver& self, const Problem& p) {
             Eigen::VectorXd x = self.solution();
             const Status status = self.solve(p, x);
             return py::make_tuple(status, x);
@@ -41,7 +40,7 @@ py::class_<S> bindSolver(py::module_& m, const char* name, const char* doc) {
           "stack.afterSolve(status, x), which returns the x to apply (the safe fallback on a failure).")
       .def(
           "solve",
-          [](S& self, const stack::AutoStack& s) {
+          [](HierarchicalSolver& self, const stack::AutoStack& s) {
             Eigen::VectorXd x = self.solution();
             const Status status = self.solve(s.problem(), x);
             return py::make_tuple(status, x);
@@ -49,9 +48,35 @@ py::class_<S> bindSolver(py::module_& m, const char* name, const char* doc) {
           py::arg("stack"),
           "One control cycle on the stack's problem: (status, x). Apply `x, fallback = stack.afterSolve(status, x)`"
           " before using x: on a failure x is the last good solution, and afterSolve replaces it by the safe fallback.")
-      .def("solution", &S::solution, py::return_value_policy::copy)
-      .def("options", py::overload_cast<>(&S::options), kView, "The options (mutable, in place).")
-      .def("freedom", &S::freedom);
+      .def("solution", &HierarchicalSolver::solution, py::return_value_policy::copy)
+      .def("freedom", &HierarchicalSolver::freedom)
+      .def("failedLevel", &HierarchicalSolver::failedLevel)
+      .def("levelSolved", &HierarchicalSolver::levelSolved, py::arg("level"))
+      .def("hasMultipliers", &HierarchicalSolver::hasMultipliers)
+      .def(
+          "levelMultipliers",
+          [](const HierarchicalSolver& s, int level) -> py::object {
+            if (level < 0 || level >= static_cast<int>(s.freedom().size()))
+              throw py::index_error("levelMultipliers: no level " + std::to_string(level));
+            Eigen::VectorXd rows(s.levelMultiplierRows(level)), bounds(s.solution().size());
+            if (!s.levelMultipliers(level, rows, bounds)) return py::none();
+            return py::make_tuple(rows, bounds);
+          },
+          py::arg("level"),
+          "(rows, bounds): the level's multipliers at the last solve on the problem's rows (global rows, then "
+          "the local constraints of levels 0…level) and bounds; ≥ 0 at an upper side, ≤ 0 at a lower side. None "
+          "when the level was not solved or the solver has none (hasMultipliers(): eHQP has no inequalities).");
+}
+
+// Binds the concrete solver S: its constructors and its own options.
+template <class S, class Options>
+py::class_<S, solvers::HierarchicalSolver> bindSolver(py::module_& m, const char* name, const char* doc) {
+  py::class_<S, solvers::HierarchicalSolver> c(m, name, doc);
+  c.def(py::init<>())
+      .def(py::init<const Problem&, const Options&>(), py::arg("problem"), py::arg("options") = Options{})
+      .def(py::init([](const stack::AutoStack& s, const Options& o) { return S(s.problem(), o); }), py::arg("stack"),
+           py::arg("options") = Options{})
+      .def("options", py::overload_cast<>(&S::options), kView, "The options (mutable, in place).");
   return c;
 }
 
@@ -115,6 +140,7 @@ void bindSolvers(py::module_& root) {
 
   py::module_ m = root.def_submodule("solvers", "Hierarchical solvers eHQP and iHQP (mot::solvers).");
   bindProblem(m);
+  bindHierarchicalSolver(m);
 
   using solvers::EhqpOptions;
   py::class_<EhqpOptions>(m, "EhqpOptions")
@@ -142,21 +168,21 @@ void bindSolvers(py::module_& root) {
       .def_readwrite("least_norm", &IhqpOptions::least_norm)
       .def_readwrite("qp", &IhqpOptions::qp);
   bindSolver<solvers::Ihqp, IhqpOptions>(m, "Ihqp", "iHQP: a cascade of QPs with inequality constraints.")
-      .def("iterations", &solvers::Ihqp::iterations)
-      .def("failedLevel", &solvers::Ihqp::failedLevel)
-      .def("levelSolved", &solvers::Ihqp::levelSolved, py::arg("level"))
-      .def(
-          "levelMultipliers",
-          [](const solvers::Ihqp& s, int level) -> py::object {
-            if (level < 0 || level >= static_cast<int>(s.freedom().size())) throw py::index_error("levelMultipliers: no level " + std::to_string(level));
-            Eigen::VectorXd rows(s.levelMultiplierRows(level)), bounds(s.solution().size());
-            if (!s.levelMultipliers(level, rows, bounds)) return py::none();
-            return py::make_tuple(rows, bounds);
-          },
-          py::arg("level"),
-          "(rows, bounds): the level's QP multipliers at the last solve on the problem's rows (global rows, then "
-          "the local constraints of levels 0…level) and bounds; ≥ 0 at an upper side, ≤ 0 at a lower side. None "
-          "when the level was not solved.");
+      .def("iterations", &solvers::Ihqp::iterations);
+
+  // The typed choice (mot/solvers/make_solver.h): the options' type picks the solver.
+  m.def(
+      "makeSolver",
+      [](const Problem& p, const solvers::SolverOptions& o) { return solvers::makeSolver(p, o); },
+      py::arg("problem"), py::arg("options") = IhqpOptions{},
+      "The solver the options choose (IhqpOptions → Ihqp, EhqpOptions → Ehqp), built for the problem.");
+  m.def(
+      "makeSolver",
+      [](const stack::AutoStack& s, const solvers::SolverOptions& o) {
+        return solvers::makeSolver(s.problem(), o);
+      },
+      py::arg("stack"), py::arg("options") = IhqpOptions{}, "makeSolver on the stack's problem.");
+  m.def("solverNames", &solvers::solverNames, "The solvers makeSolver knows, by the names problem files use.");
 }
 
 }  // namespace mot::python

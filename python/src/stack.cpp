@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "common.h"
-#include "mot/solvers/ihqp.h"
+#include "mot/solvers/hierarchical_solver.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/diagnostics.h"
 #include "mot/stack/level_watch.h"
@@ -177,7 +177,7 @@ void bindAutoStack(py::module_& m) {
 void bindDiagnostics(py::module_& m) {
   m.def(
       "diagnose",
-      [](const AutoStack& stack, const solvers::Ihqp& solver, solvers::Status status, const Eigen::VectorXd& x,
+      [](const AutoStack& stack, const solvers::HierarchicalSolver& solver, solvers::Status status, const Eigen::VectorXd& x,
          const std::vector<std::string>& labels, const std::vector<std::string>& variable_names) {
         py::list out;
         for (const auto& d : stack::diagnose(stack, solver, status, x, labels, variable_names)) {
@@ -198,7 +198,7 @@ void bindDiagnostics(py::module_& m) {
       },
       py::arg("stack"), py::arg("solver"), py::arg("status"), py::arg("x"), py::arg("labels") = std::vector<std::string>{},
       py::arg("variable_names") = std::vector<std::string>{},
-      "Per level after an iHQP solve: status, cost, attained, the blocking rows by name [(name, multiplier)] and, "
+      "Per level after a solve: status, cost, attained, the blocking rows (solvers with multipliers: iHQP) by name [(name, multiplier)] and, "
       "for an Infeasible level, the conflicting rows.");
 }
 
@@ -207,10 +207,10 @@ void bindLevelWatch(py::module_& m) {
   using stack::LevelWatch;
   py::class_<LevelWatch>(m, "LevelWatch",
                          "Per level of a closed loop: the cycles it was unattained and the rows that held it "
-                         "(mot run's summary lines). Sized for a stack and its iHQP solver (None: attainment only).")
-      .def(py::init([](const AutoStack& s, const solvers::Ihqp* solver) { return LevelWatch(s, solver); }),
+                         "(mot run's summary lines). Sized for a stack and its solver (None, or one without multipliers: attainment only).")
+      .def(py::init([](const AutoStack& s, const solvers::HierarchicalSolver* solver) { return LevelWatch(s, solver); }),
            py::arg("stack"), py::arg("solver") = nullptr)
-      .def("add", [](LevelWatch& w, const AutoStack& s, const solvers::Ihqp* solver, solvers::Status status, double t,
+      .def("add", [](LevelWatch& w, const AutoStack& s, const solvers::HierarchicalSolver* solver, solvers::Status status, double t,
                      const Eigen::VectorXd& x) { w.add(s, solver, status, t, x); },
            py::arg("stack"), py::arg("solver"), py::arg("status"), py::arg("t"), py::arg("x"),
            "After a cycle at time t whose solve returned `status` applied x.")

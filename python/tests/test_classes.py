@@ -285,3 +285,33 @@ def test_level_watch_names_the_bound_that_stops_a_posture(coman):
     assert watch.cycles() == 5
     assert watch.levels()[0]["unattained"] == 5 and watch.levels()[0]["since"] == 0.0
     assert "saturated: VelocityLimits[LKneeSag].upper (5 cycles)" in watch.summary(stack, ["Posture"], coman.vNames())
+
+
+def test_one_solver_interface_chosen_by_typed_options(coman):
+    """makeSolver: the options' type picks the solver; diagnose() and LevelWatch take either through the interface."""
+    import mot.constraints.velocity as cv
+    import mot.tasks.velocity as tv
+
+    posture = tv.Postural(coman)
+    q_ref = np.array(coman.getJointPosition(), dtype=float)
+    q_ref[coman.jointIndexQ("LKneeSag")] += 0.2
+    posture.setReference(q_ref)
+    stack = mot.stack.AutoStack(posture << cv.VelocityLimits(coman, 0.1, "VelocityLimits"))
+    stack.update()
+    assert mot.solvers.solverNames() == ["iHQP", "eHQP"]
+    for options, concrete in ((mot.solvers.IhqpOptions(), mot.solvers.Ihqp), (mot.solvers.EhqpOptions(), mot.solvers.Ehqp)):
+        solver = mot.solvers.makeSolver(stack, options)
+        assert isinstance(solver, concrete) and isinstance(solver, mot.solvers.HierarchicalSolver)
+        status, x = solver.solve(stack)
+        status_c, x_c = concrete(stack, options).solve(stack)
+        assert status == status_c == mot.solvers.Status.Optimal
+        np.testing.assert_array_equal(x, x_c)
+        assert solver.levelSolved(0) and solver.failedLevel() == -1
+        report = mot.stack.diagnose(stack, solver, status, x, ["Posture"], coman.vNames())
+        assert report[0]["solved"] and report[0]["attained"]
+        watch = mot.stack.LevelWatch(stack, solver)
+        watch.add(stack, solver, status, 0.0, x)
+        assert watch.levels()[0]["unattained"] == 0
+        # Multipliers only where the solver has them (eHQP: none, it has no inequalities).
+        assert solver.hasMultipliers() == (solver.name() == "iHQP")
+        assert (solver.levelMultipliers(0) is None) == (solver.name() == "eHQP")

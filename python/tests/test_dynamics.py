@@ -132,3 +132,20 @@ def test_acceleration_limits_bound_qddot(panda):
     assert speeds.upperBound()[j] == pytest.approx((panda.vMax()[j] - 0.5) / dt)
     with pytest.raises(ValueError, match="dt"):
         JointLimits(panda, 0.0, 10.0)
+
+
+def test_acceleration_cartesian_relative_to_a_base_link(models_dir):
+    """acceleration.Cartesian(name, model, link, base_link): base-frame pose, and the floating base moves nothing."""
+    model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
+    model.setJointPosition(standing(model))
+    model.update()
+    hand = acc.Cartesian("hand", model, "LSoftHand", "DWYTorso")
+    assert hand.baseLink() == model.linkId("DWYTorso")
+    hand.update()
+    expected = np.linalg.inv(model.getPose("DWYTorso")) @ model.getPose("LSoftHand")
+    np.testing.assert_allclose(hand.pose(), expected, atol=1e-12)
+    v = np.zeros(model.nv())
+    v[:6] = [0.3, -0.2, 0.1, 0.4, 0.5, -0.6]
+    np.testing.assert_allclose(hand.A() @ v, np.zeros(6), atol=1e-12)
+    with pytest.raises(ValueError, match="DWYTorso"):
+        acc.Cartesian("bad", model, "LSoftHand", "DWYTorsoo")

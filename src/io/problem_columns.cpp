@@ -27,9 +27,9 @@ CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResu
   solve_times.add(c.solve_us);
   ++run.status_counts[static_cast<std::size_t>(c.status)];
   // The first failure of the run is diagnosed once (it allocates; later cycles only count, RunResult::levels).
-  if (c.status != solvers::Status::Optimal && run.fallbacks == 0 && run.first_failure.empty() && p.ihqp()) {
+  if (c.status != solvers::Status::Optimal && run.fallbacks == 0 && run.first_failure.empty()) {
     for (const auto& level : p.diagnose(c.status, v))
-      if (level.level == p.ihqp()->failedLevel()) run.first_failure = stack::describe({level});
+      if (level.level == p.solver().failedLevel()) run.first_failure = stack::describe({level});
     if (!run.first_failure.empty() && run.first_failure.back() == '\n') run.first_failure.pop_back();
   }
   // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
@@ -37,7 +37,7 @@ CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResu
   c.fallback = p.autoStack().afterSolve(c.status, v);
   run.fallbacks += c.fallback ? 1 : 0;
   run.smoothness.add(v);
-  run.levels.add(p.autoStack(), p.ihqp(), c.status, t, v);
+  run.levels.add(p.autoStack(), &p.solver(), c.status, t, v);
   return c;
 }
 

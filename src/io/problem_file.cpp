@@ -15,8 +15,7 @@
 
 #include "mot/common/names.h"
 #include "mot/io/stack_expression.h"
-#include "mot/solvers/ehqp.h"
-#include "mot/solvers/ihqp.h"
+#include "mot/solvers/make_solver.h"
 #include "mot/tasks/aggregated.h"
 #include "mot/tasks/sub_task.h"
 #include "mot/tasks/velocity/cartesian.h"
@@ -32,11 +31,6 @@ using detail::Reader;
 int RunSettings::cycles() const { return static_cast<int>(std::llround(duration / dt)) + 1; }
 
 struct LoadedProblem::Impl {
-  solvers::IhqpOptions ihqp_options;
-  solvers::EhqpOptions ehqp_options;
-  std::optional<solvers::Ihqp> ihqp;
-  std::optional<solvers::Ehqp> ehqp;
-
   // The ramps of one task, and its reference when the file was loaded.
   struct Trajectory {
     tasks::velocity::Com* com = nullptr;
@@ -93,8 +87,7 @@ void LoadedProblem::update() {
 }
 
 solvers::Status LoadedProblem::solve(Eigen::VectorXd& x) {
-  if (impl_->ihqp) return impl_->ihqp->solve(auto_stack_->problem(), x);
-  return impl_->ehqp->solve(auto_stack_->problem(), x);
+  return solver_->solve(auto_stack_->problem(), x);
 }
 
 std::vector<std::string> LoadedProblem::variableNames() const {
@@ -106,21 +99,38 @@ std::vector<std::string> LoadedProblem::variableNames() const {
   return variables;
 }
 
-const solvers::Ihqp* LoadedProblem::ihqp() const { return impl_->ihqp ? &*impl_->ihqp : nullptr; }
-
 std::vector<stack::LevelDiagnosis> LoadedProblem::diagnose(solvers::Status status, const Eigen::VectorXd& x) const {
-  if (!impl_->ihqp) return {};
-  return stack::diagnose(*auto_stack_, *impl_->ihqp, status, x, level_labels_, variableNames());
+  return stack::diagnose(*auto_stack_, *solver_, status, x, level_labels_, variableNames());
 }
 
 void LoadedProblem::resetSolver() {
-  if (solver_type_ == SolverType::Ihqp)
-    impl_->ihqp.emplace(auto_stack_->problem(), impl_->ihqp_options);
-  else
-    impl_->ehqp.emplace(auto_stack_->problem(), impl_->ehqp_options);
+  solver_ = solvers::makeSolver(auto_stack_->problem(), solver_options_);
 }
 
 namespace {
+
+// The `solver` section's keys for each alternative of solvers::SolverOptions (the options' schema; see
+// problem_file.h). `check`: the keys are checked against this type's (the file's own type).
+struct SolverKeys {
+  const Reader& node;
+  bool check;
+  void operator()(solvers::IhqpOptions& o) const {
+    if (check && node.defined())
+      node.checkKeys({"type", "regularization", "rank_tolerance", "max_iterations", "warm_start", "feasibility_tolerance"},
+                     "the iHQP solver");
+    o.regularization = node.number("regularization", o.regularization);
+    o.rank_tolerance = node.number("rank_tolerance", o.rank_tolerance);
+    o.qp.max_iterations = static_cast<int>(node.number("max_iterations", o.qp.max_iterations));
+    o.qp.warm_start = node.boolean("warm_start", o.qp.warm_start);
+    o.qp.feasibility_tolerance = node.number("feasibility_tolerance", o.qp.feasibility_tolerance);
+    if (!(o.regularization >= 0)) node["regularization"].fail("regularization must be >= 0");
+  }
+  void operator()(solvers::EhqpOptions& o) const {
+    if (check && node.defined()) node.checkKeys({"type", "rank_tolerance", "damping"}, "the eHQP solver");
+    o.rank_tolerance = node.number("rank_tolerance", o.rank_tolerance);
+    o.damping = node.number("damping", o.damping);
+  }
+};
 
 bool isIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -527,36 +537,24 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
 
   // ---- the solver ----
   const Reader solver_node = root["solver"];
-  SolverType file_type = SolverType::Ihqp;
+  std::string file_type = solvers::solverNames().front();
   if (solver_node.defined()) {
     solver_node.requireMap("the solver section");
     if (solver_node.has("type")) {
       const Reader t = solver_node["type"];
-      const int i = attempt(t, [&] { return findNameOrThrow(t.string(), {"iHQP", "eHQP"}, "solver type"); });
-      file_type = i == 0 ? SolverType::Ihqp : SolverType::Ehqp;
+      file_type = attempt(t, [&] { return solvers::solverName(solvers::defaultSolverOptions(t.string())); });
     }
-    if (file_type == SolverType::Ihqp)
-      solver_node.checkKeys(
-          {"type", "regularization", "rank_tolerance", "max_iterations", "warm_start", "feasibility_tolerance"},
-          "the iHQP solver");
-    else
-      solver_node.checkKeys({"type", "rank_tolerance", "damping"}, "the eHQP solver");
   }
-  p.solver_type_ = overrides.solver.value_or(file_type);
-  auto& impl = *p.impl_;
-  if (p.solver_type_ == SolverType::Ihqp) {
-    auto& o = impl.ihqp_options;
-    o.regularization = solver_node.number("regularization", o.regularization);
-    o.rank_tolerance = solver_node.number("rank_tolerance", o.rank_tolerance);
-    o.qp.max_iterations = static_cast<int>(solver_node.number("max_iterations", o.qp.max_iterations));
-    o.qp.warm_start = solver_node.boolean("warm_start", o.qp.warm_start);
-    o.qp.feasibility_tolerance = solver_node.number("feasibility_tolerance", o.qp.feasibility_tolerance);
-    if (!(o.regularization >= 0)) solver_node["regularization"].fail("regularization must be >= 0");
+  // The file's keys are checked against the file's type; an overridden type reads the keys it shares with it.
+  solvers::SolverOptions file_options = solvers::defaultSolverOptions(file_type);
+  std::visit(SolverKeys{solver_node, true}, file_options);
+  if (overrides.solver && *overrides.solver != file_type) {
+    p.solver_options_ = solvers::defaultSolverOptions(*overrides.solver);
+    std::visit(SolverKeys{solver_node, false}, p.solver_options_);
   } else {
-    auto& o = impl.ehqp_options;
-    o.rank_tolerance = solver_node.number("rank_tolerance", o.rank_tolerance);
-    o.damping = solver_node.number("damping", o.damping);
+    p.solver_options_ = file_options;
   }
+  auto& impl = *p.impl_;
   attempt(solver_node, [&] {
     p.resetSolver();
     return 0;

@@ -8,7 +8,7 @@ namespace mot::io::detail {
 RunRecorder::RunRecorder(const LoadedProblem& p, const std::vector<std::string>& columns, int cycles,
                          const RunOptions& o, RunResult& r)
     : r_(r), o_(o), columns_(columns) {
-  r.levels = stack::LevelWatch(p.autoStack(), p.ihqp());
+  r.levels = stack::LevelWatch(p.autoStack(), &p.solver());
   const std::size_t row_bytes = columns.size() * sizeof(double);
   r.log_complete = static_cast<double>(cycles) * static_cast<double>(row_bytes) <= static_cast<double>(o.memory_log_bytes);
   if (r.log_complete) {

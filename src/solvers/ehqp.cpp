@@ -104,6 +104,11 @@ void Ehqp::step(int r, double scale, bool freeze) {
 }
 
 Status Ehqp::solve(const Problem& problem, Eigen::VectorXd& x) {
+  last_ = solveLevels(problem, x);
+  return last_;
+}
+
+Status Ehqp::solveLevels(const Problem& problem, Eigen::VectorXd& x) {
   if (!shapeMatches(problem)) return Status::InvalidProblem;
   const int n = n_, levels = static_cast<int>(level_rows_.size());
   for (const Level& L : problem.levels)

@@ -109,6 +109,7 @@ bool Ihqp::dataValid(const Problem& p) const {
 Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   iterations_ = 0;
   failed_level_ = -1;
+  std::fill(solved_.begin(), solved_.end(), 0);  // before any return: a rejected problem solved no level
   if (!shapeMatches(problem) || !dataValid(problem)) return Status::InvalidProblem;
   const int n = n_, levels = static_cast<int>(level_rows_.size());
   const double lambda = options_.regularization;
@@ -116,7 +117,6 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   xbar.setZero();
   int k = n;               // free dimension
   bool identity = true;    // Z = I (nothing fixed yet): bounds stay bounds, no products with Z
-  std::fill(solved_.begin(), solved_.end(), 0);
 
   // The least-norm stage after the last level (IhqpOptions::least_norm): min ½‖x̄ + Z y‖² over what the
   // levels left free, every constraint kept. It is i == levels in this loop, a level with H = ZᵀZ = I.

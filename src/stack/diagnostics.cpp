@@ -121,7 +121,7 @@ RowNames levelRowNames(const AutoStack& stack, int level, const std::vector<std:
   return names;
 }
 
-std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Ihqp& solver, solvers::Status status,
+std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::HierarchicalSolver& solver, solvers::Status status,
                                      const Eigen::VectorXd& x, const std::vector<std::string>& labels,
                                      const std::vector<std::string>& variable_names) {
   const int n = stack.n(), levels = stack.levels();

@@ -7,7 +7,9 @@
 
 namespace mot::stack {
 
-LevelWatch::LevelWatch(const AutoStack& stack, const solvers::Ihqp* solver) : rows_(solver != nullptr) {
+LevelWatch::LevelWatch(const AutoStack& stack, const solvers::HierarchicalSolver* solver)
+    : rows_(solver != nullptr && solver->hasMultipliers()) {
+  if (!rows_) solver = nullptr;  // a solver without multipliers (eHQP): attainment only
   const auto& p = stack.problem();
   const int n = stack.n();
   int rows = 0, multiplier_rows = 0;
@@ -26,8 +28,9 @@ LevelWatch::LevelWatch(const AutoStack& stack, const solvers::Ihqp* solver) : ro
   z_.resize(n);
 }
 
-void LevelWatch::add(const AutoStack& stack, const solvers::Ihqp* solver, solvers::Status status, double t,
+void LevelWatch::add(const AutoStack& stack, const solvers::HierarchicalSolver* solver, solvers::Status status, double t,
                      const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (solver != nullptr && !solver->hasMultipliers()) solver = nullptr;  // as in the constructor
   const auto& p = stack.problem();
   if (p.levels.size() != levels_.size() || x.size() != stack.n()) return;  // not the stack it was sized for
   ++cycles_;

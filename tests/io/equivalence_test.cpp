@@ -30,7 +30,7 @@ const std::string kExamples = std::string(MOT_SOURCE_DIR) + "/examples/";
 using CppSquat = mot::testing::SquatProblem;
 
 template <class Solver>
-void expectSquatMatches(mot::io::SolverType type) {
+void expectSquatMatches(const std::string& type) {
   CppSquat cpp;
   mot::io::LoadOverrides overrides;
   overrides.solver = type;
@@ -76,11 +76,11 @@ void expectSquatMatches(mot::io::SolverType type) {
 }
 
 TEST(YamlEquivalence, SquatIhqpMatchesCppAt20RandomConfigurations) {
-  expectSquatMatches<mot::solvers::Ihqp>(mot::io::SolverType::Ihqp);
+  expectSquatMatches<mot::solvers::Ihqp>("iHQP");
 }
 
 TEST(YamlEquivalence, SquatEhqpMatchesCppAt20RandomConfigurations) {
-  expectSquatMatches<mot::solvers::Ehqp>(mot::io::SolverType::Ehqp);
+  expectSquatMatches<mot::solvers::Ehqp>("eHQP");
 }
 
 TEST(YamlEquivalence, SquatRampReproducesTheMinimumJerkReference) {
@@ -137,7 +137,7 @@ TEST(YamlEquivalence, TwoRocksWrenchesMatchCpp) {
 
   // Without cones, eHQP (the C++ program's second half) via the overrides.
   mot::io::LoadOverrides overrides;
-  overrides.solver = mot::io::SolverType::Ehqp;
+  overrides.solver = "eHQP";
   overrides.stack = "CoM";
   auto vertical = mot::io::loadProblem(kExamples + "two_rocks.yaml", overrides);
   vertical.update();

@@ -27,7 +27,7 @@ std::string pandaYaml(const std::string& name, const std::string& initial4, cons
 }
 
 TEST(LevelSummary, AJointLimitThatStopsThePostureIsNamedFromTheCycleItBinds) {
-  for (const auto solver : {mot::io::SolverType::Ihqp, mot::io::SolverType::Ehqp}) {
+  for (const std::string solver : {"iHQP", "eHQP"}) {
     mot::io::LoadOverrides overrides;
     overrides.solver = solver;
     auto p = mot::io::loadProblem(pandaYaml("level_summary.yaml", "-2.2", "", 2.0), overrides);
@@ -59,7 +59,7 @@ TEST(LevelSummary, AJointLimitThatStopsThePostureIsNamedFromTheCycleItBinds) {
     const auto& level = r.levels.levels().at(0);
     EXPECT_EQ(level.unattained, unattained);
     const std::string summary = mot::io::summarize(p, r);
-    if (solver == mot::io::SolverType::Ehqp) {
+    if (solver == "eHQP") {
       // eHQP ignores inequalities (ehqp.h): the posture is attained throughout, through the limit.
       EXPECT_EQ(unattained, 0);
       EXPECT_EQ(summary.find("unattained"), std::string::npos) << summary;

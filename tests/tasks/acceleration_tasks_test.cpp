@@ -63,10 +63,14 @@ TEST(AccelerationTasks, JdotVMatchesFiniteDifferences) {
   for (int trial = 0; trial < 8; ++trial) {
     State s = randomState(rng);
     auto cart = std::make_shared<acc::Cartesian>("hand", *s.model, "LSoftHand");
+    // Relative to a link: the relative J̇v (cartesian.h's formula) against the relative Jacobian's derivative.
+    auto relative = std::make_shared<acc::Cartesian>("hand_in_torso", *s.model, "LSoftHand", "DWYTorso");
+    auto foot_in_hand = std::make_shared<acc::Cartesian>("foot_in_hand", *s.model, "r_sole", "RSoftHand");
     auto com = std::make_shared<acc::Com>(*s.model);
     auto contact = std::make_shared<acc::Contact>(*s.model, "r_sole");
     auto point = std::make_shared<acc::Contact>(*s.model, "l_sole", mot::force::ContactType::Point);
-    for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), com.get(), contact.get(), point.get()}) {
+    for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), relative.get(), foot_in_hand.get(), com.get(),
+                                                                             contact.get(), point.get()}) {
       // With K_p = K_d = 0 and no feed-forward, b = −J̇v.
       if (auto* a = dynamic_cast<acc::AccelerationTask*>(t)) a->setGains(0.0, 0.0);
       t->update();
@@ -101,6 +105,45 @@ TEST(AccelerationTasks, PdLawsAndBlocks) {
   Eigen::Vector3d jdv;
   s.model->getCOMJdotTimesV(jdv);
   EXPECT_LT((com.b() - (Eigen::Vector3d(1, 2, 3) - jdv)).norm(), 1e-12);
+}
+
+TEST(AccelerationTasks, CartesianRelativeToABaseLink) {
+  std::mt19937 rng(11);
+  State s = randomState(rng);
+  acc::Cartesian hand("hand", *s.model, "LSoftHand", "DWYTorso");
+  EXPECT_EQ(hand.baseLink(), s.model->linkId("DWYTorso"));
+  // The pose is the base-frame one, and the reference starts there: e = 0.
+  const Eigen::Isometry3d expected = s.model->getPose("DWYTorso").inverse() * s.model->getPose("LSoftHand");
+  EXPECT_LT((hand.pose().matrix() - expected.matrix()).norm(), 1e-12);
+  // The twist term: K_p = 0, K_d = 1, so b = −J_rel v − J̇_rel v; J_rel v is the model's relative twist.
+  hand.setGains(0.0, 1.0);
+  hand.update();
+  EXPECT_LT(hand.error().norm(), 1e-12);
+  mot::model::Vector6d twist, jdv;
+  s.model->getRelativeTwist(hand.link(), hand.baseLink(), twist);
+  hand.setGains(0.0, 0.0);
+  hand.update();
+  jdv = -hand.b();
+  hand.setGains(0.0, 1.0);
+  hand.update();
+  EXPECT_LT((hand.b() + twist + jdv).norm(), 1e-9 * std::max(1.0, twist.norm()));
+  EXPECT_LT((hand.A() * s.v - twist).norm(), 1e-9 * std::max(1.0, twist.norm()));
+  // The PD law on a base-frame offset of the reference: δ = 2 cm along the torso's x, at rest.
+  s.model->setJointVelocity(VectorXd::Zero(s.model->nv()));
+  s.model->update();
+  Eigen::Isometry3d ref = hand.pose();
+  ref.translation() += Eigen::Vector3d(0.02, 0, 0);
+  hand.setReference(ref);
+  hand.setGains(100.0, 20.0);
+  hand.update();
+  mot::model::Vector6d want = mot::model::Vector6d::Zero();
+  want[0] = 100.0 * 0.02;
+  EXPECT_LT((hand.b() - want).norm(), 1e-9);
+  // Moving the whole robot (its floating base) changes nothing relative to the torso.
+  VectorXd v = VectorXd::Zero(s.model->nv());
+  v.head<6>() << 0.3, -0.2, 0.1, 0.4, 0.5, -0.6;
+  EXPECT_LT((hand.A() * v).norm(), 1e-12);
+  mot::testing::expectInvalidArgument([&] { acc::Cartesian("bad", *s.model, "LSoftHand", "DWYTorsoo"); }, "DWYTorso");
 }
 
 TEST(AccelerationTasks, DynamicFeasibilityIsTheBaseRowsOfTheEquationsOfMotion) {

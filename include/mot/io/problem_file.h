@@ -133,14 +133,13 @@
 #include "mot/io/reference_trajectory.h"
 #include "mot/model/model_interface.h"
 #include "mot/sim/simulator.h"
+#include "mot/solvers/make_solver.h"
 #include "mot/solvers/problem.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/diagnostics.h"
 #include "mot/tasks/task.h"
 
 namespace mot::io {
-
-enum class SolverType { Ihqp, Ehqp };
 
 /// A wrench on a link during [start, start + duration): world axes, [f ; τ] about the link's origin (N, N m).
 struct ExternalWrench {
@@ -172,7 +171,9 @@ struct SimSettings {
 
 /// Overrides applied while loading (the `mot` command's --solver and --stack).
 struct LoadOverrides {
-  std::optional<SolverType> solver;
+  /// A solver by the name a file's `solver: type:` uses (mot::solvers::solverNames(): "iHQP", "eHQP"); the
+  /// file's options of another solver are then left out. An unknown name throws, naming the known ones.
+  std::optional<std::string> solver;
   std::optional<std::string> stack;
   /// Loads the file's model: called with the resolved model path and options (default: model::loadModel). A
   /// caller that loads many files naming one model can return clones of a model it loaded once
@@ -213,8 +214,12 @@ class LoadedProblem {
   const std::string& stackExpression() const { return stack_expression_; }
   const std::vector<std::string>& levelLabels() const { return level_labels_; }
 
-  SolverType solverType() const { return solver_type_; }
-  const char* solverName() const { return solver_type_ == SolverType::Ihqp ? "iHQP" : "eHQP"; }
+  /// The solver's options as the file (and the overrides) gave them: their type is the solver's.
+  const solvers::SolverOptions& solverOptions() const { return solver_options_; }
+  const char* solverName() const { return solvers::solverName(solver_options_); }
+  /// The file's solver, built for problem().
+  solvers::HierarchicalSolver& solver() { return *solver_; }
+  const solvers::HierarchicalSolver& solver() const { return *solver_; }
   const RunSettings& run() const { return run_; }
   const SimSettings& sim() const { return sim_; }
   /// The model file and how it was loaded (the simulator builds its scene from the same file).
@@ -231,11 +236,9 @@ class LoadedProblem {
   /// Re-initialises the solver's workspace (drops its warm start), e.g. before an independent solve.
   void resetSolver();
   /// Per level, after solve(x) returned `status`: status, cost, attained, the rows that block it and, for an
-  /// Infeasible level, the rows that conflict, all by name (mot/stack/diagnostics.h). iHQP only: empty for
-  /// eHQP. Bounds are named after the variables (the model's velocity coordinates, or <link>.fx … <link>.tz).
+  /// Infeasible level, the rows that conflict, all by name (mot/stack/diagnostics.h); the rows only when the
+  /// solver has multipliers (iHQP; eHQP: status, cost and attainment per level). Bounds are named after the variables (the model's velocity coordinates, or <link>.fx … <link>.tz).
   std::vector<stack::LevelDiagnosis> diagnose(solvers::Status status, const Eigen::VectorXd& x) const;
-  /// The solver when it is iHQP (its per-level multipliers), else null.
-  const solvers::Ihqp* ihqp() const;
   /// A name per variable: the model's velocity coordinates, or <link>.fx … <link>.tz for a force problem.
   std::vector<std::string> variableNames() const;
 
@@ -255,7 +258,8 @@ class LoadedProblem {
   std::unique_ptr<stack::AutoStack> auto_stack_;
   std::string stack_expression_;
   std::vector<std::string> level_labels_;
-  SolverType solver_type_ = SolverType::Ihqp;
+  solvers::SolverOptions solver_options_;
+  std::unique_ptr<solvers::HierarchicalSolver> solver_;
   RunSettings run_;
   SimSettings sim_;
   std::string model_path_;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "mot/qp/pivoted_qr.h"
+#include "mot/solvers/hierarchical_solver.h"
 #include "mot/solvers/problem.h"
 
 namespace mot::solvers {
@@ -43,27 +44,38 @@ struct EhqpOptions {
   double damping = 0.0;          ///< μ of the damped least-squares step (0 = exact pseudo-inverse)
 };
 
-class Ehqp {
+class Ehqp final : public HierarchicalSolver {
  public:
   Ehqp();
   explicit Ehqp(const Problem& problem, const EhqpOptions& options = {});
-  ~Ehqp();
+  ~Ehqp() override;
   Ehqp(Ehqp&&) noexcept;
   Ehqp& operator=(Ehqp&&) noexcept;
 
-  void init(const Problem& problem);
-  Status solve(const Problem& problem, Eigen::VectorXd& x);
+  const char* name() const override { return "eHQP"; }
+  void init(const Problem& problem) override;
+  Status solve(const Problem& problem, Eigen::VectorXd& x) override;
 
-  const Eigen::VectorXd& solution() const { return solution_; }
+  const Eigen::VectorXd& solution() const override { return solution_; }
   EhqpOptions& options() { return options_; }
   const EhqpOptions& options() const { return options_; }
   /// Free dimension left after each task level in the last solve.
-  const std::vector<int>& freedom() const { return freedom_; }
+  const std::vector<int>& freedom() const override { return freedom_; }
+  /// eHQP has no level that can fail on its own: −1 always (a failed solve is InvalidProblem or
+  /// NumericalFailure of the whole recursion).
+  int failedLevel() const override { return -1; }
+  /// Every level, when the last solve was Optimal.
+  bool levelSolved(int level) const override {
+    return last_ == Status::Optimal && level >= 0 && level < static_cast<int>(level_rows_.size());
+  }
+  /// The last good solution: eHQP has no partial answer.
+  const Eigen::VectorXd& levelStart() const override { return solution_; }
 
  private:
   // One level of the recursion with M = Ã Z (r × k) and target t = b̃ − Ã x̄.
   // freeze: also form the basis left for the levels below (not needed after the last one).
   void step(int r, double scale, bool freeze);
+  Status solveLevels(const Problem& problem, Eigen::VectorXd& x);
   bool shapeMatches(const Problem& problem) const;
 
   EhqpOptions options_;
@@ -78,6 +90,7 @@ class Ehqp {
   std::unique_ptr<detail::SparseProduct> sparse_;
   Eigen::VectorXd xbar_, t_, tw_, rhs_, y_, work_, solution_;
   std::vector<int> freedom_;
+  Status last_ = Status::InvalidProblem;  // of the last solve (none yet: nothing solved)
 };
 
 }  // namespace mot::solvers

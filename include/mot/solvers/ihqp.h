@@ -59,6 +59,7 @@
 
 #include "mot/qp/pivoted_qr.h"
 #include "mot/qp/solver.h"
+#include "mot/solvers/hierarchical_solver.h"
 #include "mot/solvers/problem.h"
 
 namespace mot::solvers {
@@ -89,44 +90,48 @@ struct IhqpOptions {
   }
 };
 
-class Ihqp {
+class Ihqp final : public HierarchicalSolver {
  public:
   Ihqp();
   explicit Ihqp(const Problem& problem, const IhqpOptions& options = {});
-  ~Ihqp();
+  ~Ihqp() override;
   Ihqp(Ihqp&&) noexcept;
   Ihqp& operator=(Ihqp&&) noexcept;
 
   /// Sizes every workspace for this problem's shape (n, rows of every level and constraint block).
-  void init(const Problem& problem);
+  const char* name() const override { return "iHQP"; }
+  void init(const Problem& problem) override;
   /// One control cycle. x is resized to n only if it has another size.
-  Status solve(const Problem& problem, Eigen::VectorXd& x);
+  Status solve(const Problem& problem, Eigen::VectorXd& x) override;
 
-  const Eigen::VectorXd& solution() const { return solution_; }
+  const Eigen::VectorXd& solution() const override { return solution_; }
   IhqpOptions& options() { return options_; }
   const IhqpOptions& options() const { return options_; }
   /// Active-set iterations of the last solve, summed over levels.
   int iterations() const { return iterations_; }
   /// The level whose QP failed in the last solve, −1 if none.
-  int failedLevel() const { return failed_level_; }
+  int failedLevel() const override { return failed_level_; }
   /// The point the levels above the failed one reached (x̄, the last solve; the whole answer when none
   /// failed): a failed level's higher optima are A_j x = A_j x̄, j < failedLevel().
-  const Eigen::VectorXd& levelStart() const { return xbar_; }
+  const Eigen::VectorXd& levelStart() const override { return xbar_; }
   /// The reduced dimension left after each level (n − rank of the levels up to it), last solve.
-  const std::vector<int>& freedom() const { return freedom_; }
+  const std::vector<int>& freedom() const override { return freedom_; }
   /// The QP of a level (its multipliers, active set, iterations), in the level's reduced variables.
   const qp::Solver& levelSolver(int level) const { return qps_[level]; }
   /// Whether `level` was solved (to Optimal) in the last solve: false for the levels from a failed one on.
-  bool levelSolved(int level) const { return solved_[static_cast<std::size_t>(level)] != 0; }
+  bool levelSolved(int level) const override {
+    return level >= 0 && level < static_cast<int>(solved_.size()) && solved_[static_cast<std::size_t>(level)] != 0;
+  }
   /// Rows of levelMultipliers(level): the global rows, then the local constraints of levels 0…level.
-  int levelMultiplierRows(int level) const;
+  bool hasMultipliers() const override { return true; }
+  int levelMultiplierRows(int level) const override;
   /// The multipliers of `level`'s QP at the last solve, on the problem's own rows: `rows` (size
   /// levelMultiplierRows(level), in that order) and `bounds` (size n; zeros when the problem has none).
   /// Sign as qp::Solver: ≥ 0 where a row or bound is at its upper side, ≤ 0 at its lower side, 0 when
   /// inactive. A row's multiplier is its price in that level's cost (the level's optimum would drop by about
   /// |y|·δ if the side moved outward by δ). False, outputs untouched, when the level was not solved
   /// (levelSolved) or the sizes are wrong. Allocation-free.
-  bool levelMultipliers(int level, Eigen::Ref<Eigen::VectorXd> rows, Eigen::Ref<Eigen::VectorXd> bounds) const;
+  bool levelMultipliers(int level, Eigen::Ref<Eigen::VectorXd> rows, Eigen::Ref<Eigen::VectorXd> bounds) const override;
 
  private:
   bool shapeMatches(const Problem& problem) const;

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "mot/solvers/ihqp.h"
+#include "mot/solvers/hierarchical_solver.h"
 #include "mot/stack/auto_stack.h"
 
 namespace mot::stack {
@@ -54,7 +54,7 @@ struct LevelDiagnosis {
 
 /// After `solver.solve(stack.problem(), x)` returned `status`. `labels` (one per level) and
 /// `variable_names` (one per variable) are optional.
-std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Ihqp& solver, solvers::Status status,
+std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::HierarchicalSolver& solver, solvers::Status status,
                                      const Eigen::VectorXd& x, const std::vector<std::string>& labels = {},
                                      const std::vector<std::string>& variable_names = {});
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "mot/solvers/ihqp.h"
+#include "mot/solvers/hierarchical_solver.h"
 #include "mot/stack/auto_stack.h"
 
 namespace mot::stack {
@@ -36,13 +36,13 @@ class LevelWatch {
   };
 
   LevelWatch() = default;
-  /// Sized for `stack` as built (its levels, rows and n) and, when given, the iHQP solver built for
-  /// stack.problem(). The watch keeps no reference: add() and summary() are given them again.
-  LevelWatch(const AutoStack& stack, const solvers::Ihqp* solver);
+  /// Sized for `stack` as built (its levels, rows and n) and, when given, the solver built for stack.problem()
+  /// (its rows are counted when it has multipliers: iHQP). The watch keeps no reference: add() and summary() are given them again.
+  LevelWatch(const AutoStack& stack, const solvers::HierarchicalSolver* solver);
 
   /// After the cycle at time t whose solve returned `status` applied x (the solve's answer, or the fallback),
-  /// with the stack and solver the watch was sized for (solver null: attainment only). Allocation-free.
-  void add(const AutoStack& stack, const solvers::Ihqp* solver, solvers::Status status, double t,
+  /// with the stack and solver the watch was sized for (solver null, or without multipliers: attainment only). Allocation-free.
+  void add(const AutoStack& stack, const solvers::HierarchicalSolver* solver, solvers::Status status, double t,
            const Eigen::Ref<const Eigen::VectorXd>& x);
 
   std::int64_t cycles() const { return cycles_; }
