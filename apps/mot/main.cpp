@@ -37,6 +37,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mot/dynamics/inverse_dynamics.h"
 #include "mot/io/problem_file.h"
 #include "mot/io/replay.h"
 #include "mot/io/run.h"
@@ -166,7 +167,7 @@ void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport&
   nlohmann::ordered_json o;
   o["file"] = p.path();
   o["model"] = p.model().name();
-  o["problem"] = p.isForceProblem() ? "force" : "velocity";
+  o["problem"] = p.isForceProblem() ? "force" : p.variablesName();
   o["solver"] = p.solverName();
   o["stack"] = p.stackExpression();
   o["status"] = mot::solvers::toString(r.status);
@@ -194,17 +195,31 @@ void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport&
   o["constraint_violation"] = number(r.violation);
   if (const auto* contacts = p.contacts()) {
     // A failed first solve has no solution at all: the wrenches are null.
-    const bool have_x = r.x.size() == contacts->n();
+    const bool have_x = r.x.size() == p.layout().n();
     nlohmann::ordered_json wrenches = nlohmann::ordered_json::object();
     for (int i = 0; i < contacts->size(); ++i) {
       nlohmann::ordered_json w = nullptr;
       if (have_x) {
         w = nlohmann::ordered_json::array();
-        for (int k = 0; k < contacts->wrenchSize(); ++k) w.push_back(number(r.x[contacts->offset(i) + k]));
+        const int offset = p.layout().offset(mot::wrenchBlock(contacts->linkName(i)));
+        for (int k = 0; k < contacts->wrenchSize(); ++k) w.push_back(number(r.x[offset + k]));
       }
       wrenches[contacts->linkName(i)] = w;
     }
     o["wrenches"] = wrenches;
+  }
+  if (p.isInverseDynamics()) {
+    // The actuated joints' torques of the solution (mot/dynamics/inverse_dynamics.h), by joint name.
+    nlohmann::ordered_json torques = nullptr;
+    if (r.x.size() == p.layout().n()) {
+      mot::dynamics::InverseDynamics id(p.model(), *p.contacts());
+      const int nv = p.model().nv();
+      id.compute(r.x.head(nv), r.x.tail(r.x.size() - nv));
+      torques = nlohmann::ordered_json::object();
+      const int first = nv - static_cast<int>(id.torques().size());
+      for (int i = first; i < nv; ++i) torques[p.model().jointNameOfV(i)] = number(id.torques()[i - first]);
+    }
+    o["torques"] = torques;
   }
   std::cout << o.dump(2) << "\n";
 }

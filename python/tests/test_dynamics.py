@@ -149,3 +149,52 @@ def test_acceleration_cartesian_relative_to_a_base_link(models_dir):
     np.testing.assert_allclose(hand.A() @ v, np.zeros(6), atol=1e-12)
     with pytest.raises(ValueError, match="DWYTorso"):
         acc.Cartesian("bad", model, "LSoftHand", "DWYTorsoo")
+
+
+def torque_squat_in_python(model):
+    """examples/torque_squat.yaml, written with the Python API."""
+    contacts = mot.force.Contacts(model, ["l_sole", "r_sole"])
+    x = mot.stack.Layout.inverseDynamics(model, contacts)
+    com = acc.CoM(model)
+    com.setGains(100.0)
+    posture = acc.Postural(model)
+    posture.setGains(100.0)
+    forces = Regularization(contacts, 1e-3, "Forces")
+    forces.setWeight(1e-4)
+    cop = mot.constraints.force.CoP(contacts, mot.constraints.force.Rectangle(-0.1, 0.1, -0.05, 0.05))
+    stack = ((x(acc.Contact(model, "l_sole")) + x(acc.Contact(model, "r_sole"))) / x(com)
+             / (x(posture) + x(forces))
+             << x(TaskToConstraint(acc.DynamicFeasibility(model, contacts))) << x(TorqueLimits(model, contacts))
+             << x(cop) << x(FrictionCones(contacts, 0.8)))
+    return contacts, mot.stack.AutoStack(stack)
+
+
+def test_yaml_cpp_and_python_build_the_same_inverse_dynamics(models_dir):
+    """examples/torque_squat.yaml loaded in C++ and the same problem in Python: x equal to 1e-12 at random states."""
+    path = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "torque_squat.yaml")
+    model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
+    rng = np.random.default_rng(4)
+    q0 = standing(model)
+    model.setJointPosition(q0)
+    model.setJointVelocity(np.zeros(model.nv()))
+    model.update()
+    contacts, stack = torque_squat_in_python(model)  # references taken at q0, as the file's
+    solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
+    optimal = 0
+    for trial in range(6):
+        q = q0.copy()
+        q[7:] = np.clip(q[7:] + 0.1 * rng.normal(size=model.nq() - 7), model.qMin()[7:], model.qMax()[7:])
+        v = np.zeros(model.nv())
+        v[6:] = 0.5 * rng.normal(size=model.nv() - 6)
+        model.setJointPosition(q)
+        model.setJointVelocity(v)
+        model.update()
+        stack.update()
+        status, x = solver.solve(stack)
+        status_file, x_file = mot._reference_file_solution(path, q, v)
+        assert status == status_file
+        if status != mot.solvers.Status.Optimal:
+            continue
+        optimal += 1
+        assert np.max(np.abs(x - x_file)) <= 1e-12 * max(1.0, np.max(np.abs(x)))
+    assert optimal >= 5

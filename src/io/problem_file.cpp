@@ -18,6 +18,8 @@
 #include "mot/solvers/make_solver.h"
 #include "mot/tasks/aggregated.h"
 #include "mot/tasks/sub_task.h"
+#include "mot/tasks/acceleration/cartesian.h"
+#include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/com.h"
 #include "task_factory.h"
@@ -35,6 +37,8 @@ struct LoadedProblem::Impl {
   struct Trajectory {
     tasks::velocity::Com* com = nullptr;
     tasks::velocity::Cartesian* cartesian = nullptr;
+    tasks::acceleration::Com* acceleration_com = nullptr;  // inverse dynamics: the acceleration tasks
+    tasks::acceleration::Cartesian* acceleration_cartesian = nullptr;
     Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
     Eigen::Isometry3d T0 = Eigen::Isometry3d::Identity();
     std::vector<Ramp> ramps;
@@ -59,17 +63,39 @@ constraints::Constraint::Ptr LoadedProblem::constraint(std::string_view name) co
   return constraints_[static_cast<std::size_t>(findNameOrThrow(name, constraint_names_, "constraint"))];
 }
 
+const char* LoadedProblem::variablesName() const {
+  switch (variables_) {
+    case Variables::Forces:
+      return "forces";
+    case Variables::InverseDynamics:
+      return "inverse_dynamics";
+    default:
+      return "velocity";
+  }
+}
+
 void LoadedProblem::setTime(double t) {
   for (auto& traj : impl_->trajectories) {
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero(),
+                    acceleration = Eigen::Vector3d::Zero();
     for (const Ramp& ramp : traj.ramps) {
-      double rate = 0;
-      const double s = ramp.evaluate(t, rate);
+      double rate = 0, rate2 = 0;
+      const double s = ramp.evaluate(t, rate, rate2);
       const Eigen::Vector3d direction(ramp.offset[0], ramp.offset[1], ramp.offset[2]);
       offset += direction * s;
       velocity += direction * rate;
+      acceleration += direction * rate2;
     }
-    if (traj.com) {
+    if (traj.acceleration_com) {
+      traj.acceleration_com->setReference(traj.p0 + offset, velocity, acceleration);
+    } else if (traj.acceleration_cartesian) {
+      Eigen::Isometry3d T = traj.T0;
+      T.translation() = traj.T0.translation() + offset;
+      model::Vector6d twist = model::Vector6d::Zero(), rate = model::Vector6d::Zero();
+      twist.head<3>() = velocity;
+      rate.head<3>() = acceleration;
+      traj.acceleration_cartesian->setReference(T, twist, rate);
+    } else if (traj.com) {
       traj.com->setReference(traj.p0 + offset, velocity);
     } else {
       Eigen::Isometry3d T = traj.T0;
@@ -91,6 +117,7 @@ solvers::Status LoadedProblem::solve(Eigen::VectorXd& x) {
 }
 
 std::vector<std::string> LoadedProblem::variableNames() const {
+  if (variables_ == Variables::InverseDynamics) return layout_.variableNames(model_.get());
   if (!contacts_) return model_->vNames();
   static const char* const kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
   std::vector<std::string> variables;
@@ -354,7 +381,8 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     throw FileError(path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }
   const Reader root(file, document);
-  root.checkKeys({"model", "contacts", "tasks", "constraints", "stack", "solver", "run", "sim", "world"}, "a problem file");
+  root.checkKeys({"model", "variables", "contacts", "tasks", "constraints", "stack", "solver", "run", "sim", "world"},
+                 "a problem file");
 
   LoadedProblem p;
   p.path_ = path;
@@ -422,11 +450,30 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     p.contacts_ = attempt(c, [&] { return std::make_unique<force::Contacts>(model, links, type); });
   }
 
+  // ---- the variables: x's layout (mot/stack/layout.h), named or inferred from the contacts ----
+  p.variables_ = p.contacts_ ? Variables::Forces : Variables::Velocity;
+  if (root.has("variables")) {
+    const Reader v = root["variables"];
+    const int i = attempt(v, [&] {
+      return findNameOrThrow(v.string(), {"velocity", "forces", "inverse_dynamics"}, "variables (x's layout)");
+    });
+    p.variables_ = static_cast<Variables>(i);
+    if (p.variables_ != Variables::Velocity && !p.contacts_)
+      v.fail("variables: " + v.string() + " needs a contacts section (the wrench blocks' links)");
+    if (p.variables_ == Variables::Velocity && p.contacts_)
+      v.fail("variables: velocity takes no contacts section (x = v; contacts make x the wrenches)");
+  }
+  if (p.variables_ == Variables::InverseDynamics) p.layout_ = stack::Layout::inverseDynamics(model, *p.contacts_);
+  else if (p.variables_ == Variables::Forces) p.layout_ = stack::Layout::forces(*p.contacts_);
+  else p.layout_ = stack::Layout::velocity(model);
+  const bool place = p.variables_ == Variables::InverseDynamics;  // each task at its blocks' columns
+
   // The simulator's sections first: the world's objects are also what CollisionAvoidance keeps away from.
   readSim(root["sim"], root["world"], p.model(), p.run_.dt, p.sim_);
 
   detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt"), {},
                                p.model_path_, p.sim_.options.world};
+  context.acceleration = place;
   context.earlier_constraint = [&p](const Reader& at) -> constraints::Constraint::Ptr {
     const std::string name = at.string();
     const auto it = std::find(p.constraint_names_.begin(), p.constraint_names_.end(), name);
@@ -463,7 +510,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     }
     if (spec.has("disabled_joints")) {
       const Reader dj = spec["disabled_joints"];
-      if (p.contacts_) dj.fail("disabled_joints applies to velocity tasks (the variables of a force task are wrenches)");
+      if (p.contacts_) dj.fail("disabled_joints applies to velocity tasks (a force or inverse-dynamics problem's x is not v)");
       std::vector<bool> mask(static_cast<std::size_t>(leaf->n()), true);
       const std::vector<std::string> joints = dj.strings();
       for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -481,6 +528,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     }
     if (spec.has("weight")) applyWeight(*node, spec["weight"]);
     node->setActive(spec.boolean("active", true));
+    if (place) node = attempt(spec, [&] { return p.layout_.place(node); });
     symbols.tasks.emplace(name, node);
     labels.emplace(node.get(), name);
     p.task_names_.push_back(name);
@@ -502,6 +550,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
         node = attempt(idx, [&, &name = name] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
       }
       node->setActive(spec.boolean("active", true));
+      if (place) node = attempt(spec, [&] { return p.layout_.place(node); });
       symbols.constraints.emplace(name, node);
       p.constraint_names_.push_back(name);
       p.constraints_.push_back(leaf);
@@ -574,7 +623,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       tasks::Task* leaf = p.tasks_[static_cast<std::size_t>(k)].get();
       auto* com = dynamic_cast<tasks::velocity::Com*>(leaf);
       auto* cartesian = dynamic_cast<tasks::velocity::Cartesian*>(leaf);
-      if (!com && !cartesian) task_key.fail("a trajectory drives a (velocity) CoM or Cartesian task; '" + task_name + "' is neither");
+      auto* acceleration_com = dynamic_cast<tasks::acceleration::Com*>(leaf);
+      auto* acceleration_cartesian = dynamic_cast<tasks::acceleration::Cartesian*>(leaf);
+      if (!com && !cartesian && !acceleration_com && !acceleration_cartesian)
+        task_key.fail("a trajectory drives a CoM or Cartesian task (velocity or acceleration); '" + task_name + "' is neither");
       Ramp ramp;
       ramp.task = task_name;
       const Eigen::VectorXd offset = r.required("offset").vector(3);
@@ -588,13 +640,19 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
         ramp.profile = j == 0 ? RampProfile::MinimumJerk : RampProfile::Linear;
       }
       auto it = std::find_if(impl.trajectories.begin(), impl.trajectories.end(),
-                             [&](const auto& t) { return t.com == com && t.cartesian == cartesian; });
+                             [&](const auto& t) { return t.com == com && t.cartesian == cartesian &&
+                                                         t.acceleration_com == acceleration_com &&
+                                                         t.acceleration_cartesian == acceleration_cartesian; });
       if (it == impl.trajectories.end()) {
         LoadedProblem::Impl::Trajectory t;
         t.com = com;
         t.cartesian = cartesian;
+        t.acceleration_com = acceleration_com;
+        t.acceleration_cartesian = acceleration_cartesian;
         if (com) t.p0 = com->reference();
         if (cartesian) t.T0 = cartesian->reference();
+        if (acceleration_com) t.p0 = acceleration_com->reference();
+        if (acceleration_cartesian) t.T0 = acceleration_cartesian->reference();
         impl.trajectories.push_back(t);
         it = impl.trajectories.end() - 1;
       }
@@ -605,7 +663,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
 
   // ---- external wrenches (the admittance tasks' measurements in mot run; applied forces in mot sim) ----
   if (run_node.has("external_wrenches")) {
-    if (p.isForceProblem()) run_node["external_wrenches"].fail("external wrenches act on a velocity problem's robot");
+    if (p.variables_ != Variables::Velocity) run_node["external_wrenches"].fail("external wrenches act on a velocity problem's robot");
     const Reader list = run_node["external_wrenches"];
     if (!list.isSequence()) list.fail("expected a list of wrenches ({link, force, torque, start, duration})");
     for (std::size_t i = 0; i < list.size(); ++i) {

@@ -16,4 +16,13 @@ double Ramp::evaluate(double t, double& rate) const {
   return 10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s;
 }
 
+double Ramp::evaluate(double t, double& rate, double& acceleration) const {
+  const double value = evaluate(t, rate);
+  const double elapsed = t - start, s = std::min(std::max(elapsed / duration, 0.0), 1.0);
+  acceleration = profile == RampProfile::MinimumJerk && elapsed >= 0 && elapsed < duration
+                     ? (60 * s - 180 * s * s + 120 * s * s * s) / (duration * duration)
+                     : 0.0;  // linear: a step in rate, whose impulse at the ends a PD law absorbs
+  return value;
+}
+
 }  // namespace mot::io

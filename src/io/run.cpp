@@ -193,7 +193,9 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
 }
 
 RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
-  if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity problem");
+  if (p.variables() != Variables::Velocity)
+    throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity problem (this one's variables are " +
+                                p.variablesName() + "; mot solve solves one cycle of it, mot sim runs inverse dynamics)");
   auto& model = p.model();
   const int nv = model.nv();
 

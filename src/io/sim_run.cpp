@@ -25,7 +25,7 @@ SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& p
 }
 
 SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
-  if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": mot sim needs a velocity problem (no contacts section)");
+  if (p.isForceProblem()) throw std::invalid_argument(p.path() + ": mot sim needs a velocity or inverse-dynamics problem (this one's x is the contact wrenches)");
   auto& model = p.model();
   const int nq = model.nq(), nv = model.nv();
   const int first_v = model.isFloatingBase() ? 6 : 0, first_q = model.isFloatingBase() ? 7 : 0;

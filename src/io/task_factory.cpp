@@ -6,6 +6,9 @@
 #include <limits>
 
 #include "mot/common/names.h"
+#include "mot/constraints/acceleration/joint_limits.h"
+#include "mot/constraints/acceleration/torque_limits.h"
+#include "mot/constraints/acceleration/velocity_limits.h"
 #include "mot/constraints/force/cop.h"
 #include "mot/constraints/force/friction_cones.h"
 #include "mot/constraints/force/normal_torque.h"
@@ -21,6 +24,13 @@
 #include "mot/constraints/velocity/self_collision.h"
 #include "mot/constraints/velocity/torque_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
+#include "mot/constraints/task_to_constraint.h"
+#include "mot/tasks/acceleration/angular_momentum.h"
+#include "mot/tasks/acceleration/cartesian.h"
+#include "mot/tasks/acceleration/com.h"
+#include "mot/tasks/acceleration/contact.h"
+#include "mot/tasks/acceleration/dynamic_feasibility.h"
+#include "mot/tasks/acceleration/postural.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/force/wrench.h"
 #include "mot/tasks/force/wrenches.h"
@@ -45,6 +55,8 @@ namespace vt = mot::tasks::velocity;
 namespace ft = mot::tasks::force;
 namespace vc = mot::constraints::velocity;
 namespace fc = mot::constraints::force;
+namespace at = mot::tasks::acceleration;
+namespace ac = mot::constraints::acceleration;
 
 template <class Result>
 struct Type {
@@ -654,6 +666,179 @@ const std::vector<ConstraintType>& forceConstraints() {
   return types;
 }
 
+// ---- acceleration tasks (inverse dynamics: x = [qddot ; wrenches], mot/stack/layout.h) ----
+
+// `kp` (1/s²) and `kd` (1/s; default 2 √kp) of an acceleration task.
+void accelerationGains(at::AccelerationTask& t, const Reader& s) {
+  if (!s.has("kp") && !s.has("kd")) return;
+  const Reader where = s.has("kp") ? s["kp"] : s["kd"];
+  const double kp = s.number("kp", t.kp());
+  attempt(where, [&] {
+    if (s.has("kd"))
+      t.setGains(kp, s["kd"].number());
+    else
+      t.setGains(kp);
+    return 0;
+  });
+}
+
+const std::vector<std::string>& gainKeys() {
+  static const std::vector<std::string> keys = {"kp", "kd"};
+  return keys;
+}
+
+std::vector<std::string> withGains(std::vector<std::string> keys) {
+  keys.insert(keys.end(), gainKeys().begin(), gainKeys().end());
+  return keys;
+}
+
+// The type named `name` in a table (for the families that share types).
+template <class T>
+T typeNamed(const std::vector<T>& types, const std::string& name) {
+  for (const auto& t : types)
+    if (t.name == name) return t;
+  throw std::logic_error("task_factory: no type " + name);
+}
+
+const std::vector<TaskType>& accelerationTasks() {
+  static const std::vector<TaskType> types = {
+      {"Cartesian",
+       withGains({"link", "base_link", "reference"}),
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
+         auto t = attempt(s, [&] { return std::make_shared<at::Cartesian>(name, c.model, link, base); });
+         if (s.has("reference")) {
+           const Reader r = s["reference"];
+           r.checkKeys({"position", "orientation"}, "a Cartesian reference");
+           Eigen::Isometry3d T = t->reference();
+           if (r.has("position")) T.translation() = r["position"].vector(3);
+           if (r.has("orientation")) {
+             const Eigen::VectorXd wxyz = r["orientation"].vector(4);
+             if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
+             T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+           }
+           t->setReference(T);
+         }
+         accelerationGains(*t, s);
+         return t;
+       }},
+      {"CoM",
+       withGains({"reference"}),
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<at::Com>(c.model, name);
+         if (s.has("reference")) t->setReference(vector3(s["reference"]));
+         accelerationGains(*t, s);
+         return t;
+       }},
+      {"Postural",
+       withGains({"reference", "coordinates"}),
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         // The acceleration posture's default is the joints alone (the base is the contacts' business).
+         auto coordinates = at::Postural::Coordinates::Joints;
+         if (s.has("coordinates") && posturalCoordinates(s) == vt::Postural::Coordinates::All)
+           coordinates = at::Postural::Coordinates::All;
+         auto t = std::make_shared<at::Postural>(c.model, name, coordinates);
+         if (s.has("reference")) {
+           const Reader r = s["reference"];
+           r.requireMap("a posture (joint name: value)");
+           Eigen::VectorXd q = c.q0;
+           for (const auto& [joint, value] : r.entries()) {
+             const int iq = attempt(value, [&, &joint = joint] { return c.model.jointIndexQ(joint); });
+             q[iq] = value.number();
+           }
+           t->setReference(q);
+         }
+         accelerationGains(*t, s);
+         return t;
+       }},
+      {"Contact",
+       withGains({"link"}),
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         auto t = attempt(s, [&] { return std::make_shared<at::Contact>(c.model, link, c.contacts->type(), name); });
+         accelerationGains(*t, s);
+         return t;
+       }},
+      {"AngularMomentum",
+       withGains({"reference"}),
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         auto t = std::make_shared<at::AngularMomentum>(c.model, name);
+         if (s.has("reference")) t->setReference(vector3(s["reference"]));
+         accelerationGains(*t, s);
+         return t;
+       }},
+      {"DynamicFeasibility",
+       {},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         return attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, *c.contacts, name); });
+       }},
+      // The wrench tasks of the force family, on the wrench blocks.
+      typeNamed(forceTasks(), "Wrench"),
+      typeNamed(forceTasks(), "Wrenches"),
+      typeNamed(forceTasks(), "Regularization"),
+  };
+  return types;
+}
+
+const std::vector<ConstraintType>& accelerationConstraints() {
+  static const std::vector<ConstraintType> types = {
+      {"DynamicFeasibility",
+       {},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         // The floating-base rows of the equations of motion as equalities (the usual place of the dynamics).
+         auto dynamics = attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, *c.contacts, name); });
+         return std::make_shared<constraints::TaskToConstraint>(dynamics);
+       }},
+      {"TorqueLimits",
+       {"scale", "limits"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double scale = s.number("scale", 1.0);
+         if (!s.has("limits"))
+           return attempt(s.has("scale") ? s["scale"] : s,
+                          [&] { return std::make_shared<ac::TorqueLimits>(c.model, *c.contacts, scale, name); });
+         // Named joints (or groups, or `default`) take the file's value; the others keep the URDF's.
+         const Reader r = s["limits"];
+         Eigen::VectorXd limits = jointValues(r, c.model, -1.0);
+         for (int i = 0; i < c.model.nv(); ++i)
+           if (limits[i] < 0) {
+             const double e = c.model.effortMax()[i];
+             limits[i] = std::isfinite(e) && e > 0 ? e : -1.0;
+           }
+         for (int i = c.model.isFloatingBase() ? 6 : 0; i < c.model.nv(); ++i)
+           if (!(limits[i] > 0))
+             r.fail("joint '" + c.model.jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
+         if (c.model.isFloatingBase()) limits.head<6>().setZero();
+         limits *= scale;  // the file's limits and the URDF's alike
+         return attempt(r, [&] { return std::make_shared<ac::TorqueLimits>(c.model, c.contacts, limits, name); });
+       }},
+      {"JointLimits",
+       {"dt", "a_max"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double dt = dtOf(s, c);
+         const Reader a = s.required("a_max");
+         if (a.isScalar()) {
+           const double a_max = a.number();
+           return attempt(a, [&] { return std::make_shared<ac::JointLimits>(c.model, dt, a_max, name); });
+         }
+         const Eigen::VectorXd a_max = perJoint(a, c.model);
+         return attempt(a, [&] { return std::make_shared<ac::JointLimits>(c.model, dt, a_max, name); });
+       }},
+      {"VelocityLimits",
+       {"dt", "scale"},
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const double dt = dtOf(s, c);
+         return attempt(s, [&] { return std::make_shared<ac::VelocityLimits>(c.model, dt, s.number("scale", 1.0), name); });
+       }},
+      // The force family's constraints, on the wrench blocks.
+      typeNamed(forceConstraints(), "FrictionCones"),
+      typeNamed(forceConstraints(), "WrenchLimits"),
+      typeNamed(forceConstraints(), "CoP"),
+      typeNamed(forceConstraints(), "NormalTorque"),
+  };
+  return types;
+}
+
 template <class T>
 const T& findType(const std::vector<T>& types, const Reader& spec, const std::string& family) {
   const Reader type = spec.required("type");
@@ -739,7 +924,8 @@ const std::vector<std::string>& commonConstraintKeys() {
 tasks::Task::Ptr buildTask(const std::string& name, const Reader& spec, const BuildContext& context) {
   spec.requireMap("a task (type: ..., ...)");
   const bool force = context.contacts != nullptr;
-  const auto& type = findType(force ? forceTasks() : velocityTasks(), spec, force ? "force task" : "velocity task");
+  const auto& type = context.acceleration ? findType(accelerationTasks(), spec, "acceleration task")
+                                          : findType(force ? forceTasks() : velocityTasks(), spec, force ? "force task" : "velocity task");
   spec.checkKeys(concat(commonTaskKeys(), type.keys), "a " + type.name + " task");
   return type.build(name, spec, context);
 }
@@ -748,8 +934,9 @@ constraints::Constraint::Ptr buildConstraint(const std::string& name, const Read
                                              const BuildContext& context) {
   spec.requireMap("a constraint (type: ..., ...)");
   const bool force = context.contacts != nullptr;
-  const auto& type = findType(force ? forceConstraints() : velocityConstraints(), spec,
-                              force ? "force constraint" : "velocity constraint");
+  const auto& type = context.acceleration ? findType(accelerationConstraints(), spec, "acceleration constraint")
+                                          : findType(force ? forceConstraints() : velocityConstraints(), spec,
+                                                     force ? "force constraint" : "velocity constraint");
   spec.checkKeys(concat(commonConstraintKeys(), type.keys), "a " + type.name + " constraint");
   return type.build(name, spec, context);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The task and constraint types a problem file may name, each with its own keys (see mot/io/problem_file.h for
-// the schema). One table per family (velocity, force) maps a type name to its keys and to a builder, so an
+// the schema). One table per family (velocity, force, acceleration) maps a type name to its keys and to a builder, so an
 // unknown type or key is reported with the closest valid names. Private to src/io.
 #include <functional>
 #include <string>
@@ -26,6 +26,8 @@ struct BuildContext {
   std::function<constraints::Constraint::Ptr(const Reader& at)> earlier_constraint;
   const std::string& model_path;  ///< the model file (the collision constraints read its URDF geometry)
   const sim::World& world;        ///< the `world:` section's objects (CollisionAvoidance)
+  bool acceleration = false;      ///< an inverse-dynamics problem (`variables: inverse_dynamics`): the
+                                  ///< acceleration family, with the force family's wrench tasks and constraints
 };
 
 /// The velocity coordinates of an SRDF group's joints (its joints, its chains' and its subgroups'); empty for

@@ -137,9 +137,13 @@
 #include "mot/solvers/problem.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/diagnostics.h"
+#include "mot/stack/layout.h"
 #include "mot/tasks/task.h"
 
 namespace mot::io {
+
+/// x's layout (the file's `variables:`): v, the contact wrenches, or [qddot ; wrenches] (mot/stack/layout.h).
+enum class Variables { Velocity, Forces, InverseDynamics };
 
 /// A wrench on a link during [start, start + duration): world axes, [f ; τ] about the link's origin (N, N m).
 struct ExternalWrench {
@@ -194,7 +198,15 @@ class LoadedProblem {
   const model::ModelInterface& model() const { return *model_; }
   /// Null for a velocity problem.
   const force::Contacts* contacts() const { return contacts_.get(); }
-  bool isForceProblem() const { return contacts_ != nullptr; }
+  Variables variables() const { return variables_; }
+  /// "velocity", "forces" or "inverse_dynamics", as the file's `variables:` names them.
+  const char* variablesName() const;
+  /// x = the contact wrenches.
+  bool isForceProblem() const { return variables_ == Variables::Forces; }
+  /// x = [qddot ; wrenches]: every task and constraint placed at its blocks' columns (layout()).
+  bool isInverseDynamics() const { return variables_ == Variables::InverseDynamics; }
+  /// x's named blocks: what the stack's n columns are.
+  const stack::Layout& layout() const { return layout_; }
   /// The configuration of the file (neutral plus `initial_configuration`); the model starts there.
   const Eigen::VectorXd& initialConfiguration() const { return q0_; }
 
@@ -239,7 +251,8 @@ class LoadedProblem {
   /// Infeasible level, the rows that conflict, all by name (mot/stack/diagnostics.h); the rows only when the
   /// solver has multipliers (iHQP; eHQP: status, cost and attainment per level). Bounds are named after the variables (the model's velocity coordinates, or <link>.fx … <link>.tz).
   std::vector<stack::LevelDiagnosis> diagnose(solvers::Status status, const Eigen::VectorXd& x) const;
-  /// A name per variable: the model's velocity coordinates, or <link>.fx … <link>.tz for a force problem.
+  /// A name per variable: the model's velocity coordinates, <link>.fx … <link>.tz for a force problem, the
+  /// layout's (qddot[LHipSag], …, wrench:l_sole[0], …) for inverse dynamics.
   std::vector<std::string> variableNames() const;
 
  private:
@@ -251,6 +264,8 @@ class LoadedProblem {
   // Declaration order = construction order; destruction in reverse, so the model outlives every task.
   std::unique_ptr<model::ModelInterface> model_;
   std::unique_ptr<force::Contacts> contacts_;
+  Variables variables_ = Variables::Velocity;
+  stack::Layout layout_;
   Eigen::VectorXd q0_;
   std::vector<std::string> task_names_, constraint_names_;
   std::vector<tasks::Task::Ptr> tasks_, task_nodes_;

@@ -23,6 +23,8 @@ struct Ramp {
 
   /// s(t), and ṡ(t) in `rate` (1/s).
   double evaluate(double t, double& rate) const;
+  /// ... and s̈(t) in `acceleration` (1/s²; the acceleration tasks' feed-forward).
+  double evaluate(double t, double& rate, double& acceleration) const;
 };
 
 }  // namespace mot::io
