@@ -9,6 +9,8 @@
 #  - COMAN's left hand reaching across its body in mot sim, SelfCollision keeping it off the trunk;
 #  - COMAN standing while its left hand is pushed down (examples/push_hand.yaml): the simulated force-torque
 #    sensor feels it, CartesianAdmittance gives way by F/K and comes back;
+#  - torque-controlled COMAN from a problem file (examples/torque_squat.yaml, `variables: inverse_dynamics`) in
+#    mot sim: a 0.1 m squat on MuJoCo's motors (torque_squat.txt, torque_squat/);
 #  - torque-controlled COMAN in MuJoCo (examples/torque_control.cpp): inverse dynamics x = [q̈ ; wrenches],
 #    the torques to the motors: standing, a 0.2 m squat, the paper's two rocks with and without friction
 #    cones (torque_control.txt, torque_control.png, torque_<run>.csv);
@@ -60,6 +62,9 @@ run sim examples/reach_across.yaml --out "$out/reach_across" | tee "$out/reach_a
 echo && echo "=== admittance: COMAN's left hand pushed down 15 N (examples/push_hand.yaml), mot sim ==="
 run sim examples/push_hand.yaml --out "$out/push_hand" | tee "$out/push_hand.txt"
 
+echo && echo "=== inverse dynamics from a file: COMAN squats 0.1 m on torque motors (examples/torque_squat.yaml), mot sim ==="
+run sim examples/torque_squat.yaml --out "$out/torque_squat" | tee "$out/torque_squat.txt"
+
 echo && echo "=== inverse dynamics: torque-controlled COMAN in MuJoCo (examples/torque_control.cpp) ==="
 build/release/examples/torque_control "$out" "$models" | tee "$out/torque_control.txt"
 /usr/bin/python3 examples/plot_torque.py "$out"
@@ -68,7 +73,8 @@ cp "$out/robot_sim/squat.html" "$out/squat.html"
 cp "$out/reach_across/reach_across.html" "$out/reach_across.html"
 cp "$out/two_rocks/two_rocks.html" "$out/two_rocks.html"
 cp "$out/push_hand/push_hand.html" "$out/push_hand.html"
+cp "$out/torque_squat/torque_squat.html" "$out/torque_squat.html"
 
 echo && echo "MoT demo: the paper's figures and tables are in $(cd "$out" && pwd)"
 find "$out" -maxdepth 2 -type f \( -name '*.png' -o -name '*.txt' -o -name '*wrenches.csv' \) | sort
-echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html $out/reach_across.html $out/push_hand.html (and one per run)"
+echo "3-D replays (open in a browser, no network needed): $out/squat.html $out/two_rocks.html $out/reach_across.html $out/push_hand.html $out/torque_squat.html (and one per run)"

@@ -10,10 +10,12 @@
 //          /usr/bin/python3 has matplotlib), and prints a one-screen summary; a progress bar on stderr once
 //          the run has taken more than a second; with --html, DIR/<stem>.html, the 3-D replay in one
 //          self-contained page (mot/io/replay.h; the plots show the --joints).
+//        inverse-dynamics problem: the same, on the ideal robot (v += q̈ dt; mot/io/run.h).
 //        force problem: one solve; writes DIR/<stem>_wrenches.csv (and .mat with --mat, the one-frame replay
 //        with --html) and prints the table.
 //   mot sim FILE.yaml --out DIR [--mat] [--solver ...] [--stack ...] [--joints J1,J2] [--no-plot] [--html]
-//        velocity problem in MuJoCo's physics (the file's sim and world sections; mot/io/sim_run.h): the same
+//        velocity or inverse-dynamics problem (torque motors) in MuJoCo's physics (the file's sim and world
+//        sections; mot/io/sim_run.h): the same
 //        files as mot run (the log has the simulator's columns too) and a summary with falls, slip, lift-off,
 //        tracking and the real-time factor. A diverging simulation or a fall stops it, keeping the log.
 // share/mot (plot script, replay viewer): see shareDir. Problem files: mot/io/problem_file.h.
@@ -426,7 +428,9 @@ int simulate(int argc, char** argv) {
   ProblemArgs a;
   if (!parseProblemArgs(argc, argv, true, a)) return usage(std::cerr, 2);
   auto p = mot::io::loadProblem(a.file, a.overrides);
-  if (p.isForceProblem()) throw std::invalid_argument(a.file + ": mot sim needs a velocity problem (no contacts section)");
+  if (p.isForceProblem())
+    throw std::invalid_argument(a.file + ": mot sim needs a velocity or inverse-dynamics problem (this one's x is the "
+                                "contact wrenches)");
   std::filesystem::create_directories(a.out);
   const std::string stem = std::filesystem::path(a.file).stem().string();
   const std::string base = (std::filesystem::path(a.out) / stem).string();

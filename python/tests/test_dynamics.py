@@ -159,12 +159,18 @@ def torque_squat_in_python(model):
     com.setGains(100.0)
     posture = acc.Postural(model)
     posture.setGains(100.0)
+    q_bent = model.getJointPosition().copy()
+    for joint, value in (("LKneeSag", 1.0), ("RKneeSag", 1.0), ("LHipSag", -0.5), ("RHipSag", -0.5),
+                         ("LAnkSag", -0.5), ("RAnkSag", -0.5)):
+        q_bent[model.jointIndexQ(joint)] = value
+    posture.setReference(q_bent)
     forces = Regularization(contacts, 1e-3, "Forces")
     forces.setWeight(1e-4)
     cop = mot.constraints.force.CoP(contacts, mot.constraints.force.Rectangle(-0.1, 0.1, -0.05, 0.05))
     stack = ((x(acc.Contact(model, "l_sole")) + x(acc.Contact(model, "r_sole"))) / x(com)
              / (x(posture) + x(forces))
-             << x(TaskToConstraint(acc.DynamicFeasibility(model, contacts))) << x(TorqueLimits(model, contacts))
+             << x(TaskToConstraint(acc.DynamicFeasibility(model, contacts)))
+             << x(mot.constraints.acceleration.JointLimits(model, 0.001, 20.0)) << x(TorqueLimits(model, contacts))
              << x(cop) << x(FrictionCones(contacts, 0.8)))
     return contacts, mot.stack.AutoStack(stack)
 

@@ -6,6 +6,9 @@
 #include <limits>
 
 #include "mot/stack/diagnostics.h"
+#include "mot/tasks/acceleration/cartesian.h"
+#include "mot/tasks/acceleration/com.h"
+#include "mot/tasks/acceleration/postural.h"
 #include "mot/tasks/sub_task.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/cartesian_admittance.h"
@@ -20,7 +23,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times) {
+CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
+                         bool smoothness) {
   const auto t0 = std::chrono::steady_clock::now();
   CycleSolve c{p.solve(v), 0.0, false};
   c.solve_us = elapsedUs(t0);
@@ -36,7 +40,7 @@ CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResu
   // memory get what was applied.
   c.fallback = p.autoStack().afterSolve(c.status, v);
   run.fallbacks += c.fallback ? 1 : 0;
-  run.smoothness.add(v);
+  if (smoothness) run.smoothness.add(v);
   run.levels.add(p.autoStack(), &p.solver(), c.status, t, v);
   return c;
 }
@@ -69,7 +73,10 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
     if (const auto* sub = dynamic_cast<const tasks::SubTask*>(tc.node)) tc.rows = sub->selectedRows();
     tc.cost = static_cast<int>(columns.size());
     columns.push_back(name + "_cost");
-    const bool has_error = dynamic_cast<tasks::velocity::Com*>(tc.task) ||
+    const bool has_error = dynamic_cast<tasks::acceleration::Com*>(tc.task) ||
+                           dynamic_cast<tasks::acceleration::Cartesian*>(tc.task) ||
+                           dynamic_cast<tasks::acceleration::Postural*>(tc.task) ||
+                           dynamic_cast<tasks::velocity::Com*>(tc.task) ||
                            dynamic_cast<tasks::velocity::Cartesian*>(tc.task) ||
                            dynamic_cast<tasks::velocity::Postural*>(tc.task) ||
                            dynamic_cast<tasks::velocity::Gaze*>(tc.task);
@@ -77,7 +84,8 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
       tc.error = static_cast<int>(columns.size());
       columns.push_back(name + "_error");
     }
-    if (dynamic_cast<tasks::velocity::Com*>(tc.task) || dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
+    if (dynamic_cast<tasks::velocity::Com*>(tc.task) || dynamic_cast<tasks::velocity::Cartesian*>(tc.task) ||
+        dynamic_cast<tasks::acceleration::Com*>(tc.task) || dynamic_cast<tasks::acceleration::Cartesian*>(tc.task)) {
       tc.position = static_cast<int>(columns.size());
       for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
       for (const char* axis : {"_ref_x", "_ref_y", "_ref_z"}) columns.push_back(name + axis);
@@ -94,7 +102,10 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
     tasks_.push_back(tc);
   }
   margins_ = static_cast<int>(columns.size());
-  for (const auto& name : p.constraintNames()) columns.push_back(name + "_margin");
+  for (const auto& name : p.constraintNames()) {
+    columns.push_back(name + "_margin");
+    constraint_nodes_.push_back(p.constraintNode(name).get());  // on the stack's x (placed, `indices`)
+  }
   // Collision constraints: the smallest distance of their pairs (m; < 0 penetrating), at this cycle's q.
   for (const auto& name : p.constraintNames())
     if (auto* damper = dynamic_cast<constraints::velocity::CollisionDamper*>(p.constraint(name).get())) {
@@ -115,7 +126,7 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
 }
 
 void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                          const CycleSolve& solve) const {
+                          const Eigen::VectorXd& x, const CycleSolve& solve) const {
   row.setConstant(std::numeric_limits<double>::quiet_NaN());
   row[0] = t;
   row.segment(1, q.size()) = q;
@@ -124,7 +135,7 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
   row[solve_ + 1] = static_cast<double>(static_cast<int>(solve.status));
   row[solve_ + 2] = solve.fallback ? 1.0 : 0.0;
   for (const auto& tc : tasks_) {
-    row[tc.cost] = tc.node->computeCost(v);
+    row[tc.cost] = tc.node->computeCost(x);
     // ‖e‖ over the rows the stack uses (all, or the file's `indices`).
     auto norm = [&tc](const auto& e) {
       if (tc.rows.empty()) return e.norm();
@@ -132,7 +143,17 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
       for (int i : tc.rows) s += e[i] * e[i];
       return std::sqrt(s);
     };
-    if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {
+    if (auto* acom = dynamic_cast<tasks::acceleration::Com*>(tc.task)) {
+      row[tc.error] = norm(acom->error());
+      row.segment<3>(tc.position) = acom->reference() - acom->error();  // e = c_ref − c
+      row.segment<3>(tc.position + 3) = acom->reference();
+    } else if (auto* acart = dynamic_cast<tasks::acceleration::Cartesian*>(tc.task)) {
+      row[tc.error] = norm(acart->error());
+      row.segment<3>(tc.position) = acart->pose().translation();
+      row.segment<3>(tc.position + 3) = acart->reference().translation();
+    } else if (auto* apost = dynamic_cast<tasks::acceleration::Postural*>(tc.task)) {
+      row[tc.error] = norm(apost->error());
+    } else if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {
       row[tc.error] = norm(com->error());
       row.segment<3>(tc.position) = com->actualPosition();
       row.segment<3>(tc.position + 3) = com->reference();
@@ -149,9 +170,9 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
     }
   }
   for (std::size_t i = 0; i < p_.constraintNames().size(); ++i)
-    row[margins_ + static_cast<int>(i)] = margin(*p_.constraint(p_.constraintNames()[i]), v);
+    row[margins_ + static_cast<int>(i)] = margin(*constraint_nodes_[i], x);
   for (const auto& [damper, column] : dampers_) row[column] = damper->minimumDistance();
-  for (const auto& [torque, column] : torques_) row[column] = torque->load(v);
+  for (const auto& [torque, column] : torques_) row[column] = torque->load(x);
   const auto& model = p_.model();
   double q_margin = kInf;
   for (int i = model.isFloatingBase() ? 7 : 0; i < model.nq(); ++i) {
@@ -159,7 +180,7 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
     if (std::isfinite(model.qMin()[i])) q_margin = std::min(q_margin, q[i] - model.qMin()[i]);
   }
   row[q_margin_] = q_margin;
-  row[q_margin_ + 1] = p_.autoStack().constraintViolation(v);
+  row[q_margin_ + 1] = p_.autoStack().constraintViolation(x);
 }
 
 }  // namespace mot::io::detail

@@ -36,16 +36,20 @@ struct CycleSolve {
   double solve_us;
   bool fallback;
 };
-/// `t`: the cycle's time (for RunResult::levels).
-CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times);
+/// `t`: the cycle's time (for RunResult::levels). `smoothness`: the solution is a velocity, measured by
+/// run.smoothness (an inverse-dynamics loop measures the robot's velocity itself).
+CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
+                         bool smoothness = true);
 
 class ProblemColumns {
  public:
   /// Appends the names to `columns`, remembering where each goes.
   ProblemColumns(LoadedProblem& problem, std::vector<std::string>& columns);
   /// Sets the whole row to NaN, then fills this cycle's values: time t, q (the model's configuration), v (the
-  /// applied solution) and the solve's outcome.
-  void fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const CycleSolve& solve) const;
+  /// velocity logged: the applied solution, or the measured one), x (the applied solution: the costs, margins
+  /// and violation are at x; for a velocity problem x = v) and the solve's outcome.
+  void fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& x,
+            const CycleSolve& solve) const;
 
  private:
   struct TaskColumns {
@@ -57,6 +61,7 @@ class ProblemColumns {
   };
   LoadedProblem& p_;
   std::vector<TaskColumns> tasks_;
+  std::vector<const constraints::Constraint*> constraint_nodes_;
   int margins_ = 0, q_margin_ = 0, solve_ = 0;
   std::vector<std::pair<const constraints::velocity::CollisionDamper*, int>> dampers_;  // and their column
   std::vector<std::pair<const constraints::velocity::TorqueLimits*, int>> torques_;

@@ -63,6 +63,10 @@ constraints::Constraint::Ptr LoadedProblem::constraint(std::string_view name) co
   return constraints_[static_cast<std::size_t>(findNameOrThrow(name, constraint_names_, "constraint"))];
 }
 
+constraints::Constraint::Ptr LoadedProblem::constraintNode(std::string_view name) const {
+  return constraint_nodes_[static_cast<std::size_t>(findNameOrThrow(name, constraint_names_, "constraint"))];
+}
+
 const char* LoadedProblem::variablesName() const {
   switch (variables_) {
     case Variables::Forces:
@@ -554,6 +558,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       symbols.constraints.emplace(name, node);
       p.constraint_names_.push_back(name);
       p.constraints_.push_back(leaf);
+      p.constraint_nodes_.push_back(node);
     }
   }
 

@@ -193,11 +193,15 @@ RunResult runClosedLoop(LoadedProblem& p, const std::function<void(int, int)>& p
 }
 
 RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
-  if (p.variables() != Variables::Velocity)
-    throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity problem (this one's variables are " +
-                                p.variablesName() + "; mot solve solves one cycle of it, mot sim runs inverse dynamics)");
+  if (p.isForceProblem())
+    throw std::invalid_argument(p.path() + ": runClosedLoop needs a velocity or inverse-dynamics problem (this one's "
+                                "x is the contact wrenches: mot solve solves it)");
   auto& model = p.model();
   const int nv = model.nv();
+  // Inverse dynamics on the ideal robot: the solution's q̈, held over the period, is what happens: q moves by
+  // v dt + ½ q̈ dt² (the step JointLimits and VelocityLimits predict), v by q̈ dt.
+  const bool id = p.isInverseDynamics();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(id ? p.autoStack().n() : 0), step = Eigen::VectorXd::Zero(id ? nv : 0);
 
   std::vector<std::string> columns;
   const detail::ProblemColumns problem_columns(p, columns);
@@ -222,11 +226,16 @@ RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
       measurements.readIdeal(t);
     }
     p.update();
-    const auto solve = detail::solveAndApply(p, t, v, result, times);
+    const auto solve = detail::solveAndApply(p, t, id ? x : v, result, times, !id);
+    if (id) {
+      step = v + 0.5 * dt * x.head(nv);  // the mean velocity over the period
+      v += dt * x.head(nv);
+      result.smoothness.add(v);
+    }
 
-    problem_columns.fill(row, t, q, v, solve);
+    problem_columns.fill(row, t, q, v, id ? x : v, solve);
     recorder.append(k, row);
-    model.integrate(q, v, dt, q);
+    model.integrate(q, id ? step : v, dt, q);
     if (options.progress) options.progress(k + 1, result.cycles);
   }
   recorder.finish();
@@ -271,8 +280,9 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
   std::ostringstream out;
   char line[256];
   const auto& model = p.model();
-  std::snprintf(line, sizeof line, "%s: %s, velocity problem, %s, %zu levels, n = %d\n", p.path().c_str(),
-                model.name().c_str(), p.solverName(), p.levelLabels().size(), p.autoStack().n());
+  std::snprintf(line, sizeof line, "%s: %s, %s problem, %s, %zu levels, n = %d\n", p.path().c_str(),
+                model.name().c_str(), p.isInverseDynamics() ? "inverse-dynamics" : "velocity", p.solverName(),
+                p.levelLabels().size(), p.autoStack().n());
   out << line;
   std::snprintf(line, sizeof line, "  %d cycles, dt = %g s, t = 0 .. %g s\n", r.cycles, p.run().dt,
                 (r.cycles - 1) * p.run().dt);

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "mot/dynamics/inverse_dynamics.h"
 #include "mot/sim/simulator.h"
 #include "measurements.h"
 #include "problem_columns.h"
@@ -32,6 +34,14 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
   const SimSettings& settings = p.sim();
   sim::Options options = settings.options;
   options.dt = p.run().dt;
+  // Inverse dynamics drives motors: the solution's τ each cycle, from the measured state.
+  const bool id = p.isInverseDynamics();
+  if (id) {
+    if (settings.model_state == SimSettings::ModelState::Reference)
+      throw std::invalid_argument(p.path() + ": sim.model_state: reference is for velocity problems (an inverse-"
+                                             "dynamics controller works from the measured state)");
+    options.actuation = sim::Actuation::Torque;
+  }
   detail::Measurements measurements(p);
   options.ft_sensors = measurements.sensorLinks();  // the admittance tasks' sensors, in its order
   sim::Simulator simulator(p.modelPath(), p.loadOptions(), options, model);
@@ -70,7 +80,14 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
   result.max_tracking.setZero(nv);
 
   Eigen::VectorXd q_ref = p.initialConfiguration(), v = Eigen::VectorXd::Zero(nv), row(columns.size());
-  Eigen::VectorXd q_model(nq), tracking(nv);
+  Eigen::VectorXd q_model(nq), tracking(nv), v_measured = Eigen::VectorXd::Zero(nv);
+  // Inverse dynamics: x = [q̈ ; wrenches] and the torques it asks of the motors (the base's six entries 0).
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(id ? p.autoStack().n() : 0), tau = Eigen::VectorXd::Zero(nv);
+  std::optional<dynamics::InverseDynamics> inverse_dynamics;
+  if (id) {
+    inverse_dynamics.emplace(model, *p.contacts());
+    result.max_tracking.resize(0);  // no servo reference to track
+  }
   TimeStats solve_times(run.cycles), cycle_times(run.cycles);
   std::vector<Eigen::Vector2d> contact_start(static_cast<std::size_t>(nc), Eigen::Vector2d::Zero());
   std::vector<char> touching(static_cast<std::size_t>(nc), 0), touched_at_start(static_cast<std::size_t>(nc), 0);
@@ -92,18 +109,26 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
     const auto c0 = std::chrono::steady_clock::now();
     // sense, update
     q_model = settings.model_state == SimSettings::ModelState::Measured ? simulator.q() : q_ref;
+    v_measured = simulator.v();
     p.setTime(t);
     model.setJointPosition(q_model);
-    model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? simulator.v() : v);
+    model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? v_measured : v);
     if (measurements.any()) {  // the sensors: force-torque at the admittance tasks' links, the servo torques
       model.update();
       measurements.readSimulator(simulator);
     }
     p.update();
     // solve (and the safe fallback on a failure)
-    const auto solve = detail::solveAndApply(p, t, v, run, solve_times);
+    const auto solve = detail::solveAndApply(p, t, id ? x : v, run, solve_times, !id);
     // act
-    simulator.setReference(q_ref, v);
+    if (id) {
+      inverse_dynamics->compute(x.head(nv), x.tail(x.size() - nv));
+      tau.tail(inverse_dynamics->torques().size()) = inverse_dynamics->torques();
+      simulator.setTorque(tau);
+      run.smoothness.add(v_measured);  // the robot's own motion: |Δv| per cycle and its chatter
+    } else {
+      simulator.setReference(q_ref, v);
+    }
     measurements.applyTo(simulator, t);
     const auto s0 = std::chrono::steady_clock::now();
     bool stop = false;
@@ -114,7 +139,7 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
       stop = true;
     }
     const double sim_us = elapsedUs(s0);
-    model.integrate(q_ref, v, dt, q_ref);
+    if (!id) model.integrate(q_ref, v, dt, q_ref);
     // The servo reference stays within the URDF's position limits, as a joint controller keeps it: with
     // the model at the measured state, the servo's lag would otherwise let the integrated reference run
     // past a limit by the tracking error.
@@ -122,11 +147,13 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
     cycle_times.add(elapsedUs(c0));
 
     // log (the measured state at the start of the cycle: what the controller saw)
-    problem_columns.fill(row, t, q_model, v, solve);
-    row.segment(ref_col, nq - first_q) = q_ref.tail(nq - first_q);
+    problem_columns.fill(row, t, q_model, id ? v_measured : v, id ? x : v, solve);
+    if (!id) row.segment(ref_col, nq - first_q) = q_ref.tail(nq - first_q);  // (inverse dynamics: none, NaN)
     row.segment(tau_col, nv - first_v) = simulator.jointTorque().tail(nv - first_v);
-    model.difference(q_ref, simulator.q(), tracking);
-    for (int i = first_v; i < nv; ++i) result.max_tracking[i] = std::max(result.max_tracking[i], std::abs(tracking[i]));
+    if (!id) {
+      model.difference(q_ref, simulator.q(), tracking);
+      for (int i = first_v; i < nv; ++i) result.max_tracking[i] = std::max(result.max_tracking[i], std::abs(tracking[i]));
+    }
     for (int i = 0; i < nc; ++i) {
       const auto si = static_cast<std::size_t>(i);
       const int c = contact_col + 8 * i;
@@ -184,7 +211,7 @@ std::string summarizeSimulation(const LoadedProblem& p, const SimResult& r) {
   char line[320];
   std::string run = summarize(p, r.run);
   // mot run's summary says "velocity problem"; this one is in physics.
-  if (const auto at = run.find("velocity problem"); at != std::string::npos) run.replace(at, 16, "velocity problem in MuJoCo");
+  if (const auto at = run.find(" problem, "); at != std::string::npos) run.replace(at, 10, " problem in MuJoCo, ");
   out << run;
   const long long logged = r.run.rows;
   std::snprintf(line, sizeof line, "  simulated   %lld of %d cycles, ground at z = %.4f m, model from the %s state%s\n", logged,

@@ -1,6 +1,6 @@
 // An inverse-dynamics problem written as YAML (examples/torque_squat.yaml, `variables: inverse_dynamics`) builds
-// the same problem as C++ (tests/common/id_problem.cpp): the same layout, the same matrices and the same
-// solutions to 1e-12 at random states. Plus the file's acceleration-level keys and their errors.
+// the same problem as C++ (tests/common/id_problem.cpp, given the file's posture; the file's stack without its
+// JointLimits): the same layout, the same matrices and the same solutions to 1e-12 at random states. Plus the file's acceleration-level keys and their errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +10,10 @@
 #include "common/test_utils.h"
 #include "io_test_utils.h"
 #include "mot/io/problem_file.h"
+#include "mot/io/run.h"
 #include "mot/solvers/ihqp.h"
 #include "mot/tasks/acceleration/com.h"
+#include "mot/tasks/acceleration/postural.h"
 
 namespace {
 
@@ -40,7 +42,13 @@ void randomState(const mot::model::ModelInterface& model, std::mt19937& rng, Eig
 
 TEST(IdYamlEquivalence, TheFileBuildsTheCppProblemToTheLastBit) {
   mot::testing::IdProblem cpp;
-  auto yaml = mot::io::loadProblem(kFile);
+  // The file's stack but its JointLimits (IdProblem has none), and the file's posture in C++.
+  mot::io::LoadOverrides overrides;
+  overrides.stack = "(LSole + RSole) / CoM / (Posture + Forces) << Dynamics << TorqueLimits << CoP << FrictionCones";
+  auto yaml = mot::io::loadProblem(kFile, overrides);
+  auto posture = std::dynamic_pointer_cast<mot::tasks::acceleration::Postural>(yaml.task("Posture"));
+  ASSERT_TRUE(posture);
+  cpp.posture->setReference(posture->reference());
   ASSERT_TRUE(yaml.isInverseDynamics());
   EXPECT_STREQ(yaml.variablesName(), "inverse_dynamics");
   EXPECT_TRUE(mot::sameBlocks(yaml.layout().blocks(), cpp.layout.blocks()));
@@ -91,32 +99,64 @@ TEST(IdYamlEquivalence, TheCoMRampFeedsPositionVelocityAndAcceleration) {
   ASSERT_TRUE(com);
   p.setTime(0.0);
   const Eigen::Vector3d c0 = com->reference();
-  // Mid-ramp (start 0.5 s, 4 s long, 0.2 m down): s, ṡ and s̈ of the minimum-jerk profile, by its own formula.
+  // Mid-ramp (start 0.5 s, 4 s long, 0.1 m down): s, ṡ and s̈ of the minimum-jerk profile, by its own formula.
   const double t = 1.7, T = 4.0, sigma = (t - 0.5) / T;
   const double s = 10 * std::pow(sigma, 3) - 15 * std::pow(sigma, 4) + 6 * std::pow(sigma, 5);
   const double sd = (30 * sigma * sigma - 60 * std::pow(sigma, 3) + 30 * std::pow(sigma, 4)) / T;
   const double sdd = (60 * sigma - 180 * sigma * sigma + 120 * std::pow(sigma, 3)) / (T * T);
   p.setTime(t);
-  EXPECT_NEAR(com->reference()[2], c0[2] - 0.2 * s, 1e-12);
+  EXPECT_NEAR(com->reference()[2], c0[2] - 0.1 * s, 1e-12);
   // With K_p = K_d = 0, b = c̈_ref − J̇v: at v = 0 (J̇v = 0) b is the feed-forward acceleration; with K_d alone,
   // b − c̈_ref = K_d ċ_ref at rest.
   com->setGains(0.0, 0.0);
   p.update();
-  EXPECT_NEAR(com->b()[2], -0.2 * sdd, 1e-12);
+  EXPECT_NEAR(com->b()[2], -0.1 * sdd, 1e-12);
   com->setGains(0.0, 1.0);
   p.update();
-  EXPECT_NEAR(com->b()[2], -0.2 * sdd - 0.2 * sd, 1e-12);
+  EXPECT_NEAR(com->b()[2], -0.1 * sdd - 0.1 * sd, 1e-12);
   // The ramp's acceleration is the derivative of its rate (central differences).
   const double h = 1e-6;
-  mot::io::Ramp ramp = p.run().trajectories.at(0);
-  double r1 = 0, r2 = 0, acc = 0;
-  ramp.evaluate(t + h, r1);
-  ramp.evaluate(t - h, r2);
-  ramp.evaluate(t, r1 = 0, acc);
-  double rp = 0, rm = 0;
+  const mot::io::Ramp ramp = p.run().trajectories.at(0);
+  double rate = 0, acc = 0, rp = 0, rm = 0;
+  ramp.evaluate(t, rate, acc);
   ramp.evaluate(t + h, rp);
   ramp.evaluate(t - h, rm);
   EXPECT_NEAR(acc, (rp - rm) / (2 * h), 1e-6);
+}
+
+TEST(IdYamlEquivalence, MotRunIntegratesTheSolutionsAccelerationsOnTheIdealRobot) {
+  auto p = mot::io::loadProblem(kFile);
+  const auto r = mot::io::runClosedLoop(p);
+  const auto& log = r.log;
+  ASSERT_EQ(log.rows(), p.run().cycles());
+  EXPECT_EQ(r.status_counts[0], r.cycles);
+  // The CoM on its ramp (the model's CoM, as the task reads it) and 0.1 m down at the end.
+  const int cz = log.column("CoM_z"), rz = log.column("CoM_ref_z");
+  double worst = 0.0;
+  for (int k = 0; k < log.rows(); ++k) worst = std::max(worst, std::abs(log.at(k, cz) - log.at(k, rz)));
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_NEAR(log.at(0, cz) - log.at(log.rows() - 1, cz), 0.1, 1e-3);
+  // The feet stay where they were: the model's soles at the final q against the initial ones.
+  auto& m = p.model();
+  m.setJointPosition(p.initialConfiguration());
+  m.update();
+  const Eigen::Vector3d l0 = m.getPose("l_sole").translation(), r0 = m.getPose("r_sole").translation();
+  m.setJointPosition(r.q_final);
+  m.update();
+  EXPECT_LT((m.getPose("l_sole").translation() - l0).norm(), 1e-4);
+  EXPECT_LT((m.getPose("r_sole").translation() - r0).norm(), 1e-4);
+  // Joint limits at every cycle (JointLimits' viability at 20 rad/s²), and every solution within its constraints.
+  double past = 0.0, violation = 0.0;
+  const int vc = log.column("violation");
+  for (int k = 0; k < log.rows(); ++k) {
+    for (int i = 7; i < m.nq(); ++i) past = std::max({past, log.at(k, 1 + i) - m.qMax()[i], m.qMin()[i] - log.at(k, 1 + i)});
+    violation = std::max(violation, log.at(k, vc));
+  }
+  EXPECT_LT(past, 1e-6);
+  EXPECT_LT(violation, 1e-9);
+  EXPECT_EQ(r.smoothness.sustainedAlternations().sum(), 0);
+  const std::string summary = mot::io::summarize(p, r);
+  EXPECT_NE(summary.find("inverse-dynamics problem"), std::string::npos) << summary;
 }
 
 TEST(IdYamlEquivalence, AccelerationKeysAndTheirErrors) {

@@ -3,6 +3,8 @@
 // torques against the URDF limits, the squat's CoM tracking.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "common/id_problem.h"
@@ -18,6 +20,8 @@ namespace {
 
 struct Measured {
   double base_drift = 0, slip = 0, torque_load = 0, com_error = 0, min_base_height = 1e9;
+  double max_tilt = 0;    ///< rad: the base's z axis from its initial direction (mot sim's fall test: 0.6)
+  double limit_past = 0;  ///< rad: the farthest a joint went past its URDF limit (MuJoCo's soft limit)
   int failed_cycles = 0;
   double final_com_z = 0, start_com_z = 0;
   double diverged_at = -1;  // s, when the simulation blew up (a SimulationError), else −1
@@ -65,6 +69,10 @@ Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Option
       break;
     }
     m.base_drift = std::max(m.base_drift, (sim.q().head<2>() - base0.head<2>()).norm());
+    const Eigen::Vector3d z = Eigen::Quaterniond(sim.q()[3], sim.q()[4], sim.q()[5], sim.q()[6]).normalized().toRotationMatrix().col(2);
+    m.max_tilt = std::max(m.max_tilt, std::acos(std::clamp(z.z(), -1.0, 1.0)));  // q0's base is upright
+    for (int i = 7; i < p.model->nq(); ++i)
+      m.limit_past = std::max({m.limit_past, sim.q()[i] - p.model->qMax()[i], p.model->qMin()[i] - sim.q()[i]});
     m.min_base_height = std::min(m.min_base_height, sim.q()[2]);
     // Slip: a sole's displacement within its contact plane (not the settling along the normal).
     auto slip = [](const Eigen::Vector3d& d, const Eigen::Vector3d& n) { return (d - n * n.dot(d)).norm(); };
@@ -85,8 +93,9 @@ TEST(InverseDynamicsSim, ComanStandsForTenSeconds) {
   RecordProperty("base_drift_m", std::to_string(m.base_drift));
   RecordProperty("slip_m", std::to_string(m.slip));
   RecordProperty("torque_load", std::to_string(m.torque_load));
-  std::printf("stand: base drift %.2e m, slip %.2e m, torque load %.3f, CoM error %.2e m, failed %d\n", m.base_drift,
-              m.slip, m.torque_load, m.com_error, m.failed_cycles);
+  std::printf("stand: base drift %.2e m, slip %.2e m, torque load %.3f, CoM error %.2e m, failed %d, tilt %.2e rad\n",
+              m.base_drift, m.slip, m.torque_load, m.com_error, m.failed_cycles, m.max_tilt);
+  EXPECT_LT(m.max_tilt, 0.01);
   EXPECT_EQ(m.failed_cycles, 0);
   EXPECT_LT(m.base_drift, 0.01);
   EXPECT_LT(m.slip, 1e-3);
@@ -105,8 +114,15 @@ TEST(InverseDynamicsSim, ComanSquatsTwentyCentimetres) {
     return Eigen::Vector3d(pos, vel, acc);
   };
   const Measured m = run(p, 3.0, drop);
-  std::printf("squat: CoM %.3f -> %.3f m, worst CoM error %.2e m, slip %.2e m, torque load %.3f, failed %d\n",
-              m.start_com_z, m.final_com_z, m.com_error, m.slip, m.torque_load, m.failed_cycles);
+  std::printf("squat: CoM %.3f -> %.3f m, worst CoM error %.2e m, slip %.2e m, torque load %.3f, failed %d, base tilt "
+              "%.2f rad, joints past limits %.3f rad\n",
+              m.start_com_z, m.final_com_z, m.com_error, m.slip, m.torque_load, m.failed_cycles, m.max_tilt, m.limit_past);
+  // Known and left (the CoM alone at priority, the posture last, no joint limits): the CoM tracks, but the
+  // waist folds 0.65 rad past its limit and the pelvis pitches 0.95 rad (mot sim's fall criterion is 0.6).
+  // Recorded, not yet bounded;
+  // examples/torque_squat.yaml's 0.1 m squat with JointLimits keeps both (tests/sim/id_sim_run_test.cpp).
+  RecordProperty("base_tilt_rad", std::to_string(m.max_tilt));
+  RecordProperty("limit_past_rad", std::to_string(m.limit_past));
   EXPECT_EQ(m.failed_cycles, 0);
   EXPECT_NEAR(m.start_com_z - m.final_com_z, 0.2, 0.01);
   EXPECT_LT(m.com_error, 0.01);

@@ -24,7 +24,9 @@ TEST(AccelerationJointLimits, DrivenAtTheBoundTheJointStopsAtItsLimit) {
     const int j = trial % 7;
     q[j] = model->qMin()[j] + u01(rng) * (model->qMax()[j] - model->qMin()[j]);
     const bool up = trial % 2 == 0;
-    double worst = 0, hardest = 0;
+    double worst = 0, hardest = 0, worst_euler = 0;
+    int alternations = 0;
+    double v_prev = 0, v_prev2 = 0;
     for (int k = 0; k < 4000; ++k) {
       model->setJointPosition(q);
       model->setJointVelocity(v);
@@ -33,14 +35,23 @@ TEST(AccelerationJointLimits, DrivenAtTheBoundTheJointStopsAtItsLimit) {
       const double u = up ? limits.upperBound()[j] : limits.lowerBound()[j];
       ASSERT_LE(limits.lowerBound()[j], limits.upperBound()[j]);
       hardest = std::max(hardest, up ? -u : u);
+      const double q_euler = q[j] + (v[j] + u * dt) * dt;  // where a semi-implicit Euler step would put it
+      worst_euler = std::max(worst_euler, up ? q_euler - model->qMax()[j] : model->qMin()[j] - q_euler);
       q[j] += v[j] * dt + 0.5 * u * dt * dt;
       v[j] += u * dt;
       worst = std::max(worst, up ? q[j] - model->qMax()[j] : model->qMin()[j] - q[j]);
+      // Two-cycle sign alternations of v with real jumps once arrived (the arrival itself rings down in a
+      // few cycles): a joint bouncing on its limit.
+      if (k >= 2000 && v[j] * v_prev < 0 && v_prev * v_prev2 < 0 && std::abs(v[j] - v_prev) > 1e-9) ++alternations;
+      v_prev2 = v_prev;
+      v_prev = v[j];
     }
     EXPECT_LE(worst, 1e-12) << "joint " << j;
+    EXPECT_LE(worst_euler, 1e-12) << "joint " << j;
+    EXPECT_EQ(alternations, 0) << "joint " << j;
     EXPECT_LE(hardest, a_max + 1e-9) << "joint " << j;
     EXPECT_NEAR(q[j], up ? model->qMax()[j] : model->qMin()[j], 1e-3) << "joint " << j;
-    EXPECT_LT(std::abs(v[j]), 0.05) << "joint " << j;
+    EXPECT_LT(std::abs(v[j]), 1e-9) << "joint " << j;  // at rest there, not bouncing
   }
 }
 

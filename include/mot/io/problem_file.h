@@ -19,9 +19,13 @@
 //     initial_configuration:                 optional joint name -> value (rad or m); others at neutral.
 //       LKneeSag: 0.4                        a multi-coordinate joint (the free joint) takes a list of its
 //                                            nq coordinates ([x, y, z, qw, qx, qy, qz])
+//   variables: velocity | forces | inverse_dynamics     x's layout (mot/stack/layout.h); default: forces with
+//                                            a contacts section, velocity without. inverse_dynamics: x =
+//                                            [qddot (nv) ; wrench:<link> per contact], every task and
+//                                            constraint placed at its blocks (needs contacts)
 //   contacts:                                present = a FORCE problem (x = stacked contact wrenches,
-//     links: [l_sole, r_sole]                mot/force/contacts.h); absent = a VELOCITY problem (x = v)
-//     type: surface | point                  default surface
+//     links: [l_sole, r_sole]                mot/force/contacts.h), or the wrench blocks of inverse
+//     type: surface | point                  dynamics; absent = a VELOCITY problem (x = v). Default surface
 //   tasks:                                   NAME: {type: TYPE, ...}; names are what the stack uses
 //     LFoot: {type: Cartesian, link: l_sole, lambda: 50}
 //   constraints:                             NAME: {type: TYPE, ...}
@@ -111,6 +115,17 @@
 //                    angular_momentum_rate [3]
 //   Wrench           link (req., a contact), reference [6 | 3]
 //   Wrenches         reference [n]         Regularization   (weight 1e-3 unless `weight` is given)
+// Acceleration task types (inverse dynamics, mot/tasks/acceleration/), each with kp (1/s²) and kd (1/s; 2 √kp):
+//   Cartesian        link (req.), base_link (world), reference {position, orientation} (base frame)
+//   CoM              reference [3]          Postural  reference {joint: value}, coordinates joints|all (joints)
+//   Contact          link (req.)            AngularMomentum  reference [3]
+//   DynamicFeasibility                      and the force task types Wrench, Wrenches, Regularization
+// Acceleration constraint types (mot/constraints/acceleration/):
+//   DynamicFeasibility (the floating-base rows as equalities; an inverse-dynamics stack needs it)
+//   TorqueLimits     scale (1), limits (as the velocity one's; N m, times scale)
+//   JointLimits      a_max (req.: NUMBER or {joint: value, default: value}, rad/s²), dt (run.dt)
+//   VelocityLimits   scale (1), dt (run.dt)
+//   and the force constraint types FrictionCones, WrenchLimits, CoP, NormalTorque (on the wrench blocks)
 // Force constraint types (mot/constraints/force/):
 //   FrictionCones    mu (number, or one per contact), linearization: inscribed | per_axis, min_normal_force
 //   WrenchLimits     limit (number) | lower [6 | 3] and upper [6 | 3]
@@ -213,8 +228,11 @@ class LoadedProblem {
   /// A task by the name in the file (the task itself, not its `indices` selection); throws with suggestions.
   tasks::Task::Ptr task(std::string_view name) const;
   constraints::Constraint::Ptr constraint(std::string_view name) const;
-  /// What the stack uses under that name: the task, or its SubTask when the file gives `indices`.
+  /// What the stack uses under that name: the task, or its SubTask when the file gives `indices` (placed at
+  /// its blocks' columns in an inverse-dynamics problem: n = layout().n()).
   tasks::Task::Ptr taskNode(std::string_view name) const;
+  /// The same for a constraint (its SubConstraint, placed): what a solution x of the stack is checked against.
+  constraints::Constraint::Ptr constraintNode(std::string_view name) const;
   /// In file order.
   const std::vector<std::string>& taskNames() const { return task_names_; }
   const std::vector<std::string>& constraintNames() const { return constraint_names_; }
@@ -269,7 +287,7 @@ class LoadedProblem {
   Eigen::VectorXd q0_;
   std::vector<std::string> task_names_, constraint_names_;
   std::vector<tasks::Task::Ptr> tasks_, task_nodes_;
-  std::vector<constraints::Constraint::Ptr> constraints_;
+  std::vector<constraints::Constraint::Ptr> constraints_, constraint_nodes_;
   std::unique_ptr<stack::AutoStack> auto_stack_;
   std::string stack_expression_;
   std::vector<std::string> level_labels_;

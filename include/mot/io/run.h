@@ -10,6 +10,9 @@
 //     p.autoStack().afterSolve(status, v)   (the safe fallback on a failed cycle; the previous solution
 //                                           of MinimumAcceleration, AccelerationLimits, ...)
 //     log the row; q ← integrate(q, v, dt)
+// Inverse dynamics (`variables: inverse_dynamics`) on the ideal robot: the model also gets v, the solution x
+// is [q̈ ; wrenches] held over the period: q ← integrate(q, v + ½ q̈ dt, dt) (the step JointLimits predicts) and
+// v ← v + q̈ dt, logged (the costs, margins and violation are at x).
 // With admittance tasks, each cycle first gives them ideal sensors' readings of run.external_wrenches (the
 // wrenches on a CartesianAdmittance's sensor link, in its frame; τ = h − Σ Jᵀ w for a JointAdmittance).
 // (the loop of examples/squat.cpp). v is what was applied: the solution, or the fallback. Columns of the

@@ -10,7 +10,12 @@ namespace {
 
 // The largest u whose successor is viable at an upper limit `room` = q_max − q ahead (see the header).
 double viableUpper(double room, double v, double dt, double a_max) {
-  const double position = 2.0 * (room - v * dt) / (dt * dt);
+  // q⁺ ≤ q_max, and q + v⁺·dt ≤ q_max (the end velocity does not point past the limit): the first alone lets
+  // a joint pushed outward at its limit leave every period at +v and come back at −v, v⁺ = −v forever (the
+  // two-cycle chatter mot run found on COMAN's elbows); the second makes it arrive with v⁺ = 0, and is the
+  // position a semi-implicit Euler step (MuJoCo's) reaches. Before the limit the second is the tighter one.
+  const double ahead = room - v * dt;
+  const double position = (ahead >= 0 ? 1.0 : 2.0) * ahead / (dt * dt);
   const double a = dt * dt, b = dt * (2.0 * v + a_max * dt), c = v * v - 2.0 * a_max * (room - v * dt);
   const double disc = b * b - 4.0 * a * c;
   const double viable = disc >= 0 ? (-b + std::sqrt(disc)) / (2.0 * a) : -a_max;

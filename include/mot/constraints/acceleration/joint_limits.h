@@ -6,6 +6,9 @@
 // With q̈ = u held over the period dt:  v⁺ = v + u·dt,  q⁺ = q + v·dt + ½ u·dt². Upper side, per joint:
 //
 //     position:   q⁺ ≤ q_max                  ⇔  u ≤ 2 (q_max − q − v·dt) / dt²
+//                 q + v⁺·dt ≤ q_max           ⇔  u ≤ (q_max − q − v·dt) / dt²   (the tighter while q + v·dt ≤ q_max:
+//                                                the joint arrives with v⁺ = 0 instead of leaving at +v and
+//                                                returning at −v every period; a semi-implicit Euler step's q⁺)
 //     viability:  v⁺ ≤ sqrt(2 a_max (q_max − q⁺))
 //                 ⇔  dt² u² + dt (2v + a_max·dt) u + v² − 2 a_max (q_max − q − v·dt) ≤ 0  (when v⁺ ≥ 0)
 //                 ⇔  u ≤ (−b + sqrt(b² − 4ac)) / (2a),  a = dt², b = dt (2v + a_max·dt), c = v² − 2 a_max (q_max − q − v·dt)
