@@ -282,7 +282,7 @@ TEST(MotCommand, SimWritesTheLogWithTheSimulatorsColumns) {
   // A force problem is refused by name.
   const std::string out3 = runCommand(kApp + " sim '" + kExamples + "two_rocks.yaml' --out '" + out_dir + "' 2>&1", status);
   EXPECT_EQ(status, 1);
-  EXPECT_NE(out3.find("needs a velocity problem"), std::string::npos) << out3;
+  EXPECT_NE(out3.find("needs a velocity or inverse-dynamics problem"), std::string::npos) << out3;
 }
 
 // A failed FIRST solve leaves no solution: the reports say so instead of reading wrenches out of range (a
