@@ -133,24 +133,26 @@ constraints::Constraint::Ptr box(const std::string& name, const Reader& s, const
 }
 
 // The keys a Cartesian task and its admittance share: offset, body_frame, reference.
+// A Cartesian `reference: {position, orientation}`: T with what the file gives replaced (velocity and
+// acceleration Cartesian tasks alike).
+Eigen::Isometry3d cartesianReference(const Reader& r, Eigen::Isometry3d T) {
+  r.checkKeys({"position", "orientation"}, "a Cartesian reference");
+  if (r.has("position")) T.translation() = vector3(r["position"]);
+  if (r.has("orientation")) {
+    const Eigen::VectorXd wxyz = r["orientation"].vector(4);
+    if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
+    T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
+  }
+  return T;
+}
+
 void cartesianKeys(vt::Cartesian& t, const Reader& s) {
   if (s.has("offset")) {
     t.setOffset(vector3(s["offset"]));
     t.resetReference();  // the reference follows the point, not the link origin
   }
   t.setBodyFrame(s.boolean("body_frame", false));
-  if (s.has("reference")) {
-    const Reader r = s["reference"];
-    r.checkKeys({"position", "orientation"}, "a Cartesian reference");
-    Eigen::Isometry3d T = t.reference();
-    if (r.has("position")) T.translation() = vector3(r["position"]);
-    if (r.has("orientation")) {
-      const Eigen::VectorXd wxyz = r["orientation"].vector(4);
-      if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
-      T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
-    }
-    t.setReference(T);
-  }
+  if (s.has("reference")) t.setReference(cartesianReference(s["reference"], t.reference()));
 }
 
 // Postural's `coordinates` and `reference`, shared with JointAdmittance.
@@ -162,16 +164,35 @@ vt::Postural::Coordinates posturalCoordinates(const Reader& s) {
   return i == 1 ? vt::Postural::Coordinates::Joints : vt::Postural::Coordinates::All;
 }
 
-void posturalReference(vt::Postural& t, const Reader& s, const BuildContext& c) {
-  if (!s.has("reference")) return;
-  const Reader r = s["reference"];
+// A posture `reference: {joint: value}`: the initial configuration with those joints set (velocity and
+// acceleration postures alike).
+Eigen::VectorXd postureReference(const Reader& r, const BuildContext& c) {
   r.requireMap("a posture (joint name: value)");
   Eigen::VectorXd q = c.q0;
   for (const auto& [joint, value] : r.entries()) {
     const int iq = attempt(value, [&, &joint = joint] { return c.model.jointIndexQ(joint); });
     q[iq] = value.number();
   }
-  t.setReference(q);
+  return q;
+}
+
+void posturalReference(vt::Postural& t, const Reader& s, const BuildContext& c) {
+  if (s.has("reference")) t.setReference(postureReference(s["reference"], c));
+}
+
+// A TorqueLimits `limits:` (size nv): named joints (or groups, or `default`) take the file's value, the
+// others the URDF's effort; every joint must end with one > 0. The floating base's entries are the URDF's.
+Eigen::VectorXd torqueLimits(const Reader& r, const BuildContext& c) {
+  Eigen::VectorXd limits = jointValues(r, c.model, -1.0);
+  for (int i = 0; i < c.model.nv(); ++i)
+    if (limits[i] < 0) {
+      const double e = c.model.effortMax()[i];
+      limits[i] = std::isfinite(e) && e > 0 ? e : -1.0;
+    }
+  for (int i = c.model.isFloatingBase() ? 6 : 0; i < c.model.nv(); ++i)
+    if (!(limits[i] > 0))
+      r.fail("joint '" + c.model.jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
+  return limits;
 }
 
 // ---- velocity tasks ----
@@ -498,16 +519,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
          });
          if (given) {
            const Reader r = s["limits"];
-           // Named joints (or groups, or `default`) take the file's value; the others keep the URDF's.
-           Eigen::VectorXd limits = jointValues(r, c.model, -1.0);
-           for (int i = 0; i < c.model.nv(); ++i)
-             if (limits[i] < 0) {
-               const double e = c.model.effortMax()[i];
-               limits[i] = std::isfinite(e) && e > 0 ? e : -1.0;
-             }
-           for (int i = c.model.isFloatingBase() ? 6 : 0; i < c.model.nv(); ++i)
-             if (!(limits[i] > 0))
-               r.fail("joint '" + c.model.jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
+           const Eigen::VectorXd limits = torqueLimits(r, c);
            attempt(r, [&] {
              k->setLimits(limits);
              return 0;
@@ -708,18 +720,7 @@ const std::vector<TaskType>& accelerationTasks() {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
          auto t = attempt(s, [&] { return std::make_shared<at::Cartesian>(name, c.model, link, base); });
-         if (s.has("reference")) {
-           const Reader r = s["reference"];
-           r.checkKeys({"position", "orientation"}, "a Cartesian reference");
-           Eigen::Isometry3d T = t->reference();
-           if (r.has("position")) T.translation() = r["position"].vector(3);
-           if (r.has("orientation")) {
-             const Eigen::VectorXd wxyz = r["orientation"].vector(4);
-             if (!(wxyz.norm() > 0)) r["orientation"].fail("the quaternion must be non-zero");
-             T.linear() = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized().toRotationMatrix();
-           }
-           t->setReference(T);
-         }
+         if (s.has("reference")) t->setReference(cartesianReference(s["reference"], t->reference()));
          accelerationGains(*t, s);
          return t;
        }},
@@ -739,16 +740,7 @@ const std::vector<TaskType>& accelerationTasks() {
          if (s.has("coordinates") && posturalCoordinates(s) == vt::Postural::Coordinates::All)
            coordinates = at::Postural::Coordinates::All;
          auto t = std::make_shared<at::Postural>(c.model, name, coordinates);
-         if (s.has("reference")) {
-           const Reader r = s["reference"];
-           r.requireMap("a posture (joint name: value)");
-           Eigen::VectorXd q = c.q0;
-           for (const auto& [joint, value] : r.entries()) {
-             const int iq = attempt(value, [&, &joint = joint] { return c.model.jointIndexQ(joint); });
-             q[iq] = value.number();
-           }
-           t->setReference(q);
-         }
+         if (s.has("reference")) t->setReference(postureReference(s["reference"], c));
          accelerationGains(*t, s);
          return t;
        }},
@@ -797,17 +789,8 @@ const std::vector<ConstraintType>& accelerationConstraints() {
          if (!s.has("limits"))
            return attempt(s.has("scale") ? s["scale"] : s,
                           [&] { return std::make_shared<ac::TorqueLimits>(c.model, *c.contacts, scale, name); });
-         // Named joints (or groups, or `default`) take the file's value; the others keep the URDF's.
          const Reader r = s["limits"];
-         Eigen::VectorXd limits = jointValues(r, c.model, -1.0);
-         for (int i = 0; i < c.model.nv(); ++i)
-           if (limits[i] < 0) {
-             const double e = c.model.effortMax()[i];
-             limits[i] = std::isfinite(e) && e > 0 ? e : -1.0;
-           }
-         for (int i = c.model.isFloatingBase() ? 6 : 0; i < c.model.nv(); ++i)
-           if (!(limits[i] > 0))
-             r.fail("joint '" + c.model.jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
+         Eigen::VectorXd limits = torqueLimits(r, c);
          if (c.model.isFloatingBase()) limits.head<6>().setZero();
          limits *= scale;  // the file's limits and the URDF's alike
          return attempt(r, [&] { return std::make_shared<ac::TorqueLimits>(c.model, c.contacts, limits, name); });
