@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 RUNS = [
     ("stand", "standing, flat ground", "tab:blue"),
-    ("squat", "squat 0.2 m", "tab:green"),
+    ("squat", "squat into the knee limits (reference 0.2 m)", "tab:green"),
     ("rocks", "two rocks, cones (μ 0.5)", "tab:orange"),
     ("rocks_nocone", "two rocks, no cones", "tab:red"),
 ]
@@ -40,7 +40,7 @@ def main(out):
         d = data["squat"]
         ax[0].plot(d["t"], d["com_ref_z"], "k--", label="reference")
         ax[0].plot(d["t"], d["com_z"], color="tab:green", label="CoM (simulated)")
-        ax[0].set(title="squat: CoM height", xlabel="t (s)", ylabel="m")
+        ax[0].set(title="squat: CoM height (the knees reach their limit 0.134 m down)", xlabel="t (s)", ylabel="m")
         ax[0].legend()
     for name, label, colour in RUNS:
         if name not in data or not data[name]:

@@ -2,17 +2,25 @@
 // cycle's torques τ = S (M q̈ + h − Σ Jᵀw) sent to the motors. Four runs, each logged to OUT/torque_<run>.csv
 // and summarised on stdout:
 //   stand        10 s at rest on flat ground
-//   squat        the CoM 0.2 m down in 2 s (minimum jerk), held 1 s; torque limits on
+//   squat        the CoM reference 0.2 m down in 2 s (minimum jerk), held 2 s; torque limits on. Deeper than
+//                the legs reach: the knees stop at their limit with the CoM 0.134 m down (the founding
+//                paper's squat into the knee limits), the pelvis held upright, the CoM on the legs alone
 //   rocks        the founding paper's two rocks (45°, μ 0.5): the friction cones keep the feet in place
 //   rocks_nocone the same controller without the cones: its wrenches are vertical, and the feet slide
 //
 //     torque_control OUT [MODELS_DIR]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <Eigen/Geometry>
+
+#include "mot/constraints/acceleration/joint_limits.h"
 #include "mot/constraints/acceleration/torque_limits.h"
 #include "mot/constraints/force/cop.h"
 #include "mot/constraints/force/friction_cones.h"
@@ -25,11 +33,13 @@
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/layout.h"
 #include "mot/stack/stack.h"
+#include "mot/tasks/acceleration/cartesian.h"
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/contact.h"
 #include "mot/tasks/acceleration/dynamic_feasibility.h"
 #include "mot/tasks/acceleration/postural.h"
 #include "mot/tasks/force/wrenches.h"
+#include "mot/tasks/sub_task.h"
 
 namespace {
 
@@ -70,7 +80,27 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, contacts);
   auto cop = std::make_shared<force::CoP>(contacts, force::Rectangle{-0.1, 0.1, -0.05, 0.05});
   auto cones = std::make_shared<force::FrictionCones>(contacts, run.rocks ? 0.5 : 0.8, force::ConeLinearization::Inscribed);
-  auto s = (x(left) + x(right)) / x(com) / (x(posture) + x(wrenches)) << x(dynamics) << x(torques) << x(cop);
+  auto feet = x(left) + x(right);
+  auto s = feet / x(com) / (x(posture) + x(wrenches)) << x(dynamics) << x(torques) << x(cop);
+  if (run.drop > 0) {
+    // A CoM asked lower than the legs reach: without these, the CoM task alone at its level folds the waist
+    // and pitches the pelvis (a fall). The pelvis's orientation joins the feet; the CoM may use the legs
+    // only (not the waist or the arms); JointLimits stops the knees at their limit, 5 mrad inside the URDF's.
+    auto pelvis = std::make_shared<acc::Cartesian>("Upright", *model, "Waist");
+    std::vector<bool> legs(static_cast<std::size_t>(model->nv()), false);
+    for (int i = 0; i < 6; ++i) legs[static_cast<std::size_t>(i)] = true;
+    for (const char* side : {"L", "R"})
+      for (const char* j : {"HipSag", "HipLat", "HipYaw", "KneeSag", "AnkSag", "AnkLat"})
+        legs[static_cast<std::size_t>(model->jointIndexV(std::string(side) + j))] = true;
+    com->setActiveJointsMask(legs);
+    auto limits = std::make_shared<mot::constraints::acceleration::JointLimits>(*model, 0.001, 20.0);
+    VectorXd lo = model->qMin(), hi = model->qMax();
+    lo.tail(model->nq() - 7).array() += 0.005;
+    hi.tail(model->nq() - 7).array() -= 0.005;
+    limits->setLimits(lo, hi);
+    s = (feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}))) / x(com) /
+            (x(posture) + x(wrenches)) << x(dynamics) << x(limits) << x(torques) << x(cop);
+  }
   if (run.cones) s = s << x(cones);
   mot::stack::AutoStack stack(s);
 
@@ -110,8 +140,9 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   // the normal and is not slip).
   auto slip = [](const Vector3d& d, const Vector3d& n) { return (d - n * n.dot(d)).norm(); };
   std::ofstream csv(out + "/torque_" + run.name + ".csv");
+  if (!csv) throw std::runtime_error("cannot write " + out + "/torque_" + run.name + ".csv (does the folder exist?)");
   csv << "t,base_x,base_y,base_z,com_z,com_ref_z,slip_l,slip_r,torque_load,fn_l,ft_l,fn_r,ft_r,status\n";
-  double worst_slip = 0, worst_load = 0, worst_com = 0, diverged = -1;
+  double worst_slip = 0, worst_load = 0, worst_com = 0, worst_tilt = 0, diverged = -1, com_z = c0.z();
   int failed = 0;
   const int cycles = static_cast<int>(std::lround(run.seconds / sim.dt()));
   for (int k = 0; k < cycles; ++k) {
@@ -143,7 +174,10 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
     const double sl = slip(sim.contactPose(0).translation() - l0, nl), sr = slip(sim.contactPose(1).translation() - r0, nr);
     worst_slip = std::max({worst_slip, sl, sr});
     worst_load = std::max(worst_load, load);
-    if (t > 0.5) worst_com = std::max(worst_com, std::abs(c.z() - (c0.z() - d)));
+    if (t > 0.5 && run.drop == 0) worst_com = std::max(worst_com, std::abs(c.z() - (c0.z() - d)));
+    com_z = c.z();
+    const Eigen::Quaterniond base(sim.q()[3], sim.q()[4], sim.q()[5], sim.q()[6]);  // q's base is upright
+    worst_tilt = std::max(worst_tilt, std::acos(std::clamp(base.normalized().toRotationMatrix()(2, 2), -1.0, 1.0)));
     const auto& wl = sim.contactWrench(0);
     const auto& wr = sim.contactWrench(1);
     csv << t << ',' << sim.q()[0] << ',' << sim.q()[1] << ',' << sim.q()[2] << ',' << c.z() << ',' << c0.z() - d << ','
@@ -151,8 +185,14 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
         << wr.head<2>().norm() << ',' << mot::solvers::toString(status) << '\n';
     if (sim.q()[2] < q[2] - 0.3) break;  // fallen
   }
-  std::printf("%-13s %6.1f s  slip %8.2e m  CoM error %8.2e m  torque load %5.3f  failed solves %d%s\n",
-              run.name.c_str(), run.seconds, worst_slip, worst_com, worst_load, failed,
+  // A squat reports its depth (its reference is out of reach by design), the others their CoM error.
+  char com_text[64];
+  if (run.drop > 0)
+    std::snprintf(com_text, sizeof com_text, "CoM down  %8.3f m", c0.z() - com_z);
+  else
+    std::snprintf(com_text, sizeof com_text, "CoM error %8.2e m", worst_com);
+  std::printf("%-13s %6.1f s  slip %8.2e m  %s  base tilt %8.2e rad  torque load %5.3f  failed solves %d%s\n",
+              run.name.c_str(), run.seconds, worst_slip, com_text, worst_tilt, worst_load, failed,
               diverged >= 0 ? ("  (the simulation blew up at t = " + std::to_string(diverged) + " s)").c_str() : "");
   return 0;
 }
@@ -166,7 +206,7 @@ int main(int argc, char** argv) {
   }
   const std::string out = argv[1], models = argc > 2 ? argv[2] : MOT_MODELS_DIR;
   std::printf("torque-controlled COMAN (inverse dynamics, iHQP, MuJoCo): worst over each run\n");
-  for (const Run& r : {Run{"stand", false, true, 10.0, 0.0}, Run{"squat", false, true, 3.0, 0.2},
+  for (const Run& r : {Run{"stand", false, true, 10.0, 0.0}, Run{"squat", false, true, 4.0, 0.2},
                        Run{"rocks", true, true, 5.0, 0.0}, Run{"rocks_nocone", true, false, 5.0, 0.0}}) {
     try {
       simulate(r, models, out);

@@ -1,10 +1,15 @@
 # COMAN under torque control: whole-body inverse dynamics, x = [q̈ (35) ; wrench:l_sole (6) ; wrench:r_sole (6)]
 # (variables: inverse_dynamics). Every task and constraint acts on its own blocks (mot/stack/layout.h): the
 # contacts and the CoM on q̈, the regularisation, cones and CoP on the wrenches, the floating-base dynamics
-# and the torque limits on both. Without JointLimits it is tests/common/id_problem.cpp's problem (with this
-# file's posture): tests/io/id_equivalence_test.cpp checks they agree to 1e-12. The CoM goes down 0.1 m in 4 s.
-# Deeper (0.2 m) with the CoM held over the feet, this stack folds the waist past its limit and tilts the
-# pelvis 0.6 rad (mot sim calls it a fall): a squat that deep needs a trunk task, not yet here.
+# and the torque limits on both. It is tests/common/id_problem.cpp's IdProblem(Options::squat()) with this
+# file's posture: tests/io/id_equivalence_test.cpp checks they agree to 1e-12.
+#
+# The founding paper's squat under torque control: the CoM reference goes down 0.2 m in 4 s, deeper than
+# COMAN's legs reach with its trunk upright. The knees arrive at their limit (1.92 rad) with the CoM
+# 0.134 m down, the lowest the legs put an upright pelvis over the fixed feet. They stop there (JointLimits,
+# viable at 20 rad/s²), and the CoM level stays unattained, the robot still. What keeps it standing where a CoM task alone folds the waist and pitches the pelvis
+# (0.95 rad: a fall): the pelvis held upright with the feet (Upright), and the CoM task given only the legs
+# (disabled_joints: a CoM the legs cannot lower is not chased with the waist and the arms).
 #
 #     mot solve examples/torque_squat.yaml                        # one cycle: q̈, the wrenches, the torques
 #     mot sim examples/torque_squat.yaml --out out/torque_squat   # 5 s in MuJoCo on torque motors
@@ -24,7 +29,13 @@ contacts: {links: [l_sole, r_sole]}
 tasks:
   LSole: {type: Contact, link: l_sole}                 # J q̈ + J̇ v = 0
   RSole: {type: Contact, link: r_sole}
-  CoM: {type: CoM, kp: 100}                            # c̈ = c̈_ref + K_d (ċ_ref − ċ) + K_p (c_ref − c)
+  Upright: {type: Cartesian, link: Waist, kp: 100, indices: [3, 4, 5]}   # the pelvis's orientation
+  CoM:                                                 # c̈ = c̈_ref + K_d (ċ_ref − ċ) + K_p (c_ref − c)
+    type: CoM
+    kp: 100
+    disabled_joints: [WaistLat, WaistSag, WaistYaw,
+                      LShSag, LShLat, LShYaw, LElbj, LForearmPlate, LWrj1, LWrj2,
+                      RShSag, RShLat, RShYaw, RElbj, RForearmPlate, RWrj1, RWrj2]
   Posture:                                             # the joints towards a bent posture
     type: Postural
     kp: 100
@@ -33,12 +44,12 @@ tasks:
 
 constraints:
   Dynamics: {type: DynamicFeasibility}                 # M_b q̈ + h_b = Σ J_bᵢᵀ wᵢ (the base's six rows)
-  JointLimits: {type: JointLimits, a_max: 20}          # viable: every joint can still stop at 20 rad/s²
+  JointLimits: {type: JointLimits, a_max: 20, margin: 0.005}  # viable at 20 rad/s², 5 mrad inside the URDF
   TorqueLimits: {type: TorqueLimits}                   # |τ| within the URDF's effort limits
   CoP: {type: CoP, rectangle: [-0.1, 0.1, -0.05, 0.05]}  # the feet: 0.2 m x 0.1 m
   FrictionCones: {type: FrictionCones, mu: 0.8}
 
-stack: "(LSole + RSole) / CoM / (Posture + Forces) << Dynamics << JointLimits << TorqueLimits << CoP << FrictionCones"
+stack: "(LSole + RSole + Upright) / CoM / (Posture + Forces) << Dynamics << JointLimits << TorqueLimits << CoP << FrictionCones"
 
 # Forces are hundreds of newtons: keep the ½λ‖x‖² tie-breaker's bias far below the tests' tolerances.
 solver: {type: iHQP, regularization: 1e-12}
@@ -47,7 +58,7 @@ run:
   dt: 0.001
   duration: 5
   trajectories:
-    - {task: CoM, offset: [0, 0, -0.1], start: 0.5, duration: 4, profile: minimum_jerk}
+    - {task: CoM, offset: [0, 0, -0.2], start: 0.5, duration: 4, profile: minimum_jerk}
 
 # mot sim: MuJoCo's motors apply the solution's joint torques each cycle (inverse dynamics always runs on
 # torque motors, from the measured state); the feet are boxes of the CoP's size.

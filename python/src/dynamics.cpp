@@ -156,7 +156,11 @@ void bindAccelerationConstraints(py::module_ m) {
              return makeOwned<JointLimits>(model, *model, dt, a_max, std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("a_max"), py::arg("name") = "JointLimits")
-      .def("accelerationLimits", &JointLimits::accelerationLimits, kCopy);
+      .def("accelerationLimits", &JointLimits::accelerationLimits, kCopy)
+      .def("setLimits", &JointLimits::setLimits, py::arg("q_min"), py::arg("q_max"),
+           "Limits other than the model's (size nq), e.g. a margin inside the URDF's.")
+      .def("lowerLimits", &JointLimits::lowerLimits, kCopy)
+      .def("upperLimits", &JointLimits::upperLimits, kCopy);
   py::class_<VelocityLimits, constraints::Constraint, VelocityLimits::Ptr>(
       m, "VelocityLimits", "Velocity limits as bounds on q̈ (mot/constraints/acceleration/velocity_limits.h).")
       .def(py::init([](const ModelPtr& model, double dt, double scale, std::string name) {

@@ -157,6 +157,13 @@ def torque_squat_in_python(model):
     x = mot.stack.Layout.inverseDynamics(model, contacts)
     com = acc.CoM(model)
     com.setGains(100.0)
+    legs = {side + j for side in "LR" for j in ("HipSag", "HipLat", "HipYaw", "KneeSag", "AnkSag", "AnkLat")}
+    com.setActiveJointsMask([i < 6 or model.jointNameOfV(i) in legs for i in range(model.nv())])
+    upright = acc.Cartesian("Upright", model, "Waist")
+    upright.setGains(100.0)
+    joint_limits = mot.constraints.acceleration.JointLimits(model, 0.001, 20.0)
+    margin = np.r_[np.zeros(7), np.full(model.nq() - 7, 0.005)]
+    joint_limits.setLimits(model.qMin() + margin, model.qMax() - margin)
     posture = acc.Postural(model)
     posture.setGains(100.0)
     q_bent = model.getJointPosition().copy()
@@ -167,10 +174,10 @@ def torque_squat_in_python(model):
     forces = Regularization(contacts, 1e-3, "Forces")
     forces.setWeight(1e-4)
     cop = mot.constraints.force.CoP(contacts, mot.constraints.force.Rectangle(-0.1, 0.1, -0.05, 0.05))
-    stack = ((x(acc.Contact(model, "l_sole")) + x(acc.Contact(model, "r_sole"))) / x(com)
+    stack = ((x(acc.Contact(model, "l_sole")) + x(acc.Contact(model, "r_sole")) + x(upright % [3, 4, 5])) / x(com)
              / (x(posture) + x(forces))
              << x(TaskToConstraint(acc.DynamicFeasibility(model, contacts)))
-             << x(mot.constraints.acceleration.JointLimits(model, 0.001, 20.0)) << x(TorqueLimits(model, contacts))
+             << x(joint_limits) << x(TorqueLimits(model, contacts))
              << x(cop) << x(FrictionCones(contacts, 0.8)))
     return contacts, mot.stack.AutoStack(stack)
 

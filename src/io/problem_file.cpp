@@ -514,7 +514,14 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     }
     if (spec.has("disabled_joints")) {
       const Reader dj = spec["disabled_joints"];
-      if (p.contacts_) dj.fail("disabled_joints applies to velocity tasks (a force or inverse-dynamics problem's x is not v)");
+      // The mask is over the task's own columns: they are joints for a velocity task (x = v) and for a task
+      // on q̈ alone (the acceleration family), not for the force family's or the dynamics' columns.
+      const Blocks& blocks = leaf->blocks();
+      const bool on_joints = p.contacts_ == nullptr ||
+                             (blocks.size() == 1 && blocks[0].name == kAccelerationBlock && leaf->n() == model.nv());
+      if (!on_joints)
+        dj.fail("disabled_joints applies to tasks on the joints (a velocity task's v, an acceleration task's "
+                "qddot); this task acts on " + describeBlocks(blocks));
       std::vector<bool> mask(static_cast<std::size_t>(leaf->n()), true);
       const std::vector<std::string> joints = dj.strings();
       for (std::size_t i = 0; i < joints.size(); ++i) {

@@ -446,6 +446,21 @@ std::shared_ptr<collision::RobotGeometry> collisionGeometry(const Reader& s, con
                  [&] { return std::make_shared<collision::RobotGeometry>(c.model, c.model_path, fit); });
 }
 
+// JointLimits' `margin` (rad or m): limits that far inside the URDF's, at most a quarter of a joint's range
+// on each side (a gripper's 4 cm keeps 2 cm). One reading for the velocity and the acceleration JointLimits.
+template <class Limits>
+void setMarginLimits(Limits& limits, const Reader& r, const model::ModelInterface& model) {
+  const double m = r.number();
+  if (!(m >= 0) || !std::isfinite(m)) r.fail("margin must be finite and >= 0 (rad or m)");
+  Eigen::VectorXd lo = model.qMin(), hi = model.qMax();
+  for (Eigen::Index i = model.isFloatingBase() ? 7 : 0; i < lo.size(); ++i) {
+    const double mi = std::isfinite(hi[i] - lo[i]) ? std::min(m, 0.25 * (hi[i] - lo[i])) : m;
+    lo[i] += mi;
+    hi[i] -= mi;
+  }
+  limits.setLimits(lo, hi);
+}
+
 // ---- velocity constraints ----
 const std::vector<ConstraintType>& velocityConstraints() {
   static const std::vector<ConstraintType> types = {
@@ -455,19 +470,8 @@ const std::vector<ConstraintType>& velocityConstraints() {
          const double dt = dtOf(s, c);
          auto k = attempt(s, [&] { return std::make_shared<vc::JointLimits>(c.model, dt, s.number("gain", 1.0), name); });
          if (s.has("a_max")) k->setAccelerationLimits(perJoint(s["a_max"], c.model));
-         if (s.has("margin")) {
-           // Soft limits inside the URDF's: room for a servo's deflection under load.
-           const double m = s["margin"].number();
-           if (!(m >= 0) || !std::isfinite(m)) s["margin"].fail("margin must be finite and >= 0 (rad or m)");
-           Eigen::VectorXd lo = c.model.qMin(), hi = c.model.qMax();
-           // At most a quarter of a joint's range on each side (a gripper's 4 cm keeps 2 cm).
-           for (Eigen::Index i = c.model.isFloatingBase() ? 7 : 0; i < lo.size(); ++i) {
-             const double mi = std::isfinite(hi[i] - lo[i]) ? std::min(m, 0.25 * (hi[i] - lo[i])) : m;
-             lo[i] += mi;
-             hi[i] -= mi;
-           }
-           k->setLimits(lo, hi);
-         }
+         // Soft limits inside the URDF's: room for a servo's deflection under load.
+         if (s.has("margin")) setMarginLimits(*k, s["margin"], c.model);
          if (s.has("bound")) {
            const Reader b = s["bound"];
            const int i = attempt(b, [&] { return findNameOrThrow(b.string(), {"model", "command"}, "JointLimits bound"); });
@@ -796,16 +800,21 @@ const std::vector<ConstraintType>& accelerationConstraints() {
          return attempt(r, [&] { return std::make_shared<ac::TorqueLimits>(c.model, c.contacts, limits, name); });
        }},
       {"JointLimits",
-       {"dt", "a_max"},
+       {"dt", "a_max", "margin"},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
          const Reader a = s.required("a_max");
+         ac::JointLimits::Ptr k;
          if (a.isScalar()) {
            const double a_max = a.number();
-           return attempt(a, [&] { return std::make_shared<ac::JointLimits>(c.model, dt, a_max, name); });
+           k = attempt(a, [&] { return std::make_shared<ac::JointLimits>(c.model, dt, a_max, name); });
+         } else {
+           const Eigen::VectorXd a_max = perJoint(a, c.model);
+           k = attempt(a, [&] { return std::make_shared<ac::JointLimits>(c.model, dt, a_max, name); });
          }
-         const Eigen::VectorXd a_max = perJoint(a, c.model);
-         return attempt(a, [&] { return std::make_shared<ac::JointLimits>(c.model, dt, a_max, name); });
+         // Inside the URDF's limits: a simulator's soft limit (MuJoCo's) is then not touched.
+         if (s.has("margin")) setMarginLimits(*k, s["margin"], c.model);
+         return k;
        }},
       {"VelocityLimits",
        {"dt", "scale"},

@@ -5,6 +5,7 @@
 #include "common/test_utils.h"
 #include "mot/constraints/task_to_constraint.h"
 #include "mot/stack/stack.h"
+#include "mot/tasks/sub_task.h"
 
 namespace mot::testing {
 
@@ -43,6 +44,14 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   right = std::make_shared<acc::Contact>(*model, "r_sole");
   com = std::make_shared<acc::Com>(*model);
   com->setGains(o.com_kp);
+  if (o.com_legs_only) {
+    std::vector<bool> mask(static_cast<std::size_t>(model->nv()), false);
+    for (int i = 0; i < 6; ++i) mask[static_cast<std::size_t>(i)] = true;  // the floating base
+    for (const char* side : {"L", "R"})
+      for (const char* joint : {"HipSag", "HipLat", "HipYaw", "KneeSag", "AnkSag", "AnkLat"})
+        mask[static_cast<std::size_t>(model->jointIndexV(std::string(side) + joint))] = true;
+    com->setActiveJointsMask(mask);
+  }
   posture = std::make_shared<acc::Postural>(*model);
   posture->setGains(o.posture_kp);
   dynamics = std::make_shared<acc::DynamicFeasibility>(*model, *contacts);
@@ -53,8 +62,23 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   auto regularization = std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4);
 
   const auto& x = layout;
-  auto s = (x(left) + x(right)) / x(com) / (x(posture) + x(regularization)) <<
-           x(std::make_shared<mot::constraints::TaskToConstraint>(dynamics)) << x(torque_limits) << x(cop);
+  auto feet = x(left) + x(right);
+  if (o.upright) {
+    pelvis = std::make_shared<acc::Cartesian>("Upright", *model, "Waist");
+    pelvis->setGains(o.com_kp);
+    feet = feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}));
+  }
+  auto s = feet / x(com) / (x(posture) + x(regularization)) <<
+           x(std::make_shared<mot::constraints::TaskToConstraint>(dynamics));
+  if (o.joint_limits_a_max > 0) {
+    joint_limits = std::make_shared<mot::constraints::acceleration::JointLimits>(*model, 0.001, o.joint_limits_a_max);
+    Eigen::VectorXd lo = model->qMin(), hi = model->qMax();
+    lo.tail(model->nq() - 7).array() += o.joint_limits_margin;  // COMAN's ranges are all wider than 4 margins
+    hi.tail(model->nq() - 7).array() -= o.joint_limits_margin;
+    joint_limits->setLimits(lo, hi);
+    s = s << x(joint_limits);
+  }
+  s = s << x(torque_limits) << x(cop);
   if (o.cones) s = s << x(cones);
   stack = std::make_unique<mot::stack::AutoStack>(s);
 }

@@ -1,6 +1,7 @@
 // An inverse-dynamics problem written as YAML (examples/torque_squat.yaml, `variables: inverse_dynamics`) builds
-// the same problem as C++ (tests/common/id_problem.cpp, given the file's posture; the file's stack without its
-// JointLimits): the same layout, the same matrices and the same solutions to 1e-12 at random states. Plus the file's acceleration-level keys and their errors.
+// the same problem as C++ (tests/common/id_problem.cpp's IdProblem(Options::squat()), given the file's
+// posture): the same layout, the same matrices and the same solutions to 1e-12 at random states. Plus the
+// file's acceleration-level keys and their errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "common/id_problem.h"
 #include "common/test_utils.h"
 #include "io_test_utils.h"
+#include "mot/constraints/acceleration/joint_limits.h"
 #include "mot/io/problem_file.h"
 #include "mot/io/run.h"
 #include "mot/solvers/ihqp.h"
@@ -41,11 +43,8 @@ void randomState(const mot::model::ModelInterface& model, std::mt19937& rng, Eig
 }
 
 TEST(IdYamlEquivalence, TheFileBuildsTheCppProblemToTheLastBit) {
-  mot::testing::IdProblem cpp;
-  // The file's stack but its JointLimits (IdProblem has none), and the file's posture in C++.
-  mot::io::LoadOverrides overrides;
-  overrides.stack = "(LSole + RSole) / CoM / (Posture + Forces) << Dynamics << TorqueLimits << CoP << FrictionCones";
-  auto yaml = mot::io::loadProblem(kFile, overrides);
+  mot::testing::IdProblem cpp(mot::testing::IdProblem::Options::squat());
+  auto yaml = mot::io::loadProblem(kFile);  // the file's posture in C++:
   auto posture = std::dynamic_pointer_cast<mot::tasks::acceleration::Postural>(yaml.task("Posture"));
   ASSERT_TRUE(posture);
   cpp.posture->setReference(posture->reference());
@@ -54,7 +53,7 @@ TEST(IdYamlEquivalence, TheFileBuildsTheCppProblemToTheLastBit) {
   EXPECT_TRUE(mot::sameBlocks(yaml.layout().blocks(), cpp.layout.blocks()));
   EXPECT_EQ(yaml.autoStack().n(), 47);
   ASSERT_EQ(yaml.autoStack().levels(), cpp.stack->levels());
-  EXPECT_EQ(yaml.levelLabels(), (std::vector<std::string>{"LSole + RSole", "CoM", "Posture + Forces"}));
+  EXPECT_EQ(yaml.levelLabels(), (std::vector<std::string>{"LSole + RSole + Upright", "CoM", "Posture + Forces"}));
   const auto names = yaml.variableNames();
   ASSERT_EQ(names.size(), 47u);
   EXPECT_EQ(names[35], "wrench:l_sole[fx]");
@@ -99,21 +98,21 @@ TEST(IdYamlEquivalence, TheCoMRampFeedsPositionVelocityAndAcceleration) {
   ASSERT_TRUE(com);
   p.setTime(0.0);
   const Eigen::Vector3d c0 = com->reference();
-  // Mid-ramp (start 0.5 s, 4 s long, 0.1 m down): s, ṡ and s̈ of the minimum-jerk profile, by its own formula.
+  // Mid-ramp (start 0.5 s, 4 s long, 0.2 m down): s, ṡ and s̈ of the minimum-jerk profile, by its own formula.
   const double t = 1.7, T = 4.0, sigma = (t - 0.5) / T;
   const double s = 10 * std::pow(sigma, 3) - 15 * std::pow(sigma, 4) + 6 * std::pow(sigma, 5);
   const double sd = (30 * sigma * sigma - 60 * std::pow(sigma, 3) + 30 * std::pow(sigma, 4)) / T;
   const double sdd = (60 * sigma - 180 * sigma * sigma + 120 * std::pow(sigma, 3)) / (T * T);
   p.setTime(t);
-  EXPECT_NEAR(com->reference()[2], c0[2] - 0.1 * s, 1e-12);
+  EXPECT_NEAR(com->reference()[2], c0[2] - 0.2 * s, 1e-12);
   // With K_p = K_d = 0, b = c̈_ref − J̇v: at v = 0 (J̇v = 0) b is the feed-forward acceleration; with K_d alone,
   // b − c̈_ref = K_d ċ_ref at rest.
   com->setGains(0.0, 0.0);
   p.update();
-  EXPECT_NEAR(com->b()[2], -0.1 * sdd, 1e-12);
+  EXPECT_NEAR(com->b()[2], -0.2 * sdd, 1e-12);
   com->setGains(0.0, 1.0);
   p.update();
-  EXPECT_NEAR(com->b()[2], -0.1 * sdd - 0.1 * sd, 1e-12);
+  EXPECT_NEAR(com->b()[2], -0.2 * sdd - 0.2 * sd, 1e-12);
   // The ramp's acceleration is the derivative of its rate (central differences).
   const double h = 1e-6;
   const mot::io::Ramp ramp = p.run().trajectories.at(0);
@@ -130,14 +129,24 @@ TEST(IdYamlEquivalence, MotRunIntegratesTheSolutionsAccelerationsOnTheIdealRobot
   const auto& log = r.log;
   ASSERT_EQ(log.rows(), p.run().cycles());
   EXPECT_EQ(r.status_counts[0], r.cycles);
-  // The CoM on its ramp (the model's CoM, as the task reads it) and 0.1 m down at the end.
-  const int cz = log.column("CoM_z"), rz = log.column("CoM_ref_z");
-  double worst = 0.0;
-  for (int k = 0; k < log.rows(); ++k) worst = std::max(worst, std::abs(log.at(k, cz) - log.at(k, rz)));
-  EXPECT_LT(worst, 1e-4);
-  EXPECT_NEAR(log.at(0, cz) - log.at(log.rows() - 1, cz), 0.1, 1e-3);
-  // The feet stay where they were: the model's soles at the final q against the initial ones.
+  // The CoM on its ramp (the model's CoM, as the task reads it) until the knees reach their bound (the
+  // JointLimits margin inside the URDF's), then as deep as the legs go, below a reference out of reach.
   auto& m = p.model();
+  const int cz = log.column("CoM_z"), rz = log.column("CoM_ref_z"), lk = log.column("q_LKneeSag");
+  const double knee_bound = m.qMax()[m.jointIndexQ("LKneeSag")] - 0.005;
+  double worst = 0.0;
+  int arrival = -1;
+  for (int k = 0; k < log.rows() && arrival < 0; ++k) {
+    if (log.at(k, lk) > knee_bound - 0.02) arrival = k;  // braking (at 20 rad/s²) begins
+    worst = std::max(worst, std::abs(log.at(k, cz) - log.at(k, rz)));
+  }
+  ASSERT_GT(arrival, 0);
+  EXPECT_LT(worst, 1e-4);
+  const int last = log.rows() - 1;
+  EXPECT_NEAR(log.at(last, lk), knee_bound, 1e-6);
+  EXPECT_GT(log.at(0, cz) - log.at(last, cz), 0.12);
+  EXPECT_GT(log.at(last, cz) - log.at(last, rz), 0.05);
+  // The feet stay where they were: the model's soles at the final q against the initial ones.
   m.setJointPosition(p.initialConfiguration());
   m.update();
   const Eigen::Vector3d l0 = m.getPose("l_sole").translation(), r0 = m.getPose("r_sole").translation();
@@ -214,6 +223,40 @@ TEST(IdYamlEquivalence, AccelerationKeysAndTheirErrors) {
            "variables: inverse_dynamics\ncontacts: {links: [l_sole]}\ntasks: {C: {type: CoM}}\n"
            "constraints: {D: {type: DynamicFeasibility}, J: {type: JointLimits, a_max: 20}}\nstack: C << D << J\n"),
       {"constraints.J", "dt"});
+  // disabled_joints masks an acceleration task's q̈ columns; a wrench task has no joint columns.
+  expectFileError(
+      file("id_masked_wrenches.yaml",
+           "variables: inverse_dynamics\ncontacts: {links: [l_sole]}\n"
+           "tasks: {F: {type: Regularization, disabled_joints: [WaistSag]}}\n"
+           "constraints: {D: {type: DynamicFeasibility}}\nstack: F << D\n"),
+      {"tasks.F.disabled_joints", "wrench:l_sole"});
+  auto masked = mot::io::loadProblem(file(
+      "id_masked_com.yaml",
+      "variables: inverse_dynamics\ncontacts: {links: [l_sole, r_sole]}\n"
+      "tasks: {C: {type: CoM, disabled_joints: [WaistSag, LShSag]}}\n"
+      "constraints: {D: {type: DynamicFeasibility}}\nstack: C << D\n"));
+  masked.update();
+  const auto& A = masked.problem().levels[0].A;  // the placed CoM: its q̈ columns first
+  const auto& model = masked.model();
+  for (const char* joint : {"WaistSag", "LShSag"}) EXPECT_EQ(A.col(model.jointIndexV(joint)).norm(), 0.0) << joint;
+  EXPECT_GT(A.col(model.jointIndexV("LKneeSag")).norm(), 0.0);
+  // Joint-limit margins: the bound inside the URDF's, and the key checked.
+  auto margin = mot::io::loadProblem(file(
+      "id_margin.yaml",
+      "variables: inverse_dynamics\ncontacts: {links: [l_sole, r_sole]}\ntasks: {C: {type: CoM}}\n"
+      "constraints: {D: {type: DynamicFeasibility}, J: {type: JointLimits, a_max: 20, margin: 0.01}}\n"
+      "stack: C << D << J\nrun: {dt: 0.001}\n"));
+  auto limits = std::dynamic_pointer_cast<mot::constraints::acceleration::JointLimits>(margin.constraint("J"));
+  ASSERT_TRUE(limits);
+  const int knee = margin.model().jointIndexQ("LKneeSag");
+  EXPECT_NEAR(limits->upperLimits()[knee], margin.model().qMax()[knee] - 0.01, 1e-15);
+  EXPECT_NEAR(limits->lowerLimits()[knee], margin.model().qMin()[knee] + 0.01, 1e-15);
+  expectFileError(
+      file("id_bad_margin.yaml",
+           "variables: inverse_dynamics\ncontacts: {links: [l_sole]}\ntasks: {C: {type: CoM}}\n"
+           "constraints: {D: {type: DynamicFeasibility}, J: {type: JointLimits, a_max: 20, margin: -1}}\n"
+           "stack: C << D << J\nrun: {dt: 0.001}\n"),
+      {"constraints.J.margin", ">= 0"});
 }
 
 }  // namespace

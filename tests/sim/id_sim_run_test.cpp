@@ -1,9 +1,13 @@
 // mot sim on an inverse-dynamics problem file (examples/torque_squat.yaml): the solution's torques go to
-// MuJoCo's motors each cycle, from the measured state. Measured on the run's own log and result: every cycle
-// Optimal, no fall, the soles' slip, the CoM's tracking of its 0.1 m ramp, the joint limits, the torques the
-// motors applied against the URDF's effort limits, and the robot's smoothness (|Δv| per cycle, chatter).
+// MuJoCo's motors each cycle, from the measured state. The CoM reference goes 0.2 m down, deeper than the
+// legs reach with the pelvis upright: the knees stop at their limit with the CoM 0.134 m down. Measured on
+// the run's own log and result: every cycle Optimal, no fall, the soles' slip, the CoM's tracking until the
+// knees arrive, the knees at their bound, the joint limits, the torques the motors applied against the
+// URDF's effort limits, and the robot's smoothness (|Δv| per cycle, chatter).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -28,15 +32,34 @@ TEST(InverseDynamicsSimRun, TorqueSquatFromTheFileOnMotors) {
   for (int i = 0; i < 2; ++i) EXPECT_LT(r.max_slip_mm[i], 0.5) << r.contact_links[static_cast<std::size_t>(i)];
   EXPECT_EQ(r.lift_off_cycles.sum(), 0);
 
-  // The CoM (measured, from the log's position columns) on its reference, and 0.1 m down at the end.
+  // The CoM (measured, from the log's position columns) on its reference until the knees arrive at their
+  // bound (JointLimits: 5 mrad inside the URDF's), then still, as deep as the legs go.
+  const auto& m = p.model();
   const int cz = log.column("CoM_z"), rz = log.column("CoM_ref_z");
+  const int lk = log.column("q_LKneeSag"), rk = log.column("q_RKneeSag");
+  const double knee_bound = m.qMax()[m.jointIndexQ("LKneeSag")] - 0.005;
+  int arrival = -1;
+  for (int k = 0; k < log.rows() && arrival < 0; ++k)
+    if (log.at(k, lk) > knee_bound - 0.02) arrival = k;  // braking (at 20 rad/s²) begins
+  ASSERT_GT(arrival, 0) << "the knees never reached their limit";
   double worst = 0.0;
-  for (int k = 0; k < log.rows(); ++k) worst = std::max(worst, std::abs(log.at(k, cz) - log.at(k, rz)));
+  for (int k = 0; k < arrival; ++k) worst = std::max(worst, std::abs(log.at(k, cz) - log.at(k, rz)));
   EXPECT_LT(worst, 1e-3);
-  EXPECT_NEAR(log.at(0, cz) - log.at(log.rows() - 1, cz), 0.1, 2e-3);
+  const int last = log.rows() - 1;
+  EXPECT_GT(log.at(0, cz) - log.at(last, cz), 0.12);
+  EXPECT_GT(log.at(last, cz) - log.at(last, rz), 0.05);  // the reference is out of reach: level 1 unattained
+  for (int c : {lk, rk}) EXPECT_NEAR(log.at(last, c), knee_bound, 1e-4);
+  for (int k = arrival + 200; k < log.rows(); ++k)   // and stays there, still
+    ASSERT_LT(std::abs(log.at(k, cz) - log.at(last, cz)), 1e-3) << "t = " << log.at(k, 0);
+  // The pelvis upright throughout (q's base quaternion, w first; mot sim's fall test is 0.6 rad).
+  double tilt = 0.0;
+  for (int k = 0; k < log.rows(); ++k) {
+    const Eigen::Quaterniond base(log.at(k, 4), log.at(k, 5), log.at(k, 6), log.at(k, 7));
+    tilt = std::max(tilt, std::acos(std::clamp(base.normalized().toRotationMatrix()(2, 2), -1.0, 1.0)));
+  }
+  EXPECT_LT(tilt, 0.02);
 
   // Joint limits (URDF) at every measured state, to MuJoCo's soft-limit give; torques within the efforts.
-  const auto& m = p.model();
   const int first_q = 7;
   double past = 0.0, load = 0.0;
   for (int k = 0; k < log.rows(); ++k) {
@@ -51,14 +74,27 @@ TEST(InverseDynamicsSimRun, TorqueSquatFromTheFileOnMotors) {
   }
   EXPECT_LT(past, 1e-3);
   EXPECT_LE(load, 1.0 + 1e-9);
-  // Smooth: no per-cycle chatter in the measured joint velocities.
+  // Smooth: no per-cycle chatter in the measured joint velocities but the knees' landing on their bound,
+  // where the measured v rings at ±2 mm/s for about 15 ms before it settles (the bound is a one-cycle
+  // position correction, and the motors' response is not the model's exactly).
   EXPECT_LT(r.run.smoothness.maxDv().maxCoeff(), 0.2);
-  EXPECT_EQ(r.run.smoothness.sustainedAlternations().sum(), 0);
+  const Eigen::VectorXi& sustained = r.run.smoothness.sustainedAlternations();
+  const int first = r.run.smoothness.first();
+  for (int j = 0; j < sustained.size(); ++j) {
+    const std::string joint = m.jointNameOfV(first + j);
+    if (joint.find("Knee") == std::string::npos && joint.find("Ank") == std::string::npos)
+      EXPECT_EQ(sustained[j], 0) << joint;
+    else
+      EXPECT_LE(sustained[j], 20) << joint;
+  }
+  RecordProperty("sustained_alternations", std::to_string(sustained.sum()));
   RecordProperty("com_error_m", std::to_string(worst));
+  RecordProperty("base_tilt_rad", std::to_string(tilt));
   RecordProperty("limit_past_rad", std::to_string(past));
   RecordProperty("torque_load", std::to_string(load));
-  std::printf("torque squat (mot sim): CoM error %.2e m, slip %.3f / %.3f mm, joints past limits %.2e, torque load %.3f\n",
-              worst, r.max_slip_mm[0], r.max_slip_mm[1], past, load);
+  std::printf("torque squat (mot sim): CoM error %.2e m until the knees arrive, down %.3f m, tilt %.2e rad, slip %.3f / "
+              "%.3f mm, joints past limits %.2e, torque load %.3f, sustained alternations %d\n",
+              worst, log.at(0, cz) - log.at(last, cz), tilt, r.max_slip_mm[0], r.max_slip_mm[1], past, load, sustained.sum());
 }
 
 TEST(InverseDynamicsSimRun, AReferenceModelStateIsRefused) {

@@ -1,6 +1,6 @@
 // Torque-controlled COMAN in MuJoCo: each cycle the inverse-dynamics solution's torques (x = [q̈ ; w_l ; w_r],
 // tests/common/id_problem.h) go to the simulator's motors. Measured: the base's drift, the soles' slip, the
-// torques against the URDF limits, the squat's CoM tracking.
+// torques against the URDF limits, the squat's depth and the base's tilt.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -102,9 +102,14 @@ TEST(InverseDynamicsSim, ComanStandsForTenSeconds) {
   EXPECT_LE(m.torque_load, 1.0 + 1e-9);
 }
 
-TEST(InverseDynamicsSim, ComanSquatsTwentyCentimetres) {
-  IdProblem p;
-  // A 0.2 m drop in 2 s (minimum jerk), then held.
+TEST(InverseDynamicsSim, ComanSquatsIntoItsKneeLimits) {
+  // The founding paper's squat under torque control: the CoM reference goes 0.2 m down in 2 s (minimum
+  // jerk), deeper than the legs reach with the pelvis upright. The knees arrive at their limit with the CoM
+  // about 0.134 m down and stop there; the CoM level then stays unattained and the robot stands still.
+  // IdProblem::Options::squat(): the pelvis upright with the soles, the CoM on the legs only, JointLimits.
+  // (With the CoM alone at priority, the same reference folded the waist 0.65 rad past its limit and pitched
+  // the pelvis 0.95 rad: a fall.)
+  IdProblem p(IdProblem::Options::squat());
   const double T = 2.0, D = 0.2;
   auto drop = [&](double t) {
     const double s = std::min(t / T, 1.0);
@@ -113,20 +118,22 @@ TEST(InverseDynamicsSim, ComanSquatsTwentyCentimetres) {
     const double acc = t < T ? D / (T * T) * (60 * s - 180 * s * s + 120 * s * s * s) : 0.0;
     return Eigen::Vector3d(pos, vel, acc);
   };
-  const Measured m = run(p, 3.0, drop);
-  std::printf("squat: CoM %.3f -> %.3f m, worst CoM error %.2e m, slip %.2e m, torque load %.3f, failed %d, base tilt "
-              "%.2f rad, joints past limits %.3f rad\n",
-              m.start_com_z, m.final_com_z, m.com_error, m.slip, m.torque_load, m.failed_cycles, m.max_tilt, m.limit_past);
-  // Known and left (the CoM alone at priority, the posture last, no joint limits): the CoM tracks, but the
-  // waist folds 0.65 rad past its limit and the pelvis pitches 0.95 rad (mot sim's fall criterion is 0.6).
-  // Recorded, not yet bounded;
-  // examples/torque_squat.yaml's 0.1 m squat with JointLimits keeps both (tests/sim/id_sim_run_test.cpp).
+  const Measured m = run(p, 4.0, drop);
+  const double knee = p.model->getJointPosition()[p.model->jointIndexQ("LKneeSag")];
+  const double knee_max = p.model->qMax()[p.model->jointIndexQ("LKneeSag")];
+  std::printf("squat: CoM %.3f -> %.3f m, slip %.2e m, torque load %.3f, failed %d, base tilt %.2e rad, joints past "
+              "limits %.2e rad, left knee %.4f (limit %.4f), base drift %.2e m\n",
+              m.start_com_z, m.final_com_z, m.slip, m.torque_load, m.failed_cycles, m.max_tilt, m.limit_past, knee,
+              knee_max, m.base_drift);
+  RecordProperty("com_drop_m", std::to_string(m.start_com_z - m.final_com_z));
   RecordProperty("base_tilt_rad", std::to_string(m.max_tilt));
-  RecordProperty("limit_past_rad", std::to_string(m.limit_past));
   EXPECT_EQ(m.failed_cycles, 0);
-  EXPECT_NEAR(m.start_com_z - m.final_com_z, 0.2, 0.01);
-  EXPECT_LT(m.com_error, 0.01);
-  EXPECT_LT(m.slip, 1e-3);
+  EXPECT_LT(m.diverged_at, 0.0);
+  EXPECT_NEAR(knee, knee_max - 0.005, 1e-3);  // at JointLimits' bound, 5 mrad inside the URDF's
+  EXPECT_LT(m.limit_past, 1e-3);
+  EXPECT_GT(m.start_com_z - m.final_com_z, 0.12);  // as deep as the legs go (0.134 m)
+  EXPECT_LT(m.max_tilt, 0.02);
+  EXPECT_LT(m.slip, 1e-3);  // (the pelvis moves back 2.3 cm over the feet: the squat's own motion)
   EXPECT_LE(m.torque_load, 1.0 + 1e-9);
 }
 

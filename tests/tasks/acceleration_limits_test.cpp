@@ -78,3 +78,33 @@ TEST(AccelerationJointLimits, PastTheLimitTheJointIsBroughtBackAtMostAtAmax) {
   mot::testing::expectInvalidArgument([&] { JointLimits(*model, 1e-3, -1.0); }, "a_max of 'panda_joint1'");
   mot::testing::expectInvalidArgument([&] { VelocityLimits(*model, 1e-3, 2.0); }, "scale");
 }
+
+TEST(AccelerationJointLimits, CustomLimitsAreTheOnesEnforced) {
+  // Limits inside the URDF's (a margin): driven at its bound, the joint stops at the custom limit.
+  auto model = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
+  const double dt = 1e-3, a_max = 10.0, margin = 0.01;  // (the fingers' range is 4 cm)
+  JointLimits limits(*model, dt, a_max);
+  limits.setLimits(model->qMin().array() + margin, model->qMax().array() - margin);
+  VectorXd q = 0.5 * (model->qMin() + model->qMax()), v = VectorXd::Zero(model->nv());
+  const int j = 3;
+  for (int k = 0; k < 4000; ++k) {
+    model->setJointPosition(q);
+    model->setJointVelocity(v);
+    model->update();
+    limits.update();
+    const double u = limits.upperBound()[j];
+    q[j] += v[j] * dt + 0.5 * u * dt * dt;
+    v[j] += u * dt;
+    ASSERT_LE(q[j], model->qMax()[j] - margin + 1e-12) << "cycle " << k;
+  }
+  EXPECT_NEAR(q[j], model->qMax()[j] - margin, 1e-6);
+  EXPECT_EQ(limits.upperLimits()[j], model->qMax()[j] - margin);
+  // Wrong size, NaN, or crossed limits are refused by name.
+  mot::testing::expectInvalidArgument([&] { limits.setLimits(VectorXd::Zero(3), VectorXd::Zero(3)); }, "size nq");
+  VectorXd lo = model->qMin(), hi = model->qMax();
+  lo[2] = std::nan("");
+  mot::testing::expectInvalidArgument([&] { limits.setLimits(lo, hi); }, "ordered and not NaN");
+  lo = model->qMin();
+  lo[4] = hi[4] + 1.0;
+  mot::testing::expectInvalidArgument([&] { limits.setLimits(lo, hi); }, "panda_joint5");
+}

@@ -70,7 +70,7 @@
 // Keys of every task: type (required), lambda (gain, 1/s), weight (a number, a list of r numbers = a diagonal,
 // or a list of r lists of r numbers; r = the task's rows after `indices`), active (bool), indices (row
 // selection, the `%` operator: the name then stands for the SubTask, and weight applies to it),
-// disabled_joints (joint names whose velocity columns the task may not use; velocity problems).
+// disabled_joints (joint names whose columns the task may not use: a velocity task's v, an acceleration task's qddot).
 // Keys of every constraint: type (required), active, indices (`%`, rows numbered as in SubConstraint).
 //
 // Velocity task types (mot/tasks/velocity/):
@@ -123,7 +123,7 @@
 // Acceleration constraint types (mot/constraints/acceleration/):
 //   DynamicFeasibility (the floating-base rows as equalities; an inverse-dynamics stack needs it)
 //   TorqueLimits     scale (1), limits (as the velocity one's; N m, times scale)
-//   JointLimits      a_max (req.: NUMBER or {joint: value, default: value}, rad/s²), dt (run.dt)
+//   JointLimits      a_max (req.: NUMBER or {joint: value, default: value}, rad/s²), dt (run.dt), margin (0, rad or m)
 //   VelocityLimits   scale (1), dt (run.dt)
 //   and the force constraint types FrictionCones, WrenchLimits, CoP, NormalTorque (on the wrench blocks)
 // Force constraint types (mot/constraints/force/):

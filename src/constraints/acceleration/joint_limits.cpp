@@ -33,7 +33,9 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, const Ei
       model_(model),
       dt_(dt),
       first_(model.isFloatingBase() ? 6 : 0),
-      a_max_(a_max) {
+      a_max_(a_max),
+      q_min_(model.qMin()),
+      q_max_(model.qMax()) {
   setBlocks({{kAccelerationBlock, model.nv()}});
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("acceleration::JointLimits '" + this->name() + "': dt must be finite and > 0");
@@ -46,6 +48,18 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, const Ei
                                   model.jointNameOfV(i) + "' must be finite and > 0");
 }
 
+void JointLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max) {
+  if (q_min.size() != model_.nq() || q_max.size() != model_.nq())
+    throw std::invalid_argument("acceleration::JointLimits '" + name() + "': limits must have size nq = " +
+                                std::to_string(model_.nq()));
+  for (int iq = model_.nq() - model_.nv() + first_; iq < model_.nq(); ++iq)
+    if (std::isnan(q_min[iq]) || std::isnan(q_max[iq]) || q_min[iq] > q_max[iq])
+      throw std::invalid_argument("acceleration::JointLimits '" + name() + "': limits of '" +
+                                  model_.jointNameOfV(iq - (model_.nq() - model_.nv())) + "' must be ordered and not NaN");
+  q_min_ = q_min;
+  q_max_ = q_max;
+}
+
 void JointLimits::computeConstraint() {
   const int offset = model_.nq() - model_.nv();
   const auto& q = model_.getJointPosition();
@@ -53,16 +67,16 @@ void JointLimits::computeConstraint() {
   for (int i = first_; i < model_.nv(); ++i) {
     const int iq = i + offset;
     const double a = a_max_[i];
-    double hi = std::isfinite(model_.qMax()[iq]) ? viableUpper(model_.qMax()[iq] - q[iq], v[i], dt_, a) : a * 1e6;
+    double hi = std::isfinite(q_max_[iq]) ? viableUpper(q_max_[iq] - q[iq], v[i], dt_, a) : a * 1e6;
     // The lower limit is the upper one of the mirrored joint (q → −q, v → −v, u → −u).
-    double lo = std::isfinite(model_.qMin()[iq]) ? -viableUpper(q[iq] - model_.qMin()[iq], -v[i], dt_, a) : -a * 1e6;
+    double lo = std::isfinite(q_min_[iq]) ? -viableUpper(q[iq] - q_min_[iq], -v[i], dt_, a) : -a * 1e6;
     // Not viable (past a limit, too fast to stop): brake at a_max, not harder, until the joint moves back
     // inward at a_max·dt or faster; from then on it may only not accelerate outward.
     if (hi < -a) hi = v[i] > -a * dt_ ? -a : 0.0;
     if (lo > a) lo = v[i] < a * dt_ ? a : 0.0;
     if (lo > hi) lo = hi = 0.5 * (lo + hi);
-    if (!std::isfinite(model_.qMax()[iq])) hi = std::numeric_limits<double>::infinity();
-    if (!std::isfinite(model_.qMin()[iq])) lo = -std::numeric_limits<double>::infinity();
+    if (!std::isfinite(q_max_[iq])) hi = std::numeric_limits<double>::infinity();
+    if (!std::isfinite(q_min_[iq])) lo = -std::numeric_limits<double>::infinity();
     lower_[i] = lo;
     upper_[i] = hi;
   }

@@ -40,6 +40,11 @@ class JointLimits : public Constraint {
   JointLimits(const model::ModelInterface& model, double dt, const Eigen::Ref<const Eigen::VectorXd>& a_max,
               std::string name = "JointLimits");
   const Eigen::VectorXd& accelerationLimits() const { return a_max_; }
+  /// Custom limits (size nq, q_min ≤ q_max; the floating base's entries ignored), e.g. a margin inside the
+  /// URDF's: a simulator's or a robot's own soft limit then stays untouched. Default: the model's.
+  void setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max);
+  const Eigen::VectorXd& lowerLimits() const { return q_min_; }
+  const Eigen::VectorXd& upperLimits() const { return q_max_; }
 
  protected:
   void computeConstraint() override;
@@ -48,7 +53,7 @@ class JointLimits : public Constraint {
   const model::ModelInterface& model_;
   double dt_;
   int first_;
-  Eigen::VectorXd a_max_;
+  Eigen::VectorXd a_max_, q_min_, q_max_;
 };
 
 }  // namespace mot::constraints::acceleration
