@@ -18,6 +18,9 @@
 //        sections; mot/io/sim_run.h): the same
 //        files as mot run (the log has the simulator's columns too) and a summary with falls, slip, lift-off,
 //        tracking and the real-time factor. A diverging simulation or a fall stops it, keeping the log.
+//   mot schema
+//        every task and constraint type a problem file may name, with its keys, as Markdown (mot/io/schema.h;
+//        docs/problem_file_types.md is its output)
 // share/mot (plot script, replay viewer): see shareDir. Problem files: mot/io/problem_file.h.
 // Exit status: 0 success, 1 error (message on stderr; also a --mat too large for a level-5 .mat, after every
 // other file is written), 2 usage,
@@ -43,6 +46,7 @@
 #include "mot/io/problem_file.h"
 #include "mot/io/replay.h"
 #include "mot/io/run.h"
+#include "mot/io/schema.h"
 #include "mot/io/sim_run.h"
 #include "mot/model/model_interface.h"
 
@@ -57,6 +61,7 @@ int usage(std::ostream& out, int code) {
          "[--no-plot] [--html]\n"
          "       mot sim FILE.yaml --out DIR [--mat] [--solver iHQP|eHQP] [--stack EXPR] [--joints J1,J2,...] "
          "[--no-plot] [--html]\n"
+         "       mot schema            (the problem files' task and constraint types, as Markdown)\n"
          "data files (plot script, replay viewer): "
       << shareDir().string() << "\n";
   return code;
@@ -464,6 +469,11 @@ int main(int argc, char** argv) {
     if (command == "solve") return solve(argc - 2, argv + 2);
     if (command == "run") return run(argc - 2, argv + 2);
     if (command == "sim") return simulate(argc - 2, argv + 2);
+    if (command == "schema") {
+      if (argc > 2) return usage(std::cerr, 2);
+      std::cout << mot::io::schemaMarkdown();
+      return 0;
+    }
     if (command == "--help" || command == "-h") return usage(std::cout, 0);
     std::cerr << "mot: unknown command '" << command << "'\n";
     return usage(std::cerr, 2);

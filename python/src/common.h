@@ -89,6 +89,7 @@ void bindCollision(py::module_& m);  // after bindConstraints: its constraints j
 void bindStack(py::module_& m);
 void bindSolvers(py::module_& m);
 void bindReference(py::module_& m);
+void bindIo(py::module_& m);
 void bindDynamics(py::module_& m);  // after bindStack: mot.stack.Layout, mot.tasks.acceleration, ...
 
 /// Blocks cross the boundary as a list of (name, size) pairs.

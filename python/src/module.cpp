@@ -1,6 +1,6 @@
 // The `mot` Python module: the C++ API with the same names, one submodule per C++ namespace
 // (mot.model, mot.force, mot.tasks[.velocity|.force|.acceleration], mot.constraints[.velocity|.force|.acceleration],
-// mot.collision, mot.stack, mot.dynamics, mot.solvers, mot.qp, mot.sim). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
+// mot.collision, mot.stack, mot.dynamics, mot.solvers, mot.qp, mot.sim, mot.io). C++ std::invalid_argument surfaces as ValueError, std::logic_error as RuntimeError.
 #include <pybind11/eval.h>
 
 #include "common.h"
@@ -51,5 +51,13 @@ PYBIND11_MODULE(mot, m) {
   bindSolvers(m);
   bindReference(m);
   bindSim(m);
+  bindIo(m);
+  // The CoM tasks under both names: the C++ class's (Com) and the problem files' type (CoM).
+  for (const char* family : {"velocity", "force"}) {
+    py::module_ sub = m.attr("tasks").attr(family);
+    sub.attr("CoM") = sub.attr("Com");
+  }
+  py::module_ acceleration = m.attr("tasks").attr("acceleration");
+  acceleration.attr("Com") = acceleration.attr("CoM");
   calibrateTemporaries(m);
 }

@@ -1,5 +1,7 @@
 #include "task_factory.h"
 
+#include "mot/io/schema.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
@@ -58,10 +60,16 @@ namespace fc = mot::constraints::force;
 namespace at = mot::tasks::acceleration;
 namespace ac = mot::constraints::acceleration;
 
+// One registered type: its name in a file, the header with its math, one line of what it is, its own keys
+// with their documentation (units, defaults, `required:`), and its builder. The loader checks a file's keys
+// against `keys`; problemTypes(), `mot schema`, Python's mot.io.problemTypes() and
+// docs/problem_file_types.md are this same list. A new type is one entry in its family's table.
 template <class Result>
 struct Type {
   std::string name;
-  std::vector<std::string> keys;  // the type's own keys
+  std::string header;
+  std::string summary;
+  std::vector<KeyDoc> keys;
   std::function<Result(const std::string&, const Reader&, const BuildContext&)> build;
 };
 using TaskType = Type<tasks::Task::Ptr>;
@@ -198,8 +206,13 @@ Eigen::VectorXd torqueLimits(const Reader& r, const BuildContext& c) {
 // ---- velocity tasks ----
 const std::vector<TaskType>& velocityTasks() {
   static const std::vector<TaskType> types = {
-      {"Cartesian",
-       {"link", "base_link", "offset", "body_frame", "reference"},
+      {"Cartesian", "mot/tasks/velocity/cartesian.h",
+       "a link's pose: 6 rows [linear; angular], J v = λ e",
+       {{"link", "required: the controlled link"},
+        {"base_link", "the frame the pose is taken in (default world)"},
+        {"offset", "[3] m: a point on the link instead of its origin (link frame)"},
+        {"body_frame", "bool (false): the error and Jacobian in the link's frame"},
+        {"reference", "{position: [3], orientation: [w, x, y, z]} in the base frame (default the current pose)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
@@ -207,9 +220,19 @@ const std::vector<TaskType>& velocityTasks() {
          cartesianKeys(*t, s);
          return t;
        }},
-      {"CartesianAdmittance",
-       {"link", "base_link", "offset", "body_frame", "reference", "sensor", "compliance", "stiffness", "cutoff",
-        "wrench_reference", "dt"},
+      {"CartesianAdmittance", "mot/tasks/velocity/cartesian_admittance.h",
+       "a Cartesian task whose reference gives way to the measured wrench (F/K)",
+       {{"link", "required: the controlled link"},
+        {"base_link", "the frame the pose is taken in (default world)"},
+        {"offset", "[3] m: a point on the link instead of its origin (link frame)"},
+        {"body_frame", "bool (false): the error and Jacobian in the link's frame"},
+        {"reference", "{position: [3], orientation: [w, x, y, z]} in the base frame (default the current pose)"},
+        {"sensor", "required: a force-torque sensor link (the SRDF group force_torque_sensors)"},
+        {"compliance", "required: [6] m/(N s), rad/(N m s)"},
+        {"stiffness", "[6] N/m, N m/rad (0): the spring back to the reference"},
+        {"cutoff", "Hz (10): the wrench's low-pass filter"},
+        {"wrench_reference", "[6] N, N m (0): the wrench to hold"},
+        {"dt", "s (default run.dt)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
@@ -239,22 +262,33 @@ const std::vector<TaskType>& velocityTasks() {
            });
          return t;
        }},
-      {"CoM",
-       {"reference"},
+      {"CoM", "mot/tasks/velocity/com.h",
+       "the centre of mass (3 rows, world)",
+       {{"reference", "[3] m, world (default the current CoM)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<vt::Com>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          return t;
        }},
-      {"Postural",
-       {"reference", "coordinates"},
+      {"Postural", "mot/tasks/velocity/postural.h",
+       "the joints towards a posture",
+       {{"reference", "{joint: value} (rad or m; others: the initial configuration)"},
+        {"coordinates", "all | joints (default all: a floating base's 6 rows too, as OpenSoT's)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<vt::Postural>(c.model, name, posturalCoordinates(s));
          posturalReference(*t, s, c);
          return t;
        }},
-      {"JointAdmittance",
-       {"reference", "coordinates", "compliance", "stiffness", "cutoff", "torque_reference", "measurement", "dt"},
+      {"JointAdmittance", "mot/tasks/velocity/joint_admittance.h",
+       "a posture that gives way to the measured joint torques",
+       {{"reference", "{joint: value} (rad or m; others: the initial configuration)"},
+        {"coordinates", "all | joints (default all: a floating base's 6 rows too, as OpenSoT's)"},
+        {"compliance", "required: NUMBER or {joint or SRDF group: value, default: value}, rad/(N m s)"},
+        {"stiffness", "as compliance, N m/rad (0)"},
+        {"cutoff", "Hz (10): the torque's low-pass filter"},
+        {"torque_reference", "[nv] N m (0)"},
+        {"measurement", "joint_torque | external_torque (joint_torque)"},
+        {"dt", "s (default run.dt)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto measurement = vt::JointAdmittance::Measurement::JointTorque;
          if (s.has("measurement")) {
@@ -302,8 +336,11 @@ const std::vector<TaskType>& velocityTasks() {
          }
          return t;
        }},
-      {"Gaze",
-       {"link", "axis", "target"},
+      {"Gaze", "mot/tasks/velocity/gaze.h",
+       "a link's axis pointed at a target (2 rows)",
+       {{"link", "required: the link (a camera)"},
+        {"axis", "[3] the link-frame axis (default x)"},
+        {"target", "[3] m, world"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const Eigen::Vector3d axis = s.has("axis") ? vector3(s["axis"]) : Eigen::Vector3d::UnitX();
@@ -311,22 +348,27 @@ const std::vector<TaskType>& velocityTasks() {
          if (s.has("target")) t->setTarget(vector3(s["target"]));
          return t;
        }},
-      {"AngularMomentum",
-       {"reference"},
+      {"AngularMomentum", "mot/tasks/velocity/angular_momentum.h",
+       "the centroidal angular momentum",
+       {{"reference", "[3] N m s (0)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<vt::AngularMomentum>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          return t;
        }},
-      {"LinearMomentum",
-       {"reference"},
+      {"LinearMomentum", "mot/tasks/velocity/linear_momentum.h",
+       "the linear momentum m ċ",
+       {{"reference", "[3] N s (0)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<vt::LinearMomentum>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          return t;
        }},
-      {"Manipulability",
-       {"link", "base_link", "step"},
+      {"Manipulability", "mot/tasks/velocity/manipulability.h",
+       "climbs the gradient of a link's manipulability",
+       {{"link", "required: the link"},
+        {"base_link", "the frame (default world)"},
+        {"step", "the finite-difference step (rad)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
@@ -334,19 +376,22 @@ const std::vector<TaskType>& velocityTasks() {
          if (s.has("step")) t->setStep(s["step"].number());
          return t;
        }},
-      {"MinimumEffort",
-       {"step"},
+      {"MinimumEffort", "mot/tasks/velocity/minimum_effort.h",
+       "climbs down the gradient of the gravity torques' effort",
+       {{"step", "the finite-difference step (rad)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<vt::MinimumEffort>(c.model, name);
          if (s.has("step")) t->setStep(s["step"].number());
          return t;
        }},
-      {"MinimumVelocity",
+      {"MinimumVelocity", "mot/tasks/velocity/minimum_velocity.h",
+       "½‖v‖²",
        {},
        [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
          return std::make_shared<vt::MinimumVelocity>(c.model, name);
        }},
-      {"MinimumAcceleration",
+      {"MinimumAcceleration", "mot/tasks/velocity/minimum_acceleration.h",
+       "½‖v − v_prev‖²: continues the previous motion",
        {},
        [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
          return std::make_shared<vt::MinimumAcceleration>(c.model, name);
@@ -358,8 +403,14 @@ const std::vector<TaskType>& velocityTasks() {
 // ---- force tasks ----
 const std::vector<TaskType>& forceTasks() {
   static const std::vector<TaskType> types = {
-      {"CoM",
-       {"acceleration_reference", "reference", "velocity_reference", "kp", "kd", "angular_momentum_rate"},
+      {"CoM", "mot/tasks/force/com.h",
+       "the CoM's acceleration from the contact wrenches (Newton-Euler)",
+       {{"acceleration_reference", "[3] m/s²"},
+        {"reference", "[3] m (default the current CoM)"},
+        {"velocity_reference", "[3] m/s"},
+        {"kp", "1/s² (0)"},
+        {"kd", "1/s (0)"},
+        {"angular_momentum_rate", "[3] N m"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<ft::Com>(*c.contacts, name);
          if (s.has("acceleration_reference")) t->setAccelerationReference(vector3(s["acceleration_reference"]));
@@ -380,22 +431,25 @@ const std::vector<TaskType>& forceTasks() {
          if (s.has("angular_momentum_rate")) t->setAngularMomentumRateReference(vector3(s["angular_momentum_rate"]));
          return t;
        }},
-      {"Wrench",
-       {"link", "reference"},
+      {"Wrench", "mot/tasks/force/wrench.h",
+       "one contact's wrench towards a reference",
+       {{"link", "required: a contact link"}, {"reference", "[6 | 3] N, N m (point contacts: 3)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const Reader link = s.required("link");
          auto t = attempt(link, [&] { return std::make_shared<ft::Wrench>(*c.contacts, link.string(), name); });
          if (s.has("reference")) t->setReference(s["reference"].vector(c.contacts->wrenchSize()));
          return t;
        }},
-      {"Wrenches",
-       {"reference"},
+      {"Wrenches", "mot/tasks/force/wrenches.h",
+       "every contact's wrench towards a reference",
+       {{"reference", "[n] the stacked wrenches"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<ft::Wrenches>(*c.contacts, name);
          if (s.has("reference")) t->setReference(s["reference"].vector(c.contacts->n()));
          return t;
        }},
-      {"Regularization",
+      {"Regularization", "mot/tasks/force/wrenches.h",
+       "½‖w‖²: the wrenches' tie-breaker (weight 1e-3 unless `weight` is given)",
        {},
        [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
          return std::make_shared<ft::Regularization>(*c.contacts, 1e-3, name);
@@ -464,8 +518,13 @@ void setMarginLimits(Limits& limits, const Reader& r, const model::ModelInterfac
 // ---- velocity constraints ----
 const std::vector<ConstraintType>& velocityConstraints() {
   static const std::vector<ConstraintType> types = {
-      {"JointLimits",
-       {"dt", "gain", "a_max", "margin", "bound"},
+      {"JointLimits", "mot/constraints/velocity/joint_limits.h",
+       "joint position limits as velocity bounds",
+       {{"dt", "s (default run.dt)"},
+        {"gain", "(0, 1] (1)"},
+        {"a_max", "viability: NUMBER or {joint: value, default: value} (rad/s²)"},
+        {"margin", "rad or m inside the URDF limits (0; at most a quarter of a range)"},
+        {"bound", "model | command (model): whose position is bounded (see joint_limits.h)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
          auto k = attempt(s, [&] { return std::make_shared<vc::JointLimits>(c.model, dt, s.number("gain", 1.0), name); });
@@ -479,21 +538,28 @@ const std::vector<ConstraintType>& velocityConstraints() {
          }
          return k;
        }},
-      {"AccelerationLimits",
-       {"dt", "a_max", "within"},
+      {"AccelerationLimits", "mot/constraints/velocity/acceleration_limits.h",
+       "|v − v_prev| ≤ a_max dt",
+       {{"dt", "s (default run.dt)"},
+        {"a_max", "NUMBER or {joint: value, default: value} (default 5·v_max: the velocity limit in 0.2 s)"},
+        {"within", "[constraint names defined above]: this constraint's box yields to their bounds"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          // Default: every joint may reach its velocity limit in 0.2 s (COMAN: 4 rad/s → 20 rad/s²); the
          // floating base's v_max is +∞, so it stays free.
          const Eigen::VectorXd a = s.has("a_max") ? perJoint(s["a_max"], c.model) : Eigen::VectorXd(5.0 * c.model.vMax());
          return box<vc::AccelerationLimits>(name, s, c, "a_max", a);
        }},
-      {"JerkLimits",
-       {"dt", "j_max", "within"},
+      {"JerkLimits", "mot/constraints/velocity/jerk_limits.h",
+       "the change of acceleration per period",
+       {{"dt", "s (default run.dt)"},
+        {"j_max", "required: NUMBER or {joint: value, default: value} (rad/s³)"},
+        {"within", "[constraint names defined above]: this constraint's box yields to their bounds"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          return box<vc::JerkLimits>(name, s, c, "j_max", perJoint(s.required("j_max"), c.model));
        }},
-      {"VelocityLimits",
-       {"scale", "limits"},
+      {"VelocityLimits", "mot/constraints/velocity/velocity_limits.h",
+       "|v| within the URDF's velocity limits",
+       {{"scale", "(1) times the limits"}, {"limits", "[nv] (default the URDF's)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          auto k = attempt(s, [&] { return std::make_shared<vc::VelocityLimits>(c.model, s.number("scale", 1.0), name); });
          if (s.has("limits")) {
@@ -506,8 +572,12 @@ const std::vector<ConstraintType>& velocityConstraints() {
          }
          return k;
        }},
-      {"TorqueLimits",
-       {"dt", "scale", "limits", "links"},
+      {"TorqueLimits", "mot/constraints/velocity/torque_limits.h",
+       "the quasi-static joint torques within their limits",
+       {{"dt", "s (default run.dt)"},
+        {"scale", "(1) times the limits"},
+        {"limits", "NUMBER or {joint or SRDF group: N m, default: N m}; others: the URDF's effort, which a joint must then have"},
+        {"links", "[...] links whose wrenches enter (in mot sim the simulator's contact wrenches of sim.contacts)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c), scale = s.number("scale", 1.0);
          std::vector<std::string> links;
@@ -531,8 +601,15 @@ const std::vector<ConstraintType>& velocityConstraints() {
          }
          return k;
        }},
-      {"CartesianPosition",
-       {"link", "com", "normals", "offsets", "dt", "base_link", "gain"},
+      {"CartesianPosition", "mot/constraints/velocity/cartesian_position.h",
+       "a link (or the CoM) within half-spaces n·p ≤ d",
+       {{"link", "the link (or com: true)"},
+        {"com", "bool: the CoM instead of a link"},
+        {"normals", "[[3] x k]"},
+        {"offsets", "[k] m"},
+        {"dt", "s (default run.dt)"},
+        {"base_link", "the frame (default world)"},
+        {"gain", "(0, 1] (1)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const Eigen::MatrixXd N = s.required("normals").matrix(-1, 3);
          const Eigen::VectorXd d = s.required("offsets").vector(static_cast<int>(N.rows()));
@@ -549,22 +626,31 @@ const std::vector<ConstraintType>& velocityConstraints() {
            return std::make_shared<vc::CartesianPosition>(name, c.model, link, N, d, dt, base, gain);
          });
        }},
-      {"CartesianVelocity",
-       {"link", "limits", "base_link"},
+      {"CartesianVelocity", "mot/constraints/velocity/cartesian_velocity.h",
+       "a link's twist within limits",
+       {{"link", "required: the link"},
+        {"limits", "[6] m/s, rad/s"},
+        {"base_link", "the frame (default world)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
          const model::Vector6d limits = s.required("limits").vector(6);
          return attempt(s, [&] { return std::make_shared<vc::CartesianVelocity>(name, c.model, link, limits, base); });
        }},
-      {"CoMVelocity",
-       {"limits"},
+      {"CoMVelocity", "mot/constraints/velocity/com_velocity.h",
+       "the CoM's velocity within limits",
+       {{"limits", "[3] m/s"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const Eigen::Vector3d limits = vector3(s.required("limits"));
          return attempt(s, [&] { return std::make_shared<vc::CoMVelocity>(c.model, limits, name); });
        }},
-      {"ConvexHull",
-       {"links", "points", "dt", "margin", "gain"},
+      {"ConvexHull", "mot/constraints/velocity/convex_hull.h",
+       "the CoM inside the support polygon (also named StaticStability, the paper's name)",
+       {{"links", "required: the contact links"},
+        {"points", "[[3] per link] (default the link origins)"},
+        {"dt", "s (default run.dt)"},
+        {"margin", "m inside the hull (0)"},
+        {"gain", "(0, 1] (1)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const Reader links_node = s.required("links");
          const std::vector<std::string> links = links_node.strings();
@@ -580,8 +666,15 @@ const std::vector<ConstraintType>& velocityConstraints() {
          }
          return attempt(s, [&] { return std::make_shared<vc::ConvexHull>(c.model, links, dt, margin, gain, name); });
        }},
-      {"SelfCollision",
-       {"d_s", "d_i", "xi", "max_rows", "pairs", "radius", "within"},
+      {"SelfCollision", "mot/constraints/velocity/self_collision.h",
+       "velocity dampers between the robot's own capsules",
+       {{"d_s", "m (0.02): the closest allowed distance"},
+        {"d_i", "m (0.10): where the damper starts"},
+        {"xi", "m/s (0.2): its gain"},
+        {"max_rows", "(32) the closest pairs kept"},
+        {"pairs", "[[link, link], ...] (default every non-adjacent pair minus the SRDF's disable_collisions)"},
+        {"radius", "{link: m}: the fitted capsules' radii"},
+        {"within", "[bound constraints defined above]: the rows yield to them"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const auto geometry = collisionGeometry(s, c);
          std::vector<std::pair<int, int>> pairs;
@@ -599,8 +692,15 @@ const std::vector<ConstraintType>& velocityConstraints() {
          yieldTo(*k, s, c);
          return k;
        }},
-      {"CollisionAvoidance",
-       {"d_s", "d_i", "xi", "max_rows", "links", "radius", "within"},
+      {"CollisionAvoidance", "mot/constraints/velocity/collision_avoidance.h",
+       "velocity dampers between the robot and the world section's boxes and planes (not the ground)",
+       {{"d_s", "m (0.02)"},
+        {"d_i", "m (0.10)"},
+        {"xi", "m/s (0.2)"},
+        {"max_rows", "(32)"},
+        {"links", "[...] (default every link with shapes)"},
+        {"radius", "{link: m}"},
+        {"within", "[bound constraints defined above]: the rows yield to them"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const auto geometry = collisionGeometry(s, c);
          std::vector<std::string> links;
@@ -633,8 +733,11 @@ const std::vector<ConstraintType>& velocityConstraints() {
 // ---- force constraints ----
 const std::vector<ConstraintType>& forceConstraints() {
   static const std::vector<ConstraintType> types = {
-      {"FrictionCones",
-       {"mu", "linearization", "min_normal_force"},
+      {"FrictionCones", "mot/constraints/force/friction_cones.h",
+       "each contact force inside its linearised friction cone",
+       {{"mu", "number, or one per contact"},
+        {"linearization", "inscribed | per_axis (inscribed)"},
+        {"min_normal_force", "N (0)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          auto linearization = fc::ConeLinearization::Inscribed;
          if (s.has("linearization")) {
@@ -652,8 +755,9 @@ const std::vector<ConstraintType>& forceConstraints() {
          const double m = mu.number();
          return attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); });
        }},
-      {"WrenchLimits",
-       {"limit", "lower", "upper"},
+      {"WrenchLimits", "mot/constraints/force/wrench_limits.h",
+       "each wrench within bounds",
+       {{"limit", "a number: |w_i| ≤ limit"}, {"lower", "[6 | 3]"}, {"upper", "[6 | 3]"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          if (s.has("limit")) {
            if (s.has("lower") || s.has("upper")) s["limit"].fail("give either 'limit' or 'lower' and 'upper'");
@@ -664,15 +768,17 @@ const std::vector<ConstraintType>& forceConstraints() {
          const Eigen::VectorXd upper = s.required("upper").vector(c.contacts->wrenchSize());
          return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(*c.contacts, lower, upper, name); });
        }},
-      {"CoP",
-       {"rectangle"},
+      {"CoP", "mot/constraints/force/cop.h",
+       "each surface contact's centre of pressure inside its sole",
+       {{"rectangle", "[x_min, x_max, y_min, y_max] m, in the sole's frame"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const Eigen::VectorXd r = s.required("rectangle").vector(4);
          const fc::Rectangle rectangle{r[0], r[1], r[2], r[3]};
          return attempt(s, [&] { return std::make_shared<fc::CoP>(*c.contacts, rectangle, name); });
        }},
-      {"NormalTorque",
-       {"half_length_x", "half_length_y", "mu"},
+      {"NormalTorque", "mot/constraints/force/normal_torque.h",
+       "the torque about each sole's normal within what friction holds",
+       {{"half_length_x", "m"}, {"half_length_y", "m"}, {"mu", "the friction coefficient"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double X = s.required("half_length_x").number(), Y = s.required("half_length_y").number(),
                       mu = s.required("mu").number();
@@ -698,13 +804,10 @@ void accelerationGains(at::AccelerationTask& t, const Reader& s) {
   });
 }
 
-const std::vector<std::string>& gainKeys() {
-  static const std::vector<std::string> keys = {"kp", "kd"};
-  return keys;
-}
-
-std::vector<std::string> withGains(std::vector<std::string> keys) {
-  keys.insert(keys.end(), gainKeys().begin(), gainKeys().end());
+// Every acceleration task's PD gains.
+std::vector<KeyDoc> withGains(std::vector<KeyDoc> keys) {
+  keys.push_back({"kp", "1/s² (0)"});
+  keys.push_back({"kd", "1/s (2 √kp)"});
   return keys;
 }
 
@@ -718,8 +821,11 @@ T typeNamed(const std::vector<T>& types, const std::string& name) {
 
 const std::vector<TaskType>& accelerationTasks() {
   static const std::vector<TaskType> types = {
-      {"Cartesian",
-       withGains({"link", "base_link", "reference"}),
+      {"Cartesian", "mot/tasks/acceleration/cartesian.h",
+       "J q̈ = ẍ_ref + K_d (ẋ_ref − J v) + K_p e − J̇ v, relative to base_link",
+       withGains({{"link", "required: the controlled link"},
+        {"base_link", "the frame (default world)"},
+        {"reference", "{position: [3], orientation: [w, x, y, z]} in the base frame (default the current pose)"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
@@ -728,16 +834,19 @@ const std::vector<TaskType>& accelerationTasks() {
          accelerationGains(*t, s);
          return t;
        }},
-      {"CoM",
-       withGains({"reference"}),
+      {"CoM", "mot/tasks/acceleration/com.h",
+       "the CoM's acceleration, PD towards its reference",
+       withGains({{"reference", "[3] m, world (default the current CoM)"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<at::Com>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          accelerationGains(*t, s);
          return t;
        }},
-      {"Postural",
-       withGains({"reference", "coordinates"}),
+      {"Postural", "mot/tasks/acceleration/postural.h",
+       "q̈ = K_p (q_ref − q) − K_d v",
+       withGains({{"reference", "{joint: value} (others: the initial configuration)"},
+        {"coordinates", "joints | all (default joints: the base is the contacts' business)"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          // The acceleration posture's default is the joints alone (the base is the contacts' business).
          auto coordinates = at::Postural::Coordinates::Joints;
@@ -748,23 +857,26 @@ const std::vector<TaskType>& accelerationTasks() {
          accelerationGains(*t, s);
          return t;
        }},
-      {"Contact",
-       withGains({"link"}),
+      {"Contact", "mot/tasks/acceleration/contact.h",
+       "J q̈ + J̇ v = 0 for a link in contact",
+       withGains({{"link", "required: the contact link"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          auto t = attempt(s, [&] { return std::make_shared<at::Contact>(c.model, link, c.contacts->type(), name); });
          accelerationGains(*t, s);
          return t;
        }},
-      {"AngularMomentum",
-       withGains({"reference"}),
+      {"AngularMomentum", "mot/tasks/acceleration/angular_momentum.h",
+       "the rate of the centroidal angular momentum",
+       withGains({{"reference", "[3] N m s (0)"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          auto t = std::make_shared<at::AngularMomentum>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          accelerationGains(*t, s);
          return t;
        }},
-      {"DynamicFeasibility",
+      {"DynamicFeasibility", "mot/tasks/acceleration/dynamic_feasibility.h",
+       "the floating-base rows of M q̈ + h = Σ Jᵢᵀ wᵢ, as a task",
        {},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          return attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, *c.contacts, name); });
@@ -779,15 +891,18 @@ const std::vector<TaskType>& accelerationTasks() {
 
 const std::vector<ConstraintType>& accelerationConstraints() {
   static const std::vector<ConstraintType> types = {
-      {"DynamicFeasibility",
+      {"DynamicFeasibility", "mot/tasks/acceleration/dynamic_feasibility.h",
+       "the floating-base rows of M q̈ + h = Σ Jᵢᵀ wᵢ as equalities (an inverse-dynamics stack needs it)",
        {},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          // The floating-base rows of the equations of motion as equalities (the usual place of the dynamics).
          auto dynamics = attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, *c.contacts, name); });
          return std::make_shared<constraints::TaskToConstraint>(dynamics);
        }},
-      {"TorqueLimits",
-       {"scale", "limits"},
+      {"TorqueLimits", "mot/constraints/acceleration/torque_limits.h",
+       "τ = M q̈ + h − Σ Jᵢᵀ wᵢ within the effort limits",
+       {{"scale", "(1) times the limits"},
+        {"limits", "NUMBER or {joint or SRDF group: N m, default: N m}; others: the URDF's effort"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double scale = s.number("scale", 1.0);
          if (!s.has("limits"))
@@ -799,8 +914,11 @@ const std::vector<ConstraintType>& accelerationConstraints() {
          limits *= scale;  // the file's limits and the URDF's alike
          return attempt(r, [&] { return std::make_shared<ac::TorqueLimits>(c.model, c.contacts, limits, name); });
        }},
-      {"JointLimits",
-       {"dt", "a_max", "margin"},
+      {"JointLimits", "mot/constraints/acceleration/joint_limits.h",
+       "joint position limits as viable bounds on q̈",
+       {{"dt", "s (default run.dt)"},
+        {"a_max", "required: NUMBER or {joint: value, default: value} (rad/s²)"},
+        {"margin", "rad or m inside the URDF limits (0; at most a quarter of a range)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
          const Reader a = s.required("a_max");
@@ -816,8 +934,9 @@ const std::vector<ConstraintType>& accelerationConstraints() {
          if (s.has("margin")) setMarginLimits(*k, s["margin"], c.model);
          return k;
        }},
-      {"VelocityLimits",
-       {"dt", "scale"},
+      {"VelocityLimits", "mot/constraints/acceleration/velocity_limits.h",
+       "|v + q̈ dt| within the URDF's velocity limits",
+       {{"dt", "s (default run.dt)"}, {"scale", "(1) times the limits"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double dt = dtOf(s, c);
          return attempt(s, [&] { return std::make_shared<ac::VelocityLimits>(c.model, dt, s.number("scale", 1.0), name); });
@@ -845,9 +964,11 @@ const T& findType(const std::vector<T>& types, const Reader& spec, const std::st
   return types[static_cast<std::size_t>(i)];
 }
 
-std::vector<std::string> concat(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-  std::vector<std::string> out = a;
-  out.insert(out.end(), b.begin(), b.end());
+// The key names a type accepts: the common ones and its own.
+std::vector<std::string> keyNames(const std::vector<KeyDoc>& common, const std::vector<KeyDoc>& own) {
+  std::vector<std::string> out;
+  for (const auto* keys : {&common, &own})
+    for (const auto& k : *keys) out.push_back(k.name);
   return out;
 }
 
@@ -904,12 +1025,23 @@ Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model,
   return out;
 }
 
-const std::vector<std::string>& commonTaskKeys() {
-  static const std::vector<std::string> keys = {"type", "lambda", "weight", "active", "indices", "disabled_joints"};
+const std::vector<KeyDoc>& commonTaskKeys() {
+  static const std::vector<KeyDoc> keys = {
+      {"type", "required: the task's type"},
+      {"lambda", "the gain (1/s) of a velocity task's error"},
+      {"weight", "a number, a list of r numbers (a diagonal) or r lists of r numbers; r = the rows after `indices`"},
+      {"active", "bool (true)"},
+      {"indices", "[rows]: the `%` operator; the name then stands for the SubTask, and weight applies to it"},
+      {"disabled_joints", "[joints] whose columns the task may not use (a velocity task's v, an acceleration task's qddot)"},
+  };
   return keys;
 }
-const std::vector<std::string>& commonConstraintKeys() {
-  static const std::vector<std::string> keys = {"type", "active", "indices"};
+const std::vector<KeyDoc>& commonConstraintKeys() {
+  static const std::vector<KeyDoc> keys = {
+      {"type", "required: the constraint's type"},
+      {"active", "bool (true)"},
+      {"indices", "[rows]: the `%` operator, rows numbered as in SubConstraint"},
+  };
   return keys;
 }
 
@@ -918,7 +1050,7 @@ tasks::Task::Ptr buildTask(const std::string& name, const Reader& spec, const Bu
   const bool force = context.contacts != nullptr;
   const auto& type = context.acceleration ? findType(accelerationTasks(), spec, "acceleration task")
                                           : findType(force ? forceTasks() : velocityTasks(), spec, force ? "force task" : "velocity task");
-  spec.checkKeys(concat(commonTaskKeys(), type.keys), "a " + type.name + " task");
+  spec.checkKeys(keyNames(commonTaskKeys(), type.keys), "a " + type.name + " task");
   return type.build(name, spec, context);
 }
 
@@ -929,8 +1061,33 @@ constraints::Constraint::Ptr buildConstraint(const std::string& name, const Read
   const auto& type = context.acceleration ? findType(accelerationConstraints(), spec, "acceleration constraint")
                                           : findType(force ? forceConstraints() : velocityConstraints(), spec,
                                                      force ? "force constraint" : "velocity constraint");
-  spec.checkKeys(concat(commonConstraintKeys(), type.keys), "a " + type.name + " constraint");
+  spec.checkKeys(keyNames(commonConstraintKeys(), type.keys), "a " + type.name + " constraint");
   return type.build(name, spec, context);
 }
 
 }  // namespace mot::io::detail
+
+namespace mot::io {
+
+std::vector<TypeDoc> problemTypes() {
+  using namespace detail;
+  std::vector<TypeDoc> out;
+  auto add = [&](const auto& table, const char* family, const char* kind) {
+    for (const auto& t : table) out.push_back({family, kind, t.name, t.header, t.summary, t.keys});
+  };
+  add(velocityTasks(), "velocity", "task");
+  add(velocityConstraints(), "velocity", "constraint");
+  add(forceTasks(), "force", "task");
+  add(forceConstraints(), "force", "constraint");
+  add(accelerationTasks(), "acceleration", "task");
+  add(accelerationConstraints(), "acceleration", "constraint");
+  return out;
+}
+
+const std::vector<KeyDoc>& commonKeys(std::string_view kind) {
+  if (kind == "task") return detail::commonTaskKeys();
+  if (kind == "constraint") return detail::commonConstraintKeys();
+  throw std::invalid_argument("commonKeys: kind is 'task' or 'constraint', not '" + std::string(kind) + "'");
+}
+
+}  // namespace mot::io

@@ -1,13 +1,14 @@
 #pragma once
-// The task and constraint types a problem file may name, each with its own keys (see mot/io/problem_file.h for
-// the schema). One table per family (velocity, force, acceleration) maps a type name to its keys and to a builder, so an
-// unknown type or key is reported with the closest valid names. Private to src/io.
+// The task and constraint types a problem file may name: one table per family (velocity, force, acceleration)
+// maps a type name to its header, summary, documented keys and builder, so an unknown type or key is reported
+// with the closest valid names. The same tables are the public reference (mot/io/schema.h). Private to src/io.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "mot/constraints/constraint.h"
 #include "mot/force/contacts.h"
+#include "mot/io/schema.h"
 #include "mot/model/model_interface.h"
 #include "mot/sim/simulator.h"
 #include "mot/tasks/task.h"
@@ -37,9 +38,9 @@ std::vector<int> groupJoints(const model::ModelInterface& model, const std::stri
 /// ..., default: value}; coordinates not named take `fallback` (a joint's own entry wins over its group's).
 Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model, double fallback);
 
-/// Keys every task accepts besides its own.
-const std::vector<std::string>& commonTaskKeys();
-const std::vector<std::string>& commonConstraintKeys();
+/// Keys every task (constraint) accepts besides its own.
+const std::vector<KeyDoc>& commonTaskKeys();
+const std::vector<KeyDoc>& commonConstraintKeys();
 
 /// Builds the task `name` of type spec.type (checks the type's keys; not the common ones' values).
 tasks::Task::Ptr buildTask(const std::string& name, const Reader& spec, const BuildContext& context);

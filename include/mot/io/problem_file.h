@@ -67,70 +67,8 @@
 //       - {link: l_arm_ft, force: [10, 0, 0], torque: [0, 0, 0], start: 0.5, duration: 1}
 //                                            world axes, about the link's origin (N, N m); duration .inf
 //
-// Keys of every task: type (required), lambda (gain, 1/s), weight (a number, a list of r numbers = a diagonal,
-// or a list of r lists of r numbers; r = the task's rows after `indices`), active (bool), indices (row
-// selection, the `%` operator: the name then stands for the SubTask, and weight applies to it),
-// disabled_joints (joint names whose columns the task may not use: a velocity task's v, an acceleration task's qddot).
-// Keys of every constraint: type (required), active, indices (`%`, rows numbered as in SubConstraint).
-//
-// Velocity task types (mot/tasks/velocity/):
-//   Cartesian        link (req.), base_link (world), offset [3], body_frame (bool),
-//                    reference {position: [3], orientation: [w, x, y, z]} (base frame; default the current pose)
-//   CoM              reference [3] (m, world; default the current CoM)
-//   Postural         reference {joint: value} (others: the initial configuration), coordinates all|joints
-//                    (default all: a floating base's 6 rows too, as OpenSoT's; joints: the joints alone)
-//   CartesianAdmittance  Cartesian's keys, sensor (req.: a force-torque sensor link, the SRDF group
-//                    force_torque_sensors), compliance [6] (req., m/(N s), rad/(N m s)), stiffness [6] (N/m,
-//                    N m/rad; 0), cutoff (Hz, 10), wrench_reference [6], dt (run.dt)
-//   JointAdmittance  Postural's keys, compliance (req.: NUMBER or {joint or SRDF group: value, default:
-//                    value}, rad/(N m s)), stiffness (the same, N m/rad), cutoff (Hz, 10), torque_reference
-//                    [nv], measurement joint_torque | external_torque, dt (run.dt)
-//   Gaze             link (req.), axis [3] (x), target [3] (world)
-//   AngularMomentum  reference [3]          LinearMomentum  reference [3]
-//   Manipulability   link (req.), base_link (world), step
-//   MinimumEffort    step                   MinimumVelocity, MinimumAcceleration   (no options)
-// Velocity constraint types (mot/constraints/velocity/):
-//   JointLimits        dt (run.dt), gain (1), a_max (viability: NUMBER or {joint: value, default: value}),
-//                      margin (rad or m inside the URDF limits, at most a quarter of a range), bound:
-//                      model | command (see joint_limits.h)
-//   AccelerationLimits a_max (as above; default 5·v_max: the velocity limit in 0.2 s), within [constraint
-//                      names defined above] (its box yields to their bounds), dt (run.dt)
-//   JerkLimits         j_max (req.), within [...], dt (run.dt)
-//   VelocityLimits     scale (1), limits [nv] (default the URDF's)
-//   TorqueLimits       scale (1), limits (NUMBER or {joint or SRDF group: N m, default: N m}; others: the URDF's
-//                      effort, which a joint must then have), links [...] (whose wrenches enter: in mot sim
-//                      the simulator's contact wrenches of sim.contacts), dt (run.dt); see torque_limits.h
-//   CartesianPosition  link | com: true, normals [[3] x k], offsets [k], dt (run.dt), base_link (world), gain
-//   CartesianVelocity  link (req.), limits [6], base_link (world)
-//   CoMVelocity        limits [3]
-//   ConvexHull         links (req.), points [[3] per link] (default the link origins), dt (run.dt),
-//                      margin (0), gain (1); also accepted as type StaticStability (the paper's name)
-//   SelfCollision      d_s (0.02 m), d_i (0.10 m), xi (0.2 m/s), max_rows (32), pairs [[link, link], ...]
-//                      (default: every non-adjacent pair minus the SRDF's disable_collisions), radius {link: m}
-//                      (the fitted capsules'), within [bound constraints defined above] (yield to them)
-//   CollisionAvoidance the same keys but pairs; links [...] (default: every link with shapes); the obstacles
-//                      are the world section's boxes and planes (the ground is not one)
-// Force task types (mot/tasks/force/):
-//   CoM              acceleration_reference [3], reference [3], velocity_reference [3], kp, kd,
-//                    angular_momentum_rate [3]
-//   Wrench           link (req., a contact), reference [6 | 3]
-//   Wrenches         reference [n]         Regularization   (weight 1e-3 unless `weight` is given)
-// Acceleration task types (inverse dynamics, mot/tasks/acceleration/), each with kp (1/s²) and kd (1/s; 2 √kp):
-//   Cartesian        link (req.), base_link (world), reference {position, orientation} (base frame)
-//   CoM              reference [3]          Postural  reference {joint: value}, coordinates joints|all (joints)
-//   Contact          link (req.)            AngularMomentum  reference [3]
-//   DynamicFeasibility                      and the force task types Wrench, Wrenches, Regularization
-// Acceleration constraint types (mot/constraints/acceleration/):
-//   DynamicFeasibility (the floating-base rows as equalities; an inverse-dynamics stack needs it)
-//   TorqueLimits     scale (1), limits (as the velocity one's; N m, times scale)
-//   JointLimits      a_max (req.: NUMBER or {joint: value, default: value}, rad/s²), dt (run.dt), margin (0, rad or m)
-//   VelocityLimits   scale (1), dt (run.dt)
-//   and the force constraint types FrictionCones, WrenchLimits, CoP, NormalTorque (on the wrench blocks)
-// Force constraint types (mot/constraints/force/):
-//   FrictionCones    mu (number, or one per contact), linearization: inscribed | per_axis, min_normal_force
-//   WrenchLimits     limit (number) | lower [6 | 3] and upper [6 | 3]
-//   CoP              rectangle [x_min, x_max, y_min, y_max]
-//   NormalTorque     half_length_x, half_length_y, mu
+// The task and constraint types, per family, each with its keys (units, defaults): docs/problem_file_types.md,
+// generated from the loader's own tables (mot/io/schema.h: problemTypes(); `mot schema` prints it).
 //
 // Errors: every problem in the file throws mot::io::FileError (a std::invalid_argument) naming the FILE, the
 // LINE and column, and the KEY (e.g. `tasks.LFoot.link`), with the closest names for an unknown name.
