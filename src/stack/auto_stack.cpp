@@ -95,6 +95,15 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
           " is an inverse-dynamics problem without its dynamics: add acceleration::DynamicFeasibility as a "
           "constraint (stack << layout(constraints::TaskToConstraint(dynamics))), or the wrenches are free");
   }
+  // The wrench blocks' columns, whose safe fallback is the last good solution's wrenches (see afterSolve).
+  {
+    int offset = 0;
+    for (const Block& b : problem_.blocks) {
+      if (b.name.rfind("wrench:", 0) == 0) wrench_columns_.push_back({offset, b.size});
+      offset += b.size;
+    }
+    last_good_ = Eigen::VectorXd::Zero(n);
+  }
   hook_tasks_ = collector.tasksOnX();
   hook_constraints_ = collector.constraintsOnX();
   for (auto* c : hook_constraints_)
@@ -188,7 +197,15 @@ void AutoStack::safeFallback(Eigen::Ref<Eigen::VectorXd> x) const {
 bool AutoStack::afterSolve(solvers::Status status, Eigen::VectorXd& x) {
   const bool failed = status != solvers::Status::Optimal || x.size() != n() || !x.allFinite();
   if (x.size() != n()) x.setZero(n());
-  if (failed) safeFallback(x);
+  if (failed) {
+    safeFallback(x);
+    // Contact wrenches: the load the contacts carried at the last good solution, not zero. Zero wrenches
+    // turn the torques into a free-floating robot's gravity compensation, and a standing robot's legs give
+    // way under its weight; the last distribution holds it (q̈ is the bounds' nearest-zero as elsewhere).
+    for (const auto& [offset, size] : wrench_columns_) x.segment(offset, size) = last_good_.segment(offset, size);
+  } else if (!wrench_columns_.empty()) {
+    last_good_ = x;
+  }
   for (tasks::Task* t : hook_tasks_) t->afterSolve(x);  // a Placed node passes its columns on
   for (constraints::Constraint* c : hook_constraints_) c->afterSolve(x);
   return failed;

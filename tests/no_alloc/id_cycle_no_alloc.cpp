@@ -33,7 +33,8 @@ TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
     p.com->setReference(c0 - Eigen::Vector3d(0, 0, 0.02 * std::sin(k * 1e-3)));
     p.stack->update();
     const auto status = solver.solve(p.stack->problem(), x);
-    p.stack->afterSolve(status, x);
+    // Every 50th cycle treated as failed: the safe fallback (bounds, the last good wrenches) allocates nothing.
+    p.stack->afterSolve(k % 50 == 49 ? mot::solvers::Status::IterationLimit : status, x);
     id.compute(x.head(nv), x.tail(12));
     sim.setTorque(id.generalizedForces());
     sim.step();

@@ -30,8 +30,17 @@ struct Measured {
 // `seconds` of closed loop; com_drop(t) lowers the CoM reference (m) with its velocity and acceleration.
 Eigen::Vector3d still(double) { return Eigen::Vector3d::Zero(); }
 
+// Failures injected on purpose: every `fail_every`-th cycle (0: none) the solve is treated as failed and x
+// is the stack's safe fallback; with `zero_wrenches`, the fallback of a velocity problem (every coordinate
+// nearest zero, the wrenches too), for comparison.
+struct Failures {
+  int fail_every = 0;
+  bool zero_wrenches = false;
+};
+
 template <class Drop>
-Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Options& o = IdProblem::torqueSimOptions()) {
+Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Options& o = IdProblem::torqueSimOptions(),
+             Failures failures = {}) {
   mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
   const VectorXd q0 = p.model->getJointPosition();
   sim.reset(q0);
@@ -56,9 +65,12 @@ Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Option
     p.com->setReference(c0 - Eigen::Vector3d(0, 0, d[0]), -Eigen::Vector3d(0, 0, d[1]), -Eigen::Vector3d(0, 0, d[2]));
     p.stack->update();
     if (k == 0) solver = mot::solvers::Ihqp(p.stack->problem(), IdProblem::solverOptions());
-    const auto status = solver.solve(p.stack->problem(), x);
+    auto status = solver.solve(p.stack->problem(), x);
     if (status != mot::solvers::Status::Optimal) ++m.failed_cycles;
-    if (x.size() != p.layout.n()) x.setZero(p.layout.n());
+    const bool injected = failures.fail_every > 0 && k % failures.fail_every == failures.fail_every - 1;
+    if (injected) status = mot::solvers::Status::IterationLimit;
+    p.stack->afterSolve(status, x);  // the safe fallback on a failed cycle
+    if (injected && failures.zero_wrenches) p.stack->safeFallback(x);
     id.compute(x.head(nv), x.tail(12));
     sim.setTorque(id.generalizedForces());
     for (int j = 6; j < nv; ++j) m.torque_load = std::max(m.torque_load, std::abs(id.generalizedForces()[j]) / p.model->effortMax()[j]);
@@ -100,6 +112,26 @@ TEST(InverseDynamicsSim, ComanStandsForTenSeconds) {
   EXPECT_LT(m.base_drift, 0.01);
   EXPECT_LT(m.slip, 1e-3);
   EXPECT_LE(m.torque_load, 1.0 + 1e-9);
+}
+
+// A failed cycle's fallback keeps the last good wrenches (AutoStack::afterSolve): one cycle in ten failed
+// on purpose, COMAN still stands as if none had. The velocity fallback (every coordinate nearest zero, the
+// wrenches too: τ = h, a free-floating robot's gravity compensation) is measured beside it.
+TEST(InverseDynamicsSim, AFailedCycleKeepsTheWeightOnTheFeet) {
+  IdProblem held, zeroed;
+  const Measured m = run(held, 5.0, still, IdProblem::torqueSimOptions(), {10, false});
+  const Measured z = run(zeroed, 5.0, still, IdProblem::torqueSimOptions(), {10, true});
+  std::printf("one cycle in ten failed: last good wrenches: base drift %.2e m, lowest base %.3f m, tilt %.2e rad, "
+              "slip %.2e m; zero wrenches: base drift %.2e m, lowest base %.3f m, tilt %.2e rad, slip %.2e m\n",
+              m.base_drift, m.min_base_height, m.max_tilt, m.slip, z.base_drift, z.min_base_height, z.max_tilt, z.slip);
+  RecordProperty("zero_wrenches_lowest_base_m", std::to_string(z.min_base_height));
+  EXPECT_EQ(m.failed_cycles, 0);  // only the injected ones
+  EXPECT_LT(m.diverged_at, 0.0);
+  EXPECT_LT(m.max_tilt, 0.01);
+  EXPECT_LT(m.base_drift, 0.01);
+  EXPECT_LT(m.slip, 1e-3);
+  EXPECT_LE(m.torque_load, 1.0 + 1e-9);
+  EXPECT_GT(z.max_tilt, 3 * m.max_tilt);  // what the zero wrenches did (58 mrad against 5 mrad)
 }
 
 TEST(InverseDynamicsSim, ComanSquatsIntoItsKneeLimits) {

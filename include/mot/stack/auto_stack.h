@@ -20,6 +20,7 @@
 //
 // The same AutoStack goes to any hierarchical solver (eHQP, iHQP) built for problem()'s sizes.
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "mot/solvers/problem.h"
@@ -58,7 +59,10 @@ class AutoStack {
   ///    and the ones AccelerationLimits/JerkLimits yield to). With AccelerationLimits built within
   ///    JointLimits and VelocityLimits, that is braking toward zero by at most a_max·dt, never toward or past
   ///    a position limit beyond what the limit bounds allow; without bounds it is a stop (x = 0). General
-  ///    rows (e.g. ConvexHull) are not re-checked by the fallback.
+  ///    rows (e.g. ConvexHull) are not re-checked by the fallback. The contact-wrench blocks ("wrench:<link>",
+  ///    of an inverse-dynamics or a force problem's x) are the exception: they keep the last Optimal
+  ///    solution's wrenches (zero before any), so that the torques still carry the robot's weight on its
+  ///    contacts (zero wrenches make them a free-floating robot's gravity compensation).
   ///  - then every task's and constraint's after-solve hook gets x (MinimumAcceleration's and
   ///    AccelerationLimits' previous solution, ...), so no caller feeds them by hand.
   /// Returns true when the fallback was applied. No allocation once x has size n.
@@ -82,6 +86,8 @@ class AutoStack {
   std::vector<tasks::Task*> hook_tasks_;                  // the tasks on x (not under a Placed node)
   std::vector<constraints::Constraint*> hook_constraints_;  // the constraints on x
   std::vector<constraints::Constraint*> all_bounds_;     // every reachable constraint with bounds, update order
+  std::vector<std::pair<int, int>> wrench_columns_;     // (offset, size) of each "wrench:" block of x
+  Eigen::VectorXd last_good_;                           // the last Optimal x (kept when x has wrench blocks)
 };
 
 }  // namespace mot::stack
