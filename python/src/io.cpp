@@ -1,7 +1,14 @@
-// mot.io: the problem files' registered task and constraint types (mot/io/schema.h), read from the loader's
-// own tables: the same list the YAML loader dispatches on and docs/problem_file_types.md prints.
+// mot.io: problem files. loadProblem (mot/io/problem_file.h) gives the C++ LoadedProblem; its model, tasks,
+// constraints, contacts and stack keep the whole problem alive (shared_ptrs that alias the problem's
+// ownership: a task taken from a problem never outlives the model it references). And the registered task
+// and constraint types (mot/io/schema.h): the list the loader dispatches on and docs/problem_file_types.md
+// prints.
+#include <optional>
+
 #include "common.h"
+#include "mot/io/problem_file.h"
 #include "mot/io/schema.h"
+#include "mot/stack/auto_stack.h"
 
 namespace mot::python {
 
@@ -15,8 +22,74 @@ py::list keyList(const std::vector<io::KeyDoc>& keys) {
 
 }  // namespace
 
+using ProblemPtr = std::shared_ptr<io::LoadedProblem>;
+
+// A pointer into the problem that keeps the problem alive.
+template <class T>
+std::shared_ptr<T> into(const ProblemPtr& p, T* object) {
+  return std::shared_ptr<T>(p, object);
+}
+
 void bindIo(py::module_& m) {
-  auto io = m.def_submodule("io", "Problem files: the registered task and constraint types (mot/io/schema.h).");
+  auto io = m.def_submodule("io", "Problem files: loadProblem, and the registered task and constraint types.");
+  py::class_<io::LoadedProblem, ProblemPtr>(
+      io, "LoadedProblem",
+      "A problem file built: model, contacts, tasks, constraints, stack, solver and run settings "
+      "(mot/io/problem_file.h). Everything it hands out keeps it alive.")
+      .def("model", [](const ProblemPtr& p) { return into<model::ModelInterface>(p, &p->model()); })
+      .def("contacts",
+           [](const ProblemPtr& p) -> ContactsPtr {
+             return p->contacts() ? into(p, const_cast<force::Contacts*>(p->contacts())) : nullptr;
+           },
+           "None for a velocity problem.")
+      .def("layout", &io::LoadedProblem::layout, py::return_value_policy::reference_internal)
+      .def("autoStack", [](const ProblemPtr& p) { return into(p, &p->autoStack()); })
+      .def("variablesName", &io::LoadedProblem::variablesName)
+      .def("isForceProblem", &io::LoadedProblem::isForceProblem)
+      .def("isInverseDynamics", &io::LoadedProblem::isInverseDynamics)
+      .def("initialConfiguration", &io::LoadedProblem::initialConfiguration, py::return_value_policy::copy)
+      .def("task", [](const ProblemPtr& p, const std::string& name) { return into(p, p->task(name).get()); },
+           py::arg("name"), "The task by its name in the file (not its `indices` selection).")
+      .def("constraint",
+           [](const ProblemPtr& p, const std::string& name) { return into(p, p->constraint(name).get()); },
+           py::arg("name"))
+      .def("taskNames", &io::LoadedProblem::taskNames, py::return_value_policy::copy)
+      .def("constraintNames", &io::LoadedProblem::constraintNames, py::return_value_policy::copy)
+      .def("stackExpression", &io::LoadedProblem::stackExpression, py::return_value_policy::copy)
+      .def("levelLabels", &io::LoadedProblem::levelLabels, py::return_value_policy::copy)
+      .def("solverName", &io::LoadedProblem::solverName)
+      .def("variableNames", &io::LoadedProblem::variableNames)
+      .def("run",
+           [](const io::LoadedProblem& p) {
+             py::dict d;
+             d["dt"] = p.run().dt;
+             d["duration"] = p.run().duration;
+             d["cycles"] = p.run().cycles();
+             return d;
+           },
+           "The run section: dt (s), duration (s), cycles.")
+      .def("setTime", &io::LoadedProblem::setTime, py::arg("t"), "The trajectories' references at time t (s).")
+      .def("update", &io::LoadedProblem::update, "model.update(), then every task and constraint.")
+      .def(
+          "solve",
+          [](io::LoadedProblem& p) {
+            Eigen::VectorXd x;
+            const auto status = p.solve(x);
+            return py::make_tuple(status, x);
+          },
+          "One solve of the file's solver on the current problem (after update()): (status, x).")
+      .def("resetSolver", &io::LoadedProblem::resetSolver);
+  io.def(
+      "loadProblem",
+      [](const std::string& path, std::optional<std::string> solver, std::optional<std::string> stack) {
+        io::LoadOverrides overrides;
+        overrides.solver = std::move(solver);
+        overrides.stack = std::move(stack);
+        return std::make_shared<io::LoadedProblem>(io::loadProblem(path, overrides));
+      },
+      py::arg("path"), py::arg("solver") = py::none(), py::arg("stack") = py::none(),
+      "Loads a YAML problem file (ValueError naming the file, line and key on bad input); solver and stack "
+      "override the file's, as mot's --solver and --stack.");
   io.def(
       "problemTypes",
       [] {

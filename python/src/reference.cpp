@@ -10,7 +10,6 @@
 #include "mot/constraints/velocity/joint_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
 #include "mot/force/contacts.h"
-#include "mot/io/problem_file.h"
 #include "mot/solvers/ihqp.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/tasks/aggregated.h"
@@ -96,23 +95,9 @@ Eigen::VectorXd twoRocks(const std::string& models) {
 
 // A problem file loaded and solved once in C++ (io::loadProblem, its own solver) at the state (q, v), the
 // references at time t: (status, x). The Python tests compare it with the same problem built in Python.
-py::tuple fileSolution(const std::string& path, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& v, double t) {
-  auto p = io::loadProblem(path);
-  p.model().setJointPosition(q);
-  p.model().setJointVelocity(v);
-  p.setTime(t);
-  p.update();
-  Eigen::VectorXd x;
-  const auto status = p.solve(x);
-  return py::make_tuple(status, x);
-}
-
 }  // namespace
 
 void bindReference(py::module_& m) {
-  m.def("_reference_file_solution", &fileSolution, py::arg("path"), py::arg("q"), py::arg("v"), py::arg("t") = 0.0,
-        "A problem file loaded and solved once in C++ at the state (q, v), references at time t: (status, x) (tests).");
   m.def("_reference_squat_solution", &squat, py::arg("models_dir"), py::arg("q"), py::arg("t") = 0.3,
         "examples/squat.cpp's stack solved once by a new iHQP in C++ at configuration q, CoM reference at time t: "
         "(status, v) (tests).");

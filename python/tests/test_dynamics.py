@@ -183,7 +183,8 @@ def torque_squat_in_python(model):
 
 
 def test_yaml_cpp_and_python_build_the_same_inverse_dynamics(models_dir):
-    """examples/torque_squat.yaml loaded in C++ and the same problem in Python: x equal to 1e-12 at random states."""
+    """examples/torque_squat.yaml loaded (mot.io.loadProblem) and the same problem written in Python: x equal to
+    1e-12 at random states."""
     path = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "torque_squat.yaml")
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     rng = np.random.default_rng(4)
@@ -192,6 +193,7 @@ def test_yaml_cpp_and_python_build_the_same_inverse_dynamics(models_dir):
     model.setJointVelocity(np.zeros(model.nv()))
     model.update()
     contacts, stack = torque_squat_in_python(model)  # references taken at q0, as the file's
+    problem = mot.io.loadProblem(path)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
     optimal = 0
     for trial in range(6):
@@ -204,7 +206,12 @@ def test_yaml_cpp_and_python_build_the_same_inverse_dynamics(models_dir):
         model.update()
         stack.update()
         status, x = solver.solve(stack)
-        status_file, x_file = mot._reference_file_solution(path, q, v)
+        problem.model().setJointPosition(q)
+        problem.model().setJointVelocity(v)
+        problem.setTime(0.0)
+        problem.update()
+        problem.resetSolver()  # a cold solve, as the Python solver's first
+        status_file, x_file = problem.solve()
         assert status == status_file
         if status != mot.solvers.Status.Optimal:
             continue

@@ -38,3 +38,39 @@ def test_every_registered_type_has_its_python_class():
         if module is None or not hasattr(module, name):
             missing.append(f'{t["family"]} {t["kind"]} {t["name"]} ({t["header"]})')
     assert not missing, "registered types without a Python class: " + ", ".join(missing)
+
+
+def test_load_problem_gives_the_file_and_keeps_it_alive():
+    import gc
+    import numpy as np
+
+    path = os.path.join(HERE, "..", "..", "examples", "torque_squat.yaml")
+    p = mot.io.loadProblem(path)
+    assert p.variablesName() == "inverse_dynamics" and p.isInverseDynamics()
+    assert p.levelLabels() == ["LSole + RSole + Upright", "CoM", "Posture + Forces"]
+    assert p.layout().n() == 47 and p.contacts().n() == 12
+    assert p.run()["cycles"] == 5001
+    model, com = p.model(), p.task("CoM")
+    assert isinstance(com, mot.tasks.acceleration.CoM)
+    p.update()
+    status, x = p.solve()
+    assert status == mot.solvers.Status.Optimal and x.shape == (47,)
+    # The model and the task outlive the problem's Python object: they hold the problem.
+    del p
+    gc.collect()
+    model.setJointVelocity(np.zeros(model.nv()))
+    model.update()
+    com.update()
+    assert com.A().shape == (3, 35)
+    # Overrides as mot's --solver and --stack, and errors by name.
+    q = mot.io.loadProblem(os.path.join(HERE, "..", "..", "examples", "squat.yaml"), solver="eHQP",
+                           stack="(LFoot + RFoot) / CoM")
+    assert q.solverName() == "eHQP" and q.levelLabels() == ["LFoot + RFoot", "CoM"]
+    q.update()
+    assert q.solve()[0] == mot.solvers.Status.Optimal
+    for kwargs, part in (({"solver": "iHQ"}, "iHQP"), ({"stack": "LFoot / Nope"}, "Nope")):
+        try:
+            mot.io.loadProblem(path, **kwargs)
+            raise AssertionError("loaded")
+        except ValueError as e:
+            assert part in str(e)
