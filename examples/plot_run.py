@@ -92,11 +92,19 @@ def main():
     costs = [c for c in header if c.endswith("_cost")]
     errors = [c for c in header if c.endswith("_error")]
     fig, (ax_c, ax_e) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
-    for c in costs:
-        ax_c.semilogy(t, [max(v, 1e-300) for v in data[c]], label=c[: -len("_cost")])
-    for e in errors:
-        ax_e.semilogy(t, [max(v, 1e-300) for v in data[e]], label=e[: -len("_error")])
-    ax_c.set_ylabel("task cost ½‖Av − b‖²")
+    # Log axes reach 14 decades below each axis's largest value: an exact 0 (a task met at t = 0) sits on
+    # the floor instead of stretching the axis to 1e-300.
+    def semilog(ax, columns, suffix):
+        largest = max((v for c in columns for v in data[c] if math.isfinite(v)), default=0.0)
+        floor = largest * 1e-14 if largest > 0 else 1e-300
+        for c in columns:
+            ax.semilogy(t, [max(v, floor) for v in data[c]], label=c[: -len(suffix)])
+        if largest > 0:
+            ax.set_ylim(bottom=floor)
+
+    semilog(ax_c, costs, "_cost")
+    semilog(ax_e, errors, "_error")
+    ax_c.set_ylabel("task cost ½‖Ax − b‖²_W")  # x: v, the wrenches or [q̈ ; wrenches]
     ax_e.set_ylabel("task error ‖e‖")
     ax_e.set_xlabel("time (s)")
     for ax in (ax_c, ax_e):

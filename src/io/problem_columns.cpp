@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "mot/stack/diagnostics.h"
+#include "mot/stack/placed.h"
 #include "mot/tasks/acceleration/cartesian.h"
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/postural.h"
@@ -70,7 +71,10 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
     TaskColumns tc;
     tc.task = p.task(name).get();
     tc.node = p.taskNode(name).get();
-    if (const auto* sub = dynamic_cast<const tasks::SubTask*>(tc.node)) tc.rows = sub->selectedRows();
+    // The rows the stack uses: a SubTask's (the file's `indices`), also under its placement (inverse dynamics).
+    const tasks::Task* selection = tc.node;
+    if (const auto* placed = dynamic_cast<const stack::PlacedTask*>(selection)) selection = &placed->inner();
+    if (const auto* sub = dynamic_cast<const tasks::SubTask*>(selection)) tc.rows = sub->selectedRows();
     tc.cost = static_cast<int>(columns.size());
     columns.push_back(name + "_cost");
     const bool has_error = dynamic_cast<tasks::acceleration::Com*>(tc.task) ||

@@ -58,6 +58,11 @@ TEST(InverseDynamicsSimRun, TorqueSquatFromTheFileOnMotors) {
     tilt = std::max(tilt, std::acos(std::clamp(base.normalized().toRotationMatrix()(2, 2), -1.0, 1.0)));
   }
   EXPECT_LT(tilt, 0.02);
+  // The log's Upright error is over the rows the stack uses (indices [3, 4, 5]: the orientation), not the
+  // pelvis's position, which the squat moves 0.13 m.
+  double upright = 0.0;
+  for (int k = 0; k < log.rows(); ++k) upright = std::max(upright, log.at(k, log.column("Upright_error")));
+  EXPECT_LT(upright, 0.02);
 
   // Joint limits (URDF) at every measured state, to MuJoCo's soft-limit give; torques within the efforts.
   const int first_q = 7;
