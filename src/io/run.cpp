@@ -124,7 +124,10 @@ void RunStatistics::add(const Eigen::Ref<const Eigen::VectorXd>& row) {
     }
     damper_penetrating[k] += d < 0;
   }
-  if (violation_ >= 0) worst_violation = std::max(worst_violation, row[violation_]);
+  if (violation_ >= 0) {
+    double& worst = fallback_ >= 0 && row[fallback_] != 0 ? worst_fallback_violation : worst_violation;
+    worst = std::max(worst, row[violation_]);
+  }
   if (fallback_ >= 0 && std::isnan(first_failure_t) && row[fallback_] != 0) first_failure_t = row[0];
 }
 
@@ -332,8 +335,10 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
     std::snprintf(line, sizeof line, "  largest constraint violation by a solution %.3g\n", st.worst_violation);
     out << line;
     if (r.fallbacks > 0) {
-      std::snprintf(line, sizeof line, "  failed cycles %d, each given the safe fallback (first at t = %.3f s)\n",
-                    r.fallbacks, st.first_failure_t);
+      std::snprintf(line, sizeof line,
+                    "  failed cycles %d, each given the safe fallback (first at t = %.3f s; it keeps the bounds, "
+                    "not the general rows: largest violation %.3g)\n",
+                    r.fallbacks, st.first_failure_t, st.worst_fallback_violation);
       out << line;
     }
     out << summarizeSmoothness(r.smoothness, coordinateNames(model, true));

@@ -51,6 +51,10 @@ TEST(ReachAcross, SelfCollisionHoldsInRunAndSimAndTheSameMotionCollidesWithout) 
   EXPECT_GT(d_sim, 0.0) << "no self-contact in the simulated robot";
   EXPECT_GE(d_sim, 0.02 - 2e-3);  // the servos' tracking error (mm) on top
   EXPECT_LT(run.fallbacks, run.cycles / 20);  // see collision_damper.h: rows and the acceleration box can still conflict
+  // Every solution meets every row; only the fallback of a failed cycle (bounds only) may not.
+  EXPECT_LT(run.statistics.worst_violation, 1e-9);
+  EXPECT_LT(sim.run.statistics.worst_violation, 1e-9);
+  if (run.fallbacks > 0) EXPECT_GT(run.statistics.worst_fallback_violation, 0.0);
 }
 
 TEST(ReachAcross, YamlTypesAndBadInput) {

@@ -320,18 +320,22 @@ std::string summaryFromTheLog(const mot::io::LoadedProblem& p, const mot::io::Ru
                   closest < damper->options().d_s - 1e-4 ? "  ** BELOW d_s **" : "");
     out << line;
   }
-  double worst = 0;
-  const int violation = r.log.column("violation");
-  for (int k = 0; k < r.log.rows(); ++k) worst = std::max(worst, r.log.at(k, violation));
+  double worst = 0, worst_fallback = 0;  // the solutions', and the failed cycles' fallback's
+  const int violation = r.log.column("violation"), fb = r.log.column("fallback");
+  for (int k = 0; k < r.log.rows(); ++k) {
+    double& w = r.log.at(k, fb) != 0 ? worst_fallback : worst;
+    w = std::max(w, r.log.at(k, violation));
+  }
   std::snprintf(line, sizeof line, "  largest constraint violation by a solution %.3g\n", worst);
   out << line;
   if (r.fallbacks > 0) {
     int first_failure = -1;
-    const int fb = r.log.column("fallback");
     for (int k = 0; k < r.log.rows() && first_failure < 0; ++k)
       if (r.log.at(k, fb) != 0) first_failure = k;
-    std::snprintf(line, sizeof line, "  failed cycles %d, each given the safe fallback (first at t = %.3f s)\n", r.fallbacks,
-                  r.log.at(first_failure, 0));
+    std::snprintf(line, sizeof line,
+                  "  failed cycles %d, each given the safe fallback (first at t = %.3f s; it keeps the bounds, not "
+                  "the general rows: largest violation %.3g)\n",
+                  r.fallbacks, r.log.at(first_failure, 0), worst_fallback);
     out << line;
   }
   return out.str();

@@ -120,7 +120,8 @@ class RunStatistics {
   std::vector<int> damper_col;
   std::vector<double> damper_closest, damper_closest_t;
   std::vector<std::int64_t> damper_penetrating;
-  double worst_violation = 0;
+  double worst_violation = 0;           ///< over the cycles whose solve was Optimal
+  double worst_fallback_violation = 0;  ///< over the failed cycles (the safe fallback checks bounds only)
   double first_failure_t = std::numeric_limits<double>::quiet_NaN();
 
  private:
