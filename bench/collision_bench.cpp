@@ -12,7 +12,7 @@ namespace {
 using mot::bench::reportCycles;
 
 struct Scene {
-  std::unique_ptr<mot::model::ModelInterface> model;
+  std::shared_ptr<mot::model::ModelInterface> model;
   std::unique_ptr<mot::collision::RobotGeometry> geometry;
   Eigen::VectorXd q;
   Scene() {

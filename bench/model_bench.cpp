@@ -18,7 +18,7 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 const char* const kLinks[] = {"l_sole", "r_sole", "l_wrist", "r_wrist"};
 
 struct Fixture {
-  std::unique_ptr<MujocoModel> model =
+  std::shared_ptr<MujocoModel> model =
       MujocoModel::fromUrdf(std::string(MOT_MODELS_DIR) + "/coman/coman_floating_base.urdf");
   std::vector<Eigen::VectorXd> configurations;
   int links[4];

@@ -69,17 +69,18 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   model->update();
 
   // The problem: the layout of x, the tasks on their blocks, placed.
-  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
-  const auto x = mot::stack::Layout::inverseDynamics(*model, contacts);
+  // Shared: the force tasks and constraints keep it (and the model) alive.
+  auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  const auto x = mot::stack::Layout::inverseDynamics(*model, *contacts);
   auto left = std::make_shared<acc::Contact>(*model, "l_sole");
   auto right = std::make_shared<acc::Contact>(*model, "r_sole");
   auto com = std::make_shared<acc::Com>(*model);
   auto posture = std::make_shared<acc::Postural>(*model);
-  auto wrenches = std::make_shared<mot::tasks::force::Regularization>(contacts, 1e-4);
-  auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(std::make_shared<acc::DynamicFeasibility>(*model, contacts));
-  auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, contacts);
-  auto cop = std::make_shared<force::CoP>(contacts, force::Rectangle{-0.1, 0.1, -0.05, 0.05});
-  auto cones = std::make_shared<force::FrictionCones>(contacts, run.rocks ? 0.5 : 0.8, force::ConeLinearization::Inscribed);
+  auto wrenches = std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4);
+  auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(std::make_shared<acc::DynamicFeasibility>(*model, *contacts));
+  auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, *contacts);
+  auto cop = std::make_shared<force::CoP>(*contacts, force::Rectangle{-0.1, 0.1, -0.05, 0.05});
+  auto cones = std::make_shared<force::FrictionCones>(*contacts, run.rocks ? 0.5 : 0.8, force::ConeLinearization::Inscribed);
   auto feet = x(left) + x(right);
   auto s = feet / x(com) / (x(posture) + x(wrenches)) << x(dynamics) << x(torques) << x(cop);
   if (run.drop > 0) {
@@ -116,8 +117,8 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
     o.world.ground = false;
     for (int i = 0; i < 2; ++i) {
       mot::sim::Plane rock;
-      rock.name = contacts.linkName(i) + "_rock";
-      model->getPose(contacts.linkId(i), rock.pose);
+      rock.name = contacts->linkName(i) + "_rock";
+      model->getPose(contacts->linkId(i), rock.pose);
       rock.friction = 0.5;
       o.world.planes.push_back(rock);
     }
@@ -125,7 +126,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   mot::sim::Simulator sim(urdf, {}, o, *model);
   sim.reset(q);
 
-  mot::dynamics::InverseDynamics id(*model, contacts);
+  mot::dynamics::InverseDynamics id(*model, *contacts);
   mot::solvers::IhqpOptions options;
   options.regularization = 1e-12;  // forces of hundreds of newtons: keep λ‖x‖² out of their balance
   stack.update();
@@ -159,7 +160,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
     const auto status = solver.solve(stack.problem(), sol);
     stack.afterSolve(status, sol);
     failed += status != mot::solvers::Status::Optimal;
-    id.compute(sol.segment(qdd, nv), sol.segment(w, contacts.n()));
+    id.compute(sol.segment(qdd, nv), sol.segment(w, contacts->n()));
     sim.setTorque(id.generalizedForces());
     double load = 0;
     for (int j = 6; j < nv; ++j) load = std::max(load, std::abs(id.generalizedForces()[j]) / model->effortMax()[j]);

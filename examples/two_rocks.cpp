@@ -44,10 +44,11 @@ int main(int argc, char** argv) {
   model->update();
 
   using namespace mot::constraints::force;
-  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
-  auto com = std::make_shared<mot::tasks::force::Com>(contacts);  // m(c̈ − g) = Σf, k̇ = 0
-  auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
-  auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
+  // Shared: the force tasks and constraints keep it (and the model) alive.
+  auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  auto com = std::make_shared<mot::tasks::force::Com>(*contacts);  // m(c̈ − g) = Σf, k̇ = 0
+  auto cones = std::make_shared<FrictionCones>(*contacts, 0.5, ConeLinearization::PerAxis);
+  auto limits = std::make_shared<WrenchLimits>(*contacts, 300.0);
 
   mot::stack::AutoStack with_cones(com << (cones + limits));
   with_cones.update();
@@ -57,13 +58,13 @@ int main(int argc, char** argv) {
   Eigen::VectorXd x;
   const auto status = ihqp.solve(with_cones.problem(), x);
   print(("iHQP, (CoM) << (FrictionCones + WrenchLimits): " + std::string(mot::solvers::toString(status))).c_str(),
-        contacts, x);
+        *contacts, x);
 
   mot::stack::AutoStack without_cones{mot::stack::Stack(com)};
   without_cones.update();
   mot::solvers::Ehqp ehqp(without_cones.problem());
   const auto status_e = ehqp.solve(without_cones.problem(), x);
-  print(("eHQP, (CoM) without cones: " + std::string(mot::solvers::toString(status_e))).c_str(), contacts, x);
+  print(("eHQP, (CoM) without cones: " + std::string(mot::solvers::toString(status_e))).c_str(), *contacts, x);
   std::printf("  sum of normal forces %.3f N = m g = %.3f N\n", x[2] + x[8], model->getMass() * 9.81);
   return status == mot::solvers::Status::Optimal && status_e == mot::solvers::Status::Optimal ? 0 : 1;
 }

@@ -83,7 +83,7 @@ void bindCollision(py::module_& root) {
                        int max_rows, const std::vector<std::pair<std::string, std::string>>& pairs, std::string name) {
              checkNotNull(model.get(), "SelfCollision: model");
              checkNotNull(geometry.get(), "SelfCollision: geometry");
-             return makeOwned<vc::SelfCollision>(model, std::move(name), *model, *geometry, options(d_s, d_i, xi, max_rows),
+             return std::make_shared<vc::SelfCollision>(std::move(name), *model, *geometry, options(d_s, d_i, xi, max_rows),
                                                  pairs.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(pairs));
            }),
            py::arg("model"), py::arg("geometry"), py::arg("d_s") = 0.02, py::arg("d_i") = 0.10, py::arg("xi") = 0.2,
@@ -97,7 +97,7 @@ void bindCollision(py::module_& root) {
                        const std::vector<std::string>& links, std::string name) {
              checkNotNull(model.get(), "CollisionAvoidance: model");
              checkNotNull(geometry.get(), "CollisionAvoidance: geometry");
-             return makeOwned<vc::CollisionAvoidance>(model, std::move(name), *model, *geometry, std::move(obstacles),
+             return std::make_shared<vc::CollisionAvoidance>(std::move(name), *model, *geometry, std::move(obstacles),
                                                       options(d_s, d_i, xi, max_rows), links);
            }),
            py::arg("model"), py::arg("geometry"), py::arg("obstacles"), py::arg("d_s") = 0.02, py::arg("d_i") = 0.10,

@@ -1,11 +1,9 @@
 #pragma once
 // Shared by the binding files of the `mot` Python module (one file per area, mirroring include/mot/).
 //
-// Ownership: C++ tasks, constraints and Contacts hold the model (or the Contacts) by reference. A Python
-// user may drop the model's Python object while a stack still holds a task, so keep_alive on the wrapper is
-// not enough (the C++ task outlives its wrapper inside a stack). makeOwned() builds the object in one block
-// with a shared_ptr to what it references: the referenced object lives as long as the task does, wherever
-// the task ends up. The dynamic type stays the C++ class, so pybind11 still downcasts correctly.
+// Ownership: the C++ tasks, constraints and Contacts share the ownership of the model (and the Contacts) they
+// reference (mot/common/shared_owner.h); the Python objects hold the C++ ones by the same std::shared_ptr,
+// so a model dropped in Python lives as long as a task built on it, wherever that task ends up.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -27,19 +25,6 @@ namespace mot::python {
 namespace py = pybind11;
 using ModelPtr = std::shared_ptr<model::ModelInterface>;
 using ContactsPtr = std::shared_ptr<force::Contacts>;
-
-template <class T, class... Args>
-std::shared_ptr<T> makeOwned(std::shared_ptr<const void> owner, Args&&... args) {
-  struct Box {
-    std::shared_ptr<const void> owner;  // destroyed after `object` (reverse declaration order)
-    std::unique_ptr<T> object;
-  };
-  auto box = std::make_shared<Box>();
-  box->owner = std::move(owner);
-  box->object = std::make_unique<T>(std::forward<Args>(args)...);
-  T* raw = box->object.get();
-  return std::shared_ptr<T>(std::move(box), raw);
-}
 
 inline void checkNotNull(const void* p, const char* what) {
   if (!p) throw std::invalid_argument(std::string(what) + " is None");

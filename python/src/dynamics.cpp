@@ -1,7 +1,8 @@
 // The acceleration level in Python: mot.stack.Layout (x's named blocks, placement), mot.tasks.acceleration
 // (Postural, Cartesian, CoM, Contact, AngularMomentum, DynamicFeasibility), mot.constraints.acceleration
 // (TorqueLimits, JointLimits, VelocityLimits) and
-// mot.dynamics.InverseDynamics. Each object owns what it references (makeOwned): the model, the Contacts.
+// mot.dynamics.InverseDynamics. Each C++ object shares the ownership of its model and Contacts itself
+// (mot/common/shared_owner.h).
 #include "common.h"
 #include "mot/constraints/acceleration/joint_limits.h"
 #include "mot/constraints/acceleration/torque_limits.h"
@@ -81,7 +82,7 @@ void bindAccelerationTasks(py::module_ m) {
              checkNotNull(model.get(), "acceleration.Postural: model");
              if (coordinates != "all" && coordinates != "joints")
                throw std::invalid_argument("acceleration.Postural: coordinates must be 'all' or 'joints', got '" + coordinates + "'");
-             return makeOwned<acc::Postural>(model, *model, std::move(name),
+             return std::make_shared<acc::Postural>(*model, std::move(name),
                                              coordinates == "all" ? acc::Postural::Coordinates::All
                                                                   : acc::Postural::Coordinates::Joints);
            }),
@@ -94,7 +95,7 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::Cartesian, acc::AccelerationTask, acc::Cartesian::Ptr>(m, "Cartesian")
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const std::string& base_link) {
              checkNotNull(model.get(), "acceleration.Cartesian: model");
-             return makeOwned<acc::Cartesian>(model, std::move(name), *model, link, base_link);
+             return std::make_shared<acc::Cartesian>(std::move(name), *model, link, base_link);
            }),
            py::arg("name"), py::arg("model"), py::arg("link"), py::arg("base_link") = "world")
       .def("setReference", [](acc::Cartesian& t, const Eigen::Matrix4d& T) { t.setReference(toIsometry(T, "acceleration.Cartesian.setReference")); },
@@ -111,7 +112,7 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::Com, acc::AccelerationTask, acc::Com::Ptr>(m, "CoM")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "acceleration.CoM: model");
-             return makeOwned<acc::Com>(model, *model, std::move(name));
+             return std::make_shared<acc::Com>(*model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "com")
       .def("setReference", py::overload_cast<const Eigen::Vector3d&>(&acc::Com::setReference), py::arg("position"))
@@ -123,13 +124,13 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::Contact, acc::AccelerationTask, acc::Contact::Ptr>(m, "Contact")
       .def(py::init([](const ModelPtr& model, const std::string& link, force::ContactType type, std::string name) {
              checkNotNull(model.get(), "acceleration.Contact: model");
-             return makeOwned<acc::Contact>(model, *model, link, type, std::move(name));
+             return std::make_shared<acc::Contact>(*model, link, type, std::move(name));
            }),
            py::arg("model"), py::arg("link"), py::arg("type") = force::ContactType::Surface, py::arg("name") = "");
   py::class_<acc::AngularMomentum, acc::AccelerationTask, acc::AngularMomentum::Ptr>(m, "AngularMomentum")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "acceleration.AngularMomentum: model");
-             return makeOwned<acc::AngularMomentum>(model, *model, std::move(name));
+             return std::make_shared<acc::AngularMomentum>(*model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "angular_momentum")
       .def("setReference", &acc::AngularMomentum::setReference, py::arg("L_ref"),
@@ -139,9 +140,7 @@ void bindAccelerationTasks(py::module_ m) {
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts, std::string name) {
              checkNotNull(model.get(), "DynamicFeasibility: model");
              checkNotNull(contacts.get(), "DynamicFeasibility: contacts");
-             // The contacts own their model: holding them keeps both alive.
-             return makeOwned<acc::DynamicFeasibility>(std::make_shared<std::pair<ModelPtr, ContactsPtr>>(model, contacts),
-                                                       *model, *contacts, std::move(name));
+             return std::make_shared<acc::DynamicFeasibility>(*model, *contacts, std::move(name));
            }),
            py::arg("model"), py::arg("contacts"), py::arg("name") = "dynamics");
 }
@@ -153,7 +152,7 @@ void bindAccelerationConstraints(py::module_ m) {
       m, "JointLimits", "Position limits as viable bounds on q̈ (mot/constraints/acceleration/joint_limits.h).")
       .def(py::init([](const ModelPtr& model, double dt, double a_max, std::string name) {
              checkNotNull(model.get(), "acceleration.JointLimits: model");
-             return makeOwned<JointLimits>(model, *model, dt, a_max, std::move(name));
+             return std::make_shared<JointLimits>(*model, dt, a_max, std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("a_max"), py::arg("name") = "JointLimits")
       .def("accelerationLimits", &JointLimits::accelerationLimits, kCopy)
@@ -165,7 +164,7 @@ void bindAccelerationConstraints(py::module_ m) {
       m, "VelocityLimits", "Velocity limits as bounds on q̈ (mot/constraints/acceleration/velocity_limits.h).")
       .def(py::init([](const ModelPtr& model, double dt, double scale, std::string name) {
              checkNotNull(model.get(), "acceleration.VelocityLimits: model");
-             return makeOwned<VelocityLimits>(model, *model, dt, scale, std::move(name));
+             return std::make_shared<VelocityLimits>(*model, dt, scale, std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("scale") = 1.0, py::arg("name") = "VelocityLimits");
   using constraints::acceleration::TorqueLimits;
@@ -173,9 +172,8 @@ void bindAccelerationConstraints(py::module_ m) {
       m, "TorqueLimits", "τ = S (M q̈ + h − Σ Jᵀw) within the effort limits (mot/constraints/acceleration/torque_limits.h).")
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts, double scale, std::string name) {
              checkNotNull(model.get(), "acceleration.TorqueLimits: model");
-             auto owner = std::make_shared<std::pair<ModelPtr, ContactsPtr>>(model, contacts);
-             if (contacts) return makeOwned<TorqueLimits>(owner, *model, *contacts, scale, std::move(name));
-             return makeOwned<TorqueLimits>(owner, *model, scale, std::move(name));
+             if (contacts) return std::make_shared<TorqueLimits>(*model, *contacts, scale, std::move(name));
+             return std::make_shared<TorqueLimits>(*model, scale, std::move(name));
            }),
            py::arg("model"), py::arg("contacts") = ContactsPtr(), py::arg("scale") = 1.0, py::arg("name") = "TorqueLimits")
       .def("setLimits", &TorqueLimits::setLimits, py::arg("tau_max"))
@@ -188,9 +186,8 @@ void bindInverseDynamics(py::module_ m) {
                                                               "τ = S (M q̈ + h − Σ Jᵀw) (mot/dynamics/inverse_dynamics.h).")
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts) {
              checkNotNull(model.get(), "InverseDynamics: model");
-             auto owner = std::make_shared<std::pair<ModelPtr, ContactsPtr>>(model, contacts);
-             if (contacts) return makeOwned<InverseDynamics>(owner, *model, *contacts);
-             return makeOwned<InverseDynamics>(owner, *model);
+             if (contacts) return std::make_shared<InverseDynamics>(*model, *contacts);
+             return std::make_shared<InverseDynamics>(*model);
            }),
            py::arg("model"), py::arg("contacts") = ContactsPtr())
       .def("compute", &InverseDynamics::compute, py::arg("qddot"), py::arg("wrenches"))

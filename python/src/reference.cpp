@@ -78,10 +78,10 @@ Eigen::VectorXd twoRocks(const std::string& models) {
   model->update();
 
   using namespace mot::constraints::force;
-  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
-  auto com = std::make_shared<mot::tasks::force::Com>(contacts);
-  auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
-  auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
+  auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  auto com = std::make_shared<mot::tasks::force::Com>(*contacts);
+  auto cones = std::make_shared<FrictionCones>(*contacts, 0.5, ConeLinearization::PerAxis);
+  auto limits = std::make_shared<WrenchLimits>(*contacts, 300.0);
   mot::stack::AutoStack with_cones(com << (cones + limits));
   with_cones.update();
   mot::solvers::IhqpOptions options;
@@ -93,8 +93,6 @@ Eigen::VectorXd twoRocks(const std::string& models) {
   return x;
 }
 
-// A problem file loaded and solved once in C++ (io::loadProblem, its own solver) at the state (q, v), the
-// references at time t: (status, x). The Python tests compare it with the same problem built in Python.
 }  // namespace
 
 void bindReference(py::module_& m) {

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::dynamics {
 
-InverseDynamics::InverseDynamics(const model::ModelInterface& model) : model_(model), nu_(model.nu()) {
+InverseDynamics::InverseDynamics(const model::ModelInterface& model)
+    : model_owner_(ownerOf(model, "InverseDynamics", "model")), model_(model), nu_(model.nu()) {
   M_.setZero(model.nv(), model.nv());
   J_.setZero(6, model.nv());
   h_.setZero(model.nv());
@@ -18,6 +21,7 @@ InverseDynamics::InverseDynamics(const model::ModelInterface& model, const force
     : InverseDynamics(model) {
   if (&contacts.model() != &model)
     throw std::invalid_argument("InverseDynamics: the contacts are built on another model");
+  contacts_owner_ = ownerOf(contacts, "InverseDynamics", "contacts");
   contacts_ = &contacts;
 }
 

@@ -409,8 +409,9 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     if (!std::filesystem::is_regular_file(options.srdf_path, no_file))
       srdf.fail("SRDF file not found: " + options.srdf_path);
   }
-  p.model_ = attempt(urdf, [&] {
-    return overrides.load_model ? overrides.load_model(urdf_path, options) : model::loadModel(urdf_path, options);
+  p.model_ = attempt(urdf, [&]() -> std::shared_ptr<model::ModelInterface> {
+    if (overrides.load_model) return overrides.load_model(urdf_path, options);  // a unique_ptr, now shared
+    return model::loadModel(urdf_path, options);
   });
   if (!p.model_) urdf.fail("the model loader returned no model");
   p.model_path_ = urdf_path;
@@ -451,7 +452,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       const int i = attempt(t, [&] { return findNameOrThrow(t.string(), {"surface", "point"}, "contact type"); });
       type = i == 0 ? force::ContactType::Surface : force::ContactType::Point;
     }
-    p.contacts_ = attempt(c, [&] { return std::make_unique<force::Contacts>(model, links, type); });
+    p.contacts_ = attempt(c, [&] { return std::make_shared<force::Contacts>(model, links, type); });
   }
 
   // ---- the variables: x's layout (mot/stack/layout.h), named or inferred from the contacts ----

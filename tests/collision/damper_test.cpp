@@ -21,7 +21,7 @@ namespace vc = mot::constraints::velocity;
 using mot::collision::RobotGeometry;
 
 struct Robot {
-  std::unique_ptr<mot::model::ModelInterface> model;
+  std::shared_ptr<mot::model::ModelInterface> model;
   std::string urdf;
 };
 

@@ -37,7 +37,7 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   model->setJointPosition(q);
   model->setJointVelocity(Eigen::VectorXd::Zero(model->nv()));
   model->update();
-  contacts = std::make_unique<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
   layout = mot::stack::Layout::inverseDynamics(*model, *contacts);
 
   left = std::make_shared<acc::Contact>(*model, "l_sole");

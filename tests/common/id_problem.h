@@ -61,8 +61,8 @@ struct IdProblem {
     }
   };
 
-  std::unique_ptr<mot::model::ModelInterface> model;
-  std::unique_ptr<mot::force::Contacts> contacts;
+  std::shared_ptr<mot::model::ModelInterface> model;
+  std::shared_ptr<mot::force::Contacts> contacts;
   mot::stack::Layout layout;
   std::shared_ptr<mot::tasks::acceleration::Contact> left, right;
   std::shared_ptr<mot::tasks::acceleration::Com> com;

@@ -12,7 +12,7 @@
 namespace mot::testing {
 
 struct KneeConflict {
-  std::unique_ptr<mot::model::ModelInterface> model;  ///< at its neutral configuration, updated
+  std::shared_ptr<mot::model::ModelInterface> model;  ///< at its neutral configuration, updated
   std::unique_ptr<mot::stack::AutoStack> stack;       ///< updated
   double v_max = 0;                                   ///< the knee's velocity limit (rad/s)
 

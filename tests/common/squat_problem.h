@@ -18,7 +18,7 @@ namespace mot::testing {
 struct SquatProblem {
   static constexpr double kDt = 0.001, kRampTime = 4.0, kDepth = 0.2;
 
-  std::unique_ptr<mot::model::ModelInterface> model;
+  std::shared_ptr<mot::model::ModelInterface> model;
   Eigen::VectorXd q0;  ///< the crouched start (knees 1 rad)
   std::shared_ptr<mot::tasks::velocity::Cartesian> lfoot, rfoot, lwrist, rwrist;
   std::shared_ptr<mot::tasks::velocity::Com> com;

@@ -12,8 +12,8 @@
 namespace mot::testing {
 
 struct TwoRocksProblem {
-  std::unique_ptr<mot::model::ModelInterface> model;
-  std::unique_ptr<mot::force::Contacts> contacts;  ///< l_sole, r_sole
+  std::shared_ptr<mot::model::ModelInterface> model;
+  std::shared_ptr<mot::force::Contacts> contacts;  ///< l_sole, r_sole
 
   explicit TwoRocksProblem(double left_roll = M_PI / 4, double right_roll = -M_PI / 4);
 

@@ -188,7 +188,8 @@ TEST(InverseDynamics, BadInputIsNamed) {
   auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
   expectInvalidArgument([&] { x(std::make_shared<acc::Com>(*panda)); }, "qddot");
   // A block the layout lacks.
-  mot::force::Contacts hands(*p.model, {"LSoftHand"});
+  const auto hands_owner = std::make_shared<mot::force::Contacts>(*p.model, std::vector<std::string>{"LSoftHand"});
+  const auto& hands = *hands_owner;
   expectInvalidArgument([&] { x(std::make_shared<mot::tasks::force::Regularization>(hands)); }, "wrench:LSoftHand");
   // DynamicFeasibility on a fixed base; contacts of another model.
   expectInvalidArgument([&] { acc::DynamicFeasibility(*panda, mot::force::Contacts(*panda, {"panda_hand"})); },

@@ -203,7 +203,8 @@ TEST_P(MultiContact, CentroidalEquationsAndConesHold) {
     }
     model->setJointPosition(q);
     model->update();
-    Contacts contacts(*model, links);
+    const auto contacts_owner = std::make_shared<Contacts>(*model, links);
+    const auto& contacts = *contacts_owner;
     auto com = std::make_shared<force_tasks::Com>(contacts);
     const Eigen::Vector3d acceleration(0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng));
     const Eigen::Vector3d angular_rate(2 * u(rng), 2 * u(rng), 2 * u(rng));

@@ -19,7 +19,7 @@ using Eigen::VectorXd;
 
 std::string comanPath() { return mot::testing::modelPath("coman/coman_floating_base.urdf"); }
 
-std::unique_ptr<mot::model::ModelInterface> coman() { return mot::model::loadModel(comanPath()); }
+std::shared_ptr<mot::model::ModelInterface> coman() { return mot::model::loadModel(comanPath()); }
 
 // The crouched start of the squat examples (knees 1 rad).
 VectorXd crouched(const mot::model::ModelInterface& m) {

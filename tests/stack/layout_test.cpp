@@ -94,7 +94,8 @@ TEST(Layout, ConstraintsKeepTheirBoundsAtTheirColumns) {
   model->neutral(q);
   model->setJointPosition(q);
   model->update();
-  mot::force::Contacts contacts(*model, {"l_sole", "r_sole"});
+  const auto contacts_owner = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  const auto& contacts = *contacts_owner;
   const auto x = Layout::inverseDynamics(*model, contacts);
   EXPECT_EQ(x.n(), model->nv() + 12);
   EXPECT_EQ(x.offset("wrench:r_sole"), model->nv() + 6);

@@ -20,7 +20,7 @@ namespace acc = mot::tasks::acceleration;
 namespace {
 
 struct State {
-  std::unique_ptr<mot::model::ModelInterface> model;
+  std::shared_ptr<mot::model::ModelInterface> model;
   VectorXd q, v;
 };
 
@@ -149,7 +149,8 @@ TEST(AccelerationTasks, CartesianRelativeToABaseLink) {
 TEST(AccelerationTasks, DynamicFeasibilityIsTheBaseRowsOfTheEquationsOfMotion) {
   std::mt19937 rng(9);
   State s = randomState(rng);
-  mot::force::Contacts contacts(*s.model, {"l_sole", "r_sole"});
+  const auto contacts_owner = std::make_shared<mot::force::Contacts>(*s.model, std::vector<std::string>{"l_sole", "r_sole"});
+  const auto& contacts = *contacts_owner;
   acc::DynamicFeasibility dyn(*s.model, contacts);
   dyn.update();
   const int nv = s.model->nv();

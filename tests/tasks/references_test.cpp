@@ -16,7 +16,7 @@ using mot::tasks::velocity::Cartesian;
 using mot::tasks::velocity::Com;
 using mot::tasks::velocity::Postural;
 
-std::unique_ptr<mot::model::ModelInterface> coman() {
+std::shared_ptr<mot::model::ModelInterface> coman() {
   auto m = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
   Eigen::VectorXd q(m->nq());
   m->neutral(q);

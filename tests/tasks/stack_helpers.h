@@ -13,11 +13,11 @@
 namespace mot::testing {
 
 /// The robots of the task tests: COMAN (floating base, with its SRDF) and Panda.
-inline std::unique_ptr<mot::model::ModelInterface> coman() {
+inline std::shared_ptr<mot::model::ModelInterface> coman() {
   return mot::model::loadModel(modelPath("coman/coman_floating_base.urdf"),
                                {true, modelPath("coman/coman_floating_base.srdf")});
 }
-inline std::unique_ptr<mot::model::ModelInterface> panda() { return mot::model::loadModel(modelPath("panda/panda.urdf")); }
+inline std::shared_ptr<mot::model::ModelInterface> panda() { return mot::model::loadModel(modelPath("panda/panda.urdf")); }
 
 /// The model at q, at rest, updated.
 inline void setState(mot::model::ModelInterface& m, const Eigen::VectorXd& q) {

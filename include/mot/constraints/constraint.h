@@ -70,6 +70,10 @@ class Constraint {
   virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);
 
  protected:
+  /// Shares the ownership of what this references (its model, its Contacts: mot/common/shared_owner.h), at
+  /// construction, so that it cannot outlive them.
+  void keepAlive(std::shared_ptr<const void> owner) { owners_.push_back(std::move(owner)); }
+
   /// Fills A_, lA_, uA_ and/or lower_, upper_ (never resizes them).
   virtual void computeConstraint() = 0;
   /// Declares the blocks of x that the columns act on (their sizes must add up to n; throws otherwise).
@@ -83,6 +87,7 @@ class Constraint {
   Eigen::VectorXd lower_, upper_;
 
  private:
+  std::vector<std::shared_ptr<const void>> owners_;
   void deactivate();
 
   std::string name_;

@@ -10,6 +10,7 @@
 // satisfies acceleration::DynamicFeasibility. A workspace: sized at construction, compute() allocates
 // nothing. The model must be updated at the state of the solve.
 #include <Eigen/Core>
+#include <memory>
 
 #include "mot/force/contacts.h"
 #include "mot/model/model_interface.h"
@@ -38,6 +39,7 @@ class InverseDynamics {
   double relativeBaseResidual() const;
 
  private:
+  std::shared_ptr<const void> model_owner_, contacts_owner_;  // keep model_ and *contacts_ alive
   const model::ModelInterface& model_;
   const force::Contacts* contacts_ = nullptr;
   int nu_ = 0;

@@ -10,6 +10,7 @@
 // Names are resolved once here; the model is held by reference (the user owns and updates it).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,7 +25,9 @@ enum class ContactType {
   Point,    ///< 3 variables per contact: force only
 };
 
-class Contacts {
+// Owned by a std::shared_ptr (std::make_shared<Contacts>(model, links)): the force tasks and constraints share
+// its ownership, as it shares its model's (mot/common/shared_owner.h).
+class Contacts : public std::enable_shared_from_this<Contacts> {
  public:
   /// Throws std::invalid_argument for an unknown or repeated link, or no links.
   Contacts(const model::ModelInterface& model, std::vector<std::string> links, ContactType type = ContactType::Surface);
@@ -60,6 +63,7 @@ class Contacts {
   Eigen::VectorXd localWrench(const Eigen::Ref<const Eigen::VectorXd>& x, int i) const;
 
  private:
+  std::shared_ptr<const model::ModelInterface> model_owner_;  // keeps model_ alive
   const model::ModelInterface& model_;
   std::vector<std::string> links_;
   std::vector<int> link_ids_;

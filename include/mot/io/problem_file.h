@@ -7,8 +7,8 @@
 //     p.update();            // model.update(), then every task and constraint (AutoStack::update)
 //     p.solve(v);            // the file's solver on the stack's problem
 //
-// The returned LoadedProblem owns everything (model, contacts, tasks, constraints, AutoStack, solver): there is
-// one owner, and tasks hold references into it, so it is movable but not copyable.
+// The returned LoadedProblem owns everything (model, contacts, tasks, constraints, AutoStack, solver); its
+// tasks share the model's and the contacts' ownership, so one taken out of it stays valid. Movable, not copyable.
 //
 // ---- Schema (keys not listed are rejected, with the closest valid key suggested) -------------------------
 //
@@ -218,8 +218,8 @@ class LoadedProblem {
 
   std::string path_;
   // Declaration order = construction order; destruction in reverse, so the model outlives every task.
-  std::unique_ptr<model::ModelInterface> model_;
-  std::unique_ptr<force::Contacts> contacts_;
+  std::shared_ptr<model::ModelInterface> model_;
+  std::shared_ptr<force::Contacts> contacts_;
   Variables variables_ = Variables::Velocity;
   stack::Layout layout_;
   Eigen::VectorXd q0_;

@@ -42,7 +42,9 @@ struct LoadOptions {
   std::string srdf_path;
 };
 
-class ModelInterface {
+// Owned by a std::shared_ptr (loadModel returns one): the tasks and constraints built on a model share its
+// ownership (mot/common/shared_owner.h), so none can outlive it.
+class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
  public:
   virtual ~ModelInterface() = default;
   ModelInterface(const ModelInterface&) = delete;
@@ -223,6 +225,6 @@ double qAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>&
 double vAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& v, std::string_view name);
 
 /// Loads a model with the default backend (MuJoCo). `path` is a URDF (.urdf) or MJCF (.xml) file.
-std::unique_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options = {});
+std::shared_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace mot::model

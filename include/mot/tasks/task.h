@@ -88,6 +88,10 @@ class Task {
   virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);
 
  protected:
+  /// Shares the ownership of what this references (its model, its Contacts: mot/common/shared_owner.h), at
+  /// construction, so that it cannot outlive them.
+  void keepAlive(std::shared_ptr<const void> owner) { owners_.push_back(std::move(owner)); }
+
   /// Fills A_ (r x n) and b_ (r), and c_ (n) when the task has a linear term. Never resize them.
   virtual void computeAB() = 0;
   /// For composites (Aggregated, SubTask): W_ = S·inner·S with S = W_user^½ (so a scalar user weight w gives
@@ -108,6 +112,7 @@ class Task {
   double lambda_ = 1.0;
 
  private:
+  std::vector<std::shared_ptr<const void>> owners_;
   void applyMask();
   void setUserWeight(const Eigen::Ref<const Eigen::MatrixXd>& M, bool scalar, double value);
 

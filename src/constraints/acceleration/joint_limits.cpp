@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::acceleration {
 namespace {
 
@@ -36,6 +38,7 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, const Ei
       a_max_(a_max),
       q_min_(model.qMin()),
       q_max_(model.qMax()) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   setBlocks({{kAccelerationBlock, model.nv()}});
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("acceleration::JointLimits '" + this->name() + "': dt must be finite and > 0");

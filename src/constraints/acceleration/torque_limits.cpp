@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::acceleration {
 namespace {
 
@@ -34,6 +36,8 @@ TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Cont
       contacts_(contacts),
       first_(model.isFloatingBase() ? 6 : 0),
       scale_(scale) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+  if (contacts) keepAlive(ownerOf(*contacts, "constraint '" + this->name() + "'", "contacts"));
   if (!(scale > 0) || !std::isfinite(scale))
     throw std::invalid_argument("acceleration::TorqueLimits '" + this->name() + "': scale must be finite and > 0");
   Blocks blocks{{kAccelerationBlock, model.nv()}};

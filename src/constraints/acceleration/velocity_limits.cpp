@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::acceleration {
 
 VelocityLimits::VelocityLimits(const model::ModelInterface& model, double dt, double scale, std::string name)
@@ -12,6 +14,7 @@ VelocityLimits::VelocityLimits(const model::ModelInterface& model, double dt, do
       dt_(dt),
       first_(model.isFloatingBase() ? 6 : 0),
       v_max_(scale * model.vMax()) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   setBlocks({{kAccelerationBlock, model.nv()}});
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("acceleration::VelocityLimits '" + this->name() + "': dt must be finite and > 0");

@@ -4,10 +4,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::force {
 
 CoP::CoP(const mot::force::Contacts& contacts, const Rectangle& rectangle, std::string name)
     : Constraint(std::move(name), contacts.n(), 4 * contacts.size(), false), contacts_(contacts) {
+  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
   setBlocks(contacts.blocks());
   if (contacts.type() != mot::force::ContactType::Surface)
     throw std::invalid_argument("force::CoP '" + this->name() + "': needs surface contacts (force and torque)");

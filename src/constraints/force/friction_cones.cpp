@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::force {
 
 FrictionCones::FrictionCones(const mot::force::Contacts& contacts, double mu, ConeLinearization linearization,
@@ -17,6 +19,7 @@ FrictionCones::FrictionCones(const mot::force::Contacts& contacts, const Eigen::
       contacts_(contacts),
       linearization_(linearization),
       min_normal_force_(0) {
+  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
   setBlocks(contacts.blocks());
   setFrictionCoefficient(mu);
   setMinimumNormalForce(min_normal_force);

@@ -3,6 +3,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::force {
 
 NormalTorque::NormalTorque(const mot::force::Contacts& contacts, double half_length_x, double half_length_y, double mu,
@@ -12,6 +14,7 @@ NormalTorque::NormalTorque(const mot::force::Contacts& contacts, double half_len
       X_(half_length_x),
       Y_(half_length_y),
       mu_(mu) {
+  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
   setBlocks(contacts.blocks());
   if (contacts.type() != mot::force::ContactType::Surface)
     throw std::invalid_argument("force::NormalTorque '" + this->name() + "': needs surface contacts");

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::force {
 
 WrenchLimits::WrenchLimits(const mot::force::Contacts& contacts, double limit, std::string name)
@@ -14,6 +16,7 @@ WrenchLimits::WrenchLimits(const mot::force::Contacts& contacts, const Eigen::Re
       contacts_(contacts),
       lower_limits_(contacts.n()),
       upper_limits_(contacts.n()) {
+  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
   setBlocks(contacts.blocks());
   for (int i = 0; i < contacts.size(); ++i) setLimits(contacts.linkName(i), lower, upper);
 }

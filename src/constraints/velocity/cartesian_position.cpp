@@ -3,6 +3,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::velocity {
 namespace {
 void check(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
@@ -18,6 +20,7 @@ CartesianPosition::CartesianPosition(std::string name, const model::ModelInterfa
                                      const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
                                      double dt, std::string_view base_link, double gain)
     : Constraint(std::move(name), model.nv(), static_cast<int>(N.rows()), false), model_(model), dt_(dt), gain_(gain) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   check(this->name(), N, d, dt, gain);
   link_ = model.linkId(link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);
@@ -35,6 +38,7 @@ CartesianPosition::CartesianPosition(std::string name, const model::ModelInterfa
       com_(true),
       dt_(dt),
       gain_(gain) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   check(this->name(), N, d, dt, gain);
   N_ = N;
   d_ = d;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::velocity {
 
 namespace {
@@ -46,6 +48,7 @@ CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& 
       shape_link_(std::move(setup.shape_link)),
       pairs_(std::move(setup.pairs)),
       options_(options) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   checkDamperOptions(options, "collision constraint '" + this->name() + "'");
   for (int s = 0; s < collider_.size(); ++s) bounding_.push_back(boundingRadius(collider_.shape(s)));
   proximity_.resize(pairs_.size());

@@ -2,10 +2,13 @@
 
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::velocity {
 
 CoMVelocity::CoMVelocity(const model::ModelInterface& model, const Eigen::Vector3d& velocity_max, std::string name)
     : Constraint(std::move(name), model.nv(), 3, false), model_(model) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   setLimits(velocity_max);
 }
 

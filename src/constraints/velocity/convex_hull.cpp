@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::velocity {
 namespace {
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -24,6 +26,7 @@ ConvexHull::ConvexHull(const model::ModelInterface& model, const std::vector<std
       dt_(dt),
       margin_(margin),
       gain_(gain) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   if (links.size() != points.size())
     throw std::invalid_argument("ConvexHull '" + this->name() + "': one point per link");
   if (links.size() < 3) throw std::invalid_argument("ConvexHull '" + this->name() + "': needs at least 3 contact points");

@@ -5,10 +5,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::velocity {
 
 JointLimits::JointLimits(const model::ModelInterface& model, double dt, double gain, std::string name)
     : Constraint(std::move(name), model.nv(), 0, true), model_(model), dt_(1.0), gain_(1.0) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   setDt(dt);
   setGain(gain);
   q_min_ = model.qMin();

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::constraints::velocity {
 
 namespace {
@@ -14,6 +16,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 TorqueLimits::TorqueLimits(const model::ModelInterface& model, double dt, double scale,
                            std::vector<std::string> wrench_links, std::string name, bool require_urdf_limits)
     : Constraint(std::move(name), model.nv(), model.nu(), false), model_(model), dt_(dt), scale_(scale) {
+  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   const std::string who = "TorqueLimits '" + this->name() + "': ";
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument(who + "dt must be finite and > 0");
   if (!(scale > 0) || !std::isfinite(scale)) throw std::invalid_argument(who + "scale must be finite and > 0");

@@ -190,7 +190,7 @@ std::string readFile(const std::string& path, const char* what) {
 
 }  // namespace
 
-std::unique_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, const LoadOptions& options) {
+std::shared_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, const LoadOptions& options) {
   const std::string text = readFile(path, "URDF");
   const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
   std::string mjcf = MjcfWriter(urdf, options, "'" + path + "'").write();
@@ -237,13 +237,13 @@ void checkNoPendingSensors(const std::vector<std::string>& pending, const LoadOp
 }
 }  // namespace
 
-std::unique_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, const LoadOptions& options) {
+std::shared_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, const LoadOptions& options) {
   auto model = fromMjcfText(readFile(path, "MJCF"), "'" + path + "'", "", options);
   checkNoPendingSensors(model->ft_pending_, options);
   return model;
 }
 
-std::unique_ptr<MujocoModel> MujocoModel::fromMjcfString(const std::string& xml, const LoadOptions& options) {
+std::shared_ptr<MujocoModel> MujocoModel::fromMjcfString(const std::string& xml, const LoadOptions& options) {
   auto model = fromMjcfText(xml, "<MJCF string>", "", options);
   checkNoPendingSensors(model->ft_pending_, options);
   return model;
@@ -288,10 +288,10 @@ std::string urdfToPhysicsMjcf(const std::string& path, const LoadOptions& option
   return xml;
 }
 
-std::unique_ptr<MujocoModel> MujocoModel::fromMjcfText(const std::string& xml, const std::string& origin,
+std::shared_ptr<MujocoModel> MujocoModel::fromMjcfText(const std::string& xml, const std::string& origin,
                                                        std::string generated, const LoadOptions& options) {
   mjModel* m = loadMjcfText(xml, origin);
-  return std::unique_ptr<MujocoModel>(new MujocoModel(m, std::move(generated), options));
+  return std::shared_ptr<MujocoModel>(new MujocoModel(m, std::move(generated), options));
 }
 
 MujocoModel::MujocoModel(mjModel* m, std::string mjcf, const LoadOptions& options) : m_(m), mjcf_(std::move(mjcf)) {
@@ -535,7 +535,7 @@ void MujocoModel::doDifference(const Eigen::Ref<const Eigen::VectorXd>& q1, cons
 
 namespace mot::model {
 
-std::unique_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options) {
+std::shared_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".xml" || ext == ".mjcf") return mujoco::MujocoModel::fromMjcf(path, options);
   return mujoco::MujocoModel::fromUrdf(path, options);

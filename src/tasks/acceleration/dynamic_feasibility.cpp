@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::tasks::acceleration {
 namespace {
 
@@ -19,6 +21,8 @@ int checkedSize(const model::ModelInterface& model, const force::Contacts& conta
 DynamicFeasibility::DynamicFeasibility(const model::ModelInterface& model, const force::Contacts& contacts,
                                        std::string name)
     : Task(name, 6, checkedSize(model, contacts, name)), model_(model), contacts_(contacts) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
+  keepAlive(ownerOf(contacts, "task '" + this->name() + "'", "contacts"));
   Blocks blocks{{kAccelerationBlock, model.nv()}};
   for (auto& b : contacts.blocks()) blocks.push_back(b);
   setBlocks(std::move(blocks));

@@ -2,10 +2,13 @@
 
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::tasks::force {
 
 Wrenches::Wrenches(const mot::force::Contacts& contacts, std::string name)
     : Task(std::move(name), contacts.n(), contacts.n()), contacts_(contacts), reference_(Eigen::VectorXd::Zero(contacts.n())) {
+  keepAlive(ownerOf(contacts, "task '" + this->name() + "'", "contacts"));
   setBlocks(contacts.blocks());
 }
 

@@ -1,9 +1,12 @@
 #include "mot/tasks/velocity/angular_momentum.h"
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::tasks::velocity {
 
 AngularMomentum::AngularMomentum(const model::ModelInterface& model, std::string name)
     : Task(std::move(name), 3, model.nv()), model_(model) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   AG_.setZero(6, model.nv());
 }
 

@@ -1,12 +1,14 @@
 #include "mot/tasks/velocity/cartesian.h"
 
 #include "velocity_utils.h"
+#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
 Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
                      std::string_view base_link)
     : Task(std::move(name), 6, model.nv()), model_(model) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   distal_ = model.linkId(distal_link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);
   J_.setZero(6, model.nv());

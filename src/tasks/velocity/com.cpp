@@ -1,8 +1,11 @@
 #include "mot/tasks/velocity/com.h"
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::tasks::velocity {
 
 Com::Com(const model::ModelInterface& model, std::string name) : Task(std::move(name), 3, model.nv()), model_(model) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   resetReference();
 }
 

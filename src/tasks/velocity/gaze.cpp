@@ -5,11 +5,13 @@
 #include <stdexcept>
 
 #include "velocity_utils.h"
+#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
 Gaze::Gaze(std::string name, const model::ModelInterface& model, std::string_view link, const Eigen::Vector3d& axis)
     : Task(std::move(name), 3, model.nv()), model_(model) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   link_ = model.linkId(link);
   if (!(axis.norm() > 0)) throw std::invalid_argument("Gaze '" + this->name() + "': axis must be non-zero");
   axis_ = axis.normalized();

@@ -1,9 +1,12 @@
 #include "mot/tasks/velocity/linear_momentum.h"
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::tasks::velocity {
 
 LinearMomentum::LinearMomentum(const model::ModelInterface& model, std::string name)
     : Task(std::move(name), 3, model.nv()), model_(model) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   AG_.setZero(6, model.nv());
 }
 

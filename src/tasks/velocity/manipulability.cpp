@@ -4,12 +4,14 @@
 #include <cmath>
 
 #include "velocity_utils.h"
+#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
 Manipulability::Manipulability(std::string name, const model::ModelInterface& model, std::string_view link,
                                std::string_view base_link)
     : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   link_ = model.linkId(link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);
   A_.setIdentity();

@@ -3,11 +3,13 @@
 #include <cmath>
 
 #include "velocity_utils.h"
+#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
 MinimumEffort::MinimumEffort(const model::ModelInterface& model, std::string name)
     : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   A_.setIdentity();
   const int first = model.isFloatingBase() ? 6 : 0;
   inv_tau_max_.setZero(model.nv());

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "mot/common/shared_owner.h"
+
 namespace mot::tasks::velocity {
 
 Postural::Postural(const model::ModelInterface& model, std::string name, Coordinates coordinates)
@@ -9,6 +11,7 @@ Postural::Postural(const model::ModelInterface& model, std::string name, Coordin
            model.nv()),
       model_(model),
       coordinates_(coordinates) {
+  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   A_.setZero();
   A_.rightCols(rows()).setIdentity();
   q_ref_ = model.getJointPosition();

@@ -58,11 +58,11 @@ mjModel_* loadMjcfText(const std::string& xml, const std::string& origin);
 class MujocoModel final : public ModelInterface {
  public:
   /// Loads a URDF (floating base if the file has a `floating` joint or options.floating_base is set).
-  static std::unique_ptr<MujocoModel> fromUrdf(const std::string& path, const LoadOptions& options = {});
+  static std::shared_ptr<MujocoModel> fromUrdf(const std::string& path, const LoadOptions& options = {});
   /// Loads an MJCF file; a free joint on the first body is the floating base.
-  static std::unique_ptr<MujocoModel> fromMjcf(const std::string& path, const LoadOptions& options = {});
+  static std::shared_ptr<MujocoModel> fromMjcf(const std::string& path, const LoadOptions& options = {});
   /// Loads MJCF text (tests, generated models).
-  static std::unique_ptr<MujocoModel> fromMjcfString(const std::string& xml, const LoadOptions& options = {});
+  static std::shared_ptr<MujocoModel> fromMjcfString(const std::string& xml, const LoadOptions& options = {});
   ~MujocoModel() override;
 
   /// The underlying MuJoCo model and data (for benchmarks and advanced users; do not resize).
@@ -78,7 +78,7 @@ class MujocoModel final : public ModelInterface {
 
  private:
   MujocoModel(mjModel_* m, std::string mjcf, const LoadOptions& options);
-  static std::unique_ptr<MujocoModel> fromMjcfText(const std::string& xml, const std::string& origin,
+  static std::shared_ptr<MujocoModel> fromMjcfText(const std::string& xml, const std::string& origin,
                                                    std::string generated, const LoadOptions& options);
 
   std::unique_ptr<ModelInterface> doClone() const override;
