@@ -10,9 +10,9 @@
 #  - COMAN standing while its left hand is pushed down (examples/push_hand.yaml): the simulated force-torque
 #    sensor feels it, CartesianAdmittance gives way by F/K and comes back;
 #  - torque-controlled COMAN from a problem file (examples/torque_squat.yaml, `variables: inverse_dynamics`) in
-#    mot sim: a 0.1 m squat on MuJoCo's motors (torque_squat.txt, torque_squat/);
+#    mot sim: the squat into the knee limits on MuJoCo's motors (torque_squat.txt, torque_squat/);
 #  - torque-controlled COMAN in MuJoCo (examples/torque_control.cpp): inverse dynamics x = [q̈ ; wrenches],
-#    the torques to the motors: standing, a 0.2 m squat, the paper's two rocks with and without friction
+#    the torques to the motors: standing, the squat into the knee limits, the paper's two rocks with and without friction
 #    cones (torque_control.txt, torque_control.png, torque_<run>.csv);
 #  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the ones to open
 #    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html,
@@ -62,7 +62,7 @@ run sim examples/reach_across.yaml --out "$out/reach_across" | tee "$out/reach_a
 echo && echo "=== admittance: COMAN's left hand pushed down 15 N (examples/push_hand.yaml), mot sim ==="
 run sim examples/push_hand.yaml --out "$out/push_hand" | tee "$out/push_hand.txt"
 
-echo && echo "=== inverse dynamics from a file: COMAN squats 0.1 m on torque motors (examples/torque_squat.yaml), mot sim ==="
+echo && echo "=== inverse dynamics from a file: COMAN squats into its knee limits on torque motors (examples/torque_squat.yaml), mot sim ==="
 run sim examples/torque_squat.yaml --out "$out/torque_squat" | tee "$out/torque_squat.txt"
 
 echo && echo "=== inverse dynamics: torque-controlled COMAN in MuJoCo (examples/torque_control.cpp) ==="
