@@ -81,27 +81,32 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, *contacts);
   auto cop = std::make_shared<force::CoP>(*contacts, force::Rectangle{-0.1, 0.1, -0.05, 0.05});
   auto cones = std::make_shared<force::FrictionCones>(*contacts, run.rocks ? 0.5 : 0.8, force::ConeLinearization::Inscribed);
+  // A squat's CoM is asked lower than the legs reach: without what `squat` adds, the CoM task alone at its
+  // level folds the waist and pitches the pelvis (a fall). The pelvis's orientation joins the feet; the CoM
+  // may use the legs only (not the waist or the arms); JointLimits stops the knees at their limit, 5 mrad
+  // inside the URDF's.
+  const bool squat = run.drop > 0;
   auto feet = x(left) + x(right);
-  auto s = feet / x(com) / (x(posture) + x(wrenches)) << x(dynamics) << x(torques) << x(cop);
-  if (run.drop > 0) {
-    // A CoM asked lower than the legs reach: without these, the CoM task alone at its level folds the waist
-    // and pitches the pelvis (a fall). The pelvis's orientation joins the feet; the CoM may use the legs
-    // only (not the waist or the arms); JointLimits stops the knees at their limit, 5 mrad inside the URDF's.
+  if (squat) {
     auto pelvis = std::make_shared<acc::Cartesian>("Upright", *model, "Waist");
+    feet = feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}));
     std::vector<bool> legs(static_cast<std::size_t>(model->nv()), false);
     for (int i = 0; i < 6; ++i) legs[static_cast<std::size_t>(i)] = true;
     for (const char* side : {"L", "R"})
       for (const char* j : {"HipSag", "HipLat", "HipYaw", "KneeSag", "AnkSag", "AnkLat"})
         legs[static_cast<std::size_t>(model->jointIndexV(std::string(side) + j))] = true;
     com->setActiveJointsMask(legs);
+  }
+  auto s = feet / x(com) / (x(posture) + x(wrenches)) << x(dynamics);
+  if (squat) {
     auto limits = std::make_shared<mot::constraints::acceleration::JointLimits>(*model, 0.001, 20.0);
     VectorXd lo = model->qMin(), hi = model->qMax();
     lo.tail(model->nq() - 7).array() += 0.005;
     hi.tail(model->nq() - 7).array() -= 0.005;
     limits->setLimits(lo, hi);
-    s = (feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}))) / x(com) /
-            (x(posture) + x(wrenches)) << x(dynamics) << x(limits) << x(torques) << x(cop);
+    s = s << x(limits);
   }
+  s = s << x(torques) << x(cop);
   if (run.cones) s = s << x(cones);
   mot::stack::AutoStack stack(s);
 

@@ -1,6 +1,6 @@
-// mot.io: problem files. loadProblem (mot/io/problem_file.h) gives the C++ LoadedProblem; its model, tasks,
-// constraints, contacts and stack keep the whole problem alive (shared_ptrs that alias the problem's
-// ownership: a task taken from a problem never outlives the model it references). And the registered task
+// mot.io: problem files. loadProblem (mot/io/problem_file.h) gives the C++ LoadedProblem; its model, contacts
+// and stack keep the whole problem alive (shared_ptrs that alias the problem's ownership), and its tasks and
+// constraints hold their own model and contacts, as every task does. And the registered task
 // and constraint types (mot/io/schema.h): the list the loader dispatches on and docs/problem_file_types.md
 // prints.
 #include <optional>
@@ -48,11 +48,10 @@ void bindIo(py::module_& m) {
       .def("isForceProblem", &io::LoadedProblem::isForceProblem)
       .def("isInverseDynamics", &io::LoadedProblem::isInverseDynamics)
       .def("initialConfiguration", &io::LoadedProblem::initialConfiguration, py::return_value_policy::copy)
-      .def("task", [](const ProblemPtr& p, const std::string& name) { return into(p, p->task(name).get()); },
-           py::arg("name"), "The task by its name in the file (not its `indices` selection).")
-      .def("constraint",
-           [](const ProblemPtr& p, const std::string& name) { return into(p, p->constraint(name).get()); },
-           py::arg("name"))
+      // A task or constraint holds its own model and contacts (mot/common/shared_owner.h): handed out as is.
+      .def("task", &io::LoadedProblem::task, py::arg("name"),
+           "The task by its name in the file (not its `indices` selection).")
+      .def("constraint", &io::LoadedProblem::constraint, py::arg("name"))
       .def("taskNames", &io::LoadedProblem::taskNames, py::return_value_policy::copy)
       .def("constraintNames", &io::LoadedProblem::constraintNames, py::return_value_policy::copy)
       .def("stackExpression", &io::LoadedProblem::stackExpression, py::return_value_policy::copy)

@@ -54,7 +54,9 @@ TEST(ReachAcross, SelfCollisionHoldsInRunAndSimAndTheSameMotionCollidesWithout) 
   // Every solution meets every row; only the fallback of a failed cycle (bounds only) may not.
   EXPECT_LT(run.statistics.worst_violation, 1e-9);
   EXPECT_LT(sim.run.statistics.worst_violation, 1e-9);
-  if (run.fallbacks > 0) EXPECT_GT(run.statistics.worst_fallback_violation, 0.0);
+  if (run.fallbacks > 0) {
+    EXPECT_GT(run.statistics.worst_fallback_violation, 0.0);
+  }
 }
 
 TEST(ReachAcross, YamlTypesAndBadInput) {
