@@ -47,7 +47,7 @@ endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(mujoco 2.2.2 REQUIRED)
+include(cmake/mujoco_wheel.cmake)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 # mot::io: YAML problem files (yaml-cpp) and MATLAB .mat logs (matio, found through pkg-config).
@@ -72,7 +72,8 @@ target_include_directories(mot PUBLIC
 target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json fcl)
-set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+# libmot finds MuJoCo's library where the wheel put it (the project's .venv), built or installed.
+set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 INSTALL_RPATH "${MOT_MUJOCO_LIBRARY_DIR}")
 
 # Installed programs find libmot through a relative RPATH ($ORIGIN/../lib), so the prefix can move.
 file(RELATIVE_PATH MOT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})

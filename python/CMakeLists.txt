@@ -46,4 +46,11 @@ if(MOT_BUILD_TESTS)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MOT_MODELS_DIR=${PROJECT_SOURCE_DIR}/../shared/models"
     TIMEOUT 900 LABELS python)
+  # The independent references (Pinocchio, MuJoCo's Python bindings) from requirements.txt, with the
+  # project's .venv interpreter (cmake/mujoco_wheel.cmake: MOT_PYTHON_VENV), on the same built module.
+  add_test(NAME python.references
+    COMMAND ${MOT_PYTHON_VENV}/bin/python -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/references)
+  set_tests_properties(python.references PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MOT_MODELS_DIR=${PROJECT_SOURCE_DIR}/../shared/models"
+    TIMEOUT 900 LABELS python)
 endif()

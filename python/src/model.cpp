@@ -83,6 +83,8 @@ void bindModelInterface(py::module_& m) {
       .def("vMax", &ModelInterface::vMax, kView)
       .def("effortMax", &ModelInterface::effortMax, kView)
       .def("srdf", &ModelInterface::srdf, kView)
+      .def("loadWarnings", &ModelInterface::loadWarnings,
+           "What loading the files accepted with a warning (an SRDF entry skipped, an inertia bounded), one line each.")
       .def("forceTorqueSensors", &ModelInterface::forceTorqueSensors,
            "Force-torque sensor links (the SRDF group force_torque_sensors).");
   // state
@@ -292,26 +294,30 @@ void bindModelInterface(py::module_& m) {
 void bindModel(py::module_& root) {
   py::module_ m = root.def_submodule("model", "Robot models (mot::model).");
   py::class_<model::LoadOptions>(m, "LoadOptions")
-      .def(py::init([](bool floating_base, std::string srdf_path) {
-             return model::LoadOptions{floating_base, std::move(srdf_path)};
+      .def(py::init([](bool floating_base, std::string srdf_path, std::string base) {
+             return model::LoadOptions{floating_base, std::move(srdf_path), std::move(base)};
            }),
-           py::arg("floating_base") = false, py::arg("srdf_path") = "")
+           py::arg("floating_base") = false, py::arg("srdf_path") = "", py::arg("base") = "")
       .def_readwrite("floating_base", &model::LoadOptions::floating_base)
-      .def_readwrite("srdf_path", &model::LoadOptions::srdf_path);
+      .def_readwrite("srdf_path", &model::LoadOptions::srdf_path)
+      .def_readwrite("base", &model::LoadOptions::base,
+                     "MJCF: the body whose free joint is the floating base (empty: the first free body); other free "
+                     "bodies and mocap bodies are world objects, left out of the model.");
   bindSrdf(m);
   bindModelInterface(m);
   // loadModel(path, options) as in C++, or loadModel(path, floating_base=..., srdf_path=...).
   m.def(
       "loadModel",
       [](const std::string& path, std::optional<model::LoadOptions> options, std::optional<bool> floating_base,
-         std::optional<std::string> srdf_path) {
+         std::optional<std::string> srdf_path, std::optional<std::string> base) {
         model::LoadOptions o = options.value_or(model::LoadOptions{});
         if (floating_base) o.floating_base = *floating_base;
         if (srdf_path) o.srdf_path = *srdf_path;
+        if (base) o.base = *base;
         return ModelPtr(model::loadModel(path, o));
       },
       py::arg("path"), py::arg("options") = py::none(), py::kw_only(), py::arg("floating_base") = py::none(),
-      py::arg("srdf_path") = py::none(),
+      py::arg("srdf_path") = py::none(), py::arg("base") = py::none(),
       "Loads a URDF (.urdf) or MJCF (.xml) model with the default backend (MuJoCo).");
 
   // Coordinates by name (model_interface.h: qOf, vOf): dicts in, dicts out.

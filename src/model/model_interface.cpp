@@ -1,5 +1,8 @@
 #include "mot/model/model_interface.h"
 
+#include "mot/common/warnings.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -112,6 +115,7 @@ std::unique_ptr<ModelInterface> ModelInterface::clone() const {
   copy->effort_max_ = effort_max_;
   copy->srdf_ = srdf_;
   copy->ft_sensors_ = ft_sensors_;
+  copy->load_warnings_ = load_warnings_;
   if (q_.size() == nq_) copy->setJointPosition(q_);
   if (v_.size() == nv_) copy->setJointVelocity(v_);
   if (updated_) copy->update();
@@ -325,6 +329,58 @@ double qAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>&
 double vAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& v, std::string_view name) {
   if (v.size() != model.nv()) throw std::invalid_argument("vAt: v has size " + std::to_string(v.size()) + ", nv = " + std::to_string(model.nv()));
   return v[findNameOrThrow(name, model.vNames(), "v coordinate")];
+}
+
+void ModelInterface::addLoadWarning(const std::string& text) {
+  load_warnings_.push_back(text);
+  mot::warn(text);
+}
+
+void ModelInterface::adoptSrdf(Srdf srdf, const std::string& path) {
+  for (const auto& w : srdf.warnings) addLoadWarning(w);
+  srdf.warnings.clear();
+  auto known = [&](const std::string& link) {
+    return std::find(link_names_.begin(), link_names_.end(), link) != link_names_.end();
+  };
+  auto unknown = [&](const std::string& link, int line, const std::string& where) {
+    std::string text = "SRDF '" + path + "'" + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + where + " names link '" + link +
+                       "', which the model lacks";
+    const auto close = closestNames(link, link_names_);
+    if (!close.empty()) {
+      text += " (closest: ";
+      for (std::size_t i = 0; i < close.size(); ++i) text += (i ? ", '" : "'") + close[i] + "'";
+      text += ")";
+    }
+    addLoadWarning(text + ": skipped");
+  };
+  std::vector<std::string> group_names;
+  for (auto& g : srdf.groups) {
+    group_names.push_back(g.name);
+    std::vector<std::string> links;
+    for (const auto& l : g.links)
+      if (known(l)) links.push_back(l);
+      else unknown(l, g.line, "group '" + g.name + "'");
+    g.links = std::move(links);
+    std::vector<SrdfChain> chains;
+    for (const auto& c : g.chains) {
+      const bool ok = known(c.base_link) && known(c.tip_link);
+      if (ok) chains.push_back(c);
+      else unknown(known(c.base_link) ? c.tip_link : c.base_link, g.line, "a chain of group '" + g.name + "'");
+    }
+    g.chains = std::move(chains);
+  }
+  std::vector<SrdfGroupState> states;
+  for (auto& s : srdf.group_states)
+    if (std::find(group_names.begin(), group_names.end(), s.group) != group_names.end()) states.push_back(std::move(s));
+    else addLoadWarning("SRDF '" + path + "':" + std::to_string(s.line) + ": group_state '" + s.name +
+                        "' names group '" + s.group + "', which the file lacks: skipped");
+  srdf.group_states = std::move(states);
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const auto& [a, b] : srdf.disabled_collisions)
+    if (known(a) && known(b)) pairs.emplace_back(a, b);
+    else unknown(known(a) ? b : a, 0, "disable_collisions '" + a + "' / '" + b + "'");
+  srdf.disabled_collisions = std::move(pairs);
+  srdf_ = std::move(srdf);
 }
 
 }  // namespace mot::model

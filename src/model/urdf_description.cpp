@@ -4,6 +4,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -150,6 +152,28 @@ void checkNumericAttributes(const tinyxml2::XMLElement* robot, const std::string
   }
 }
 
+// A link's mass must be finite and >= 0, its inertia finite: checked here, before anything reads them (a
+// negative mass would otherwise be dropped later, and the total mass come out wrong).
+void checkInertial(const tinyxml2::XMLElement* link, const std::string& name, const std::string& origin) {
+  const auto* inertial = link->FirstChildElement("inertial");
+  if (!inertial) return;
+  auto where = [&](const tinyxml2::XMLElement* e) {
+    return "URDF " + origin + ": line " + std::to_string(e->GetLineNum()) + ": link '" + name + "'";
+  };
+  if (const auto* m = inertial->FirstChildElement("mass")) {
+    const char* text = m->Attribute("value");
+    const double mass = text ? std::strtod(text, nullptr) : 0.0;
+    if (!text || !std::isfinite(mass) || mass < 0)
+      throw std::invalid_argument(where(m) + " has mass '" + (text ? text : "") + "': a finite mass >= 0 is needed");
+  }
+  if (const auto* i = inertial->FirstChildElement("inertia"))
+    for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+      const char* text = i->Attribute(a);
+      if (text && !std::isfinite(std::strtod(text, nullptr)))
+        throw std::invalid_argument(where(i) + ": inertia " + a + " = '" + text + "' is not finite");
+    }
+}
+
 }  // namespace
 
 UrdfDescription readUrdfString(const std::string& text, const std::string& origin) {
@@ -168,8 +192,15 @@ UrdfDescription readUrdfString(const std::string& text, const std::string& origi
   // undefined materials neither stop the load nor fill the console. Collision primitives are kept for the
   // simulator (mot/sim).
   std::map<std::string, std::vector<CollisionShape>> collisions;
+  std::map<std::string, int> link_line, joint_line;
+  for (const auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint"))
+    if (const char* n = e->Attribute("name")) joint_line.emplace(n, e->GetLineNum());
   for (auto* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
-    if (const char* n = link->Attribute("name")) collisions[n] = readCollisions(link, origin);
+    if (const char* n = link->Attribute("name")) {
+      collisions[n] = readCollisions(link, origin);
+      link_line.emplace(n, link->GetLineNum());
+      checkInertial(link, n, origin);
+    }
     while (auto* e = link->FirstChildElement("visual")) link->DeleteChild(e);
     while (auto* e = link->FirstChildElement("collision")) link->DeleteChild(e);
   }
@@ -194,9 +225,20 @@ UrdfDescription readUrdfString(const std::string& text, const std::string& origi
     UrdfLink link;
     link.name = item.link->name;
     link.parent = item.parent;
+    if (auto it = link_line.find(link.name); it != link_line.end()) link.line = it->second;
     if (const auto& joint = item.link->parent_joint) {
       link.joint_name = joint->name;
+      if (auto it = joint_line.find(joint->name); it != joint_line.end()) link.joint_line = it->second;
       link.joint_type = toJointType(*joint, origin);
+      if (joint->dynamics) {
+        link.damping = joint->dynamics->damping;
+        link.friction = joint->dynamics->friction;
+      }
+      if (joint->mimic) {
+        link.mimic_joint = joint->mimic->joint_name;
+        link.mimic_multiplier = joint->mimic->multiplier;
+        link.mimic_offset = joint->mimic->offset;
+      }
       link.parent_T_joint = toIsometry(joint->parent_to_joint_origin_transform);
       link.axis << joint->axis.x, joint->axis.y, joint->axis.z;
       if (link.joint_type != JointType::Fixed && link.joint_type != JointType::Floating) {

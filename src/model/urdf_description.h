@@ -23,6 +23,8 @@ struct CollisionShape {
 
 struct UrdfLink {
   std::string name;
+  int line = 0;                     ///< of the <link> element in the file (messages and warnings)
+  int joint_line = 0;               ///< of the <joint> element from the parent
   int parent = -1;                  ///< index of the parent link, −1 for the root
   std::vector<int> children;        ///< in the file's joint order
   // joint from the parent (unused for the root)
@@ -32,7 +34,10 @@ struct UrdfLink {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   double lower = 0, upper = 0, velocity = 0, effort = 0;
   bool has_limits = false;
-  // inertial, expressed in the link frame
+  double damping = 0, friction = 0;  ///< <dynamics>: N m s/rad (N s/m), N m (N)
+  std::string mimic_joint;           ///< <mimic joint=...>: the joint this one follows (empty: none)
+  double mimic_multiplier = 1, mimic_offset = 0;
+  // inertial, expressed in the link frame (mass >= 0 and finite: checked on reading)
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the CoM, link-frame axes

@@ -399,8 +399,8 @@ void Simulator::sense() {
   }
   for (int c = 0; c < d_->ncon; ++c) {
     const mjContact& con = d_->contact[c];
-    const int b1 = body_group_[static_cast<std::size_t>(m_->geom_bodyid[con.geom1])];
-    const int b2 = body_group_[static_cast<std::size_t>(m_->geom_bodyid[con.geom2])];
+    const int b1 = body_group_[static_cast<std::size_t>(m_->geom_bodyid[con.geom[0]])];
+    const int b2 = body_group_[static_cast<std::size_t>(m_->geom_bodyid[con.geom[1]])];
     double f6[6];
     mj_contactForce(m_, d_, c, f6);
     // The contact frame's rows are its axes in world coordinates, the first the normal (from geom1 to

@@ -68,13 +68,21 @@ TEST_F(ErrorsTest, UnknownLinkSuggestsClosestNames) {
   EXPECT_NE(message.find("unknown link 'l_sol'"), std::string::npos) << message;
   EXPECT_NE(message.find("'l_sole'"), std::string::npos) << message;
   EXPECT_NE(messageOf([&] { model->jointIndexQ("LKneeSagg"); }).find("'LKneeSag'"), std::string::npos);
-  // An SRDF chain naming an unknown link is rejected with the group's name.
-  const std::string srdf = writeTemp("typo.srdf", "<robot name=\"coman\"><group name=\"leg\"><chain base_link=\"Waist\" tip_link=\"l_sol\"/></group></robot>");
+  // An SRDF chain naming an unknown link is skipped, as srdfdom does, with a warning naming the group, the
+  // file's line and the closest names; the rest of the file is kept.
+  const std::string srdf = writeTemp("typo.srdf",
+                                     "<robot name=\"coman\">\n<group name=\"leg\"><chain base_link=\"Waist\" tip_link=\"l_sol\"/></group>\n"
+                                     "<group name=\"arm\"><chain base_link=\"Waist\" tip_link=\"l_wrist\"/></group></robot>");
   mot::model::LoadOptions options;
   options.srdf_path = srdf;
-  const std::string srdf_message = messageOf([&] { MujocoModel::fromUrdf(modelPath("coman/coman.urdf"), options); });
-  EXPECT_NE(srdf_message.find("group 'leg'"), std::string::npos) << srdf_message;
-  EXPECT_NE(srdf_message.find("'l_sole'"), std::string::npos) << srdf_message;
+  auto typo = MujocoModel::fromUrdf(modelPath("coman/coman.urdf"), options);
+  ASSERT_EQ(typo->loadWarnings().size(), 1u);
+  const std::string& warning = typo->loadWarnings()[0];
+  EXPECT_NE(warning.find("group 'leg'"), std::string::npos) << warning;
+  EXPECT_NE(warning.find(srdf + "':2"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("'l_sole'"), std::string::npos) << warning;
+  EXPECT_TRUE(typo->srdf().findGroup("leg")->chains.empty());
+  EXPECT_EQ(typo->srdf().findGroup("arm")->chains.size(), 1u);
 }
 
 TEST_F(ErrorsTest, WrongVectorSize) {

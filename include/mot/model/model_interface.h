@@ -40,6 +40,9 @@ struct LoadOptions {
   bool floating_base = false;
   /// SRDF file (groups, chains, group states); empty for none.
   std::string srdf_path;
+  /// MJCF: the body whose free joint is the floating base; empty: the first body with a free joint. Other
+  /// free bodies and mocap bodies of the file are world objects, left out of the model (not in q, v, mass).
+  std::string base;
 };
 
 // Owned by a std::shared_ptr (loadModel returns one): the tasks and constraints built on a model share its
@@ -86,6 +89,9 @@ class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
   /// each of its joints (COMAN's l_arm_ft_joint → l_arm_ft), then its links, in the group's order. Empty
   /// when the SRDF has no such group. A sensor measures the wrench between its link's side and the parent.
   const std::vector<std::string>& forceTorqueSensors() const { return ft_sensors_; }
+  /// What loading the model files accepted with a warning, one line each, naming the file and line (an SRDF
+  /// entry naming a link the URDF lacks, skipped; a URDF inertia bounded to a valid one). Also printed once.
+  const std::vector<std::string>& loadWarnings() const { return load_warnings_; }
 
   // ---- state ----
   /// Sets q (size nq, finite, non-zero quaternion). Stored as given; takes effect at update().
@@ -192,6 +198,12 @@ class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
   Eigen::VectorXd q_min_, q_max_, v_max_, effort_max_;
   Srdf srdf_;
   std::vector<std::string> ft_sensors_;
+  std::vector<std::string> load_warnings_;
+  /// Records a load warning (loadWarnings()) and prints it once (mot::warn).
+  void addLoadWarning(const std::string& text);
+  /// Keeps `srdf` (parsed from `path`) without what names a link this model lacks: group links and chains,
+  /// disabled collision pairs; group states of unknown groups. Each skip is a load warning (srdfdom's policy).
+  void adoptSrdf(Srdf srdf, const std::string& path);
 
  private:
   void checkUpdated(const char* what) const;

@@ -1,7 +1,9 @@
 #pragma once
 // SRDF: the semantic description beside a URDF (groups, chains, named states, disabled collision pairs).
-// Parsed with tinyxml2 (Debian has no srdfdom). Names are kept as written; they are checked against the
-// URDF by the model that loads them.
+// Parsed with tinyxml2 (Debian has no srdfdom), as leniently as srdfdom: malformed XML is an error, but an
+// entry that lacks an attribute (a group_state without `group`) is skipped with a warning naming its line,
+// and the rest of the file is kept. Names are kept as written; the model that loads them skips, with a
+// warning, those its URDF lacks (srdfdom does the same).
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,12 +16,14 @@ struct SrdfChain {
 
 struct SrdfGroup {
   std::string name;
+  int line = 0;  ///< of <group> in the file
   std::vector<std::string> links, joints, subgroups;
   std::vector<SrdfChain> chains;
 };
 
 struct SrdfGroupState {
   std::string name, group;
+  int line = 0;
   std::vector<std::pair<std::string, std::vector<double>>> joint_values;
 };
 
@@ -33,6 +37,8 @@ struct Srdf {
   std::vector<SrdfGroupState> group_states;
   std::vector<SrdfVirtualJoint> virtual_joints;
   std::vector<std::pair<std::string, std::string>> disabled_collisions;
+  /// What the parser skipped, one line each ("SRDF 'file':12: <group_state name="x"> has no 'group': skipped").
+  std::vector<std::string> warnings;
 
   /// The group of that name, or nullptr.
   const SrdfGroup* findGroup(const std::string& name) const;

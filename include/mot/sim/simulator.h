@@ -1,5 +1,5 @@
 #pragma once
-// Simulator: the robot in MuJoCo's physics (Debian's libmujoco 2.2.2), position-servoed joints, for closing
+// Simulator: the robot in MuJoCo 3's physics, position-servoed joints, for closing
 // the loop of a MoT controller: sense → model update → stack update → solve → act (mot/io/sim_run.h runs it).
 //
 // The scene is MoT's own MJCF of the URDF (mot/model/mujoco: one body per link, the control model's
@@ -99,7 +99,7 @@ struct Options {
   /// MuJoCo's no-slip post-solver iterations (mjOption::noslip_iterations). 0 (MuJoCo's default): its soft
   /// contacts creep under any tangential load (measured: 1 cm/s down a 45° slope at 80 % of μ). With
   /// Elliptic cones a few iterations make static friction hold, as a rigid contact would, inside the cone
-  /// (in MuJoCo 2.2.2 they do not stop the creep of pyramidal cones: measured in
+  /// (they do not stop the creep of pyramidal cones: measured in
   /// tests/sim/inverse_dynamics_sim_test.cpp).
   int noslip_iterations = 0;
 };

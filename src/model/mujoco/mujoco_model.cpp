@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "../urdf_description.h"
+#include "../urdf_inertia.h"
 #include "mot/common/names.h"
 
 namespace mot::model::mujoco {
@@ -46,11 +47,35 @@ void installHandlers() {
   });
 }
 
+std::string number(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+// MuJoCo names an element of MoT's generated MJCF ("Element name 'base_link', id 1, line 5"): a body is a
+// URDF link of the same name, so the message is given in the user's terms, the URDF's line.
+std::string inUrdfTerms(const std::string& mujoco_message, const detail::UrdfDescription& urdf, const std::string& path) {
+  std::string first = mujoco_message.substr(0, mujoco_message.find('\n'));
+  if (first.rfind("Error: ", 0) == 0) first = first.substr(7);
+  const std::string key = "Element name '";
+  const auto at = mujoco_message.find(key);
+  if (at != std::string::npos) {
+    const auto end = mujoco_message.find('\'', at + key.size());
+    const std::string name = mujoco_message.substr(at + key.size(), end - at - key.size());
+    for (const auto& link : urdf.links)
+      if (link.name == name)
+        return "URDF '" + path + "': line " + std::to_string(link.line) + ": link '" + name + "': " + first;
+  }
+  return "URDF '" + path + "': " + first;
+}
+
 class MjcfWriter {
  public:
   MjcfWriter(const detail::UrdfDescription& urdf, const LoadOptions& options, const std::string& origin,
              const PhysicsMjcf* physics = nullptr)
-      : urdf_(urdf), options_(options), origin_(origin), physics_(physics) {
+      : urdf_(urdf), options_(options), origin_(origin), physics_(physics),
+        merged_(detail::mergeInertia(urdf, options.floating_base, origin)) {
     out_ << std::setprecision(17);
     if (physics_)
       for (const auto& [link, xml] : physics_->body_xml) {
@@ -62,6 +87,17 @@ class MjcfWriter {
   }
 
   int skippedMeshes() const { return skipped_meshes_; }
+  /// What the model accepted with a warning: bounded inertias, mimic joints kept independent.
+  std::vector<std::string> warnings() const {
+    std::vector<std::string> out = merged_.bounded;
+    for (const auto& link : urdf_.links)
+      if (!link.mimic_joint.empty())
+        out.push_back("URDF " + origin_ + ": line " + std::to_string(link.joint_line) + ": joint '" + link.joint_name +
+                      "' mimics '" + link.mimic_joint + "': MoT keeps it an independent degree of freedom (the "
+                      "coupling q = " + number(link.mimic_multiplier) + " q(" + link.mimic_joint + ") + " +
+                      number(link.mimic_offset) + " is not enforced)");
+    return out;
+  }
 
   std::string write() {
     out_ << "<mujoco model=\"" << xmlEscape(urdf_.name) << "\">\n"
@@ -93,11 +129,12 @@ class MjcfWriter {
     const Eigen::Quaterniond r(link.parent_T_joint.linear());
     out_ << pad << "<body name=\"" << xmlEscape(link.name) << "\" pos=\"" << p.x() << ' ' << p.y() << ' ' << p.z()
          << "\" quat=\"" << r.w() << ' ' << r.x() << ' ' << r.y() << ' ' << r.z() << "\">\n";
-    if (link.mass > 0) {
-      const Eigen::Matrix3d& I = link.inertia;
-      out_ << pad << "  <inertial pos=\"" << link.com.x() << ' ' << link.com.y() << ' ' << link.com.z()
-           << "\" mass=\"" << link.mass << "\" fullinertia=\"" << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' '
-           << I(0, 1) << ' ' << I(0, 2) << ' ' << I(1, 2) << "\"/>\n";
+    // The link's body carries the merged inertial of the fixed-joint links it hosts (urdf_inertia.h).
+    if (const detail::BodyInertia& b = merged_.body[static_cast<std::size_t>(index)]; b.mass > 0) {
+      const Eigen::Matrix3d& I = b.inertia;
+      out_ << pad << "  <inertial pos=\"" << b.com.x() << ' ' << b.com.y() << ' ' << b.com.z() << "\" mass=\"" << b.mass
+           << "\" fullinertia=\"" << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' ' << I(0, 1) << ' ' << I(0, 2)
+           << ' ' << I(1, 2) << "\"/>\n";
     }
     const bool is_top = link.parent < 0 || urdf_.links[static_cast<std::size_t>(link.parent)].name == "world";
     const std::string joint = xmlEscape(link.joint_name);
@@ -162,11 +199,12 @@ class MjcfWriter {
   const LoadOptions& options_;
   std::string origin_;
   const PhysicsMjcf* physics_ = nullptr;
+  detail::MergedInertia merged_;
   int skipped_meshes_ = 0;
   std::ostringstream out_;
 };
 
-// MuJoCo's mju_mulInertVec (not exported by 2.2.2): 10-vector spatial inertia [Ixx Iyy Izz Ixy Ixz Iyz m·c m]
+// MuJoCo's mju_mulInertVec (not part of its public API): 10-vector spatial inertia [Ixx Iyy Izz Ixy Ixz Iyz m·c m]
 // times a motion vector [ω ; v], giving a momentum [angular ; linear].
 void mulInertVec(double res[6], const double i[10], const double v[6]) {
   res[0] = i[0] * v[0] + i[3] * v[1] + i[4] * v[2] - i[8] * v[4] + i[7] * v[5];
@@ -193,8 +231,18 @@ std::string readFile(const std::string& path, const char* what) {
 std::shared_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, const LoadOptions& options) {
   const std::string text = readFile(path, "URDF");
   const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
-  std::string mjcf = MjcfWriter(urdf, options, "'" + path + "'").write();
-  auto model = fromMjcfText(mjcf, "'" + path + "' (as MJCF)", mjcf, options);
+  MjcfWriter writer(urdf, options, "'" + path + "'");
+  std::string mjcf = writer.write();
+  std::shared_ptr<MujocoModel> model;
+  try {
+    model = fromMjcfText(mjcf, "'" + path + "' (as MJCF)", mjcf, options);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const auto at = what.find("Error: ");
+    if (at == std::string::npos) throw;  // an SRDF message: already in the user's terms
+    throw std::invalid_argument(inUrdfTerms(what.substr(at), urdf, path));
+  }
+  for (const auto& w : writer.warnings()) model->addLoadWarning(w);
   // The SRDF's force-torque sensor joints are usually fixed joints: their child links are the sensor frames.
   std::vector<std::string> joints;
   for (const auto& link : urdf.links) joints.push_back(link.joint_name);
@@ -238,7 +286,8 @@ void checkNoPendingSensors(const std::vector<std::string>& pending, const LoadOp
 }  // namespace
 
 std::shared_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, const LoadOptions& options) {
-  auto model = fromMjcfText(readFile(path, "MJCF"), "'" + path + "'", "", options);
+  readFile(path, "MJCF");  // a missing or unreadable file, named
+  auto model = std::shared_ptr<MujocoModel>(new MujocoModel(loadMjcfFile(path, options.base), "", options));
   checkNoPendingSensors(model->ft_pending_, options);
   return model;
 }
@@ -265,16 +314,86 @@ std::string xmlEscape(const std::string& s) {
 
 mjModel* loadMjcfText(const std::string& xml, const std::string& origin) {
   installHandlers();
-  auto vfs = std::make_unique<mjVFS>();  // large struct: keep it off the stack
+  auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "mot_model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(vfs.get());
     throw std::runtime_error("MuJoCo: cannot create a virtual file for " + origin);
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
+  }
   char error[1024] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  mjModel* m = nullptr;
+  try {
+    m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  } catch (...) {
+    mj_deleteVFS(vfs.get());
+    throw;
+  }
   mj_deleteVFS(vfs.get());
   if (!m) throw std::invalid_argument("cannot load model " + origin + ": " + error);
+  return m;
+}
+
+namespace {
+
+std::string specName(mjsElement* e) {
+  const mjString* n = mjs_getName(e);
+  return n ? mjs_getString(n) : std::string();
+}
+
+bool hasFreeJoint(mjsBody* body) {
+  for (mjsElement* j = mjs_firstChild(body, mjOBJ_JOINT, 0); j; j = mjs_nextChild(body, j, 0))
+    if (mjs_asJoint(j)->type == mjJNT_FREE) return true;
+  return false;
+}
+
+// The robot of an MJCF scene: the base body's tree (its free joint the floating base) and the bodies welded or
+// jointed to the world that are not world objects. World objects, left out: mocap bodies and every other
+// top-level body with a free joint (a loose box beside the robot).
+void keepTheRobot(mjSpec* spec, const std::string& path, const std::string& base) {
+  mjsBody* world = mjs_findBody(spec, "world");
+  std::vector<mjsBody*> top;
+  for (mjsElement* e = mjs_firstChild(world, mjOBJ_BODY, 0); e; e = mjs_nextChild(world, e, 0)) top.push_back(mjs_asBody(e));
+  mjsBody* robot = nullptr;
+  std::vector<std::string> free_names;
+  for (mjsBody* b : top)
+    if (hasFreeJoint(b)) {
+      free_names.push_back(specName(b->element));
+      if (!robot && (base.empty() || free_names.back() == base)) robot = b;
+    }
+  if (!base.empty() && !robot) {
+    std::vector<std::string> names;
+    for (mjsBody* b : top) names.push_back(specName(b->element));
+    try {
+      findNameOrThrow(base, free_names.empty() ? names : free_names, "free-floating body");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("MJCF '" + path + "': base: " + e.what());
+    }
+  }
+  for (mjsBody* b : top)
+    if ((b != robot && hasFreeJoint(b)) || b->mocap)
+      if (mjs_delete(spec, b->element) != 0)
+        throw std::invalid_argument("MJCF '" + path + "': cannot leave out the world object '" + specName(b->element) + "'");
+}
+
+}  // namespace
+
+mjModel* loadMjcfFile(const std::string& path, const std::string& base) {
+  installHandlers();
+  char error[1024] = "";
+  // From the file itself, not its text: MuJoCo resolves meshdir, texturedir and <include> against its folder.
+  mjSpec* spec = mj_parseXML(path.c_str(), nullptr, error, sizeof(error));
+  if (!spec) throw std::invalid_argument("cannot load MJCF '" + path + "': " + error);
+  mjModel* m = nullptr;
+  try {
+    keepTheRobot(spec, path, base);
+    m = mj_compile(spec, nullptr);
+    if (!m) throw std::invalid_argument("cannot load MJCF '" + path + "': " + mjs_getError(spec));
+  } catch (...) {
+    mj_deleteSpec(spec);
+    throw;
+  }
+  mj_deleteSpec(spec);
   return m;
 }
 
@@ -313,6 +432,14 @@ void MujocoModel::build(const LoadOptions& options) {
     const char* n = mj_id2name(m_, mjOBJ_BODY, b);
     links.emplace_back(n ? n : ("body" + std::to_string(b)));
   }
+  m_nbody_ = m_->nbody;
+  for (int s = 0; s < m_->nsite; ++s) {  // named sites are frames too (an MJCF's feet and palms)
+    const char* n = mj_id2name(m_, mjOBJ_SITE, s);
+    if (!n || !*n || std::find(links.begin(), links.end(), n) != links.end()) continue;
+    links.emplace_back(n);
+    site_body_.push_back(m_->site_bodyid[s]);
+    site_id_.push_back(s);
+  }
   bool floating = false;
   for (int j = 0; j < m_->njnt; ++j) {
     const char* n = mj_id2name(m_, mjOBJ_JOINT, j);
@@ -320,9 +447,12 @@ void MujocoModel::build(const LoadOptions& options) {
     qidx.push_back(m_->jnt_qposadr[j]);
     vidx.push_back(m_->jnt_dofadr[j]);
     if (m_->jnt_type[j] == mjJNT_FREE) {
-      if (j != 0)
-        throw std::invalid_argument("model '" + joints.back() +
-                                    "': MoT supports one floating base, as the first joint (free joint on the first body)");
+      if (j != 0) {
+        const char* body = mj_id2name(m_, mjOBJ_BODY, m_->jnt_bodyid[j]);
+        throw std::invalid_argument("body '" + std::string(body ? body : "body" + std::to_string(m_->jnt_bodyid[j])) +
+                                    "' has a free joint inside the robot: MoT supports one floating base, the free "
+                                    "joint of the robot's base body (free bodies beside the robot are world objects)");
+      }
       floating = true;
     }
   }
@@ -340,19 +470,7 @@ void MujocoModel::build(const LoadOptions& options) {
     }
   }
   if (!options.srdf_path.empty()) {
-    srdf_ = parseSrdfFile(options.srdf_path);
-    // Chains and group links must name links of this model: a typo here would silently empty a group.
-    auto check = [&](const std::string& link, const std::string& group) {
-      try {
-        linkId(link);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument("SRDF '" + options.srdf_path + "', group '" + group + "': " + e.what());
-      }
-    };
-    for (const auto& g : srdf_.groups) {
-      for (const auto& l : g.links) check(l, g.name);
-      for (const auto& c : g.chains) check(c.base_link, g.name), check(c.tip_link, g.name);
-    }
+    adoptSrdf(parseSrdfFile(options.srdf_path), options.srdf_path);
     if (const SrdfGroup* g = srdf_.findGroup("force_torque_sensors")) {
       for (const auto& joint : g->joints) {
         const int j = mj_name2id(m_, mjOBJ_JOINT, joint.c_str());
@@ -438,21 +556,29 @@ Vector6d MujocoModel::pointAcceleration(int body, const double* point) const {
   return out;
 }
 
+const double* MujocoModel::framePos(int link) const {
+  return link < m_nbody_ ? d_->xpos + 3 * link : d_->site_xpos + 3 * site_id_[static_cast<std::size_t>(link - m_nbody_)];
+}
+
+const double* MujocoModel::frameMat(int link) const {
+  return link < m_nbody_ ? d_->xmat + 9 * link : d_->site_xmat + 9 * site_id_[static_cast<std::size_t>(link - m_nbody_)];
+}
+
 void MujocoModel::doPose(int link, Eigen::Isometry3d& world_T_link) const {
   world_T_link.setIdentity();
-  world_T_link.translation() = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * link);
-  world_T_link.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * link);
+  world_T_link.translation() = Eigen::Map<const Eigen::Vector3d>(framePos(link));
+  world_T_link.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frameMat(link));
 }
 
 void MujocoModel::doPointJacobian(int link, const Eigen::Vector3d& point_world, Eigen::Ref<Eigen::MatrixXd> J) const {
-  mj_jac(m_, d_, jacp_.data(), jacr_.data(), point_world.data(), link);
+  mj_jac(m_, d_, jacp_.data(), jacr_.data(), point_world.data(), frameBody(link));
   J.topRows<3>() = jacp_;
   J.bottomRows<3>() = jacr_;
 }
 
 void MujocoModel::doJdotTimesV(int link, Eigen::Ref<Vector6d> jdot_v) const {
   ensureVelocityPass();
-  jdot_v = pointAcceleration(link, d_->xpos + 3 * link);
+  jdot_v = pointAcceleration(frameBody(link), framePos(link));
 }
 
 void MujocoModel::doCOM(Eigen::Ref<Eigen::Vector3d> com) const { com = Eigen::Map<const Eigen::Vector3d>(d_->subtree_com); }
@@ -485,7 +611,7 @@ void MujocoModel::doCOMJdotTimesV(Eigen::Ref<Eigen::Vector3d> jdot_v) const {
 
 void MujocoModel::doInertiaMatrix(Eigen::Ref<Eigen::MatrixXd> M) const {
   ensureCompositeInertia();
-  mj_fullM(m_, mass_matrix_.data(), d_->qM);
+  mj_fullM(m_, d_, mass_matrix_.data());
   M = mass_matrix_;
 }
 

@@ -1,11 +1,16 @@
 #pragma once
-// The MuJoCo backend of ModelInterface (Debian's libmujoco 2.2.2).
+// The MuJoCo backend of ModelInterface (MuJoCo 3, from its PyPI wheel: see cmake/mujoco_wheel.cmake).
 //
 // URDF files are not given to MuJoCo's own URDF importer: that importer fuses links attached by fixed
 // joints, needs the mesh files, drops velocity limits and adds a free joint on its own. Instead the URDF
 // is read with urdfdom and written as MJCF with one body per link (fixed-joint links included, so every
 // link is a frame), inertials exactly as written (rotated into the link frame), no geometry, no MuJoCo
-// joint limits (MoT's constraints own the limits). MJCF files are loaded as they are.
+// joint limits (MoT's constraints own the limits). A link on a fixed joint carries no mass of its own: its
+// inertial is merged into the moving link it rides on (as Pinocchio does), and an inertia MuJoCo would refuse
+// is bounded to the nearest valid one with a warning (src/model/urdf_inertia.h).
+// MJCF files are loaded by MuJoCo from their path (meshes, textures and includes relative to the file); the
+// robot is the tree of the base body (LoadOptions::base), world objects (other free bodies, mocap bodies)
+// are left out. Frames are the bodies, then the named sites (linkNames()).
 //
 // Conventions are those of ModelInterface; the floating base is MuJoCo's free joint:
 //   q = [p (world) ; quaternion w x y z], v = [ṗ (world) ; ω (base frame)].
@@ -54,6 +59,9 @@ std::string xmlEscape(const std::string& s);
 /// Loads MJCF text into a raw mjModel (MuJoCo's errors as std::invalid_argument naming `origin`). The caller
 /// owns it (mj_deleteModel).
 mjModel_* loadMjcfText(const std::string& xml, const std::string& origin);
+/// Loads the robot of an MJCF file (its meshdir, texturedir and includes relative to its folder, from any
+/// working directory), without the world objects (see MujocoModel); `base` as LoadOptions::base.
+mjModel_* loadMjcfFile(const std::string& path, const std::string& base = "");
 
 class MujocoModel final : public ModelInterface {
  public:
@@ -101,12 +109,19 @@ class MujocoModel final : public ModelInterface {
   void build(const LoadOptions& options);
   void ensureVelocityPass() const;
   void ensureCompositeInertia() const;
+  /// The body a frame (link id) rides on, and the frame's world position and orientation (row-major).
+  int frameBody(int link) const { return link < m_nbody_ ? link : site_body_[static_cast<std::size_t>(link - m_nbody_)]; }
+  const double* framePos(int link) const;
+  const double* frameMat(int link) const;
   /// Classical acceleration (zero joint acceleration, no gravity) of a world point fixed to body b.
   Vector6d pointAcceleration(int body, const double* point) const;
 
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   mjModel_* m_ = nullptr;
   mjData_* d_ = nullptr;
+  int m_nbody_ = 0;             // frames [0, nbody) are bodies, the rest named sites
+  std::vector<int> site_body_;  // per site frame: its body
+  std::vector<int> site_id_;    // per site frame: its MuJoCo site id
   std::string mjcf_;
   // SRDF force_torque_sensors joints that are not MuJoCo joints (URDF fixed joints): fromUrdf resolves them.
   std::vector<std::string> ft_pending_;
