@@ -4,6 +4,8 @@
 // frames, mesh paths relative to the model file; and what stays an error, named.
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include <Eigen/Eigenvalues>
 #include <filesystem>
 #include <fstream>
@@ -51,8 +53,9 @@ const char* kArm = R"(<robot name="arm">
 TEST_F(ShippedModelsTest, FixedLinksMergeIntoTheirMovingParentAndInvalidInertiasAreBoundedByName) {
   const std::string path = writeTemp("arm.urdf", kArm);
   auto model = MujocoModel::fromUrdf(path);
-  // The camera's 0.5 kg ride on 'upper': total mass exact, the camera still a frame.
-  EXPECT_NEAR(model->getMass(), 3.5, 1e-15);
+  // The camera's 0.5 kg ride on 'upper', the camera still a frame; the mass is the dynamics', the massless
+  // finger's floor (1e-9 kg, urdf_inertia.h) included.
+  EXPECT_NEAR(model->getMass(), 3.5 + 1e-9, 1e-15);
   model->linkId("camera");
   // Merged: m = 2.5, c = (2·(0,0,0.2) + 0.5·(0,0,0.4)+0.5·R(0.1,0,0)) / 2.5; the rotation puts the camera's
   // offset on the upper link's y axis.
