@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import mot
-from conftest import MODELS
+from conftest import MODELS, random_q
 
 MJCFS = sorted(p for p in glob.glob(os.path.join(MODELS, "**", "*.xml"), recursive=True)
                if "<worldbody" in open(p).read() or "<include" in open(p).read())
@@ -25,16 +25,8 @@ def test_mass_and_frames_match_mujoco(path):
     assert abs(model.getMass() - robot_mass) < 1e-12
 
     rng = np.random.default_rng(3)
-    lo, hi = model.qMin(), model.qMax()
     for _ in range(5):
-        q = model.neutral()
-        first = 7 if model.isFloatingBase() else 0
-        for i in range(first, model.nq()):
-            q[i] = rng.uniform(max(lo[i], -np.pi), min(hi[i], np.pi))
-        if model.isFloatingBase():
-            q[:3] = rng.normal(size=3)
-            quat = rng.normal(size=4)
-            q[3:7] = quat / np.linalg.norm(quat)
+        q = random_q(model, rng)
         model.setJointPosition(q)
         model.update()
         qpos = ref.qpos0.copy()

@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 import mot
-from conftest import MODELS
+from conftest import MODELS, random_q
 
 URDFS = sorted(glob.glob(os.path.join(MODELS, "**", "*.urdf"), recursive=True))
 
@@ -70,16 +70,8 @@ def test_mass_and_link_poses_match_pinocchio(case):
     links = [l for l in model.linkNames() if ref.existFrame(l) and ref.frames[ref.getFrameId(l)].type == pin.BODY
              and not (floating and l == "world")]
     assert len(links) >= len(model.linkNames()) - 1  # all but MuJoCo's world body
-    lo, hi = model.qMin(), model.qMax()
     for _ in range(5):
-        q = model.neutral()
-        first = 7 if model.isFloatingBase() else 0
-        for i in range(first, model.nq()):
-            q[i] = rng.uniform(max(lo[i], -np.pi), min(hi[i], np.pi))
-        if model.isFloatingBase():
-            q[:3] = rng.normal(size=3)
-            quat = rng.normal(size=4)
-            q[3:7] = quat / np.linalg.norm(quat)
+        q = random_q(model, rng)
         model.setJointPosition(q)
         model.update()
         pin.framesForwardKinematics(ref, data, pinocchio_q(ref, model, q))

@@ -18,6 +18,21 @@ Eigen::Isometry3d randomPose(std::mt19937& rng, double spread) {
   return T;
 }
 
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+std::string writeTempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
 void expectInvalidArgument(const std::function<void()>& f, const std::string& part) {
   try {
     f();

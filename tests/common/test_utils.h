@@ -29,6 +29,11 @@ std::string exampleText(const std::string& name, const std::vector<std::pair<std
 /// A pose with its position in the cube [−spread, spread]³ and a random orientation.
 Eigen::Isometry3d randomPose(std::mt19937& rng, double spread);
 
+/// The message of the exception f throws, or "(no exception)".
+std::string messageOf(const std::function<void()>& f);
+/// Writes `text` to a file `name` in GoogleTest's temporary folder; returns its path.
+std::string writeTempFile(const std::string& name, const std::string& text);
+
 /// Runs f, expecting std::invalid_argument whose message contains `part` (a GoogleTest failure otherwise).
 void expectInvalidArgument(const std::function<void()>& f, const std::string& part);
 

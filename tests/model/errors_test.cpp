@@ -10,25 +10,11 @@
 namespace {
 
 using mot::model::mujoco::MujocoModel;
+using mot::testing::messageOf;
 using mot::testing::modelPath;
+const auto writeTemp = mot::testing::writeTempFile;
 
 class ErrorsTest : public mot::testing::ModelTest {};
-
-template <class F>
-std::string messageOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 TEST_F(ErrorsTest, MissingFile) {
   EXPECT_THROW(MujocoModel::fromUrdf("/nonexistent/robot.urdf"), std::invalid_argument);

@@ -16,25 +16,11 @@
 namespace {
 
 using mot::model::mujoco::MujocoModel;
+using mot::testing::messageOf;
 using mot::testing::modelPath;
+const auto writeTemp = mot::testing::writeTempFile;
 
 class ShippedModelsTest : public mot::testing::ModelTest {};
-
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-template <class F>
-std::string messageOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
 
 // An arm link with a massless, inertia-less camera frame on a fixed joint, and a moving finger without mass.
 const char* kArm = R"(<robot name="arm">

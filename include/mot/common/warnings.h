@@ -15,8 +15,8 @@ void warn(const std::string& text);
 /// Number of warnings raised by this process (repeats included).
 std::size_t warningCount();
 
-/// Replaces stderr by `sink` (nullptr: back to stderr); returns the previous sink. Python routes them to
-/// its `warnings` module this way. The sink is called once per distinct text, like stderr.
+/// Replaces stderr by `sink` (nullptr: back to stderr); returns the previous sink (an application's log).
+/// The sink is called once per distinct text, like stderr.
 std::function<void(const std::string&)> setWarningSink(std::function<void(const std::string&)> sink);
 
 }  // namespace mot
