@@ -17,7 +17,7 @@ struct Scene {
   Eigen::VectorXd q;
   Scene() {
     const std::string urdf = mot::testing::modelPath("coman/coman_floating_base.urdf");
-    model = mot::model::loadModel(urdf, {true, mot::testing::modelPath("coman/coman_floating_base.srdf")});
+    model = mot::model::loadModel(urdf, mot::testing::loadOptions(true, mot::testing::modelPath("coman/coman_floating_base.srdf")));
     q = mot::model::qOf(*model, {{"LKneeSag", 0.4}, {"RKneeSag", 0.4}, {"LShSag", -0.3}, {"LElbj", -0.9}, {"RElbj", -0.9}});
     q = mot::model::qOf(*model, {{"base_qw", 1.0}}, q);
     model->setJointPosition(q);

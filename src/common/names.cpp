@@ -32,9 +32,7 @@ std::vector<std::string> closestNames(std::string_view name, const std::vector<s
   return out;
 }
 
-int findNameOrThrow(std::string_view name, const std::vector<std::string>& candidates, std::string_view what) {
-  const auto it = std::find(candidates.begin(), candidates.end(), name);
-  if (it != candidates.end()) return static_cast<int>(it - candidates.begin());
+std::string unknownNameMessage(std::string_view name, const std::vector<std::string>& candidates, std::string_view what) {
   std::string msg = "unknown " + std::string(what) + " '" + std::string(name) + "'";
   const auto close = closestNames(name, candidates);
   if (!close.empty()) {
@@ -42,7 +40,13 @@ int findNameOrThrow(std::string_view name, const std::vector<std::string>& candi
     for (std::size_t i = 0; i < close.size(); ++i) msg += (i ? ", '" : "'") + close[i] + "'";
     msg += "?";
   }
-  throw std::invalid_argument(msg);
+  return msg;
+}
+
+int findNameOrThrow(std::string_view name, const std::vector<std::string>& candidates, std::string_view what) {
+  const auto it = std::find(candidates.begin(), candidates.end(), name);
+  if (it != candidates.end()) return static_cast<int>(it - candidates.begin());
+  throw std::invalid_argument(unknownNameMessage(name, candidates, what));
 }
 
 }  // namespace mot

@@ -7,37 +7,11 @@
 
 namespace mot {
 
-namespace {
-std::mutex g_mutex;
-std::set<std::string> g_seen;
-std::size_t g_count = 0;
-std::function<void(const std::string&)> g_sink;
-}  // namespace
-
 void warn(const std::string& text) {
-  std::function<void(const std::string&)> sink;
-  {
-    std::lock_guard<std::mutex> lock(g_mutex);
-    ++g_count;
-    if (!g_seen.insert(text).second) return;
-    sink = g_sink;
-  }
-  if (sink)
-    sink(text);
-  else
-    std::cerr << "MoT warning: " << text << "\n";
-}
-
-std::size_t warningCount() {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  return g_count;
-}
-
-std::function<void(const std::string&)> setWarningSink(std::function<void(const std::string&)> sink) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  auto previous = std::move(g_sink);
-  g_sink = std::move(sink);
-  return previous;
+  static std::mutex mutex;
+  static std::set<std::string> seen;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (seen.insert(text).second) std::cerr << "MoT warning: " << text << "\n";
 }
 
 }  // namespace mot

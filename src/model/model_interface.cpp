@@ -343,15 +343,8 @@ void ModelInterface::adoptSrdf(Srdf srdf, const std::string& path) {
     return std::find(link_names_.begin(), link_names_.end(), link) != link_names_.end();
   };
   auto unknown = [&](const std::string& link, int line, const std::string& where) {
-    std::string text = "SRDF '" + path + "'" + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + where + " names link '" + link +
-                       "', which the model lacks";
-    const auto close = closestNames(link, link_names_);
-    if (!close.empty()) {
-      text += " (closest: ";
-      for (std::size_t i = 0; i < close.size(); ++i) text += (i ? ", '" : "'") + close[i] + "'";
-      text += ")";
-    }
-    addLoadWarning(text + ": skipped");
+    addLoadWarning("SRDF '" + path + "'" + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + where +
+                   ": " + unknownNameMessage(link, link_names_, "link") + " Skipped.");
   };
   std::vector<std::string> group_names;
   for (auto& g : srdf.groups) {

@@ -49,6 +49,11 @@ struct UrdfDescription {
   std::vector<UrdfLink> links;  ///< links[0] is the root
 };
 
+/// Whether `link` hangs from the world: the root, or a child of a root link named "world" (which is the world).
+inline bool attachedToWorld(const UrdfDescription& urdf, const UrdfLink& link) {
+  return link.parent < 0 || urdf.links[static_cast<std::size_t>(link.parent)].name == "world";
+}
+
 /// Reads a URDF file; throws std::invalid_argument naming the file (and the line, for malformed XML).
 UrdfDescription readUrdf(const std::string& path);
 /// Reads URDF text; `origin` names it in messages.

@@ -37,11 +37,12 @@ Eigen::Matrix3d boundedInertia(const Eigen::Matrix3d& I) {
   return eig.eigenvectors() * m.asDiagonal() * eig.eigenvectors().transpose();
 }
 
-// MuJoCo's own tests, positive moments and A + B >= C, with the margin its round-off needs.
-bool physical(const Eigen::Matrix3d& I) {
-  const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
-  const double margin = 0.5 * kMargin * m.sum();
-  return m.minCoeff() >= kMinInertia && m[0] + m[1] >= m[2] + margin;  // ascending: the last is the largest
+Eigen::Vector3d moments(const Eigen::Matrix3d& I) { return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues(); }
+
+// MuJoCo's own tests on the principal moments (ascending), positive and A + B >= C, with the margin its
+// round-off needs.
+bool physical(const Eigen::Vector3d& m) {
+  return m.minCoeff() >= kMinInertia && m[0] + m[1] >= m[2] + 0.5 * kMargin * m.sum();
 }
 
 }  // namespace
@@ -55,8 +56,7 @@ MergedInertia mergeInertia(const UrdfDescription& urdf, bool floating_base, cons
   // links[] is in depth-first order: a parent comes before its children.
   for (std::size_t i = 0; i < n; ++i) {
     const UrdfLink& link = urdf.links[i];
-    const bool top = link.parent < 0 || urdf.links[static_cast<std::size_t>(link.parent)].name == "world";
-    if (top || moves(link)) {
+    if (attachedToWorld(urdf, link) || moves(link)) {
       out.host[i] = static_cast<int>(i);
     } else {
       const auto p = static_cast<std::size_t>(link.parent);
@@ -86,11 +86,11 @@ MergedInertia mergeInertia(const UrdfDescription& urdf, bool floating_base, cons
       b.com = first[h] / b.mass;
       b.inertia = second[h] - b.mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() - b.com * b.com.transpose());
     }
-    const bool top = link.parent < 0 || urdf.links[static_cast<std::size_t>(link.parent)].name == "world";
-    const bool moving = moves(link) || (top && floating_base);
+    const bool moving = moves(link) || (attachedToWorld(urdf, link) && floating_base);
     // A static massless body needs no inertial; anything else must be physical.
     if (b.mass <= 0 && !moving) continue;
-    if (b.mass > kMinMass * 0.999 && physical(b.inertia)) continue;
+    const Eigen::Vector3d before = moments(b.inertia);
+    if (b.mass >= kMinMass && physical(before)) continue;
     std::ostringstream why;
     why.precision(3);
     why << "URDF " << origin << ": line " << link.line << ": link '" << link.name << "'";
@@ -101,12 +101,11 @@ MergedInertia mergeInertia(const UrdfDescription& urdf, bool floating_base, cons
       why << ": mass " << b.mass << " kg raised to " << kMinMass << " kg";
       b.mass = kMinMass;
     }
-    if (!physical(b.inertia)) {
-      const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia).eigenvalues();
+    if (!physical(before)) {
       b.inertia = boundedInertia(b.inertia);
-      const Eigen::Vector3d m2 = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia).eigenvalues();
-      why << ": principal inertia (" << m[0] << ", " << m[1] << ", " << m[2] << ") kg m² bounded to the nearest valid ("
-          << m2[0] << ", " << m2[1] << ", " << m2[2] << ")";
+      const Eigen::Vector3d after = moments(b.inertia);
+      why << ": principal inertia (" << before[0] << ", " << before[1] << ", " << before[2]
+          << ") kg m² bounded to the nearest valid (" << after[0] << ", " << after[1] << ", " << after[2] << ")";
     }
     out.bounded.push_back(why.str());
   }

@@ -26,7 +26,7 @@ struct Robot {
 };
 
 Robot coman() {  // fixed base: the arms against the trunk
-  Robot r{mot::model::loadModel(mot::testing::modelPath("coman/coman.urdf"), {false, mot::testing::modelPath("coman/coman.srdf")}),
+  Robot r{mot::model::loadModel(mot::testing::modelPath("coman/coman.urdf"), mot::testing::loadOptions(false, mot::testing::modelPath("coman/coman.srdf"))),
           mot::testing::modelPath("coman/coman.urdf")};
   Eigen::VectorXd q = mot::model::qOf(*r.model, {{"LShSag", -0.3}, {"RShSag", -0.3}, {"LElbj", -0.8}, {"RElbj", -0.8},
                                                  {"LShLat", 0.25}, {"RShLat", -0.25}});

@@ -18,6 +18,13 @@ Eigen::Isometry3d randomPose(std::mt19937& rng, double spread) {
   return T;
 }
 
+mot::model::LoadOptions loadOptions(bool floating_base, const std::string& srdf_path) {
+  mot::model::LoadOptions options;
+  options.floating_base = floating_base;
+  options.srdf_path = srdf_path;
+  return options;
+}
+
 std::string messageOf(const std::function<void()>& f) {
   try {
     f();

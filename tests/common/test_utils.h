@@ -16,6 +16,9 @@ namespace mot::testing {
 /// Path of a file under ../shared/models, e.g. model("coman/coman.urdf").
 std::string modelPath(const std::string& relative);
 
+/// Load options with a floating base or not and an SRDF (the other fields at their defaults).
+mot::model::LoadOptions loadOptions(bool floating_base, const std::string& srdf_path);
+
 /// A configuration drawn uniformly inside the joint limits (±π where unbounded), with a random base
 /// pose (position in a 1 m cube, uniform random unit quaternion) on a floating base.
 Eigen::VectorXd randomConfiguration(const mot::model::ModelInterface& model, std::mt19937& rng);

@@ -14,7 +14,7 @@ namespace vt = mot::tasks::velocity;
 
 TEST(AdmittanceNoAlloc, UpdatesDoNotAllocate) {
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"),
-                                     {true, mot::testing::modelPath("coman/coman_floating_base.srdf")});
+                                     mot::testing::loadOptions(true, mot::testing::modelPath("coman/coman_floating_base.srdf")));
   Eigen::VectorXd q(model->nq());
   model->neutral(q);
   model->setJointPosition(q);

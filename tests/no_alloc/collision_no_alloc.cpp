@@ -17,7 +17,7 @@ namespace vc = mot::constraints::velocity;
 
 TEST(CollisionNoAlloc, SelfCollisionUpdateDoesNotAllocate) {
   const std::string urdf = mot::testing::modelPath("coman/coman.urdf");
-  auto model = mot::model::loadModel(urdf, {false, mot::testing::modelPath("coman/coman.srdf")});
+  auto model = mot::model::loadModel(urdf, mot::testing::loadOptions(false, mot::testing::modelPath("coman/coman.srdf")));
   Eigen::VectorXd q = mot::model::qOf(*model, {{"LElbj", -1.2}, {"LShSag", -0.6}, {"LShLat", -0.2}});
   model->setJointPosition(q);
   model->update();

@@ -29,7 +29,7 @@ using Eigen::VectorXd;
 
 TEST(TasksNoAlloc, AutoStackUpdateOnComan) {
   auto model = model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"),
-                                {true, mot::testing::modelPath("coman/coman_floating_base.srdf")});
+                                mot::testing::loadOptions(true, mot::testing::modelPath("coman/coman_floating_base.srdf")));
   std::mt19937 rng(40);
   VectorXd q = mot::testing::randomConfiguration(*model, rng);
   model->setJointPosition(q);

@@ -69,7 +69,7 @@ Trace trace(const mot::io::Log& log) {
 
 TEST(SimAdmittance, ForceTorqueSensorReadsTheAppliedForce) {
   const std::string urdf = mot::testing::modelPath("coman/coman.urdf");
-  auto m = mot::model::loadModel(urdf, {false, mot::testing::modelPath("coman/coman.srdf")});
+  auto m = mot::model::loadModel(urdf, mot::testing::loadOptions(false, mot::testing::modelPath("coman/coman.srdf")));
   mot::sim::Options o;
   o.ft_sensors = {"l_arm_ft", "r_arm_ft"};
   mot::sim::Simulator sim(urdf, {}, o, *m);

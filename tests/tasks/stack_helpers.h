@@ -15,7 +15,7 @@ namespace mot::testing {
 /// The robots of the task tests: COMAN (floating base, with its SRDF) and Panda.
 inline std::shared_ptr<mot::model::ModelInterface> coman() {
   return mot::model::loadModel(modelPath("coman/coman_floating_base.urdf"),
-                               {true, modelPath("coman/coman_floating_base.srdf")});
+                               mot::testing::loadOptions(true, modelPath("coman/coman_floating_base.srdf")));
 }
 inline std::shared_ptr<mot::model::ModelInterface> panda() { return mot::model::loadModel(modelPath("panda/panda.urdf")); }
 

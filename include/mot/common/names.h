@@ -14,6 +14,9 @@ std::size_t editDistance(std::string_view a, std::string_view b);
 std::vector<std::string> closestNames(std::string_view name, const std::vector<std::string>& candidates,
                                       std::size_t count = 3);
 
+/// "unknown <what> 'name'; did you mean 'a', 'b', 'c'?" (the closest of `candidates`; no question if none).
+std::string unknownNameMessage(std::string_view name, const std::vector<std::string>& candidates, std::string_view what);
+
 /// Index of `name` in `candidates`; throws std::invalid_argument
 /// "unknown <what> 'name'; did you mean 'a', 'b', 'c'?" when absent.
 int findNameOrThrow(std::string_view name, const std::vector<std::string>& candidates, std::string_view what);

@@ -37,7 +37,8 @@ struct Srdf {
   std::vector<SrdfGroupState> group_states;
   std::vector<SrdfVirtualJoint> virtual_joints;
   std::vector<std::pair<std::string, std::string>> disabled_collisions;
-  /// What the parser skipped, one line each ("SRDF 'file':12: <group_state name="x"> has no 'group': skipped").
+  /// What the parser skipped, one line each ("SRDF f:12: <group_state> lacks attribute 'group': <group_state>
+  /// skipped"); the model that adopts the file reports them as load warnings.
   std::vector<std::string> warnings;
 
   /// The group of that name, or nullptr.

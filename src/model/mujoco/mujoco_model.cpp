@@ -55,7 +55,8 @@ std::string number(double x) {
 
 // MuJoCo names an element of MoT's generated MJCF ("Element name 'base_link', id 1, line 5"): a body is a
 // URDF link of the same name, so the message is given in the user's terms, the URDF's line.
-std::string inUrdfTerms(const std::string& mujoco_message, const detail::UrdfDescription& urdf, const std::string& path) {
+std::string inUrdfTerms(const std::string& mujoco_message, const detail::UrdfDescription& urdf,
+                        const std::string& path) {
   std::string first = mujoco_message.substr(0, mujoco_message.find('\n'));
   if (first.rfind("Error: ", 0) == 0) first = first.substr(7);
   const std::string key = "Element name '";
@@ -136,7 +137,7 @@ class MjcfWriter {
            << "\" fullinertia=\"" << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' ' << I(0, 1) << ' ' << I(0, 2)
            << ' ' << I(1, 2) << "\"/>\n";
     }
-    const bool is_top = link.parent < 0 || urdf_.links[static_cast<std::size_t>(link.parent)].name == "world";
+    const bool is_top = detail::attachedToWorld(urdf_, link);
     const std::string joint = xmlEscape(link.joint_name);
     switch (link.joint_type) {
       case detail::JointType::Fixed:
@@ -215,12 +216,18 @@ void mulInertVec(double res[6], const double i[10], const double v[6]) {
   res[5] = i[7] * v[0] - i[6] * v[1] + i[9] * v[5];
 }
 
-std::string readFile(const std::string& path, const char* what) {
+// Opens `path` for reading, or throws naming it (missing, or unreadable).
+std::ifstream openOrThrow(const std::string& path, const char* what) {
   std::error_code no_file;  // not the throwing overload: a name too long for the system is a missing file too
   if (!std::filesystem::exists(path, no_file))
     throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(std::string(what) + " file '" + path + "' cannot be read");
+  return in;
+}
+
+std::string readFile(const std::string& path, const char* what) {
+  std::ifstream in = openOrThrow(path, what);
   std::stringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
@@ -233,15 +240,10 @@ std::shared_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, cons
   const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
   MjcfWriter writer(urdf, options, "'" + path + "'");
   std::string mjcf = writer.write();
-  std::shared_ptr<MujocoModel> model;
-  try {
-    model = fromMjcfText(mjcf, "'" + path + "' (as MJCF)", mjcf, options);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const auto at = what.find("Error: ");
-    if (at == std::string::npos) throw;  // an SRDF message: already in the user's terms
-    throw std::invalid_argument(inUrdfTerms(what.substr(at), urdf, path));
-  }
+  std::string error;
+  mjModel* m = compileMjcfText(mjcf, error);
+  if (!m) throw std::invalid_argument(inUrdfTerms(error, urdf, path));
+  auto model = std::shared_ptr<MujocoModel>(new MujocoModel(m, mjcf, options));
   for (const auto& w : writer.warnings()) model->addLoadWarning(w);
   // The SRDF's force-torque sensor joints are usually fixed joints: their child links are the sensor frames.
   std::vector<std::string> joints;
@@ -286,7 +288,7 @@ void checkNoPendingSensors(const std::vector<std::string>& pending, const LoadOp
 }  // namespace
 
 std::shared_ptr<MujocoModel> MujocoModel::fromMjcf(const std::string& path, const LoadOptions& options) {
-  readFile(path, "MJCF");  // a missing or unreadable file, named
+  openOrThrow(path, "MJCF");  // a missing or unreadable file, named as for a URDF
   auto model = std::shared_ptr<MujocoModel>(new MujocoModel(loadMjcfFile(path, options.base), "", options));
   checkNoPendingSensors(model->ft_pending_, options);
   return model;
@@ -312,24 +314,37 @@ std::string xmlEscape(const std::string& s) {
   return out;
 }
 
-mjModel* loadMjcfText(const std::string& xml, const std::string& origin) {
+namespace {
+
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+struct SpecDeleter {
+  void operator()(mjSpec* spec) const { mj_deleteSpec(spec); }
+};
+
+}  // namespace
+
+mjModel* compileMjcfText(const std::string& xml, std::string& error) {
   installHandlers();
-  auto vfs = std::make_unique<mjVFS>();
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* name = "mot_model.xml";
-  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(vfs.get());
-    throw std::runtime_error("MuJoCo: cannot create a virtual file for " + origin);
-  }
-  char error[1024] = "";
-  mjModel* m = nullptr;
-  try {
-    m = mj_loadXML(name, vfs.get(), error, sizeof(error));
-  } catch (...) {
-    mj_deleteVFS(vfs.get());
-    throw;
-  }
-  mj_deleteVFS(vfs.get());
+  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot create a virtual file for the model");
+  char buffer[1024] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), buffer, sizeof(buffer));
+  if (!m) error = buffer;
+  return m;
+}
+
+mjModel* loadMjcfText(const std::string& xml, const std::string& origin) {
+  std::string error;
+  mjModel* m = compileMjcfText(xml, error);
   if (!m) throw std::invalid_argument("cannot load model " + origin + ": " + error);
   return m;
 }
@@ -364,11 +379,8 @@ void keepTheRobot(mjSpec* spec, const std::string& path, const std::string& base
   if (!base.empty() && !robot) {
     std::vector<std::string> names;
     for (mjsBody* b : top) names.push_back(specName(b->element));
-    try {
-      findNameOrThrow(base, free_names.empty() ? names : free_names, "free-floating body");
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("MJCF '" + path + "': base: " + e.what());
-    }
+    throw std::invalid_argument("MJCF '" + path + "': base: " +
+                                unknownNameMessage(base, free_names.empty() ? names : free_names, "free-floating body"));
   }
   for (mjsBody* b : top)
     if ((b != robot && hasFreeJoint(b)) || b->mocap)
@@ -382,18 +394,11 @@ mjModel* loadMjcfFile(const std::string& path, const std::string& base) {
   installHandlers();
   char error[1024] = "";
   // From the file itself, not its text: MuJoCo resolves meshdir, texturedir and <include> against its folder.
-  mjSpec* spec = mj_parseXML(path.c_str(), nullptr, error, sizeof(error));
+  std::unique_ptr<mjSpec, SpecDeleter> spec(mj_parseXML(path.c_str(), nullptr, error, sizeof(error)));
   if (!spec) throw std::invalid_argument("cannot load MJCF '" + path + "': " + error);
-  mjModel* m = nullptr;
-  try {
-    keepTheRobot(spec, path, base);
-    m = mj_compile(spec, nullptr);
-    if (!m) throw std::invalid_argument("cannot load MJCF '" + path + "': " + mjs_getError(spec));
-  } catch (...) {
-    mj_deleteSpec(spec);
-    throw;
-  }
-  mj_deleteSpec(spec);
+  keepTheRobot(spec.get(), path, base);
+  mjModel* m = mj_compile(spec.get(), nullptr);
+  if (!m) throw std::invalid_argument("cannot load MJCF '" + path + "': " + mjs_getError(spec.get()));
   return m;
 }
 

@@ -59,6 +59,8 @@ std::string xmlEscape(const std::string& s);
 /// Loads MJCF text into a raw mjModel (MuJoCo's errors as std::invalid_argument naming `origin`). The caller
 /// owns it (mj_deleteModel).
 mjModel_* loadMjcfText(const std::string& xml, const std::string& origin);
+/// The same without the exception: nullptr and MuJoCo's own message in `error` when it refuses the text.
+mjModel_* compileMjcfText(const std::string& xml, std::string& error);
 /// Loads the robot of an MJCF file (its meshdir, texturedir and includes relative to its folder, from any
 /// working directory), without the world objects (see MujocoModel); `base` as LoadOptions::base.
 mjModel_* loadMjcfFile(const std::string& path, const std::string& base = "");
