@@ -58,6 +58,8 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(nlohmann_json 3.10 REQUIRED)
 # Distances between collision shapes (mot::collision): FCL 0.7, for the pairs without a closed form.
 find_package(fcl 0.7 REQUIRED)
+# Mesh files (STL, OBJ, COLLADA and the rest), with their node transforms, units and up axis: assimp.
+find_package(assimp 5 REQUIRED)
 
 # The library: every .cpp under src/ (folders mirror include/mot/ and the namespaces).
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -71,7 +73,7 @@ target_include_directories(mot PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json fcl)
+target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json fcl assimp::assimp)
 # libmot finds MuJoCo's library where the wheel put it (the project's .venv), built or installed.
 set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 INSTALL_RPATH "${MOT_MUJOCO_LIBRARY_DIR}")
 

@@ -5,7 +5,9 @@
 //   squat        the CoM reference 0.2 m down in 2 s (minimum jerk), held 2 s; torque limits on. Deeper than
 //                the legs reach: the knees stop at their limit with the CoM 0.134 m down (the founding
 //                paper's squat into the knee limits), the pelvis held upright, the CoM on the legs alone
-//   rocks        the founding paper's two rocks (45°, μ 0.5): the friction cones keep the feet in place
+//   rocks        the founding paper's two rocks (μ 0.5), tilted 0.55 rad (31.5°) rather than the paper's 45°,
+//                which puts the ankles 0.17 rad past their ±0.611 rad range (the simulator enforces it):
+//                the friction cones keep the feet in place
 //   rocks_nocone the same controller without the cones: its wrenches are vertical, and the feet slide
 //
 //     torque_control OUT [MODELS_DIR]
@@ -62,8 +64,8 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   for (const char* j : {"LHipSag", "RHipSag", "LAnkSag", "RAnkSag"}) q[model->jointIndexQ(j)] = -0.25;
   for (const char* j : {"LKneeSag", "RKneeSag"}) q[model->jointIndexQ(j)] = 0.5;
   if (run.rocks) {
-    q[model->jointIndexQ("LAnkLat")] = M_PI / 4;
-    q[model->jointIndexQ("RAnkLat")] = -M_PI / 4;
+    q[model->jointIndexQ("LAnkLat")] = 0.55;
+    q[model->jointIndexQ("RAnkLat")] = -0.55;
   }
   model->setJointPosition(q);
   model->update();

@@ -1,7 +1,9 @@
 # The Python module `mot` (pybind11 + numpy): the C++ API with the same names, Math of Tasks operators included.
 # Built into ${PROJECT_BINARY_DIR}/python so that `PYTHONPATH=<build>/python python3 -c "import mot"` works.
 # Skipped (with a message) when Python 3 or pybind11 is missing: the C++ library does not need them.
-# Debian's interpreter by default: its numpy, pytest and pybind11-dev match (another python3 may come first on PATH).
+# Debian's interpreter by default, its numpy and pytest (another python3 may come first on PATH); pybind11's
+# headers from the project's .venv (requirements.txt: a pybind11 that supports numpy 1 and 2 alike, so the
+# same module serves Debian's python3 and the .venv's).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the mot module and its tests")
 endif()
@@ -10,11 +12,13 @@ if(NOT Python3_FOUND)
   message(STATUS "mot Python module: Python3 (interpreter + development files) not found, skipped")
   return()
 endif()
-find_package(pybind11 CONFIG QUIET)
+file(GLOB _mot_pybind11_dir "${MOT_PYTHON_VENV}/lib/python3*/site-packages/pybind11/share/cmake/pybind11")
+find_package(pybind11 2.12 CONFIG QUIET HINTS ${_mot_pybind11_dir} NO_DEFAULT_PATH)
 if(NOT pybind11_FOUND)
-  message(STATUS "mot Python module: pybind11 not found (Debian: pybind11-dev), skipped")
+  message(STATUS "mot Python module: pybind11 >= 2.12 not found in ${MOT_PYTHON_VENV} (scripts/deps.sh installs it), skipped")
   return()
 endif()
+message(STATUS "mot Python module: pybind11 ${pybind11_VERSION} (${pybind11_DIR})")
 
 file(GLOB MOT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no LTO (it only slows the build on small machines; the hot loops are in libmot).

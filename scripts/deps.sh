@@ -2,16 +2,16 @@
 # Installs what MoT needs on Debian 12 when any of it is missing; safe to rerun (does nothing when all is there):
 #   - Debian packages (the C++ build, Python, the browser test's chromium, clang-14 for the fuzz preset, node and
 #     npm when no node is installed);
-#   - the PyPI packages of requirements.txt (MuJoCo 3: its C library and headers come with its wheel; Pinocchio,
-#     a test reference), every one pinned, into the project's virtual environment .venv (only when the file
+#   - the PyPI packages of requirements.txt (MuJoCo 3: its C library and headers come with its wheel; pybind11's
+#     headers for the Python module; Pinocchio, a test reference), every one pinned, into the project's virtual environment .venv (only when the file
 #     changed since the last install);
 #   - the replay viewer's npm packages (three, esbuild, puppeteer-core), pinned by viewer/package-lock.json,
 #     into viewer/node_modules (`npm ci`, only when the lock file changed since the last install).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 pkgs=(cmake g++ make pkg-config libeigen3-dev liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev
-      libqhull-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev libfcl-dev
-      pybind11-dev python3-dev python3-venv python3-numpy python3-matplotlib python3-pytest chromium
+      libqhull-dev libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev libfcl-dev
+      python3-dev python3-venv python3-numpy python3-matplotlib python3-pytest chromium
       clang-14 libclang-rt-14-dev)  # the fuzz preset: clang and its libFuzzer/ASan/UBSan runtimes
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || pkgs+=(nodejs npm)
 missing=()

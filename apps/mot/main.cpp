@@ -169,6 +169,7 @@ nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::or
 // {"file", "model", "problem": "velocity"|"force", "solver", "stack", "status", "n", "solve_time_us",
 //  "solution": [...], "levels": [{"level", "tasks", "rows", "cost", "residual", and with iHQP "status", "attained",
 //  "active": [{"row", "multiplier"}], "conflict": [row names]}], "constraint_violation",
+//  "dropped_collision_pairs": [{"constraint", "links", "distance"}],
 //  and for force problems "wrenches": {"<link>": [fx, fy, fz, tx, ty, tz] or null, ...}}
 void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport& r) {
   nlohmann::ordered_json o;
@@ -200,6 +201,10 @@ void printSolveJson(const mot::io::LoadedProblem& p, const mot::io::SolveReport&
     o["levels"].push_back(level);
   }
   o["constraint_violation"] = number(r.violation);
+  // SelfCollision's pairs left out at the start (closer than d_s), never silently.
+  o["dropped_collision_pairs"] = nlohmann::ordered_json::array();
+  for (const auto& d : mot::io::droppedCollisionPairs(p))
+    o["dropped_collision_pairs"].push_back({{"constraint", d.constraint}, {"links", d.links}, {"distance", number(d.distance)}});
   if (const auto* contacts = p.contacts()) {
     // A failed first solve has no solution at all: the wrenches are null.
     const bool have_x = r.x.size() == p.layout().n();

@@ -35,7 +35,7 @@ void bindCollision(py::module_& root) {
             return Shape::convexMesh(collision::readMesh(path, scale), toIsometry(pose, "Shape.mesh"));
           },
           py::arg("path"), py::arg("scale") = Eigen::Vector3d::Ones(), py::arg("pose") = Eigen::Matrix4d::Identity(),
-          "A mesh file (.stl, .obj, .dae), colliding as its convex hull (mot/collision/mesh.h).")
+          "A mesh file (any format assimp reads: .stl, .obj, .dae, ...), colliding as its convex hull (mot/collision/mesh.h).")
       .def_property_readonly("vertices", [](const Shape& s) {
         Eigen::MatrixXd V(s.mesh ? static_cast<Eigen::Index>(s.mesh->vertices.size()) : 0, 3);
         for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = s.mesh->vertices[static_cast<std::size_t>(i)].transpose();
@@ -80,16 +80,29 @@ void bindCollision(py::module_& root) {
       .def("setWithin", &vc::CollisionDamper::setWithin, py::arg("within"));
   py::class_<vc::SelfCollision, vc::CollisionDamper, vc::SelfCollision::Ptr>(velocity, "SelfCollision")
       .def(py::init([](const ModelPtr& model, const std::shared_ptr<collision::RobotGeometry>& geometry, double d_s, double d_i, double xi,
-                       int max_rows, const std::vector<std::pair<std::string, std::string>>& pairs, std::string name) {
+                       int max_rows, const std::vector<std::pair<std::string, std::string>>& pairs, std::string name,
+                       const std::vector<std::pair<std::string, std::string>>& keep, bool keep_all) {
              checkNotNull(model.get(), "SelfCollision: model");
              checkNotNull(geometry.get(), "SelfCollision: geometry");
              return std::make_shared<vc::SelfCollision>(std::move(name), *model, *geometry, options(d_s, d_i, xi, max_rows),
-                                                 pairs.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(pairs));
+                                                 pairs.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(pairs),
+                                                 keep.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(keep), keep_all);
            }),
            py::arg("model"), py::arg("geometry"), py::arg("d_s") = 0.02, py::arg("d_i") = 0.10, py::arg("xi") = 0.2,
            py::arg("max_rows") = 32, py::arg("pairs") = std::vector<std::pair<std::string, std::string>>{},
-           py::arg("name") = "self_collision")
-      .def("droppedPairs", &vc::SelfCollision::droppedPairs)
+           py::arg("name") = "self_collision", py::arg("keep") = std::vector<std::pair<std::string, std::string>>{},
+           py::arg("keep_all") = false,
+           "Velocity dampers between the robot's own links (mot/constraints/velocity/self_collision.h). Pairs closer "
+           "than d_s at construction are dropped (droppedPairs(), with their distance) unless named in `keep` or "
+           "keep_all.")
+      .def("droppedPairs",
+           [](const vc::SelfCollision& k) {
+             std::vector<std::pair<std::string, double>> out;
+             for (const auto& d : k.droppedPairs()) out.emplace_back(d.links, d.distance);
+             return out;
+           },
+           "[(\"LinkA/LinkB\", distance in m at construction), ...]: the pairs left out")
+      .def("candidatePairs", &vc::SelfCollision::candidatePairs)
       .def("linkPairs", &vc::SelfCollision::linkPairs);
   py::class_<vc::CollisionAvoidance, vc::CollisionDamper, vc::CollisionAvoidance::Ptr>(velocity, "CollisionAvoidance")
       .def(py::init([](const ModelPtr& model, const std::shared_ptr<collision::RobotGeometry>& geometry,

@@ -82,6 +82,8 @@ void bindModelInterface(py::module_& m) {
       .def("qMax", &ModelInterface::qMax, kView)
       .def("vMax", &ModelInterface::vMax, kView)
       .def("effortMax", &ModelInterface::effortMax, kView)
+      .def("jointDamping", &ModelInterface::jointDamping, kView,
+           "Viscous joint damping D (nv; N m s/rad): the motors supply D v (mot/dynamics/inverse_dynamics.h)")
       .def("srdf", &ModelInterface::srdf, kView)
       .def("loadWarnings", &ModelInterface::loadWarnings,
            "What loading the files accepted with a warning (an SRDF entry skipped, an inertia bounded), one line each.")

@@ -145,6 +145,14 @@ def test_self_collision_and_obstacles_from_python(models_dir):
     self = mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.02, d_i=0.3)
     self.update()
     assert self.minimumDistance() > 0.02 and self.pairs() > 0
+    # Pairs closer than d_s at construction: dropped by name with their distance, or kept.
+    wide = mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.2, d_i=0.3)
+    dropped = wide.droppedPairs()
+    assert dropped and all(isinstance(n, str) and "/" in n and d < 0.2 for n, d in dropped)
+    assert wide.linkPairs() + len(dropped) == wide.candidatePairs()
+    a, b = dropped[0][0].split("/")
+    assert len(mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.2, d_i=0.3, keep=[(a, b)]).droppedPairs()) == len(dropped) - 1
+    assert mot.constraints.velocity.SelfCollision(panda, geometry, d_s=0.2, d_i=0.3, keep_all=True).droppedPairs() == []
     hand = panda.getPose("panda_hand")
     top = np.eye(4)
     top[:3, 3] = hand[:3, 3] - [0, 0, 0.3]
@@ -228,6 +236,9 @@ def test_mesh_shapes_from_python(tmp_path, panda):
     cube = mot.collision.Shape.mesh(str(obj), scale=[2, 1, 1])
     assert cube.type == "mesh" and cube.vertices.shape == (8, 3)
     assert np.allclose(cube.size, [0.2, 0.1, 0.1])
-    (tmp_path / "cube.ply").write_text("ply\n")
+    (tmp_path / "cube.xyz").write_text("1 2 3\n")
     with pytest.raises(ValueError, match="unknown mesh format"):
+        mot.collision.Shape.mesh(str(tmp_path / "cube.xyz"))
+    (tmp_path / "cube.ply").write_text("ply\n")
+    with pytest.raises(ValueError, match="cube.ply': assimp cannot read it"):
         mot.collision.Shape.mesh(str(tmp_path / "cube.ply"))

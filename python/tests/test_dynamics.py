@@ -74,7 +74,7 @@ def test_solutions_satisfy_the_equations_of_motion(models_dir):
         status, sol = solver.solve(stack)
         assert status == mot.solvers.Status.Optimal
         qdd, w = x.segment(sol, "qddot"), sol[nv:]
-        f = model.getInertiaMatrix() @ qdd + model.getNonlinearTerms()
+        f = model.getInertiaMatrix() @ qdd + model.getNonlinearTerms() + model.jointDamping() * v
         for i, link in enumerate(["l_sole", "r_sole"]):
             f -= model.getJacobian(link).T @ w[6 * i:6 * i + 6]
         scale = max(1.0, np.abs(model.getNonlinearTerms()).max())

@@ -1,14 +1,14 @@
 #include "mot/collision/mesh.h"
 
-#include <tinyxml2.h>
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace mot::collision {
@@ -26,157 +26,39 @@ std::string lower(std::string s) {
   return s;
 }
 
-void readStl(const std::string& path, const std::string& bytes, TriangleMesh& mesh) {
-  // Binary: an 80-byte header, a triangle count, 50 bytes per triangle. ASCII files start with "solid" but
-  // so do some binary ones: the size decides.
-  if (bytes.size() >= 84) {
-    std::uint32_t n = 0;
-    std::memcpy(&n, bytes.data() + 80, 4);
-    if (bytes.size() == 84 + 50 * static_cast<std::size_t>(n)) {
-      for (std::uint32_t t = 0; t < n; ++t) {
-        const char* p = bytes.data() + 84 + 50 * static_cast<std::size_t>(t) + 12;  // after the normal
-        Eigen::Vector3i tri;
-        for (int k = 0; k < 3; ++k) {
-          float v[3];
-          std::memcpy(v, p + 12 * k, 12);
-          mesh.vertices.emplace_back(v[0], v[1], v[2]);
-          tri[k] = static_cast<int>(mesh.vertices.size()) - 1;
-        }
-        mesh.triangles.push_back(tri);
-      }
-      return;
-    }
-  }
-  if (lower(bytes.substr(0, 5)) != "solid") fail(path, "neither a binary STL (its size does not match its triangle count) nor an ASCII one");
-  std::istringstream in(bytes);
-  std::string word;
-  std::vector<int> corner;
-  while (in >> word) {
-    if (lower(word) != "vertex") continue;
-    Eigen::Vector3d v;
-    if (!(in >> v.x() >> v.y() >> v.z())) fail(path, "a vertex without three numbers");
-    mesh.vertices.push_back(v);
-    corner.push_back(static_cast<int>(mesh.vertices.size()) - 1);
-    if (corner.size() == 3) {
-      mesh.triangles.emplace_back(corner[0], corner[1], corner[2]);
-      corner.clear();
-    }
-  }
+Eigen::Matrix4d toEigen(const aiMatrix4x4& a) {
+  Eigen::Matrix4d m;
+  m << a.a1, a.a2, a.a3, a.a4, a.b1, a.b2, a.b3, a.b4, a.c1, a.c2, a.c3, a.c4, a.d1, a.d2, a.d3, a.d4;
+  return m;
 }
 
-void readObj(const std::string& path, const std::string& text, TriangleMesh& mesh) {
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    std::istringstream l(line);
-    std::string tag;
-    if (!(l >> tag)) continue;
-    if (tag == "v") {
-      Eigen::Vector3d v;
-      if (!(l >> v.x() >> v.y() >> v.z())) fail(path, "line " + std::to_string(number) + ": a vertex needs three numbers");
-      mesh.vertices.push_back(v);
-    } else if (tag == "f") {
-      std::vector<int> face;
-      std::string item;
-      while (l >> item) {
-        int i = 0;
-        try {
-          i = std::stoi(item.substr(0, item.find('/')));
-        } catch (const std::exception&) {
-          fail(path, "line " + std::to_string(number) + ": '" + item + "' is not a vertex index");
-        }
-        i = i < 0 ? static_cast<int>(mesh.vertices.size()) + i : i - 1;  // 1-based, negative from the end
-        if (i < 0 || i >= static_cast<int>(mesh.vertices.size()))
-          fail(path, "line " + std::to_string(number) + ": vertex index " + item + " out of range");
-        face.push_back(i);
-      }
-      if (face.size() < 3) fail(path, "line " + std::to_string(number) + ": a face needs three vertices");
-      for (std::size_t k = 1; k + 1 < face.size(); ++k) mesh.triangles.emplace_back(face[0], face[k], face[k + 1]);
+// Every mesh the node tree instantiates, in the file's frame: node transforms composed from the root down
+// (a mesh used by two nodes appears twice, as it is drawn).
+void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent, TriangleMesh& out) {
+  const Eigen::Matrix4d T = parent * toEigen(node.mTransformation);
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    const aiMesh& m = *scene.mMeshes[node.mMeshes[k]];
+    const int base = static_cast<int>(out.vertices.size());
+    for (unsigned i = 0; i < m.mNumVertices; ++i) {
+      const aiVector3D& v = m.mVertices[i];
+      out.vertices.push_back((T * Eigen::Vector4d(v.x, v.y, v.z, 1.0)).head<3>());
+    }
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines (aiProcess_Triangulate made the rest triangles)
+      out.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                                 base + static_cast<int>(face.mIndices[2]));
     }
   }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], T, out);
 }
 
-std::vector<double> numbersOf(const char* text) {
-  std::vector<double> out;
-  std::istringstream in(text ? text : "");
-  double x;
-  while (in >> x) out.push_back(x);
-  return out;
-}
-
-void readDae(const std::string& path, const std::string& text, TriangleMesh& mesh) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
-    fail(path, "line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
-  const auto* root = doc.FirstChildElement("COLLADA");
-  if (!root) fail(path, "no <COLLADA> element");
-  double unit = 1.0;
-  if (const auto* asset = root->FirstChildElement("asset"))
-    if (const auto* u = asset->FirstChildElement("unit")) unit = u->DoubleAttribute("meter", 1.0);
-  const auto* library = root->FirstChildElement("library_geometries");
-  if (!library) fail(path, "no <library_geometries>");
-  for (const auto* g = library->FirstChildElement("geometry"); g; g = g->NextSiblingElement("geometry")) {
-    const auto* m = g->FirstChildElement("mesh");
-    if (!m) continue;
-    // The positions: <vertices><input semantic="POSITION" source="#id"/></vertices> → <source id><float_array>.
-    std::string vertices_id, position_id;
-    if (const auto* v = m->FirstChildElement("vertices")) {
-      vertices_id = v->Attribute("id") ? v->Attribute("id") : "";
-      for (const auto* in = v->FirstChildElement("input"); in; in = in->NextSiblingElement("input"))
-        if (in->Attribute("semantic", "POSITION") && in->Attribute("source")) position_id = in->Attribute("source") + 1;
-    }
-    std::vector<double> xyz;
-    for (const auto* s = m->FirstChildElement("source"); s; s = s->NextSiblingElement("source"))
-      if (s->Attribute("id") && position_id == s->Attribute("id"))
-        if (const auto* a = s->FirstChildElement("float_array")) xyz = numbersOf(a->GetText());
-    if (xyz.empty() || xyz.size() % 3) fail(path, "geometry without a POSITION source of x y z triples");
-    const int base = static_cast<int>(mesh.vertices.size()), count = static_cast<int>(xyz.size() / 3);
-    for (int i = 0; i < count; ++i) mesh.vertices.emplace_back(unit * xyz[3 * i], unit * xyz[3 * i + 1], unit * xyz[3 * i + 2]);
-    for (const char* kind : {"triangles", "polylist", "polygons"}) {
-      for (const auto* prim = m->FirstChildElement(kind); prim; prim = prim->NextSiblingElement(kind)) {
-        int stride = 0, offset = 0;
-        for (const auto* in = prim->FirstChildElement("input"); in; in = in->NextSiblingElement("input")) {
-          const int o = in->IntAttribute("offset", 0);
-          stride = std::max(stride, o + 1);
-          if (in->Attribute("semantic", "VERTEX")) offset = o;
-        }
-        std::vector<int> sizes;
-        if (std::string(kind) == "polylist")
-          if (const auto* vc = prim->FirstChildElement("vcount"))
-            for (double x : numbersOf(vc->GetText())) sizes.push_back(static_cast<int>(x));
-        std::vector<std::vector<double>> polygons;
-        for (const auto* p = prim->FirstChildElement("p"); p; p = p->NextSiblingElement("p")) polygons.push_back(numbersOf(p->GetText()));
-        auto index = [&](const std::vector<double>& p, std::size_t corner) {
-          const std::size_t at = corner * static_cast<std::size_t>(stride) + static_cast<std::size_t>(offset);
-          if (at >= p.size()) fail(path, std::string("<") + kind + "> indices run short");
-          const int i = static_cast<int>(p[at]);
-          if (i < 0 || i >= count) fail(path, std::string("<") + kind + "> vertex index out of range");
-          return base + i;
-        };
-        auto add = [&](const std::vector<double>& p, std::size_t first, int n) {
-          for (int k = 1; k + 1 < n; ++k)
-            mesh.triangles.emplace_back(index(p, first), index(p, first + static_cast<std::size_t>(k)),
-                                        index(p, first + static_cast<std::size_t>(k) + 1));
-        };
-        if (stride == 0) fail(path, std::string("<") + kind + "> without inputs");
-        if (std::string(kind) == "triangles") {
-          for (const auto& p : polygons)
-            for (std::size_t c = 0; c + 3 <= p.size() / static_cast<std::size_t>(stride); c += 3) add(p, c, 3);
-        } else if (std::string(kind) == "polylist") {
-          std::size_t c = 0;
-          for (int n : sizes) {
-            if (!polygons.empty()) add(polygons.front(), c, n);
-            c += static_cast<std::size_t>(n);
-          }
-        } else {
-          for (const auto& p : polygons) add(p, 0, static_cast<int>(p.size() / static_cast<std::size_t>(stride)));
-        }
-      }
-    }
+// Assimp writes its warnings and errors through a logger; MoT reports them itself (the error string).
+struct QuietAssimp {
+  QuietAssimp() {
+    if (!Assimp::DefaultLogger::isNullLogger()) Assimp::DefaultLogger::kill();
   }
-}
+};
 
 }  // namespace
 
@@ -208,21 +90,25 @@ std::string resolveMeshPath(const std::string& uri, const std::string& urdf_path
 
 std::shared_ptr<const TriangleMesh> readMesh(const std::string& path, const Eigen::Vector3d& scale) {
   if (!scale.allFinite() || !(scale.array() != 0).all()) fail(path, "the scale must be finite and non-zero (negative: mirrored)");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) fail(path, "cannot be read");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  const std::string bytes = buffer.str();
-  auto mesh = std::make_shared<TriangleMesh>();
+  if (!std::ifstream(path, std::ios::binary)) fail(path, "cannot be read");
+  static const QuietAssimp quiet;
+  Assimp::Importer importer;
   const std::string ext = lower(fs::path(path).extension().string());
-  if (ext == ".stl")
-    readStl(path, bytes, *mesh);
-  else if (ext == ".obj")
-    readObj(path, bytes, *mesh);
-  else if (ext == ".dae")
-    readDae(path, bytes, *mesh);
-  else
-    fail(path, "unknown mesh format '" + ext + "' (MoT reads .stl, .obj and .dae)");
+  if (ext.empty() || !importer.IsExtensionSupported(ext))
+    fail(path, "unknown mesh format '" + ext + "' (MoT reads what assimp reads: .stl, .obj, .dae, .ply, .glb, ...)");
+  // No aiProcess_PreTransformVertices: the node walk below composes the transforms itself. Points and lines
+  // are dropped; identical vertices joined (fewer hull points).
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    fail(path, std::string("assimp cannot read it: ") + importer.GetErrorString());
+  // COLLADA: assimp applies the file's <unit> and turns its <up_axis> into its own Y-up frame (a Z_UP file is
+  // rotated -90° about x). URDF and MoT are Z-up: rotating back +90° about x makes a Z_UP file's data
+  // unchanged and puts a Y_UP file's up axis on z, as the file asks.
+  Eigen::Matrix4d root = Eigen::Matrix4d::Identity();
+  if (ext == ".dae") root.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  auto mesh = std::make_shared<TriangleMesh>();
+  collect(*scene, *scene->mRootNode, root, *mesh);
   if (mesh->triangles.empty()) fail(path, "no triangles");
   for (auto& v : mesh->vertices) {
     if (!v.allFinite()) fail(path, "a vertex is not finite");

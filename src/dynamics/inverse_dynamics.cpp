@@ -43,7 +43,8 @@ void InverseDynamics::compute(const Eigen::Ref<const Eigen::VectorXd>& qddot,
       jtw_.noalias() += J_.topRows(ws).transpose() * wrenches.segment(contacts_->offset(i), ws);
     }
   }
-  tau_full_ = Mqdd_ + h_ - jtw_;
+  // The joints' viscous damping (the model's D, e.g. the URDF's <dynamics damping>) resists the motion.
+  tau_full_ = Mqdd_ + h_ + model_.jointDamping().cwiseProduct(model_.getJointVelocity()) - jtw_;
 }
 
 double InverseDynamics::relativeBaseResidual() const {

@@ -68,6 +68,7 @@ void Measurements::readIdeal(double t) {
     tau_.noalias() += J_.transpose() * wrenches[i].wrench;
   }
   model.getNonlinearTerms(h_);
+  h_ += model.jointDamping().cwiseProduct(model.getJointVelocity());
   h_ -= tau_;  // what ideal joint torque sensors read, holding the robot against the wrenches
   for (auto* j : joint_)
     j->setMeasuredTorque(j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque ? tau_ : h_);
@@ -96,6 +97,7 @@ void Measurements::readSimulator(const sim::Simulator& simulator) {
   for (const auto& c : cartesian_) c.task->setMeasuredWrench(simulator.forceTorque(c.sensor_index));
   if (joint_.empty()) return;
   p_.model().getNonlinearTerms(h_);
+  h_ += p_.model().jointDamping().cwiseProduct(p_.model().getJointVelocity());
   h_ -= simulator.jointTorque();  // the external-torque estimate, for the tasks that take one
   for (auto* j : joint_)
     j->setMeasuredTorque(j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque ? h_ : simulator.jointTorque());

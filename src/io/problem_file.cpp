@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "mot/common/names.h"
+#include "mot/io/schema.h"
 #include "mot/io/stack_expression.h"
 #include "mot/solvers/make_solver.h"
 #include "mot/tasks/aggregated.h"
@@ -274,12 +275,46 @@ double friction(const Reader& r) {
   return f;
 }
 
+std::vector<std::string> keyNames(const std::vector<KeyDoc>& docs) {
+  std::vector<std::string> names;
+  for (const auto& k : docs) names.push_back(k.name);
+  return names;
+}
+
+}  // namespace
+
+const std::vector<KeyDoc>& sectionKeys(std::string_view section) {
+  static const std::vector<KeyDoc> sim = {
+      {"substeps", "(2) physics steps per control period"},
+      {"model_state", "measured | reference (measured): the model's configuration each cycle, the simulator's state or the IK's integrated reference"},
+      {"contacts", "[links]: whose wrench, slip and lift-off are reported"},
+      {"foot_size", "[x, y] m: a box of these extents under each contact link (default: the URDF's geometry)"},
+      {"foot_thickness", "m (0.02)"},
+      {"kp", "N m/rad (3000), or {default: ..., GROUP or JOINT: ...}: servo stiffness"},
+      {"kd", "N m s/rad (30), or per group and joint as kp"},
+      {"armature", "kg m² (0.01): reflected motor inertia on every joint"},
+      {"friction", "(1) sliding friction of the robot's geoms"},
+      {"self_collision", "(false) the robot's geoms also touch each other"},
+      {"max_velocity", "rad/s or m/s (100): a faster coordinate means the simulation diverged"},
+      {"fall", "{height_ratio: 0.5, tilt: 0.6 rad, stop: true}: a fall ends the run"}};
+  static const std::vector<KeyDoc> world = {
+      {"ground", "false | true | {height: auto | m, friction: 1}. Default: a ground under a floating base, none under "
+                 "a fixed base (welded to the world where the URDF puts it). `auto` (the default height) places it at "
+                 "the lowest point of the robot's collision geometry (meshes included; a fixed base's: not above the base's "
+                 "origin) at the initial configuration, so it never intersects the robot at t = 0"},
+      {"boxes", "[{name, size: [x, y, z] m, position: [3], rpy: [3] | orientation: [w, x, y, z], friction}]"},
+      {"planes", "[{name, position: [3], rpy | orientation, friction}]: the pose's xy-plane"}};
+  if (section == "sim") return sim;
+  if (section == "world") return world;
+  throw std::invalid_argument("sectionKeys: no section '" + std::string(section) + "' (sim, world)");
+}
+
+namespace {
+
 void readSim(const Reader& sim, const Reader& world, const model::ModelInterface& model, double dt, SimSettings& out) {
   out.options.dt = dt;
   if (sim.defined()) {
-    sim.checkKeys({"substeps", "model_state", "contacts", "foot_size", "foot_thickness", "kp", "kd", "armature",
-                   "friction", "self_collision", "max_velocity", "fall"},
-                  "the sim section");
+    sim.checkKeys(keyNames(sectionKeys("sim")), "the sim section");
     out.present = true;
     auto& o = out.options;
     if (sim.has("substeps")) {
@@ -325,7 +360,7 @@ void readSim(const Reader& sim, const Reader& world, const model::ModelInterface
     }
   }
   if (world.defined()) {
-    world.checkKeys({"ground", "boxes", "planes"}, "the world section");
+    world.checkKeys(keyNames(sectionKeys("world")), "the world section");
     auto& w = out.options.world;
     if (world.has("ground")) {
       const Reader g = world["ground"];
@@ -333,6 +368,7 @@ void readSim(const Reader& sim, const Reader& world, const model::ModelInterface
         w.ground = g.boolean();
       } else {
         g.checkKeys({"height", "friction"}, "the ground");
+        w.ground = true;  // asked for: a fixed base gets one too
         if (g.has("height") && !(g["height"].isScalar() && g["height"].string() == "auto")) w.ground_height = g["height"].number();
         w.ground_friction = friction(g);
       }

@@ -208,9 +208,9 @@ json jointsJson(const model::ModelInterface& model, const Robot& robot, std::vec
   return joints;
 }
 
-void addWorld(json& data, const sim::World& world, double ground_z) {
+void addWorld(json& data, const sim::World& world, bool floating_base, double ground_z) {
   json objects = json::array();
-  if (world.ground && std::isfinite(ground_z)) {
+  if (sim::hasGround(world, floating_base) && std::isfinite(ground_z)) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation().z() = ground_z;
     objects.push_back({{"type", "plane"}, {"name", "ground"}, {"pose", pose(T)}});
@@ -378,7 +378,7 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
     data["support_z"] = support_z;
   }
   const double sim_ground = options.ground_height;
-  addWorld(data, p.sim().options.world, std::isfinite(sim_ground) ? sim_ground : ground_z);
+  addWorld(data, p.sim().options.world, p.model().isFloatingBase(), std::isfinite(sim_ground) ? sim_ground : ground_z);
 
   // Plots, at most ~1500 points each.
   const int stride = std::max(1, log.rows() / 1500);

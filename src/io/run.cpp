@@ -9,11 +9,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "mot/constraints/velocity/collision_damper.h"
+#include "mot/constraints/velocity/self_collision.h"
 #include "mot/tasks/velocity/cartesian.h"
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/gaze.h"
@@ -279,6 +281,33 @@ void writeWrenchCsv(const force::Contacts& contacts, const Eigen::VectorXd& x, c
   }
 }
 
+std::vector<DroppedCollisionPair> droppedCollisionPairs(const LoadedProblem& p) {
+  std::vector<DroppedCollisionPair> out;
+  for (const auto& name : p.constraintNames())
+    if (const auto* self = dynamic_cast<const constraints::velocity::SelfCollision*>(p.constraint(name).get()))
+      for (const auto& d : self->droppedPairs()) out.push_back({name, d.links, d.distance});
+  return out;
+}
+
+// "  SelfCollision dropped 3 of 120 link pairs closer than d_s at the start: A/B 0.012 m, ..." per constraint.
+static std::string summarizeDroppedPairs(const LoadedProblem& p) {
+  std::ostringstream out;
+  out << std::setprecision(3);
+  for (const auto& name : p.constraintNames())
+    if (const auto* self = dynamic_cast<const constraints::velocity::SelfCollision*>(p.constraint(name).get())) {
+      if (self->droppedPairs().empty()) continue;
+      out << "  " << name << " dropped " << self->droppedPairs().size() << " of " << self->candidatePairs()
+          << " link pairs, closer than d_s at the start (keep them with `keep`):";
+      const char* separator = " ";
+      for (const auto& d : self->droppedPairs()) {
+        out << separator << d.links << " " << d.distance << " m";
+        separator = ", ";
+      }
+      out << "\n";
+    }
+  return out.str();
+}
+
 std::string summarize(const LoadedProblem& p, const RunResult& r) {
   std::ostringstream out;
   char line[256];
@@ -343,6 +372,7 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
     }
     out << summarizeSmoothness(r.smoothness, coordinateNames(model, true));
   }
+  out << summarizeDroppedPairs(p);
   // Why: the first failed cycle's conflict, then per level when it was not attained and the rows that held
   // it back (mot/stack/level_watch.h).
   if (!r.first_failure.empty()) out << "  first failure: " << r.first_failure << "\n";

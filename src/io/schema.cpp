@@ -45,6 +45,10 @@ std::string schemaMarkdown() {
       keyList(out, t.keys);
     }
   }
+  out << "\n## The sim section (mot sim: mot/sim/simulator.h)\n\n";
+  keyList(out, sectionKeys("sim"));
+  out << "\n## The world section (mot sim)\n\n";
+  keyList(out, sectionKeys("world"));
   return out.str();
 }
 

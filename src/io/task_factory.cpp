@@ -673,22 +673,35 @@ const std::vector<ConstraintType>& velocityConstraints() {
         {"xi", "m/s (0.2): its gain"},
         {"max_rows", "(32) the closest pairs kept"},
         {"pairs", "[[link, link], ...] (default every non-adjacent pair minus the SRDF's disable_collisions)"},
+        {"keep", "all | [[link, link], ...]: pairs kept even when closer than d_s at the start (default: dropped, and reported)"},
         {"radius", "{link: m}: the fitted capsules' radii"},
         {"within", "[bound constraints defined above]: the rows yield to them"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const auto geometry = collisionGeometry(s, c);
-         std::vector<std::pair<int, int>> pairs;
-         if (s.has("pairs")) {
-           const Reader list = s["pairs"];
-           std::vector<std::pair<std::string, std::string>> names;
+         auto pairList = [&](const Reader& list) {
+           std::vector<std::pair<int, int>> pairs;
            for (std::size_t i = 0; i < list.size(); ++i) {
              const std::vector<std::string> two = list[i].strings();
              if (two.size() != 2) list[i].fail("a pair is two link names, [link_a, link_b]");
-             names.emplace_back(two[0], two[1]);
-             pairs.push_back(attempt(list[i], [&] { return geometry->pairsOf({names.back()}).front(); }));
+             pairs.push_back(attempt(list[i], [&] { return geometry->pairsOf({{two[0], two[1]}}).front(); }));
+           }
+           return pairs;
+         };
+         std::vector<std::pair<int, int>> pairs, keep;
+         if (s.has("pairs")) pairs = pairList(s["pairs"]);
+         bool keep_all = false;
+         if (s.has("keep")) {
+           const Reader k = s["keep"];
+           if (k.isScalar()) {
+             if (k.string() != "all") k.fail("keep is 'all' or a list of pairs [[link_a, link_b], ...]");
+             keep_all = true;
+           } else {
+             keep = pairList(k);
            }
          }
-         auto k = attempt(s, [&] { return std::make_shared<vc::SelfCollision>(name, c.model, *geometry, damperOptions(s), pairs); });
+         auto k = attempt(s, [&] {
+           return std::make_shared<vc::SelfCollision>(name, c.model, *geometry, damperOptions(s), pairs, keep, keep_all);
+         });
          yieldTo(*k, s, c);
          return k;
        }},

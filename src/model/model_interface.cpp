@@ -64,6 +64,7 @@ void ModelInterface::initialize(std::string name, bool floating_base, int nq, in
   q_max_.setConstant(nq, inf);
   v_max_.setConstant(nv, inf);
   effort_max_.setConstant(nv, inf);
+  damping_.setZero(nv);
   q_.resize(nq);
   v_.setZero(nv);
   J_scratch_a_.setZero(6, nv);
@@ -113,6 +114,7 @@ std::unique_ptr<ModelInterface> ModelInterface::clone() const {
   copy->q_max_ = q_max_;
   copy->v_max_ = v_max_;
   copy->effort_max_ = effort_max_;
+  copy->damping_ = damping_;
   copy->srdf_ = srdf_;
   copy->ft_sensors_ = ft_sensors_;
   copy->load_warnings_ = load_warnings_;

@@ -32,7 +32,7 @@ void checkPositive(double x, const char* what) {
   if (!(x > 0) || !std::isfinite(x)) throw std::invalid_argument(std::string("sim: ") + what + " must be finite and > 0");
 }
 
-// Lowest world z of a geom (box, sphere, capsule, cylinder; planes and others: +inf).
+// Lowest world z of a geom (box, sphere, capsule, cylinder, mesh; planes and others: +inf).
 double lowestPoint(const mjModel* m, const mjData* d, int g) {
   const double* p = d->geom_xpos + 3 * g;
   const double* R = d->geom_xmat + 9 * g;  // row-major; column k = the geom's axis k in world
@@ -43,6 +43,15 @@ double lowestPoint(const mjModel* m, const mjData* d, int g) {
     case mjGEOM_SPHERE: return p[2] - s[0];
     case mjGEOM_CAPSULE: return p[2] - std::abs(zz) * s[1] - s[0];
     case mjGEOM_CYLINDER: return p[2] - std::abs(zz) * s[1] - s[0] * std::sqrt(std::max(0.0, 1.0 - zz * zz));
+    case mjGEOM_MESH: {  // its vertices, in the geom's frame
+      const int mesh = m->geom_dataid[g];
+      double low = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < m->mesh_vertnum[mesh]; ++k) {
+        const float* v = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + k);
+        low = std::min(low, p[2] + zx * v[0] + zy * v[1] + zz * v[2]);
+      }
+      return low;
+    }
     default: return std::numeric_limits<double>::infinity();
   }
 }
@@ -99,7 +108,8 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
             << "    <torque name=\"mot_ft_" << xmlEscape(link) << "_t\" site=\"mot_ft_" << xmlEscape(link) << "\"/>\n";
   }
   const World& w = options.world;
-  if (w.ground) {
+  const bool ground = hasGround(w, control.isFloatingBase());
+  if (ground) {
     if (!(w.ground_friction >= 0)) throw std::invalid_argument("sim: world ground friction must be >= 0");
     xml << "    <geom name=\"mot_ground\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 0\" contype=\"" << kWorldType
         << "\" conaffinity=\"" << kRobotType << "\" friction=\"" << w.ground_friction << " 0.005 0.0001\"/>\n";
@@ -197,7 +207,7 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
       actuator_dof_.push_back(m_->jnt_dofadr[j]);
       actuator_qpos_.push_back(m_->jnt_qposadr[j]);
     }
-    ground_geom_ = w.ground ? mj_name2id(m_, mjOBJ_GEOM, "mot_ground") : -1;
+    ground_geom_ = ground ? mj_name2id(m_, mjOBJ_GEOM, "mot_ground") : -1;
     for (const auto& link : ft_names_) {
       const int f = mj_name2id(m_, mjOBJ_SENSOR, ("mot_ft_" + link + "_f").c_str());
       const int t = mj_name2id(m_, mjOBJ_SENSOR, ("mot_ft_" + link + "_t").c_str());
@@ -220,7 +230,7 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
       if (!has_geom || group == 0)
         throw std::invalid_argument("sim: contact link '" + link +
                                     "' has no collision geometry (neither its own nor a rigidly attached link's URDF "
-                                    "<collision> box, cylinder or sphere): give sim.foot_size");
+                                    "<collision> shape or mesh file): give sim.foot_size");
       contact_links_.push_back(b);
       contact_group_.push_back(group);
       contact_names_.push_back(link);
@@ -265,6 +275,11 @@ void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0) {
       h = std::numeric_limits<double>::infinity();
       for (int g = 0; g < m_->ngeom; ++g)
         if (m_->geom_bodyid[g] > 0) h = std::min(h, lowestPoint(m_, d_, g));
+      // A fixed base stands where it is mounted: not above its base's origin (an arm whose links have no
+      // geometry would otherwise stand in the ground up to its fingers).
+      if (first_joint_v_ == 0)
+        for (int b = 1; b < m_->nbody; ++b)
+          if (m_->body_parentid[b] == 0) h = std::min(h, d_->xpos[3 * b + 2]);
       if (!std::isfinite(h)) h = 0.0;
     }
     ground_height_ = h;

@@ -166,6 +166,51 @@ TEST(SelfCollision, AWristDrivenThroughTheTrunkStopsAtTheSafetyDistance) {
   EXPECT_EQ(failures, 0);
 }
 
+TEST(SelfCollision, PairsCloserThanTheSafetyDistanceAreDroppedByNameWithTheirDistanceOrKept) {
+  auto r = coman();
+  RobotGeometry g(*r.model, r.urdf);
+  vc::DamperOptions o;
+  o.d_s = 0.08;  // wider than most clearances of COMAN's fitted capsules at this posture
+  o.d_i = 0.2;
+  ::testing::internal::CaptureStderr();
+  vc::SelfCollision k("wide", *r.model, g, o);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_FALSE(k.droppedPairs().empty());
+  EXPECT_EQ(k.candidatePairs(), static_cast<int>(g.selfCollisionPairs(r.model->srdf()).size()));
+  // Each dropped pair's distance is the closest of its shapes' distances, measured here independently.
+  for (const auto& d : k.droppedPairs()) {
+    EXPECT_LT(d.distance, o.d_s) << d.links;
+    const auto slash = d.links.find('/');
+    const auto pair = g.pairsOf({{d.links.substr(0, slash), d.links.substr(slash + 1)}}).front();
+    const auto &la = g.links()[static_cast<std::size_t>(pair.first)], &lb = g.links()[static_cast<std::size_t>(pair.second)];
+    std::vector<mot::collision::Shape> shapes = la.shapes;
+    shapes.insert(shapes.end(), lb.shapes.begin(), lb.shapes.end());
+    mot::collision::Collider c(shapes);
+    Eigen::Isometry3d Ta, Tb;
+    r.model->getPose(la.link_id, Ta);
+    r.model->getPose(lb.link_id, Tb);
+    double closest = 1e9;
+    for (std::size_t i = 0; i < la.shapes.size(); ++i)
+      for (std::size_t j = 0; j < lb.shapes.size(); ++j)
+        closest = std::min(closest, c.distance(static_cast<int>(i), Ta, static_cast<int>(la.shapes.size() + j), Tb).distance);
+    EXPECT_NEAR(d.distance, closest, 1e-12) << d.links;
+  }
+  // More than a quarter dropped: warned once, naming the constraint and the count.
+  const bool many = k.droppedPairs().size() > vc::kDroppedPairsWarning * k.candidatePairs();
+  EXPECT_EQ(err.find("SelfCollision 'wide': " + std::to_string(k.droppedPairs().size()) + " of its") != std::string::npos, many) << err;
+  std::printf("SelfCollision with d_s %.2f m: %zu of %d pairs dropped\n", o.d_s, k.droppedPairs().size(), k.candidatePairs());
+
+  // Kept by name, or all of them.
+  const auto& first = k.droppedPairs().front().links;
+  const auto slash = first.find('/');
+  vc::SelfCollision one("one", *r.model, g, o, {}, g.pairsOf({{first.substr(0, slash), first.substr(slash + 1)}}));
+  EXPECT_EQ(one.droppedPairs().size() + 1, k.droppedPairs().size());
+  EXPECT_EQ(one.linkPairs(), k.linkPairs() + 1);
+  vc::SelfCollision all("all", *r.model, g, o, {}, {}, true);
+  EXPECT_TRUE(all.droppedPairs().empty());
+  EXPECT_EQ(all.linkPairs(), k.candidatePairs());
+}
+
 TEST(CollisionAvoidance, AHandDrivenIntoATableStopsAboveIt) {
   auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
   const std::string urdf = mot::testing::modelPath("panda/panda.urdf");

@@ -95,19 +95,40 @@ std::string objCube(double a) {  // quads, shared vertices
   return o.str();
 }
 
-std::string daeCube(double a) {  // centimetres: <unit meter="0.01">
+// A COLLADA file: a cube of edge `edge` (in the file's units, `meter` metres each) under `nodes` (the node
+// elements that wrap <instance_geometry>, outermost first), declaring `up_axis`.
+std::string dae(double edge, double meter, const std::string& up_axis, const std::vector<std::string>& nodes) {
   std::vector<Eigen::Vector3d> v;
   std::vector<Eigen::Vector3i> t;
-  cube(100 * a, v, t);
+  cube(edge, v, t);
   std::ostringstream o;
-  o << R"(<?xml version="1.0"?><COLLADA><asset><unit meter="0.01"/></asset><library_geometries><geometry id="g"><mesh>
+  o << R"(<?xml version="1.0"?><COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><unit meter=")" << meter << R"("/><up_axis>)" << up_axis << R"(</up_axis></asset><library_geometries><geometry id="g"><mesh>
 <source id="pos"><float_array id="pa" count="24">)";
   for (const auto& p : v) o << p.x() << ' ' << p.y() << ' ' << p.z() << ' ';
-  o << R"(</float_array></source><vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
+  o << R"(</float_array><technique_common><accessor source="#pa" count="8" stride="3"><param name="X" type="float"/>
+<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
 <triangles count="12"><input semantic="VERTEX" source="#verts" offset="0"/><p>)";
   for (const auto& tri : t) o << tri[0] << ' ' << tri[1] << ' ' << tri[2] << ' ';
-  o << "</p></triangles></mesh></geometry></library_geometries></COLLADA>\n";
+  o << "</p></triangles></mesh></geometry></library_geometries>\n<library_visual_scenes><visual_scene id=\"s\">";
+  for (std::size_t k = 0; k < nodes.size(); ++k) o << "<node id=\"n" << k << "\">" << nodes[k];
+  o << "<instance_geometry url=\"#g\"/>";
+  for (std::size_t k = 0; k < nodes.size(); ++k) o << "</node>";
+  o << "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
   return o.str();
+}
+
+std::string daeCube(double a) { return dae(100 * a, 0.01, "Z_UP", {""}); }  // centimetres: <unit meter="0.01">
+
+// The axis-aligned extents and the centre of a mesh's vertices.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> extent(const mot::collision::TriangleMesh& m) {
+  Eigen::Vector3d lo = m.vertices.front(), hi = lo;
+  for (const auto& v : m.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return {hi - lo, 0.5 * (hi + lo)};
 }
 
 }  // namespace
@@ -123,7 +144,56 @@ TEST(Meshes, EveryFormatReadsTheSameCube) {
   }
   // A negative scale mirrors (COMAN's right-leg meshes): accepted, the extents positive.
   const auto mirrored = mot::collision::readMesh(paths[2], Eigen::Vector3d(1, -1, 1));
-  EXPECT_LT((Shape::convexMesh(mirrored).size - Eigen::Vector3d::Constant(0.2)).norm(), 1e-9);
+  EXPECT_LT((Shape::convexMesh(mirrored).size - Eigen::Vector3d::Constant(0.2)).norm(), 1e-7);  // single precision (assimp)
+}
+
+TEST(Meshes, ADaeWithScaledAndRotatedNodesMeasuresLikeItsStlTwin) {
+  // The twin: a 0.1 × 0.2 × 0.3 m box centred at (0.01, 0.02, 0.03) m, as a binary STL (a scaled cube).
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3i> t;
+  cube(1.0, v, t);
+  const std::string stl = dir() + "/twin.stl";
+  {
+    std::ofstream out(stl, std::ios::binary);
+    char header[80] = "twin";
+    out.write(header, 80);
+    const std::uint32_t n = static_cast<std::uint32_t>(t.size());
+    out.write(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& tri : t) {
+      float f[12] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d p = v[static_cast<std::size_t>(tri[k])].cwiseProduct(Eigen::Vector3d(0.1, 0.2, 0.3)) +
+                                  Eigen::Vector3d(0.01, 0.02, 0.03);
+        for (int c = 0; c < 3; ++c) f[3 + 3 * k + c] = static_cast<float>(p[c]);
+      }
+      out.write(reinterpret_cast<const char*>(f), 48);
+      const std::uint16_t attr = 0;
+      out.write(reinterpret_cast<const char*>(&attr), 2);
+    }
+  }
+  // The same box in centimetres, from a unit cube: a parent node moves it 1 cm along x; its child moves it
+  // (0, 2, 3) cm, turns it 90° about z and scales it (20, 10, 30), applied right to left as COLLADA does.
+  const std::vector<std::string> nodes = {"<translate>1 0 0</translate>",
+                                          "<translate>0 2 3</translate><rotate>0 0 1 90</rotate><scale>20 10 30</scale>"};
+  const auto twin = mot::collision::readMesh(stl);
+  const auto z_up = mot::collision::readMesh(writeText("twin_z.dae", dae(1.0, 0.01, "Z_UP", nodes)));
+  const auto [twin_size, twin_centre] = extent(*twin);
+  const auto [size, centre] = extent(*z_up);
+  EXPECT_LT((twin_size - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-7);
+  EXPECT_LT((size - twin_size).norm(), 1e-7) << size.transpose();
+  EXPECT_LT((centre - twin_centre).norm(), 1e-7) << centre.transpose();
+  EXPECT_EQ(z_up->triangles.size(), twin->triangles.size());
+  // Every vertex of one is a vertex of the other.
+  for (const auto& p : z_up->vertices) {
+    double nearest = 1e9;
+    for (const auto& q : twin->vertices) nearest = std::min(nearest, (p - q).norm());
+    EXPECT_LT(nearest, 1e-7);
+  }
+  // Y_UP: the file's y axis is up, so it becomes z (URDF is z-up): (x, y, z) → (x, −z, y).
+  const auto y_up = mot::collision::readMesh(writeText("twin_y.dae", dae(1.0, 0.01, "Y_UP", nodes)));
+  const auto [y_size, y_centre] = extent(*y_up);
+  EXPECT_LT((y_size - Eigen::Vector3d(0.1, 0.3, 0.2)).norm(), 1e-7) << y_size.transpose();
+  EXPECT_LT((y_centre - Eigen::Vector3d(0.01, -0.03, 0.02)).norm(), 1e-7) << y_centre.transpose();
 }
 
 TEST(Meshes, ACubeMeshMeasuresLikeTheBox) {
@@ -142,7 +212,7 @@ TEST(Meshes, ACubeMeshMeasuresLikeTheBox) {
     // The plane: the lowest corner, exactly.
     const auto plane_mesh = c.distance(4, Eigen::Isometry3d::Identity(), 0, Tm);
     const auto plane_box = c.distance(4, Eigen::Isometry3d::Identity(), 1, Tm);
-    EXPECT_NEAR(plane_mesh.distance, plane_box.distance, 1e-12);
+    EXPECT_NEAR(plane_mesh.distance, plane_box.distance, 1e-8);  // the vertices in single precision (assimp)
   }
   EXPECT_FALSE(c.analytic(0, 2));  // FCL
 }
@@ -214,9 +284,9 @@ TEST(Meshes, UrdfMeshesLoadWhereTheirFilesExist) {
 }
 
 TEST(Meshes, BadFilesAreNamed) {
-  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n")); }, "line 3");
-  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.ply", "ply\n")); }, "unknown mesh format '.ply'");
-  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("empty.obj", "v 0 0 0\n")); }, "no triangles");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n")); }, "bad.obj");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.xyz", "ply\n")); }, "unknown mesh format '.xyz'");
+  mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("empty.obj", "v 0 0 0\n")); }, "empty.obj");
   mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("bad.dae", "<COLLADA><library_geometries>")); }, "bad.dae");
   mot::testing::expectInvalidArgument([] { mot::collision::readMesh(dir() + "/none.stl"); }, "cannot be read");
   mot::testing::expectInvalidArgument([] { mot::collision::readMesh(writeText("c.obj", objCube(1)), Eigen::Vector3d(1, 0, 1)); }, "non-zero");

@@ -31,7 +31,7 @@ VectorXd generalizedForces(const IdProblem& p, const VectorXd& x) {
   VectorXd h(nv);
   m.getInertiaMatrix(M);
   m.getNonlinearTerms(h);
-  VectorXd f = M * x.head(nv) + h;
+  VectorXd f = M * x.head(nv) + h + m.jointDamping().cwiseProduct(m.getJointVelocity());  // the URDF's damping
   for (int i = 0; i < 2; ++i) {
     m.getJacobian(p.contacts->linkId(i), J);
     f -= J.transpose() * x.segment(nv + 6 * i, 6);

@@ -360,4 +360,35 @@ TEST(RunStream, TheSummaryFromTheLoopsStatisticsIsTheOneTheWholeLogGives) {
   }
 }
 
+TEST(RunStream, SelfCollisionsDroppedPairsAreInTheSummaryAndKeptOnRequest) {
+  const std::string wide = "SelfCollision, d_s: 0.08, d_i: 0.20";
+  auto p = mot::io::loadProblem(writeYaml("dropped.yaml", mot::testing::exampleText(
+                                                              "reach_across.yaml", {{"duration: 4", "duration: 0.01"},
+                                                                                    {"SelfCollision, d_s: 0.02, d_i: 0.10", wide}})));
+  const auto dropped = mot::io::droppedCollisionPairs(p);
+  ASSERT_FALSE(dropped.empty());
+  const std::string summary = mot::io::summarize(p, mot::io::runClosedLoop(p));
+  EXPECT_NE(summary.find("SelfCollision dropped " + std::to_string(dropped.size()) + " of "), std::string::npos) << summary;
+  for (const auto& d : dropped) {
+    EXPECT_EQ(d.constraint, "SelfCollision");
+    EXPECT_LT(d.distance, 0.08);
+    EXPECT_NE(summary.find(d.links), std::string::npos) << d.links;
+  }
+  // keep: all, or the pairs by name.
+  auto kept = mot::io::loadProblem(writeYaml("kept.yaml", mot::testing::exampleText(
+                                                             "reach_across.yaml", {{"SelfCollision, d_s: 0.02, d_i: 0.10", wide + ", keep: all"}})));
+  EXPECT_TRUE(mot::io::droppedCollisionPairs(kept).empty());
+  const auto slash = dropped[0].links.find('/');
+  const std::string one = wide + ", keep: [[" + dropped[0].links.substr(0, slash) + ", " + dropped[0].links.substr(slash + 1) + "]]";
+  auto named = mot::io::loadProblem(writeYaml("named.yaml", mot::testing::exampleText(
+                                                               "reach_across.yaml", {{"SelfCollision, d_s: 0.02, d_i: 0.10", one}})));
+  EXPECT_EQ(mot::io::droppedCollisionPairs(named).size() + 1, dropped.size());
+  mot::testing::expectInvalidArgument(
+      [&] {
+        mot::io::loadProblem(writeYaml("badkeep.yaml", mot::testing::exampleText(
+                                                           "reach_across.yaml", {{"SelfCollision, d_s: 0.02, d_i: 0.10", wide + ", keep: some"}})));
+      },
+      "keep is 'all' or a list");
+}
+
 }  // namespace

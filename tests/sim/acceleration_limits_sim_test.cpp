@@ -1,6 +1,8 @@
 // Joint and velocity limits at acceleration level, in closed loop: a torque-controlled Panda in MuJoCo whose
 // posture task pulls joint 4 past its upper limit. With acceleration::JointLimits (viability) the measured
-// joint stops at the limit; without, the same controller drives it past (measured in the same test).
+// joint stops at the limit; without, the same controller drives it into the limit at 3 times its velocity
+// limit, where only the simulator's joint range (MuJoCo's soft stop: the robot's mechanical end stop) stops
+// it, past the limit (measured in the same test).
 // The guarantee holds for the motion the controller commands: a simulated robot whose motors add reflected
 // inertia the control model lacks (MuJoCo armature) brakes less than commanded and overshoots (measured).
 #include <gtest/gtest.h>
@@ -95,5 +97,6 @@ TEST(AccelerationLimitsSim, TheJointStopsAtItsLimitAndTheSameControllerWithoutOv
   EXPECT_LT(with.overshoot, 1e-3);
   EXPECT_GT(with.overshoot, -0.05);  // it does reach the limit
   EXPECT_LT(with.speed, 1.0 + 1e-3);
-  EXPECT_GT(without.overshoot, 0.1);
+  EXPECT_GT(without.overshoot, 0.01);  // into the end stop (0.1 rad and more when the physics had no range)
+  EXPECT_GT(without.speed, 2.0);
 }

@@ -190,13 +190,15 @@ mot::sim::Options rocks(const IdProblem& p, double mu) {
   return o;
 }
 
-// The paper's pose with the standing pose's bent knees: straight knees make the CoM's height a singular
-// direction of the legs, and the loop then asks the knees for more than their torque.
+// The paper's pose with the standing pose's bent knees (straight knees make the CoM's height a singular
+// direction of the legs, and the loop then asks the knees for more than their torque), on rocks the ankles
+// can reach: the paper's 45° puts LAnkLat and RAnkLat 0.17 rad past their ±0.611 rad range, which the
+// simulator's joints enforce (they then push the soles along the rocks: 7 mm of slip in 5 s). 0.55 rad (31.5°).
 Eigen::VectorXd bentRocksPose() {
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
   Eigen::VectorXd q = IdProblem::standingPose(*model);
-  q[model->jointIndexQ("LAnkLat")] = M_PI / 4;
-  q[model->jointIndexQ("RAnkLat")] = -M_PI / 4;
+  q[model->jointIndexQ("LAnkLat")] = 0.55;
+  q[model->jointIndexQ("RAnkLat")] = -0.55;
   return q;
 }
 

@@ -2,8 +2,10 @@
 // foot boxes with its weight on the ground, the robot squat runs without falling, slipping or chattering,
 // and every bad input or fault is named.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -262,4 +264,106 @@ TEST(Simulator, ServoGainsPerJointAndSrdfGroup) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("sim.kp.left_armm"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// A binary STL box of extents `size` centred at the mesh origin.
+std::string writeBoxStl(const std::string& name, const Eigen::Vector3d& size) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream out(path, std::ios::binary);
+  char header[80] = "box";
+  out.write(header, 80);
+  const int tris[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const std::uint32_t n = 12;
+  out.write(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : tris) {
+    float f[12] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) f[3 + 3 * k + c] = static_cast<float>(((t[k] >> c) & 1 ? 0.5 : -0.5) * size[c]);
+    out.write(reinterpret_cast<const char*>(f), 48);
+    const std::uint16_t attr = 0;
+    out.write(reinterpret_cast<const char*>(&attr), 2);
+  }
+  return path;
+}
+
+const char* kInertial = R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
+
+}  // namespace
+
+TEST(Simulator, JointRangesDampingAndFrictionAreThePhysicsOfTheUrdf) {
+  // A fixed-base pendulum mounted 1 m up, range ±0.5 rad, damping 2 N m s/rad, friction 0.3 N m, effort 10 N m.
+  const std::string urdf = writeYaml("pendulum.urdf", std::string(R"(<robot name="pendulum">
+  <link name="world"/>
+  <link name="mount">)") + kInertial + R"(</link>
+  <link name="arm">)" + kInertial + R"(<collision><origin xyz="0 0 -0.25"/><geometry><box size="0.05 0.05 0.5"/></geometry></collision></link>
+  <joint name="fix" type="fixed"><parent link="world"/><child link="mount"/><origin xyz="0 0 1"/></joint>
+  <joint name="swing" type="revolute"><parent link="mount"/><child link="arm"/><axis xyz="0 1 0"/>
+    <limit lower="-0.5" upper="0.5" effort="10" velocity="5"/><dynamics damping="2" friction="0.3"/></joint>
+</robot>)");
+  auto m = mot::model::loadModel(urdf);
+  mot::sim::Options o;
+  mot::sim::Simulator sim(urdf, {}, o, *m);
+  const auto* mj = sim.mujocoModel();
+  EXPECT_EQ(mj->jnt_limited[0], 1);
+  EXPECT_EQ(mj->jnt_range[0], -0.5);
+  EXPECT_EQ(mj->jnt_range[1], 0.5);
+  EXPECT_EQ(mj->dof_damping[0], 2.0);
+  EXPECT_EQ(mj->dof_frictionloss[0], 0.3);
+  EXPECT_NEAR(mj->dof_armature[0], o.armature, 1e-15);
+  // A fixed base is welded where the URDF mounts it, with no ground unless asked.
+  EXPECT_EQ(sim.mjcf().find("mot_ground"), std::string::npos);
+  // The servo asks for 1.5 rad: the physics stops the arm at its range (MuJoCo's soft limit: within 0.02 rad).
+  VectorXd q(1), v = VectorXd::Zero(1);
+  q << 0.0;
+  sim.reset(q);
+  double highest = 0;
+  for (int k = 0; k < 2000; ++k) {
+    q[0] = std::min(1.5, 1e-3 * k);
+    sim.setReference(q, v);
+    sim.step();
+    highest = std::max(highest, sim.q()[0]);
+  }
+  std::printf("servo asked 1.5 rad, the arm reached %.4f rad (range 0.5)\n", highest);
+  EXPECT_LT(highest, 0.52);
+  EXPECT_GT(highest, 0.45);
+  // Asked for, the ground is below the mount even where the robot's geometry hangs higher.
+  mot::sim::Options grounded;
+  grounded.world.ground = true;
+  mot::sim::Simulator with(urdf, {}, grounded, *m);
+  q[0] = 0.0;
+  with.reset(q);
+  EXPECT_NEAR(with.groundHeight(), 0.5, 1e-9);  // the arm box's bottom, 1 − 0.5 m, under the mount
+}
+
+TEST(Simulator, AMeshCollidesAsItsHullAndTheGroundStartsUnderIt) {
+  // A free block whose only geometry is a 0.3 × 0.2 × 0.1 m STL box, dropped from rest: it rests on the ground
+  // placed under its lowest vertex, carrying its weight, neither sinking nor bouncing.
+  const std::string stl = writeBoxStl("block.stl", Eigen::Vector3d(0.3, 0.2, 0.1));
+  const std::string urdf = writeYaml("block.urdf", std::string(R"(<robot name="block">
+  <link name="world"/>
+  <link name="block">)") + kInertial + R"(<collision><origin xyz="0 0 0.05"/><geometry><mesh filename=")" + stl + R"("/></geometry></collision></link>
+  <joint name="free" type="floating"><parent link="world"/><child link="block"/></joint>
+</robot>)");
+  auto m = mot::model::loadModel(urdf);
+  mot::sim::Options o;
+  o.contact_links = {"block"};
+  mot::sim::Simulator sim(urdf, {}, o, *m);
+  EXPECT_EQ(sim.skippedMeshes(), 0);
+  EXPECT_NE(sim.mjcf().find("type=\"mesh\""), std::string::npos);
+  VectorXd q(m->nq());
+  m->neutral(q);
+  q[2] = 0.7;
+  sim.reset(q);
+  EXPECT_NEAR(sim.groundHeight(), 0.7, 1e-6);  // the box's bottom face: the block's origin
+  double fz = 0;
+  for (int k = 0; k < 1000; ++k) {
+    sim.step();
+    if (k >= 500) fz += sim.contactWrench(0)[2] / 500;
+  }
+  EXPECT_NEAR(sim.q()[2], 0.7, 2e-3);  // resting (MuJoCo's soft contact: a millimetre)
+  EXPECT_NEAR(fz, 9.81, 0.05);
+  EXPECT_LT(sim.v().norm(), 1e-3);
 }

@@ -65,7 +65,7 @@ double logLoad(mot::io::LoadedProblem& p, const mot::io::Log& log) {
     m.update();
     m.getInertiaMatrix(M);
     m.getNonlinearTerms(h);
-    const VectorXd tau = M * (v - v_prev) / 1e-3 + h;
+    const VectorXd tau = M * (v - v_prev) / 1e-3 + h + m.jointDamping().cwiseProduct(v);  // the URDF's damping too
     for (int i = 0; i < 7; ++i) worst = std::max(worst, std::abs(tau[i]) / (0.4 * m.effortMax()[i]));
     v_prev = v;
   }

@@ -41,7 +41,7 @@ TEST(TorqueLimits, RowsAreTheOnePeriodInverseDynamics) {
     VectorXd h(nv);
     model->getInertiaMatrix(M);
     model->getNonlinearTerms(h);
-    const VectorXd tau = M * (v - v_prev) / dt + h;
+    const VectorXd tau = M * (v - v_prev) / dt + h + model->jointDamping().cwiseProduct(v);  // Panda's URDF damping
     VectorXd got(nv);
     k.torque(v, got);
     EXPECT_LT((got - tau).norm(), 1e-9 * tau.norm());

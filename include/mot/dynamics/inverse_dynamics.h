@@ -2,9 +2,11 @@
 // InverseDynamics: the joint torques that realise an acceleration-level solution x = [q̈ ; w_1 ; … ; w_k],
 // from the equations of motion
 //
-//     M(q) q̈ + h(q, v) = Sᵀ τ + Σ_i J_iᵀ w_i          τ = S (M q̈ + h − Σ_i J_iᵀ w_i)     (N m or N)
+//     M(q) q̈ + h(q, v) + D v = Sᵀ τ + Σ_i J_iᵀ w_i          τ = S (M q̈ + h + D v − Σ_i J_iᵀ w_i)   (N m or N)
 //
-// (mot/model/model_interface.h for M, h and v's convention; mot/force/contacts.h for the wrenches: world
+// (mot/model/model_interface.h for M, h, the joint damping D = jointDamping() and v's convention: the URDF's
+// <dynamics damping> is what its joints dissipate, so the motors supply it; Coulomb friction is not
+// compensated. mot/force/contacts.h for the wrenches: world
 // axes, at each contact link's origin, J_i its world-aligned Jacobian there). On a floating base the first
 // six rows of M q̈ + h − Σ J_iᵀ w_i are what no motor can produce: baseResidual(), zero (to rounding) when x
 // satisfies acceleration::DynamicFeasibility. A workspace: sized at construction, compute() allocates

@@ -53,7 +53,8 @@
 //                                            `tilt` rad from the initial; `stop` ends the run there
 //   world:                                   optional (mot sim): the environment
 //     ground: {height: auto | NUMBER, friction: 1}        `ground: false` for none; auto = the robot's
-//                                            lowest point at the initial configuration
+//                                            lowest point at the initial configuration. Default: a
+//                                            ground under a floating base, none under a fixed one
 //     boxes:  [{name: rock, size: [x, y, z], position: [3], rpy: [3] | orientation: [w, x, y, z], friction}]
 //     planes: [{name, position: [3], rpy | orientation, friction}]   (the plane is the pose's xy-plane)
 //   run:                                     optional (mot run, mot sim)

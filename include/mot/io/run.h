@@ -191,6 +191,14 @@ std::vector<std::string> coordinateNames(const model::ModelInterface& model, boo
 Log wrenchTable(const force::Contacts& contacts, const Eigen::VectorXd& x);
 void writeWrenchCsv(const force::Contacts& contacts, const Eigen::VectorXd& x, const std::string& path);
 
+/// A SelfCollision pair left out when the problem was built (closer than d_s at the start; see
+/// mot/constraints/velocity/self_collision.h): mot solve's JSON and every summary list them.
+struct DroppedCollisionPair {
+  std::string constraint, links;
+  double distance = 0.0;  ///< m, at the start
+};
+std::vector<DroppedCollisionPair> droppedCollisionPairs(const LoadedProblem& problem);
+
 /// A one-screen text summary of a run.
 std::string summarize(const LoadedProblem& problem, const RunResult& result);
 

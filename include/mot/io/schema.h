@@ -33,6 +33,9 @@ struct TypeDoc {
 std::vector<TypeDoc> problemTypes();
 /// The keys every task ("task") or constraint ("constraint") accepts. Throws std::invalid_argument otherwise.
 const std::vector<KeyDoc>& commonKeys(std::string_view kind);
+/// The keys of the problem file's "sim" and "world" sections (mot sim), documented; what the loader accepts.
+/// Throws std::invalid_argument for another section.
+const std::vector<KeyDoc>& sectionKeys(std::string_view section);
 /// The types' reference as Markdown (docs/problem_file_types.md is this text; `mot schema` prints it).
 std::string schemaMarkdown();
 

@@ -83,6 +83,10 @@ class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
   const Eigen::VectorXd& qMax() const { return q_max_; }  ///< nq
   const Eigen::VectorXd& vMax() const { return v_max_; }  ///< nv, rad/s or m/s (symmetric)
   const Eigen::VectorXd& effortMax() const { return effort_max_; }  ///< nv, N m or N (symmetric)
+  /// Viscous joint damping (nv, N m s/rad or N s/m; the floating base's 0): the URDF's <dynamics damping>,
+  /// MJCF's `damping`. The torque of a motion is M v̇ + h + D v (mot/dynamics/inverse_dynamics.h): a
+  /// simulator (or a robot) with that damping needs D v more torque than h alone gives.
+  const Eigen::VectorXd& jointDamping() const { return damping_; }
   /// SRDF groups, chains and group states (empty if none was given).
   const Srdf& srdf() const { return srdf_; }
   /// Force-torque sensor frames: the links of the SRDF group `force_torque_sensors`, i.e. the child link of
@@ -195,7 +199,7 @@ class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
                   std::vector<std::string> joint_names, std::vector<int> joint_q_index, std::vector<int> joint_v_index,
                   double mass, const Eigen::Vector3d& gravity);
 
-  Eigen::VectorXd q_min_, q_max_, v_max_, effort_max_;
+  Eigen::VectorXd q_min_, q_max_, v_max_, effort_max_, damping_;
   Srdf srdf_;
   std::vector<std::string> ft_sensors_;
   std::vector<std::string> load_warnings_;

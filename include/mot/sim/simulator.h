@@ -4,11 +4,16 @@
 //
 // The scene is MoT's own MJCF of the URDF (mot/model/mujoco: one body per link, the control model's
 // inertials, so q and v have the control model's layout), plus:
-//   - geometry: the URDF's <collision> boxes, cylinders, spheres and capsules (meshes are skipped: the
-//     shared models ship none); optionally a box under each contact link (Options::foot_size), its bottom
-//     face at the link origin (a sole frame);
-//   - the world: a ground plane (at the lowest point of the robot's geometry at reset() unless a height
-//     is given), and boxes and planes at poses (World);
+//   - joints: the URDF's ranges enforced (MuJoCo's `limited`), its <dynamics> damping and friction
+//     (frictionloss), and Options::armature on each;
+//   - geometry: the URDF's <collision> boxes, cylinders, spheres, capsules and meshes (as their convex
+//     hulls; a mesh whose file is absent is skipped and counted, skippedMeshes()); optionally a box under
+//     each contact link (Options::foot_size), its bottom face at the link origin (a sole frame);
+//   - the world: a ground plane, and boxes and planes at poses (World). A floating base stands on the
+//     ground; a fixed base is welded to the world where the URDF puts it and has no ground unless
+//     World::ground asks for one. The ground is placed at the lowest point of the robot's geometry at
+//     reset() (a fixed base's: not above the base's origin) unless a height is given, so it never
+//     intersects the robot at t = 0;
 //   - sensors: a MuJoCo force and torque sensor at the origin of each Options::ft_sensors link (the model's
 //     force-torque sensor frames, e.g. COMAN's l_arm_ft), read as forceTorque(i);
 //   - actuators (Options::actuation), one per 1-DoF joint:
@@ -32,6 +37,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -61,13 +67,17 @@ struct Plane {
 };
 
 struct World {
-  bool ground = true;
+  /// A ground plane; unset: one under a floating base, none under a fixed base (welded to the world).
+  std::optional<bool> ground;
   /// Height of the ground plane (m); NaN: the lowest point of the robot's geometry at reset().
   double ground_height = std::numeric_limits<double>::quiet_NaN();
   double ground_friction = 1.0;
   std::vector<Box> boxes;
   std::vector<Plane> planes;
 };
+
+/// Whether the scene has a ground: World::ground, or by default a floating base's.
+inline bool hasGround(const World& world, bool floating_base) { return world.ground.value_or(floating_base); }
 
 enum class Actuation { Servo, Torque };
 enum class Cone { Pyramidal, Elliptic };
@@ -179,7 +189,7 @@ class Simulator {
   double groundHeight() const { return ground_height_; }
   /// The MJCF of the scene (with the ground at z = 0 before reset() places it).
   const std::string& mjcf() const { return mjcf_; }
-  /// URDF mesh collisions left out (no mesh support).
+  /// URDF mesh collisions left out (their file absent, or too flat for a hull).
   int skippedMeshes() const { return skipped_meshes_; }
   const mjModel_* mujocoModel() const { return m_; }
   const mjData_* mujocoData() const { return d_; }

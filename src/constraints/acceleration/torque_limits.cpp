@@ -87,6 +87,8 @@ void TorqueLimits::computeConstraint() {
       A_.middleCols(nv + contacts_->offset(i), ws) = -J_.topRows(ws).rightCols(nu).transpose();
     }
   }
+  // The motors also overcome the joints' damping (mot/dynamics/inverse_dynamics.h): h + D v.
+  h_ += model_.jointDamping().cwiseProduct(model_.getJointVelocity());
   lA_ = -tau_max_.tail(nu) - h_.tail(nu);
   uA_ = tau_max_.tail(nu) - h_.tail(nu);
 }

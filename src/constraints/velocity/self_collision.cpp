@@ -1,12 +1,17 @@
 #include "mot/constraints/velocity/self_collision.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <limits>
+
+#include "mot/common/warnings.h"
 
 namespace mot::constraints::velocity {
 
 SelfCollision::SelfCollision(std::string name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,
-                             const DamperOptions& options, std::vector<std::pair<int, int>> link_pairs)
-    : SelfCollision(name, model, build(name, model, geometry, options, std::move(link_pairs)), options) {}
+                             const DamperOptions& options, std::vector<std::pair<int, int>> link_pairs,
+                             std::vector<std::pair<int, int>> keep, bool keep_all)
+    : SelfCollision(name, model, build(name, model, geometry, options, std::move(link_pairs), keep, keep_all), options) {}
 
 SelfCollision::SelfCollision(std::string name, const model::ModelInterface& model, Built built, const DamperOptions& options)
     : CollisionDamper(std::move(name), model, std::move(built.setup), options),
@@ -17,7 +22,8 @@ SelfCollision::SelfCollision(std::string name, const model::ModelInterface& mode
 // than d_s at the model's current state.
 SelfCollision::Built SelfCollision::build(const std::string& name, const model::ModelInterface& model,
                                           const collision::RobotGeometry& geometry, const DamperOptions& options,
-                                          std::vector<std::pair<int, int>> link_pairs) {
+                                          std::vector<std::pair<int, int>> link_pairs,
+                                          const std::vector<std::pair<int, int>>& keep, bool keep_all) {
   checkDamperOptions(options, "SelfCollision '" + name + "'");
   if (link_pairs.empty()) link_pairs = geometry.selfCollisionPairs(model.srdf());
   const auto& links = geometry.links();
@@ -49,12 +55,23 @@ SelfCollision::Built SelfCollision::build(const std::string& name, const model::
         closest = std::min(closest, built.setup.collider.distance(sa, Ta, sb, Tb).distance);
         these.push_back({sa, sb, la.link_id, lb.link_id, la.link + "/" + lb.link});
       }
-    if (closest < options.d_s) {
-      built.dropped.push_back(la.link + "/" + lb.link);
+    const bool kept = keep_all || std::any_of(keep.begin(), keep.end(), [&, a = a, b = b](const auto& k) {
+      return (k.first == a && k.second == b) || (k.first == b && k.second == a);
+    });
+    if (closest < options.d_s && !kept) {
+      built.dropped.push_back({la.link + "/" + lb.link, closest});
       continue;
     }
     built.setup.pairs.insert(built.setup.pairs.end(), these.begin(), these.end());
     ++built.link_pairs;
+  }
+  const std::size_t candidates = built.dropped.size() + static_cast<std::size_t>(built.link_pairs);
+  if (candidates > 0 && static_cast<double>(built.dropped.size()) > kDroppedPairsWarning * static_cast<double>(candidates)) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%zu of its %zu link pairs (more than %.0f %%) are closer than d_s = %g m at the start and dropped",
+                  built.dropped.size(), candidates, 100 * kDroppedPairsWarning, options.d_s);
+    mot::warn("SelfCollision '" + name + "': " + line + " (first: " + built.dropped.front().links +
+              "); is the geometry right? Keep pairs with `keep`");
   }
   return built;
 }

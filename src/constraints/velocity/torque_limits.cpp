@@ -74,6 +74,8 @@ void TorqueLimits::computeConstraint() {
   estimate();
   const int nu = model_.nu();
   A_ = M_.bottomRows(nu) / dt_;
+  // The joints' damping at the commanded velocity (mot/dynamics/inverse_dynamics.h): τ also carries D v.
+  A_.rightCols(nu).diagonal() += model_.jointDamping().tail(nu);
   lA_ = -limits_.tail(nu) - c_.tail(nu);
   uA_ = limits_.tail(nu) - c_.tail(nu);
 }
@@ -95,6 +97,7 @@ void TorqueLimits::torque(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref
   tau.noalias() = M_ * v;
   tau /= dt_;
   tau += c_;
+  tau += model_.jointDamping().cwiseProduct(v);
   tau.head(first_).setZero();
 }
 

@@ -10,12 +10,14 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 
 #include "../urdf_description.h"
 #include "../urdf_inertia.h"
+#include "mot/collision/mesh.h"
 #include "mot/common/names.h"
 
 namespace mot::model::mujoco {
@@ -73,9 +75,10 @@ std::string inUrdfTerms(const std::string& mujoco_message, const detail::UrdfDes
 
 class MjcfWriter {
  public:
+  /// `urdf_path` resolves the meshes of a physics scene (relative paths, package://).
   MjcfWriter(const detail::UrdfDescription& urdf, const LoadOptions& options, const std::string& origin,
-             const PhysicsMjcf* physics = nullptr)
-      : urdf_(urdf), options_(options), origin_(origin), physics_(physics),
+             const PhysicsMjcf* physics = nullptr, std::string urdf_path = "")
+      : urdf_(urdf), options_(options), origin_(origin), physics_(physics), urdf_path_(std::move(urdf_path)),
         merged_(detail::mergeInertia(urdf, options.floating_base, origin)) {
     out_ << std::setprecision(17);
     if (physics_)
@@ -105,7 +108,10 @@ class MjcfWriter {
          << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
          << "  <option gravity=\"0 0 -9.81\"/>\n";
     if (physics_) out_ << physics_->head_xml;
-    out_ << "  <worldbody>\n";
+    // The bodies first: their mesh geoms name the assets, which MJCF wants before the worldbody.
+    std::ostringstream head;
+    head.swap(out_);
+    out_ << std::setprecision(17);
     const detail::UrdfLink& root = urdf_.links[0];
     if (root.name == "world") {
       // The URDF's "world" link is MuJoCo's world body; its children hang from it.
@@ -115,6 +121,10 @@ class MjcfWriter {
     } else {
       writeBody(0, 2, options_.floating_base);
     }
+    const std::string bodies = out_.str();
+    out_.swap(head);
+    if (!assets_.str().empty()) out_ << "  <asset>\n" << assets_.str() << "  </asset>\n";
+    out_ << "  <worldbody>\n" << bodies;
     if (physics_) out_ << physics_->worldbody_xml;
     out_ << "  </worldbody>\n";
     if (physics_) out_ << physics_->tail_xml;
@@ -157,7 +167,17 @@ class MjcfWriter {
                                       "' is attached by a moving joint");
         const char* type = link.joint_type == detail::JointType::Prismatic ? "slide" : "hinge";
         out_ << pad << "  <joint name=\"" << joint << "\" type=\"" << type << "\" axis=\"" << link.axis.x() << ' '
-             << link.axis.y() << ' ' << link.axis.z() << "\" limited=\"false\"";
+             << link.axis.y() << ' ' << link.axis.z() << "\"";
+        // The control model reads the limits from the URDF itself (build()); the physics enforces them.
+        if (physics_ && physics_->joint_limits && link.has_limits && link.joint_type != detail::JointType::Continuous &&
+            link.lower < link.upper)
+          out_ << " limited=\"true\" range=\"" << link.lower << ' ' << link.upper << "\"";
+        else
+          out_ << " limited=\"false\"";
+        if (physics_ && physics_->joint_dynamics) {
+          if (link.damping > 0) out_ << " damping=\"" << link.damping << "\"";
+          if (link.friction > 0) out_ << " frictionloss=\"" << link.friction << "\"";
+        }
         if (physics_ && physics_->armature > 0) out_ << " armature=\"" << physics_->armature << "\"";
         out_ << "/>\n";
         break;
@@ -173,7 +193,8 @@ class MjcfWriter {
     if (physics_->collision_geometry) {
       int k = 0;
       for (const auto& shape : link.collisions) {
-        if (shape.type == Type::Mesh) {
+        std::string mesh;
+        if (shape.type == Type::Mesh && (mesh = meshAsset(link, shape)).empty()) {
           ++skipped_meshes_;
           continue;
         }
@@ -185,7 +206,7 @@ class MjcfWriter {
           case Type::Cylinder: out_ << "cylinder\" size=\"" << shape.size.x() << ' ' << shape.size.y() / 2; break;
           case Type::Capsule: out_ << "capsule\" size=\"" << shape.size.x() << ' ' << shape.size.y() / 2; break;
           case Type::Sphere: out_ << "sphere\" size=\"" << shape.size.x(); break;
-          case Type::Mesh: break;
+          case Type::Mesh: out_ << "mesh\" mesh=\"" << mesh; break;
         }
         out_ << "\" pos=\"" << p.x() << ' ' << p.y() << ' ' << p.z() << "\" quat=\"" << r.w() << ' ' << r.x() << ' ' << r.y()
              << ' ' << r.z() << "\" contype=\"" << physics_->robot_contype << "\" conaffinity=\""
@@ -196,13 +217,49 @@ class MjcfWriter {
     if (auto it = physics_->body_xml.find(link.name); it != physics_->body_xml.end()) out_ << it->second;
   }
 
+  // The asset of a mesh collision: its vertices (read by mot/collision/mesh.h, the URDF's scale applied) inline,
+  // so every format assimp reads reaches MuJoCo, which collides with their convex hull. One asset per file and
+  // scale. "" when the file is absent or its vertices span no volume (MuJoCo cannot hull them).
+  std::string meshAsset(const detail::UrdfLink& link, const detail::CollisionShape& shape) {
+    const std::string file = collision::resolveMeshPath(shape.mesh, urdf_path_);
+    if (file.empty()) return "";
+    std::ostringstream key;
+    key << file << '|' << shape.size.x() << ' ' << shape.size.y() << ' ' << shape.size.z();
+    if (auto it = mesh_assets_.find(key.str()); it != mesh_assets_.end()) return it->second;
+    std::shared_ptr<const collision::TriangleMesh> mesh;
+    try {
+      mesh = collision::readMesh(file, shape.size);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("URDF " + origin_ + ": line " + std::to_string(link.line) + ": link '" + link.name +
+                                  "': collision " + e.what());
+    }
+    Eigen::Vector3d lo = mesh->vertices.front(), hi = lo;
+    for (const auto& v : mesh->vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    std::string name;
+    if ((hi - lo).minCoeff() > 1e-6 && mesh->vertices.size() >= 4) {
+      name = "mot_mesh_" + std::to_string(mesh_assets_.size());
+      // inertia="convex": MuJoCo computes a mesh's volume even when, as here, no inertia comes from geoms;
+      // the hull's is positive where an open or self-intersecting surface's may not be.
+      assets_ << "    <mesh name=\"" << name << "\" inertia=\"convex\" vertex=\"" << std::setprecision(9);
+      for (const auto& v : mesh->vertices) assets_ << v.x() << ' ' << v.y() << ' ' << v.z() << ' ';
+      assets_ << "\"/>\n";
+    }
+    mesh_assets_[key.str()] = name;
+    return name;
+  }
+
   const detail::UrdfDescription& urdf_;
   const LoadOptions& options_;
   std::string origin_;
   const PhysicsMjcf* physics_ = nullptr;
+  std::string urdf_path_;
   detail::MergedInertia merged_;
   int skipped_meshes_ = 0;
-  std::ostringstream out_;
+  std::ostringstream out_, assets_;
+  std::map<std::string, std::string> mesh_assets_;  // file|scale → asset name ("" when skipped)
 };
 
 // MuJoCo's mju_mulInertVec (not part of its public API): 10-vector spatial inertia [Ixx Iyy Izz Ixy Ixz Iyz m·c m]
@@ -275,6 +332,7 @@ std::shared_ptr<MujocoModel> MujocoModel::fromUrdf(const std::string& path, cons
       if (link.velocity > 0) model->v_max_[iv] = link.velocity;
       if (link.effort > 0) model->effort_max_[iv] = link.effort;
     }
+    model->damping_[iv] = link.damping;
   }
   return model;
 }
@@ -406,7 +464,7 @@ std::string urdfToPhysicsMjcf(const std::string& path, const LoadOptions& option
                               int* skipped_meshes) {
   const std::string text = readFile(path, "URDF");
   const detail::UrdfDescription urdf = detail::readUrdfString(text, "'" + path + "'");
-  MjcfWriter writer(urdf, options, "'" + path + "'", &physics);
+  MjcfWriter writer(urdf, options, "'" + path + "'", &physics, path);
   std::string xml = writer.write();
   if (skipped_meshes) *skipped_meshes = writer.skippedMeshes();
   return xml;
@@ -465,7 +523,9 @@ void MujocoModel::build(const LoadOptions& options) {
   for (int b = 0; b < m_->nbody; ++b) mass += m_->body_mass[b];
   initialize(m_->names ? std::string(m_->names) : "", floating, m_->nq, m_->nv, std::move(links), std::move(joints),
              std::move(qidx), std::move(vidx), mass, Eigen::Vector3d(m_->opt.gravity[0], m_->opt.gravity[1], m_->opt.gravity[2]));
-  // MJCF limits (URDF limits are set by fromUrdf); the floating base carries no actuator.
+  // MJCF limits and damping (a URDF's are set by fromUrdf, whose MJCF has neither); the floating base carries
+  // no actuator.
+  for (int i = 0; i < m_->nv; ++i) damping_[i] = m_->dof_damping[i];
   for (int j = 0; j < m_->njnt; ++j) {
     if (m_->jnt_type[j] == mjJNT_FREE) {
       effort_max_.segment<6>(m_->jnt_dofadr[j]).setZero();

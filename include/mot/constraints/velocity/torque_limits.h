@@ -2,8 +2,9 @@
 // TorqueLimits (velocity level): joint velocities whose implied torques stay within the effort limits
 // (the founding paper's TorqueLimits, its ref. [15]), from a one-period estimate of the inverse dynamics:
 //
-//     τ(v) = M(q) (v − v_prev)/dt + h(q, v_m) − Σ_i J_iᵀ w_i          (N m or N, per actuated joint)
-//     −τ_max ≤ τ(v) ≤ τ_max   ⇔   −τ_max − c ≤ (M/dt) v ≤ τ_max − c,   c = h − M v_prev/dt − Σ J_iᵀ w_i
+//     τ(v) = M(q) (v − v_prev)/dt + h(q, v_m) + D v − Σ_i J_iᵀ w_i    (N m or N, per actuated joint; D the
+//                                                                      model's jointDamping())
+//     −τ_max ≤ τ(v) ≤ τ_max   ⇔   −τ_max − c ≤ (M/dt + D) v ≤ τ_max − c,   c = h − M v_prev/dt − Σ J_iᵀ w_i
 //
 //  - v_prev: the v applied at the previous cycle (the after-solve hook; starts at 0, setPreviousSolution()
 //    starts elsewhere); v_m: the model's velocity (set it: the measured one, or v_prev in a kinematic loop);

@@ -32,8 +32,13 @@ namespace mot::model::mujoco {
 /// What a physics simulation adds to the MJCF MoT writes from a URDF (used by mot/sim). The body tree, joint
 /// order and inertials are those of the control model, so q and v have the same layout.
 struct PhysicsMjcf {
-  /// URDF <collision> boxes, cylinders, spheres and capsules become geoms (meshes are skipped and counted).
+  /// URDF <collision> boxes, cylinders, spheres, capsules and meshes become geoms. A mesh collides as its
+  /// convex hull (MuJoCo's); one whose file is absent, or too flat for a hull, is skipped and counted.
   bool collision_geometry = true;
+  /// The URDF's joint ranges are enforced by the physics (MuJoCo's `limited`, `range`), and its
+  /// <dynamics damping friction> become MuJoCo's joint damping and frictionloss.
+  bool joint_limits = true;
+  bool joint_dynamics = true;
   /// contype / conaffinity of the robot's geoms (the world's are written by the caller).
   int robot_contype = 2, robot_conaffinity = 1;
   /// Geom friction (sliding, torsional, rolling) of the robot's geoms.
