@@ -430,8 +430,15 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
 
   // ---- model and initial configuration ----
   const Reader model_node = root.required("model");
-  model_node.checkKeys({"urdf", "srdf", "floating_base", "initial_configuration"}, "the model section");
-  const Reader urdf = model_node.required("urdf");
+  model_node.checkKeys({"urdf", "mjcf", "srdf", "floating_base", "base", "initial_configuration"}, "the model section");
+  // The robot: a URDF (urdf:) or an MJCF file (mjcf:, MuJoCo 3), one of them.
+  if (model_node.has("urdf") == model_node.has("mjcf"))
+    model_node.fail("the model section names its robot file: urdf: FILE or mjcf: FILE (one of them)");
+  const Reader urdf = model_node.has("mjcf") ? model_node["mjcf"] : model_node["urdf"];
+  if (model_node.has("mjcf")) {
+    const std::string ext = std::filesystem::path(urdf.string()).extension().string();
+    if (ext != ".xml" && ext != ".mjcf") urdf.fail("an MJCF file ends in .xml");
+  }
   const std::string urdf_path = resolvePath(path, urdf.string());
   // The error_code overloads: the throwing ones throw filesystem_error on a name too long for the system
   // (fuzz_problem_file found it), which is one more way for the file not to be found.
@@ -439,6 +446,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   if (!std::filesystem::is_regular_file(urdf_path, no_file)) urdf.fail("model file not found: " + urdf_path);
   model::LoadOptions options;
   options.floating_base = model_node.boolean("floating_base", false);
+  if (model_node.has("base")) {
+    if (!model_node.has("mjcf")) model_node["base"].fail("base names an MJCF scene's robot body (mjcf: FILE)");
+    options.base = model_node["base"].string();
+  }
   if (model_node.has("srdf")) {
     const Reader srdf = model_node["srdf"];
     options.srdf_path = resolvePath(path, srdf.string());

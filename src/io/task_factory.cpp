@@ -750,8 +750,19 @@ const std::vector<ConstraintType>& forceConstraints() {
        "each contact force inside its linearised friction cone",
        {{"mu", "number, or one per contact"},
         {"linearization", "inscribed | per_axis (inscribed)"},
-        {"min_normal_force", "N (0)"}},
+        {"min_normal_force", "N (0)"},
+        {"normal", "[3] world axes: every cone about this direction, the ground's normal (default: each contact link's z axis)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
+         const auto withNormal = [&](std::shared_ptr<fc::FrictionCones> k) {
+           if (s.has("normal")) {
+             const Eigen::Vector3d n = vector3(s["normal"]);
+             attempt(s["normal"], [&] {
+               k->setWorldNormal(n);
+               return 0;
+             });
+           }
+           return k;
+         };
          auto linearization = fc::ConeLinearization::Inscribed;
          if (s.has("linearization")) {
            const Reader r = s["linearization"];
@@ -763,10 +774,10 @@ const std::vector<ConstraintType>& forceConstraints() {
          const Reader mu = s.required("mu");
          if (mu.isSequence()) {
            const Eigen::VectorXd m = mu.vector(c.contacts->size());
-           return attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); });
+           return withNormal(attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); }));
          }
          const double m = mu.number();
-         return attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); });
+         return withNormal(attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); }));
        }},
       {"WrenchLimits", "mot/constraints/force/wrench_limits.h",
        "each wrench within bounds",

@@ -3,9 +3,11 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 #include "mot/common/names.h"
@@ -30,6 +32,12 @@ std::string poseXml(const Eigen::Isometry3d& T) {
 
 void checkPositive(double x, const char* what) {
   if (!(x > 0) || !std::isfinite(x)) throw std::invalid_argument(std::string("sim: ") + what + " must be finite and > 0");
+}
+
+bool isMjcfPath(const std::string& path) {
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".xml" || ext == ".mjcf";
 }
 
 // Lowest world z of a geom (box, sphere, capsule, cylinder, mesh; planes and others: +inf).
@@ -58,67 +66,45 @@ double lowestPoint(const mjModel* m, const mjData* d, int g) {
 
 }  // namespace
 
-Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& load, const Options& options,
-                     const model::ModelInterface& control)
-    : options_(options) {
-  checkPositive(options.dt, "dt");
-  if (options.substeps < 1) throw std::invalid_argument("sim: substeps must be >= 1");
-  if (options.noslip_iterations < 0) throw std::invalid_argument("sim: noslip_iterations must be >= 0");
-  checkPositive(options.max_velocity, "max_velocity");
-  if (!(options.armature >= 0)) throw std::invalid_argument("sim: armature must be >= 0");
-  if (!(options.friction >= 0)) throw std::invalid_argument("sim: friction must be >= 0");
-  const bool feet = options.foot_size.allFinite();
-  if (feet) {
-    checkPositive(options.foot_size.x(), "foot_size");
-    checkPositive(options.foot_size.y(), "foot_size");
-    checkPositive(options.foot_thickness, "foot_thickness");
-  }
-  nq_ = control.nq();
-  nv_ = control.nv();
-  first_joint_v_ = control.isFloatingBase() ? 6 : 0;
-  for (const auto& link : options.contact_links) control.linkId(link);  // unknown names: suggestions
-
+// The scene of a URDF: MoT's physics MJCF of it (mot/model/mujoco: one body per link, its <collision>
+// geometry, the joints' ranges and dynamics), the world, the actuators and the sensors, as MJCF text.
+mjModel* Simulator::urdfScene(const std::string& urdf_path, const model::LoadOptions& load, const model::ModelInterface& control) {
+  const bool feet = options_.foot_size.allFinite();
   model::mujoco::PhysicsMjcf physics;
   physics.robot_contype = kRobotType;
-  physics.robot_conaffinity = kWorldType | (options.self_collision ? kRobotType : 0);
-  physics.friction[0] = options.friction;
-  physics.armature = options.armature;
+  physics.robot_conaffinity = kWorldType | (options_.self_collision ? kRobotType : 0);
+  physics.friction[0] = options_.friction;
+  physics.armature = options_.armature;
   std::ostringstream xml;
   xml << std::setprecision(17);
   if (feet) {
-    for (const auto& link : options.contact_links) {
+    for (const auto& link : options_.contact_links) {
       std::ostringstream g;
       g << std::setprecision(17) << "<geom name=\"" << xmlEscape(link) << "_sole\" type=\"box\" size=\""
-        << options.foot_size.x() / 2 << ' ' << options.foot_size.y() / 2 << ' ' << options.foot_thickness / 2
-        << "\" pos=\"0 0 " << options.foot_thickness / 2 << "\" contype=\"" << physics.robot_contype
-        << "\" conaffinity=\"" << physics.robot_conaffinity << "\" friction=\"" << options.friction
+        << options_.foot_size.x() / 2 << ' ' << options_.foot_size.y() / 2 << ' ' << options_.foot_thickness / 2
+        << "\" pos=\"0 0 " << options_.foot_thickness / 2 << "\" contype=\"" << physics.robot_contype
+        << "\" conaffinity=\"" << physics.robot_conaffinity << "\" friction=\"" << options_.friction
         << " 0.005 0.0001\"/>\n";
       physics.body_xml[link] += g.str();
     }
   }
   // Force-torque sensors: a site at each sensor link's origin, a force and a torque sensor on it.
   std::ostringstream sensors;
-  for (const auto& link : options.ft_sensors) {
-    control.linkId(link);  // unknown names: suggestions
-    if (std::find(ft_names_.begin(), ft_names_.end(), link) != ft_names_.end())
-      throw std::invalid_argument("sim: force-torque sensor '" + link + "' is listed twice");
-    ft_names_.push_back(link);
+  for (const auto& link : ft_names_) {
     physics.body_xml[link] += "<site name=\"mot_ft_" + xmlEscape(link) + "\" size=\"0.005\"/>\n";
     sensors << "    <force name=\"mot_ft_" << xmlEscape(link) << "_f\" site=\"mot_ft_" << xmlEscape(link) << "\"/>\n"
             << "    <torque name=\"mot_ft_" << xmlEscape(link) << "_t\" site=\"mot_ft_" << xmlEscape(link) << "\"/>\n";
   }
-  const World& w = options.world;
-  const bool ground = hasGround(w, control.isFloatingBase());
-  if (ground) {
-    if (!(w.ground_friction >= 0)) throw std::invalid_argument("sim: world ground friction must be >= 0");
-    xml << "    <geom name=\"mot_ground\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 0\" contype=\"" << kWorldType
-        << "\" conaffinity=\"" << kRobotType << "\" friction=\"" << w.ground_friction << " 0.005 0.0001\"/>\n";
+  const World& w = options_.world;
+  if (hasGround(w, control.isFloatingBase())) {
+    // On a mocap body, so that reset() can place it (a geom of the world body itself is static: MuJoCo's
+    // collision bounds keep its compiled place, and the feet would sink to z = 0).
+    xml << "    <body name=\"mot_ground_body\" mocap=\"true\"><geom name=\"mot_ground\" type=\"plane\" size=\"0 0 1\" contype=\""
+        << kWorldType << "\" conaffinity=\"" << kRobotType << "\" friction=\"" << w.ground_friction
+        << " 0.005 0.0001\"/></body>\n";
   }
   for (std::size_t i = 0; i < w.boxes.size(); ++i) {
     const Box& b = w.boxes[i];
-    if (!(b.size.minCoeff() > 0) || !b.size.allFinite())
-      throw std::invalid_argument("sim: world box '" + b.name + "' needs a positive, finite size");
-    if (!(b.friction >= 0)) throw std::invalid_argument("sim: world box '" + b.name + "' friction must be >= 0");
     const std::string name = b.name.empty() ? "box" + std::to_string(i) : b.name;
     xml << "    <geom name=\"world_" << xmlEscape(name) << "\" type=\"box\" size=\"" << b.size.x() / 2 << ' '
         << b.size.y() / 2 << ' ' << b.size.z() / 2 << "\" " << poseXml(b.pose) << " contype=\"" << kWorldType
@@ -152,20 +138,11 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
                                   std::to_string(control.jointNames().size()) + " (not the same URDF and options?)");
   }
 
-  // One servo per 1-DoF joint, as a general actuator: force = kp·ctrl − kp·q − kd·q̇ (ctrl carries the
-  // reference and the kd·v_ref feed-forward, see step()).
-  kp_ = options.kp.size() ? options.kp : Eigen::VectorXd::Constant(nv_, kDefaultKp);
-  kd_ = options.kd.size() ? options.kd : Eigen::VectorXd::Constant(nv_, kDefaultKd);
-  if (kp_.size() != nv_ || kd_.size() != nv_)
-    throw std::invalid_argument("sim: kp and kd must have size nv = " + std::to_string(nv_));
-  for (int i = first_joint_v_; i < nv_; ++i)
-    if (!(kp_[i] >= 0) || !(kd_[i] >= 0) || !std::isfinite(kp_[i]) || !std::isfinite(kd_[i]))
-      throw std::invalid_argument("sim: servo gains of '" + control.jointNameOfV(i) + "' must be finite and >= 0");
   std::ostringstream act;
   act << std::setprecision(17) << "  <actuator>\n";
   for (int i = first_joint_v_; i < nv_; ++i) {
     const double e = control.effortMax()[i];
-    if (options.actuation == Actuation::Torque)  // force = ctrl
+    if (options_.actuation == Actuation::Torque)  // force = ctrl
       act << "    <general name=\"motor_" << xmlEscape(control.jointNameOfV(i)) << "\" joint=\""
           << xmlEscape(control.jointNameOfV(i)) << "\" gaintype=\"fixed\" biastype=\"none\" gainprm=\"1\"";
     else
@@ -180,7 +157,184 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
   physics.tail_xml = act.str();
 
   mjcf_ = model::mujoco::urdfToPhysicsMjcf(urdf_path, load, physics, &skipped_meshes_);
-  m_ = model::mujoco::loadMjcfText(mjcf_, "'" + urdf_path + "' (simulation scene)");
+  return model::mujoco::loadMjcfText(mjcf_, "'" + urdf_path + "' (simulation scene)");
+}
+
+// The scene of an MJCF robot: the file's robot as it is (its geoms, contact settings, joint ranges,
+// damping, friction and armature: the model's maker's physics), without its actuators, sensors, keyframes
+// and world geoms; MoT's world, actuators and sensors added to its spec.
+mjModel* Simulator::mjcfScene(const std::string& path, const model::LoadOptions& load, const model::ModelInterface& control) {
+  struct SpecDeleter {
+    void operator()(mjSpec* s) const { mj_deleteSpec(s); }
+  };
+  std::unique_ptr<mjSpec, SpecDeleter> spec(model::mujoco::loadMjcfSpec(path, load.base));
+  mjSpec* sp = spec.get();
+  auto removeAll = [&](mjtObj type) {
+    while (mjsElement* e = mjs_firstElement(sp, type))
+      if (mjs_delete(sp, e) != 0) throw std::invalid_argument("sim: MJCF '" + path + "': cannot remove its " + mju_type2Str(type));
+  };
+  removeAll(mjOBJ_ACTUATOR);
+  removeAll(mjOBJ_SENSOR);
+  removeAll(mjOBJ_KEY);  // a keyframe's ctrl has the removed actuators' size
+  mjsBody* world = mjs_findBody(sp, "world");
+  std::vector<mjsElement*> world_geoms;
+  for (mjsElement* e = mjs_firstChild(world, mjOBJ_GEOM, 0); e; e = mjs_nextChild(world, e, 0)) world_geoms.push_back(e);
+  for (mjsElement* e : world_geoms) mjs_delete(sp, e);  // the file's floor: the world section says where the ground is
+  auto body = [&](const std::string& link, const char* what) -> mjsBody* {
+    mjsBody* b = mjs_findBody(sp, link.c_str());
+    if (!b)
+      if (mjsElement* site = mjs_findElement(sp, mjOBJ_SITE, link.c_str())) b = mjs_getParent(site);
+    if (!b) throw std::invalid_argument(std::string("sim: ") + what + " '" + link + "' is no body or site of '" + path + "'");
+    return b;
+  };
+  // The world: MJCF's default contype/conaffinity 1 for what the robot's geoms meet.
+  auto addWorldGeom = [&](const std::string& name, mjtGeom type, const Eigen::Isometry3d& pose, const Eigen::Vector3d& size,
+                          double friction, mjsBody* parent) {
+    mjsGeom* g = mjs_addGeom(parent, nullptr);
+    mjs_setName(g->element, name.c_str());
+    g->type = type;
+    for (int k = 0; k < 3; ++k) {
+      g->size[k] = size[k];
+      g->pos[k] = pose.translation()[k];
+    }
+    const Eigen::Quaterniond r(pose.linear());
+    g->quat[0] = r.w();
+    g->quat[1] = r.x();
+    g->quat[2] = r.y();
+    g->quat[3] = r.z();
+    g->contype = 1;
+    g->conaffinity = 1;
+    g->friction[0] = friction;
+  };
+  const World& w = options_.world;
+  if (hasGround(w, control.isFloatingBase())) {  // on a mocap body, as in the URDF scene
+    mjsBody* ground = mjs_addBody(world, nullptr);
+    mjs_setName(ground->element, "mot_ground_body");
+    ground->mocap = 1;
+    addWorldGeom("mot_ground", mjGEOM_PLANE, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, 1), w.ground_friction, ground);
+  }
+  for (std::size_t i = 0; i < w.boxes.size(); ++i)
+    addWorldGeom("world_" + (w.boxes[i].name.empty() ? "box" + std::to_string(i) : w.boxes[i].name), mjGEOM_BOX,
+                 w.boxes[i].pose, w.boxes[i].size / 2, w.boxes[i].friction, world);
+  for (std::size_t i = 0; i < w.planes.size(); ++i)
+    addWorldGeom("world_" + (w.planes[i].name.empty() ? "plane" + std::to_string(i) : w.planes[i].name), mjGEOM_PLANE,
+                 w.planes[i].pose, Eigen::Vector3d(0, 0, 1), w.planes[i].friction, world);
+  if (options_.foot_size.allFinite())
+    for (const auto& link : options_.contact_links) {
+      mjsGeom* g = mjs_addGeom(body(link, "contact link"), nullptr);
+      mjs_setName(g->element, (link + "_sole").c_str());
+      g->type = mjGEOM_BOX;
+      g->size[0] = options_.foot_size.x() / 2;
+      g->size[1] = options_.foot_size.y() / 2;
+      g->size[2] = options_.foot_thickness / 2;
+      g->pos[2] = options_.foot_thickness / 2;
+      g->contype = 1;
+      g->conaffinity = 1;
+      g->friction[0] = options_.friction;
+    }
+  for (const auto& link : ft_names_) {
+    mjsSite* site = mjs_addSite(body(link, "force-torque sensor"), nullptr);
+    mjs_setName(site->element, ("mot_ft_" + link).c_str());
+    for (const auto& [suffix, type] : {std::pair<const char*, mjtSensor>{"_f", mjSENS_FORCE}, {"_t", mjSENS_TORQUE}}) {
+      mjsSensor* s = mjs_addSensor(sp);
+      mjs_setName(s->element, ("mot_ft_" + link + suffix).c_str());
+      s->type = type;
+      s->objtype = mjOBJ_SITE;
+      mjs_setString(s->objname, ("mot_ft_" + link).c_str());
+    }
+  }
+  addActuators(sp, control);
+  mjModel* m = mj_compile(sp, nullptr);
+  if (!m) throw std::invalid_argument("sim: MJCF '" + path + "' (simulation scene): " + mjs_getError(sp));
+  std::vector<char> xml(1 << 20);
+  char error[256] = "";
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const int need = mj_saveXMLString(sp, xml.data(), static_cast<int>(xml.size()), error, sizeof error);
+    if (need <= 0) break;
+    xml.resize(static_cast<std::size_t>(need) + 1);
+  }
+  mjcf_ = xml.data();
+  return m;
+}
+
+// One actuator per 1-DoF joint: a servo, force = kp·ctrl − kp·q − kd·q̇ (ctrl carries the reference and the
+// kd·v_ref feed-forward, see step()), or a motor, force = ctrl; saturated at ±effort.
+void Simulator::addActuators(mjSpec_* spec, const model::ModelInterface& control) const {
+  for (int i = first_joint_v_; i < nv_; ++i) {
+    mjsActuator* a = mjs_addActuator(spec, nullptr);
+    const std::string& joint = control.jointNameOfV(i);
+    mjs_setName(a->element, ((options_.actuation == Actuation::Torque ? "motor_" : "servo_") + joint).c_str());
+    a->trntype = mjTRN_JOINT;
+    mjs_setString(a->target, joint.c_str());
+    a->gaintype = mjGAIN_FIXED;
+    for (double& g : a->gainprm) g = 0;
+    for (double& b : a->biasprm) b = 0;
+    if (options_.actuation == Actuation::Torque) {
+      a->gainprm[0] = 1;
+      a->biastype = mjBIAS_NONE;
+    } else {
+      a->gainprm[0] = kp_[i];
+      a->biastype = mjBIAS_AFFINE;
+      a->biasprm[1] = -kp_[i];
+      a->biasprm[2] = -kd_[i];
+    }
+    a->ctrllimited = mjLIMITED_FALSE;
+    const double e = control.effortMax()[i];
+    if (std::isfinite(e) && e > 0) {
+      a->forcelimited = mjLIMITED_TRUE;
+      a->forcerange[0] = -e;
+      a->forcerange[1] = e;
+    } else {
+      a->forcelimited = mjLIMITED_FALSE;
+    }
+  }
+}
+
+Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& load, const Options& options,
+                     const model::ModelInterface& control)  // urdf_path: a URDF or an MJCF file
+    : options_(options) {
+  checkPositive(options.dt, "dt");
+  if (options.substeps < 1) throw std::invalid_argument("sim: substeps must be >= 1");
+  if (options.noslip_iterations < 0) throw std::invalid_argument("sim: noslip_iterations must be >= 0");
+  checkPositive(options.max_velocity, "max_velocity");
+  if (!(options.armature >= 0)) throw std::invalid_argument("sim: armature must be >= 0");
+  if (!(options.friction >= 0)) throw std::invalid_argument("sim: friction must be >= 0");
+  const bool feet = options.foot_size.allFinite();
+  if (feet) {
+    checkPositive(options.foot_size.x(), "foot_size");
+    checkPositive(options.foot_size.y(), "foot_size");
+    checkPositive(options.foot_thickness, "foot_thickness");
+  }
+  nq_ = control.nq();
+  nv_ = control.nv();
+  first_joint_v_ = control.isFloatingBase() ? 6 : 0;
+  for (const auto& link : options.contact_links) control.linkId(link);  // unknown names: suggestions
+
+  kp_ = options.kp.size() ? options.kp : Eigen::VectorXd::Constant(nv_, kDefaultKp);
+  kd_ = options.kd.size() ? options.kd : Eigen::VectorXd::Constant(nv_, kDefaultKd);
+  if (kp_.size() != nv_ || kd_.size() != nv_)
+    throw std::invalid_argument("sim: kp and kd must have size nv = " + std::to_string(nv_));
+  for (int i = first_joint_v_; i < nv_; ++i)
+    if (!(kp_[i] >= 0) || !(kd_[i] >= 0) || !std::isfinite(kp_[i]) || !std::isfinite(kd_[i]))
+      throw std::invalid_argument("sim: servo gains of '" + control.jointNameOfV(i) + "' must be finite and >= 0");
+  const World& w = options.world;
+  const bool ground = hasGround(w, control.isFloatingBase());
+  if (ground && !(w.ground_friction >= 0)) throw std::invalid_argument("sim: world ground friction must be >= 0");
+  for (const auto& b : w.boxes) {
+    if (!(b.size.minCoeff() > 0) || !b.size.allFinite())
+      throw std::invalid_argument("sim: world box '" + b.name + "' needs a positive, finite size");
+    if (!(b.friction >= 0)) throw std::invalid_argument("sim: world box '" + b.name + "' friction must be >= 0");
+  }
+  for (const auto& link : options.ft_sensors) {
+    control.linkId(link);  // unknown names: suggestions
+    if (std::find(ft_names_.begin(), ft_names_.end(), link) != ft_names_.end())
+      throw std::invalid_argument("sim: force-torque sensor '" + link + "' is listed twice");
+    ft_names_.push_back(link);
+  }
+  if (isMjcfPath(urdf_path))
+    m_ = mjcfScene(urdf_path, load, control);
+  else
+    m_ = urdfScene(urdf_path, load, control);
   m_->opt.timestep = options.dt / options.substeps;
   m_->opt.integrator = mjINT_IMPLICIT;
   m_->opt.noslip_iterations = options.noslip_iterations;
@@ -222,7 +376,10 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
       body_group_[static_cast<std::size_t>(b)] =
           m_->body_jntnum[b] > 0 ? b : body_group_[static_cast<std::size_t>(m_->body_parentid[b])];
     for (const auto& link : options.contact_links) {
-      const int b = mj_name2id(m_, mjOBJ_BODY, link.c_str());
+      int b = mj_name2id(m_, mjOBJ_BODY, link.c_str());
+      const int site = b < 0 ? mj_name2id(m_, mjOBJ_SITE, link.c_str()) : -1;  // an MJCF's foot site
+      if (site >= 0) b = m_->site_bodyid[site];
+      if (b < 0) throw std::invalid_argument("sim: contact link '" + link + "' is no body or site of the scene");
       const int group = body_group_[static_cast<std::size_t>(b)];
       bool has_geom = false;
       for (int g = 0; g < m_->ngeom; ++g)
@@ -232,6 +389,7 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
                                     "' has no collision geometry (neither its own nor a rigidly attached link's URDF "
                                     "<collision> shape or mesh file): give sim.foot_size");
       contact_links_.push_back(b);
+      contact_sites_.push_back(site);
       contact_group_.push_back(group);
       contact_names_.push_back(link);
     }
@@ -269,25 +427,27 @@ void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0) {
   Eigen::Map<Eigen::VectorXd>(d_->qpos, nq_) = q0;
   if (first_joint_v_ == 6) Eigen::Map<Eigen::Vector4d>(d_->qpos + 3).normalize();
   mj_kinematics(m_, d_);
-  if (ground_geom_ >= 0 && !ground_placed_) {
-    double h = options_.world.ground_height;
-    if (std::isnan(h)) {
-      h = std::numeric_limits<double>::infinity();
-      for (int g = 0; g < m_->ngeom; ++g)
-        if (m_->geom_bodyid[g] > 0) h = std::min(h, lowestPoint(m_, d_, g));
-      // A fixed base stands where it is mounted: not above its base's origin (an arm whose links have no
-      // geometry would otherwise stand in the ground up to its fingers).
-      if (first_joint_v_ == 0)
-        for (int b = 1; b < m_->nbody; ++b)
-          if (m_->body_parentid[b] == 0) h = std::min(h, d_->xpos[3 * b + 2]);
-      if (!std::isfinite(h)) h = 0.0;
+  if (ground_geom_ >= 0) {
+    const int ground_body = m_->geom_bodyid[ground_geom_];
+    if (!ground_placed_) {
+      double h = options_.world.ground_height;
+      if (std::isnan(h)) {
+        h = std::numeric_limits<double>::infinity();
+        for (int g = 0; g < m_->ngeom; ++g)  // the robot's colliding geoms (not an MJCF's visual meshes)
+          if (m_->geom_bodyid[g] > 0 && g != ground_geom_ && (m_->geom_contype[g] || m_->geom_conaffinity[g]))
+            h = std::min(h, lowestPoint(m_, d_, g));
+        // A fixed base stands where it is mounted: not above its base's origin (an arm whose links have no
+        // geometry would otherwise stand in the ground up to its fingers).
+        if (first_joint_v_ == 0)
+          for (int b = 1; b < m_->nbody; ++b)
+            if (m_->body_parentid[b] == 0 && b != ground_body) h = std::min(h, d_->xpos[3 * b + 2]);
+        if (!std::isfinite(h)) h = 0.0;
+      }
+      ground_height_ = h;
+      ground_placed_ = true;
     }
-    ground_height_ = h;
-    m_->geom_pos[3 * ground_geom_ + 2] = h;
-    // The compiler marked the plane as sharing the world's frame (it was written at z = 0), and MuJoCo
-    // then copies the world's pose instead of reading geom_pos.
-    m_->geom_sameframe[ground_geom_] = 0;
-    ground_placed_ = true;
+    // mj_resetData put the mocap body back at its compiled pose.
+    d_->mocap_pos[3 * m_->body_mocapid[ground_body] + 2] = ground_height_;
   }
   mj_forward(m_, d_);
   for (int k = 0; k < 3; ++k) warnings_at_reset_[k] = 0;
@@ -405,10 +565,11 @@ void Simulator::sense() {
     ft_[i].tail<3>() = -Eigen::Map<const Eigen::Vector3d>(d_->sensordata + ft_torque_adr_[i]);
   }
   for (std::size_t i = 0; i < contact_links_.size(); ++i) {
-    const int b = contact_links_[i];
+    const int b = contact_links_[i], site = contact_sites_[i];
     poses_[i].setIdentity();
-    poses_[i].translation() = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * b);
-    poses_[i].linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * b);
+    poses_[i].translation() = Eigen::Map<const Eigen::Vector3d>(site >= 0 ? d_->site_xpos + 3 * site : d_->xpos + 3 * b);
+    poses_[i].linear() =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(site >= 0 ? d_->site_xmat + 9 * site : d_->xmat + 9 * b);
     wrenches_[i].setZero();
     in_contact_[i] = 0;
   }

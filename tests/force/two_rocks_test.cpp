@@ -123,6 +123,29 @@ TEST(TwoRocks, InscribedPyramidIsStricter) {
   EXPECT_NEAR(x[2] + x[8], rocks.model->getMass() * kGravity, 1e-6);
 }
 
+TEST(TwoRocks, ConesAboutAWorldNormalBoundTheWorldForces) {
+  // Point feet whose frames turn with the leg: the cone about the ground's normal, not the link's z. On the
+  // rocks the world-z pyramid admits the vertical minimum-norm forces that the soles' cones refuse.
+  Rocks rocks(M_PI / 4, -M_PI / 4);
+  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, 0.5);
+  cones->setWorldNormal(Eigen::Vector3d(0, 0, 2));  // normalised
+  AutoStack stack(com << cones);
+  stack.update();
+  mot::solvers::Ihqp solver(stack.problem(), forceOptions());
+  Eigen::VectorXd x;
+  ASSERT_EQ(solver.solve(stack.problem(), x), Status::Optimal);
+  const double m = 0.5 / std::sqrt(2.0);
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d f = x.segment<3>(6 * i);  // world axes
+    EXPECT_LE(std::abs(f.x()), m * f.z() + 1e-9);
+    EXPECT_LE(std::abs(f.y()), m * f.z() + 1e-9);
+  }
+  EXPECT_GT(coneViolation(*rocks.contacts, x, 0.5), 1.0);  // outside the soles' own cones
+  EXPECT_NEAR(x[2] + x[8], rocks.model->getMass() * kGravity, 1e-6);
+  mot::testing::expectInvalidArgument([&] { cones->setWorldNormal(Eigen::Vector3d::Zero()); }, "non-zero");
+}
+
 TEST(TwoRocks, UnreachableObjectiveLeavesAResidual) {
   // Both soles on one 45° slope: the net force must be vertical, which needs |f_t| = f_z in the sole frame.
   // As an objective, the CoM task then keeps a residual (the best the cones allow), reported by its cost.

@@ -13,7 +13,10 @@
 // ---- Schema (keys not listed are rejected, with the closest valid key suggested) -------------------------
 //
 //   model:                                   required
-//     urdf: PATH                             required (.urdf, or an MJCF .xml); relative to the YAML file
+//     urdf: PATH | mjcf: PATH                one of them (relative to the YAML file): a URDF, or an MJCF
+//                                            .xml for MuJoCo 3 (world objects left out; mot sim keeps its
+//                                            physics, see mot/sim/simulator.h)
+//     base: BODY                             MJCF: the robot's free-floating body (default the first)
 //     srdf: PATH                             optional, relative to the YAML file
 //     floating_base: BOOL                    default false (adds a free joint when the URDF has none)
 //     initial_configuration:                 optional joint name -> value (rad or m); others at neutral.

@@ -48,6 +48,7 @@
 
 struct mjModel_;
 struct mjData_;
+struct mjSpec_;
 
 namespace mot::sim {
 
@@ -133,9 +134,12 @@ class Simulator {
  public:
   using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-  /// The scene of `urdf_path` (loaded with `load`, as the control model was); `control` is the model the
-  /// controller uses: q, v and joint names must match it (checked).
-  Simulator(const std::string& urdf_path, const model::LoadOptions& load, const Options& options,
+  /// The scene of `model_path`, a URDF or an MJCF file (.xml), loaded with `load` as the control model was;
+  /// `control` is the model the controller uses: q, v and joint names must match it (checked). An MJCF
+  /// robot keeps the file's own physics (geoms and their contact bits, joint ranges, damping, friction,
+  /// armature; Options::armature and self_collision are the URDF scene's); its actuators, sensors,
+  /// keyframes and world geoms are replaced by MoT's.
+  Simulator(const std::string& model_path, const model::LoadOptions& load, const Options& options,
             const model::ModelInterface& control);
   ~Simulator();
   Simulator(const Simulator&) = delete;
@@ -165,7 +169,7 @@ class Simulator {
 
   int contacts() const { return static_cast<int>(contact_links_.size()); }
   const std::string& contactLink(int i) const { return contact_names_[static_cast<std::size_t>(i)]; }
-  /// [f ; τ] the world exerts on contact link i (at its origin, in its frame), N and N m.
+  /// [f ; τ] the world exerts on contact link i (at its origin, in its frame; an MJCF site: the site's), N and N m.
   const Vector6d& contactWrench(int i) const { return wrenches_[static_cast<std::size_t>(i)]; }
   /// True when contact link i touches anything with a positive normal force.
   bool inContact(int i) const { return in_contact_[static_cast<std::size_t>(i)] != 0; }
@@ -195,6 +199,9 @@ class Simulator {
   const mjData_* mujocoData() const { return d_; }
 
  private:
+  mjModel_* urdfScene(const std::string& path, const model::LoadOptions& load, const model::ModelInterface& control);
+  mjModel_* mjcfScene(const std::string& path, const model::LoadOptions& load, const model::ModelInterface& control);
+  void addActuators(mjSpec_* spec, const model::ModelInterface& control) const;
   void sense();
   void checkFinite(double t) const;
   [[noreturn]] void diverged(const std::string& why, int dof, double t) const;
@@ -211,7 +218,7 @@ class Simulator {
   std::vector<int> actuator_dof_, actuator_qpos_;  // per actuator
   std::vector<int> dof_joint_;                     // per dof: joint id
   std::vector<std::string> joint_names_;
-  std::vector<int> contact_links_, contact_group_, body_group_;
+  std::vector<int> contact_links_, contact_sites_, contact_group_, body_group_;  // contact_sites_: −1 for a body
   std::vector<std::string> contact_names_;
   std::vector<Vector6d> wrenches_;
   std::vector<Eigen::Isometry3d> poses_;

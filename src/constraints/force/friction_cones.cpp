@@ -1,5 +1,6 @@
 #include "mot/constraints/force/friction_cones.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -38,6 +39,14 @@ void FrictionCones::setMinimumNormalForce(double f_min) {
   min_normal_force_ = f_min;
 }
 
+void FrictionCones::setWorldNormal(const Eigen::Vector3d& normal) {
+  if (!normal.allFinite() || !(normal.norm() > 1e-12))
+    throw std::invalid_argument("force::FrictionCones '" + name() + "': the world normal must be finite and non-zero");
+  const Eigen::Vector3d z = normal.normalized();
+  world_R_ = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z).toRotationMatrix();
+  world_normal_ = true;
+}
+
 double FrictionCones::pyramidCoefficient(int contact) const {
   const double mu = mu_[contact];
   return linearization_ == ConeLinearization::Inscribed ? mu / std::sqrt(2.0) : mu;
@@ -49,6 +58,7 @@ void FrictionCones::computeConstraint() {
   Eigen::Matrix<double, 6, 1> local;
   for (int i = 0; i < contacts_.size(); ++i) {
     contacts_.pose(i, T);
+    if (world_normal_) T.linear() = world_R_;
     const double m = pyramidCoefficient(i);
     const int r = 5 * i;
     // ±f_x − μ' f_z ≤ 0, ±f_y − μ' f_z ≤ 0, f_z ≥ f_min (local frame)

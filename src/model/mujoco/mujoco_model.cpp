@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -448,13 +449,18 @@ void keepTheRobot(mjSpec* spec, const std::string& path, const std::string& base
 
 }  // namespace
 
-mjModel* loadMjcfFile(const std::string& path, const std::string& base) {
+mjSpec* loadMjcfSpec(const std::string& path, const std::string& base) {
   installHandlers();
   char error[1024] = "";
   // From the file itself, not its text: MuJoCo resolves meshdir, texturedir and <include> against its folder.
   std::unique_ptr<mjSpec, SpecDeleter> spec(mj_parseXML(path.c_str(), nullptr, error, sizeof(error)));
   if (!spec) throw std::invalid_argument("cannot load MJCF '" + path + "': " + error);
   keepTheRobot(spec.get(), path, base);
+  return spec.release();
+}
+
+mjModel* loadMjcfFile(const std::string& path, const std::string& base) {
+  std::unique_ptr<mjSpec, SpecDeleter> spec(loadMjcfSpec(path, base));
   mjModel* m = mj_compile(spec.get(), nullptr);
   if (!m) throw std::invalid_argument("cannot load MJCF '" + path + "': " + mjs_getError(spec.get()));
   return m;
@@ -526,6 +532,25 @@ void MujocoModel::build(const LoadOptions& options) {
   // MJCF limits and damping (a URDF's are set by fromUrdf, whose MJCF has neither); the floating base carries
   // no actuator.
   for (int i = 0; i < m_->nv; ++i) damping_[i] = m_->dof_damping[i];
+  // Effort limits: the joint's actuatorfrcrange, and what its actuators can give (forcerange, or a motor's
+  // ctrlrange times its gain), times the gear.
+  for (int j = 0; j < m_->njnt; ++j)
+    if (m_->jnt_actfrclimited[j] && (m_->jnt_type[j] == mjJNT_HINGE || m_->jnt_type[j] == mjJNT_SLIDE))
+      effort_max_[m_->jnt_dofadr[j]] = std::max(std::abs(m_->jnt_actfrcrange[2 * j]), std::abs(m_->jnt_actfrcrange[2 * j + 1]));
+  for (int a = 0; a < m_->nu; ++a) {
+    if (m_->actuator_trntype[a] != mjTRN_JOINT) continue;
+    const int j = m_->actuator_trnid[2 * a];
+    if (m_->jnt_type[j] != mjJNT_HINGE && m_->jnt_type[j] != mjJNT_SLIDE) continue;
+    double force = std::numeric_limits<double>::infinity();
+    if (m_->actuator_forcelimited[a])
+      force = std::max(std::abs(m_->actuator_forcerange[2 * a]), std::abs(m_->actuator_forcerange[2 * a + 1]));
+    else if (m_->actuator_ctrllimited[a] && m_->actuator_gaintype[a] == mjGAIN_FIXED && m_->actuator_biastype[a] == mjBIAS_NONE)
+      force = std::abs(m_->actuator_gainprm[mjNGAIN * a]) *
+              std::max(std::abs(m_->actuator_ctrlrange[2 * a]), std::abs(m_->actuator_ctrlrange[2 * a + 1]));
+    const double effort = force * std::abs(m_->actuator_gear[6 * a]);
+    double& limit = effort_max_[m_->jnt_dofadr[j]];
+    if (std::isfinite(effort) && effort > 0) limit = std::isfinite(limit) ? std::min(limit, effort) : effort;
+  }
   for (int j = 0; j < m_->njnt; ++j) {
     if (m_->jnt_type[j] == mjJNT_FREE) {
       effort_max_.segment<6>(m_->jnt_dofadr[j]).setZero();

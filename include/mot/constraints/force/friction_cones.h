@@ -1,6 +1,8 @@
 #pragma once
 // force::FrictionCones: each contact force inside its linearised friction cone, in the contact's own frame
-// (the link frame, normal = z), and its normal force above a minimum. With f = R_iᵀ f_i (local force):
+// (the link frame, normal = z; or, after setWorldNormal, a frame whose z is a fixed world direction: the
+// ground's normal under point feet whose frames turn with the leg), and its normal force above a minimum.
+// With f = R_iᵀ f_i (local force):
 //
 //     |f_x| ≤ μ' f_z,   |f_y| ≤ μ' f_z,   f_z ≥ f_min          (5 rows per contact, N)
 //
@@ -33,6 +35,8 @@ class FrictionCones : public Constraint {
   /// The coefficient μ' each pyramid face uses.
   double pyramidCoefficient(int contact) const;
   void setMinimumNormalForce(double f_min);
+  /// Every cone about this world direction (normalised; not zero, finite) instead of its link's z axis.
+  void setWorldNormal(const Eigen::Vector3d& normal);
   ConeLinearization linearization() const { return linearization_; }
   /// "<name>[<link>].<face>", e.g. "friction_cones[l_sole].fx+".
   std::string rowName(int row) const override;
@@ -45,6 +49,8 @@ class FrictionCones : public Constraint {
   Eigen::VectorXd mu_;
   ConeLinearization linearization_;
   double min_normal_force_;
+  bool world_normal_ = false;
+  Eigen::Matrix3d world_R_ = Eigen::Matrix3d::Identity();  // its z: the world normal
 };
 
 }  // namespace mot::constraints::force

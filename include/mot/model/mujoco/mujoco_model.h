@@ -26,6 +26,7 @@
 
 struct mjModel_;
 struct mjData_;
+struct mjSpec_;
 
 namespace mot::model::mujoco {
 
@@ -69,6 +70,9 @@ mjModel_* compileMjcfText(const std::string& xml, std::string& error);
 /// Loads the robot of an MJCF file (its meshdir, texturedir and includes relative to its folder, from any
 /// working directory), without the world objects (see MujocoModel); `base` as LoadOptions::base.
 mjModel_* loadMjcfFile(const std::string& path, const std::string& base = "");
+/// The same robot as an editable MuJoCo spec (a simulator adds its ground, actuators and sensors to it).
+/// The caller owns it (mj_deleteSpec).
+mjSpec_* loadMjcfSpec(const std::string& path, const std::string& base = "");
 
 class MujocoModel final : public ModelInterface {
  public:
