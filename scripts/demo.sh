@@ -14,6 +14,10 @@
 #  - torque-controlled COMAN in MuJoCo (examples/torque_control.cpp): inverse dynamics x = [q̈ ; wrenches],
 #    the torques to the motors: standing, the squat into the knee limits, the paper's two rocks with and without friction
 #    cones (torque_control.txt, torque_control.png, torque_<run>.csv);
+#  - public robots as their projects ship them, in mot sim (public_robots.txt): Unitree G1 (Menagerie's MJCF)
+#    squatting into its ankle limits and reaching with a hand under the velocity stack, squatting under the
+#    torque stack; PAL Talos (example-robot-data's URDF, its mesh feet) squatting; Unitree Go1 standing on its
+#    four point feet under the torque stack; KUKA iiwa 14 reaching around a box (CollisionAvoidance);
 #  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the ones to open
 #    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html,
 #    push_hand.html.
@@ -68,6 +72,14 @@ run sim examples/torque_squat.yaml --out "$out/torque_squat" | tee "$out/torque_
 echo && echo "=== inverse dynamics: torque-controlled COMAN in MuJoCo (examples/torque_control.cpp) ==="
 build/release/examples/torque_control "$out" "$models" | tee "$out/torque_control.txt"
 /usr/bin/python3 examples/plot_torque.py "$out"
+
+echo && echo "=== public robots as their projects ship them, in mot sim (MJCF: Menagerie; URDF: example-robot-data) ==="
+{
+  for example in g1_squat g1_reach g1_torque_squat talos_squat go1_torque_stand iiwa14_reach_around_box; do
+    echo "--- examples/$example.yaml"
+    "$mot" sim "examples/$example.yaml" --out "$out/$example" --html || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }
+  done
+} | tee "$out/public_robots.txt"
 
 cp "$out/robot_sim/squat.html" "$out/squat.html"
 cp "$out/reach_across/reach_across.html" "$out/reach_across.html"

@@ -6,7 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <mujoco/mujoco.h>
+
+#include <cctype>
+#include <filesystem>
+
 #include "../model/urdf_description.h"
+#include "mot/model/mujoco/mujoco_model.h"
 #include "mot/common/names.h"
 
 namespace mot::collision {
@@ -42,9 +48,78 @@ bool toShape(const CollisionShape& c, Shape& s, const std::string& urdf_path,
 
 }  // namespace
 
+// An MJCF robot's geometry: the colliding geoms (contype or conaffinity set; not the visual meshes) of each
+// body, as MuJoCo compiled them (a mesh's vertices in its geom's frame). Bodies are links; every body is its
+// own rigid body (MuJoCo has no fixed joints: a jointless body moves with its parent, and MuJoCo never
+// collides a body with its parent).
+void RobotGeometry::fromMjcf(const model::ModelInterface& model, const std::string& path) {
+  const auto* mujoco_model = dynamic_cast<const model::mujoco::MujocoModel*>(&model);
+  if (!mujoco_model)
+    throw std::invalid_argument("collision geometry of MJCF '" + path + "': the model must be the MuJoCo backend's");
+  const mjModel* m = mujoco_model->mujocoModel();
+  for (int b = 0; b < m->nbody; ++b) {
+    body_parent_.push_back(b == 0 ? -1 : m->body_parentid[b]);
+    link_body_[model.linkNames()[static_cast<std::size_t>(b)]] = b;
+  }
+  std::vector<std::shared_ptr<TriangleMesh>> meshes(static_cast<std::size_t>(m->nmesh));
+  for (int b = 1; b < m->nbody; ++b) {
+    LinkGeometry g;
+    g.link = model.linkNames()[static_cast<std::size_t>(b)];
+    g.link_id = b;
+    g.body = b;
+    if (m->body_jntnum[b] > 0) {
+      const char* j = mj_id2name(m, mjOBJ_JOINT, m->body_jntadr[b]);
+      g.joint = j ? j : "";
+    }
+    for (int k = 0; k < m->body_geomnum[b]; ++k) {
+      const int id = m->body_geomadr[b] + k;
+      if (!m->geom_contype[id] && !m->geom_conaffinity[id]) continue;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * id);
+      const double* q = m->geom_quat + 4 * id;
+      T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+      const double* size = m->geom_size + 3 * id;
+      switch (m->geom_type[id]) {
+        case mjGEOM_BOX: g.shapes.push_back(Shape::box(2 * Eigen::Vector3d(size[0], size[1], size[2]), T)); break;
+        case mjGEOM_SPHERE: g.shapes.push_back(Shape::sphere(size[0], T)); break;
+        case mjGEOM_CAPSULE: g.shapes.push_back(Shape::capsule(size[0], 2 * size[1], T)); break;
+        case mjGEOM_CYLINDER: g.shapes.push_back(Shape{Shape::Type::Cylinder, Eigen::Vector3d(size[0], 2 * size[1], 0), T, "", nullptr}); break;
+        case mjGEOM_MESH: {
+          const int mesh = m->geom_dataid[id];
+          auto& tm = meshes[static_cast<std::size_t>(mesh)];
+          if (!tm) {
+            tm = std::make_shared<TriangleMesh>();
+            for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+              const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+              tm->vertices.emplace_back(x[0], x[1], x[2]);
+            }
+            for (int f = 0; f < m->mesh_facenum[mesh]; ++f) {
+              const int* t = m->mesh_face + 3 * (m->mesh_faceadr[mesh] + f);
+              tm->triangles.emplace_back(t[0], t[1], t[2]);
+            }
+          }
+          g.shapes.push_back(Shape::convexMesh(tm, T));
+          ++meshes_loaded_;
+          break;
+        }
+        default: break;  // planes, ellipsoids, height fields: not robot links' shapes here
+      }
+    }
+    links_.push_back(std::move(g));
+  }
+}
+
 RobotGeometry::RobotGeometry(const model::ModelInterface& model, const std::string& urdf_path, const FitOptions& options) {
   if (!(options.r_min > 0) || !(options.r_max >= options.r_min) || !(options.density > 0))
     throw std::invalid_argument("collision geometry: r_min > 0, r_max >= r_min and density > 0 are needed");
+  std::string ext = std::filesystem::path(urdf_path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".xml" || ext == ".mjcf") {
+    if (!options.radius.empty())
+      throw std::invalid_argument("collision geometry of MJCF '" + urdf_path + "': radius is for the capsules fitted to URDF links");
+    fromMjcf(model, urdf_path);
+    return;
+  }
   const auto urdf = model::detail::readUrdf(urdf_path);
   std::vector<std::string> urdf_names;
   for (const auto& l : urdf.links) urdf_names.push_back(l.name);

@@ -214,10 +214,15 @@ std::string summarizeSimulation(const LoadedProblem& p, const SimResult& r) {
   if (const auto at = run.find(" problem, "); at != std::string::npos) run.replace(at, 10, " problem in MuJoCo, ");
   out << run;
   const long long logged = r.run.rows;
-  std::snprintf(line, sizeof line, "  simulated   %lld of %d cycles, ground at z = %.4f m, model from the %s state%s\n", logged,
-                r.run.cycles, r.ground_height,
-                p.sim().model_state == SimSettings::ModelState::Measured ? "measured" : "reference",
-                r.skipped_meshes ? (", " + std::to_string(r.skipped_meshes) + " mesh collisions skipped").c_str() : "");
+  char ground[64];
+  if (sim::hasGround(p.sim().options.world, p.model().isFloatingBase()))
+    std::snprintf(ground, sizeof ground, "ground at z = %.4f m", r.ground_height);
+  else
+    std::snprintf(ground, sizeof ground, "no ground (%s)", p.model().isFloatingBase() ? "world.ground: false" : "a fixed base");
+  const std::string skipped =
+      r.skipped_meshes ? ", " + std::to_string(r.skipped_meshes) + " mesh collisions skipped (their files absent)" : "";
+  std::snprintf(line, sizeof line, "  simulated   %lld of %d cycles, %s, model from the %s state%s\n", logged, r.run.cycles, ground,
+                p.sim().model_state == SimSettings::ModelState::Measured ? "measured" : "reference", skipped.c_str());
   out << line;
   if (!r.error.empty()) out << "  ** STOPPED: " << r.error << " **\n";
   if (p.model().isFloatingBase()) {

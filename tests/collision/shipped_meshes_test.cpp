@@ -11,6 +11,7 @@
 
 #include "common/test_utils.h"
 #include "mot/collision/mesh.h"
+#include "mot/collision/robot_geometry.h"
 
 namespace {
 
@@ -81,6 +82,36 @@ TEST(ShippedMeshes, CollisionHullsLieWithinTheirVisualExtent) {
   }
   std::printf("%d URDFs: %d links with collision meshes read, %d compared with their visual meshes\n", urdfs, read, compared);
   EXPECT_GT(compared, 20);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ShippedMeshes, AnMjcfRobotsGeometryIsItsCollidingGeoms) {
+  // Menagerie's G1: each body's colliding geoms (the visual meshes left out), its collision meshes as MuJoCo
+  // compiled them; SelfCollision pairs skip parent and child.
+  const std::string path = mot::testing::modelPath("menagerie/unitree_g1/g1.xml");
+  auto g1 = mot::model::loadModel(path);
+  g1->update();
+  mot::collision::RobotGeometry g(*g1, path);
+  EXPECT_GT(g.meshesLoaded(), 10);
+  ASSERT_EQ(g.link("left_ankle_roll_link").shapes.size(), 4u);  // the foot's four spheres
+  for (const auto& s : g.link("left_ankle_roll_link").shapes) {
+    EXPECT_EQ(s.type, mot::collision::Shape::Type::Sphere);
+    EXPECT_NEAR(s.size.x(), 0.001, 1e-12);
+    EXPECT_NEAR(s.pose.translation().z(), -0.03, 1e-12);
+  }
+  const auto& pelvis = g.link("pelvis").shapes;
+  ASSERT_EQ(pelvis.size(), 1u);  // its collision mesh (the visual ones have contype = conaffinity = 0)
+  EXPECT_EQ(pelvis[0].type, mot::collision::Shape::Type::Mesh);
+  EXPECT_LT(pelvis[0].size.maxCoeff(), 0.5);
+  const auto pairs = g.selfCollisionPairs({});
+  EXPECT_GT(pairs.size(), 100u);
+  for (const auto& [a, b] : pairs) {
+    const auto &la = g.links()[static_cast<std::size_t>(a)], &lb = g.links()[static_cast<std::size_t>(b)];
+    EXPECT_FALSE(la.link == "left_ankle_pitch_link" && lb.link == "left_ankle_roll_link") << "parent and child";
+  }
 }
 
 }  // namespace

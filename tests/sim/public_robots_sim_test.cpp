@@ -22,7 +22,8 @@ namespace {
 mot::io::SimResult simulate(mot::io::LoadedProblem& p, const char* what) {
   auto r = mot::io::runSimulation(p);
   std::printf("%s: %d cycles, fell %d, max slip %.3f mm, lift-off %d cycles, max |dv| %.4f, real-time factor %.2f\n", what,
-              r.run.cycles, r.fell, r.max_slip_mm.maxCoeff(), r.lift_off_cycles.sum(), r.run.smoothness.maxDv().maxCoeff(),
+              r.run.cycles, r.fell, r.max_slip_mm.size() ? r.max_slip_mm.maxCoeff() : 0.0, r.lift_off_cycles.sum(),
+              r.run.smoothness.maxDv().maxCoeff(),
               r.realTimeFactor());
   return r;
 }
@@ -55,6 +56,12 @@ void expectStoodWell(const mot::io::LoadedProblem& p, const mot::io::SimResult& 
 
 double columnAt(const mot::io::SimResult& r, const std::string& column, int row) {
   return r.run.log.at(row < 0 ? r.run.log.rows() + row : row, r.run.log.column(column));
+}
+
+// The CoM follows its reference within `max_error` all along and ends `drop` (m, to `tolerance`) lower.
+void expectCoMFollows(const mot::io::SimResult& r, double max_error, double drop, double tolerance) {
+  for (int k = 0; k < r.run.log.rows(); ++k) ASSERT_LT(columnAt(r, "CoM_error", k), max_error) << "t = " << 1e-3 * k;
+  EXPECT_NEAR(columnAt(r, "CoM_z", 0) - columnAt(r, "CoM_z", -1), drop, tolerance);
 }
 
 }  // namespace
@@ -95,8 +102,7 @@ TEST(PublicRobotsSim, G1StandsAndSquatsUnderTheTorqueStack) {
   const auto r = simulate(p, "G1 squat (torque stack, motors)");
   expectStoodWell(p, r, 0.5);
   EXPECT_EQ(r.run.smoothness.alternations().sum(), 0);
-  for (int k = 0; k < r.run.log.rows(); ++k) ASSERT_LT(columnAt(r, "CoM_error", k), 2e-3) << "t = " << 1e-3 * k;
-  EXPECT_NEAR(columnAt(r, "CoM_z", 0) - columnAt(r, "CoM_z", -1), 0.1, 2e-3);
+  expectCoMFollows(r, 2e-3, 0.1, 2e-3);
 }
 
 TEST(PublicRobotsSim, TalosSquatsOnItsMeshFeet) {
@@ -107,8 +113,7 @@ TEST(PublicRobotsSim, TalosSquatsOnItsMeshFeet) {
   EXPECT_LE(r.run.smoothness.maxDv().maxCoeff(), 20.0 * p.run().dt + 1e-9);
   EXPECT_EQ(r.run.smoothness.sustainedAlternations().sum(), 0);
   EXPECT_LE(r.max_tracking.maxCoeff(), 0.02);
-  EXPECT_LT(columnAt(r, "CoM_error", -1), 5e-3);
-  EXPECT_NEAR(columnAt(r, "CoM_z", 0) - columnAt(r, "CoM_z", -1), 0.15, 5e-3);
+  expectCoMFollows(r, 1.5e-2, 0.15, 5e-3);
 }
 
 TEST(PublicRobotsSim, Go1StandsAndCrouchesOnItsFourPointFeetUnderTheTorqueStack) {
@@ -117,12 +122,35 @@ TEST(PublicRobotsSim, Go1StandsAndCrouchesOnItsFourPointFeetUnderTheTorqueStack)
   // The feet's 2 cm spheres roll as the calves turn: the contact frames move by a few mm without slipping.
   expectStoodWell(p, r, 5.0);
   EXPECT_EQ(r.run.smoothness.sustainedAlternations().sum(), 0);
-  for (int k = 0; k < r.run.log.rows(); ++k) ASSERT_LT(columnAt(r, "CoM_error", k), 1e-2) << "t = " << 1e-3 * k;
-  EXPECT_NEAR(columnAt(r, "CoM_z", 0) - columnAt(r, "CoM_z", -1), 0.05, 5e-3);
+  expectCoMFollows(r, 1e-2, 0.05, 5e-3);
   // The four forces carry the robot: the feet's frames turn with the calves, so their magnitudes (nearly
   // vertical forces) add up to the weight.
   double f = 0;
   for (const auto& link : r.contact_links)
     f += Eigen::Vector3d(columnAt(r, link + "_fx", -1), columnAt(r, link + "_fy", -1), columnAt(r, link + "_fz", -1)).norm();
   EXPECT_NEAR(f, p.model().getMass() * 9.81, 0.05 * p.model().getMass() * 9.81);
+}
+
+TEST(PublicRobotsSim, Iiwa14ReachesAroundABoxWithCollisionAvoidance) {
+  // The file's collision spheres (mot/collision/robot_geometry.h reads an MJCF's colliding geoms).
+  auto p = mot::io::loadProblem(MOT_SOURCE_DIR "/examples/iiwa14_reach_around_box.yaml");
+  const auto r = simulate(p, "iiwa14 reach around a box (velocity stack, servos)");
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.run.status_counts[0], r.run.cycles);
+  EXPECT_LE(r.run.smoothness.maxDv().maxCoeff(), 20.0 * p.run().dt + 1e-9);
+  EXPECT_EQ(r.run.smoothness.sustainedAlternations().sum(), 0);
+  EXPECT_LE(r.max_tracking.maxCoeff(), 0.02);
+  double closest = 1e9;
+  for (int k = 0; k < r.run.log.rows(); ++k) closest = std::min(closest, columnAt(r, "Avoid_distance", k));
+  EXPECT_GE(closest, 0.03 - 1e-4);
+  EXPECT_LT(columnAt(r, "Flange_error", -1), 1e-3);  // around the box, at the target
+  // Without the constraint's rows the same flange goes through the box (the dampers still measure).
+  auto free = mot::io::loadProblem(mot::testing::writeTempFile(
+      "iiwa14_free.yaml", mot::testing::exampleText("iiwa14_reach_around_box.yaml",
+                                                    {{"xi: 0.2, within: [AccelerationLimits]}", "xi: 0.2, active: false}"}})));
+  const auto f = mot::io::runSimulation(free);
+  double through = 1e9;
+  for (int k = 0; k < f.run.log.rows(); ++k) through = std::min(through, columnAt(f, "Avoid_distance", k));
+  std::printf("iiwa14: closest approach %.4f m with the constraint, %.4f m without\n", closest, through);
+  EXPECT_LT(through, 0.0);
 }

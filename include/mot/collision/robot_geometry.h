@@ -41,7 +41,9 @@ struct LinkGeometry {
 class RobotGeometry {
  public:
   /// Reads `urdf_path` (the model's own file) for the primitives, the tree and the masses. Throws on unknown
-  /// links in `options.radius` (with suggestions) and on negative radii.
+  /// links in `options.radius` (with suggestions) and on negative radii. An MJCF file (.xml; the model must
+  /// be the MuJoCo backend's, loaded from it): each body's colliding geoms (contype or conaffinity set) as
+  /// MuJoCo compiled them, meshes as their vertices; nothing is fitted.
   RobotGeometry(const model::ModelInterface& model, const std::string& urdf_path, const FitOptions& options = {});
 
   const std::vector<LinkGeometry>& links() const { return links_; }
@@ -56,6 +58,8 @@ class RobotGeometry {
   std::vector<std::pair<int, int>> pairsOf(const std::vector<std::pair<std::string, std::string>>& names) const;
 
  private:
+  void fromMjcf(const model::ModelInterface& model, const std::string& path);
+
   std::vector<LinkGeometry> links_;
   std::vector<int> body_parent_;          // per body: the body its root joint hangs from (−1 at the root)
   std::map<std::string, int> link_body_;  // every URDF link's body
