@@ -26,7 +26,7 @@ cd "$(dirname "$0")/.."
 out=${1:-out/demo}
 scripts/deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target mot_app mot_viewer example_torque_control
+cmake --build --preset release --target mot_app mot_viewer example_torque_control mot_python
 mot=build/release/apps/mot
 models=$(cd ../shared/models && pwd)
 mkdir -p "$out"
@@ -79,6 +79,8 @@ echo && echo "=== public robots as their projects ship them, in mot sim (MJCF: M
     echo "--- examples/$example.yaml"
     "$mot" sim "examples/$example.yaml" --out "$out/$example" --html || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }
   done
+  echo "--- examples/g1_squat.py: the G1 squat from Python (the mot module's user loop)"
+  PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 examples/g1_squat.py
 } | tee "$out/public_robots.txt"
 
 cp "$out/robot_sim/squat.html" "$out/squat.html"
