@@ -162,7 +162,7 @@ mjModel* Simulator::urdfScene(const std::string& urdf_path, const model::LoadOpt
 
 // The scene of an MJCF robot: the file's robot as it is (its geoms, contact settings, joint ranges,
 // damping, friction and armature: the model's maker's physics), without its actuators, sensors, keyframes
-// and world geoms; MoT's world, actuators and sensors added to its spec.
+// and floor planes; MoT's world, actuators and sensors added to its spec.
 mjModel* Simulator::mjcfScene(const std::string& path, const model::LoadOptions& load, const model::ModelInterface& control) {
   struct SpecDeleter {
     void operator()(mjSpec* s) const { mj_deleteSpec(s); }
@@ -177,9 +177,12 @@ mjModel* Simulator::mjcfScene(const std::string& path, const model::LoadOptions&
   removeAll(mjOBJ_SENSOR);
   removeAll(mjOBJ_KEY);  // a keyframe's ctrl has the removed actuators' size
   mjsBody* world = mjs_findBody(sp, "world");
-  std::vector<mjsElement*> world_geoms;
-  for (mjsElement* e = mjs_firstChild(world, mjOBJ_GEOM, 0); e; e = mjs_nextChild(world, e, 0)) world_geoms.push_back(e);
-  for (mjsElement* e : world_geoms) mjs_delete(sp, e);  // the file's floor: the world section says where the ground is
+  // The file's floor (a plane of the world body) gives way to the world section's ground; its other world
+  // geoms (a table, a wall) stay in the scene.
+  std::vector<mjsElement*> floors;
+  for (mjsElement* e = mjs_firstChild(world, mjOBJ_GEOM, 0); e; e = mjs_nextChild(world, e, 0))
+    if (mjs_asGeom(e)->type == mjGEOM_PLANE) floors.push_back(e);
+  for (mjsElement* e : floors) mjs_delete(sp, e);
   auto body = [&](const std::string& link, const char* what) -> mjsBody* {
     mjsBody* b = mjs_findBody(sp, link.c_str());
     if (!b)

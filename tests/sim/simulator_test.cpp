@@ -225,6 +225,46 @@ TEST(Simulator, YamlErrorsAreNamed) {
   expectFileError("  kp: 3000 ", "  kp: -1 ", "sim.kp");
   expectFileError("sim:", "world: {boxes: [{name: rock, size: [1, 1]}]}\nsim:", "world.boxes[0].size");
   expectFileError("sim:", "world: {ground: {height: high}}\nsim:", "world.ground.height");
+  // The robot's file: a URDF or an MJCF, one of them; base names an MJCF's body.
+  expectFileError("model:\n", "model:\n  mjcf: ../g1.xml\n", "urdf: FILE or mjcf: FILE (one of them)");
+  expectFileError("  urdf: ", "  mjcf: ", "an MJCF file ends in .xml");
+  expectFileError("model:\n", "model:\n  base: pelvis\n", "base names an MJCF scene's robot body");
+  expectFileError("model:\n", "model:\n  urdff: x\n", "did you mean 'urdf'");
+}
+
+TEST(Simulator, AnMjcfRobotKeepsItsOwnPhysics) {
+  // Menagerie's G1 scene: the file's joint damping, armature and friction are the physics'; its floor gives way
+  // to the world section's ground, its actuators to MoT's servos (one per joint).
+  const std::string scene = mot::testing::modelPath("menagerie/unitree_g1/scene.xml");
+  auto g1 = mot::model::loadModel(scene);
+  mot::sim::Options o;
+  o.contact_links = {"left_foot", "right_foot"};  // sites
+  mot::sim::Simulator sim(scene, {}, o, *g1);
+  const auto* m = sim.mujocoModel();
+  EXPECT_EQ(m->nu, g1->nv() - 6);
+  const int knee = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "left_knee_joint")];
+  EXPECT_EQ(m->dof_damping[knee], 0.5);
+  EXPECT_EQ(m->dof_armature[knee], 0.01);
+  EXPECT_EQ(m->dof_frictionloss[knee], 0.1);
+  EXPECT_LT(mj_name2id(m, mjOBJ_GEOM, "floor"), 0);
+  EXPECT_GE(mj_name2id(m, mjOBJ_GEOM, "mot_ground"), 0);
+  // The servos saturate at the file's motor ranges (the model's effortMax).
+  EXPECT_EQ(g1->effortMax()[g1->jointIndexV("left_knee_joint")], 139.0);
+  const int servo = mj_name2id(m, mjOBJ_ACTUATOR, "servo_left_knee_joint");
+  ASSERT_GE(servo, 0);
+  EXPECT_EQ(m->actuator_forcerange[2 * servo + 1], 139.0);
+  // Contact links may be sites: the wrench is reported in the site's frame.
+  Eigen::VectorXd q(g1->nq());
+  g1->neutral(q);
+  g1->setJointPosition(q);
+  g1->update();
+  sim.reset(q);
+  EXPECT_NEAR((sim.contactPose(0).translation() - g1->getPose("left_foot").translation()).norm(), 0.0, 1e-9);
+  mot::testing::expectInvalidArgument([&] {
+    mot::sim::Options bad;
+    bad.contact_links = {"left_fot"};
+    mot::sim::Simulator s(scene, {}, bad, *g1);
+  }, "left_foot");
 }
 
 TEST(Simulator, ModelFromTheIntegratedReferenceAlsoStands) {

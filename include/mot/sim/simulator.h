@@ -138,7 +138,7 @@ class Simulator {
   /// `control` is the model the controller uses: q, v and joint names must match it (checked). An MJCF
   /// robot keeps the file's own physics (geoms and their contact bits, joint ranges, damping, friction,
   /// armature; Options::armature and self_collision are the URDF scene's); its actuators, sensors,
-  /// keyframes and world geoms are replaced by MoT's.
+  /// keyframes and floor planes are replaced by MoT's (its other world geoms stay).
   Simulator(const std::string& model_path, const model::LoadOptions& load, const Options& options,
             const model::ModelInterface& control);
   ~Simulator();
