@@ -16,7 +16,8 @@
 #    cones (torque_control.txt, torque_control.png, torque_<run>.csv);
 #  - public robots as their projects ship them, in mot sim (public_robots.txt): Unitree G1 (Menagerie's MJCF)
 #    squatting into its ankle limits and reaching with a hand under the velocity stack, squatting under the
-#    torque stack; PAL Talos (example-robot-data's URDF, its mesh feet) squatting; Unitree Go1 standing on its
+#    torque stack; H1 standing on its 5-joint legs under the torque stack; PAL Talos (example-robot-data's URDF,
+#    its mesh feet) squatting; Unitree Go1 standing on its
 #    four point feet under the torque stack; KUKA iiwa 14 reaching around a box (CollisionAvoidance);
 #  - a 3-D replay of every run in the browser (one self-contained HTML page each, `--html`); the ones to open
 #    first are copied to the top: squat.html (the robot stack in mot sim), two_rocks.html, reach_across.html,
@@ -75,7 +76,7 @@ build/release/examples/torque_control "$out" "$models" | tee "$out/torque_contro
 
 echo && echo "=== public robots as their projects ship them, in mot sim (MJCF: Menagerie; URDF: example-robot-data) ==="
 {
-  for example in g1_squat g1_reach g1_torque_squat talos_squat go1_torque_stand iiwa14_reach_around_box; do
+  for example in g1_squat g1_reach g1_torque_squat h1_torque_stand talos_squat go1_torque_stand iiwa14_reach_around_box; do
     echo "--- examples/$example.yaml"
     "$mot" sim "examples/$example.yaml" --out "$out/$example" --html || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }
   done

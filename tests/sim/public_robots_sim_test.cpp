@@ -2,7 +2,8 @@
 //  - Unitree G1 from MuJoCo Menagerie's MJCF, whose own physics the simulator keeps (its collision geoms,
 //    joint ranges, damping, friction and armature), under the velocity stack (examples/g1_squat.yaml,
 //    examples/g1_reach.yaml: position servos) and the torque stack (examples/g1_torque_squat.yaml: inverse
-//    dynamics on motors);
+//    dynamics on motors); Unitree H1, whose legs have 5 joints, standing under the torque stack
+//    (examples/h1_torque_stand.yaml);
 //  - PAL Talos from example-robot-data's URDF and SRDF, its STL collision meshes the feet, squatting under
 //    the velocity stack (examples/talos_squat.yaml);
 //  - Unitree Go1 from example-robot-data, standing and crouching on its four point feet under the torque
@@ -153,4 +154,13 @@ TEST(PublicRobotsSim, Iiwa14ReachesAroundABoxWithCollisionAvoidance) {
   for (int k = 0; k < f.run.log.rows(); ++k) through = std::min(through, columnAt(f, "Avoid_distance", k));
   std::printf("iiwa14: closest approach %.4f m with the constraint, %.4f m without\n", closest, through);
   EXPECT_LT(through, 0.0);
+}
+
+TEST(PublicRobotsSim, H1StandsOnItsFiveJointLegsUnderTheTorqueStack) {
+  auto p = mot::io::loadProblem(MOT_SOURCE_DIR "/examples/h1_torque_stand.yaml");
+  const auto r = simulate(p, "H1 stand (torque stack, motors)");
+  expectStoodWell(p, r, 1.5);
+  EXPECT_EQ(r.run.smoothness.alternations().sum(), 0);
+  EXPECT_LT(r.run.smoothness.maxDv().maxCoeff(), 0.1);
+  expectCoMFollows(r, 2e-3, 0.0, 2e-3);
 }
