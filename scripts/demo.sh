@@ -82,6 +82,8 @@ echo && echo "=== public robots as their projects ship them, in mot sim (MJCF: M
   done
   echo "--- examples/g1_squat.py: the G1 squat from Python (the mot module's user loop)"
   PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 examples/g1_squat.py
+  echo "--- examples/h1_torque_stand.py: H1 under the torque stack from Python"
+  PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 examples/h1_torque_stand.py
 } | tee "$out/public_robots.txt"
 
 cp "$out/robot_sim/squat.html" "$out/squat.html"
