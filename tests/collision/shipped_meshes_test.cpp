@@ -1,8 +1,9 @@
 // The shared models' meshes as assimp reads them (mot/collision/mesh.h): in every URDF of ../shared/models,
 // each link's collision meshes, placed by their <origin> and scaled, lie within the extent of the same link's
-// visual meshes (both in the link frame, the visual box widened by 1 cm and 10 %). A collision mesh read in
-// the wrong units, without its node transforms or on the wrong up axis comes out metres wide or turned away
-// from its visual twin (the failure this guards: a 27 × 34 × 53 m torso hull).
+// visual meshes (both in the link frame, the visual box widened by 5 mm: some collision hulls are padded, by
+// 2.05 mm at most). A collision mesh read in the wrong units, without its node transforms or on the wrong up
+// axis comes out metres wide or turned away from its visual twin (the failure this guards: a 27 × 34 × 53 m
+// torso hull).
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
@@ -71,7 +72,7 @@ TEST(ShippedMeshes, CollisionHullsLieWithinTheirVisualExtent) {
         lo = lo.cwiseMin(v);
         hi = hi.cwiseMax(v);
       }
-      const Eigen::Vector3d margin = (0.1 * (hi - lo)).array() + 0.01;
+      const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.005);  // padded hulls: 2.05 mm at most, measured
       ++compared;
       double worst = 0;
       for (const auto& p : collision)
