@@ -1,19 +1,19 @@
 """Unitree G1 (MuJoCo Menagerie's MJCF as shipped) squats in MuJoCo's physics, from Python: the stack of
 examples/g1_squat.yaml built with the mot module and run in the documented user loop (sense, update, solve,
-afterSolve, act). Run:  PYTHONPATH=build/release/python python3 examples/g1_squat.py [seconds]
+afterSolve, act).   Run:  PYTHONPATH=build/release/python python3 examples/g1_squat.py [seconds]
 """
-import os
 import sys
 
 import numpy as np
 
 import mot
-from mot.constraints.velocity import AccelerationLimits, JointLimits, VelocityLimits
-from mot.tasks.velocity import Cartesian, Com, MinimumAcceleration, Postural
+import sim_loops
+from sim_loops import minimum_jerk, model_path, velocity_loop
 
 A_MAX, DT = 20.0, 0.001
-MODELS = os.environ.get("MOT_MODELS_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "shared", "models"))
-G1 = os.path.join(MODELS, "menagerie", "unitree_g1", "scene.xml")
+G1 = model_path("menagerie", "unitree_g1", "scene.xml")
+UPPER_BODY = ["torso_joint"] + [f"{s}_{j}_joint" for s in ("left", "right") for j in
+                                ("shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow_pitch", "elbow_roll")]
 
 
 def bent(model):
@@ -28,28 +28,19 @@ def bent(model):
     return q
 
 
-def squat_stack(model):
-    lfoot, rfoot = Cartesian("LFoot", model, "left_foot"), Cartesian("RFoot", model, "right_foot")
-    upright = Cartesian("Upright", model, "pelvis") % [3, 4, 5]
-    com = Com(model)
-    mask = [True] * model.nv()
-    for j in model.jointNames():  # the CoM level moves the legs only
-        if j == "torso_joint" or "shoulder" in j or "elbow" in j:
-            mask[model.jointIndexV(j)] = False
-    com.setActiveJointsMask(mask)
-    posture, smooth = Postural(model), MinimumAcceleration(model)
-    smooth.setWeight(1e-2)
-    for t in (lfoot, rfoot, upright, com):
-        t.setLambda(50.0)
-    posture.setLambda(5.0)
-    limits = JointLimits(model, DT)
-    limits.setAccelerationLimits(A_MAX)
-    limits.setBoundCommand(True)
-    limits.setLimits(model.qMin() + 0.02, model.qMax() - 0.02)  # 0.02 rad inside the file's ranges
-    vlimits = VelocityLimits(model)
-    alimits = AccelerationLimits(model, DT, A_MAX, [limits, vlimits])
-    stack = mot.stack.AutoStack(((lfoot + rfoot + upright) / com / (posture + smooth)) << limits << vlimits << alimits)
-    return stack, com
+def velocity_stack(model, hand=None):
+    """(feet + upright pelvis) / CoM on the legs / [hand] / (posture + smooth) << viable limits."""
+    return sim_loops.velocity_stack(model, ["left_foot", "right_foot"], "pelvis", UPPER_BODY, hand, A_MAX, DT)
+
+
+def simulate(model, stack, q0, seconds, each=None):
+    options = mot.sim.Options()
+    options.dt = DT
+    options.contact_links = ["left_foot", "right_foot"]
+    options.kp, options.kd = np.full(model.nv(), 3000.0), np.full(model.nv(), 150.0)
+    sim = mot.sim.Simulator(G1, options, model)
+    solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-3))
+    return sim, velocity_loop(model, sim, stack, solver, q0, seconds, DT, each)
 
 
 def run(seconds=5.0, depth=0.2):
@@ -58,32 +49,15 @@ def run(seconds=5.0, depth=0.2):
     q0 = bent(model)
     model.setJointPosition(q0)
     model.update()
-    stack, com = squat_stack(model)
-    solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-3))
-    options = mot.sim.Options()
-    options.dt = DT
-    options.contact_links = ["left_foot", "right_foot"]
-    options.kp, options.kd = np.full(model.nv(), 3000.0), np.full(model.nv(), 150.0)
-    sim = mot.sim.Simulator(G1, options, model)
-    sim.reset(q0)
+    stack, com = velocity_stack(model)
     c0 = com.reference().copy()
-    q_ref, v_prev, max_dv, failed = q0.copy(), np.zeros(model.nv()), 0.0, 0
-    for k in range(int(round(seconds / DT))):
-        s = min(max((k * DT - 0.5) / 3.5, 0.0), 1.0)  # minimum jerk
-        com.setReference(c0 - np.array([0, 0, depth * (10 * s**3 - 15 * s**4 + 6 * s**5)]),
-                         np.array([0, 0, -depth * (30 * s**2 - 60 * s**3 + 30 * s**4) / 3.5 if 0 < s < 1 else 0.0]))
-        model.setJointPosition(sim.q())            # sense
-        model.update()
-        stack.update()
-        status, v = solver.solve(stack)
-        failed += status != mot.solvers.Status.Optimal
-        v, _ = stack.afterSolve(status, v)         # a failed cycle brakes
-        sim.setReference(q_ref, v)                 # act: the servos track the integrated command
-        sim.step()
-        q_ref = model.integrate(q_ref, v, DT)
-        max_dv = max(max_dv, np.abs(v[6:] - v_prev[6:]).max())
-        v_prev = v
-    return {"model": model, "sim": sim, "com_drop": c0[2] - model.getCOM()[2], "max_dv": max_dv, "failed": failed}
+
+    def lower(k):
+        s, ds = minimum_jerk(k * DT, 0.5, 3.5)
+        com.setReference(c0 - np.array([0, 0, depth * s]), np.array([0, 0, -depth * ds]))
+
+    sim, r = simulate(model, stack, q0, seconds, lower)
+    return dict(r, model=model, sim=sim, com_drop=c0[2] - model.getCOM()[2])
 
 
 if __name__ == "__main__":

@@ -80,10 +80,10 @@ echo && echo "=== public robots as their projects ship them, in mot sim (MJCF: M
     echo "--- examples/$example.yaml"
     "$mot" sim "examples/$example.yaml" --out "$out/$example" --html || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }
   done
-  echo "--- examples/g1_squat.py: the G1 squat from Python (the mot module's user loop)"
-  PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 examples/g1_squat.py
-  echo "--- examples/h1_torque_stand.py: H1 under the torque stack from Python"
-  PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 examples/h1_torque_stand.py
+  for example in g1_squat g1_reach g1_torque_squat h1_torque_stand talos_squat go1_torque_stand iiwa14_reach_around_box; do
+    echo "--- examples/$example.py: the same from Python (the mot module's user loop)"
+    PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 "examples/$example.py"
+  done
 } | tee "$out/public_robots.txt"
 
 cp "$out/robot_sim/squat.html" "$out/squat.html"

@@ -301,6 +301,8 @@ void bindForceConstraints(py::module_& m) {
            py::arg("contacts"), py::arg("mu"), py::arg("linearization") = ConeLinearization::Inscribed,
            py::arg("min_normal_force") = 0.0, py::arg("name") = "friction_cones")
       .def("setFrictionCoefficient", &FrictionCones::setFrictionCoefficient, py::arg("mu"))
+      .def("setWorldNormal", &FrictionCones::setWorldNormal, py::arg("normal"),
+           "Every cone about this world direction (the ground's normal) instead of its link's z axis.")
       .def("frictionCoefficient", &FrictionCones::frictionCoefficient, kCopy)
       .def(
           "pyramidCoefficient",
