@@ -1,6 +1,7 @@
 # Unitree G1 (Menagerie's MJCF as shipped) under the torque stack of examples/torque_squat.yaml: inverse
-# dynamics x = [q̈ ; wrenches], its torques on MuJoCo's motors. It stands 0.5 s, then squats 0.1 m (at 0.12 m its ankles reach their dorsiflexion limit, and the stack then
-# throws the robot off its feet: see the note of issue 24).
+# dynamics x = [q̈ ; wrenches], its torques on MuJoCo's motors. It stands 0.5 s, then squats 0.1 m (at 0.12 m
+# its ankles reach their dorsiflexion limit, and the stack then throws the robot off its feet: see the note
+# of issue 24).
 #
 #     mot sim examples/g1_torque_squat.yaml --out out/g1_torque_squat --html
 #

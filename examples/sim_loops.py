@@ -98,11 +98,12 @@ def torque_loop(model, contacts, sim, stack, solver, q0, seconds, dt=0.001, each
 
 
 def torque_stack(model, contacts, feet, upright_link, com_free=(), cop=None, contact_rows=None, cone_normal=None,
-                 mu=0.8, dt=0.001):
+                 mu=0.8, dt=0.001, hand=None):
     """The torque stack of examples/torque_squat.yaml on any legged robot: (feet + upright) / CoM / (posture +
     wrench regularisation) << dynamics << joint limits (viable at 20 rad/s², 5 mrad inside) << torque limits
     << CoP (a rectangle per foot, if given) << friction cones (about `cone_normal` in world axes, if given).
-    `com_free`: joints the CoM level leaves alone; `contact_rows`: the rows each Contact task keeps."""
+    `com_free`: joints the CoM level leaves alone; `contact_rows`: the rows each Contact task keeps; `hand`: a
+    task (an acceleration one) for a level between the CoM and the posture."""
     from mot.constraints import TaskToConstraint
     from mot.constraints.acceleration import JointLimits, TorqueLimits
     from mot.constraints.force import CoP, FrictionCones, Rectangle
@@ -127,7 +128,10 @@ def torque_stack(model, contacts, feet, upright_link, com_free=(), cop=None, con
     cones = FrictionCones(contacts, mu)
     if cone_normal is not None:
         cones.setWorldNormal(np.array(cone_normal, dtype=float))
-    stack = (level0 / x(com) / (x(posture) + x(Regularization(contacts, 1e-4)))
+    levels = level0 / x(com)
+    if hand is not None:
+        levels = levels / x(hand)
+    stack = (levels / (x(posture) + x(Regularization(contacts, 1e-4)))
              << x(TaskToConstraint(acc.DynamicFeasibility(model, contacts))) << x(limits)
              << x(TorqueLimits(model, contacts)))
     if cop is not None:

@@ -76,11 +76,11 @@ build/release/examples/torque_control "$out" "$models" | tee "$out/torque_contro
 
 echo && echo "=== public robots as their projects ship them, in mot sim (MJCF: Menagerie; URDF: example-robot-data) ==="
 {
-  for example in g1_squat g1_reach g1_torque_squat h1_torque_stand talos_squat go1_torque_stand iiwa14_reach_around_box; do
+  for example in g1_squat g1_reach g1_torque_squat g1_torque_reach h1_torque_stand talos_squat go1_torque_stand iiwa14_reach_around_box; do
     echo "--- examples/$example.yaml"
     "$mot" sim "examples/$example.yaml" --out "$out/$example" --html || { rc=$?; [[ $rc -eq 3 || $rc -eq 4 ]]; }
   done
-  for example in g1_squat g1_reach g1_torque_squat h1_torque_stand talos_squat go1_torque_stand iiwa14_reach_around_box; do
+  for example in g1_squat g1_reach g1_torque_squat g1_torque_reach h1_torque_stand talos_squat go1_torque_stand iiwa14_reach_around_box; do
     echo "--- examples/$example.py: the same from Python (the mot module's user loop)"
     PYTHONPATH=build/release/python MOT_MODELS_DIR="$models" /usr/bin/python3 "examples/$example.py"
   done

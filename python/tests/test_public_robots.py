@@ -9,6 +9,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples"))
 import g1_reach  # noqa: E402
 import g1_squat  # noqa: E402
+import g1_torque_reach  # noqa: E402
 import g1_torque_squat  # noqa: E402
 import go1_torque_stand  # noqa: E402
 import h1_torque_stand  # noqa: E402
@@ -47,6 +48,12 @@ def test_g1_squats_under_the_torque_stack():
     r = g1_torque_squat.run(5.0)
     assert r["failed"] == 0 and r["com_error"] < 2e-3 and abs(r["com_drop"] - 0.1) < 2e-3
     assert within_ranges(r["model"], r["sim"].q()) and carried(r["model"], r["sim"])
+
+
+def test_g1_reaches_under_the_torque_stack():
+    r = g1_torque_reach.run(5.0)
+    assert r["failed"] == 0 and r["palm_error"] < 1e-3 and r["palm_worst"] < 2.5e-3  # the arm's friction: ~1 mm
+    assert carried(r["model"], r["sim"])
 
 
 def test_h1_stands_under_the_torque_stack():

@@ -2,7 +2,7 @@
 //  - Unitree G1 from MuJoCo Menagerie's MJCF, whose own physics the simulator keeps (its collision geoms,
 //    joint ranges, damping, friction and armature), under the velocity stack (examples/g1_squat.yaml,
 //    examples/g1_reach.yaml: position servos) and the torque stack (examples/g1_torque_squat.yaml: inverse
-//    dynamics on motors); Unitree H1, whose legs have 5 joints, standing under the torque stack
+//    dynamics on motors; examples/g1_torque_reach.yaml); Unitree H1, whose legs have 5 joints, standing under the torque stack
 //    (examples/h1_torque_stand.yaml);
 //  - PAL Talos from example-robot-data's URDF and SRDF, its STL collision meshes the feet, squatting under
 //    the velocity stack (examples/talos_squat.yaml);
@@ -163,4 +163,16 @@ TEST(PublicRobotsSim, H1StandsOnItsFiveJointLegsUnderTheTorqueStack) {
   EXPECT_EQ(r.run.smoothness.alternations().sum(), 0);
   EXPECT_LT(r.run.smoothness.maxDv().maxCoeff(), 0.1);
   expectCoMFollows(r, 2e-3, 0.0, 2e-3);
+}
+
+TEST(PublicRobotsSim, G1ReachesWithItsLeftHandUnderTheTorqueStack) {
+  auto p = mot::io::loadProblem(MOT_SOURCE_DIR "/examples/g1_torque_reach.yaml");
+  const auto r = simulate(p, "G1 reach (torque stack, motors)");
+  expectStoodWell(p, r, 0.5);
+  EXPECT_EQ(r.run.smoothness.alternations().sum(), 0);
+  expectCoMFollows(r, 1.5e-3, 0.0, 1.5e-3);
+  // The palm follows within 2 mm and ends within 1 mm: the arm's uncompensated joint friction (0.1 N m) against
+  // the task's stiffness (kp 400).
+  for (int k = 0; k < r.run.log.rows(); ++k) ASSERT_LT(columnAt(r, "LPalm_error", k), 2e-3) << "t = " << 1e-3 * k;
+  EXPECT_LT(columnAt(r, "LPalm_error", -1), 1e-3);
 }
