@@ -8,7 +8,7 @@ import numpy as np
 
 import mot
 import sim_loops
-from sim_loops import minimum_jerk, model_path, velocity_loop
+from sim_loops import minimum_jerk, model_path, servos, velocity_loop
 
 A_MAX, DT = 20.0, 0.001
 G1 = model_path("menagerie", "unitree_g1", "scene.xml")
@@ -34,11 +34,7 @@ def velocity_stack(model, hand=None):
 
 
 def simulate(model, stack, q0, seconds, each=None):
-    options = mot.sim.Options()
-    options.dt = DT
-    options.contact_links = ["left_foot", "right_foot"]
-    options.kp, options.kd = np.full(model.nv(), 3000.0), np.full(model.nv(), 150.0)
-    sim = mot.sim.Simulator(G1, options, model)
+    sim = servos(G1, model, ["left_foot", "right_foot"], 3000.0, 150.0, dt=DT)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-3))
     return sim, velocity_loop(model, sim, stack, solver, q0, seconds, DT, each)
 

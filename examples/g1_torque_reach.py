@@ -9,7 +9,7 @@ import numpy as np
 import mot
 from g1_squat import DT, G1, UPPER_BODY, bent
 from mot.tasks import acceleration as acc
-from sim_loops import minimum_jerk, torque_loop, torque_stack
+from sim_loops import minimum_jerk, motors, torque_loop, torque_stack
 
 FEET = ["left_foot", "right_foot"]
 
@@ -25,10 +25,7 @@ def run(seconds=5.0, offset=(0.2, 0.0, 0.1)):
     palm.setGains(400.0)  # stiff: the arm joints' friction (0.1 N m) is not compensated
     stack, _ = torque_stack(model, contacts, FEET, "pelvis", UPPER_BODY, cop=(-0.05, 0.12, -0.015, 0.015),
                             hand=palm % [0, 1, 2])
-    options = mot.sim.Options()
-    options.actuation = mot.sim.Actuation.Torque
-    options.contact_links = FEET
-    sim = mot.sim.Simulator(G1, options, model)
+    sim = motors(G1, model, FEET)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
     start, worst = palm.reference().copy(), [0.0]
 

@@ -8,7 +8,7 @@ import numpy as np
 
 import mot
 from g1_squat import DT, G1, UPPER_BODY, bent
-from sim_loops import minimum_jerk, torque_loop, torque_stack
+from sim_loops import minimum_jerk, motors, torque_loop, torque_stack
 
 FEET = ["left_foot", "right_foot"]
 
@@ -21,10 +21,7 @@ def run(seconds=5.0, depth=0.1):
     model.update()
     contacts = mot.force.Contacts(model, FEET)
     stack, com = torque_stack(model, contacts, FEET, "pelvis", UPPER_BODY, cop=(-0.05, 0.12, -0.015, 0.015))
-    options = mot.sim.Options()
-    options.actuation = mot.sim.Actuation.Torque
-    options.contact_links = FEET
-    sim = mot.sim.Simulator(G1, options, model)
+    sim = motors(G1, model, FEET)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
     c0, error = com.reference().copy(), [0.0]
 

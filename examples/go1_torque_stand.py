@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 import mot
-from sim_loops import minimum_jerk, model_path, torque_loop, torque_stack
+from sim_loops import minimum_jerk, model_path, motors, torque_loop, torque_stack
 
 DT = 0.001
 GO1 = model_path("example-robot-data", "robots", "go1_description", "urdf", "go1.urdf")
@@ -30,10 +30,7 @@ def run(seconds=4.0, depth=0.05):
     contacts = mot.force.Contacts(model, FEET, mot.force.ContactType.Point)
     # The foot frames turn with the calves: the cones are about the ground's normal.
     stack, com = torque_stack(model, contacts, FEET, "trunk", cone_normal=[0, 0, 1])
-    options = mot.sim.Options()
-    options.actuation = mot.sim.Actuation.Torque
-    options.contact_links = FEET
-    sim = mot.sim.Simulator(GO1, options, model, load)
+    sim = motors(GO1, model, FEET, load)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
     c0, error = com.reference().copy(), [0.0]
 

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 
 import mot
-from sim_loops import model_path, torque_loop, torque_stack
+from sim_loops import model_path, motors, torque_loop, torque_stack
 
 H1 = model_path("menagerie", "unitree_h1", "scene.xml")
 FEET = ["left_ankle_link", "right_ankle_link"]
@@ -26,10 +26,7 @@ def run(seconds=5.0):
     contacts = mot.force.Contacts(model, FEET)
     stack, com = torque_stack(model, contacts, FEET, "pelvis", ARMS, cop=(-0.02, 0.12, -0.008, 0.008),
                               contact_rows=[0, 1, 2, 4, 5])
-    options = mot.sim.Options()
-    options.actuation = mot.sim.Actuation.Torque
-    options.contact_links = FEET
-    sim = mot.sim.Simulator(H1, options, model)
+    sim = motors(H1, model, FEET)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-12))
     c0, error = com.reference().copy(), [0.0]
 

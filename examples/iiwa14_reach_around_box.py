@@ -10,7 +10,7 @@ import numpy as np
 import mot
 from mot.constraints.velocity import AccelerationLimits, CollisionAvoidance, JointLimits, VelocityLimits
 from mot.tasks.velocity import Cartesian, MinimumAcceleration, Postural
-from sim_loops import minimum_jerk, model_path, velocity_loop
+from sim_loops import minimum_jerk, model_path, servos, velocity_loop
 
 A_MAX, DT = 20.0, 0.001
 IIWA = model_path("menagerie", "kuka_iiwa_14", "scene.xml")
@@ -45,11 +45,7 @@ def run(seconds=5.0, offset=(0.0, 0.5, 0.0), avoid=True):
     if avoid:
         stack = stack << dampers
     stack = mot.stack.AutoStack(stack)
-    options = mot.sim.Options()
-    options.dt = DT
-    options.world.boxes = [box]
-    options.kp, options.kd = np.full(model.nv(), 10000.0), np.full(model.nv(), 200.0)
-    sim = mot.sim.Simulator(IIWA, options, model)
+    sim = servos(IIWA, model, [], 10000.0, 200.0, boxes=[box], dt=DT)
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-3))
     start, closest = flange.reference().copy(), [np.inf]
 

@@ -57,6 +57,26 @@ def velocity_stack(model, feet, upright_link, com_free=(), hand=None, a_max=20.0
     return mot.stack.AutoStack((levels / (posture + smooth)) << limits << vlimits << alimits), com
 
 
+def motors(path, model, contact_links, load=None):
+    """MuJoCo's scene of `path` with a torque motor on every joint (the inverse dynamics drives them),
+    reporting the wrenches of `contact_links`."""
+    options = mot.sim.Options()
+    options.actuation = mot.sim.Actuation.Torque
+    options.contact_links = contact_links
+    return mot.sim.Simulator(path, options, model, load or mot.model.LoadOptions())
+
+
+def servos(path, model, contact_links, kp, kd, load=None, boxes=(), dt=0.001):
+    """MuJoCo's scene of `path` with a position servo (gains kp, kd on every joint) per joint, reporting the
+    wrenches of `contact_links`, the world's `boxes` (mot.sim.Box) beside the robot."""
+    options = mot.sim.Options()
+    options.dt = dt
+    options.contact_links = contact_links
+    options.world.boxes = list(boxes)
+    options.kp, options.kd = np.full(model.nv(), float(kp)), np.full(model.nv(), float(kd))
+    return mot.sim.Simulator(path, options, model, load or mot.model.LoadOptions())
+
+
 def velocity_loop(model, sim, stack, solver, q0, seconds, dt=0.001, each=None):
     sim.reset(q0)
     q_ref, v_prev, max_dv, failed = q0.copy(), np.zeros(model.nv()), 0.0, 0

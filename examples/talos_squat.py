@@ -7,7 +7,7 @@ import sys
 import numpy as np
 
 import mot
-from sim_loops import minimum_jerk, model_path, velocity_loop, velocity_stack
+from sim_loops import minimum_jerk, model_path, servos, velocity_loop, velocity_stack
 
 DT = 0.001
 TALOS = model_path("example-robot-data", "robots", "talos_data", "robots", "talos_reduced.urdf")
@@ -28,11 +28,7 @@ def run(seconds=5.0, depth=0.15):
     model.update()
     upper = [j for j in model.jointNames() if j.startswith(("torso", "head", "arm", "gripper"))]
     stack, com = velocity_stack(model, FEET, "base_link", upper, dt=DT)
-    options = mot.sim.Options()
-    options.dt = DT
-    options.contact_links = FEET
-    options.kp, options.kd = np.full(model.nv(), 20000.0), np.full(model.nv(), 400.0)  # 90 kg on the knees
-    sim = mot.sim.Simulator(TALOS, options, model, load)
+    sim = servos(TALOS, model, FEET, 20000.0, 400.0, load, dt=DT)  # stiff: 90 kg on the knees
     solver = mot.solvers.Ihqp(stack, mot.solvers.IhqpOptions(regularization=1e-3))
     c0 = com.reference().copy()
 
