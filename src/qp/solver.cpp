@@ -150,6 +150,9 @@ bool Solver::addActive(int id) {
 // Removes the active row at `position`, shifting R's columns left and restoring the triangle with
 // Givens rotations (applied to J as well). u_[q_] (the candidate's multiplier) moves down with it.
 void Solver::removeActive(int position) {
+  // A side marked implied was implied by the rows active then; without one of them it may not be.
+  for (int j = 0; j < n_ + m_; ++j)
+    if (state_[j] == kImplied) state_[j] = kFree;
   for (int k = position; k < q_ - 1; ++k) {
     R_.col(k).head(k + 2) = R_.col(k + 1).head(k + 2);
     active_[k] = active_[k + 1];
@@ -405,7 +408,6 @@ double Solver::refine(const Data& data) {
   rd += data.g;
   for (int k = 0; k < q; ++k) addNormalTo(data, active_[k], -u_[k], rd);
   double residual = rd.lpNorm<Eigen::Infinity>() / scale;
-  refine_scale_ = scale;
   auto y = work_.head(n);
   for (int k = 0; k < q; ++k) {
     const double b = rhs(data, active_[k]);
@@ -454,13 +456,23 @@ bool Solver::prepareFactor(const Data& data) {
     if (llt.info() != Eigen::Success) return false;
     return Lr.diagonal().allFinite();
   }
+  // A semi-definite H of large norm has rounding-size eigenvalues (about n·eps·max H_ii) that can be
+  // negative, below ε: then the shift grows to a multiple of that rounding until H + shift·I factors.
+  // The proximal passes remove whatever the shift is, so only their count depends on it. ε = 0 asks for
+  // the factor of H itself: no growth, a semi-definite H is then a NumericalFailure.
   auto L = L_.topLeftCorner(n, n);
-  L.triangularView<Eigen::Lower>() = data.H.triangularView<Eigen::Lower>();
+  const double diagonal = n > 0 ? data.H.diagonal().cwiseAbs().maxCoeff() : 0.0;
+  const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * diagonal;
   shift_ = settings_.regularization;
-  L.diagonal().array() += shift_;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
-  if (llt.info() != Eigen::Success) return false;
-  return L.diagonal().allFinite();
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    L.triangularView<Eigen::Lower>() = data.H.triangularView<Eigen::Lower>();
+    L.diagonal().array() += shift_;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L);
+    if (llt.info() == Eigen::Success) return L.diagonal().allFinite();
+    if (!(shift_ > 0.0) || !(rounding > 0.0) || !std::isfinite(rounding)) return false;
+    shift_ = std::max(shift_ * 100.0, rounding * std::pow(100.0, attempt));
+  }
+  return false;
 }
 
 Status Solver::solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
@@ -541,7 +553,6 @@ Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_
     row_abs_.head(m) = At_.topLeftCorner(n, m).cwiseAbs().colwise().sum().transpose();
   }
   Data data{H, A, g, lA, uA, l, u, bounds, least_squares};
-  refined_ = false;
   Status status = run(data);
   passes_ = 0;
   if (status == Status::Optimal) {
@@ -596,8 +607,7 @@ Status Solver::proximalPasses(const Data& data) {
     ++passes_;
     in_pass_ = true;
     same_factor_inputs_ = true;
-    refined_ = false;
-    const Status status = run(pass);
+      const Status status = run(pass);
     in_pass_ = false;
     if (status != Status::Optimal) return status;
     keepFactor(pass);
@@ -617,13 +627,6 @@ Status Solver::proximalPasses(const Data& data) {
 bool Solver::finalCheck(const Data& data) {
   const int n = n_, m = m_;
   const bool absolute = settings_.absolute_tolerances;
-  // Fast path (the usual control cycle): refinement measured the factored problem's KKT residual, active
-  // rows included, at ≤ 1e-14·s (s = 1 + ‖(H+εI)x‖∞ + ‖g‖∞, at most 3 times the scale below), and the
-  // last scan found no free side violated. The real dual residual then differs by εx alone.
-  if (!absolute && refined_) {
-    const double bound = 1e-14 * refine_scale_ + shift_ * x_.head(n).lpNorm<Eigen::Infinity>();
-    if (bound <= settings_.optimality_tolerance * refine_scale_ / 3.0) return true;
-  }
   const double feas_tol = settings_.feasibility_tolerance;
   auto x = x_.head(n);
   auto side = [&](double b) { return absolute ? feas_tol : feas_tol * std::max(1.0, std::abs(b)); };
@@ -825,9 +828,8 @@ Status Solver::run(const Data& data) {
     // and for the active rows it may depend on) is not chased: with ε-bounded H x can reach 1e9, where a
     // row that depends on active ones reads violated by 1e-5, no step exists, and the dual method would
     // call a feasible problem Infeasible (tests/qp/fuzz_findings_test.cpp, FOUND 6). Such a side is left
-    // to finalCheck (strict), never taken on trust: the fast path is off.
+    // to finalCheck, which checks every side of every answer.
     const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * x.lpNorm<Eigen::Infinity>();
-    bool rounding_only = false;
     for (int j = first; j < total; ++j) {
       if (state_[j] != kFree) continue;
       const double value = j < n ? x[j] : s_[j - n];
@@ -843,8 +845,6 @@ Status Solver::run(const Data& data) {
       } else if (vu > feas_tol && vu - allowance / su > feas_tol && vu > worst) {
         worst = vu;
         p = 2 * j + 1;
-      } else if (std::max(vl - allowance / sl, vu - allowance / su) <= feas_tol) {
-        rounding_only = true;
       }
     }
     if (p < 0) {
@@ -855,7 +855,6 @@ Status Solver::run(const Data& data) {
       const double residual = measured ? refine(data) : 0.0;
       ++refinements;
       if (residual > 1e-14) continue;
-      refined_ = measured && !rounding_only;  // finalCheck's fast path: the KKT residual measured at rounding level
       for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
       if (!x.allFinite() || !u_.head(q_).allFinite()) return Status::NumericalFailure;
       return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;

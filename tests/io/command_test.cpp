@@ -290,12 +290,14 @@ TEST(MotCommand, SimWritesTheLogWithTheSimulatorsColumns) {
 TEST(MotCommand, AFailedFirstSolveIsReportedWithoutASolution) {
   for (const char* lambda : {"0", "-0.0", "1e-300"}) {
     const std::string path = writeYaml(
-        "rocks_lambda.yaml", mot::testing::exampleText("two_rocks.yaml", {{"solver: {type: iHQP", std::string("solver: {type: iHQP, regularization: ") + lambda}}));
+        "rocks_lambda.yaml", mot::testing::exampleText("two_rocks.yaml", {{"regularization: 1e-12", std::string("regularization: ") + lambda}}));
     int status = 0;
     const std::string out = runCommand(kApp + " solve '" + path + "'", status);
     EXPECT_EQ(status, 3) << lambda << "\n" << out;
     EXPECT_TRUE(JsonChecker(out).valid()) << out;
-    EXPECT_EQ(stringOf(out, "status"), "NumericalFailure") << out;
+    // λ = 0: no factor; λ = 1e-300: a factor of size 1e150 whose dual steps never settle (the iteration cap).
+    const std::string reported = stringOf(out, "status");
+    EXPECT_TRUE(reported == "NumericalFailure" || reported == "IterationLimit") << out;
     EXPECT_NE(out.find("\"l_sole\": null"), std::string::npos) << out;
     const std::string run = runCommand(kApp + " run '" + path + "' --out '" + ::testing::TempDir() + "rocks_lambda'", status);
     EXPECT_EQ(status, 3) << run;

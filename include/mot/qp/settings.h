@@ -7,6 +7,8 @@ struct Settings {
   /// method needs a Cholesky factor). It is not part of the problem: proximal passes remove its bias (see
   /// solver.h). Why 1e-9 and not smaller: with 1e-10, rank-deficient H left cond·eps near 1, and the refined
   /// KKT residual stalled at 1e-6–1e-4 in 2 of 30,000 stress problems; with 1e-9, none in 90,000.
+  /// A semi-definite H of large norm whose H + εI does not factor (its zero eigenvalues carry rounding of
+  /// n·eps·max H_ii, below −ε) gets a shift grown to a multiple of that rounding; ε = 0 never grows.
   double regularization = 1e-9;
   /// Cap on active-set changes (additions + removals) per solve, proximal passes included; reaching it
   /// returns IterationLimit.

@@ -16,7 +16,8 @@
 // included; ‖Hx + g + Aᵀy + z‖∞ ≤ optimality_tolerance·max(1, ‖Hx‖∞, ‖g‖∞, ‖Aᵀy + z‖∞); multipliers of the
 // right sign and only on sides that hold with equality. Settings::absolute_tolerances judges the same
 // residuals, and the duality gap, unscaled (as the qpbenchmark suite does). The check is made on the
-// answer, after the method, so that no bookkeeping of the method can make it pass.
+// answer, after the method, on every side of every solve (no fast path), so that no bookkeeping of the
+// method can make it pass.
 //
 // The factored H is H + εI (Settings::regularization; in least-squares form μ = λ + ε): the dual method
 // needs a positive definite factor. ε is not part of the problem: proximal passes re-solve with g − εx_k
@@ -54,7 +55,8 @@
 // Statuses (mot::qp::Status): Optimal (the check above passed); Infeasible (l > u, contradictory
 // equalities, or the dual becomes unbounded); Unbounded (the proximal passes drift without shrinking: the
 // objective decreases along a direction of zero curvature); IterationLimit (Settings::max_iterations
-// active-set changes); NumericalFailure (H + εI not positive definite, or the answer still fails the check
+// active-set changes); NumericalFailure (H + εI not positive definite even with ε grown to H's rounding, see
+// Settings::regularization, or the answer still fails the check
 // after Settings::max_proximal_passes); InvalidProblem (mismatched sizes, NaN). On anything but Optimal the
 // previous solution, multipliers and active set are kept. solve() never throws.
 //
@@ -184,8 +186,6 @@ class Solver {
   double shift_ = 0.0;
   Eigen::VectorXd gk_, xk_;
   bool in_pass_ = false;
-  bool refined_ = false;        // the run ended on a measured KKT residual ≤ 1e-14 (relative to refine_scale_)
-  double refine_scale_ = 1.0;
   int passes_ = 0;
   std::vector<int> active_, warm_, skipped_;
   std::vector<std::int8_t> state_;  // per constraint j: 0 free, 1 lower active, 2 upper active, 3 equality
