@@ -225,3 +225,20 @@ TEST(SimAdmittance, StandingComanYieldsToAPushAndComesBack) {
   for (int i = 0; i < 2; ++i) EXPECT_LT(r.max_slip_mm[i], 1.0) << r.contact_links[static_cast<std::size_t>(i)];
   EXPECT_EQ(r.lift_off_cycles.sum(), 0);
 }
+
+TEST(SimAdmittance, AHugeComplianceNeverBreaksAConstraint) {
+  // The push of examples/push_hand.yaml with C = 1e50 m/(N s): the admittance asks the hand to run away, the
+  // constraints must hold every Optimal cycle. A guard in closed loop for the QP's check on every side (the
+  // engine-level regression is tests/qp/qp_scaling_test.cpp: this run passed before that fix too).
+  const std::string path = writeYaml(
+      "push_hand_huge.yaml", mot::testing::exampleText("push_hand.yaml", {{"compliance: [0.01, 0.01, 0.01", "compliance: [1e50, 1e50, 1e50"},
+                                                                           {"duration: 3", "duration: 0.7"}}));
+  auto p = mot::io::loadProblem(path);
+  const auto r = mot::io::runSimulation(p);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  const auto& s = r.run.statistics;
+  EXPECT_GT(r.run.status_counts[0], 0);
+  EXPECT_LT(s.worst_violation, 1e-6);
+  EXPECT_GE(s.joint_closest, -1e-3) << "q index " << s.joint_closest_q;  // no joint past its limit (measured)
+  EXPECT_FALSE(r.fell) << r.fall_reason;
+}
