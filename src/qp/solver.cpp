@@ -228,7 +228,7 @@ void Solver::applyJ(Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::VectorXd> o
 }
 
 // J₀ is the J before any row enters: L⁻ᵀ (H = LLᵀ), or in least-squares form Q·diag(L_r⁻ᵀ, μ^{-1/2}I)
-// from MᵀP = Q[R; 0] and L_rL_rᵀ = RRᵀ + μI (μ = λ + ε), since then H = Q·diag(RRᵀ + μI, μI)·Qᵀ.
+// from MᵀP = Q[R; 0] and L_rL_rᵀ = RRᵀ + μI (μ = max(λ, ε)), since then H = Q·diag(RRᵀ + μI, μI)·Qᵀ.
 void Solver::applyJ0t(Eigen::Ref<Eigen::VectorXd> v) const {
   const int n = n_;
   if (!ls_) {
@@ -438,9 +438,11 @@ bool Solver::prepareFactor(const Data& data) {
   j_ready_ = false;  // J = J₀ (times the reflectors of the rows entered) is formed when needed
   if (data.least_squares) {
     // MᵀP = Q[R; 0], then L_r = chol(RRᵀ + μI) in L_'s top-left p × p corner.
-    // μ = λ + ε; shift_ = ε is what the proximal passes remove.
-    ls_mu_ = ls_lambda_ + settings_.regularization;
-    shift_ = settings_.regularization;
+    // μ = max(λ, ε): ε is the least curvature the factor gets, and a λ of at least ε already gives it, so
+    // a regularised level (iHQP's λ = 1e-8) is factored as it is. shift_ = μ − λ is what the proximal
+    // passes remove.
+    ls_mu_ = std::max(ls_lambda_, settings_.regularization);
+    shift_ = ls_mu_ - ls_lambda_;
     if (!(ls_mu_ > 0.0) || !std::isfinite(ls_mu_)) return false;
     ls_scale_ = 1.0 / std::sqrt(ls_mu_);
     lsqr_.computeTranspose(data.H, 0.0);

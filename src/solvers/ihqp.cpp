@@ -168,6 +168,10 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
       if (stage) H.diagonal().setOnes();  // ZᵀZ, Z orthonormal
       else H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
       H.diagonal().array() += lambda;
+      // As in least-squares form, the QP's ε is the least curvature: H already carries λ (and the stage
+      // H = I more), so only what ε asks beyond that is added.
+      const double least = stage ? 1.0 + lambda : lambda;
+      qps_[i].settings().regularization = std::max(0.0, options_.qp.regularization - least);
     }
     auto g = g_.head(k);
     if (r > 0)

@@ -2,10 +2,107 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "common/qp_reference.h"
 
 namespace mot::testing {
+
+namespace {
+using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+using LongVector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+
+// Lawson & Hanson's NNLS: min ‖C μ − f‖ over μ ≥ 0, in long double; the passive set's least squares by a
+// complete orthogonal decomposition (the active normals are often dependent).
+LongVector nnls(const LongMatrix& C, const LongVector& f) {
+  const Eigen::Index k = C.cols();
+  LongVector mu = LongVector::Zero(k);
+  std::vector<bool> passive(static_cast<std::size_t>(k), false);
+  const long double tol = 1e-15L * std::max<long double>(1.0L, C.cwiseAbs().maxCoeff()) * std::max<long double>(1.0L, f.cwiseAbs().maxCoeff());
+  for (int outer = 0; outer < 3 * static_cast<int>(k) + 10; ++outer) {
+    const LongVector w = C.transpose() * (f - C * mu);
+    Eigen::Index best = -1;
+    long double most = tol;
+    for (Eigen::Index j = 0; j < k; ++j)
+      if (!passive[static_cast<std::size_t>(j)] && w[j] > most) {
+        most = w[j];
+        best = j;
+      }
+    if (best < 0) break;
+    passive[static_cast<std::size_t>(best)] = true;
+    for (int inner = 0; inner < 3 * static_cast<int>(k) + 10; ++inner) {
+      std::vector<Eigen::Index> idx;
+      for (Eigen::Index j = 0; j < k; ++j)
+        if (passive[static_cast<std::size_t>(j)]) idx.push_back(j);
+      LongMatrix Cp(C.rows(), static_cast<Eigen::Index>(idx.size()));
+      for (std::size_t t = 0; t < idx.size(); ++t) Cp.col(static_cast<Eigen::Index>(t)) = C.col(idx[t]);
+      const LongVector zp = Eigen::CompleteOrthogonalDecomposition<LongMatrix>(Cp).solve(f);
+      bool all_positive = true;
+      for (Eigen::Index t = 0; t < zp.size(); ++t) all_positive = all_positive && zp[t] > 0;
+      if (all_positive) {
+        mu.setZero();
+        for (std::size_t t = 0; t < idx.size(); ++t) mu[idx[t]] = zp[static_cast<Eigen::Index>(t)];
+        break;
+      }
+      long double alpha = 1.0L;
+      for (std::size_t t = 0; t < idx.size(); ++t) {
+        const long double z = zp[static_cast<Eigen::Index>(t)], m = mu[idx[t]];
+        if (z <= 0) alpha = std::min(alpha, m / (m - z));
+      }
+      for (std::size_t t = 0; t < idx.size(); ++t) {
+        mu[idx[t]] += alpha * (zp[static_cast<Eigen::Index>(t)] - mu[idx[t]]);
+        if (mu[idx[t]] <= 0) {
+          mu[idx[t]] = 0;
+          passive[static_cast<std::size_t>(idx[t])] = false;
+        }
+      }
+    }
+  }
+  return mu;
+}
+
+// The first-order referee of Certificate, for min ½yᵀHy + gᵀy over lA ≤ A y ≤ uA at y = 0 (lA ≤ 0 ≤ uA).
+void firstOrderReferee(const DenseQp& qp, double side_tolerance, double* residual, double* improvement) {
+  const Eigen::Index k = qp.g.size(), rows = qp.A.rows();
+  std::vector<Eigen::Index> row;
+  std::vector<long double> sign;  // +1: upper side active (aᵀd ≤ 0 keeps it), −1: lower side
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    if (qp.uA[r] <= side_tolerance * std::max(1.0, std::abs(qp.uA[r]))) {
+      row.push_back(r);
+      sign.push_back(1.0L);
+    }
+    if (qp.lA[r] >= -side_tolerance * std::max(1.0, std::abs(qp.lA[r]))) {
+      row.push_back(r);
+      sign.push_back(-1.0L);
+    }
+  }
+  const LongVector g = qp.g.cast<long double>();
+  LongMatrix C(k, static_cast<Eigen::Index>(row.size()));
+  for (std::size_t t = 0; t < row.size(); ++t)
+    C.col(static_cast<Eigen::Index>(t)) = sign[t] * qp.A.row(row[t]).transpose().cast<long double>();
+  // g + C μ = 0 with μ ≥ 0 is the KKT condition: fit C μ to −g.
+  const LongVector mu = row.empty() ? LongVector() : nnls(C, -g);
+  const LongVector rho = row.empty() ? g : LongVector(g + C * mu);
+  *residual = static_cast<double>(rho.norm() / std::max<long double>(1.0L, g.norm()));
+  // Along d = −ρ: gᵀd = −‖ρ‖² (up to the fit's rounding), every active side kept to first order.
+  const LongVector d = -rho;
+  const long double slope = g.dot(d), curvature = d.dot(qp.H.cast<long double>() * d);
+  if (!(slope < 0)) {
+    *improvement = 0.0;
+    return;
+  }
+  long double t_max = std::numeric_limits<long double>::infinity();
+  const LongVector Ad = qp.A.cast<long double>() * d;
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    if (Ad[r] > 0) t_max = std::min<long double>(t_max, std::max<long double>(0.0L, qp.uA[r]) / Ad[r]);
+    if (Ad[r] < 0) t_max = std::min<long double>(t_max, std::min<long double>(0.0L, qp.lA[r]) / Ad[r]);
+  }
+  const long double t = curvature > 0 ? std::min(t_max, -slope / curvature) : t_max;
+  *improvement = std::isfinite(static_cast<double>(t)) ? static_cast<double>(-(t * slope + 0.5L * t * t * curvature)) : 0.0;
+}
+}  // namespace
 
 double taskValue(const mot::solvers::Level& L, const Eigen::VectorXd& x) {
   const Eigen::VectorXd r = L.A * x - L.b;
@@ -121,6 +218,8 @@ Certificate certify(const mot::solvers::Problem& p, const Eigen::VectorXd& x) {
     out.value.push_back(value);
     const int k = static_cast<int>(Z.cols());
     if (k == 0) {
+      out.kkt_residual.push_back(0.0);
+      out.exact_improvement.push_back(0.0);
       out.improvement.push_back(0.0);
       out.step_violation.push_back(0.0);
       out.step.push_back(0.0);
@@ -159,6 +258,10 @@ Certificate certify(const mot::solvers::Problem& p, const Eigen::VectorXd& x) {
         qp.lA.head(n) = qp.lA.head(n).cwiseMin(0.0);
         qp.uA.head(n) = qp.uA.head(n).cwiseMax(0.0);
       }
+      double residual = 0, exact = 0;
+      firstOrderReferee(qp, 1e-9, &residual, &exact);
+      out.kkt_residual.push_back(residual);
+      out.exact_improvement.push_back(exact);
       Eigen::VectorXd y;
       double objective = 0;
       if (!alglibSolve(qp, y, &objective)) {

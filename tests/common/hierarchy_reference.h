@@ -25,8 +25,16 @@ int referenceHierarchy(const mot::solvers::Problem& p, double lambda, std::vecto
 /// ½·1e-12‖y‖² for conditioning). `improvement[i]` is the drop (≥ 0 up to ALGLIB's accuracy; x is optimal
 /// for level i when it is ~0), `step_violation[i]` how far ALGLIB's improving step leaves the constraints;
 /// `violation` the largest relative constraint violation of x.
+///
+/// Exact first-order referee (`kkt_residual`, `exact_improvement`), in long double and without ALGLIB: at
+/// y = 0 the sides within 1e-9 (relative) of x are active; a nonnegative least-squares fit (Lawson–Hanson)
+/// of their normals to −gradient leaves a residual ρ. ρ = 0 is a KKT certificate (x optimal for the level,
+/// up to moving those sides by 1e-9); otherwise d = −ρ keeps every active side and descends, and the
+/// largest drop along d within every other side (exact ratio test) is a feasible improvement.
 struct Certificate {
   std::vector<double> improvement, value;
+  std::vector<double> kkt_residual;       ///< per level: ‖ρ‖ / max(1, ‖gradient‖)
+  std::vector<double> exact_improvement;  ///< per level: the drop along d = −ρ, every side kept
   std::vector<double> step_violation, step;  ///< per level: the improving step's largest relative violation, its size
   double violation = 0;
   bool solved = true;  ///< false when ALGLIB failed on some level (inconclusive)

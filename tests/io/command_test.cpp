@@ -286,21 +286,26 @@ TEST(MotCommand, SimWritesTheLogWithTheSimulatorsColumns) {
 }
 
 // A failed FIRST solve leaves no solution: the reports say so instead of reading wrenches out of range (a
-// regression: `regularization: 0` on the two rocks segfaulted `mot solve`).
+// regression: `regularization: 0` on the two rocks segfaulted `mot solve`). λ = 0 is now solved (the QP's
+// factor gets its least curvature ε, qp/settings.h), so the first solve is made to fail by an iteration cap.
 TEST(MotCommand, AFailedFirstSolveIsReportedWithoutASolution) {
   for (const char* lambda : {"0", "-0.0", "1e-300"}) {
     const std::string path = writeYaml(
         "rocks_lambda.yaml", mot::testing::exampleText("two_rocks.yaml", {{"regularization: 1e-12", std::string("regularization: ") + lambda}}));
     int status = 0;
     const std::string out = runCommand(kApp + " solve '" + path + "'", status);
-    EXPECT_EQ(status, 3) << lambda << "\n" << out;
-    EXPECT_TRUE(JsonChecker(out).valid()) << out;
-    // λ = 0: no factor; λ = 1e-300: a factor of size 1e150 whose dual steps never settle (the iteration cap).
-    const std::string reported = stringOf(out, "status");
-    EXPECT_TRUE(reported == "NumericalFailure" || reported == "IterationLimit") << out;
-    EXPECT_NE(out.find("\"l_sole\": null"), std::string::npos) << out;
-    const std::string run = runCommand(kApp + " run '" + path + "' --out '" + ::testing::TempDir() + "rocks_lambda'", status);
-    EXPECT_EQ(status, 3) << run;
-    EXPECT_NE(run.find("no solution: the first solve failed"), std::string::npos) << run;
+    EXPECT_EQ(status, 0) << lambda << "\n" << out;
+    EXPECT_EQ(stringOf(out, "status"), "Optimal") << out;
   }
+  const std::string path = writeYaml(
+      "rocks_capped.yaml", mot::testing::exampleText("two_rocks.yaml", {{"regularization: 1e-12", "regularization: 1e-12, max_iterations: 1"}}));
+  int status = 0;
+  const std::string out = runCommand(kApp + " solve '" + path + "'", status);
+  EXPECT_EQ(status, 3) << out;
+  EXPECT_TRUE(JsonChecker(out).valid()) << out;
+  EXPECT_EQ(stringOf(out, "status"), "IterationLimit") << out;
+  EXPECT_NE(out.find("\"l_sole\": null"), std::string::npos) << out;
+  const std::string run = runCommand(kApp + " run '" + path + "' --out '" + ::testing::TempDir() + "rocks_capped'", status);
+  EXPECT_EQ(status, 3) << run;
+  EXPECT_NE(run.find("no solution: the first solve failed"), std::string::npos) << run;
 }

@@ -4,7 +4,8 @@ namespace mot::qp {
 
 struct Settings {
   /// ε: curvature added to the factored H so that a positive semi-definite H becomes definite (the dual
-  /// method needs a Cholesky factor). It is not part of the problem: proximal passes remove its bias (see
+  /// method needs a Cholesky factor). In least-squares form (H = MᵀM + λI) it is the least curvature: the
+  /// factor gets max(λ, ε), so a λ ≥ ε adds nothing. It is not part of the problem: proximal passes remove its bias (see
   /// solver.h). Why 1e-9 and not smaller: with 1e-10, rank-deficient H left cond·eps near 1, and the refined
   /// KKT residual stalled at 1e-6–1e-4 in 2 of 30,000 stress problems; with 1e-9, none in 90,000.
   /// A semi-definite H of large norm whose H + εI does not factor (its zero eigenvalues carry rounding of

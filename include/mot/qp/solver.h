@@ -19,7 +19,7 @@
 // answer, after the method, on every side of every solve (no fast path), so that no bookkeeping of the
 // method can make it pass.
 //
-// The factored H is H + εI (Settings::regularization; in least-squares form μ = λ + ε): the dual method
+// The factored H is H + εI (Settings::regularization; in least-squares form μ = max(λ, ε)): the dual method
 // needs a positive definite factor. ε is not part of the problem: proximal passes re-solve with g − εx_k
 // (same factors, from the last active set) until the real problem's check passes, since the real dual
 // residual of a pass is ε(x_k − x_{k+1}). A pass also re-runs the final refinement from the kept active set,
@@ -44,7 +44,7 @@
 //
 // Least-squares form (solveLeastSquares): H = MᵀM + λI given by M (r x n, any r) and λ ≥ 0, the shape of
 // every hierarchical level. Then no n x n Cholesky is formed: MᵀP = Q[R; 0] (PivotedQr, complete) and
-// L_r L_rᵀ = RRᵀ + μI (μ = λ + ε, an r x r or n x n factor, whichever is smaller) give
+// L_r L_rᵀ = RRᵀ + μI (μ = max(λ, ε), an r x r or n x n factor, whichever is smaller) give
 // H = Q·diag(RRᵀ + μI, μI)·Qᵀ and the starting J = Q·diag(L_r⁻ᵀ, μ^{-1/2}I); x = −H⁻¹g costs a few
 // reflector sweeps when nothing is active. When a dual step needs J, it is formed from Q and the warm
 // block's stored reflectors (J₀ is orthogonal but for the r x r triangle, so the rows need not enter
@@ -98,7 +98,7 @@ class Solver {
   /// Bounds only.
   Status solve(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
                const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
-  /// The same problem with H = MᵀM + λI (M is r x n, λ ≥ 0 finite; the factor carries μ = λ + ε, see above).
+  /// The same problem with H = MᵀM + λI (M is r x n, λ ≥ 0 finite; the factor carries μ = max(λ, ε), see above).
   Status solveLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& M, double lambda,
                            const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
                            const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,

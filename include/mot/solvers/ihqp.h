@@ -79,15 +79,10 @@ struct IhqpOptions {
   /// least as many rows as the freedom it gets (a posture at the bottom): it fixes what is left when of full
   /// rank, and its rank would need a QR that the cycle otherwise skips.
   bool least_norm = true;
-  /// Each level's QP (warm start, iteration cap, tolerances). Its ε is 0 here: λ already makes every
-  /// level definite, and an extra ε would shift ill-conditioned levels' optima by O(ε/λ).
-  qp::Settings qp = noExtraRegularization();
-
-  static qp::Settings noExtraRegularization() {
-    qp::Settings s;
-    s.regularization = 0.0;
-    return s;
-  }
+  /// Each level's QP (warm start, iteration cap, tolerances): the engine's own defaults, so that passing
+  /// qp::Settings{} changes nothing. A level's factor gets max(λ, ε) (qp/settings.h): with the default λ
+  /// it is exactly λ; a λ below ε gets ε, whose bias the engine's proximal passes remove.
+  qp::Settings qp;
 };
 
 class Ihqp final : public HierarchicalSolver {
