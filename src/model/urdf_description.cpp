@@ -4,6 +4,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -174,6 +175,78 @@ void checkInertial(const tinyxml2::XMLElement* link, const std::string& name, co
     }
 }
 
+
+// The kinematic graph, from the XML, before urdfdom builds its tree (which loops on a cycle until memory
+// runs out, and silently drops a detached one): every joint names a parent and a child link that exist
+// and differ, a link is the child of at most one joint, exactly one link is no joint's child (the root),
+// and every link reaches it.
+void checkGraph(const tinyxml2::XMLElement* robot, const std::string& origin) {
+  std::map<std::string, int> links;  // name → line
+  for (const auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link"))
+    if (const char* n = e->Attribute("name")) {
+      if (!links.emplace(n, e->GetLineNum()).second)
+        throw std::invalid_argument("URDF " + origin + ": line " + std::to_string(e->GetLineNum()) + ": link '" + n +
+                                    "' is defined twice (first at line " + std::to_string(links[n]) + ")");
+    }
+  struct Edge {
+    std::string joint, parent;
+    int line;
+  };
+  std::map<std::string, Edge> parent_of;  // child link → its joint
+  std::map<std::string, int> joints;
+  for (const auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    const std::string where = "URDF " + origin + ": line " + std::to_string(e->GetLineNum()) + ": joint '" +
+                              (e->Attribute("name") ? e->Attribute("name") : "") + "'";
+    const char* name = e->Attribute("name");
+    if (!name) throw std::invalid_argument(where + " has no name");
+    if (!joints.emplace(name, e->GetLineNum()).second)
+      throw std::invalid_argument(where + " is defined twice (first at line " + std::to_string(joints[name]) + ")");
+    const auto* pe = e->FirstChildElement("parent");
+    const auto* ce = e->FirstChildElement("child");
+    const char* parent = pe ? pe->Attribute("link") : nullptr;
+    const char* child = ce ? ce->Attribute("link") : nullptr;
+    if (!parent || !child) throw std::invalid_argument(where + " needs <parent link=...> and <child link=...>");
+    for (const char* l : {parent, child})
+      if (!links.count(l)) throw std::invalid_argument(where + " names link '" + l + "', which is not defined");
+    if (std::string(parent) == child)
+      throw std::invalid_argument(where + " has link '" + parent + "' as both its parent and its child");
+    if (auto it = parent_of.find(child); it != parent_of.end())
+      throw std::invalid_argument(where + ": link '" + child + "' already has a parent, through joint '" + it->second.joint +
+                                  "' (line " + std::to_string(it->second.line) + "): a link has one parent");
+    parent_of.emplace(child, Edge{name, parent, e->GetLineNum()});
+  }
+  std::vector<std::string> roots;
+  for (const auto& [name, line] : links)
+    if (!parent_of.count(name)) roots.push_back(name);
+  if (roots.size() > 1)
+    throw std::invalid_argument("URDF " + origin + ": links '" + roots[0] + "' (line " + std::to_string(links[roots[0]]) +
+                                ") and '" + roots[1] + "' (line " + std::to_string(links[roots[1]]) +
+                                ") are both roots (no joint's child): a robot is one tree");
+  // With one parent per link, a link that does not reach the root within |links| steps is on a cycle or
+  // hangs from one. Each link is walked once (memo), so this is linear in the links.
+  std::map<std::string, int> state;  // 1: on the current walk, 2: reaches the root
+  for (const auto& [start, line] : links) {
+    std::vector<std::string> walk;
+    std::string at = start;
+    while (true) {
+      if (state[at] == 2) break;
+      if (state[at] == 1) {
+        std::string cycle = at;
+        for (auto it = std::find(walk.begin(), walk.end(), at) + 1; it != walk.end(); ++it) cycle += " → " + *it;
+        cycle += " → " + at;
+        throw std::invalid_argument("URDF " + origin + ": the joints form a cycle (" + cycle + ", child → parent" +
+                                    (roots.empty() ? "" : ", not connected to the root '" + roots[0] + "'") +
+                                    "): a robot is one tree");
+      }
+      state[at] = 1;
+      walk.push_back(at);
+      const auto it = parent_of.find(at);
+      if (it == parent_of.end()) break;  // the root
+      at = it->second.parent;
+    }
+    for (const auto& l : walk) state[l] = 2;
+  }
+}
 }  // namespace
 
 UrdfDescription readUrdfString(const std::string& text, const std::string& origin) {
@@ -205,6 +278,7 @@ UrdfDescription readUrdfString(const std::string& text, const std::string& origi
     while (auto* e = link->FirstChildElement("collision")) link->DeleteChild(e);
   }
   checkNumericAttributes(robot, origin);
+  checkGraph(robot, origin);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(printer.CStr());

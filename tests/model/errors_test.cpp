@@ -3,6 +3,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "common/test_utils.h"
 #include "model/model_fixture.h"
@@ -147,3 +150,38 @@ TEST_F(ErrorsTest, NonNumericAttributesAreNamedBeforeUrdfdomSeesThem) {
 }
 
 }  // namespace
+
+namespace {
+std::string graphUrdf(const std::vector<std::pair<std::string, std::string>>& joints) {
+  std::set<std::string> links;
+  for (const auto& [p, c] : joints) links.insert({p, c});
+  std::string out = "<robot name=\"r\">\n";
+  for (const auto& l : links)
+    out += "<link name=\"" + l + "\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n";
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    out += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"" + joints[i].first + "\"/><child link=\"" +
+           joints[i].second + "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  return out + "</robot>\n";
+}
+}  // namespace
+
+// The joint graph is checked before urdfdom builds its tree: a loop back to an ancestor exhausted memory
+// (std::bad_alloc after 3.5 GB), a link that is its own parent too, and a detached cycle was dropped.
+TEST_F(ErrorsTest, TheJointGraphIsOneTree) {
+  struct Case {
+    std::vector<std::pair<std::string, std::string>> joints;
+    std::vector<std::string> expected;
+  };
+  const std::vector<Case> cases = {
+      {{{"w", "a"}, {"a", "b"}, {"b", "a"}}, {"line 7", "joint 'j2'", "link 'a' already has a parent", "'j0' (line 5)"}},
+      {{{"w", "a"}, {"a", "a"}}, {"line 5", "joint 'j1'", "'a' as both its parent and its child"}},
+      {{{"w", "a"}, {"c", "d"}, {"d", "c"}}, {"cycle (c → d → c", "not connected to the root 'w'"}},
+      {{{"w", "a"}, {"x", "b"}}, {"'w'", "'x'", "both roots"}},
+  };
+  for (const auto& c : cases) {
+    const std::string path = writeTemp("graph.urdf", graphUrdf(c.joints));
+    const std::string message = messageOf([&] { MujocoModel::fromUrdf(path); });
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    for (const auto& e : c.expected) EXPECT_NE(message.find(e), std::string::npos) << "'" << e << "' in: " << message;
+  }
+}
