@@ -420,6 +420,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   } catch (const YAML::Exception& e) {
     throw FileError(path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
   }
+  detail::refuseDuplicateKeys(path, document);
   const Reader root(file, document);
   root.checkKeys({"model", "variables", "contacts", "tasks", "constraints", "stack", "solver", "run", "sim", "world"},
                  "a problem file");

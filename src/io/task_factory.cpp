@@ -94,13 +94,13 @@ Eigen::VectorXd perJoint(const Reader& r, const model::ModelInterface& model) {
   Eigen::VectorXd out = Eigen::VectorXd::Constant(model.nv(), inf);
   const int first = model.isFloatingBase() ? 6 : 0;
   if (!r.isMap()) {
-    const double x = r.number();
+    const double x = r.numberOrInfinity();  // .inf: free
     if (!(x > 0)) r.fail("must be > 0");
     out.tail(model.nv() - first).setConstant(x);
     return out;
   }
   if (r.has("default")) {
-    const double x = r["default"].number();
+    const double x = r["default"].numberOrInfinity();
     if (!(x > 0)) r["default"].fail("must be > 0");
     out.tail(model.nv() - first).setConstant(x);
   }
@@ -110,7 +110,7 @@ Eigen::VectorXd perJoint(const Reader& r, const model::ModelInterface& model) {
     if (joint == "default") continue;
     const int iv = attempt(value, [&, &joint = joint] { return model.jointIndexV(joint); });
     if (iv < first) value.fail("the floating base has no joint limits");
-    const double x = value.number();
+    const double x = value.numberOrInfinity();
     if (!(x > 0)) value.fail("must be > 0");
     out[iv] = x;
   }

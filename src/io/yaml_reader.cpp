@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "mot/common/names.h"
 #include "mot/model/model_interface.h"
@@ -24,6 +26,32 @@ namespace mot::io::detail {
 namespace {
 std::string join(const std::string& parent, const std::string& k) { return parent.empty() ? k : parent + "." + k; }
 }  // namespace
+
+void refuseDuplicateKeys(const std::string& file, const YAML::Node& document) {
+  // yaml-cpp keeps both entries of a repeated key and node[key] reads the first: refused here, everywhere in
+  // the document. An explicit stack: a deeply nested file must not overflow the call stack.
+  std::vector<std::pair<YAML::Node, std::string>> todo{{document, ""}};
+  std::map<std::string, YAML::Mark> seen;
+  while (!todo.empty()) {
+    const auto [node, path] = todo.back();
+    todo.pop_back();
+    if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) todo.emplace_back(node[i], path + "[" + std::to_string(i) + "]");
+    } else if (node.IsMap()) {
+      seen.clear();
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
+        if (it->first.IsScalar()) {
+          if (const auto [at, fresh] = seen.emplace(k, it->first.Mark()); !fresh)
+            throw FileError(file, it->first.Mark().line + 1, it->first.Mark().column + 1, join(path, k),
+                            "the key '" + k + "' appears twice in this map (first at line " +
+                                std::to_string(at->second.line + 1) + "): one of them would be ignored");
+        }
+        todo.emplace_back(it->second, join(path, k));
+      }
+    }
+  }
+}
 
 Reader::Reader(std::shared_ptr<const std::string> file, YAML::Node node)
     : Reader(std::move(file), node, "", node.Mark()) {}
@@ -100,11 +128,19 @@ void Reader::checkKeys(const std::vector<std::string>& allowed, const std::strin
   }
 }
 
-double Reader::number() const {
+double Reader::numberOrInfinity() const {
   if (!node_.IsDefined() || !node_.IsScalar()) fail("expected a number");
   double value = 0;
   if (!YAML::convert<double>::decode(node_, value)) fail("expected a number, found '" + node_.Scalar() + "'");
   if (std::isnan(value)) fail("NaN is not allowed");
+  if (std::isfinite(value) && std::abs(value) > kLargestNumber)
+    fail("'" + node_.Scalar() + "' is too large (beyond ±1e150 its square overflows)");
+  return value;
+}
+
+double Reader::number() const {
+  const double value = numberOrInfinity();
+  if (!std::isfinite(value)) fail("'" + node_.Scalar() + "' is not finite: a finite number is needed here");
   return value;
 }
 

@@ -18,6 +18,12 @@ class ModelInterface;
 
 namespace mot::io::detail {
 
+/// The largest size of a number in a problem file: beyond it, squares (costs, norms) overflow.
+inline constexpr double kLargestNumber = 1e150;
+
+/// Throws a FileError at the second of two equal keys in any map of the document.
+void refuseDuplicateKeys(const std::string& file, const YAML::Node& document);
+
 class Reader {
  public:
   /// The document root of `file`.
@@ -52,7 +58,10 @@ class Reader {
   void checkKeys(const std::vector<std::string>& allowed, const std::string& what) const;
   void requireMap(const std::string& what) const;
 
+  /// A finite number of size at most kLargestNumber (NaN, ±∞ and ±1e308 refused with this key's line).
   double number() const;
+  /// The same, ±∞ allowed (a key where infinity means "no limit").
+  double numberOrInfinity() const;
   double number(const std::string& k, double fallback) const;
   bool boolean() const;
   bool boolean(const std::string& k, bool fallback) const;

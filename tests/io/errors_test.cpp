@@ -258,3 +258,65 @@ TEST(ProblemFileErrors, TorqueLimitsNameTheirBadInput) {
     EXPECT_NE(std::string(e.what()).find("LKneeSag"), std::string::npos) << e.what();
   }
 }
+
+// yaml-cpp keeps the first of two equal keys: both refused, at the second, with the first's line. Two tasks
+// of one name were silently one.
+TEST(ProblemFileErrors, DuplicateKeysAreRefused) {
+  const auto path = writeYaml("duplicate_task.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  Posture: {type: Postural, lambda: 1}
+  Posture: {type: Postural, lambda: 2}
+stack: "Posture"
+)");
+  const FileError e = loadError(path);
+  expectWhere(e, path, 5, "tasks.Posture");
+  EXPECT_NE(std::string(e.what()).find("appears twice in this map (first at line 4)"), std::string::npos) << e.what();
+  const auto flow = writeYaml("duplicate_flow.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  Posture: {type: Postural}
+stack: "Posture"
+solver: {type: iHQP, regularization: 1e-300, regularization: 1e-12}
+)");
+  expectWhere(loadError(flow), flow, 6, "solver.regularization");
+}
+
+// ±∞ and numbers whose square overflows are refused like NaN, at their key: they reached the solver as
+// InvalidProblem every cycle with no key named, or a broken result with rc 0.
+TEST(ProblemFileErrors, InfiniteAndHugeNumbersAreRefusedAtTheirKey) {
+  struct Case {
+    std::string text, key, found;
+    int line;
+  };
+  const std::vector<Case> cases = {
+      {"  initial_configuration: {LKneeSag: .inf}\n", "model.initial_configuration.LKneeSag", "not finite", 3},
+      {"  initial_configuration: {LKneeSag: -1e308}\n", "model.initial_configuration.LKneeSag", "too large", 3},
+  };
+  for (const auto& c : cases) {
+    const auto path = writeYaml("infinite.yaml", "model:\n  urdf: @COMAN@\n" + c.text +
+                                                     "tasks:\n  Posture: {type: Postural}\nstack: \"Posture\"\n");
+    const FileError e = loadError(path);
+    expectWhere(e, path, c.line, c.key);
+    EXPECT_NE(std::string(e.what()).find(c.found), std::string::npos) << e.what();
+  }
+  const auto reference = writeYaml("infinite_reference.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  CoM: {type: CoM, reference: [0, 0, .inf]}
+stack: "CoM"
+)");
+  expectWhere(loadError(reference), reference, 4, "tasks.CoM.reference[2]");
+  const auto box = writeYaml("infinite_box.yaml", R"(model:
+  urdf: @COMAN@
+tasks:
+  Posture: {type: Postural}
+stack: "Posture"
+world:
+  boxes:
+    - {name: rock, size: [0.1, 0.1, 0.1], position: [1e200, 0, 0]}
+)");
+  const FileError b = loadError(box);
+  EXPECT_EQ(b.line(), 8) << b.what();
+  EXPECT_NE(std::string(b.what()).find("too large"), std::string::npos) << b.what();
+}
