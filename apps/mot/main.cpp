@@ -313,7 +313,7 @@ void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::RunResult& re
     if (!f) throw std::runtime_error("cannot write " + base + "_joints.csv");
     std::fprintf(f, "name,q_index,q_min,q_max,v_max\n");
     for (int r = 0; r < joints.rows(); ++r)
-      std::fprintf(f, "%s,%d,%.12g,%.12g,%.12g\n", joint_names[static_cast<std::size_t>(r)].c_str(),
+      std::fprintf(f, "%s,%d,%.12g,%.12g,%.12g\n", mot::io::csvField(joint_names[static_cast<std::size_t>(r)]).c_str(),
                    static_cast<int>(joints.at(r, 0)), joints.at(r, 1), joints.at(r, 2), joints.at(r, 3));
     std::fclose(f);
     written.push_back(base + "_joints.csv");
@@ -378,10 +378,23 @@ void plotAndList(const ProblemArgs& a, const std::string& base, std::vector<std:
   std::cout << "\n";
 }
 
+// --joints names joints of the model: checked before the run, so that a typo costs no run (it was noticed at
+// the replay, after it: rc 1 and no page).
+void checkJointNames(const mot::io::LoadedProblem& p, const ProblemArgs& a) {
+  for (const auto& name : splitList(a.joints)) {
+    try {
+      (void)p.model().jointIndexQ(name);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("--joints: " + std::string(e.what()));
+    }
+  }
+}
+
 int run(int argc, char** argv) {
   ProblemArgs a;
   if (!parseProblemArgs(argc, argv, true, a)) return usage(std::cerr, 2);
   auto p = mot::io::loadProblem(a.file, a.overrides);
+  checkJointNames(p, a);
   std::filesystem::create_directories(a.out);
   const std::string stem = std::filesystem::path(a.file).stem().string();
   const std::string base = (std::filesystem::path(a.out) / stem).string();
@@ -438,6 +451,7 @@ int simulate(int argc, char** argv) {
   ProblemArgs a;
   if (!parseProblemArgs(argc, argv, true, a)) return usage(std::cerr, 2);
   auto p = mot::io::loadProblem(a.file, a.overrides);
+  checkJointNames(p, a);
   if (p.isForceProblem())
     throw std::invalid_argument(a.file + ": mot sim needs a velocity or inverse-dynamics problem (this one's x is the "
                                 "contact wrenches)");

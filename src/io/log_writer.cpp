@@ -34,10 +34,20 @@ void Log::append(const Eigen::Ref<const Eigen::VectorXd>& row) {
   data_.insert(data_.end(), row.data(), row.data() + row.size());
 }
 
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 void Log::writeCsv(const std::string& path) const {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!f) throw std::runtime_error("cannot write " + path);
-  for (int c = 0; c < cols(); ++c) std::fprintf(f.get(), "%s%s", c ? "," : "", columns_[static_cast<std::size_t>(c)].c_str());
+  for (int c = 0; c < cols(); ++c) std::fprintf(f.get(), "%s%s", c ? "," : "", csvField(columns_[static_cast<std::size_t>(c)]).c_str());
   std::fputc('\n', f.get());
   for (int r = 0; r < rows(); ++r) {
     for (int c = 0; c < cols(); ++c) std::fprintf(f.get(), c ? ",%.12g" : "%.12g", at(r, c));
@@ -240,7 +250,7 @@ CsvStream::CsvStream(const std::string& path, const std::vector<std::string>& co
   row_max_ = static_cast<std::size_t>(cols_) * 24 + 2;
   text_.resize(std::max(kBufferBytes, 2 * row_max_));
   std::string header;
-  for (int c = 0; c < cols_; ++c) header += (c ? "," : "") + columns[static_cast<std::size_t>(c)];
+  for (int c = 0; c < cols_; ++c) header += (c ? "," : "") + csvField(columns[static_cast<std::size_t>(c)]);
   header += '\n';
   writeOut(csv_, header.data(), header.size());
   if (!raw_path.empty()) {

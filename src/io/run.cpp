@@ -272,10 +272,10 @@ void writeWrenchCsv(const force::Contacts& contacts, const Eigen::VectorXd& x, c
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!f) throw std::runtime_error("cannot write " + path);
   std::fprintf(f.get(), "contact,link");
-  for (int c = 1; c < table.cols(); ++c) std::fprintf(f.get(), ",%s", table.columns()[static_cast<std::size_t>(c)].c_str());
+  for (int c = 1; c < table.cols(); ++c) std::fprintf(f.get(), ",%s", csvField(table.columns()[static_cast<std::size_t>(c)]).c_str());
   std::fputc('\n', f.get());
   for (int r = 0; r < table.rows(); ++r) {
-    std::fprintf(f.get(), "%d,%s", r, contacts.linkName(r).c_str());
+    std::fprintf(f.get(), "%d,%s", r, csvField(contacts.linkName(r)).c_str());
     for (int c = 1; c < table.cols(); ++c) std::fprintf(f.get(), ",%.12g", table.at(r, c));
     std::fputc('\n', f.get());
   }

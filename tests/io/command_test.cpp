@@ -309,3 +309,71 @@ TEST(MotCommand, AFailedFirstSolveIsReportedWithoutASolution) {
   EXPECT_EQ(status, 3) << run;
   EXPECT_NE(run.find("no solution: the first solve failed"), std::string::npos) << run;
 }
+
+namespace {
+// Splits one CSV line as RFC 4180 reads it (quoted fields, doubled quotes).
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      out.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+// A joint named with a comma or a quote keeps its CSV columns whole (they were split: the header broke), and a
+// mistyped --joints is refused before the run starts (it was found at the replay, after the run: rc 1, no page).
+TEST(MotCommand, CsvNamesAreQuotedAndJointNamesCheckedFirst) {
+  const std::string urdf = mot::testing::writeTempFile("comma_arm.urdf", R"(<robot name="arm">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="tip"><inertial><origin xyz="0 0 0.2"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="end"><inertial><origin xyz="0 0 0.2"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="LW,rj1" type="revolute"><parent link="base"/><child link="tip"/><axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="10" velocity="2"/></joint>
+  <joint name="say &quot;hi&quot;" type="revolute"><parent link="tip"/><child link="end"/><origin xyz="0 0 0.4"/><axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="10" velocity="2"/></joint>
+</robot>
+)");
+  const std::string path = writeYaml("comma_arm.yaml", "model:\n  urdf: " + urdf + R"(
+tasks:
+  Posture: {type: Postural, lambda: 5}
+stack: "Posture"
+run: {dt: 0.01, duration: 0.05}
+)");
+  const std::string out_dir = ::testing::TempDir() + "mot_io_comma";
+  std::filesystem::remove_all(out_dir);
+  int status = 0;
+  const std::string out = runCommand(kApp + " run '" + path + "' --out '" + out_dir + "' --no-plot", status);
+  ASSERT_EQ(status, 0) << out;
+  std::ifstream csv(out_dir + "/comma_arm.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  const auto names = csvFields(header);
+  EXPECT_EQ(names.size(), csvFields(row).size()) << header << "\n" << row;
+  EXPECT_NE(std::find(names.begin(), names.end(), "q_LW,rj1"), names.end()) << header;
+  EXPECT_NE(std::find(names.begin(), names.end(), "q_say \"hi\""), names.end()) << header;
+  std::ifstream joints(out_dir + "/comma_arm_joints.csv");
+  std::getline(joints, header);
+  std::getline(joints, row);
+  ASSERT_EQ(csvFields(row).size(), 5u) << row;
+  EXPECT_EQ(csvFields(row)[0], "q_LW,rj1");
+
+  std::filesystem::remove_all(out_dir);
+  const std::string typo = runCommand(kApp + " run '" + path + "' --out '" + out_dir + "' --no-plot --html --joints tpi 2>&1", status);
+  EXPECT_EQ(status, 1) << typo;
+  EXPECT_NE(typo.find("--joints"), std::string::npos) << typo;
+  EXPECT_EQ(typo.find("cycles"), std::string::npos) << "the run started:\n" << typo;
+  EXPECT_FALSE(std::filesystem::exists(out_dir + "/comma_arm.csv"));
+}

@@ -89,6 +89,10 @@ void checkMatSize(std::uint64_t rows, const std::vector<std::string>& columns, c
 void writeMatFromRaw(const std::string& raw_path, const std::vector<std::string>& columns, std::uint64_t rows,
                      const std::string& mat_path, const std::string& variable = "log", const std::string& complete = "");
 
+/// A CSV field as RFC 4180 writes it: quoted (its quotes doubled) when it holds a comma, a quote or a line
+/// break, as it is otherwise. Every name MoT writes to a CSV goes through it (a joint may be named `LW,rj1`).
+std::string csvField(const std::string& text);
+
 /// The MATLAB field names of the columns (Log::matFieldNames).
 std::vector<std::string> matFieldNames(const std::vector<std::string>& columns);
 
