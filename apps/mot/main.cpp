@@ -25,8 +25,15 @@
 // Exit status: 0 success, 1 error (message on stderr; also a --mat too large for a level-5 .mat, after every
 // other file is written), 2 usage,
 // 3 a solve did not return Optimal, 4 the simulation diverged or the robot fell.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -291,12 +298,75 @@ class ProgressBar {
   bool drawn_ = false;
 };
 
+// SIGINT or SIGTERM during a closed loop: the cycle running ends, then the run finishes as one that ended
+// (summary, .mat, replay, plots of the cycles run) and mot exits with 128 + the signal. A second signal
+// kills at once (the default action, restored by the first).
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void onStopSignal(int signal) {
+  g_signal = signal;
+  g_stop.store(true);
+  std::signal(signal, SIG_DFL);
+}
+
+void catchStopSignals() {
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+}
+
+// The --out folder belongs to one run at a time: DIR/.mot.lock, flock'ed for the run's life (the kernel
+// releases it however the process ends) and holding its pid. Two runs into one folder interleaved their CSV
+// rows, both exiting 0.
+class OutputLock {
+ public:
+  explicit OutputLock(const std::string& dir) {
+    const std::string path = (std::filesystem::path(dir) / ".mot.lock").string();
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("--out " + dir + ": cannot create " + path + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = "";
+      const ssize_t got = ::pread(fd_, pid, sizeof pid - 1, 0);
+      pid[got > 0 ? got : 0] = '\0';
+      ::close(fd_);
+      fd_ = -1;
+      std::string owner(pid);
+      owner.erase(std::remove(owner.begin(), owner.end(), '\n'), owner.end());
+      throw std::runtime_error("--out " + dir + " is being written by another mot run" +
+                               (owner.empty() ? "" : " (pid " + owner + ")") + ": wait for it to end, or choose another --out");
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd_, 0) == 0) (void)!::pwrite(fd_, pid.data(), pid.size(), 0);
+  }
+  ~OutputLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// One output file or step: a failure is reported (stderr) and counted, and the other outputs still written.
+template <class F>
+void attemptOutput(const char* what, bool& failed, F&& write) {
+  try {
+    write();
+  } catch (const std::exception& e) {
+    std::cerr << "mot: " << what << " not written: " << e.what() << "\n";
+    failed = true;
+  }
+}
+
 // Where a closed loop streams its log: DIR/<stem>.csv, and DIR/<stem>.mat with --mat (mot/io/run.h: RunOptions).
 mot::io::RunOptions runOptions(const ProblemArgs& a, const std::string& base, ProgressBar& bar) {
   mot::io::RunOptions options;
   options.csv = base + ".csv";
   if (a.mat) options.mat = base + ".mat";
   options.progress = [&bar](int done, int total) { bar(done, total); };
+  options.stop = &g_stop;
   return options;
 }
 
@@ -319,8 +389,10 @@ void writeRunFiles(const mot::io::LoadedProblem& p, const mot::io::RunResult& re
     written.push_back(base + "_joints.csv");
   }
   if (a.mat && result.mat_error.empty()) written.push_back(base + ".mat");
-  mat_failed = a.mat && !result.mat_error.empty();
-  if (mat_failed) std::cerr << "mot: " << result.mat_error << "\n";
+  if (a.mat && !result.mat_error.empty()) {
+    mat_failed = true;
+    std::cerr << "mot: " << result.mat_error << "\n";
+  }
 }
 
 // The plots of a log kept whole in memory read every row; of a longer one, about as many as the replay's frames.
@@ -396,6 +468,7 @@ int run(int argc, char** argv) {
   auto p = mot::io::loadProblem(a.file, a.overrides);
   checkJointNames(p, a);
   std::filesystem::create_directories(a.out);
+  const OutputLock lock(a.out);
   const std::string stem = std::filesystem::path(a.file).stem().string();
   const std::string base = (std::filesystem::path(a.out) / stem).string();
   std::vector<std::string> written;
@@ -435,14 +508,18 @@ int run(int argc, char** argv) {
   if (!p.run().present)
     std::fprintf(stderr, "mot: %s has no run section: running 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
   ProgressBar bar;
+  catchStopSignals();
   const auto result = mot::io::runClosedLoop(p, runOptions(a, base, bar));
-  bool mat_failed = false;
-  writeRunFiles(p, result, a, base, written, mat_failed);
+  bool failed = false;
+  attemptOutput("the run's files", failed, [&] { writeRunFiles(p, result, a, base, written, failed); });
   std::cout << mot::io::summarize(p, result);
-  writeReplay(p, a, base, "run", [&](const mot::io::ReplayOptions& o) { return mot::io::replayJson(p, result.log, o); },
-              written);
+  attemptOutput("the replay", failed, [&] {
+    writeReplay(p, a, base, "run", [&](const mot::io::ReplayOptions& o) { return mot::io::replayJson(p, result.log, o); },
+                written);
+  });
   plotAndList(a, base, written, plotEvery(result));
-  if (mat_failed) return 1;
+  if (result.interrupted) return 128 + static_cast<int>(g_signal);
+  if (failed) return 1;
   const bool all_optimal = result.status_counts[0] == result.cycles;
   return all_optimal ? 0 : 3;
 }
@@ -456,24 +533,29 @@ int simulate(int argc, char** argv) {
     throw std::invalid_argument(a.file + ": mot sim needs a velocity or inverse-dynamics problem (this one's x is the "
                                 "contact wrenches)");
   std::filesystem::create_directories(a.out);
+  const OutputLock lock(a.out);
   const std::string stem = std::filesystem::path(a.file).stem().string();
   const std::string base = (std::filesystem::path(a.out) / stem).string();
   std::vector<std::string> written;
   if (!p.run().present)
     std::fprintf(stderr, "mot: %s has no run section: simulating 1 s at dt = %g s\n", a.file.c_str(), p.run().dt);
   ProgressBar bar;
+  catchStopSignals();
   const auto result = mot::io::runSimulation(p, runOptions(a, base, bar));
-  bool mat_failed = false;
-  writeRunFiles(p, result.run, a, base, written, mat_failed);
+  bool failed = false;
+  attemptOutput("the run's files", failed, [&] { writeRunFiles(p, result.run, a, base, written, failed); });
   std::cout << mot::io::summarizeSimulation(p, result);
-  writeReplay(p, a, base, "sim",
-              [&](mot::io::ReplayOptions o) {
-                o.ground_height = result.ground_height;
-                return mot::io::replayJson(p, result.run.log, o);
-              },
-              written);
+  attemptOutput("the replay", failed, [&] {
+    writeReplay(p, a, base, "sim",
+                [&](mot::io::ReplayOptions o) {
+                  o.ground_height = result.ground_height;
+                  return mot::io::replayJson(p, result.run.log, o);
+                },
+                written);
+  });
   plotAndList(a, base, written, plotEvery(result.run));
-  if (mat_failed) return 1;
+  if (result.run.interrupted) return 128 + static_cast<int>(g_signal);
+  if (failed) return 1;
   if (!result.error.empty() || result.fell) return 4;
   return result.run.status_counts[0] == result.run.rows ? 0 : 3;
 }

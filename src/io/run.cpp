@@ -242,6 +242,10 @@ RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
     recorder.append(k, row);
     model.integrate(q, id ? step : v, dt, q);
     if (options.progress) options.progress(k + 1, result.cycles);
+    if (options.stop && options.stop->load()) {
+      result.interrupted = true;
+      break;
+    }
   }
   recorder.finish();
   result.q_final = q;
@@ -319,6 +323,11 @@ std::string summarize(const LoadedProblem& p, const RunResult& r) {
   std::snprintf(line, sizeof line, "  %d cycles, dt = %g s, t = 0 .. %g s\n", r.cycles, p.run().dt,
                 (r.cycles - 1) * p.run().dt);
   out << line;
+  if (r.interrupted) {
+    std::snprintf(line, sizeof line, "  ** INTERRUPTED after %lld of %d cycles (t = %g s): what follows is of those **\n",
+                  static_cast<long long>(r.rows), r.cycles, (static_cast<double>(r.rows) - 1) * p.run().dt);
+    out << line;
+  }
   out << "  statuses    ";
   bool any = false;
   for (int s = 0; s < solvers::kStatusCount; ++s)

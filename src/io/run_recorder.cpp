@@ -78,7 +78,7 @@ void RunRecorder::finish() {
   try {
     if (r_.log_complete) r_.log.writeMat(o_.mat, "log");
     else writeMatFromRaw(raw_, columns_, static_cast<std::uint64_t>(r_.rows), o_.mat, "log", o_.csv);
-  } catch (const MatTooLarge& e) {
+  } catch (const std::exception& e) {  // too large, or an I/O error: reported, and the other files still written
     r_.mat_error = e.what();
   }
 }

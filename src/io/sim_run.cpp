@@ -194,6 +194,10 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
       }
     }
     if (run_options.progress) run_options.progress(k + 1, run.cycles);
+    if (run_options.stop && run_options.stop->load()) {
+      run.interrupted = true;
+      break;
+    }
     if (stop) break;
   }
   recorder.finish();

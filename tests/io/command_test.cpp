@@ -2,6 +2,11 @@
 // files it lists (CSV with one row per cycle, a .mat readable with matio, PNG plots).
 #include <gtest/gtest.h>
 #include <matio.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -376,4 +381,61 @@ run: {dt: 0.01, duration: 0.05}
   EXPECT_NE(typo.find("--joints"), std::string::npos) << typo;
   EXPECT_EQ(typo.find("cycles"), std::string::npos) << "the run started:\n" << typo;
   EXPECT_FALSE(std::filesystem::exists(out_dir + "/comma_arm.csv"));
+}
+
+// An --out folder is one run's: a second run into it is refused while the first writes. SIGTERM ends the first
+// after its cycle, with the summary, the .mat and the replay of what it ran (it left a .mat.part, no summary
+// and no replay), and rc 128 + 15.
+TEST(MotCommand, AnOutFolderIsLockedAndASignalEndsTheRunWithItsFiles) {
+  const std::string path = writeYaml("long_squat.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 600"}}));
+  const std::string out_dir = ::testing::TempDir() + "mot_io_lock";
+  std::filesystem::remove_all(out_dir);
+  FILE* first = popen((kApp + " run '" + path + "' --out '" + out_dir + "' --mat --no-plot --html 2>&1").c_str(), "r");
+  ASSERT_NE(first, nullptr);
+  // Wait for the first run's rows (up to 60 s), then read its pid from the lock.
+  const std::string csv = out_dir + "/long_squat.csv";
+  for (int i = 0; i < 600 && !(std::filesystem::exists(csv) && std::filesystem::file_size(csv) > 100000); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::string pid;
+  std::ifstream(out_dir + "/.mot.lock") >> pid;
+  ASSERT_FALSE(pid.empty());
+
+  int status = 0;
+  const std::string second = runCommand(kApp + " run '" + path + "' --out '" + out_dir + "' --no-plot 2>&1", status);
+  EXPECT_EQ(status, 1) << second;
+  EXPECT_NE(second.find("is being written by another mot run (pid " + pid + ")"), std::string::npos) << second;
+
+  ASSERT_EQ(::kill(std::stoi(pid), SIGTERM), 0);
+  std::string out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, first)) > 0;) out.append(buffer, n);
+  const int rc = pclose(first);
+  ASSERT_TRUE(WIFEXITED(rc)) << out;
+  EXPECT_EQ(WEXITSTATUS(rc), 128 + SIGTERM) << out;
+  EXPECT_NE(out.find("** INTERRUPTED after "), std::string::npos) << out;
+  EXPECT_NE(out.find("statuses"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(out_dir + "/long_squat.mat")) << out;
+  EXPECT_FALSE(std::filesystem::exists(out_dir + "/long_squat.mat.part")) << out;
+  EXPECT_TRUE(std::filesystem::exists(out_dir + "/long_squat.html")) << out;
+  EXPECT_TRUE(std::filesystem::exists(out_dir + "/long_squat_joints.csv")) << out;
+
+  // The lock went with the process: the folder takes a new run.
+  const std::string again = runCommand(kApp + " run '" + writeYaml("short.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 0.05"}})) +
+                                           "' --out '" + out_dir + "' --no-plot 2>&1", status);
+  EXPECT_EQ(status, 0) << again;
+}
+
+// A .mat that cannot be written (here a folder is in its place) is reported; the summary and the other files stay.
+TEST(MotCommand, AFailedOutputKeepsTheOthers) {
+  const std::string path = writeYaml("blocked_mat.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 0.05"}}));
+  const std::string out_dir = ::testing::TempDir() + "mot_io_blocked";
+  std::filesystem::remove_all(out_dir);
+  std::filesystem::create_directories(out_dir + "/blocked_mat.mat");
+  int status = 0;
+  const std::string out = runCommand(kApp + " run '" + path + "' --out '" + out_dir + "' --mat --no-plot 2>&1", status);
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_NE(out.find("blocked_mat.mat"), std::string::npos) << out;
+  EXPECT_NE(out.find("statuses"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(out_dir + "/blocked_mat_joints.csv")) << out;
+  EXPECT_TRUE(std::filesystem::exists(out_dir + "/blocked_mat.csv")) << out;
 }

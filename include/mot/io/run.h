@@ -42,6 +42,7 @@
 // jointTable: one row per joint coordinate (q index, q_min, q_max, v_max) — the limits the plots draw.
 // wrenchTable (force problems): one row per contact, world and local (contact frame) wrench.
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -151,6 +152,9 @@ struct RunOptions {
   std::string mat;
   std::size_t memory_log_bytes = kMemoryLogBytes;
   std::function<void(int, int)> progress;  ///< called after every cycle with (done, cycles); may be empty
+  /// When given and true after a cycle, the run ends there (RunResult::interrupted) and finishes as a run
+  /// that ended: the log is complete up to that cycle, the .mat written. `mot` sets it on SIGINT or SIGTERM.
+  const std::atomic<bool>* stop = nullptr;
 
   static constexpr std::size_t kMemoryLogBytes = 64u << 20;  ///< 64 MiB: 5 minutes of a 25-column log at 1 kHz
   static constexpr int kReplayFrames = 10000;
@@ -172,7 +176,8 @@ struct RunResult {
   /// The first failed cycle's diagnosis (iHQP): its failed level, and for an Infeasible one the conflicting rows
   /// (mot/stack/diagnostics.h; made once per run, at that cycle). Empty when no cycle failed.
   std::string first_failure;
-  std::string mat_error;       ///< RunOptions::mat could not be written (MatTooLarge's message), else empty
+  std::string mat_error;       ///< RunOptions::mat could not be written (MatTooLarge's or the I/O error's message), else empty
+  bool interrupted = false;    ///< RunOptions::stop ended the run after `rows` cycles
 };
 
 /// `progress(k, cycles)` is called after every cycle (may be empty). Velocity problems only (throws otherwise).
