@@ -252,6 +252,32 @@ class Evaluator {
  public:
   explicit Evaluator(const StackSymbols& symbols) : symbols_(symbols) {}
 
+  // A sum that is not all tasks (constraints, or a mistake): pairwise, as written, so that an error names the
+  // '+' where the kinds first differ.
+  Value evalPairwise(const ExpressionNode& n) {
+    if (n.kind != ExpressionNode::Kind::Sum) return eval(n);
+    Value l = evalPairwise(*n.left), r = evalPairwise(*n.right);
+    return sumOf(n, std::move(l), std::move(r));
+  }
+
+  Value sumOf(const ExpressionNode& n, Value l, Value r) {
+    Value out;
+    if (l.kind == Value::Kind::Task && r.kind == Value::Kind::Task) {
+      out.task = tasks::aggregate(std::move(l.task), std::move(r.task));
+      return out;
+    }
+    if (l.kind == Value::Kind::Constraint && r.kind == Value::Kind::Constraint) {
+      out.kind = Value::Kind::Constraint;
+      out.constraint = constraints::aggregate(std::move(l.constraint), std::move(r.constraint));
+      return out;
+    }
+    throw ExpressionError(n.column, std::string("'+' sums two tasks or two constraints, not ") + kindName(l.kind) +
+                                        " and " + kindName(r.kind) +
+                                        (l.kind == Value::Kind::Stack || r.kind == Value::Kind::Stack
+                                             ? " (parenthesise the sum: (A + B) / C)"
+                                             : ""));
+  }
+
   Value eval(const ExpressionNode& n) {
     switch (n.kind) {
       case ExpressionNode::Kind::Name: return lookup(n);
@@ -265,23 +291,37 @@ class Evaluator {
         return out;
       }
       case ExpressionNode::Kind::Sum: {
-        Value l = eval(*n.left), r = eval(*n.right);
-        Value out;
-        if (l.kind == Value::Kind::Task && r.kind == Value::Kind::Task) {
+        // A sum of tasks is built once from all its terms (linear in its size; folding '+' pairwise sized
+        // n − 1 growing Aggregated). Its terms: the leaves of the '+' nodes below, in order.
+        std::vector<const ExpressionNode*> terms, todo{&n};
+        while (!todo.empty()) {
+          const ExpressionNode* at = todo.back();
+          todo.pop_back();
+          if (at->kind == ExpressionNode::Kind::Sum) {
+            todo.push_back(at->right.get());
+            todo.push_back(at->left.get());
+          } else {
+            terms.push_back(at);
+          }
+        }
+        std::vector<Value> values;
+        values.reserve(terms.size());
+        bool all_tasks = true;
+        for (const ExpressionNode* t : terms) {
+          values.push_back(eval(*t));
+          all_tasks = all_tasks && values.back().kind == Value::Kind::Task;
+        }
+        if (all_tasks) {
+          std::vector<tasks::Task::Ptr> operands;
+          operands.reserve(values.size());
           // Moved, so that a temporary sum is spliced exactly as `a + b + c` does in C++.
-          out.task = tasks::aggregate(std::move(l.task), std::move(r.task));
+          for (auto& v : values) operands.push_back(std::move(v.task));
+          Value out;
+          out.task = tasks::aggregate(std::move(operands));
           return out;
         }
-        if (l.kind == Value::Kind::Constraint && r.kind == Value::Kind::Constraint) {
-          out.kind = Value::Kind::Constraint;
-          out.constraint = constraints::aggregate(std::move(l.constraint), std::move(r.constraint));
-          return out;
-        }
-        throw ExpressionError(n.column, std::string("'+' sums two tasks or two constraints, not ") +
-                                            kindName(l.kind) + " and " + kindName(r.kind) +
-                                            (l.kind == Value::Kind::Stack || r.kind == Value::Kind::Stack
-                                                 ? " (parenthesise the sum: (A + B) / C)"
-                                                 : ""));
+        if (values.size() > 2) return evalPairwise(n);
+        return sumOf(n, std::move(values[0]), std::move(values[1]));
       }
       case ExpressionNode::Kind::Priority: {
         Value l = eval(*n.left), r = eval(*n.right);

@@ -77,19 +77,26 @@ void Aggregated::computeAB() {
   composeWeight(inner_weight_);
 }
 
-Aggregated::Ptr aggregate(Task::Ptr a, Task::Ptr b) {
+Aggregated::Ptr aggregate(std::vector<Task::Ptr> operands) {
   std::vector<Task::Ptr> tasks;
-  for (const Task::Ptr* p : {&a, &b}) {
-    const Task::Ptr& t = *p;
+  tasks.reserve(operands.size());
+  for (auto& t : operands) {
     auto* agg = dynamic_cast<Aggregated*>(t.get());
     // use_count 1: the operand was a temporary nobody else holds, so splicing its children is invisible.
     if (agg && t.use_count() == 1 && agg->isFlattenable()) {
       tasks.insert(tasks.end(), agg->children().begin(), agg->children().end());
     } else {
-      tasks.push_back(t);
+      tasks.push_back(std::move(t));
     }
   }
   return std::make_shared<Aggregated>(std::move(tasks));
+}
+
+Aggregated::Ptr aggregate(Task::Ptr a, Task::Ptr b) {
+  std::vector<Task::Ptr> operands;
+  operands.push_back(std::move(a));
+  operands.push_back(std::move(b));
+  return aggregate(std::move(operands));
 }
 
 Aggregated::Ptr scale(double w, const Task::Ptr& task) {

@@ -69,6 +69,9 @@ class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
   /// Index in q / in v of the first coordinate of a joint; throws when unknown.
   int jointIndexQ(std::string_view joint) const;
   int jointIndexV(std::string_view joint) const;
+  /// The same by joint number (jointNames() order, 0 ≤ j < jointNames().size()): no name search.
+  int jointFirstQ(int j) const { return joint_q_index_[static_cast<std::size_t>(j)]; }
+  int jointFirstV(int j) const { return joint_v_index_[static_cast<std::size_t>(j)]; }
   /// Name of velocity coordinate i: its joint's name; a floating base's six are base_x, base_y, base_z (world
   /// velocity of the base origin) and base_wx, base_wy, base_wz (angular velocity, base frame).
   const std::string& jointNameOfV(int i) const { return v_names_[static_cast<std::size_t>(i)]; }

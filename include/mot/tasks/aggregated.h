@@ -42,6 +42,9 @@ class Aggregated : public Task {
 /// Soft priority: the sum of the two costs.
 /// An operand held by nobody else (use_count 1) that is a flattenable Aggregated is spliced.
 Aggregated::Ptr aggregate(Task::Ptr a, Task::Ptr b);
+/// The sum of every operand's cost, spliced alike, built once: a sum of n terms costs time linear in its
+/// size (folding `+` builds n − 1 growing Aggregated, each sizing its rows x rows weights: cubic).
+Aggregated::Ptr aggregate(std::vector<Task::Ptr> operands);
 /// A weighted view of `task` (weight w ≥ 0): its cost is scaled by w; `task` itself is not changed.
 Aggregated::Ptr scale(double w, const Task::Ptr& task);
 
