@@ -609,7 +609,7 @@ Status Solver::proximalPasses(const Data& data) {
     ++passes_;
     in_pass_ = true;
     same_factor_inputs_ = true;
-      const Status status = run(pass);
+    const Status status = run(pass);
     in_pass_ = false;
     if (status != Status::Optimal) return status;
     keepFactor(pass);
