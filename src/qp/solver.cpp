@@ -618,7 +618,18 @@ Status Solver::proximalPasses(const Data& data) {
     const double step = (x_.head(n) - xk_.head(n)).lpNorm<Eigen::Infinity>();
     stalled = step >= 0.999 * previous_step && step > 0.0 ? stalled + 1 : 0;
     previous_step = step;
-    if (stalled >= 3 && !finalCheck(data)) return Status::Unbounded;
+    if (stalled >= 3 && !finalCheck(data)) {
+      // Unbounded needs the drift d = x_{k+1} − x_k to be a direction of zero curvature of the real H. With
+      // curvature well above the shift's along it (a definite but ill-conditioned H: MPC problems of cond
+      // 1e12 stalled so), the drift is numerical, not the problem's: NumericalFailure, not Unbounded.
+      auto d = gk_.head(n);
+      d = x_.head(n) - xk_.head(n);
+      auto hd = hv_.head(n);
+      multiplyH(data, d, hd);
+      hd -= shift_ * d;
+      const double curvature = d.dot(hd) / d.squaredNorm();
+      return curvature <= 100.0 * shift_ ? Status::Unbounded : Status::NumericalFailure;
+    }
   }
 }
 

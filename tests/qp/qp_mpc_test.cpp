@@ -1,0 +1,101 @@
+// Walking MPC QPs of the kind of the public robotics sets (a linear inverted pendulum's ZMP kept in a moving
+// support interval; condensed: jerk inputs of both axes over N = 8..192 steps of 0.1 s, n = 2N, 2N rows).
+// H = αI + γ PzuᵀPzu (α 1e-6..1e-5) is definite but of condition ~1e12: the engine told the qpbenchmark
+// accuracy 1e-9 (absolute tolerances) must never call these problems Unbounded (they were, 6 of 42: the
+// proximal passes stalled in a direction of real curvature), and every Optimal answer must pass the
+// independent judge (common/qp_suite.h). Each is feasible (Pzu is invertible: any ZMP path is reachable).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "common/qp_suite.h"
+#include "mot/qp/solver.h"
+
+namespace {
+using mot::qp::Solver;
+using mot::qp::Status;
+
+mot::testing::DenseQp walkingMpc(int N, int variant, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(0, 1);
+  const double T = 0.1, h = 0.8, g = 9.81;
+  Eigen::Matrix3d A;
+  A << 1, T, T * T / 2, 0, 1, T, 0, 0, 1;
+  const Eigen::Vector3d B(T * T * T / 6, T * T / 2, T);
+  const Eigen::RowVector3d C(1, 0, -h / g);
+  std::vector<Eigen::Matrix3d> power(static_cast<std::size_t>(N) + 1, Eigen::Matrix3d::Identity());
+  for (int k = 1; k <= N; ++k) power[static_cast<std::size_t>(k)] = A * power[static_cast<std::size_t>(k) - 1];
+  Eigen::MatrixXd Pzs(N, 3), Pzu = Eigen::MatrixXd::Zero(N, N);
+  for (int k = 0; k < N; ++k) {
+    Pzs.row(k) = C * power[static_cast<std::size_t>(k) + 1];
+    for (int j = 0; j <= k; ++j) Pzu(k, j) = C * power[static_cast<std::size_t>(k - j)] * B;
+  }
+  const int n = 2 * N;
+  const double alpha = 1e-6 * (1 + 10 * U(rng));
+  mot::testing::DenseQp qp;
+  qp.H = Eigen::MatrixXd::Zero(n, n);
+  qp.H.topLeftCorner(N, N) = alpha * Eigen::MatrixXd::Identity(N, N) + Pzu.transpose() * Pzu;
+  qp.H.bottomRightCorner(N, N) = qp.H.topLeftCorner(N, N);
+  const Eigen::Vector3d x0(0.05 * (U(rng) - 0.5), 0.2 * (U(rng) - 0.5), 0), y0(0.05 * (U(rng) - 0.5), 0.2 * (U(rng) - 0.5), 0);
+  Eigen::VectorXd zx(N), zy(N);
+  for (int k = 0; k < N; ++k) {
+    const int step = (k + variant) / 8;  // a footstep every 0.8 s, alternating sides
+    zx[k] = 0.2 * step;
+    zy[k] = step % 2 ? 0.1 : -0.1;
+  }
+  qp.g.resize(n);
+  qp.g << Pzu.transpose() * (Pzs * x0 - zx), Pzu.transpose() * (Pzs * y0 - zy);
+  if (variant % 2) qp.g *= 3.0;  // tracking a reference beyond the support: many rows active
+  qp.A = Eigen::MatrixXd::Zero(n, n);
+  qp.A.topLeftCorner(N, N) = Pzu;
+  qp.A.bottomRightCorner(N, N) = Pzu;
+  qp.lA.resize(n);
+  qp.uA.resize(n);
+  for (int k = 0; k < N; ++k) {
+    const double sx = Pzs.row(k) * x0, sy = Pzs.row(k) * y0;
+    qp.lA[k] = zx[k] - 0.1 - sx;
+    qp.uA[k] = zx[k] + 0.1 - sx;
+    qp.lA[N + k] = zy[k] - 0.05 - sy + 0.02 * U(rng);
+    qp.uA[N + k] = zy[k] + 0.05 - sy - 0.02 * U(rng);
+  }
+  return qp;
+}
+
+TEST(QpMpc, WalkingMpcStatusesAreTrue) {
+  std::mt19937 rng(1);
+  int problems = 0, solved = 0, unbounded = 0, infeasible = 0;
+#if defined(__SANITIZE_ADDRESS__)
+  const std::vector<int> horizons = {8, 16, 32, 64};
+#else
+  const std::vector<int> horizons = {8, 16, 32, 64, 96, 128, 192};
+#endif
+  for (int N : horizons)
+    for (int variant = 0; variant < 6; ++variant) {
+      const auto qp = walkingMpc(N, variant, rng);
+      Solver solver;
+      solver.settings().warm_start = false;
+      solver.settings().absolute_tolerances = true;
+      solver.settings().feasibility_tolerance = 1e-9;
+      solver.settings().optimality_tolerance = 1e-9;
+      const Eigen::VectorXd none;
+      const Status status = solver.solve(qp.H, qp.g, qp.A, qp.lA, qp.uA, none, none);
+      ++problems;
+      unbounded += status == Status::Unbounded;
+      infeasible += status == Status::Infeasible;
+      EXPECT_NE(status, Status::Unbounded) << "N " << N << " variant " << variant << ": H is definite";
+      if (status != Status::Optimal) continue;
+      const auto r = mot::testing::judge(qp, solver.solution(), solver.rowMultipliers(), Eigen::VectorXd::Zero(qp.n()));
+      EXPECT_TRUE(r.within(1e-9)) << "N " << N << " variant " << variant << ": primal " << r.primal << " dual " << r.dual
+                                  << " gap " << r.gap;
+      solved += r.within(1e-9);
+    }
+  std::printf("walking MPC at 1e-9: %d of %d solved, %d Unbounded, %d Infeasible (false: every one is feasible)\n", solved,
+              problems, unbounded, infeasible);
+  // Measured (42 problems): 20 solved, 20 NumericalFailure, 2 Infeasible. Those 2 are false verdicts of the dual
+  // method on this conditioning, not settled: pinned here so that more fail the test.
+  EXPECT_LE(infeasible, problems / 20);
+  EXPECT_GE(solved, problems * 4 / 10);
+}
+
+}  // namespace
