@@ -252,11 +252,13 @@ class Evaluator {
  public:
   explicit Evaluator(const StackSymbols& symbols) : symbols_(symbols) {}
 
-  // A sum that is not all tasks (constraints, or a mistake): pairwise, as written, so that an error names the
-  // '+' where the kinds first differ.
-  Value evalPairwise(const ExpressionNode& n) {
-    if (n.kind != ExpressionNode::Kind::Sum) return eval(n);
-    Value l = evalPairwise(*n.left), r = evalPairwise(*n.right);
+  // A sum that is not all tasks (constraints, or a mistake): its terms' values (`values`, in order, from
+  // `next`) summed pairwise along the '+' nodes as written, so that an error names the '+' where the kinds
+  // first differ. The terms were evaluated once, by the caller.
+  Value foldSum(const ExpressionNode& n, std::vector<Value>& values, std::size_t& next) {
+    if (n.kind != ExpressionNode::Kind::Sum) return std::move(values[next++]);
+    Value l = foldSum(*n.left, values, next);
+    Value r = foldSum(*n.right, values, next);
     return sumOf(n, std::move(l), std::move(r));
   }
 
@@ -320,8 +322,8 @@ class Evaluator {
           out.task = tasks::aggregate(std::move(operands));
           return out;
         }
-        if (values.size() > 2) return evalPairwise(n);
-        return sumOf(n, std::move(values[0]), std::move(values[1]));
+        std::size_t next = 0;
+        return foldSum(n, values, next);
       }
       case ExpressionNode::Kind::Priority: {
         Value l = eval(*n.left), r = eval(*n.right);
