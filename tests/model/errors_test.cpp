@@ -1,6 +1,7 @@
 // Bad input gives a clear exception naming the culprit, and leaves the model usable.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -184,4 +185,46 @@ TEST_F(ErrorsTest, TheJointGraphIsOneTree) {
     EXPECT_NE(message.find(path), std::string::npos) << message;
     for (const auto& e : c.expected) EXPECT_NE(message.find(e), std::string::npos) << "'" << e << "' in: " << message;
   }
+}
+
+namespace {
+std::string chainUrdf(int links) {
+  std::string out = "<robot name=\"chain\">\n<link name=\"l0\"/>\n";
+  for (int i = 1; i <= links; ++i) {
+    const std::string k = std::to_string(i), parent = std::to_string(i - 1);
+    out += "<link name=\"l" + k + "\"><inertial><mass value=\"0.1\"/><inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" "
+           "iyy=\"0.001\" iyz=\"0\" izz=\"0.001\"/></inertial></link>\n<joint name=\"j" + k + "\" type=\"revolute\">"
+           "<parent link=\"l" + parent + "\"/><child link=\"l" + k + "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 1 0\"/>"
+           "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  }
+  return out + "</robot>\n";
+}
+}  // namespace
+
+// MuJoCo's XML reader refused a chain about 500 bodies deep ("XML parse error 18: nesting too deep"): the
+// generated MJCF continues in included files. MuJoCo's compiler has its own depth limit (1023 bodies in
+// series); past it the message names the link, its line and its place in the chain.
+TEST_F(ErrorsTest, DeepChainsLoadUpToMujocosOwnLimit) {
+  const int n = 1000;
+  auto model = MujocoModel::fromUrdf(writeTemp("chain.urdf", chainUrdf(n)));
+  ASSERT_EQ(model->nv(), n);
+  EXPECT_NE(model->generatedMjcf().find("<!-- mot file: "), std::string::npos);
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = 0.002 * std::sin(0.1 * i);
+  model->setJointPosition(q);
+  model->update();
+  // The same chain's forward kinematics, independently: T(l_k) = Π_i Trans(0, 0, 0.01) · Rot_y(q_i).
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int k = 1; k <= n; ++k) {
+    T = T * Eigen::Translation3d(0, 0, 0.01) * Eigen::AngleAxisd(q[k - 1], Eigen::Vector3d::UnitY());
+    if (k == 199 || k == 200 || k == 201 || k == 450 || k == n) {
+      const Eigen::Isometry3d got = model->getPose("l" + std::to_string(k));
+      EXPECT_LT((got.translation() - T.translation()).norm(), 1e-9) << "l" << k;
+      EXPECT_LT((got.linear() - T.linear()).norm(), 1e-9) << "l" << k;
+    }
+  }
+  const std::string path = writeTemp("too_deep.urdf", chainUrdf(1100));
+  const std::string message = messageOf([&] { MujocoModel::fromUrdf(path); });
+  for (const std::string& e : {path, std::string("line 2047: link 'l1023'"), std::string("body 1024 of a chain")})
+    EXPECT_NE(message.find(e), std::string::npos) << "'" << e << "' in: " << message;
 }

@@ -14,6 +14,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 #include "../urdf_description.h"
@@ -68,11 +69,22 @@ std::string inUrdfTerms(const std::string& mujoco_message, const detail::UrdfDes
     const auto end = mujoco_message.find('\'', at + key.size());
     const std::string name = mujoco_message.substr(at + key.size(), end - at - key.size());
     for (const auto& link : urdf.links)
-      if (link.name == name)
+      if (link.name == name) {
+        if (first.find("depth limit exceeded") != std::string::npos) {
+          int bodies = 1;  // the link's chain of bodies down from the world
+          for (int i = link.parent; i >= 0; i = urdf.links[static_cast<std::size_t>(i)].parent)
+            bodies += urdf.links[static_cast<std::size_t>(i)].name != "world";
+          first += " (the link is body " + std::to_string(bodies) +
+                   " of a chain from the world; MuJoCo, the model backend, compiles shorter chains only)";
+        }
         return "URDF '" + path + "': line " + std::to_string(link.line) + ": link '" + name + "': " + first;
+      }
   }
   return "URDF '" + path + "': " + first;
 }
+
+// Separates the files of one MJCF text (compileMjcfText): the line "<!-- mot file: NAME -->" starts file NAME.
+constexpr const char* kFileMarker = "<!-- mot file: ";
 
 class MjcfWriter {
  public:
@@ -118,9 +130,9 @@ class MjcfWriter {
       // The URDF's "world" link is MuJoCo's world body; its children hang from it.
       if (options_.floating_base && root.children.size() != 1)
         throw std::invalid_argument("URDF " + origin_ + ": floating_base needs exactly one link attached to 'world'");
-      for (int child : root.children) writeBody(child, 2, options_.floating_base);
+      for (int child : root.children) writeBody(child, 2, options_.floating_base, 1);
     } else {
-      writeBody(0, 2, options_.floating_base);
+      writeBody(0, 2, options_.floating_base, 1);
     }
     const std::string bodies = out_.str();
     out_.swap(head);
@@ -130,11 +142,13 @@ class MjcfWriter {
     out_ << "  </worldbody>\n";
     if (physics_) out_ << physics_->tail_xml;
     out_ << "</mujoco>\n";
+    for (const auto& [name, text] : files_) out_ << kFileMarker << name << " -->\n" << text;
     return out_.str();
   }
 
  private:
-  void writeBody(int index, int indent, bool add_free_joint) {
+  // `depth`: 1 for a body of the world, one more for each body below.
+  void writeBody(int index, int indent, bool add_free_joint, int depth) {
     const detail::UrdfLink& link = urdf_.links[static_cast<std::size_t>(index)];
     const std::string pad(static_cast<std::size_t>(indent), ' ');
     const Eigen::Vector3d p = link.parent_T_joint.translation();
@@ -185,8 +199,26 @@ class MjcfWriter {
       }
     }
     if (physics_) writeGeoms(link, pad + "  ");
-    for (int child : link.children) writeBody(child, indent + 2, false);
+    for (int child : link.children) writeChild(child, indent + 2, depth + 1);
     out_ << pad << "</body>\n";
+  }
+
+  // MuJoCo's XML reader (tinyxml2) refuses elements nested about 500 deep, so a long chain goes on in an
+  // included file every kBodiesPerFile bodies: each file stays shallow, and MuJoCo joins them into one tree.
+  void writeChild(int index, int indent, int depth) {
+    if (depth % kBodiesPerFile != 0) return writeBody(index, indent, false, depth);
+    const std::string name = "mot_bodies_" + std::to_string(files_.size()) + ".xml";
+    const std::size_t slot = files_.size();
+    files_.emplace_back(name, "");
+    out_ << std::string(static_cast<std::size_t>(indent), ' ') << "<include file=\"" << name << "\"/>\n";
+    std::ostringstream file;
+    file << std::setprecision(17);
+    file.swap(out_);  // out_ writes the included file now; `file` keeps what was written so far
+    out_ << "<mujoco>\n";
+    writeBody(index, 2, false, depth);
+    out_ << "</mujoco>\n";
+    files_[slot].second = out_.str();
+    out_.swap(file);
   }
 
   void writeGeoms(const detail::UrdfLink& link, const std::string& pad) {
@@ -261,6 +293,8 @@ class MjcfWriter {
   int skipped_meshes_ = 0;
   std::ostringstream out_, assets_;
   std::map<std::string, std::string> mesh_assets_;  // file|scale → asset name ("" when skipped)
+  std::vector<std::pair<std::string, std::string>> files_;  // the included files of a deep tree: name, text
+  static constexpr int kBodiesPerFile = 200;
 };
 
 // MuJoCo's mju_mulInertVec (not part of its public API): 10-vector spatial inertia [Ixx Iyy Izz Ixy Ixz Iyz m·c m]
@@ -392,9 +426,21 @@ mjModel* compileMjcfText(const std::string& xml, std::string& error) {
   installHandlers();
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
+  // The document, then each file it includes after its marker line (see generatedMjcf).
   const char* name = "mot_model.xml";
-  if (mj_addBufferVFS(vfs.get(), name, xml.data(), static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot create a virtual file for the model");
+  std::string_view rest(xml), file_name(name);
+  while (!rest.empty()) {
+    const std::size_t next = rest.find(kFileMarker, 1);
+    const std::string_view text = rest.substr(0, next);
+    if (mj_addBufferVFS(vfs.get(), std::string(file_name).c_str(), text.data(), static_cast<int>(text.size())) != 0)
+      throw std::runtime_error("MuJoCo: cannot create a virtual file for the model");
+    if (next == std::string_view::npos) break;
+    rest = rest.substr(next + std::strlen(kFileMarker));
+    const std::size_t end = rest.find(" -->\n");
+    if (end == std::string_view::npos) throw std::invalid_argument("MJCF text: an unterminated file marker");
+    file_name = rest.substr(0, end);
+    rest = rest.substr(end + 5);
+  }
   char buffer[1024] = "";
   mjModel* m = mj_loadXML(name, vfs.get(), buffer, sizeof(buffer));
   if (!m) error = buffer;

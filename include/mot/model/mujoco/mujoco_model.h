@@ -66,6 +66,7 @@ std::string xmlEscape(const std::string& s);
 /// owns it (mj_deleteModel).
 mjModel_* loadMjcfText(const std::string& xml, const std::string& origin);
 /// The same without the exception: nullptr and MuJoCo's own message in `error` when it refuses the text.
+/// Files the document includes may follow it, each after a line `<!-- mot file: NAME -->` (generatedMjcf).
 mjModel_* compileMjcfText(const std::string& xml, std::string& error);
 /// Loads the robot of an MJCF file (its meshdir, texturedir and includes relative to its folder, from any
 /// working directory), without the world objects (see MujocoModel); `base` as LoadOptions::base.
@@ -87,7 +88,9 @@ class MujocoModel final : public ModelInterface {
   /// The underlying MuJoCo model and data (for benchmarks and advanced users; do not resize).
   const mjModel_* mujocoModel() const { return m_; }
   mjData_* mujocoData() const { return d_; }
-  /// The MJCF text MoT generated from the URDF (empty for MJCF input).
+  /// The MJCF text MoT generated from the URDF (empty for MJCF input). A tree more than 200 bodies deep
+  /// continues in included files, which follow the document, each after a line `<!-- mot file: NAME -->`
+  /// (MuJoCo's XML reader nests elements at most about 500 deep).
   const std::string& generatedMjcf() const { return mjcf_; }
 
   /// Number of MuJoCo warnings seen by this process (tests assert it does not change).
