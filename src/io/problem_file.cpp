@@ -330,7 +330,10 @@ void readSim(const Reader& sim, const Reader& world, const model::ModelInterface
     if (sim.has("contacts")) {
       const Reader c = sim["contacts"];
       o.contact_links = c.strings();
-      for (std::size_t i = 0; i < o.contact_links.size(); ++i) c[i].link(model);
+      for (std::size_t i = 0; i < o.contact_links.size(); ++i) {
+        c[i].link(model);
+        out.contact_locations.push_back({c[i].line(), c[i].column(), c[i].key()});
+      }
     }
     if (sim.has("foot_size")) {
       const Eigen::VectorXd f = sim["foot_size"].vector(2);

@@ -44,7 +44,17 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
   }
   detail::Measurements measurements(p);
   options.ft_sensors = measurements.sensorLinks();  // the admittance tasks' sensors, in its order
-  sim::Simulator simulator(p.modelPath(), p.loadOptions(), options, model);
+  std::optional<sim::Simulator> built;
+  try {
+    built.emplace(p.modelPath(), p.loadOptions(), options, model);
+  } catch (const sim::ContactLinkError& e) {
+    if (e.index() >= settings.contact_locations.size()) throw;
+    const SimSettings::Location& at = settings.contact_locations[e.index()];
+    std::string reason = e.what();
+    if (reason.rfind("sim: ", 0) == 0) reason = reason.substr(5);
+    throw FileError(p.path(), at.line, at.column, at.key, reason);
+  }
+  sim::Simulator& simulator = *built;
   simulator.reset(p.initialConfiguration());
 
   SimResult result;

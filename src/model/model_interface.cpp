@@ -86,9 +86,16 @@ void ModelInterface::checkVector(const Eigen::Ref<const Eigen::VectorXd>& x, int
     throw std::invalid_argument(std::string(what) + ": expected size " + std::to_string(size) + " for model '" +
                                 name_ + "', got " + std::to_string(x.size()));
   for (Eigen::Index i = 0; i < x.size(); ++i)
-    if (!std::isfinite(x[i]))
-      throw std::invalid_argument(std::string(what) + ": element " + std::to_string(i) + " is " +
+    if (!std::isfinite(x[i])) {
+      // The coordinate's name when the vector is one of q (nq) or v (nv): the user knows joints, not indices.
+      const auto k = static_cast<std::size_t>(i);
+      const std::string* name = size == nq() && k < q_names_.size()   ? &q_names_[k]
+                                : size == nv() && k < v_names_.size() ? &v_names_[k]
+                                                                      : nullptr;
+      throw std::invalid_argument(std::string(what) + ": element " + std::to_string(i) +
+                                  (name ? " ('" + *name + "')" : std::string()) + " is " +
                                   (std::isnan(x[i]) ? "NaN" : "infinite"));
+    }
 }
 
 void ModelInterface::checkMatrix(const Eigen::Ref<Eigen::MatrixXd>& M, int rows, int cols, const char* what) const {

@@ -378,19 +378,20 @@ Simulator::Simulator(const std::string& urdf_path, const model::LoadOptions& loa
     for (int b = 1; b < m_->nbody; ++b)
       body_group_[static_cast<std::size_t>(b)] =
           m_->body_jntnum[b] > 0 ? b : body_group_[static_cast<std::size_t>(m_->body_parentid[b])];
-    for (const auto& link : options.contact_links) {
+    for (std::size_t k = 0; k < options.contact_links.size(); ++k) {
+      const std::string& link = options.contact_links[k];
       int b = mj_name2id(m_, mjOBJ_BODY, link.c_str());
       const int site = b < 0 ? mj_name2id(m_, mjOBJ_SITE, link.c_str()) : -1;  // an MJCF's foot site
       if (site >= 0) b = m_->site_bodyid[site];
-      if (b < 0) throw std::invalid_argument("sim: contact link '" + link + "' is no body or site of the scene");
+      if (b < 0) throw ContactLinkError("sim: contact link '" + link + "' is no body or site of the scene", k);
       const int group = body_group_[static_cast<std::size_t>(b)];
       bool has_geom = false;
       for (int g = 0; g < m_->ngeom; ++g)
         has_geom = has_geom || (m_->geom_bodyid[g] > 0 && body_group_[static_cast<std::size_t>(m_->geom_bodyid[g])] == group);
       if (!has_geom || group == 0)
-        throw std::invalid_argument("sim: contact link '" + link +
-                                    "' has no collision geometry (neither its own nor a rigidly attached link's URDF "
-                                    "<collision> shape or mesh file): give sim.foot_size");
+        throw ContactLinkError("sim: contact link '" + link +
+                                   "' has no collision geometry (neither its own nor a rigidly attached link's URDF "
+                                   "<collision> shape or mesh file): give sim.foot_size", k);
       contact_links_.push_back(b);
       contact_sites_.push_back(site);
       contact_group_.push_back(group);

@@ -97,7 +97,8 @@ TEST_F(ErrorsTest, NanOrInfInStateDoesNotPoisonLaterCalls) {
   Eigen::VectorXd bad = q;
   bad[10] = std::numeric_limits<double>::quiet_NaN();
   const std::string message = messageOf([&] { model->setJointPosition(bad); });
-  EXPECT_NE(message.find("element 10 is NaN"), std::string::npos) << message;
+  // The coordinate by its name too (q10 of a floating base: the fourth joint after base_x..base_qz).
+  EXPECT_NE(message.find("element 10 ('" + model->qNames()[10] + "') is NaN"), std::string::npos) << message;
   bad[10] = std::numeric_limits<double>::infinity();
   EXPECT_NE(messageOf([&] { model->setJointPosition(bad); }).find("infinite"), std::string::npos);
   Eigen::VectorXd bad_v = Eigen::VectorXd::Zero(model->nv());

@@ -15,6 +15,7 @@
 namespace {
 using mot::qp::Solver;
 using mot::qp::Status;
+using mot::testing::QpKind;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // min gᵀx, g = −s·(2, 3), −1 ≤ x ≤ 1, x₀ + x₁ ≤ 1.5: the optimum is (0.5, 1) at every s. A side marked
@@ -83,6 +84,47 @@ TEST(QpScaling, OptimalHoldsAtEveryScaleOfGAndH) {
       }
   std::printf("scaling extremes: %d of %d Optimal, worst scaled KKT error %.3g\n", optimal, total, worst);
   EXPECT_EQ(optimal, total);  // every one certified since the shift grows with a large semi-definite H
+}
+
+// Linear programs (H = 0) of every kind up to n = 1,000: the answer sits at a vertex, often degenerate (fixed
+// variables, rows active from one side at x₀), and the proximal passes alone keep the steps bounded.
+TEST(QpScaling, LinearProgramsUpToAThousandVariablesAreCertified) {
+  std::mt19937 rng(1000);
+  int optimal = 0, total = 0;
+  double worst = 0.0;
+  struct Size {
+    int n, rows;
+  };
+  for (const Size size : {Size{100, 0}, Size{300, 60}, Size{1000, 100}})
+    for (auto kind : mot::testing::kAllQpKinds) {
+      if (size.n > 100 && kind != QpKind::Degenerate && kind != QpKind::Mixed && kind != QpKind::BoundsOnly) continue;
+      auto qp = mot::testing::randomQp(rng, size.n, kind, /*strictly_pd=*/false);
+      if (size.rows > 0 && qp.m() > size.rows) {  // fewer rows at the larger sizes (a vertex in a bounded time)
+        qp.A.conservativeResize(size.rows, Eigen::NoChange);
+        qp.lA.conservativeResize(size.rows);
+        qp.uA.conservativeResize(size.rows);
+      }
+      qp.H.setZero();
+      Solver solver;
+      solver.settings().max_iterations = 20000;
+      const Status status = solver.solve(qp.H, qp.g, qp.A, qp.lA, qp.uA, qp.l, qp.u);
+      ++total;
+      if (status != Status::Optimal) {
+        std::printf("  LP kind %d n %d m %d: %s\n", static_cast<int>(kind), qp.n(), qp.m(), mot::qp::toString(status));
+        EXPECT_NE(status, Status::Infeasible);  // feasible by construction
+        EXPECT_NE(status, Status::Unbounded);   // every variable bounded
+        continue;
+      }
+      ++optimal;
+      const Eigen::VectorXd x = solver.solution(), y = solver.rowMultipliers(), z = solver.boundMultipliers();
+      const auto e = mot::testing::kktError(qp, 0.0, x, y, z);
+      worst = std::max(worst, e.worst());
+      EXPECT_LT(e.worst(), 1e-8) << "kind " << static_cast<int>(kind) << " n " << qp.n() << ": stationarity "
+                                 << e.stationarity << " primal " << e.primal << " dual " << e.dual
+                                 << " complementarity " << e.complementarity;
+    }
+  std::printf("linear programs: %d of %d Optimal, worst KKT error %.3g\n", optimal, total, worst);
+  EXPECT_EQ(optimal, total);
 }
 
 }  // namespace

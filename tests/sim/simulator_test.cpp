@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -184,6 +185,24 @@ TEST(Simulator, RobotSquatStandsSmoothAndTracks) {
   // The contact wrenches carry the robot once it has settled.
   const int lz = log.column("l_sole_fz"), rz = log.column("r_sole_fz");
   EXPECT_NEAR(log.at(log.rows() - 1, lz) + log.at(log.rows() - 1, rz), m.getMass() * 9.81, 0.1 * m.getMass() * 9.81);
+}
+
+// A file's contact link the scene cannot make a contact of is blamed on its entry (file:line:column, key):
+// the simulator's refusal came without them.
+TEST(Simulator, AFileContactLinkWithoutGeometryIsNamedWhereTheFileListsIt) {
+  std::string yaml = mot::testing::exampleText("squat.yaml");
+  yaml.replace(yaml.find("contacts: [l_sole, r_sole]"), 26, "contacts: [l_sole, l_wrist]");
+  const std::string path = writeYaml("wrist_contact.yaml", yaml);
+  auto p = mot::io::loadProblem(path);
+  try {
+    mot::io::runSimulation(p);
+    ADD_FAILURE() << "no error";
+  } catch (const mot::io::FileError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.key(), "sim.contacts[1]");
+    EXPECT_EQ(e.line(), 1 + static_cast<int>(std::count(yaml.begin(), yaml.begin() + yaml.find("l_wrist]"), '\n')));
+    EXPECT_NE(e.reason().find("contact link 'l_wrist' has no collision geometry"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Simulator, FallsAndDivergenceStopTheRunAndKeepTheLog) {

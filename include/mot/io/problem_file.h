@@ -128,6 +128,12 @@ struct SimSettings {
   sim::Options options;  ///< dt is run.dt
   double fall_height_ratio = 0.5, fall_tilt = 0.6;
   bool stop_on_fall = true;
+  /// Where the file lists each of options.contact_links (the simulator's refusal of one names it).
+  struct Location {
+    int line = 0, column = 0;
+    std::string key;
+  };
+  std::vector<Location> contact_locations;
 };
 
 /// Overrides applied while loading (the `mot` command's --solver and --stack).

@@ -117,6 +117,17 @@ struct Options {
 
 inline constexpr double kDefaultKp = 3000.0, kDefaultKd = 30.0;
 
+/// A contact link (Options::contact_links[index]) the scene cannot make a contact of: a caller that read the
+/// list from a file names the entry.
+class ContactLinkError : public std::invalid_argument {
+ public:
+  ContactLinkError(const std::string& what, std::size_t index) : std::invalid_argument(what), index_(index) {}
+  std::size_t index() const { return index_; }
+
+ private:
+  std::size_t index_;
+};
+
 /// A diverging simulation: where and when.
 class SimulationError : public std::runtime_error {
  public:
