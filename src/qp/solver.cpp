@@ -69,11 +69,14 @@ void Solver::resize(int n, int m, int ls_rows) {
   // The last Optimal solve's results survive a resize (a failing solve larger than the room grows it first,
   // and solve() keeps the previous solution on failure); the warm start does not.
   const Eigen::VectorXd x_keep = x_out_.head(n_out_), z_keep = z_out_.head(n_out_), y_keep = y_out_.head(m_out_);
-  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_, &gk_, &xk_})
+  for (Eigen::VectorXd* v : {&x_, &d_, &z_, &r_, &work_, &rd_, &hv_, &hw_, &x_out_, &z_out_, &tau_, &jw_, &jt_, &gk_, &xk_,
+                             &farkas_z_})
     v->setZero(n);
   u_.setZero(n + 1);
   s_.setZero(m);
   y_out_.setZero(m);
+  farkas_y_.setZero(m);
+  certificate_ = false;
   active_.assign(n + 1, 0);
   warm_.assign(n + 1, 0);
   skipped_.assign(n + m, 0);
@@ -517,6 +520,7 @@ Status Solver::solveImpl(const Eigen::Ref<const Eigen::MatrixXd>& H, bool least_
                          const Eigen::Ref<const Eigen::VectorXd>& g, const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
                          const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u) {
+  certificate_ = false;
   const Eigen::Index n = H.cols(), m = A.rows(), rows_h = H.rows();
   const bool sizes_ok = g.size() == n && (A.cols() == n || m == 0) && lA.size() == m &&
                         uA.size() == m && l.size() == u.size() && (l.size() == n || l.size() == 0);
@@ -922,7 +926,7 @@ Status Solver::run(const Data& data) {
           state_[jp] = kImplied;
           break;
         }
-        if (rescues >= 2) return Status::Infeasible;
+        if (rescues >= 2) return farkasProof(data, p) ? Status::Infeasible : Status::NumericalFailure;
         ++rescues;
         if (const Status s = startingPair(); s != Status::Optimal) return s;
         refine(data);
@@ -978,6 +982,39 @@ void Solver::storeResults(const Data& data) {
   n_out_ = n;
   m_out_ = m;
   active_out_ = q_;
+}
+
+// The dual ray at a dual-unbounded step, in the caller's terms: p's side with weight 1 and each active side k
+// with −r_k (≥ 0 for inequalities: no r_k > 0 blocked the step). Side `id` reads σ aᵀx ≥ σ b, so its weight c
+// is a multiplier −σc on row or bound j; then Aᵀy + z = −Σ c·(normal) = −w and the support is −Σ c·b.
+// The proof holds when the margin Σ c·b clears the feasibility tolerance and w is rounding of its terms.
+bool Solver::farkasProof(const Data& data, int p) {
+  const int n = n_;
+  farkas_y_.head(m_).setZero();
+  farkas_z_.head(n).setZero();
+  double margin = 0.0, size = 0.0, terms = 0.0;
+  auto add = [&](int id, double c) {
+    const int j = id >> 1;
+    const double y = (id & 1) ? c : -c;
+    const double b = rhs(data, id);
+    margin += c * b;
+    size = std::max(size, std::abs(c * b));
+    if (j < n) {
+      farkas_z_[j] += y;
+      terms += std::abs(c);
+    } else {
+      farkas_y_[j - n] += y;
+      terms += std::abs(c) * At_.col(j - n).head(n).lpNorm<Eigen::Infinity>();
+    }
+  };
+  add(p, 1.0);
+  for (int k = 0; k < q_; ++k) add(active_[k], -r_[k]);
+  auto w = work_.head(n);
+  w = farkas_z_.head(n);
+  if (m_ > 0) w.noalias() += At_.topLeftCorner(n, m_) * farkas_y_.head(m_);
+  const double tol = 10.0 * settings_.feasibility_tolerance * std::max(1.0, size);
+  certificate_ = margin > tol && w.lpNorm<Eigen::Infinity>() <= settings_.dependency_tolerance * std::max(1.0, terms);
+  return certificate_;
 }
 
 }  // namespace mot::qp

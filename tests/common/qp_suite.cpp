@@ -221,4 +221,25 @@ Residuals judge(const DenseQp& qp, const Eigen::VectorXd& x, const Eigen::Vector
   return r;
 }
 
+FarkasCheck farkasCheck(const DenseQp& qp, const Eigen::VectorXd& y, const Eigen::VectorXd& z) {
+  FarkasCheck c;
+  auto support = [](long double m, double lo, double hi) -> long double {
+    if (m > 0) return hi == kInf ? kInf : m * hi;
+    if (m < 0) return lo == -kInf ? kInf : m * lo;
+    return 0.0L;
+  };
+  long double sigma = 0.0L, worst = 0.0L;
+  for (int j = 0; j < qp.n(); ++j) {
+    long double w = qp.l.size() > 0 ? static_cast<long double>(z[j]) : 0.0L;
+    for (int i = 0; i < qp.m(); ++i) w += static_cast<long double>(qp.A(i, j)) * y[i];
+    worst = std::max(worst, w < 0 ? -w : w);
+  }
+  for (int i = 0; i < qp.m(); ++i) sigma += support(y[i], qp.lA[i], qp.uA[i]);
+  for (Eigen::Index j = 0; j < qp.l.size(); ++j) sigma += support(z[j], qp.l[j], qp.u[j]);
+  c.residual = static_cast<double>(worst);
+  c.support = static_cast<double>(sigma);
+  c.least_norm = c.support >= 0 ? 0.0 : worst == 0 ? kInf : static_cast<double>(-sigma / worst);
+  return c;
+}
+
 }  // namespace mot::testing

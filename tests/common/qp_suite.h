@@ -32,4 +32,14 @@ struct Residuals {
 };
 Residuals judge(const DenseQp& qp, const Eigen::VectorXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& z);
 
+/// An infeasibility certificate (y, z) checked on the data, summed in long double: w = Aᵀy + z (z only with
+/// bounds) and the support σ = Σ (yᵢ > 0 ? yᵢ uAᵢ : yᵢ lAᵢ) + Σ (zⱼ > 0 ? zⱼ uⱼ : zⱼ lⱼ) (+inf against a missing
+/// side). Since 0 = wᵀx − wᵀx and yᵀAx + zᵀx ≤ σ for every x meeting the sides, any such x has
+/// ‖x‖₁ ≥ −σ / ‖w‖∞ (`least_norm`, infinite when w = 0): no x of a smaller norm is feasible.
+struct FarkasCheck {
+  double residual = 0, support = 0, least_norm = 0;
+  bool proves(double min_norm) const { return support < 0 && least_norm >= min_norm; }
+};
+FarkasCheck farkasCheck(const DenseQp& qp, const Eigen::VectorXd& y, const Eigen::VectorXd& z);
+
 }  // namespace mot::testing

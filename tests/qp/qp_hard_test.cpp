@@ -4,7 +4,9 @@
 // Unbounded, and an infeasible one never Optimal. Success rates are pinned from below.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "common/qp_suite.h"
@@ -32,6 +34,8 @@ TEST(QpHard, StatusesAreTrueAtEveryAccuracy) {
   for (double accuracy : {1e-9, 1e-6, 1e-3}) {
     std::map<std::string, Tally> tally;
     Tally all;
+    int certified = 0;
+    double least_norm = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < suite.size(); ++k) {
       const auto& p = suite[k];
       Solver solver;
@@ -48,6 +52,12 @@ TEST(QpHard, StatusesAreTrueAtEveryAccuracy) {
         if (status == Status::Optimal) ++t.lies;
         else if (status == Status::Infeasible) ++t.success;
         else ++t.other;
+        if (status == Status::Infeasible && solver.hasInfeasibilityCertificate()) {
+          ++certified;
+          const auto f = mot::testing::farkasCheck(p.qp, solver.infeasibilityRows(), solver.infeasibilityBounds());
+          least_norm = std::min(least_norm, f.least_norm);
+          EXPECT_TRUE(f.proves(1e8)) << p.family << " #" << k << ": support " << f.support << " ‖Aᵀy + z‖ " << f.residual;
+        }
         continue;
       }
       if (status == Status::Optimal) {
@@ -72,6 +82,8 @@ TEST(QpHard, StatusesAreTrueAtEveryAccuracy) {
       all.success += t.success;
       all.other += t.other;
     }
+    std::printf("accuracy %.0e  %d Infeasible answers proved by their certificate: no x of ‖x‖₁ < %.3g is feasible\n",
+                accuracy, certified, least_norm);
     const double rate = static_cast<double>(all.success) / all.problems;
     std::printf("accuracy %.0e  all %d: %.1f %% solved (statuses true)\n", accuracy, all.problems, 100.0 * rate);
     EXPECT_GE(rate, pinned.at(accuracy)) << "at " << accuracy;

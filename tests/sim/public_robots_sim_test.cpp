@@ -52,7 +52,9 @@ void expectStoodWell(const mot::io::LoadedProblem& p, const mot::io::SimResult& 
   double fz = 0;
   for (const auto& link : r.contact_links) fz += log.at(log.rows() - 1, log.column(link + "_fz"));
   const double weight = m.getMass() * 9.81;
-  if (r.contact_links.size() == 2) EXPECT_NEAR(fz, weight, 0.05 * weight);
+  if (r.contact_links.size() == 2) {
+    EXPECT_NEAR(fz, weight, 0.05 * weight);
+  }
 }
 
 double columnAt(const mot::io::SimResult& r, const std::string& column, int row) {

@@ -53,7 +53,10 @@
 // no J until its first dual step, in either form.
 //
 // Statuses (mot::qp::Status): Optimal (the check above passed); Infeasible (l > u, contradictory
-// equalities, or the dual becomes unbounded); Unbounded (the proximal passes drift without shrinking: the
+// equalities, or the dual becomes unbounded along a ray the engine checks as a Farkas proof, readable with
+// hasInfeasibilityCertificate(): the proof bounds the norm of any x meeting the sides, so a problem whose
+// only feasible points are beyond double precision's reach, ‖x‖ ~ 1e14, is Infeasible; a ray that fails the
+// check is NumericalFailure); Unbounded (the proximal passes drift without shrinking: the
 // objective decreases along a direction of zero curvature); IterationLimit (Settings::max_iterations
 // active-set changes); NumericalFailure (H + εI not positive definite even with ε grown to H's rounding, see
 // Settings::regularization, or the answer still fails the check
@@ -123,6 +126,17 @@ class Solver {
   int iterations() const { return iterations_; }
   /// Proximal passes of the last solve (0: the first answer already passed the real problem's check).
   int proximalPasses() const { return passes_; }
+
+  /// After an Infeasible solve, its proof when the dual method found one (false for crossed sides, and for an
+  /// equality row inconsistent with the others found before the iterations): Farkas multipliers y (m) and
+  /// z (n) with Aᵀy + z = 0 to rounding and a negative support
+  ///     Σᵢ (yᵢ > 0 ? yᵢ uAᵢ : yᵢ lAᵢ) + Σⱼ (zⱼ > 0 ? zⱼ uⱼ : zⱼ lⱼ) < 0,
+  /// so no x meets the sides: 0 = (Aᵀy + z)ᵀx ≤ the support. With w = Aᵀy + z as computed, any x that does
+  /// has ‖x‖₁ ≥ −support / ‖w‖∞: the engine checks the proof before it answers Infeasible (else
+  /// NumericalFailure), and a caller can check it on its own data.
+  bool hasInfeasibilityCertificate() const { return certificate_; }
+  Eigen::Ref<const Eigen::VectorXd> infeasibilityRows() const { return farkas_y_.head(m_); }    ///< y
+  Eigen::Ref<const Eigen::VectorXd> infeasibilityBounds() const { return farkas_z_.head(n_); }  ///< z
   Status status() const { return status_; }
 
  private:
@@ -134,6 +148,7 @@ class Solver {
                    const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
                    const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
   Status run(const Data& data);
+  bool farkasProof(const Data& data, int p);  // fills the certificate of a dual-unbounded step on side p
   bool prepareFactor(const Data& data);  // Cholesky only; J is formed on demand (materializeJ)
   bool materializeJ(const Data& data, bool* changed);
   bool addActiveBlock(const Data& data, int id, double dep_tol);
@@ -192,6 +207,8 @@ class Solver {
 
   // Outputs and warm start.
   Eigen::VectorXd x_out_, y_out_, z_out_;
+  Eigen::VectorXd farkas_y_, farkas_z_;  // the proof of the last Infeasible (certificate_)
+  bool certificate_ = false;
   std::vector<Activity> activity_;
   int n_out_ = 0, m_out_ = 0, active_out_ = 0;
   double objective_ = 0.0;
