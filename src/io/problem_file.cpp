@@ -152,7 +152,7 @@ struct SolverKeys {
                      "the iHQP solver");
     o.regularization = node.number("regularization", o.regularization);
     o.rank_tolerance = node.number("rank_tolerance", o.rank_tolerance);
-    o.qp.max_iterations = static_cast<int>(node.number("max_iterations", o.qp.max_iterations));
+    o.qp.max_iterations = node.integer("max_iterations", o.qp.max_iterations, 1, 100000000);
     o.qp.warm_start = node.boolean("warm_start", o.qp.warm_start);
     o.qp.feasibility_tolerance = node.number("feasibility_tolerance", o.qp.feasibility_tolerance);
     if (!(o.regularization >= 0)) node["regularization"].fail("regularization must be >= 0");
@@ -317,11 +317,7 @@ void readSim(const Reader& sim, const Reader& world, const model::ModelInterface
     sim.checkKeys(keyNames(sectionKeys("sim")), "the sim section");
     out.present = true;
     auto& o = out.options;
-    if (sim.has("substeps")) {
-      const double s = sim["substeps"].number();
-      if (!(s >= 1 && s <= 1000 && s == std::floor(s))) sim["substeps"].fail("substeps must be an integer in [1, 1000]");
-      o.substeps = static_cast<int>(s);
-    }
+    o.substeps = sim.integer("substeps", o.substeps, 1, 1000);
     if (sim.has("model_state")) {
       const Reader m = sim["model_state"];
       const int i = attempt(m, [&] { return findNameOrThrow(m.string(), {"measured", "reference"}, "model state"); });
@@ -558,6 +554,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
     tasks::Task::Ptr leaf = detail::buildTask(name, spec, context);
     if (spec.has("lambda")) {
       const Reader l = spec["lambda"];
+      // λ scales a velocity task's error (b = ẋ_ref + λe); no other family reads it: refused, not ignored.
+      if (context.acceleration)
+        l.fail("lambda is a velocity task's gain: an acceleration task's are kp (1/s²) and kd (1/s)");
+      if (p.contacts_ != nullptr) l.fail("lambda is a velocity task's gain: a force task has no error gain");
       const double lambda = l.number();
       attempt(l, [&] {
         leaf->setLambda(lambda);

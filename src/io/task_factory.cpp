@@ -464,11 +464,7 @@ vc::DamperOptions damperOptions(const Reader& s) {
   o.d_s = s.number("d_s", o.d_s);
   o.d_i = s.number("d_i", o.d_i);
   o.xi = s.number("xi", o.xi);
-  if (s.has("max_rows")) {
-    const double r = s["max_rows"].number();
-    if (!(r >= 1) || r != std::floor(r) || r > 1e4) s["max_rows"].fail("max_rows must be a whole number >= 1");
-    o.max_rows = static_cast<int>(r);
-  }
+  o.max_rows = s.integer("max_rows", o.max_rows, 1, 10000);
   attempt(s, [&] {
     vc::checkDamperOptions(o, "collision constraint");
     return 0;
@@ -1052,7 +1048,7 @@ Eigen::VectorXd jointValues(const Reader& r, const model::ModelInterface& model,
 const std::vector<KeyDoc>& commonTaskKeys() {
   static const std::vector<KeyDoc> keys = {
       {"type", "required: the task's type"},
-      {"lambda", "the gain (1/s) of a velocity task's error"},
+      {"lambda", "the gain (1/s) of a velocity task's error (velocity tasks only)"},
       {"weight", "a number, a list of r numbers (a diagonal) or r lists of r numbers; r = the rows after `indices`"},
       {"active", "bool (true)"},
       {"indices", "[rows]: the `%` operator; the name then stands for the SubTask, and weight applies to it"},

@@ -149,6 +149,18 @@ double Reader::number(const std::string& k, double fallback) const {
   return r.node_.IsDefined() ? r.number() : fallback;
 }
 
+int Reader::integer(int lo, int hi) const {
+  const double value = number();
+  if (!(value >= lo && value <= hi && value == std::floor(value)))
+    fail("expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " + string());
+  return static_cast<int>(value);
+}
+
+int Reader::integer(const std::string& k, int fallback, int lo, int hi) const {
+  const Reader r = (*this)[k];
+  return r.node_.IsDefined() ? r.integer(lo, hi) : fallback;
+}
+
 bool Reader::boolean() const {
   bool value = false;
   if (!node_.IsDefined() || !node_.IsScalar() || !YAML::convert<bool>::decode(node_, value))

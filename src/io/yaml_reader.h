@@ -63,6 +63,9 @@ class Reader {
   /// The same, ±∞ allowed (a key where infinity means "no limit").
   double numberOrInfinity() const;
   double number(const std::string& k, double fallback) const;
+  /// A whole number in [lo, hi] (2.5, 1e20 and −5 for a count refused with this key's line and the range).
+  int integer(int lo, int hi) const;
+  int integer(const std::string& k, int fallback, int lo, int hi) const;
   bool boolean() const;
   bool boolean(const std::string& k, bool fallback) const;
   std::string string() const;

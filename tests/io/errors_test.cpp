@@ -158,6 +158,46 @@ TEST(ProblemFileErrors, UnreadableFileAndYamlSyntax) {
   EXPECT_NE(std::string(e.what()).find("YAML syntax error"), std::string::npos) << e.what();
 }
 
+
+// A count is a whole number in its range: max_iterations −5 and 1e20 (an overflowing double → int cast, undefined
+// behaviour) both ran as IterationLimit every cycle.
+TEST(ProblemFileErrors, CountsAreWholeNumbersInTheirRange) {
+  for (const std::string value : {"-5", "1e20", "2.5", "0"}) {
+    const auto path = writeYaml("max_iterations.yaml", "model:\n  urdf: @COMAN@\ntasks:\n  Posture: {type: Postural}\n"
+                                                       "stack: \"Posture\"\nsolver: {type: iHQP, max_iterations: " +
+                                                           value + "}\n");
+    const FileError e = loadError(path);
+    expectWhere(e, path, 6, "solver.max_iterations");
+    EXPECT_NE(std::string(e.what()).find("whole number in [1, "), std::string::npos) << e.what();
+  }
+  const auto ok = writeYaml("max_iterations_ok.yaml", "model:\n  urdf: @COMAN@\ntasks:\n  Posture: {type: Postural}\n"
+                                                      "stack: \"Posture\"\nsolver: {type: iHQP, max_iterations: 50}\n");
+  EXPECT_NO_THROW(mot::io::loadProblem(ok));
+}
+
+// λ is read by velocity tasks only: on an acceleration or a force task it was accepted and ignored (Optimal, rc 0).
+TEST(ProblemFileErrors, LambdaOutsideTheVelocityFamilyIsRefused) {
+  const auto acceleration = writeYaml("lambda_acceleration.yaml", R"(model:
+  urdf: @COMAN@
+variables: inverse_dynamics
+contacts: {links: [l_sole, r_sole]}
+tasks:
+  Posture: {type: Postural, kp: 100, lambda: 12345}
+stack: "Posture"
+)");
+  const FileError a = loadError(acceleration);
+  expectWhere(a, acceleration, 6, "tasks.Posture.lambda");
+  EXPECT_NE(std::string(a.what()).find("kp"), std::string::npos) << a.what();
+  const auto force = writeYaml("lambda_force.yaml", R"(model:
+  urdf: @COMAN@
+contacts: {links: [l_sole, r_sole], type: surface}
+tasks:
+  CoM: {type: CoM, lambda: 5}
+stack: "CoM"
+)");
+  expectWhere(loadError(force), force, 5, "tasks.CoM.lambda");
+}
+
 }  // namespace
 
 // An absurd run length is refused by name (a regression: `duration: 1e9` reached std::vector::reserve and
