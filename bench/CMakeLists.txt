@@ -10,3 +10,6 @@ if(sources)
   add_executable(mot_bench ${sources})
   target_link_libraries(mot_bench PRIVATE mot_test_common mujoco::mujoco benchmark::benchmark benchmark::benchmark_main)
 endif()
+# The suites and the engine's answers and times for bench/qp_peers.py (peer QP solvers on the same problems).
+add_executable(mot_qp_suite_dump qp_peers/dump_suites.cpp)
+target_link_libraries(mot_qp_suite_dump PRIVATE mot_test_common nlohmann_json::nlohmann_json)

@@ -242,4 +242,49 @@ FarkasCheck farkasCheck(const DenseQp& qp, const Eigen::VectorXd& y, const Eigen
   return c;
 }
 
+DenseQp walkingMpcQp(int N, int variant, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(0, 1);
+  const double T = 0.1, h = 0.8, g = 9.81;
+  Eigen::Matrix3d A;
+  A << 1, T, T * T / 2, 0, 1, T, 0, 0, 1;
+  const Eigen::Vector3d B(T * T * T / 6, T * T / 2, T);
+  const Eigen::RowVector3d C(1, 0, -h / g);
+  std::vector<Eigen::Matrix3d> power(static_cast<std::size_t>(N) + 1, Eigen::Matrix3d::Identity());
+  for (int k = 1; k <= N; ++k) power[static_cast<std::size_t>(k)] = A * power[static_cast<std::size_t>(k) - 1];
+  Eigen::MatrixXd Pzs(N, 3), Pzu = Eigen::MatrixXd::Zero(N, N);
+  for (int k = 0; k < N; ++k) {
+    Pzs.row(k) = C * power[static_cast<std::size_t>(k) + 1];
+    for (int j = 0; j <= k; ++j) Pzu(k, j) = C * power[static_cast<std::size_t>(k - j)] * B;
+  }
+  const int n = 2 * N;
+  const double alpha = 1e-6 * (1 + 10 * U(rng));
+  DenseQp qp;
+  qp.H = Eigen::MatrixXd::Zero(n, n);
+  qp.H.topLeftCorner(N, N) = alpha * Eigen::MatrixXd::Identity(N, N) + Pzu.transpose() * Pzu;
+  qp.H.bottomRightCorner(N, N) = qp.H.topLeftCorner(N, N);
+  const Eigen::Vector3d x0(0.05 * (U(rng) - 0.5), 0.2 * (U(rng) - 0.5), 0), y0(0.05 * (U(rng) - 0.5), 0.2 * (U(rng) - 0.5), 0);
+  Eigen::VectorXd zx(N), zy(N);
+  for (int k = 0; k < N; ++k) {
+    const int step = (k + variant) / 8;  // a footstep every 0.8 s, alternating sides
+    zx[k] = 0.2 * step;
+    zy[k] = step % 2 ? 0.1 : -0.1;
+  }
+  qp.g.resize(n);
+  qp.g << Pzu.transpose() * (Pzs * x0 - zx), Pzu.transpose() * (Pzs * y0 - zy);
+  if (variant % 2) qp.g *= 3.0;  // tracking a reference beyond the support: many rows active
+  qp.A = Eigen::MatrixXd::Zero(n, n);
+  qp.A.topLeftCorner(N, N) = Pzu;
+  qp.A.bottomRightCorner(N, N) = Pzu;
+  qp.lA.resize(n);
+  qp.uA.resize(n);
+  for (int k = 0; k < N; ++k) {
+    const double sx = Pzs.row(k) * x0, sy = Pzs.row(k) * y0;
+    qp.lA[k] = zx[k] - 0.1 - sx;
+    qp.uA[k] = zx[k] + 0.1 - sx;
+    qp.lA[N + k] = zy[k] - 0.05 - sy + 0.02 * U(rng);
+    qp.uA[N + k] = zy[k] + 0.05 - sy - 0.02 * U(rng);
+  }
+  return qp;
+}
+
 }  // namespace mot::testing

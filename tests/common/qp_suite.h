@@ -42,4 +42,11 @@ struct FarkasCheck {
 };
 FarkasCheck farkasCheck(const DenseQp& qp, const Eigen::VectorXd& y, const Eigen::VectorXd& z);
 
+/// A walking MPC QP of the kind of the public robotics sets: a linear inverted pendulum's ZMP (CoM height
+/// 0.8 m) kept in a moving support interval, condensed over N steps of 0.1 s with the jerks of both axes as
+/// x (n = 2N, 2N rows, H = αI + PzuᵀPzu per axis: definite, of condition ~1e12 for long horizons). `variant`
+/// shifts the footsteps; an odd one tracks a reference beyond the supports (many rows active). Feasible in
+/// exact arithmetic (Pzu is invertible), though over long horizons only with enormous jerks.
+DenseQp walkingMpcQp(int N, int variant, std::mt19937& rng);
+
 }  // namespace mot::testing
