@@ -5,7 +5,10 @@
 //     auto p = mot::io::loadProblem("examples/squat.yaml");
 //     Eigen::VectorXd v;
 //     p.update();            // model.update(), then every task and constraint (AutoStack::update)
-//     p.solve(v);            // the file's solver on the stack's problem
+//     const auto status = p.solve(v);        // the file's solver on the stack's problem
+//     p.autoStack().afterSolve(status, v);   // once per cycle: the safe fallback on failure, and v to every
+//                                            // task and constraint with memory (MinimumAcceleration,
+//                                            // JointLimits' command, AccelerationLimits); solve() does not
 //
 // The returned LoadedProblem owns everything (model, contacts, tasks, constraints, AutoStack, solver); its
 // tasks share the model's and the contacts' ownership, so one taken out of it stays valid. Movable, not copyable.
@@ -209,7 +212,8 @@ class LoadedProblem {
   /// model.update() (the state the user set with model().setJointPosition, initially the file's
   /// configuration), then AutoStack::update().
   void update();
-  /// One solve of the current problem (after update()). x is resized to n if needed.
+  /// One solve of the current problem (after update()). x is resized to n if needed. It does not call
+  /// autoStack().afterSolve(): a control loop calls that once per cycle (see the usage above).
   solvers::Status solve(Eigen::VectorXd& x);
   /// Re-initialises the solver's workspace (drops its warm start), e.g. before an independent solve.
   void resetSolver();
