@@ -147,8 +147,21 @@ class MjcfWriter {
   }
 
  private:
-  // `depth`: 1 for a body of the world, one more for each body below.
+  // `depth`: 1 for a body of the world, one more for each body below. The recursion is one level per body of
+  // a chain (up to MuJoCo's 1023): its frames hold only indices, the work is in helpers that return before
+  // the next level (a sanitizer build's frames are ten times larger: 8 MB of stack were not enough inline).
   void writeBody(int index, int indent, bool add_free_joint, int depth) {
+    openBody(index, indent, add_free_joint);
+    for (int child : urdf_.links[static_cast<std::size_t>(index)].children) writeChild(child, indent + 2, depth + 1);
+    closeBody(indent);
+  }
+
+  [[gnu::noinline]] void closeBody(int indent) {
+    out_ << std::string(static_cast<std::size_t>(indent), ' ') << "</body>\n";
+  }
+
+  // The body's element, inertial, joint and geoms, up to its children.
+  [[gnu::noinline]] void openBody(int index, int indent, bool add_free_joint) {
     const detail::UrdfLink& link = urdf_.links[static_cast<std::size_t>(index)];
     const std::string pad(static_cast<std::size_t>(indent), ' ');
     const Eigen::Vector3d p = link.parent_T_joint.translation();
@@ -199,14 +212,16 @@ class MjcfWriter {
       }
     }
     if (physics_) writeGeoms(link, pad + "  ");
-    for (int child : link.children) writeChild(child, indent + 2, depth + 1);
-    out_ << pad << "</body>\n";
   }
 
   // MuJoCo's XML reader (tinyxml2) refuses elements nested about 500 deep, so a long chain goes on in an
   // included file every kBodiesPerFile bodies: each file stays shallow, and MuJoCo joins them into one tree.
   void writeChild(int index, int indent, int depth) {
     if (depth % kBodiesPerFile != 0) return writeBody(index, indent, false, depth);
+    writeIncluded(index, indent, depth);
+  }
+
+  [[gnu::noinline]] void writeIncluded(int index, int indent, int depth) {
     const std::string name = "mot_bodies_" + std::to_string(files_.size()) + ".xml";
     const std::size_t slot = files_.size();
     files_.emplace_back(name, "");
