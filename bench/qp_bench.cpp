@@ -10,9 +10,10 @@
 #include "mot/qp/solver.h"
 #include "mot/solvers/ehqp.h"
 #include "mot/solvers/ihqp.h"
+#include "mot/common/math.h"
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols) {
   std::normal_distribution<double> normal;

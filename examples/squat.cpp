@@ -82,12 +82,9 @@ int run(const std::string& models, const std::string& csv_path, const char* labe
     com->setReference(com0 - Eigen::Vector3d(0, 0, kDepth * s), Eigen::Vector3d(0, 0, -kDepth * rate));
     model->setJointPosition(q);
     model->update();
-    stack.update();
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto status = solver.solve(stack.problem(), v);
-    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    if (status != mot::solvers::Status::Optimal) ++failures;
-    stack.afterSolve(status, v);  // the one safe pattern: a failed cycle brakes instead of replaying a stale v
+    // update → solve → afterSolve: a failed cycle brakes (the safe fallback) instead of replaying a stale v
+    const auto [status, fallback, us] = stack.step(solver, v);
+    if (fallback) ++failures;
     double violation = 0;  // of the position limits, at this cycle's q
     for (int i = 7; i < model->nq(); ++i)
       violation = std::max({violation, q[i] - model->qMax()[i], model->qMin()[i] - q[i]});

@@ -163,10 +163,8 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
     model->setJointVelocity(sim.v());
     model->update();
     com->setReference(c0 - Vector3d(0, 0, d), -Vector3d(0, 0, dv), -Vector3d(0, 0, da));
-    stack.update();
-    const auto status = solver.solve(stack.problem(), sol);
-    stack.afterSolve(status, sol);
-    failed += status != mot::solvers::Status::Optimal;
+    const auto cycle = stack.step(solver, sol);  // update → solve → afterSolve
+    failed += cycle.fallback;
     id.compute(sol.segment(qdd, nv), sol.segment(w, contacts->n()));
     sim.setTorque(id.generalizedForces());
     double load = 0;
@@ -190,7 +188,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
     const auto& wr = sim.contactWrench(1);
     csv << t << ',' << sim.q()[0] << ',' << sim.q()[1] << ',' << sim.q()[2] << ',' << c.z() << ',' << c0.z() - d << ','
         << sl << ',' << sr << ',' << load << ',' << wl[2] << ',' << wl.head<2>().norm() << ',' << wr[2] << ','
-        << wr.head<2>().norm() << ',' << mot::solvers::toString(status) << '\n';
+        << wr.head<2>().norm() << ',' << mot::solvers::toString(cycle.status) << '\n';
     if (sim.q()[2] < q[2] - 0.3) break;  // fallen
   }
   // A squat reports its depth (its reference is out of reach by design), the others their CoM error.

@@ -276,10 +276,12 @@ std::string shellQuote(const std::string& s) {
   return out + "'";
 }
 
-// Progress on stderr, drawn only once the run has lasted a second (short runs stay quiet), 10 times a second.
+// Progress on stderr, drawn only once the run has lasted a second (short runs stay quiet), 10 times a second,
+// and only on a terminal: a log file or a pipe would collect every '\r' frame.
 class ProgressBar {
  public:
   void operator()(int done, int total) {
+    if (!terminal_) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - start_ < std::chrono::seconds(1) && done < total) return;
     if (!drawn_ && done == total) return;
@@ -296,6 +298,7 @@ class ProgressBar {
  private:
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
   bool drawn_ = false;
+  bool terminal_ = isatty(fileno(stderr)) != 0;
 };
 
 // SIGINT or SIGTERM during a closed loop: the cycle running ends, then the run finishes as one that ended

@@ -70,13 +70,30 @@ void bindIo(py::module_& m) {
       .def("setTime", &io::LoadedProblem::setTime, py::arg("t"), "The trajectories' references at time t (s).")
       .def("update", &io::LoadedProblem::update, "model.update(), then every task and constraint.")
       .def(
+          "step",
+          [](io::LoadedProblem& p) {
+            Eigen::VectorXd x = p.solver().solution();
+            const auto cycle = p.step(x);
+            return py::make_tuple(cycle.status, x, cycle.fallback);
+          },
+          "One control cycle on the model's state: model.update(), the stack's update, the solve, afterSolve. "
+          "Returns (status, x to apply, fallback).")
+      .def(
+          "afterSolve",
+          [](io::LoadedProblem& p, solvers::Status status, Eigen::VectorXd x) {
+            const bool fallback = p.autoStack().afterSolve(status, x);
+            return py::make_tuple(x, fallback);
+          },
+          py::arg("status"), py::arg("x"), "autoStack's afterSolve: for a loop that calls update() and solve().")
+      .def(
           "solve",
           [](io::LoadedProblem& p) {
             Eigen::VectorXd x;
             const auto status = p.solve(x);
             return py::make_tuple(status, x);
           },
-          "One solve of the file's solver on the current problem (after update()): (status, x).")
+          "One solve of the file's solver on the current problem (after update()): (status, x). A loop calls "
+          "afterSolve(status, x) too, or step() for the whole cycle.")
       .def("resetSolver", &io::LoadedProblem::resetSolver);
   io.def(
       "loadProblem",

@@ -36,8 +36,9 @@ void bindHierarchicalSolver(py::module_& m) {
             return py::make_tuple(status, x);
           },
           py::arg("problem"),
-          "One control cycle: returns (status, x). On failure x is the last good solution: pass both to "
-          "stack.afterSolve(status, x), which returns the x to apply (the safe fallback on a failure).")
+          "One solve: returns (status, x). On failure x is the last good solution: pass both to "
+          "stack.afterSolve(status, x), which returns the x to apply (the safe fallback on a failure); "
+          "stack.step(solver) is the whole cycle.")
       .def(
           "solve",
           [](HierarchicalSolver& self, const stack::AutoStack& s) {
@@ -46,8 +47,9 @@ void bindHierarchicalSolver(py::module_& m) {
             return py::make_tuple(status, x);
           },
           py::arg("stack"),
-          "One control cycle on the stack's problem: (status, x). Apply `x, fallback = stack.afterSolve(status, x)`"
-          " before using x: on a failure x is the last good solution, and afterSolve replaces it by the safe fallback.")
+          "One solve of the stack's problem: (status, x). Apply `x, fallback = stack.afterSolve(status, x)`"
+          " before using x: on a failure x is the last good solution, and afterSolve replaces it by the safe fallback."
+          " stack.step(solver) is the whole cycle.")
       .def("solution", &HierarchicalSolver::solution, py::return_value_policy::copy)
       .def("freedom", &HierarchicalSolver::freedom)
       .def("failedLevel", &HierarchicalSolver::failedLevel)

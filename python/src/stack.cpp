@@ -113,7 +113,18 @@ void bindAutoStack(py::module_& m) {
   py::class_<AutoStack, AutoStack::Ptr>(m, "AutoStack",
                                         "A Stack as the solvers' Problem; update() refills it every cycle.")
       .def(py::init<Stack>(), py::arg("stack"), "From a Stack, a Level or a task.")
-      .def("update", &AutoStack::update, "Updates every task and constraint once, then refills problem().")
+      .def(
+          "step",
+          [](AutoStack& s, solvers::HierarchicalSolver& solver) {
+            Eigen::VectorXd x = solver.solution();
+            const auto cycle = s.step(solver, x);
+            return py::make_tuple(cycle.status, x, cycle.fallback);
+          },
+          py::arg("solver"),
+          "One control cycle on the model's current state (update the model first): update(), the solve, "
+          "afterSolve. Returns (status, x to apply, fallback).")
+      .def("update", &AutoStack::update,
+           "Updates every task and constraint once, then refills problem(). Pure: step() is the cycle.")
       .def(
           "afterSolve",
           [](AutoStack& s, solvers::Status status, Eigen::VectorXd x) {

@@ -74,3 +74,53 @@ def test_load_problem_gives_the_file_and_keeps_it_alive():
             raise AssertionError("loaded")
         except ValueError as e:
             assert part in str(e)
+
+
+def test_step_is_the_whole_cycle_and_matches_the_three_calls():
+    # examples/squat.yaml for 300 cycles, once with step() and once with update(), solve(), afterSolve():
+    # the same numbers; without afterSolve the memory of MinimumAcceleration and JointLimits never advances.
+    import numpy as np
+
+    path = os.path.join(HERE, "..", "..", "examples", "squat.yaml")
+
+    def drift(loop):
+        p = mot.io.loadProblem(path)
+        model, q0 = p.model(), p.initialConfiguration()
+        q, dt = q0.copy(), p.run()["dt"]
+        for k in range(300):
+            p.setTime(k * dt)
+            model.setJointPosition(q)
+            if loop == "step":
+                status, v, fallback = p.step()
+                assert status == mot.solvers.Status.Optimal and not fallback
+            else:
+                p.update()
+                status, v = p.solve()
+                if loop == "three":
+                    v, fallback = p.afterSolve(status, v)
+            q = model.integrate(q, v, dt)
+        return np.linalg.norm(q - q0)
+
+    step, three, without = drift("step"), drift("three"), drift("without")
+    assert step == three
+    assert abs(step - without) > 1e-3
+
+
+def test_autostack_step_advances_an_admittance_once_per_cycle(panda):
+    import numpy as np
+    from mot.tasks.velocity import CartesianAdmittance
+
+    hand = CartesianAdmittance("hand", panda, "panda_hand", "panda_hand", 1e-3)
+    hand.setCompliance(np.array([0.01, 0, 0, 0, 0, 0]))
+    hand.setCutoffFrequency(float("inf"))
+    R = panda.getPose("panda_hand")[:3, :3]
+    hand.setMeasuredWrench(np.concatenate([R.T @ np.array([5.0, 0, 0]), np.zeros(3)]))
+    stack = mot.stack.AutoStack(hand)
+    solver = mot.solvers.Ehqp(stack)
+    stack.update()
+    stack.update()  # pure: still one cycle's displacement
+    assert abs(hand.displacement()[0] - 1e-3 * 0.05) < 1e-15
+    for k in range(1, 4):
+        status, v, fallback = stack.step(solver)
+        assert status == mot.solvers.Status.Optimal and not fallback and v.shape == (panda.nv(),)
+        assert abs(hand.displacement()[0] - k * 1e-3 * 0.05) < 1e-15

@@ -4,9 +4,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
+
 namespace mot::constraints {
 namespace {
-
 const std::vector<Constraint::Ptr>& checked(const std::vector<Constraint::Ptr>& cs) {
   if (cs.empty()) throw std::invalid_argument("Aggregated constraint: needs at least one constraint");
   for (const auto& c : cs) {
@@ -48,7 +49,6 @@ Aggregated::Aggregated(std::vector<Constraint::Ptr> constraints, std::string nam
 }
 
 void Aggregated::computeConstraint() {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   if (hasBounds()) {
     lower_.setConstant(-kInf);
     upper_.setConstant(kInf);

@@ -4,11 +4,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
+
 namespace mot::constraints {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}
 
 Constraint::Constraint(std::string name, int n, int rows, bool has_bounds) : name_(std::move(name)), n_(n) {
   if (n < 0 || rows < 0) throw std::invalid_argument("constraint '" + name_ + "': negative size");

@@ -3,9 +3,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
+
 namespace mot::constraints {
 namespace {
-
 const Constraint::Ptr& checked(const Constraint::Ptr& c) {
   if (!c) throw std::invalid_argument("SubConstraint: null constraint");
   return c;
@@ -46,7 +47,6 @@ SubConstraint::SubConstraint(Constraint::Ptr constraint, std::vector<int> rows, 
 }
 
 void SubConstraint::computeConstraint() {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const Constraint& c = *child_[0];
   for (int i = 0; i < lower_.size(); ++i) {
     const bool keep = keep_bound_[static_cast<std::size_t>(i)];

@@ -3,6 +3,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
+
 namespace mot::constraints {
 namespace {
 const tasks::Task::Ptr& checked(const tasks::Task::Ptr& t) {
@@ -18,8 +20,12 @@ TaskToConstraint::TaskToConstraint(tasks::Task::Ptr task, Type type)
   if (!task_[0]->blocks().empty()) setBlocks(task_[0]->blocks());
 }
 
+std::string TaskToConstraint::rowName(int row) const {
+  if (row < 0 || row >= rows()) return Constraint::rowName(row);
+  return name() + "[" + task_[0]->rowLabel(row) + "]";
+}
+
 void TaskToConstraint::computeConstraint() {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const tasks::Task& t = *task_[0];
   A_ = t.A();
   switch (type_) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mot/common/math.h"
 #include "mot/stack/diagnostics.h"
 #include "mot/stack/placed.h"
 #include "mot/tasks/acceleration/cartesian.h"
@@ -20,26 +21,22 @@
 
 namespace mot::io::detail {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}
 
-CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
+CycleSolve stepAndRecord(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
                          bool smoothness) {
-  const auto t0 = std::chrono::steady_clock::now();
-  CycleSolve c{p.solve(v), 0.0, false};
-  c.solve_us = elapsedUs(t0);
+  // One cycle: a failed one applies the safe fallback (never the stale last solution), and the tasks and
+  // constraints with memory advance with what was applied.
+  const auto cycle = p.autoStack().step(p.solver(), v);
+  CycleSolve c{cycle.status, cycle.solve_us, cycle.fallback};
   solve_times.add(c.solve_us);
   ++run.status_counts[static_cast<std::size_t>(c.status)];
-  // The first failure of the run is diagnosed once (it allocates; later cycles only count, RunResult::levels).
-  if (c.status != solvers::Status::Optimal && run.fallbacks == 0 && run.first_failure.empty()) {
-    for (const auto& level : p.diagnose(c.status, v))
+  // The first failure of the run is diagnosed once (it allocates; later cycles only count, RunResult::levels),
+  // at the solver's last good solution (v is the fallback now).
+  if (c.fallback && run.fallbacks == 0 && run.first_failure.empty()) {
+    for (const auto& level : p.diagnose(c.status, p.solver().solution()))
       if (level.level == p.solver().failedLevel()) run.first_failure = stack::describe({level});
     if (!run.first_failure.empty() && run.first_failure.back() == '\n') run.first_failure.pop_back();
   }
-  // A failed cycle applies the safe fallback (never the stale last solution); tasks and constraints with
-  // memory get what was applied.
-  c.fallback = p.autoStack().afterSolve(c.status, v);
   run.fallbacks += c.fallback ? 1 : 0;
   if (smoothness) run.smoothness.add(v);
   run.levels.add(p.autoStack(), &p.solver(), c.status, t, v);

@@ -28,9 +28,10 @@ inline double median(std::vector<double>& x) {
   return x[x.size() / 2];
 }
 
-/// One solve of a closed loop, as mot run and mot sim make it: the solver, then AutoStack::afterSolve (the
-/// safe fallback on a failure, the after-solve hooks), then the run's bookkeeping (status counts, failed
-/// cycles, smoothness, the levels' attainment, solve time in `solve_times`). No allocation.
+/// One cycle of a closed loop, as mot run and mot sim make it, on the model updated by the caller:
+/// AutoStack::step with the file's solver (update, solve, the safe fallback on a failure, the after-solve
+/// hooks), then the run's bookkeeping (status counts, failed cycles, smoothness, the levels' attainment,
+/// solve time in `solve_times`). No allocation.
 struct CycleSolve {
   solvers::Status status;
   double solve_us;
@@ -38,7 +39,7 @@ struct CycleSolve {
 };
 /// `t`: the cycle's time (for RunResult::levels). `smoothness`: the solution is a velocity, measured by
 /// run.smoothness (an inverse-dynamics loop measures the robot's velocity itself).
-CycleSolve solveAndApply(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
+CycleSolve stepAndRecord(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
                          bool smoothness = true);
 
 class ProblemColumns {

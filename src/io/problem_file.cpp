@@ -117,6 +117,11 @@ void LoadedProblem::update() {
   auto_stack_->update();
 }
 
+stack::AutoStack::Cycle LoadedProblem::step(Eigen::VectorXd& x) {
+  model_->update();
+  return auto_stack_->step(*solver_, x);
+}
+
 solvers::Status LoadedProblem::solve(Eigen::VectorXd& x) {
   return solver_->solve(auto_stack_->problem(), x);
 }
@@ -644,8 +649,8 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
                     "in the stack expression at column " + std::to_string(e.column()) + ": " + e.reason() + "\n    " +
                         shown + "\n    " + std::string(at - from + (from > 0 ? 3 : 0), ' ') + "^");
   }
+  // The constructor updates the stack once: problem() holds the file's first cycle.
   p.auto_stack_ = attempt(stack_node, [&] { return std::make_unique<stack::AutoStack>(std::move(stack)); });
-  p.auto_stack_->update();
   for (const auto& level : p.auto_stack_->stack().levels()) p.level_labels_.push_back(label(level.task.get(), labels));
 
   // ---- the solver ----

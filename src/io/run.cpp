@@ -1,5 +1,6 @@
 #include "mot/io/run.h"
 
+#include "mot/common/math.h"
 #include "measurements.h"
 #include "problem_columns.h"
 #include "run_recorder.h"
@@ -22,12 +23,6 @@
 #include "mot/tasks/velocity/postural.h"
 
 namespace mot::io {
-
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
 
 TimeStats::TimeStats(std::int64_t expected) {
   if (expected <= kExactTimes) times_.reserve(static_cast<std::size_t>(std::max<std::int64_t>(expected, 0)));
@@ -234,12 +229,10 @@ RunResult runClosedLoop(LoadedProblem& p, const RunOptions& options) {
     p.setTime(t);
     model.setJointPosition(q);
     model.setJointVelocity(v);  // the robot moves at the velocity applied last cycle (h(q, v), twists)
-    if (measurements.any()) {  // the ideal sensors read the robot at this cycle's state
-      model.update();
+    model.update();  // once per cycle: the sensors and the stack read the same state
+    if (measurements.any())  // the ideal sensors read the robot at this cycle's state
       measurements.readIdeal(t);
-    }
-    p.update();
-    const auto solve = detail::solveAndApply(p, t, id ? x : v, result, times, !id);
+    const auto solve = detail::stepAndRecord(p, t, id ? x : v, result, times, !id);
     if (id) {
       step = v + 0.5 * dt * x.head(nv);  // the mean velocity over the period
       v += dt * x.head(nv);

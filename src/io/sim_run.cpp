@@ -123,13 +123,11 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
     p.setTime(t);
     model.setJointPosition(q_model);
     model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? v_measured : v);
-    if (measurements.any()) {  // the sensors: force-torque at the admittance tasks' links, the servo torques
-      model.update();
+    model.update();  // once per cycle: the sensors and the stack read the same state
+    if (measurements.any())  // the sensors: force-torque at the admittance tasks' links, the servo torques
       measurements.readSimulator(simulator);
-    }
-    p.update();
-    // solve (and the safe fallback on a failure)
-    const auto solve = detail::solveAndApply(p, t, id ? x : v, run, solve_times, !id);
+    // the cycle: the stack, the solve, the safe fallback on a failure, the after-solve hooks
+    const auto solve = detail::stepAndRecord(p, t, id ? x : v, run, solve_times, !id);
     // act
     if (id) {
       inverse_dynamics->compute(x.head(nv), x.tail(x.size() - nv));

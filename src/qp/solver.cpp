@@ -6,9 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include "mot/common/math.h"
+
 namespace mot::qp {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int8_t kFree = 0, kLowerActive = 1, kUpperActive = 2, kEqualityActive = 3, kSkipped = 4;
 // A side that depends on the active rows and is implied by their data, though x reads it violated (rounding
 // in x, amplified by a semi-definite H): left out of the rest of this solve's scans, judged by finalCheck.

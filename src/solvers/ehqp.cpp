@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "mot/common/warnings.h"
 #include "null_space_update.h"
 #include "sparse_product.h"
 #include "weight_root.h"
@@ -53,6 +55,33 @@ void Ehqp::init(const Problem& problem) {
   rhs_.setZero(rows_cap_ + n);
   if (solution_.size() != n_) solution_.setZero(n_);
   freedom_.assign(levels, n_);
+  warnIgnored(problem);
+}
+
+void Ehqp::warnIgnored(const Problem& problem) {
+  // What the recursion leaves out (see the header), said once per process: a run whose every cycle is
+  // "Optimal" may still violate these rows, and the summary's Optimal count would not say why.
+  auto inequalities = [](const LinearConstraints& c) {
+    int count = 0;
+    for (Eigen::Index r = 0; r < c.lower.size(); ++r) count += c.lower[r] != c.upper[r] ? 1 : 0;
+    return count;
+  };
+  ignored_rows_ = inequalities(problem.global);
+  bool linear = false;
+  for (const auto& level : problem.levels) {
+    ignored_rows_ += inequalities(level.constraints);
+    linear = linear || level.c.size() > 0;
+  }
+  ignored_bounds_ = 0;
+  for (Eigen::Index j = 0; j < problem.lower_bound.size(); ++j)
+    ignored_bounds_ += std::isfinite(problem.lower_bound[j]) || std::isfinite(problem.upper_bound[j]) ? 1 : 0;
+  if (ignored_rows_ == 0 && ignored_bounds_ == 0 && !linear) return;
+  std::string what;
+  if (ignored_rows_ > 0) what += std::to_string(ignored_rows_) + " inequality rows";
+  if (ignored_bounds_ > 0) what += (what.empty() ? "" : ", ") + std::to_string(ignored_bounds_) + " variable bounds";
+  if (linear) what += (what.empty() ? std::string() : ", ") + "the levels' linear terms";
+  warn("eHQP ignores this problem's " + what +
+       ": its solutions may violate them while every solve is Optimal (iHQP honours them)");
 }
 
 bool Ehqp::shapeMatches(const Problem& p) const {

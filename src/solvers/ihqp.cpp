@@ -4,14 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "mot/common/math.h"
 #include "null_space_update.h"
 #include "sparse_product.h"
 #include "weight_root.h"
 
 namespace mot::solvers {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 bool noNan(const Eigen::VectorXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (std::isnan(v[i])) return false;

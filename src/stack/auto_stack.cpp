@@ -1,18 +1,17 @@
 #include "mot/stack/auto_stack.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
 #include "mot/constraints/acceleration/torque_limits.h"
 #include "mot/tasks/acceleration/dynamic_feasibility.h"
 #include "node_walk.h"
 
 namespace mot::stack {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 int localRows(const Level& level) {
   int rows = 0;
   for (const auto& c : level.constraints) rows += c->rows() + (c->hasBounds() ? c->n() : 0);
@@ -140,6 +139,14 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
   update();
 }
 
+AutoStack::Cycle AutoStack::step(solvers::HierarchicalSolver& solver, Eigen::VectorXd& x) {
+  update();
+  const auto t0 = std::chrono::steady_clock::now();
+  const solvers::Status status = solver.solve(problem_, x);
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  return {status, afterSolve(status, x), us};
+}
+
 void AutoStack::update() {
   for (tasks::Task* t : tasks_) t->updateNode();
   for (constraints::Constraint* c : constraints_) c->updateNode();
@@ -195,6 +202,9 @@ void AutoStack::safeFallback(Eigen::Ref<Eigen::VectorXd> x) const {
 }
 
 bool AutoStack::afterSolve(solvers::Status status, Eigen::VectorXd& x) {
+  if (x.size() != n() && x.size() != 0)
+    throw std::invalid_argument("AutoStack::afterSolve: x has size " + std::to_string(x.size()) + ", the problem n = " +
+                                std::to_string(n()) + " (empty is accepted: a first solve that failed)");
   const bool failed = status != solvers::Status::Optimal || x.size() != n() || !x.allFinite();
   if (x.size() != n()) x.setZero(n());
   if (failed) {

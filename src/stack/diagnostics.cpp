@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <limits>
 
+#include "mot/common/math.h"
 #include "mot/qp/solver.h"
 
 namespace mot::stack {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // One row of a level's QP, in the original variables: lower ≤ a x ≤ upper, named per side (a global bound's
 // two sides may come from different constraints).
 struct Row {
@@ -117,6 +116,7 @@ RowNames levelRowNames(const AutoStack& stack, int level, const std::vector<std:
   for (const Row& r : rows) {
     names.lower.push_back(sided(r, -1.0));
     names.upper.push_back(sided(r, 1.0));
+    names.equality.push_back(r.lower == r.upper);
   }
   return names;
 }
@@ -145,10 +145,14 @@ std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Hier
       Eigen::VectorXd y(solver.levelMultiplierRows(i)), z(n);
       if (solver.levelMultipliers(i, y, z)) {
         for (Eigen::Index r = 0; r < y.size(); ++r)
-          if (y[r] != 0.0) d.active.push_back({sided(rows[static_cast<std::size_t>(r)], y[r]), y[r]});
-        for (std::size_t j = 0; j < bounds.size(); ++j)
-          if (z[static_cast<Eigen::Index>(j)] != 0.0)
-            d.active.push_back({sided(bounds[j], z[static_cast<Eigen::Index>(j)]), z[static_cast<Eigen::Index>(j)]});
+          if (y[r] != 0.0) {
+            const Row& row = rows[static_cast<std::size_t>(r)];
+            d.active.push_back({sided(row, y[r]), y[r], row.lower == row.upper});
+          }
+        for (std::size_t j = 0; j < bounds.size(); ++j) {
+          const double zj = z[static_cast<Eigen::Index>(j)];
+          if (zj != 0.0) d.active.push_back({sided(bounds[j], zj), zj, bounds[j].lower == bounds[j].upper});
+        }
       }
     } else if (i == solver.failedLevel() && status == solvers::Status::Infeasible) {
       std::vector<Row> rows = levelRows(stack, i, variable_names);
@@ -183,11 +187,13 @@ std::string describe(const std::vector<LevelDiagnosis>& levels) {
       std::snprintf(number, sizeof number, "%.4g", d.cost);
       s += std::string(d.attained ? "attained" : "unattained") + ", cost " + number;
     }
-    if (!d.active.empty()) {
-      s += "; saturated:";
-      for (std::size_t k = 0; k < d.active.size(); ++k) {
-        std::snprintf(number, sizeof number, "%.3g", d.active[k].multiplier);
-        s += (k ? ", " : " ") + d.active[k].name + " (" + number + ")";
+    for (const bool equalities : {false, true}) {
+      bool first = true;
+      for (const NamedRow& row : d.active) {
+        if (row.equality != equalities) continue;
+        std::snprintf(number, sizeof number, "%.3g", row.multiplier);
+        s += (first ? (equalities ? "; equalities: " : "; saturated: ") : ", ") + row.name + " (" + number + ")";
+        first = false;
       }
     }
     if (!d.conflict.empty()) {

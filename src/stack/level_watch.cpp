@@ -105,23 +105,38 @@ std::string LevelWatch::summary(const AutoStack& stack, const std::vector<std::s
       if ((k < w.lower.size() ? w.lower[k] : w.upper[k - w.lower.size()]) > 0) order.push_back(k);
     auto count = [&](std::size_t k) { return k < w.lower.size() ? w.lower[k] : w.upper[k - w.lower.size()]; };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return count(a) > count(b); });
-    if (!order.empty()) {
-      const RowNames names = levelRowNames(stack, static_cast<int>(i), variable_names);
+    // Equality rows push at every cycle: listed apart, after the inequalities that reached a limit.
+    std::vector<std::size_t> saturated, equalities;
+    RowNames names;
+    if (!order.empty()) names = levelRowNames(stack, static_cast<int>(i), variable_names);
+    auto nameOf = [&](std::size_t k) -> const std::string& {
+      return k < w.lower.size() ? names.lower[k] : names.upper[k - w.lower.size()];
+    };
+    for (const std::size_t k : order) {
+      const std::size_t row = k < w.lower.size() ? k : k - w.lower.size();
+      (row < names.equality.size() && names.equality[row] ? equalities : saturated).push_back(k);
+    }
+    const std::size_t most = static_cast<std::size_t>(std::max(rows, 0));
+    if (!saturated.empty()) {
       out += "; saturated:";
-      const std::size_t shown = std::min(order.size(), static_cast<std::size_t>(std::max(rows, 0)));
+      const std::size_t shown = std::min(saturated.size(), most);
       for (std::size_t s = 0; s < shown; ++s) {
-        const std::size_t k = order[s];
-        const std::string& name = k < w.lower.size() ? names.lower[k] : names.upper[k - w.lower.size()];
-        std::snprintf(text, sizeof text, " (%lld cycles)", static_cast<long long>(count(k)));
-        out += (s ? ", " : " ") + name + text;
+        std::snprintf(text, sizeof text, " (%lld cycles)", static_cast<long long>(count(saturated[s])));
+        out += (s ? ", " : " ") + nameOf(saturated[s]) + text;
       }
-      if (shown < order.size()) out += ", and " + std::to_string(order.size() - shown) + " more";
+      if (shown < saturated.size()) out += ", and " + std::to_string(saturated.size() - shown) + " more";
+    }
+    if (!equalities.empty()) {
+      out += "; equalities held:";
+      const std::size_t shown = std::min(equalities.size(), most);
+      for (std::size_t s = 0; s < shown; ++s) out += (s ? ", " : " ") + nameOf(equalities[s]);
+      if (shown < equalities.size()) out += ", and " + std::to_string(equalities.size() - shown) + " more";
     }
     if (rows_ && w.unsolved > 0) {
       std::snprintf(text, sizeof text, "%s not solved at %lld of those cycles (a failed cycle)", order.empty() ? ";" : ",",
                     static_cast<long long>(w.unsolved));
       out += text;
-    } else if (rows_ && order.empty()) {
+    } else if (rows_ && saturated.empty()) {
       out += "; no row saturated (the levels above, or the task's own rank, hold it)";
     }
     out += "\n";

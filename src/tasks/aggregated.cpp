@@ -62,6 +62,14 @@ bool Aggregated::isFlattenable() const {
   return true;
 }
 
+std::string Aggregated::rowLabel(int row) const {
+  for (const auto& t : tasks_) {
+    if (row < t->rows()) return t->name() + "." + t->rowLabel(row);
+    row -= t->rows();
+  }
+  return Task::rowLabel(row);
+}
+
 void Aggregated::computeAB() {
   int row = 0;
   if (c_.size() > 0) c_.setZero();

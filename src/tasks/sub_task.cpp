@@ -40,6 +40,11 @@ SubTask::SubTask(Task::Ptr task, std::vector<int> rows, std::string name)
   if (!child_[0]->blocks().empty()) setBlocks(child_[0]->blocks());
 }
 
+std::string SubTask::rowLabel(int row) const {
+  if (row < 0 || row >= static_cast<int>(rows_.size())) return Task::rowLabel(row);
+  return child_[0]->rowLabel(rows_[static_cast<std::size_t>(row)]);
+}
+
 void SubTask::computeAB() {
   const Task& t = *child_[0];
   const int r = rows();

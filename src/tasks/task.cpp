@@ -32,6 +32,8 @@ const std::vector<Task::Ptr>& Task::children() const {
 
 void Task::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {}
 
+std::string Task::rowLabel(int row) const { return std::to_string(row); }
+
 void Task::update() {
   for (const Ptr& child : children()) child->update();
   updateNode();

@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "mot/common/math.h"
 
 namespace mot::testing {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 double toAlglib(double v) { return v == kInf ? alglib::fp_posinf : (v == -kInf ? alglib::fp_neginf : v); }
 }  // namespace

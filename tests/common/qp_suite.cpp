@@ -6,10 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "mot/common/math.h"
 
 namespace mot::testing {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 Eigen::VectorXd uniform(std::mt19937& rng, int n, double lo, double hi) {
   std::uniform_real_distribution<double> U(lo, hi);

@@ -36,6 +36,7 @@
 #include <Eigen/LU>
 
 #include "mot/qp/solver.h"
+#include "mot/common/math.h"
 
 namespace {
 
@@ -44,7 +45,7 @@ using Eigen::VectorXd;
 using mot::qp::Solver;
 using mot::qp::Status;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 constexpr double kTol = 1e-6;  // certificate tolerance, relative (the solver aims at 1e-12-level residuals)
 
 // Bytes in order; zeros once the input is used up.

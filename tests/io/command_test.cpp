@@ -439,3 +439,29 @@ TEST(MotCommand, AFailedOutputKeepsTheOthers) {
   EXPECT_TRUE(std::filesystem::exists(out_dir + "/blocked_mat_joints.csv")) << out;
   EXPECT_TRUE(std::filesystem::exists(out_dir + "/blocked_mat.csv")) << out;
 }
+
+// eHQP ignores inequalities: every front end says so, once, and names what it ignores. The squat's
+// JointLimits, VelocityLimits and AccelerationLimits are bounds on every velocity coordinate.
+TEST(MotCommand, EhqpOnAProblemWithInequalitiesSaysItIgnoresThem) {
+  int status = 0;
+  const std::string out = runCommand(kApp + " solve '" + kExamples + "squat.yaml' --solver eHQP 2>&1", status);
+  EXPECT_EQ(status, 0) << out;
+  const std::string text = "MoT warning: eHQP ignores this problem's";
+  ASSERT_NE(out.find(text), std::string::npos) << out;
+  EXPECT_EQ(out.find(text), out.rfind(text)) << "said more than once:\n" << out;
+  EXPECT_NE(out.find("variable bounds"), std::string::npos) << out;
+  const std::string quiet = runCommand(kApp + " solve '" + kExamples + "squat.yaml' 2>&1", status);
+  EXPECT_EQ(quiet.find("eHQP ignores"), std::string::npos) << quiet;  // iHQP honours them
+}
+
+// The progress bar is for a terminal: a run whose stderr is a pipe or a log gets no '\r' frames, however long.
+TEST(MotCommand, NoProgressBarFramesOutsideATerminal) {
+  // 30,000 cycles: several seconds, well past the one second after which a terminal gets the bar.
+  const std::string path = writeYaml("progress_squat.yaml", mot::testing::exampleText("squat.yaml", {{"duration: 5", "duration: 30"}}));
+  const std::string out_dir = ::testing::TempDir() + "mot_io_progress";
+  int status = 0;
+  const std::string out = runCommand(kApp + " run '" + path + "' --out '" + out_dir + "' --no-plot 2>&1", status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_EQ(out.find('\r'), std::string::npos) << out;
+  EXPECT_EQ(out.find("cycle 1"), std::string::npos) << out;
+}

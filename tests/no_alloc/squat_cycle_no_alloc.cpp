@@ -1,5 +1,5 @@
 // A whole control cycle of the squat stack (model update + stack update + solve + integrate) allocates
-// nothing, with iHQP and with eHQP; so does the run summary's per-level watch (mot/stack/level_watch.h).
+// nothing, with iHQP and with eHQP, and as one AutoStack::step; so does the run summary's per-level watch (mot/stack/level_watch.h).
 #include <gtest/gtest.h>
 
 #include <type_traits>
@@ -40,6 +40,24 @@ void expectNoAllocation() {
 }
 
 TEST(SquatCycleNoAlloc, Ihqp) { expectNoAllocation<mot::solvers::Ihqp>(); }
+
+// The one-call cycle: AutoStack::step (update, solve, the after-solve hooks, the fallback when one fails).
+TEST(SquatCycleNoAlloc, Step) {
+  mot::testing::SquatProblem p;
+  mot::solvers::Ihqp solver(p.stack->problem());
+  Eigen::VectorXd q = p.q0, v = Eigen::VectorXd::Zero(p.model->nv());
+  auto cycle = [&](int k) {
+    p.setTime(k * mot::testing::SquatProblem::kDt);
+    p.model->setJointPosition(q);
+    p.model->update();
+    p.stack->step(solver, v);
+    p.model->integrate(q, v, mot::testing::SquatProblem::kDt, q);
+  };
+  for (int k = 0; k < 10; ++k) cycle(k);
+  mot::testing::AllocationCounter counter;
+  for (int k = 10; k < 3000; ++k) cycle(k);
+  EXPECT_EQ(counter.count(), 0u);
+}
 TEST(SquatCycleNoAlloc, Ehqp) { expectNoAllocation<mot::solvers::Ehqp>(); }
 
 }  // namespace

@@ -11,12 +11,13 @@
 
 #include "common/qp_reference.h"
 #include "mot/qp/solver.h"
+#include "mot/common/math.h"
 
 namespace {
 using mot::qp::Solver;
 using mot::qp::Status;
 using mot::testing::QpKind;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 // min gᵀx, g = −s·(2, 3), −1 ≤ x ≤ 1, x₀ + x₁ ≤ 1.5: the optimum is (0.5, 1) at every s. A side marked
 // implied by the rows active at one step used to stay so after one of them left: "Optimal, x = (−1, 2.5)"

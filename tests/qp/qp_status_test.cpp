@@ -6,11 +6,12 @@
 
 #include "common/qp_reference.h"
 #include "mot/qp/solver.h"
+#include "mot/common/math.h"
 
 namespace {
 using mot::qp::Solver;
 using mot::qp::Status;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 struct Small {
   Eigen::MatrixXd H = Eigen::MatrixXd::Identity(3, 3);

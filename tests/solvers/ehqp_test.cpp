@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
+#include <string>
 
 #include "mot/solvers/ehqp.h"
 
@@ -207,3 +209,30 @@ TEST(EhqpStatus, WrongShapeIsInvalidAndKeepsTheSolution) {
 }
 
 }  // namespace
+
+// What eHQP ignores is counted at init and said once per process on stderr (mot/common/warnings.h).
+TEST(EhqpConstraints, IgnoredInequalitiesAndBoundsAreCountedAndSaidOnce) {
+  Problem p = levels(3, {1});
+  p.levels[0].A << 1, 1, 1;
+  p.levels[0].b << 10;
+  p.global.resize(2, 3);
+  p.global.C << 1, 0, 1, 0, 1, 0;
+  p.global.lower << 20, -100;  // an equality (honoured) and an inequality (ignored)
+  p.global.upper << 20, 100;
+  p.lower_bound = Eigen::Vector3d(-1, -std::numeric_limits<double>::infinity(), -1);
+  p.upper_bound = Eigen::Vector3d(1, std::numeric_limits<double>::infinity(), 1);
+  ::testing::internal::CaptureStderr();
+  Ehqp solver(p);
+  Ehqp again(p);
+  const std::string said = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(solver.ignoredInequalityRows(), 1);
+  EXPECT_EQ(solver.ignoredBounds(), 2);  // x2 is unbounded
+  const std::string text = "eHQP ignores this problem's 1 inequality rows, 2 variable bounds";
+  EXPECT_NE(said.find(text), std::string::npos) << said;
+  EXPECT_EQ(said.find(text), said.rfind(text)) << said;
+
+  Problem equalities = levels(3, {1});
+  equalities.levels[0].A << 1, 1, 1;
+  Ehqp quiet(equalities);
+  EXPECT_EQ(quiet.ignoredInequalityRows() + quiet.ignoredBounds(), 0);
+}

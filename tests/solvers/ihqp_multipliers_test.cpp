@@ -7,6 +7,7 @@
 #include <random>
 
 #include "mot/solvers/ihqp.h"
+#include "mot/common/math.h"
 
 namespace {
 
@@ -14,7 +15,7 @@ using mot::solvers::Ihqp;
 using mot::solvers::Problem;
 using mot::solvers::Status;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols) {
   std::normal_distribution<double> normal;

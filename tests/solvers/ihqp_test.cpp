@@ -9,6 +9,7 @@
 #include "common/hierarchy_reference.h"
 #include "common/qp_reference.h"
 #include "mot/solvers/ihqp.h"
+#include "mot/common/math.h"
 
 namespace {
 using mot::solvers::Ihqp;
@@ -16,7 +17,7 @@ using mot::solvers::Problem;
 using mot::solvers::Status;
 using mot::testing::referenceHierarchy;
 using mot::testing::taskValue;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 Problem threeVariables(std::initializer_list<int> level_rows) {
   Problem p;

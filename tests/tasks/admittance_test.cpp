@@ -28,7 +28,12 @@ using mot::testing::panda;
 using mot::testing::expectInvalidArgument;
 using mot::testing::setState;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One control cycle of a task alone: its update, then the after-solve commit AutoStack::step ends a cycle with.
+void cycle(mot::tasks::Task& task) {
+  task.update();
+  task.afterSolve(VectorXd::Zero(task.n()));
+}
 
 Vector6d vec6(double a, double b, double c, double d, double e, double f) {
   Vector6d v;
@@ -83,7 +88,7 @@ TEST(Admittance, ConstantForceMovesTheReferenceAtComplianceTimesForce) {
   Vector6d w;
   w << T.linear().transpose() * F, T.linear().transpose() * tau;
   task.setMeasuredWrench(w);
-  for (int k = 0; k < 100; ++k) task.update();
+  for (int k = 0; k < 100; ++k) cycle(task);
   Vector6d expected;
   expected << F, tau;
   expected = C.cwiseProduct(expected);
@@ -93,7 +98,7 @@ TEST(Admittance, ConstantForceMovesTheReferenceAtComplianceTimesForce) {
   EXPECT_LT((task.commandedReference().translation() - T.translation() - 100 * dt * expected.head<3>()).norm(), 1e-12);
   // The reference stays where it went once the force is gone (no stiffness).
   task.setMeasuredWrench(Vector6d::Zero());
-  task.update();
+  cycle(task);
   EXPECT_LT(task.b().norm(), 1e-12);
   EXPECT_LT((task.displacement() - 100 * dt * expected).norm(), 1e-12);
 }
@@ -115,7 +120,7 @@ TEST(Admittance, StiffnessSettlesAtForceOverStiffnessAndReturns) {
   task.setMeasuredWrench(w);
   // Implicit Euler: δ_k = F/K (1 − (1 + dt C K)^−k), per axis.
   for (int k = 1; k <= 3000; ++k) {
-    task.update();
+    cycle(task);
     if (k == 100) {
       const double a = 1.0 / (1.0 + dt * 0.01 * 500);
       EXPECT_NEAR(task.displacement()[0], 10.0 / 500 * (1 - std::pow(a, 100)), 1e-12);
@@ -125,7 +130,7 @@ TEST(Admittance, StiffnessSettlesAtForceOverStiffnessAndReturns) {
   EXPECT_NEAR(task.displacement()[1], 10.0 / 250, 1e-4);
   EXPECT_NEAR(task.displacement()[2], -10.0 / 1000, 1e-6);
   task.setMeasuredWrench(Vector6d::Zero());
-  for (int k = 0; k < 5000; ++k) task.update();
+  for (int k = 0; k < 5000; ++k) cycle(task);
   EXPECT_LT(task.displacement().norm(), 1e-6);  // back at the anchor
 }
 
@@ -141,7 +146,7 @@ TEST(Admittance, WrenchMovedFromTheSensorToTheTaskPointAndFiltered) {
   const Vector6d w = vec6(1, 2, 3, 0.4, -0.5, 0.6);  // sensor frame, at its origin
   task.setMeasuredWrench(w);
   const int n = 50;
-  for (int k = 0; k < n; ++k) task.update();
+  for (int k = 0; k < n; ++k) cycle(task);
   // Independently: world force and moment about the wrist, then the torso's axes; the filter's step response.
   const Eigen::Isometry3d S = model->getPose("l_arm_ft"), P = model->getPose("l_wrist"), B = model->getPose("DWYTorso");
   const Eigen::Vector3d f = S.linear() * w.head<3>();
@@ -167,7 +172,7 @@ TEST(Admittance, BodyFrameCompliesAlongTheLinkAxes) {
   task.setCutoffFrequency(kInf);
   task.setLambda(0.0);
   task.setMeasuredWrench(vec6(5, 5, 5, 0, 0, 0));  // hand frame
-  task.update();
+  cycle(task);
   const Eigen::Matrix3d R = model->getPose("panda_hand").linear();
   EXPECT_LT((task.displacement().head<3>() - 1e-3 * 0.05 * R.col(2)).norm(), 1e-14);  // world: along z_hand
   EXPECT_LT((task.b().head<3>() - Eigen::Vector3d(0, 0, 0.05)).norm(), 1e-12);       // the rows: link axes
@@ -195,7 +200,7 @@ TEST(Admittance, JointAdmittanceYieldsToTheExternalTorque) {
   model->getNonlinearTerms(h);
   // Sensors that read exactly h: the robot holds itself, no external torque, no motion.
   task.setMeasuredTorque(h);
-  task.update();
+  cycle(task);
   EXPECT_LT(task.b().norm(), 1e-12);
   // An external torque τ_e: the sensors read h − τ_e.
   VectorXd tau_e = VectorXd::Zero(nv);
@@ -203,10 +208,10 @@ TEST(Admittance, JointAdmittanceYieldsToTheExternalTorque) {
   tau_e[3] = -4.0;
   tau_e[5] = 3.0;  // no compliance there: no motion
   task.setMeasuredTorque(h - tau_e);
-  task.update();
+  cycle(task);
   EXPECT_NEAR(task.b()[1], 0.05 * 2.0, 1e-12);
   EXPECT_NEAR(task.b()[5], 0.0, 1e-15);
-  for (int i = 0; i < 5000; ++i) task.update();
+  for (int i = 0; i < 5000; ++i) cycle(task);
   EXPECT_NEAR(task.displacement()[3], -4.0 / 400.0, 1e-9);  // settles at τ_e / k
   EXPECT_NEAR(task.displacement()[1], 5001 * dt * 0.1, 1e-9);  // drifts at c·τ_e
   EXPECT_NEAR(task.commandedReference()[model->jointIndexQ("panda_joint4")], -1.5 - 0.01, 1e-9);

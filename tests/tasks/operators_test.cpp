@@ -12,6 +12,7 @@
 #include "mot/tasks/constant.h"
 #include "mot/tasks/sub_task.h"
 #include "tasks/stack_helpers.h"
+#include "mot/common/math.h"
 
 using namespace mot;
 using Eigen::MatrixXd;
@@ -19,7 +20,7 @@ using Eigen::VectorXd;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 
 tasks::Constant::Ptr randomTask(const std::string& name, int rows, int n, std::mt19937& rng) {
   std::normal_distribution<double> N;

@@ -16,6 +16,7 @@
 #include "mot/tasks/velocity/com.h"
 #include "mot/tasks/velocity/minimum_velocity.h"
 #include "tasks/stack_helpers.h"
+#include "mot/common/math.h"
 
 using namespace mot;
 namespace cv = mot::constraints::velocity;
@@ -26,7 +27,7 @@ namespace {
 using mot::testing::coman;
 using mot::testing::panda;
 using mot::testing::setState;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using mot::kInf;
 }  // namespace
 
 TEST(VelocityConstraints, JointLimitsReachTheLimitInOneStep) {

@@ -2,8 +2,12 @@
 // Small geometric helpers used across MoT (header-only, allocation-free).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 
 namespace mot {
+
+/// +∞: an absent bound (lower = −kInf, upper = kInf) everywhere in MoT.
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// [v]×, the matrix of the cross product: skew(v) * w = v × w.
 inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {

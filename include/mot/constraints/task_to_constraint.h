@@ -17,6 +17,8 @@ class TaskToConstraint : public Constraint {
 
   const std::vector<tasks::Task::Ptr>& childTasks() const override { return task_; }
   Type type() const { return type_; }
+  /// "<name>[<the task's row label>]": "constraint(dynamics)[base_z]".
+  std::string rowName(int row) const override;
 
  protected:
   void computeConstraint() override;

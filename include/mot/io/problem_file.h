@@ -4,11 +4,12 @@
 //
 //     auto p = mot::io::loadProblem("examples/squat.yaml");
 //     Eigen::VectorXd v;
-//     p.update();            // model.update(), then every task and constraint (AutoStack::update)
-//     const auto status = p.solve(v);        // the file's solver on the stack's problem
-//     p.autoStack().afterSolve(status, v);   // once per cycle: the safe fallback on failure, and v to every
-//                                            // task and constraint with memory (MinimumAcceleration,
-//                                            // JointLimits' command, AccelerationLimits); solve() does not
+//     p.model().setJointPosition(q);
+//     const auto cycle = p.step(v);   // model.update(), then AutoStack::step with the file's solver: update,
+//                                     // solve, the safe fallback on failure, the after-solve hooks
+//
+// update() and solve() are step()'s halves for a single look at the problem (mot solve): a loop that calls
+// them calls p.autoStack().afterSolve(status, v) too, once per cycle (see mot/stack/auto_stack.h).
 //
 // The returned LoadedProblem owns everything (model, contacts, tasks, constraints, AutoStack, solver); its
 // tasks share the model's and the contacts' ownership, so one taken out of it stays valid. Movable, not copyable.
@@ -212,8 +213,11 @@ class LoadedProblem {
   /// model.update() (the state the user set with model().setJointPosition, initially the file's
   /// configuration), then AutoStack::update().
   void update();
+  /// One control cycle on the model's state: model.update(), then autoStack().step(solver(), x) (update,
+  /// solve, afterSolve). x is what to apply. No allocation once x has size n.
+  stack::AutoStack::Cycle step(Eigen::VectorXd& x);
   /// One solve of the current problem (after update()). x is resized to n if needed. It does not call
-  /// autoStack().afterSolve(): a control loop calls that once per cycle (see the usage above).
+  /// autoStack().afterSolve(): step() is the control cycle (see the usage above).
   solvers::Status solve(Eigen::VectorXd& x);
   /// Re-initialises the solver's workspace (drops its warm start), e.g. before an independent solve.
   void resetSolver();

@@ -6,9 +6,8 @@
 // ‖A x − b‖ of the level's task, and the largest constraint violation.
 //
 // runClosedLoop (velocity problems), for k = 0 … cycles−1, t = k·dt:
-//     p.setTime(t); model.setJointPosition(q); p.update(); status = solve(v);
-//     p.autoStack().afterSolve(status, v)   (the safe fallback on a failed cycle; the previous solution
-//                                           of MinimumAcceleration, AccelerationLimits, ...)
+//     p.setTime(t); model.setJointPosition(q); p.step(v)   (update, solve, the safe fallback on a failed
+//                                           cycle, the previous solution of MinimumAcceleration, ...)
 //     log the row; q ← integrate(q, v, dt)
 // Inverse dynamics (`variables: inverse_dynamics`) on the ideal robot: the model also gets v, the solution x
 // is [q̈ ; wrenches] held over the period: q ← integrate(q, v + ½ q̈ dt, dt) (the step JointLimits predicts) and

@@ -4,8 +4,8 @@
 //
 //     sense      q_m, v_m ← the simulator (joints and the floating base's free joint)
 //     update     model.setJointPosition(q_m) (sim.model_state: measured, the default) or the integrated
-//                reference q_ref (reference); p.setTime(t); p.update()
-//     solve      v ← the stack's solver; p.autoStack().afterSolve(status, v) (safe fallback on failure)
+//                reference q_ref (reference); p.setTime(t); model.update()
+//     solve      v ← p.autoStack().step(p.solver(), v): update, solve, the safe fallback on failure
 //     act        the servos track q_ref → q_ref ⊕ v·dt at velocity v over the period;  q_ref ← q_ref ⊕ v·dt
 //
 // Admittance tasks read, each cycle, the simulator's force-torque sensor at their sensor link

@@ -16,7 +16,8 @@
 //     minimum-norm solution (e.g. rows [1 1 1; 0 1 1], b = (6, 5) → (1, 2.5, 2.5)).
 // A level's freedom is frozen only along its retained directions, so lower levels keep everything else.
 //
-// Inequality constraints, bounds and the linear terms c_i are ignored (that is what iHQP is for).
+// Inequality constraints, bounds and the linear terms c_i are ignored (that is what iHQP is for): init()
+// says so once per process (mot/common/warnings.h) when the problem has any, and counts them.
 // Equality constraints —
 // rows with lower = upper, global or local to any level — are honoured as one extra level above all
 // tasks (unweighted, same recursion).
@@ -68,10 +69,15 @@ class Ehqp final : public HierarchicalSolver {
   bool levelSolved(int level) const override {
     return last_ == Status::Optimal && level >= 0 && level < static_cast<int>(level_rows_.size());
   }
+  /// What init() found the recursion ignores: inequality rows (lower ≠ upper), and variables with a bound.
+  int ignoredInequalityRows() const { return ignored_rows_; }
+  int ignoredBounds() const { return ignored_bounds_; }
   /// The last good solution: eHQP has no partial answer.
   const Eigen::VectorXd& levelStart() const override { return solution_; }
 
  private:
+  void warnIgnored(const Problem& problem);
+  int ignored_rows_ = 0, ignored_bounds_ = 0;
   // One level of the recursion with M = Ã Z (r × k) and target t = b̃ − Ã x̄.
   // freeze: also form the basis left for the levels below (not needed after the last one).
   void step(int r, double scale, bool freeze);

@@ -7,22 +7,30 @@
 //     global:   lC_g ≤ C_g x ≤ uC_g     ← the general rows of the global constraints
 //               lower ≤ x ≤ upper       ← the intersection of the global constraints' bounds (empty if none)
 //
-// update() is the one place where the cycle's order is fixed: every task and constraint reachable from the
-// stack is updated exactly once (a task shared by two levels, or by a level and a TaskToConstraint, is
-// updated once), children before the composites built from them, tasks before constraints; then the
-// Problem is filled. The user updates the model before calling it:
+// A control cycle is one call, after the user has updated the model:
 //
 //     model.setJointPosition(q); model.update();
-//     auto_stack.update();
-//     const auto status = solver.solve(auto_stack.problem(), v);
-//     auto_stack.afterSolve(status, v);      // safe fallback on failure; feeds v to tasks with memory
-//     model.integrate(q, v, dt, q);
+//     const auto cycle = auto_stack.step(solver, v);   // update → solve → afterSolve
+//     model.integrate(q, v, dt, q);                    // v: the solution, or the safe fallback
+//
+// step() is the three calls below, which stay public for those who need to act between them (read the
+// problem before the solve, time the solve alone, solve one problem with two solvers); whoever calls them
+// calls all three, in this order, once per cycle:
+//  - update() fixes the cycle's order: every task and constraint reachable from the stack is updated exactly
+//    once (a task shared by two levels, or by a level and a TaskToConstraint, is updated once), children
+//    before the composites built from them, tasks before constraints; then the Problem is filled. It is
+//    pure: it reads the model and the state committed at the last cycle's end, so two updates equal one.
+//  - solver.solve(problem(), v).
+//  - afterSolve(status, v) ends the cycle: the safe fallback on a failure, then every state advance (the
+//    admittances' filters, the previous solutions, the bound commands) in each node's after-solve hook.
+//    A loop without it never advances them (MinimumAcceleration keeps a zero previous solution).
 //
 // The same AutoStack goes to any hierarchical solver (eHQP, iHQP) built for problem()'s sizes.
 #include <memory>
 #include <utility>
 #include <vector>
 
+#include "mot/solvers/hierarchical_solver.h"
 #include "mot/solvers/problem.h"
 #include "mot/stack/stack.h"
 
@@ -38,7 +46,17 @@ class AutoStack {
     requires(!std::same_as<S, Stack>)
   explicit AutoStack(const S& s) : AutoStack(toStack(s)) {}
 
-  /// Updates every task and constraint once, then refills problem(). No allocation.
+  /// What one control cycle did.
+  struct Cycle {
+    solvers::Status status;  ///< the solver's
+    bool fallback;           ///< x is the safe fallback (a failed solve; see afterSolve)
+    double solve_us;         ///< wall time of the solve alone, microseconds
+  };
+  /// One control cycle on the model's current state (update it first): update(), solver.solve(problem(), x),
+  /// afterSolve(status, x). x is what to apply. No allocation once x has size n.
+  Cycle step(solvers::HierarchicalSolver& solver, Eigen::VectorXd& x);
+
+  /// Updates every task and constraint once, then refills problem(). Pure (see above). No allocation.
   void update();
 
   const solvers::Problem& problem() const { return problem_; }
@@ -52,8 +70,8 @@ class AutoStack {
   const std::vector<tasks::Task*>& tasksInUpdateOrder() const { return tasks_; }
   const std::vector<constraints::Constraint*>& constraintsInUpdateOrder() const { return constraints_; }
 
-  /// Call once per cycle after the solve, with its status and x (resized to n if needed, i.e. when a first
-  /// solve failed before any solution existed):
+  /// Call once per cycle after the solve, with its status and x: size n, or empty when a first solve failed
+  /// before any solution existed (x is then sized n); any other size throws std::invalid_argument.
   ///  - a failed solve (status ≠ Optimal) replaces x by the SAFE FALLBACK: per coordinate, the point nearest
   ///    to zero of this cycle's bounds, intersected over every bound constraint of the stack (local, global
   ///    and the ones AccelerationLimits/JerkLimits yield to). With AccelerationLimits built within

@@ -39,6 +39,7 @@ inline bool levelAttained(const solvers::Level& L, const Eigen::Ref<const Eigen:
 struct NamedRow {
   std::string name;
   double multiplier = 0;
+  bool equality = false;  ///< lower = upper: a row that always holds (its multiplier is its force, not a limit hit)
 };
 
 struct LevelDiagnosis {
@@ -62,11 +63,14 @@ std::vector<LevelDiagnosis> diagnose(const AutoStack& stack, const solvers::Hier
 /// name where its multiplier is < 0 (lower[r]) and where it is > 0 (upper[r]), as diagnose() names them.
 struct RowNames {
   std::vector<std::string> lower, upper;
+  std::vector<char> equality;  ///< per row: lower = upper at the last update
 };
 RowNames levelRowNames(const AutoStack& stack, int level, const std::vector<std::string>& variable_names = {});
 
 /// One line per level: "level 2 (CoM): Optimal, unattained, cost 0.012; saturated: JointLimits[LKneeSag].upper
-/// (3.2), ..." and for a failed one "conflict: ...".
+/// (3.2), ...; equalities: constraint(dynamics)[base_z] (-310), ..." and for a failed one "conflict: ...".
+/// Equality rows are listed apart: they push at every cycle, so calling them saturated would bury the
+/// inequalities that did reach a limit.
 std::string describe(const std::vector<LevelDiagnosis>& levels);
 
 }  // namespace mot::stack

@@ -27,6 +27,8 @@ class Aggregated : public Task {
   explicit Aggregated(std::vector<Task::Ptr> tasks, std::string name = "");
 
   const std::vector<Task::Ptr>& children() const override { return tasks_; }
+  /// "<child>.<its row's label>".
+  std::string rowLabel(int row) const override;
 
   /// True when `+` may splice this Aggregated's children into a new one instead of nesting it.
   bool isFlattenable() const;

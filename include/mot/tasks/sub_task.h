@@ -25,6 +25,8 @@ class SubTask : public Task {
 
   const std::vector<Task::Ptr>& children() const override { return child_; }
   const std::vector<int>& selectedRows() const { return rows_; }
+  /// The selected row's label in the task it is taken from.
+  std::string rowLabel(int row) const override;
 
  protected:
   void computeAB() override;

@@ -51,6 +51,9 @@ class Task {
   void updateNode();
   /// The tasks this one is built from (empty for a leaf).
   virtual const std::vector<Ptr>& children() const;
+  /// What row `row` of A measures: "base_x" for the dynamics' rows, "z" for a CoM's, the row's index by
+  /// default. Diagnostics name a task turned constraint (TaskToConstraint) row by row with it.
+  virtual std::string rowLabel(int row) const;
 
   const Eigen::MatrixXd& A() const { return A_; }
   const Eigen::VectorXd& b() const { return b_; }

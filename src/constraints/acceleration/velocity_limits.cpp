@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
 #include "mot/common/shared_owner.h"
 
 namespace mot::constraints::acceleration {
@@ -23,7 +24,6 @@ VelocityLimits::VelocityLimits(const model::ModelInterface& model, double dt, do
 }
 
 void VelocityLimits::computeConstraint() {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const auto& v = model_.getJointVelocity();
   for (int i = first_; i < model_.nv(); ++i) {
     const double m = v_max_[i];

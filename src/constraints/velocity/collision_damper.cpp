@@ -5,14 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
 #include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // Radius of a sphere about the shape's own origin that contains it.
 double boundingRadius(const collision::Shape& s) {
   using T = collision::Shape::Type;
@@ -82,6 +80,12 @@ bool CollisionDamper::analytic(int pair) const {
 }
 
 std::string CollisionDamper::pairName(int pair) const { return pairs_.at(static_cast<std::size_t>(pair)).name; }
+
+std::string CollisionDamper::rowName(int row) const {
+  if (row < 0 || row >= rows()) return Constraint::rowName(row);
+  const int pair = rowPair(row);
+  return name() + "[" + (pair >= 0 ? pairName(pair) : std::to_string(row) + ": unused") + "]";
+}
 
 void CollisionDamper::poseOf(int shape, Eigen::Isometry3d& T) const {
   const int link = shape_link_[static_cast<std::size_t>(shape)];

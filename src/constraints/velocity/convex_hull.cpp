@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
 #include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
@@ -39,7 +40,6 @@ ConvexHull::ConvexHull(const model::ModelInterface& model, const std::vector<std
 }
 
 void ConvexHull::computeConstraint() {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < links_.size(); ++i) {
     Eigen::Isometry3d T;
     model_.getPose(links_[i], T);

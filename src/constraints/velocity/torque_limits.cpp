@@ -5,13 +5,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mot/common/math.h"
 #include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}
 
 TorqueLimits::TorqueLimits(const model::ModelInterface& model, double dt, double scale,
                            std::vector<std::string> wrench_links, std::string name, bool require_urdf_limits)

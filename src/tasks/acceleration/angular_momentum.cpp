@@ -1,5 +1,7 @@
 #include "mot/tasks/acceleration/angular_momentum.h"
 
+#include "mot/common/checks.h"
+
 #include <cmath>
 
 namespace mot::tasks::acceleration {
@@ -12,6 +14,8 @@ AngularMomentum::AngularMomentum(const model::ModelInterface& model, std::string
 }
 
 void AngularMomentum::setReference(const Eigen::Vector3d& L_ref, const Eigen::Vector3d& L_rate) {
+  requireFinite(L_ref, "acceleration::AngularMomentum", name(), "the reference");
+  requireFinite(L_rate, "acceleration::AngularMomentum", name(), "the rate reference");
   reference_ = L_ref;
   rate_ = L_rate;
 }

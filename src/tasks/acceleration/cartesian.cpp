@@ -1,4 +1,5 @@
 #include "mot/tasks/acceleration/cartesian.h"
+#include "mot/common/checks.h"
 
 #include "mot/common/math.h"
 
@@ -21,6 +22,7 @@ Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::
 }
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) {
+  requireFinite(base_T_ref.matrix(), "acceleration::Cartesian", name(), "the pose reference");
   reference_ = base_T_ref;
   twist_ref_.setZero();
   acc_ref_.setZero();
@@ -28,6 +30,10 @@ void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) {
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist,
                              const model::Vector6d& acceleration) {
+  const char* const who = "acceleration::Cartesian";
+  requireFinite(base_T_ref.matrix(), who, name(), "the pose reference");
+  requireFinite(twist, who, name(), "the twist reference");
+  requireFinite(acceleration, who, name(), "the acceleration reference");
   reference_ = base_T_ref;
   twist_ref_ = twist;
   acc_ref_ = acceleration;

@@ -1,4 +1,5 @@
 #include "mot/tasks/acceleration/com.h"
+#include "mot/common/checks.h"
 
 namespace mot::tasks::acceleration {
 
@@ -16,6 +17,10 @@ void Com::setReference(const Eigen::Vector3d& position) { setReference(position,
 
 void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                        const Eigen::Vector3d& acceleration) {
+  const char* const who = "acceleration::Com";
+  requireFinite(position, who, name(), "the position reference");
+  requireFinite(velocity, who, name(), "the velocity reference");
+  requireFinite(acceleration, who, name(), "the acceleration reference");
   reference_ = position;
   velocity_ref_ = velocity;
   acc_ref_ = acceleration;

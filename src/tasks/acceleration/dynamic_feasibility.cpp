@@ -31,6 +31,11 @@ DynamicFeasibility::DynamicFeasibility(const model::ModelInterface& model, const
   h_.setZero(model.nv());
 }
 
+std::string DynamicFeasibility::rowLabel(int row) const {
+  const auto names = model_.vNames();
+  return row >= 0 && row < 6 ? names[static_cast<std::size_t>(row)] : Task::rowLabel(row);
+}
+
 void DynamicFeasibility::computeAB() {
   const int nv = model_.nv();
   model_.getInertiaMatrix(M_);

@@ -1,4 +1,5 @@
 #include "mot/tasks/force/com.h"
+#include "mot/common/checks.h"
 
 #include <stdexcept>
 
@@ -14,6 +15,8 @@ Com::Com(const mot::force::Contacts& contacts, std::string name)
 }
 
 void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  requireFinite(position, "force::Com", name(), "the position reference");
+  requireFinite(velocity, "force::Com", name(), "the velocity reference");
   position_ref_ = position;
   velocity_ref_ = velocity;
 }

@@ -1,4 +1,5 @@
 #include "mot/tasks/velocity/cartesian.h"
+#include "mot/common/checks.h"
 
 #include "velocity_utils.h"
 #include "mot/common/shared_owner.h"
@@ -16,12 +17,15 @@ Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::
 }
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) {
+  requireFinite(base_T_ref.matrix(), "velocity::Cartesian", name(), "the pose reference");
   reference_ = base_T_ref;
   commanded_ = reference_;
   twist_ref_.setZero();  // a pose alone is a still target: no feed-forward left over from an earlier call
 }
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist_ref) {
+  requireFinite(base_T_ref.matrix(), "velocity::Cartesian", name(), "the pose reference");
+  requireFinite(twist_ref, "velocity::Cartesian", name(), "the twist reference");
   reference_ = base_T_ref;
   commanded_ = reference_;
   twist_ref_ = twist_ref;

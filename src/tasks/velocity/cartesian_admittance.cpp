@@ -75,11 +75,13 @@ void CartesianAdmittance::resetAdmittance() {
   w_filtered_.setZero();
   w_task_.setZero();
   delta_.setZero();
+  committed_w_filtered_.setZero();
+  committed_delta_.setZero();
   setReferenceDisplacement(delta_, delta_);
 }
 
 void CartesianAdmittance::computeAB() {
-  w_filtered_ += alpha_ * (w_meas_ - w_filtered_);
+  w_filtered_ = committed_w_filtered_ + alpha_ * (w_meas_ - committed_w_filtered_);
 
   // The sensor's wrench at the task's point, world axes, then base axes.
   Eigen::Isometry3d world_T_sensor, base_T_point, world_T_base = Eigen::Isometry3d::Identity();
@@ -100,7 +102,7 @@ void CartesianAdmittance::computeAB() {
   for (int k = 0; k < 2; ++k) {
     const Eigen::Matrix3d C = rotatedDiagonal(R, C_.segment<3>(3 * k)), K = rotatedDiagonal(R, K_.segment<3>(3 * k));
     const Eigen::Vector3d dw = w_task_.segment<3>(3 * k) - R * w_ref_.segment<3>(3 * k);
-    const Eigen::Vector3d old = delta_.segment<3>(3 * k);
+    const Eigen::Vector3d old = committed_delta_.segment<3>(3 * k);
     const Eigen::Matrix3d M = Eigen::Matrix3d::Identity() + dt_ * C * K;
     delta_.segment<3>(3 * k) = M.partialPivLu().solve(old + dt_ * (C * dw));
     rate.segment<3>(3 * k) = (delta_.segment<3>(3 * k) - old) / dt_;
@@ -111,6 +113,11 @@ void CartesianAdmittance::computeAB() {
   }
   setReferenceDisplacement(delta_, rate);
   Cartesian::computeAB();
+}
+
+void CartesianAdmittance::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {
+  committed_w_filtered_ = w_filtered_;
+  committed_delta_ = delta_;
 }
 
 }  // namespace mot::tasks::velocity

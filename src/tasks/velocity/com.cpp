@@ -1,4 +1,5 @@
 #include "mot/tasks/velocity/com.h"
+#include "mot/common/checks.h"
 
 #include "mot/common/shared_owner.h"
 
@@ -10,11 +11,14 @@ Com::Com(const model::ModelInterface& model, std::string name) : Task(std::move(
 }
 
 void Com::setReference(const Eigen::Vector3d& position) {
+  requireFinite(position, "velocity::Com", name(), "the position reference");
   reference_ = position;
   velocity_ref_.setZero();  // a position alone is a still target
 }
 
 void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  requireFinite(position, "velocity::Com", name(), "the position reference");
+  requireFinite(velocity, "velocity::Com", name(), "the velocity reference");
   reference_ = position;
   velocity_ref_ = velocity;
 }

@@ -12,7 +12,8 @@ JointAdmittance::JointAdmittance(const model::ModelInterface& model, double dt, 
     throw std::invalid_argument("JointAdmittance '" + this->name() + "': dt must be finite and > 0");
   first_ = model.isFloatingBase() ? 6 : 0;
   const int nv = model.nv();
-  for (Eigen::VectorXd* x : {&c_joint_, &k_joint_, &tau_ref_, &tau_meas_, &tau_filtered_, &h_, &delta_, &rate_})
+  for (Eigen::VectorXd* x : {&c_joint_, &k_joint_, &tau_ref_, &tau_meas_, &tau_filtered_, &h_, &delta_, &rate_,
+                              &committed_tau_filtered_, &committed_delta_})
     x->setZero(nv);
   setCutoffFrequency(cutoff_);
 }
@@ -59,6 +60,8 @@ void JointAdmittance::resetAdmittance() {
   tau_filtered_.setZero();
   delta_.setZero();
   rate_.setZero();
+  committed_tau_filtered_.setZero();
+  committed_delta_.setZero();
   setReferenceDisplacement(delta_, rate_);
 }
 
@@ -71,14 +74,19 @@ void JointAdmittance::computeAB() {
     h_ = tau_meas_;
   }
   h_.head(first_).setZero();
-  tau_filtered_ += alpha_ * (h_ - tau_filtered_);
+  tau_filtered_ = committed_tau_filtered_ + alpha_ * (h_ - committed_tau_filtered_);
   for (int i = first_; i < model().nv(); ++i) {
-    const double old = delta_[i];
+    const double old = committed_delta_[i];
     delta_[i] = (old + dt_ * c_joint_[i] * (tau_filtered_[i] - tau_ref_[i])) / (1.0 + dt_ * c_joint_[i] * k_joint_[i]);
     rate_[i] = (delta_[i] - old) / dt_;
   }
   setReferenceDisplacement(delta_, rate_);
   Postural::computeAB();
+}
+
+void JointAdmittance::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {
+  committed_tau_filtered_ = tau_filtered_;
+  committed_delta_ = delta_;
 }
 
 }  // namespace mot::tasks::velocity

@@ -53,6 +53,9 @@ class CollisionDamper : public Constraint {
   int pairs() const { return static_cast<int>(pairs_.size()); }
   /// "LForearm/Waist", "l_wrist/table".
   std::string pairName(int pair) const;
+  /// "<name>[<the pair behind the row at the last update>]": "self_collision[LForearm/Waist]"; a row no
+  /// pair uses this cycle is "<name>[<row>: unused]".
+  std::string rowName(int row) const override;
   /// The last update's smallest distance (m; +∞ when every pair was culled beyond d_i) and its pair (−1).
   double minimumDistance() const { return min_distance_; }
   int closestPair() const { return closest_; }

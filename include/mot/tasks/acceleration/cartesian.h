@@ -31,6 +31,11 @@ class Cartesian : public AccelerationTask {
   /// the model has a link of that name).
   Cartesian(std::string name, const model::ModelInterface& model, std::string_view link,
             std::string_view base_link = "world");
+  /// "x", "y", "z", "rx", "ry", "rz" (the base frame's axes; the link's in body-frame mode).
+  std::string rowLabel(int row) const override {
+    static const char* const kAxes[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    return row >= 0 && row < 6 ? kAxes[row] : Task::rowLabel(row);
+  }
 
   /// The reference pose in the base frame, still.
   void setReference(const Eigen::Isometry3d& base_T_ref);

@@ -14,6 +14,8 @@ class Com : public AccelerationTask {
   using Ptr = std::shared_ptr<Com>;
 
   explicit Com(const model::ModelInterface& model, std::string name = "com");
+  /// "x", "y", "z" (world axes).
+  std::string rowLabel(int row) const override { return row >= 0 && row < 3 ? std::string(1, "xyz"[row]) : Task::rowLabel(row); }
 
   void setReference(const Eigen::Vector3d& position);
   void setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,

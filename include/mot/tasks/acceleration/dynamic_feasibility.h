@@ -24,6 +24,8 @@ class DynamicFeasibility : public Task {
   /// The contacts must be built on `model` (checked).
   DynamicFeasibility(const model::ModelInterface& model, const force::Contacts& contacts,
                      std::string name = "dynamics");
+  /// The base coordinate of the row (the model's vNames(): "base_x" … "base_rz").
+  std::string rowLabel(int row) const override;
 
  protected:
   void computeAB() override;

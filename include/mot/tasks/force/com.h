@@ -14,6 +14,7 @@
 //     c̈_d = c̈_ref + K_p (c_ref − c) + K_d (ċ_ref − ċ)        (K_p in 1/s², K_d in 1/s; both 0 by default)
 //
 // so that by default (references 0) the task asks the contacts to compensate gravity exactly.
+#include "mot/common/checks.h"
 #include "mot/force/contacts.h"
 #include "mot/tasks/task.h"
 
@@ -26,13 +27,19 @@ class Com : public Task {
   explicit Com(const mot::force::Contacts& contacts, std::string name = "force_com");
 
   /// c̈_ref (m/s², world).
-  void setAccelerationReference(const Eigen::Vector3d& acceleration) { acceleration_ref_ = acceleration; }
+  void setAccelerationReference(const Eigen::Vector3d& acceleration) {
+    requireFinite(acceleration, "force::Com", name(), "the acceleration reference");
+    acceleration_ref_ = acceleration;
+  }
   /// c_ref (m) and ċ_ref (m/s) tracked with the gains below.
   void setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
   /// K_p (1/s²), K_d (1/s), both ≥ 0.
   void setGains(double kp, double kd);
   /// k̇_d (N m, world).
-  void setAngularMomentumRateReference(const Eigen::Vector3d& rate) { angular_rate_ref_ = rate; }
+  void setAngularMomentumRateReference(const Eigen::Vector3d& rate) {
+    requireFinite(rate, "force::Com", name(), "the angular momentum rate reference");
+    angular_rate_ref_ = rate;
+  }
   /// The desired CoM acceleration of the last update.
   const Eigen::Vector3d& desiredAcceleration() const { return acceleration_d_; }
 

@@ -5,6 +5,7 @@
 //     b = L_ref           kg m²/s (default 0: no angular momentum, the usual balance regulariser)
 //
 // L = A_G,ang v is linear in v, so the task is exact (no gain).
+#include "mot/common/checks.h"
 #include "mot/model/model_interface.h"
 #include "mot/tasks/task.h"
 
@@ -16,7 +17,10 @@ class AngularMomentum : public Task {
 
   explicit AngularMomentum(const model::ModelInterface& model, std::string name = "angular_momentum");
 
-  void setReference(const Eigen::Vector3d& L_ref) { reference_ = L_ref; }
+  void setReference(const Eigen::Vector3d& L_ref) {
+    requireFinite(L_ref, "velocity::AngularMomentum", name(), "the reference");
+    reference_ = L_ref;
+  }
   const Eigen::Vector3d& reference() const { return reference_; }
 
  protected:

@@ -31,6 +31,11 @@ class Cartesian : public Task {
   /// Names resolved here (unknown names throw std::invalid_argument with suggestions).
   Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
             std::string_view base_link = "world");
+  /// "x", "y", "z", "rx", "ry", "rz" (the base frame's axes; the link's in body-frame mode).
+  std::string rowLabel(int row) const override {
+    static const char* const kAxes[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    return row >= 0 && row < 6 ? kAxes[row] : Task::rowLabel(row);
+  }
 
   /// Reference pose of the point frame (position of the point, orientation of the link) in the base frame,
   /// held still: the feed-forward twist becomes 0 (a reused task does not keep moving).

@@ -19,7 +19,9 @@
 //  - Axes of C, K, Δw, w_ref and δ: the task's base frame (the world by default); in body-frame mode the
 //    distal link's axes (C_base = R diag(C) Rᵀ at the current orientation R).
 //  - setReference() (Cartesian's) sets the anchor: the pose δ is measured from.
-//  - Each update() advances the admittance by dt: update the task once per control cycle (AutoStack does).
+//  - update() is pure: it computes this cycle's δ from the committed state (two updates equal one). The
+//    after-solve hook commits it (w_f, δ), so the admittance advances by dt once per control cycle, when
+//    AutoStack::step (or AutoStack::afterSolve) ends the cycle.
 //  - The sensor must be one of the model's force-torque sensors (ModelInterface::forceTorqueSensors(), the
 //    SRDF group `force_torque_sensors`) when the model has any; otherwise any link. It should carry the
 //    distal link's side: the wrench is moved to the task's point as a rigid-body wrench.
@@ -58,6 +60,8 @@ class CartesianAdmittance : public Cartesian {
   const model::Vector6d& taskWrench() const { return w_task_; }
   /// δ at the last update.
   const model::Vector6d& displacement() const { return delta_; }
+  /// Commits the last update's w_f and δ: the admittance's one state advance per cycle.
+  void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
   /// δ = 0 and the filter's state 0 (as at construction).
   void resetAdmittance();
 
@@ -75,6 +79,8 @@ class CartesianAdmittance : public Cartesian {
   model::Vector6d C_ = model::Vector6d::Zero(), K_ = model::Vector6d::Zero(), w_ref_ = model::Vector6d::Zero();
   model::Vector6d w_meas_ = model::Vector6d::Zero(), w_filtered_ = model::Vector6d::Zero();
   model::Vector6d w_task_ = model::Vector6d::Zero(), delta_ = model::Vector6d::Zero();
+  // The state at the end of the last cycle (what update() starts from).
+  model::Vector6d committed_w_filtered_ = model::Vector6d::Zero(), committed_delta_ = model::Vector6d::Zero();
 };
 
 }  // namespace mot::tasks::velocity

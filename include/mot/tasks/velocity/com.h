@@ -15,6 +15,8 @@ class Com : public Task {
   using Ptr = std::shared_ptr<Com>;
 
   explicit Com(const model::ModelInterface& model, std::string name = "com");
+  /// "x", "y", "z" (world axes).
+  std::string rowLabel(int row) const override { return row >= 0 && row < 3 ? std::string(1, "xyz"[row]) : Task::rowLabel(row); }
 
   /// A still target (world, m): the feed-forward velocity becomes 0.
   void setReference(const Eigen::Vector3d& position);

@@ -8,6 +8,7 @@
 //
 // J_p, J_ω: world-aligned Jacobian of the link origin; p, R its pose. At e = 0 the axis points at the target.
 // e is the geodesic error on the sphere, so s follows a great circle to a. λ in 1/s; units of b: 1/s.
+#include "mot/common/checks.h"
 #include <string_view>
 
 #include "mot/model/model_interface.h"
@@ -24,7 +25,10 @@ class Gaze : public Task {
        const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX());
 
   /// Target point in the world frame (m). Starts 1 m ahead along the axis at construction.
-  void setTarget(const Eigen::Vector3d& target_world) { target_ = target_world; }
+  void setTarget(const Eigen::Vector3d& target_world) {
+    requireFinite(target_world, "velocity::Gaze", name(), "the target");
+    target_ = target_world;
+  }
   const Eigen::Vector3d& target() const { return target_; }
   /// s (link frame) and e at the last update.
   const Eigen::Vector3d& direction() const { return s_; }

@@ -17,7 +17,9 @@
 //    mass-spring-damper c M q̈ + q̇ + c k q = c τ_ext: keep c small enough for c²·k·M < 1/4 (overdamped; Panda's
 //    shoulder, M ≈ 2.5 kg m²: c = 0.02 with k = 200 is, c = 0.1 with k = 40 rings).
 //  - A floating base's six coordinates have no compliance (their δ is 0).
-//  - Each update() advances the admittance by dt: update the task once per control cycle (AutoStack does).
+//  - update() is pure: it computes this cycle's δ from the committed state (two updates equal one). The
+//    after-solve hook commits it (τ_f, δ), so the admittance advances by dt once per control cycle, when
+//    AutoStack::step (or AutoStack::afterSolve) ends the cycle.
 // No allocation in update().
 #include "mot/tasks/velocity/postural.h"
 
@@ -49,6 +51,8 @@ class JointAdmittance : public Postural {
   /// This cycle's reading (size nv, finite; the floating base's entries are ignored): τ_m, or τ_e.
   void setMeasuredTorque(const Eigen::Ref<const Eigen::VectorXd>& tau);
   const Eigen::VectorXd& measuredTorque() const { return tau_meas_; }
+  /// Commits the last update's τ_f and δ: the admittance's one state advance per cycle.
+  void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
   /// The filtered external torque τ_f at the last update.
   const Eigen::VectorXd& externalTorque() const { return tau_filtered_; }
   /// δ at the last update (size nv).
@@ -67,6 +71,7 @@ class JointAdmittance : public Postural {
   Measurement measurement_;
   int first_ = 0;  // first joint coordinate (6 on a floating base)
   Eigen::VectorXd c_joint_, k_joint_, tau_ref_, tau_meas_, tau_filtered_, h_, delta_, rate_;
+  Eigen::VectorXd committed_tau_filtered_, committed_delta_;  // the state at the end of the last cycle
 };
 
 }  // namespace mot::tasks::velocity

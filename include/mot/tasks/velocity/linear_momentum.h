@@ -5,6 +5,7 @@
 //     b = P_ref                   kg m/s (default 0)
 //
 // P = A_G,lin v is linear in v, so the task is exact (no gain).
+#include "mot/common/checks.h"
 #include "mot/model/model_interface.h"
 #include "mot/tasks/task.h"
 
@@ -16,7 +17,10 @@ class LinearMomentum : public Task {
 
   explicit LinearMomentum(const model::ModelInterface& model, std::string name = "linear_momentum");
 
-  void setReference(const Eigen::Vector3d& P_ref) { reference_ = P_ref; }
+  void setReference(const Eigen::Vector3d& P_ref) {
+    requireFinite(P_ref, "velocity::LinearMomentum", name(), "the reference");
+    reference_ = P_ref;
+  }
   const Eigen::Vector3d& reference() const { return reference_; }
 
  protected:
