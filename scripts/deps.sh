@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 pkgs=(cmake g++ make pkg-config libeigen3-dev liburdfdom-dev libtinyxml2-dev libyaml-cpp-dev
-      libqhull-dev libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev libfcl-dev
+      libcli11-dev libqhull-dev libassimp-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev libmatio-dev nlohmann-json3-dev libfcl-dev
       python3-dev python3-venv python3-numpy python3-matplotlib python3-pytest chromium
       clang-14 libclang-rt-14-dev)  # the fuzz preset: clang and its libFuzzer/ASan/UBSan runtimes
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || pkgs+=(nodejs npm)

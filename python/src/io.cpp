@@ -7,7 +7,9 @@
 
 #include "common.h"
 #include "mot/io/problem_file.h"
+#include "mot/io/run.h"
 #include "mot/io/schema.h"
+#include "mot/io/solve_json.h"
 #include "mot/stack/auto_stack.h"
 
 namespace mot::python {
@@ -94,7 +96,14 @@ void bindIo(py::module_& m) {
           },
           "One solve of the file's solver on the current problem (after update()): (status, x). A loop calls "
           "afterSolve(status, x) too, or step() for the whole cycle.")
-      .def("resetSolver", &io::LoadedProblem::resetSolver);
+      .def("resetSolver", &io::LoadedProblem::resetSolver)
+      .def(
+          "solveReport",
+          [](io::LoadedProblem& p) {
+            const auto report = io::solveOnce(p);
+            return py::module_::import("json").attr("loads")(io::solveReportJson(p, report));
+          },
+          "One solve at t = 0, reported as `mot solve` prints it (mot/io/solve_json.h), as a dict.");
   io.def(
       "loadProblem",
       [](const std::string& path, std::optional<std::string> solver, std::optional<std::string> stack) {

@@ -124,3 +124,22 @@ def test_autostack_step_advances_an_admittance_once_per_cycle(panda):
         status, v, fallback = stack.step(solver)
         assert status == mot.solvers.Status.Optimal and not fallback and v.shape == (panda.nv(),)
         assert abs(hand.displacement()[0] - k * 1e-3 * 0.05) < 1e-15
+
+
+def test_solve_report_is_the_commands_json():
+    # The same report as `mot solve` prints (mot/io/solve_json.h), from one C++ function.
+    import json
+    import subprocess
+
+    path = os.path.join(HERE, "..", "..", "examples", "two_rocks.yaml")
+    report = mot.io.loadProblem(path).solveReport()
+    app = os.path.join(HERE, "..", "..", "build", "release", "apps", "mot")
+    if not os.path.exists(app):
+        import pytest
+        pytest.skip("the mot command is not built next to this module")
+    printed = json.loads(subprocess.run([app, "solve", path], capture_output=True, text=True, check=True).stdout)
+    assert report["status"] == printed["status"] == "Optimal"
+    assert report["solution"] == printed["solution"]
+    assert report["wrenches"] == printed["wrenches"]
+    for key in ("file", "model", "problem", "solver", "stack", "n", "levels", "constraint_violation"):
+        assert report[key] == printed[key], key

@@ -129,28 +129,11 @@ void RunStatistics::add(const Eigen::Ref<const Eigen::VectorXd>& row) {
 }
 
 std::vector<std::string> coordinateNames(const model::ModelInterface& model, bool velocity) {
-  const int total = velocity ? model.nv() : model.nq();
-  std::vector<std::string> names(static_cast<std::size_t>(total));
-  // Each joint's first coordinate, once, in coordinate order: a joint owns the coordinates up to the next
-  // joint's first (linear in the joints after the sort; the search of the next one per joint was cubic).
-  std::vector<std::pair<int, const std::string*>> firsts;
-  const auto& joints = model.jointNames();
-  firsts.reserve(joints.size());
-  for (std::size_t j = 0; j < joints.size(); ++j) {
-    const int number = static_cast<int>(j);
-    firsts.emplace_back(velocity ? model.jointFirstV(number) : model.jointFirstQ(number), &joints[j]);
-  }
-  std::sort(firsts.begin(), firsts.end());
+  // The model's own names (qNames, vNames: base_x … base_qz for a floating base), prefixed: one spelling of a
+  // coordinate everywhere, in the code, the logs and the README.
   const std::string prefix = velocity ? "v_" : "q_";
-  for (std::size_t j = 0; j < firsts.size(); ++j) {
-    const int first = firsts[j].first;
-    int next = total;
-    for (std::size_t later = j + 1; later < firsts.size() && next == total; ++later)
-      if (firsts[later].first > first) next = firsts[later].first;
-    const std::string& joint = *firsts[j].second;
-    for (int k = first; k < next; ++k)
-      names[static_cast<std::size_t>(k)] = next - first == 1 ? prefix + joint : prefix + joint + "_" + std::to_string(k - first);
-  }
+  std::vector<std::string> names;
+  for (const auto& name : velocity ? model.vNames() : model.qNames()) names.push_back(prefix + name);
   return names;
 }
 

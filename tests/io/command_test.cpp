@@ -15,6 +15,7 @@
 
 #include "io_test_utils.h"
 #include "mot/io/problem_file.h"
+#include "mot/io/run.h"
 
 namespace {
 
@@ -464,4 +465,54 @@ TEST(MotCommand, NoProgressBarFramesOutsideATerminal) {
   EXPECT_EQ(status, 0) << out;
   EXPECT_EQ(out.find('\r'), std::string::npos) << out;
   EXPECT_EQ(out.find("cycle 1"), std::string::npos) << out;
+}
+
+// The command line (CLI11): --version, a help per command, and every usage error names the bad option and
+// what it accepts, rc 2.
+TEST(MotCommand, UsageErrorsNameTheOptionAndTheValidValues) {
+  int status = 0;
+  std::string out = runCommand(kApp + " --version 2>&1", status);
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(out.rfind("mot ", 0), 0u) << out;
+  for (const char* command : {"info", "solve", "run", "sim", "schema"}) {
+    out = runCommand(kApp + " " + command + " --help 2>&1", status);
+    EXPECT_EQ(status, 0) << command;
+    EXPECT_NE(out.find(std::string("Usage: mot ") + command), std::string::npos) << out;
+  }
+  out = runCommand(kApp + " run --help 2>&1", status);
+  EXPECT_NE(out.find("--out"), std::string::npos) << out;
+  EXPECT_NE(out.find("--joints"), std::string::npos) << out;
+
+  const std::string squat = "'" + kExamples + "squat.yaml'";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {" solve " + squat + " --solver ihqp", {"--solver", "unknown solver 'ihqp'", "did you mean 'iHQP'", "iHQP, eHQP"}},
+      {" run " + squat, {"--out is required"}},
+      {" run " + squat + " --out", {"--out", "missing"}},
+      {" run " + squat + " --out /tmp/x --bogus", {"--bogus"}},
+      {" solve '" + kExamples + "squatt.yaml'", {"unknown file 'squatt.yaml'", "did you mean 'squat.yaml'"}},
+      {" info '" + mot::testing::modelPath("panda/pand.urdf") + "'", {"did you mean 'panda.urdf'"}},
+      {" sovle " + squat, {"unknown command 'sovle'", "did you mean 'solve'"}},
+      {"", {"Usage: mot"}},
+  };
+  for (const auto& [args, expected] : cases) {
+    out = runCommand(kApp + args + " 2>&1", status);
+    EXPECT_EQ(status, 2) << args << "\n" << out;
+    for (const auto& text : expected) EXPECT_NE(out.find(text), std::string::npos) << args << "\n" << out;
+  }
+}
+
+// The log names a coordinate as the model does (qNames, vNames): the floating base is q_base_x … q_base_qz
+// and v_base_x … v_base_wz, as the README says, not q_<free joint>_0 … _6.
+TEST(MotCommand, LogColumnsNameCoordinatesLikeTheModel) {
+  auto p = mot::io::loadProblem(kExamples + "squat.yaml");
+  const auto q = mot::io::coordinateNames(p.model(), false), v = mot::io::coordinateNames(p.model(), true);
+  ASSERT_EQ(q.size(), p.model().qNames().size());
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_EQ(q[i], "q_" + p.model().qNames()[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], "v_" + p.model().vNames()[i]);
+  EXPECT_EQ(q[0], "q_base_x");
+  EXPECT_EQ(q[6], "q_base_qz");
+  EXPECT_EQ(v[5], "v_base_wz");
+  const auto r = mot::io::runClosedLoop(p);
+  EXPECT_GE(r.log.column("q_base_z"), 0);
+  EXPECT_GE(r.log.column("v_base_wx"), 0);
 }

@@ -17,8 +17,8 @@
 // (the loop of examples/squat.cpp). v is what was applied: the solution, or the fallback. Columns of the
 // log, in this order:
 //     t                      s
-//     q_<joint>              nq coordinates (a free joint: q_<joint>_0 … _6 = x y z qw qx qy qz)
-//     v_<joint>              the solution, nv coordinates (a free joint: v_<joint>_0 … _5)
+//     q_<coordinate>         nq coordinates, named as model.qNames() (the floating base: q_base_x … q_base_qz)
+//     v_<coordinate>         the solution, nv coordinates, as model.vNames() (v_base_x … v_base_wz)
 //     <task>_cost            ½‖A v − b‖²_W (+ cᵀv) of each task of the file as the stack uses it (its own
 //                            weight, its `indices`), this cycle
 //     <task>_error           ‖e‖ of the task's error, for CoM, Cartesian, Postural and Gaze tasks (over the
@@ -187,7 +187,7 @@ RunResult runClosedLoop(LoadedProblem& problem, const RunOptions& options);
 
 /// The joint-limit table (columns: q_index, q_min, q_max, v_max) and the name of each row ("q_<joint>").
 Log jointTable(const model::ModelInterface& model, std::vector<std::string>& names);
-/// Names of the q coordinates ("q_<joint>" or "q_<joint>_<k>") and of the v coordinates.
+/// Names of the q coordinates ("q_" + model.qNames()) and of the v coordinates ("v_" + model.vNames()).
 std::vector<std::string> coordinateNames(const model::ModelInterface& model, bool velocity);
 
 /// Force problems: one row per contact — contact index, the world wrench [fx fy fz tx ty tz] and the same in the
