@@ -47,8 +47,11 @@ def test_layout_places_blocks_and_names_errors(models_dir):
     assert acc.CoM(model).blocks() == [("qddot", nv)]
     with pytest.raises(ValueError, match="wrench:r_sole"):
         x.offset("wrench:r_sol")
-    with pytest.raises(ValueError, match="names no blocks"):
+    with pytest.raises(ValueError, match=r"is a velocity task \(x = v\)"):
         x(mot.tasks.velocity.Postural(model))
+    # A velocity task beside an acceleration one: refused by name (it was accepted, x meaning two things).
+    with pytest.raises(ValueError, match="a velocity task or constraint"):
+        mot.stack.AutoStack(acc.Postural(model) / mot.tasks.velocity.Com(model))
     with pytest.raises(ValueError, match="without its dynamics"):
         mot.stack.AutoStack(x(acc.CoM(model)) / x(Regularization(contacts)))
 

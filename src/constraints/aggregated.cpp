@@ -83,6 +83,33 @@ Aggregated::Ptr aggregate(Constraint::Ptr a, Constraint::Ptr b) {
   return std::make_shared<Aggregated>(std::move(cs));
 }
 
+int Aggregated::rowSubject(int row) const {
+  int first = 0;
+  for (const auto& c : constraints_) {
+    if (row < c->rows()) {
+      const int s = c->rowSubject(row);
+      return s < 0 ? -1 : first + s;
+    }
+    row -= c->rows();
+    first += c->rowSubjects();
+  }
+  return -1;
+}
+
+int Aggregated::rowSubjects() const {
+  int subjects = 0;
+  for (const auto& c : constraints_) subjects += c->rowSubjects();
+  return subjects;
+}
+
+std::string Aggregated::subjectName(int subject) const {
+  for (const auto& c : constraints_) {
+    if (subject < c->rowSubjects()) return c->subjectName(subject);
+    subject -= c->rowSubjects();
+  }
+  return Constraint::rowName(subject);
+}
+
 std::string Aggregated::rowName(int row) const {
   for (const auto& c : constraints_) {
     if (row < c->rows()) return c->rowName(row);

@@ -61,6 +61,11 @@ void SubConstraint::computeConstraint() {
   }
 }
 
+int SubConstraint::rowSubject(int row) const {
+  if (row < 0 || row >= static_cast<int>(general_rows_.size())) return -1;
+  return child_[0]->rowSubject(general_rows_[static_cast<std::size_t>(row)]);
+}
+
 std::string SubConstraint::rowName(int row) const {
   if (row >= 0 && row < static_cast<int>(general_rows_.size())) return child_[0]->rowName(general_rows_[row]);
   return Constraint::rowName(row);

@@ -47,13 +47,24 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
   // x's layout: the blocks every task and constraint that names them agrees on (one that names none spans
   // all of x). A task on a part of x (an acceleration task on qddot) must be placed first.
   const Blocks* blocks = nullptr;
+  std::string first_name;  // the task or constraint that set `blocks`
   auto checkBlocks = [&](const Blocks& b, const std::string& what, const std::string& name) {
     if (b.empty()) return;
-    if (!blocks) blocks = &b;
-    if (!sameBlocks(b, *blocks))
-      throw std::invalid_argument("AutoStack: " + what + " '" + name + "' acts on " + describeBlocks(b) +
-                                  ", another on " + describeBlocks(*blocks) +
-                                  ": place both in one layout (mot/stack/layout.h, Layout::place)");
+    if (!blocks) {
+      blocks = &b;
+      first_name = what + " '" + name + "'";
+    }
+    if (sameBlocks(b, *blocks)) return;
+    // A velocity node (x = v) beside another family's: no layout joins them, x means two things.
+    const auto velocity = [](const Blocks& x) { return x.size() == 1 && x[0].name == kVelocityBlock; };
+    if (velocity(b) != velocity(*blocks))
+      throw std::invalid_argument("AutoStack: " + what + " '" + name + "' is on " + describeBlocks(b) + ", " +
+                                  first_name + " on " + describeBlocks(*blocks) +
+                                  ": a velocity task or constraint (x = v) cannot share a stack with another "
+                                  "family's (use the same family's type, e.g. acceleration::Cartesian)");
+    throw std::invalid_argument("AutoStack: " + what + " '" + name + "' acts on " + describeBlocks(b) + ", " +
+                                first_name + " on " + describeBlocks(*blocks) +
+                                ": place both in one layout (mot/stack/layout.h, Layout::place)");
   };
   const std::string hint = " (a task on a part of x is placed in the problem's layout first: Layout::place)";
   for (std::size_t k = 0; k < collector.tasks.size(); ++k) {

@@ -98,6 +98,11 @@ template <class Placed, class Ptr>
 Ptr placeNode(const Ptr& node, const Layout& layout, const char* what) {
   if (!node) throw std::invalid_argument(std::string("Layout::place: null ") + what);
   if (sameBlocks(node->blocks(), layout.blocks())) return node;
+  const auto& b = node->blocks();
+  if (b.size() == 1 && b[0].name == kVelocityBlock)
+    throw std::invalid_argument(std::string("Layout::place: ") + what + " '" + node->name() +
+                                "' is a velocity " + what + " (x = v) and names no block of this layout " +
+                                describeBlocks(layout.blocks()) + ": use the same family's type (acceleration::...)");
   if (node->blocks().empty()) {
     if (node->n() == layout.n()) return node;
     throw std::invalid_argument(std::string("Layout::place: ") + what + " '" + node->name() + "' spans all of x with " +

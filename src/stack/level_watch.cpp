@@ -14,18 +14,90 @@ LevelWatch::LevelWatch(const AutoStack& stack, const solvers::HierarchicalSolver
   const int n = stack.n();
   int rows = 0, multiplier_rows = 0;
   levels_.resize(p.levels.size());
+  occurrences_.resize(p.levels.size());
+  global_bound_slot_.assign(p.levels.size(), 0);
+  counted_lower_.resize(p.levels.size());
+  counted_upper_.resize(p.levels.size());
   for (std::size_t i = 0; i < p.levels.size(); ++i) {
     rows = std::max(rows, p.levels[i].rows());
     const int m = solver ? solver->levelMultiplierRows(static_cast<int>(i)) : 0;
     multiplier_rows = std::max(multiplier_rows, m);
-    if (solver) {
-      levels_[i].lower.assign(static_cast<std::size_t>(m + n), 0);
-      levels_[i].upper.assign(static_cast<std::size_t>(m + n), 0);
+    if (!solver) continue;
+    // levelMultipliers' order (mot/solvers/ihqp.h): the global rows, then the local blocks of levels 0…i,
+    // each constraint's general rows then its bounds as rows.
+    int row = 0, slot = 0;
+    auto add = [&](int level, int index, const constraints::Constraint& c) {
+      Occurrence o{level, index, row, c.rows(), slot, -1, -1};
+      row += c.rows();
+      slot += c.rowSubjects();
+      if (level >= 0 && c.hasBounds()) {
+        o.bound_row = row;
+        o.bound_slot = slot;
+        row += n;
+        slot += n;
+      }
+      occurrences_[i].push_back(o);
+    };
+    const auto& globals = stack.stack().globalConstraints();
+    for (std::size_t g = 0; g < globals.size(); ++g) add(-1, static_cast<int>(g), *globals[g]);
+    for (std::size_t j = 0; j <= i; ++j) {
+      const auto& local = stack.stack().levels()[j].constraints;
+      for (std::size_t c = 0; c < local.size(); ++c) add(static_cast<int>(j), static_cast<int>(c), *local[c]);
     }
+    if (row != m) {  // not the layout this watch knows: attainment only for this level
+      occurrences_[i].clear();
+      continue;
+    }
+    global_bound_slot_[i] = slot;
+    levels_[i].lower.assign(static_cast<std::size_t>(slot + n), 0);
+    levels_[i].upper.assign(static_cast<std::size_t>(slot + n), 0);
+    counted_lower_[i].assign(static_cast<std::size_t>(slot + n), -1);
+    counted_upper_[i].assign(static_cast<std::size_t>(slot + n), -1);
   }
   residual_.resize(rows);
   y_.resize(multiplier_rows);
   z_.resize(n);
+}
+
+const constraints::Constraint& LevelWatch::constraintOf(const AutoStack& stack, const Occurrence& o) {
+  if (o.level < 0) return *stack.stack().globalConstraints()[static_cast<std::size_t>(o.index)];
+  return *stack.stack().levels()[static_cast<std::size_t>(o.level)].constraints[static_cast<std::size_t>(o.index)];
+}
+
+RowNames LevelWatch::slotNames(const AutoStack& stack, int level, const std::vector<std::string>& variable_names) const {
+  // The rows' names at the last update (levelRowNames), moved to the slots their rows count into; a subject
+  // no row held at the last update is named by its constraint, one-sided.
+  const Level& w = levels_[static_cast<std::size_t>(level)];
+  const RowNames rows = levelRowNames(stack, level, variable_names);
+  RowNames names;
+  names.lower.assign(w.lower.size(), "");
+  names.upper.assign(w.lower.size(), "");
+  names.equality.assign(w.lower.size(), 0);
+  auto copy = [&](std::size_t slot, std::size_t row) {
+    if (slot >= names.lower.size() || row >= rows.lower.size()) return;
+    names.lower[slot] = rows.lower[row];
+    names.upper[slot] = rows.upper[row];
+    names.equality[slot] = rows.equality[row];
+  };
+  for (const Occurrence& o : occurrences_[static_cast<std::size_t>(level)]) {
+    const constraints::Constraint& c = constraintOf(stack, o);
+    for (int r = 0; r < o.rows; ++r) {
+      const int s = c.rowSubject(r);
+      if (s >= 0) copy(static_cast<std::size_t>(o.slot + s), static_cast<std::size_t>(o.row + r));
+    }
+    for (int s = 0; s < c.rowSubjects(); ++s) {
+      const auto slot = static_cast<std::size_t>(o.slot + s);
+      if (names.lower[slot].empty()) names.lower[slot] = names.upper[slot] = c.subjectName(s);
+    }
+    if (o.bound_row >= 0)
+      for (int v = 0; v < stack.n(); ++v)
+        copy(static_cast<std::size_t>(o.bound_slot + v), static_cast<std::size_t>(o.bound_row + v));
+  }
+  // The global bounds follow the rows (none named when the stack has no global bound).
+  const int m = static_cast<int>(rows.lower.size() - static_cast<std::size_t>(stack.problem().lower_bound.size()));
+  for (int j = 0; j < stack.n(); ++j)
+    copy(static_cast<std::size_t>(global_bound_slot_[static_cast<std::size_t>(level)] + j), static_cast<std::size_t>(m + j));
+  return names;
 }
 
 void LevelWatch::add(const AutoStack& stack, const solvers::HierarchicalSolver* solver, solvers::Status status, double t,
@@ -62,17 +134,27 @@ void LevelWatch::add(const AutoStack& stack, const solvers::HierarchicalSolver* 
       continue;
     }
     const int m = solver->levelMultiplierRows(level);
-    if (m + z_.size() != static_cast<Eigen::Index>(w.lower.size()) || m > y_.size()) continue;
+    if (w.lower.empty() || m > y_.size()) continue;  // not sized for this level's rows (see the constructor)
     auto y = y_.head(m);
     if (!solver->levelMultipliers(level, y, z_)) continue;
-    for (int k = 0; k < m; ++k) {
-      if (y[k] < 0) ++w.lower[static_cast<std::size_t>(k)];
-      if (y[k] > 0) ++w.upper[static_cast<std::size_t>(k)];
+    auto count = [&, cycle = cycles_](int slot, double multiplier) {
+      const auto k = static_cast<std::size_t>(slot);
+      auto& counted = multiplier < 0 ? counted_lower_[i][k] : counted_upper_[i][k];
+      if (multiplier == 0.0 || counted == cycle) return;
+      counted = cycle;
+      ++(multiplier < 0 ? w.lower[k] : w.upper[k]);
+    };
+    for (const Occurrence& o : occurrences_[i]) {
+      const constraints::Constraint& c = constraintOf(stack, o);
+      for (int r = 0; r < o.rows; ++r) {
+        if (y[o.row + r] == 0.0) continue;
+        const int s = c.rowSubject(r);
+        if (s >= 0) count(o.slot + s, y[o.row + r]);
+      }
+      if (o.bound_row >= 0)
+        for (int v = 0; v < stack.n(); ++v) count(o.bound_slot + v, y[o.bound_row + v]);
     }
-    for (Eigen::Index j = 0; j < z_.size(); ++j) {
-      if (z_[j] < 0) ++w.lower[static_cast<std::size_t>(m + j)];
-      if (z_[j] > 0) ++w.upper[static_cast<std::size_t>(m + j)];
-    }
+    for (Eigen::Index j = 0; j < z_.size(); ++j) count(global_bound_slot_[i] + static_cast<int>(j), z_[j]);
   }
 }
 
@@ -108,7 +190,7 @@ std::string LevelWatch::summary(const AutoStack& stack, const std::vector<std::s
     // Equality rows push at every cycle: listed apart, after the inequalities that reached a limit.
     std::vector<std::size_t> saturated, equalities;
     RowNames names;
-    if (!order.empty()) names = levelRowNames(stack, static_cast<int>(i), variable_names);
+    if (!order.empty()) names = slotNames(stack, static_cast<int>(i), variable_names);
     auto nameOf = [&](std::size_t k) -> const std::string& {
       return k < w.lower.size() ? names.lower[k] : names.upper[k - w.lower.size()];
     };

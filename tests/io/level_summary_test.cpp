@@ -103,4 +103,50 @@ TEST(LevelSummary, AFailedRunNamesTheFailedLevelAndTheConflictOfItsFirstCycle) {
   EXPECT_NE(summary.find("; not solved at 51 of those cycles (a failed cycle)\n"), std::string::npos) << summary;
 }
 
+// Collision rows hold the closest pairs of each cycle, so a row's index means a different pair from cycle to
+// cycle: the summary counts by pair (Constraint::rowSubject), each pair at most once per cycle, and names
+// it by its links. examples/reach_across.yaml: COMAN's arms reach across its body.
+TEST(LevelSummary, CollisionRowsAreCountedAndNamedByTheirPair) {
+  auto p = mot::io::loadProblem(std::string(MOT_SOURCE_DIR) + "/examples/reach_across.yaml");
+  const auto r = mot::io::runClosedLoop(p);
+  const std::string summary = mot::io::summarize(p, r);
+  EXPECT_NE(summary.find("SelfCollision[RSoftHand/LSoftHand] ("), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("SelfCollision[3"), std::string::npos) << summary;  // never a row index
+  for (const auto& level : r.levels.levels()) {
+    for (std::size_t k = 0; k < level.lower.size(); ++k) {
+      EXPECT_LE(level.lower[k], level.unattained);
+      EXPECT_LE(level.upper[k], level.unattained);
+    }
+  }
+  // Each pair named once per line.
+  std::istringstream lines(summary);
+  for (std::string line; std::getline(lines, line);) {
+    for (std::size_t at = line.find("SelfCollision["); at != std::string::npos; at = line.find("SelfCollision[", at + 1)) {
+      const std::string name = line.substr(at, line.find(']', at) - at + 1);
+      EXPECT_EQ(line.find(name, at + 1), std::string::npos) << name << " twice in\n" << line;
+    }
+  }
+}
+
+// The dynamics are equalities: they push at every cycle, so they are listed as held, by their coordinate,
+// apart from the rows that reached a limit. examples/torque_squat.yaml: the knees reach theirs.
+TEST(LevelSummary, EqualitiesAreListedApartAndNamedByCoordinate) {
+  auto p = mot::io::loadProblem(std::string(MOT_SOURCE_DIR) + "/examples/torque_squat.yaml");
+  const auto r = mot::io::runClosedLoop(p);
+  const std::string summary = mot::io::summarize(p, r);
+  const std::size_t level1 = summary.find("level 1 (CoM) unattained");
+  ASSERT_NE(level1, std::string::npos) << summary;
+  const std::string line = summary.substr(level1, summary.find('\n', level1) - level1);
+  const std::size_t saturated = line.find("; saturated: "), equalities = line.find("; equalities held: ");
+  ASSERT_NE(saturated, std::string::npos) << line;
+  ASSERT_NE(equalities, std::string::npos) << line;
+  EXPECT_LT(saturated, equalities);
+  EXPECT_NE(line.find("JointLimits[qddot[LKneeSag]].upper", saturated), std::string::npos) << line;
+  const std::string held = line.substr(equalities);
+  for (const char* axis : {"base_x", "base_y", "base_z", "base_wx", "base_wy", "base_wz"})
+    EXPECT_NE(held.find(std::string("constraint(Dynamics)[") + axis + "]"), std::string::npos) << line;
+  EXPECT_EQ(line.substr(saturated, equalities - saturated).find("Dynamics"), std::string::npos) << line;
+  EXPECT_EQ(summary.find("constraint(Dynamics)[0]"), std::string::npos) << summary;
+}
+
 }  // namespace

@@ -12,6 +12,9 @@
 #include "mot/stack/stack.h"
 #include "mot/tasks/force/wrench.h"
 #include "mot/tasks/velocity/postural.h"
+#include "mot/constraints/velocity/velocity_limits.h"
+#include "mot/tasks/acceleration/postural.h"
+#include "mot/tasks/velocity/cartesian.h"
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -112,10 +115,31 @@ TEST(Layout, ConstraintsKeepTheirBoundsAtTheirColumns) {
   EXPECT_EQ(f(limits).get(), limits.get());
   auto w = std::make_shared<mot::tasks::force::Wrench>(contacts, "l_sole");
   EXPECT_EQ(f(w).get(), w.get());
-  // A velocity task names no block: it fits a layout of its size only.
+  // A velocity task is on x = v: it fits a velocity layout only.
   auto posture = std::make_shared<mot::tasks::velocity::Postural>(*model);
   EXPECT_EQ(Layout::velocity(*model)(posture).get(), posture.get());
-  expectInvalidArgument([&] { x(posture); }, "names no blocks");
+  expectInvalidArgument([&] { x(posture); }, "is a velocity task (x = v)");
   // Tasks on different blocks do not mix unplaced.
   expectInvalidArgument([&] { mot::stack::AutoStack as(w / posture); }, "variables");
+}
+
+// Every velocity task and constraint declares x = v: one beside an acceleration task (same n on a fixed
+// base, so nothing else tells them apart) is refused by name; it was accepted and solved, x meaning q̈ for one
+// and v for the other.
+TEST(Layout, VelocityAndAccelerationFamiliesDoNotMix) {
+  auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
+  Eigen::VectorXd q(panda->nq());
+  panda->neutral(q);
+  panda->setJointPosition(q);
+  panda->update();
+  auto acc_posture = std::make_shared<mot::tasks::acceleration::Postural>(*panda);
+  auto hand = std::make_shared<mot::tasks::velocity::Cartesian>("hand", *panda, "panda_hand");
+  ASSERT_EQ(acc_posture->n(), hand->n());
+  expectInvalidArgument([&] { mot::stack::AutoStack as(acc_posture / hand); },
+                        "task 'hand' is on [v (9)], task 'postural' on [qddot (9)]: a velocity task or constraint");
+  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*panda);
+  expectInvalidArgument([&] { mot::stack::AutoStack as(acc_posture << limits); }, "a velocity task or constraint");
+  // Each family alone is fine.
+  EXPECT_NO_THROW(mot::stack::AutoStack(hand << limits));
+  EXPECT_NO_THROW(mot::stack::AutoStack{acc_posture});
 }

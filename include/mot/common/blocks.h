@@ -6,7 +6,9 @@
 // A task written on its own variables (an acceleration task on `qddot`, a friction cone on the wrenches)
 // declares them here, in the order of its columns; the layout places its columns at those blocks'
 // columns of x (TSID's `middleCols(offset, n) = task.matrix()`, OpenSoT's AffineHelper).
-// A task that declares nothing spans the whole x of whatever problem it is in (every velocity task: x = v).
+// Every velocity task and constraint declares x = [v (nv)], so that one cannot join an acceleration or a
+// force problem unnoticed; a task that declares nothing (Constant, MinimumVelocity(n)) spans the whole x of
+// whatever problem it is in.
 #include <string>
 #include <vector>
 

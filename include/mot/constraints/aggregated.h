@@ -23,6 +23,10 @@ class Aggregated : public Constraint {
   const std::vector<Constraint::Ptr>& childConstraints() const override { return constraints_; }
   /// The row's own constraint names it.
   std::string rowName(int row) const override;
+  /// The children's subjects, one after the other.
+  int rowSubject(int row) const override;
+  int rowSubjects() const override;
+  std::string subjectName(int subject) const override;
 
  protected:
   void computeConstraint() override;

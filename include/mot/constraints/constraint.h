@@ -64,6 +64,14 @@ class Constraint {
   /// the row, unless the constraint knows better. Aggregates and sub-constraints pass their children's names
   /// on. Bounds are named by the reporter after the variable they bound. Allocates (diagnostics only).
   virtual std::string rowName(int row) const;
+  /// What general row `row` constrains at the last update, as a stable index in [0, rowSubjects()): the row
+  /// itself by default. A CollisionDamper's rows hold the closest pairs of the cycle, which move between
+  /// rows, so its subject is the pair (−1: a row unused this cycle). Run summaries count by subject, so that
+  /// a count belongs to one pair over the whole run. No allocation.
+  virtual int rowSubject(int row) const { return row; }
+  virtual int rowSubjects() const { return rows(); }
+  /// A subject's name: rowName(subject) by default (diagnostics only; allocates).
+  virtual std::string subjectName(int subject) const { return rowName(subject); }
 
   /// The after-solve hook, as Task::afterSolve: the x applied this cycle, for constraints with memory
   /// (AccelerationLimits, JerkLimits). AutoStack::afterSolve() calls it once per cycle. Default: nothing.

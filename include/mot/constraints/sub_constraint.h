@@ -22,6 +22,10 @@ class SubConstraint : public Constraint {
 
   const std::vector<Constraint::Ptr>& childConstraints() const override { return child_; }
   std::string rowName(int row) const override;
+  /// The child's subjects (of the rows kept).
+  int rowSubject(int row) const override;
+  int rowSubjects() const override { return child_[0]->rowSubjects(); }
+  std::string subjectName(int subject) const override { return child_[0]->subjectName(subject); }
 
  protected:
   void computeConstraint() override;

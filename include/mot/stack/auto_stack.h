@@ -62,7 +62,7 @@ class AutoStack {
   const solvers::Problem& problem() const { return problem_; }
   const Stack& stack() const { return stack_; }
   int n() const { return problem_.n; }
-  /// x's layout, the blocks its tasks name (mot/stack/layout.h); empty when none names any (velocity IK).
+  /// x's layout, the blocks its tasks name (mot/stack/layout.h): [v (nv)] for velocity IK; empty when none names any.
   const Blocks& blocks() const { return problem_.blocks; }
   int levels() const { return static_cast<int>(problem_.levels.size()); }
 

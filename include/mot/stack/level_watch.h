@@ -17,13 +17,15 @@
 
 #include "mot/solvers/hierarchical_solver.h"
 #include "mot/stack/auto_stack.h"
+#include "mot/stack/diagnostics.h"
 
 namespace mot::stack {
 
 class LevelWatch {
  public:
-  /// Per level: its cycles unattained and, per row of its QP (levelMultipliers' rows, then the n bounds), the
-  /// unattained cycles at which that row pushed from its lower and from its upper side.
+  /// Per level: its cycles unattained and, per slot of its QP, the unattained cycles at which that slot
+  /// pushed from its lower and from its upper side. A slot is what a row constrains (Constraint::rowSubject:
+  /// the row itself, or a collision pair wherever its row is that cycle), then each bound.
   struct Level {
     std::int64_t unattained = 0;
     std::int64_t unsolved = 0;      ///< of those, cycles at which the level's QP was not solved (a failed cycle)
@@ -57,7 +59,22 @@ class LevelWatch {
                       const std::vector<std::string>& variable_names = {}, int rows = 6) const;
 
  private:
+  // One constraint of a level's QP, where its rows sit among levelMultipliers' rows and its slots among the
+  // counters: general rows [row, row + rows) count into [slot, slot + its rowSubjects()), bounds (bound_row ≥ 0)
+  // into [bound_slot, bound_slot + n).
+  struct Occurrence {
+    int level, index;  // level −1: stack.globalConstraints()[index]; else stack.levels()[level].constraints[index]
+    int row, rows, slot, bound_row, bound_slot;
+  };
+  static const constraints::Constraint& constraintOf(const AutoStack& stack, const Occurrence& o);
+  RowNames slotNames(const AutoStack& stack, int level, const std::vector<std::string>& variable_names) const;
+
   std::vector<Level> levels_;
+  std::vector<std::vector<Occurrence>> occurrences_;  // per level
+  std::vector<int> global_bound_slot_;                // per level: the first of the n global bounds' slots
+  // Per level and slot: the cycle a side was last counted at (a link pair with several shape pairs pushing
+  // at one cycle counts that cycle once).
+  std::vector<std::vector<std::int64_t>> counted_lower_, counted_upper_;
   bool rows_ = false;  // sized with a solver: the rows are counted
   Eigen::VectorXd residual_, y_, z_;
   std::int64_t cycles_ = 0;

@@ -55,6 +55,9 @@ class PlacedConstraint : public constraints::Constraint {
   const std::vector<constraints::Constraint::Ptr>& childConstraints() const override { return child_; }
   const constraints::Constraint& inner() const { return *child_[0]; }
   std::string rowName(int row) const override { return child_[0]->rowName(row); }
+  int rowSubject(int row) const override { return child_[0]->rowSubject(row); }
+  int rowSubjects() const override { return child_[0]->rowSubjects(); }
+  std::string subjectName(int subject) const override { return child_[0]->subjectName(subject); }
   void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
 
  protected:

@@ -38,8 +38,9 @@ class Task {
   Task& operator=(const Task&) = delete;
 
   const std::string& name() const { return name_; }
-  /// The blocks of x this task acts on, in column order (mot/common/blocks.h); empty: all of x, whatever the
-  /// problem's layout (every velocity task). A layout places a task that declares blocks (mot/stack/layout.h).
+  /// The blocks of x this task acts on, in column order (mot/common/blocks.h): [v (nv)] for every velocity
+  /// task; empty: all of x, whatever the problem's layout (a generic task: Constant). A layout places a task
+  /// that declares blocks (mot/stack/layout.h).
   const Blocks& blocks() const { return blocks_; }
   int rows() const { return static_cast<int>(A_.rows()); }
   int n() const { return static_cast<int>(A_.cols()); }

@@ -20,6 +20,7 @@ CartesianPosition::CartesianPosition(std::string name, const model::ModelInterfa
                                      const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
                                      double dt, std::string_view base_link, double gain)
     : Constraint(std::move(name), model.nv(), static_cast<int>(N.rows()), false), model_(model), dt_(dt), gain_(gain) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   check(this->name(), N, d, dt, gain);
   link_ = model.linkId(link);
@@ -38,6 +39,7 @@ CartesianPosition::CartesianPosition(std::string name, const model::ModelInterfa
       com_(true),
       dt_(dt),
       gain_(gain) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   check(this->name(), N, d, dt, gain);
   N_ = N;

@@ -9,6 +9,7 @@ namespace mot::constraints::velocity {
 CartesianVelocity::CartesianVelocity(std::string name, const model::ModelInterface& model, std::string_view link,
                                      const model::Vector6d& twist_max, std::string_view base_link)
     : Constraint(std::move(name), model.nv(), 6, false), model_(model) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   link_ = model.linkId(link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);

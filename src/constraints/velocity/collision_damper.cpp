@@ -1,6 +1,7 @@
 #include "mot/constraints/velocity/collision_damper.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -46,9 +47,16 @@ CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& 
       shape_link_(std::move(setup.shape_link)),
       pairs_(std::move(setup.pairs)),
       options_(options) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   checkDamperOptions(options, "collision constraint '" + this->name() + "'");
   for (int s = 0; s < collider_.size(); ++s) bounding_.push_back(boundingRadius(collider_.shape(s)));
+  std::unordered_map<std::string, int> subject_of_name;
+  for (const Pair& p : pairs_) {
+    const auto [it, added] = subject_of_name.try_emplace(p.name, static_cast<int>(subject_names_.size()));
+    if (added) subject_names_.push_back(p.name);
+    subject_of_pair_.push_back(it->second);
+  }
   proximity_.resize(pairs_.size());
   distance_.assign(pairs_.size(), kInf);
   order_.assign(pairs_.size(), 0);
@@ -80,6 +88,10 @@ bool CollisionDamper::analytic(int pair) const {
 }
 
 std::string CollisionDamper::pairName(int pair) const { return pairs_.at(static_cast<std::size_t>(pair)).name; }
+
+std::string CollisionDamper::subjectName(int subject) const {
+  return name() + "[" + subject_names_.at(static_cast<std::size_t>(subject)) + "]";
+}
 
 std::string CollisionDamper::rowName(int row) const {
   if (row < 0 || row >= rows()) return Constraint::rowName(row);

@@ -27,6 +27,7 @@ ConvexHull::ConvexHull(const model::ModelInterface& model, const std::vector<std
       dt_(dt),
       margin_(margin),
       gain_(gain) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   if (links.size() != points.size())
     throw std::invalid_argument("ConvexHull '" + this->name() + "': one point per link");

@@ -11,6 +11,7 @@ namespace mot::constraints::velocity {
 
 JointLimits::JointLimits(const model::ModelInterface& model, double dt, double gain, std::string name)
     : Constraint(std::move(name), model.nv(), 0, true), model_(model), dt_(1.0), gain_(1.0) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   setDt(dt);
   setGain(gain);

@@ -14,6 +14,7 @@ namespace mot::constraints::velocity {
 TorqueLimits::TorqueLimits(const model::ModelInterface& model, double dt, double scale,
                            std::vector<std::string> wrench_links, std::string name, bool require_urdf_limits)
     : Constraint(std::move(name), model.nv(), model.nu(), false), model_(model), dt_(dt), scale_(scale) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   const std::string who = "TorqueLimits '" + this->name() + "': ";
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument(who + "dt must be finite and > 0");

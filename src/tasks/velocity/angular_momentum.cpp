@@ -6,6 +6,7 @@ namespace mot::tasks::velocity {
 
 AngularMomentum::AngularMomentum(const model::ModelInterface& model, std::string name)
     : Task(std::move(name), 3, model.nv()), model_(model) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   AG_.setZero(6, model.nv());
 }

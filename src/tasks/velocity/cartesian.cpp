@@ -9,6 +9,7 @@ namespace mot::tasks::velocity {
 Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
                      std::string_view base_link)
     : Task(std::move(name), 6, model.nv()), model_(model) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   distal_ = model.linkId(distal_link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);

@@ -11,6 +11,7 @@ namespace mot::tasks::velocity {
 
 Gaze::Gaze(std::string name, const model::ModelInterface& model, std::string_view link, const Eigen::Vector3d& axis)
     : Task(std::move(name), 3, model.nv()), model_(model) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   link_ = model.linkId(link);
   if (!(axis.norm() > 0)) throw std::invalid_argument("Gaze '" + this->name() + "': axis must be non-zero");

@@ -11,6 +11,7 @@ namespace mot::tasks::velocity {
 Manipulability::Manipulability(std::string name, const model::ModelInterface& model, std::string_view link,
                                std::string_view base_link)
     : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   link_ = model.linkId(link);
   base_ = base_link == "world" ? -1 : model.linkId(base_link);

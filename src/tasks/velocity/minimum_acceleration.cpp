@@ -5,6 +5,7 @@
 namespace mot::tasks::velocity {
 
 MinimumAcceleration::MinimumAcceleration(int n, std::string name) : Task(std::move(name), n, n) {
+  setBlocks({{kVelocityBlock, n}});  // x = v: mixing families is refused (AutoStack)
   A_.setIdentity();
   previous_.setZero(n);
 }

@@ -9,6 +9,7 @@ namespace mot::tasks::velocity {
 
 MinimumEffort::MinimumEffort(const model::ModelInterface& model, std::string name)
     : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   A_.setIdentity();
   const int first = model.isFloatingBase() ? 6 : 0;

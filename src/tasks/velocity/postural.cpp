@@ -11,6 +11,7 @@ Postural::Postural(const model::ModelInterface& model, std::string name, Coordin
            model.nv()),
       model_(model),
       coordinates_(coordinates) {
+  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   A_.setZero();
   A_.rightCols(rows()).setIdentity();

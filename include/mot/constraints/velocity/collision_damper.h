@@ -56,6 +56,14 @@ class CollisionDamper : public Constraint {
   /// "<name>[<the pair behind the row at the last update>]": "self_collision[LForearm/Waist]"; a row no
   /// pair uses this cycle is "<name>[<row>: unused]".
   std::string rowName(int row) const override;
+  /// A row's subject is its pair's links (the shape pairs of one link pair are one subject; −1 unused),
+  /// named "<name>[LForearm/Waist]".
+  int rowSubject(int row) const override {
+    const int pair = rowPair(row);
+    return pair < 0 ? -1 : subject_of_pair_[static_cast<std::size_t>(pair)];
+  }
+  int rowSubjects() const override { return static_cast<int>(subject_names_.size()); }
+  std::string subjectName(int subject) const override;
   /// The last update's smallest distance (m; +∞ when every pair was culled beyond d_i) and its pair (−1).
   double minimumDistance() const { return min_distance_; }
   int closestPair() const { return closest_; }
@@ -106,6 +114,8 @@ class CollisionDamper : public Constraint {
   std::vector<int> shape_link_;        // per shape: its link (−1: world)
   std::vector<double> bounding_;       // per shape: radius of a sphere around it, about its pose's origin
   std::vector<Pair> pairs_;
+  std::vector<int> subject_of_pair_;         // per pair: its link pair's index in subject_names_
+  std::vector<std::string> subject_names_;   // the distinct pair names
   DamperOptions options_;
   std::vector<collision::Proximity> proximity_;
   std::vector<double> distance_;       // per pair, +∞ if culled
