@@ -8,7 +8,6 @@
 
 namespace mot::constraints {
 
-
 Constraint::Constraint(std::string name, int n, int rows, bool has_bounds) : name_(std::move(name)), n_(n) {
   if (n < 0 || rows < 0) throw std::invalid_argument("constraint '" + name_ + "': negative size");
   A_.setZero(rows, n);

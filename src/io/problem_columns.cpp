@@ -21,7 +21,6 @@
 
 namespace mot::io::detail {
 
-
 CycleSolve stepAndRecord(LoadedProblem& p, double t, Eigen::VectorXd& v, RunResult& run, TimeStats& solve_times,
                          bool smoothness) {
   // One cycle: a failed one applies the safe fallback (never the stale last solution), and the tasks and

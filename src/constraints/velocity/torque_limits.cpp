@@ -10,7 +10,6 @@
 
 namespace mot::constraints::velocity {
 
-
 TorqueLimits::TorqueLimits(const model::ModelInterface& model, double dt, double scale,
                            std::vector<std::string> wrench_links, std::string name, bool require_urdf_limits)
     : Constraint(std::move(name), model.nv(), model.nu(), false), model_(model), dt_(dt), scale_(scale) {
