@@ -242,7 +242,7 @@ void bindVelocity(py::module_& m) {
       .def("limits", &TorqueLimits::limits, kCopy)
       .def("setPreviousSolution", &TorqueLimits::setPreviousSolution, py::arg("x"))
       .def("previousSolution", &TorqueLimits::previousSolution, kCopy)
-      .def("wrenchLinks", &TorqueLimits::wrenchLinks)
+      .def("externalWrenchLinks", &TorqueLimits::externalWrenchLinks)
       .def("setExternalWrench", &TorqueLimits::setExternalWrench, py::arg("i"), py::arg("wrench"))
       .def("torque", [](const TorqueLimits& k, const Eigen::VectorXd& v) {
              if (v.size() != k.n()) throw std::invalid_argument("TorqueLimits.torque: v must have size nv");

@@ -36,6 +36,19 @@ const std::vector<tasks::Task::Ptr>& Constraint::childTasks() const {
 
 void Constraint::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {}
 
+std::vector<std::string> Constraint::signalNames() const { return {}; }
+
+void Constraint::signals(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const {}
+
+const std::vector<std::string>& Constraint::externalWrenchLinks() const {
+  static const std::vector<std::string> none;
+  return none;
+}
+
+void Constraint::setExternalWrench(int, const Eigen::Matrix<double, 6, 1>&) {
+  throw std::logic_error("constraint '" + name_ + "' reads no external wrench");
+}
+
 void Constraint::update() {
   for (const auto& t : childTasks()) t->update();
   for (const auto& c : childConstraints()) c->update();

@@ -4,30 +4,37 @@
 
 namespace mot::io::detail {
 
-namespace vt = mot::tasks::velocity;
-
 Measurements::Measurements(LoadedProblem& p) : p_(p) {
   for (const auto& name : p.taskNames()) {
     auto* task = p.task(name).get();
-    if (auto* c = dynamic_cast<vt::CartesianAdmittance*>(task)) {
-      auto it = std::find(sensor_links_.begin(), sensor_links_.end(), c->sensorName());
-      if (it == sensor_links_.end()) it = sensor_links_.insert(sensor_links_.end(), c->sensorName());
-      cartesian_.push_back({c, static_cast<int>(it - sensor_links_.begin())});
-    } else if (auto* j = dynamic_cast<vt::JointAdmittance*>(task)) {
-      joint_.push_back(j);
+    const tasks::Sensor sensor = task->sensor();
+    switch (sensor.kind) {
+      case tasks::Sensor::Kind::ForceTorque: {
+        auto it = std::find(sensor_links_.begin(), sensor_links_.end(), sensor.link_name);
+        if (it == sensor_links_.end()) it = sensor_links_.insert(sensor_links_.end(), sensor.link_name);
+        cartesian_.push_back({task, sensor.link, static_cast<int>(it - sensor_links_.begin())});
+        break;
+      }
+      case tasks::Sensor::Kind::JointTorque:
+      case tasks::Sensor::Kind::ExternalJointTorque:
+        joint_.push_back({task, sensor.kind == tasks::Sensor::Kind::ExternalJointTorque});
+        break;
+      case tasks::Sensor::Kind::None:
+        break;
     }
   }
-  for (const auto& name : p.constraintNames())
-    if (auto* t = dynamic_cast<constraints::velocity::TorqueLimits*>(p.constraint(name).get())) {
-      Torque entry{t, {}, {}};
-      const auto& contacts = p.sim().options.contact_links;
-      for (const auto& link : t->wrenchLinks()) {
-        const auto it = std::find(contacts.begin(), contacts.end(), link);
-        entry.contact.push_back(it == contacts.end() ? -1 : static_cast<int>(it - contacts.begin()));
-        entry.link.push_back(p.model().linkId(link));
-      }
-      torque_.push_back(std::move(entry));
+  for (const auto& name : p.constraintNames()) {
+    auto* c = p.constraint(name).get();
+    if (c->externalWrenchLinks().empty()) continue;
+    Torque entry{c, {}, {}};
+    const auto& contacts = p.sim().options.contact_links;
+    for (const auto& link : c->externalWrenchLinks()) {
+      const auto it = std::find(contacts.begin(), contacts.end(), link);
+      entry.contact.push_back(it == contacts.end() ? -1 : static_cast<int>(it - contacts.begin()));
+      entry.link.push_back(p.model().linkId(link));
     }
+    torque_.push_back(std::move(entry));
+  }
   for (const auto& w : p.run().external_wrenches) wrench_links_.push_back(p.model().linkId(w.link));
   J_.setZero(6, p.model().nv());
   tau_.setZero(p.model().nv());
@@ -50,12 +57,12 @@ void Measurements::readIdeal(double t) {
   for (const auto& c : cartesian_) {
     // The wrenches on the sensor's link, about the sensor's origin, in its frame.
     Eigen::Isometry3d world_T_sensor;
-    model.getPose(c.task->sensorLink(), world_T_sensor);
-    const model::Vector6d w = wrenchOn(c.task->sensorLink(), t);
+    model.getPose(c.sensor_link, world_T_sensor);
+    const model::Vector6d w = wrenchOn(c.sensor_link, t);
     const Eigen::Matrix3d Rt = world_T_sensor.linear().transpose();
     model::Vector6d local;
     local << Rt * w.head<3>(), Rt * w.tail<3>();
-    c.task->setMeasuredWrench(local);
+    c.task->setSensed(local);
   }
   for (const auto& tl : torque_)
     for (std::size_t i = 0; i < tl.link.size(); ++i) tl.constraint->setExternalWrench(static_cast<int>(i), wrenchOn(tl.link[i], t));
@@ -70,8 +77,7 @@ void Measurements::readIdeal(double t) {
   model.getNonlinearTerms(h_);
   h_ += model.jointDamping().cwiseProduct(model.getJointVelocity());
   h_ -= tau_;  // what ideal joint torque sensors read, holding the robot against the wrenches
-  for (auto* j : joint_)
-    j->setMeasuredTorque(j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque ? tau_ : h_);
+  for (const auto& j : joint_) j.task->setSensed(j.external ? tau_ : h_);
 }
 
 void Measurements::applyTo(sim::Simulator& simulator, double t) const {
@@ -94,13 +100,12 @@ void Measurements::readSimulator(const sim::Simulator& simulator) {
       world << R * w.head<3>(), R * w.tail<3>();
       t.constraint->setExternalWrench(static_cast<int>(i), world);
     }
-  for (const auto& c : cartesian_) c.task->setMeasuredWrench(simulator.forceTorque(c.sensor_index));
+  for (const auto& c : cartesian_) c.task->setSensed(simulator.forceTorque(c.sensor_index));
   if (joint_.empty()) return;
   p_.model().getNonlinearTerms(h_);
   h_ += p_.model().jointDamping().cwiseProduct(p_.model().getJointVelocity());
   h_ -= simulator.jointTorque();  // the external-torque estimate, for the tasks that take one
-  for (auto* j : joint_)
-    j->setMeasuredTorque(j->measurement() == vt::JointAdmittance::Measurement::ExternalTorque ? h_ : simulator.jointTorque());
+  for (const auto& j : joint_) j.task->setSensed(j.external ? h_ : simulator.jointTorque());
 }
 
 }  // namespace mot::io::detail

@@ -11,16 +11,14 @@
 //    force-torque sensor at its sensor link, a JointAdmittance the servo torques (external_torque: the
 //    simulator's h − τ_servo as that estimate); a TorqueLimits gets the simulator's contact wrench of each
 //    of its links that is one of sim.contacts (in world axes; the others stay 0).
-// No allocation per cycle.
+// The tasks and constraints say what they read (Task::sensor, Constraint::externalWrenchLinks). No allocation
+// per cycle.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
-#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/io/problem_file.h"
 #include "mot/sim/simulator.h"
-#include "mot/tasks/velocity/cartesian_admittance.h"
-#include "mot/tasks/velocity/joint_admittance.h"
 
 namespace mot::io::detail {
 
@@ -43,15 +41,20 @@ class Measurements {
   /// The sum of the run's wrenches on `link` active at t (world axes, about the link's origin).
   model::Vector6d wrenchOn(int link, double t) const;
 
-  struct Cartesian {
-    tasks::velocity::CartesianAdmittance* task;
+  struct Cartesian {  // a task that reads a force-torque sensor (Sensor::Kind::ForceTorque)
+    tasks::Task* task;
+    int sensor_link;   // its link id
     int sensor_index;  // in the simulator's force-torque sensors (sensorLinks() order)
+  };
+  struct Joint {  // a task that reads the joint torques, or the external torques' estimate
+    tasks::Task* task;
+    bool external;
   };
   LoadedProblem& p_;
   std::vector<Cartesian> cartesian_;
-  std::vector<tasks::velocity::JointAdmittance*> joint_;
-  struct Torque {
-    constraints::velocity::TorqueLimits* constraint;
+  std::vector<Joint> joint_;
+  struct Torque {  // a constraint that reads the external wrenches on its links
+    constraints::Constraint* constraint;
     std::vector<int> contact;  // per wrench link: its index among the simulator's contacts, or −1
     std::vector<int> link;     // per wrench link: its link id
   };

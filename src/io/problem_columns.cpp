@@ -7,17 +7,6 @@
 
 #include "mot/common/math.h"
 #include "mot/stack/diagnostics.h"
-#include "mot/stack/placed.h"
-#include "mot/tasks/acceleration/cartesian.h"
-#include "mot/tasks/acceleration/com.h"
-#include "mot/tasks/acceleration/postural.h"
-#include "mot/tasks/sub_task.h"
-#include "mot/tasks/velocity/cartesian.h"
-#include "mot/tasks/velocity/cartesian_admittance.h"
-#include "mot/tasks/velocity/com.h"
-#include "mot/tasks/velocity/gaze.h"
-#include "mot/tasks/velocity/joint_admittance.h"
-#include "mot/tasks/velocity/postural.h"
 
 namespace mot::io::detail {
 
@@ -67,38 +56,23 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
     TaskColumns tc;
     tc.task = p.task(name).get();
     tc.node = p.taskNode(name).get();
-    // The rows the stack uses: a SubTask's (the file's `indices`), also under its placement (inverse dynamics).
-    const tasks::Task* selection = tc.node;
-    if (const auto* placed = dynamic_cast<const stack::PlacedTask*>(selection)) selection = &placed->inner();
-    if (const auto* sub = dynamic_cast<const tasks::SubTask*>(selection)) tc.rows = sub->selectedRows();
     tc.cost = static_cast<int>(columns.size());
     columns.push_back(name + "_cost");
-    const bool has_error = dynamic_cast<tasks::acceleration::Com*>(tc.task) ||
-                           dynamic_cast<tasks::acceleration::Cartesian*>(tc.task) ||
-                           dynamic_cast<tasks::acceleration::Postural*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Com*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Cartesian*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Postural*>(tc.task) ||
-                           dynamic_cast<tasks::velocity::Gaze*>(tc.task);
-    if (has_error) {
+    // The error over the rows the stack uses (the node's: a SubTask's are the file's `indices`).
+    if (tc.node->trackingError().size() > 0) {
       tc.error = static_cast<int>(columns.size());
       columns.push_back(name + "_error");
     }
-    if (dynamic_cast<tasks::velocity::Com*>(tc.task) || dynamic_cast<tasks::velocity::Cartesian*>(tc.task) ||
-        dynamic_cast<tasks::acceleration::Com*>(tc.task) || dynamic_cast<tasks::acceleration::Cartesian*>(tc.task)) {
+    if (tc.task->trackedPoint()) {
       tc.position = static_cast<int>(columns.size());
       for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(name + axis);
       for (const char* axis : {"_ref_x", "_ref_y", "_ref_z"}) columns.push_back(name + axis);
     }
-    // The admittances: the wrench a CartesianAdmittance yields to, how far a JointAdmittance has moved.
-    if (dynamic_cast<tasks::velocity::CartesianAdmittance*>(tc.task)) {
-      tc.admittance = static_cast<int>(columns.size());
-      for (const char* a : {"_wrench_fx", "_wrench_fy", "_wrench_fz", "_wrench_tx", "_wrench_ty", "_wrench_tz"})
-        columns.push_back(name + a);
-    } else if (dynamic_cast<tasks::velocity::JointAdmittance*>(tc.task)) {
-      tc.admittance = static_cast<int>(columns.size());
-      columns.push_back(name + "_displacement");
-    }
+    // What else it reports: an admittance's wrench, or how far it has yielded.
+    const auto signals = tc.task->signalNames();
+    tc.signals = static_cast<int>(columns.size());
+    tc.signal_count = static_cast<int>(signals.size());
+    for (const auto& s : signals) columns.push_back(name + "_" + s);
     tasks_.push_back(tc);
   }
   margins_ = static_cast<int>(columns.size());
@@ -106,18 +80,15 @@ ProblemColumns::ProblemColumns(LoadedProblem& p, std::vector<std::string>& colum
     columns.push_back(name + "_margin");
     constraint_nodes_.push_back(p.constraintNode(name).get());  // on the stack's x (placed, `indices`)
   }
-  // Collision constraints: the smallest distance of their pairs (m; < 0 penetrating), at this cycle's q.
-  for (const auto& name : p.constraintNames())
-    if (auto* damper = dynamic_cast<constraints::velocity::CollisionDamper*>(p.constraint(name).get())) {
-      dampers_.emplace_back(damper, static_cast<int>(columns.size()));
-      columns.push_back(name + "_distance");
-    }
-  // TorqueLimits: the largest |τ_i(v)| / τ_max,i of the estimate at the applied v.
-  for (const auto& name : p.constraintNames())
-    if (auto* torque = dynamic_cast<constraints::velocity::TorqueLimits*>(p.constraint(name).get())) {
-      torques_.emplace_back(torque, static_cast<int>(columns.size()));
-      columns.push_back(name + "_load");
-    }
+  // What the constraints report: a collision constraint's smallest distance (m; < 0 penetrating) at this
+  // cycle's q, a TorqueLimits' largest |τ_i(v)| / τ_max,i at the applied v.
+  for (const auto& name : p.constraintNames()) {
+    const auto* c = p.constraint(name).get();
+    const auto signals = c->signalNames();
+    if (signals.empty()) continue;
+    constraint_signals_.push_back({c, static_cast<int>(columns.size()), static_cast<int>(signals.size())});
+    for (const auto& s : signals) columns.push_back(name + "_" + s);
+  }
   q_margin_ = static_cast<int>(columns.size());
   columns.push_back("q_limit_margin");
   columns.push_back("violation");
@@ -136,43 +107,17 @@ void ProblemColumns::fill(Eigen::VectorXd& row, double t, const Eigen::VectorXd&
   row[solve_ + 2] = solve.fallback ? 1.0 : 0.0;
   for (const auto& tc : tasks_) {
     row[tc.cost] = tc.node->computeCost(x);
-    // ‖e‖ over the rows the stack uses (all, or the file's `indices`).
-    auto norm = [&tc](const auto& e) {
-      if (tc.rows.empty()) return e.norm();
-      double s = 0;
-      for (int i : tc.rows) s += e[i] * e[i];
-      return std::sqrt(s);
-    };
-    if (auto* acom = dynamic_cast<tasks::acceleration::Com*>(tc.task)) {
-      row[tc.error] = norm(acom->error());
-      row.segment<3>(tc.position) = acom->reference() - acom->error();  // e = c_ref − c
-      row.segment<3>(tc.position + 3) = acom->reference();
-    } else if (auto* acart = dynamic_cast<tasks::acceleration::Cartesian*>(tc.task)) {
-      row[tc.error] = norm(acart->error());
-      row.segment<3>(tc.position) = acart->pose().translation();
-      row.segment<3>(tc.position + 3) = acart->reference().translation();
-    } else if (auto* apost = dynamic_cast<tasks::acceleration::Postural*>(tc.task)) {
-      row[tc.error] = norm(apost->error());
-    } else if (auto* com = dynamic_cast<tasks::velocity::Com*>(tc.task)) {
-      row[tc.error] = norm(com->error());
-      row.segment<3>(tc.position) = com->actualPosition();
-      row.segment<3>(tc.position + 3) = com->reference();
-    } else if (auto* cart = dynamic_cast<tasks::velocity::Cartesian*>(tc.task)) {
-      row[tc.error] = norm(cart->error());
-      row.segment<3>(tc.position) = cart->actualPose().translation();
-      row.segment<3>(tc.position + 3) = cart->commandedReference().translation();
-      if (auto* ca = dynamic_cast<tasks::velocity::CartesianAdmittance*>(tc.task)) row.segment<6>(tc.admittance) = ca->taskWrench();
-    } else if (auto* post = dynamic_cast<tasks::velocity::Postural*>(tc.task)) {
-      row[tc.error] = norm(post->error());
-      if (auto* ja = dynamic_cast<tasks::velocity::JointAdmittance*>(tc.task)) row[tc.admittance] = ja->displacement().norm();
-    } else if (auto* gaze = dynamic_cast<tasks::velocity::Gaze*>(tc.task)) {
-      row[tc.error] = norm(gaze->error());
+    if (tc.error >= 0) row[tc.error] = tc.node->trackingError().norm();
+    if (tc.position >= 0) {
+      const auto point = tc.task->trackedPoint();
+      row.segment<3>(tc.position) = point->actual;
+      row.segment<3>(tc.position + 3) = point->reference;
     }
+    if (tc.signal_count > 0) tc.task->signals(row.segment(tc.signals, tc.signal_count));
   }
   for (std::size_t i = 0; i < p_.constraintNames().size(); ++i)
     row[margins_ + static_cast<int>(i)] = margin(*constraint_nodes_[i], x);
-  for (const auto& [damper, column] : dampers_) row[column] = damper->minimumDistance();
-  for (const auto& [torque, column] : torques_) row[column] = torque->load(x);
+  for (const auto& s : constraint_signals_) s.constraint->signals(x, row.segment(s.first, s.count));
   const auto& model = p_.model();
   double q_margin = kInf;
   for (int i = model.isFloatingBase() ? 7 : 0; i < model.nq(); ++i) {

@@ -9,8 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "mot/constraints/velocity/collision_damper.h"
-#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/io/problem_file.h"
 #include "mot/io/run.h"
 
@@ -54,18 +52,20 @@ class ProblemColumns {
 
  private:
   struct TaskColumns {
-    tasks::Task* task = nullptr;  // the leaf (its error and position)
-    tasks::Task* node = nullptr;  // what the stack uses (its cost): the leaf, or its SubTask
-    std::vector<int> rows;  // the file's `indices` (the error of those rows), empty for all
-    int cost = -1, error = -1, position = -1;  // first of 6 (actual xyz, ref xyz)
-    int admittance = -1;  // CartesianAdmittance: first of 6 (its wrench); JointAdmittance: ‖δ‖
+    tasks::Task* task = nullptr;  // the leaf (its point and signals)
+    tasks::Task* node = nullptr;  // what the stack uses (its cost and error): the leaf, or its SubTask
+    int cost = -1, error = -1, position = -1;  // position: first of 6 (actual xyz, ref xyz)
+    int signals = -1, signal_count = 0;
+  };
+  struct ConstraintSignals {
+    const constraints::Constraint* constraint;  // the leaf
+    int first, count;
   };
   LoadedProblem& p_;
   std::vector<TaskColumns> tasks_;
   std::vector<const constraints::Constraint*> constraint_nodes_;
+  std::vector<ConstraintSignals> constraint_signals_;
   int margins_ = 0, q_margin_ = 0, solve_ = 0;
-  std::vector<std::pair<const constraints::velocity::CollisionDamper*, int>> dampers_;  // and their column
-  std::vector<std::pair<const constraints::velocity::TorqueLimits*, int>> torques_;
 };
 
 /// Smallest slack of a constraint at x over its finite sides (bounds and general rows).

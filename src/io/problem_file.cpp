@@ -19,10 +19,6 @@
 #include "mot/solvers/make_solver.h"
 #include "mot/tasks/aggregated.h"
 #include "mot/tasks/sub_task.h"
-#include "mot/tasks/acceleration/cartesian.h"
-#include "mot/tasks/acceleration/com.h"
-#include "mot/tasks/velocity/cartesian.h"
-#include "mot/tasks/velocity/com.h"
 #include "task_factory.h"
 #include "yaml_reader.h"
 
@@ -36,12 +32,8 @@ int RunSettings::cycles() const { return static_cast<int>(std::llround(duration 
 struct LoadedProblem::Impl {
   // The ramps of one task, and its reference when the file was loaded.
   struct Trajectory {
-    tasks::velocity::Com* com = nullptr;
-    tasks::velocity::Cartesian* cartesian = nullptr;
-    tasks::acceleration::Com* acceleration_com = nullptr;  // inverse dynamics: the acceleration tasks
-    tasks::acceleration::Cartesian* acceleration_cartesian = nullptr;
-    Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
-    Eigen::Isometry3d T0 = Eigen::Isometry3d::Identity();
+    tasks::Task* task = nullptr;  // a task with a point reference (Task::trackedPoint)
+    Eigen::Vector3d p0 = Eigen::Vector3d::Zero();  // its reference at the start
     std::vector<Ramp> ramps;
   };
   std::vector<Trajectory> trajectories;
@@ -91,24 +83,7 @@ void LoadedProblem::setTime(double t) {
       velocity += direction * rate;
       acceleration += direction * rate2;
     }
-    if (traj.acceleration_com) {
-      traj.acceleration_com->setReference(traj.p0 + offset, velocity, acceleration);
-    } else if (traj.acceleration_cartesian) {
-      Eigen::Isometry3d T = traj.T0;
-      T.translation() = traj.T0.translation() + offset;
-      model::Vector6d twist = model::Vector6d::Zero(), rate = model::Vector6d::Zero();
-      twist.head<3>() = velocity;
-      rate.head<3>() = acceleration;
-      traj.acceleration_cartesian->setReference(T, twist, rate);
-    } else if (traj.com) {
-      traj.com->setReference(traj.p0 + offset, velocity);
-    } else {
-      Eigen::Isometry3d T = traj.T0;
-      T.translation() = traj.T0.translation() + offset;
-      model::Vector6d twist = model::Vector6d::Zero();
-      twist.head<3>() = velocity;
-      traj.cartesian->setReference(T, twist);
-    }
+    traj.task->setPointReference(traj.p0 + offset, velocity, acceleration);
   }
 }
 
@@ -194,26 +169,9 @@ std::string resolvePath(const std::string& yaml_path, const std::string& relativ
 }
 
 // Label of a stack level's task: the names of the file, with the operators that combined them.
-std::string label(const tasks::Task* t, const std::map<const tasks::Task*, std::string>& names) {
-  if (const auto it = names.find(t); it != names.end()) return it->second;
-  if (dynamic_cast<const tasks::Aggregated*>(t)) {
-    const auto& children = t->children();
-    if (children.size() == 1) {
-      std::ostringstream w;
-      w << t->userWeight()(0, 0);
-      return w.str() + " * " + label(children[0].get(), names);
-    }
-    std::string out;
-    for (std::size_t i = 0; i < children.size(); ++i) out += (i ? " + " : "") + label(children[i].get(), names);
-    return out;
-  }
-  if (const auto* sub = dynamic_cast<const tasks::SubTask*>(t)) {
-    std::string rows;
-    for (std::size_t i = 0; i < sub->selectedRows().size(); ++i)
-      rows += (i ? ", " : "") + std::to_string(sub->selectedRows()[i]);
-    return label(t->children()[0].get(), names) + " % [" + rows + "]";
-  }
-  return t->name();
+std::string label(const tasks::Task& t, const std::map<const tasks::Task*, std::string>& names) {
+  if (const auto it = names.find(&t); it != names.end()) return it->second;
+  return t.expression([&names](const tasks::Task& child) { return label(child, names); });
 }
 
 void applyWeight(tasks::Task& task, const Reader& w) {
@@ -651,7 +609,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   }
   // The constructor updates the stack once: problem() holds the file's first cycle.
   p.auto_stack_ = attempt(stack_node, [&] { return std::make_unique<stack::AutoStack>(std::move(stack)); });
-  for (const auto& level : p.auto_stack_->stack().levels()) p.level_labels_.push_back(label(level.task.get(), labels));
+  for (const auto& level : p.auto_stack_->stack().levels()) p.level_labels_.push_back(label(*level.task, labels));
 
   // ---- the solver ----
   const Reader solver_node = root["solver"];
@@ -690,12 +648,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       const std::string task_name = task_key.string();
       const int k = attempt(task_key, [&] { return findNameOrThrow(task_name, p.task_names_, "task"); });
       tasks::Task* leaf = p.tasks_[static_cast<std::size_t>(k)].get();
-      auto* com = dynamic_cast<tasks::velocity::Com*>(leaf);
-      auto* cartesian = dynamic_cast<tasks::velocity::Cartesian*>(leaf);
-      auto* acceleration_com = dynamic_cast<tasks::acceleration::Com*>(leaf);
-      auto* acceleration_cartesian = dynamic_cast<tasks::acceleration::Cartesian*>(leaf);
-      if (!com && !cartesian && !acceleration_com && !acceleration_cartesian)
-        task_key.fail("a trajectory drives a CoM or Cartesian task (velocity or acceleration); '" + task_name + "' is neither");
+      const auto point = leaf->trackedPoint();
+      if (!point)
+        task_key.fail("a trajectory drives a task's point reference, a CoM or Cartesian task's (velocity or "
+                      "acceleration); '" + task_name + "' has none");
       Ramp ramp;
       ramp.task = task_name;
       const Eigen::VectorXd offset = r.required("offset").vector(3);
@@ -709,19 +665,11 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
         ramp.profile = j == 0 ? RampProfile::MinimumJerk : RampProfile::Linear;
       }
       auto it = std::find_if(impl.trajectories.begin(), impl.trajectories.end(),
-                             [&](const auto& t) { return t.com == com && t.cartesian == cartesian &&
-                                                         t.acceleration_com == acceleration_com &&
-                                                         t.acceleration_cartesian == acceleration_cartesian; });
+                             [&](const auto& t) { return t.task == leaf; });
       if (it == impl.trajectories.end()) {
         LoadedProblem::Impl::Trajectory t;
-        t.com = com;
-        t.cartesian = cartesian;
-        t.acceleration_com = acceleration_com;
-        t.acceleration_cartesian = acceleration_cartesian;
-        if (com) t.p0 = com->reference();
-        if (cartesian) t.T0 = cartesian->reference();
-        if (acceleration_com) t.p0 = acceleration_com->reference();
-        if (acceleration_cartesian) t.T0 = acceleration_cartesian->reference();
+        t.task = leaf;
+        t.p0 = point->reference;
         impl.trajectories.push_back(t);
         it = impl.trajectories.end() - 1;
       }

@@ -13,9 +13,6 @@
 #include "mot/collision/robot_geometry.h"
 #include "mot/io/file_error.h"
 #include "mot/io/run.h"
-#include "mot/tasks/sub_task.h"
-#include "mot/tasks/velocity/cartesian.h"
-#include "mot/tasks/velocity/com.h"
 
 namespace mot::io {
 namespace {
@@ -256,16 +253,9 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
   for (const auto& name : p.taskNames()) {
     const int col = log.find(name + "_x"), ref_col = log.find(name + "_ref_x");
     if (col < 0) continue;
-    const auto task = p.task(name);
-    if (dynamic_cast<const tasks::velocity::Com*>(task.get())) {
-      tracked.push_back({name, true, -1, col, ref_col});
-    } else if (const auto* cart = dynamic_cast<const tasks::velocity::Cartesian*>(task.get())) {
-      if (const auto* sub = dynamic_cast<const tasks::SubTask*>(p.taskNode(name).get())) {
-        const auto& r = sub->selectedRows();
-        if (std::none_of(r.begin(), r.end(), [](int k) { return k < 3; })) continue;  // orientation only
-      }
-      tracked.push_back({name, false, cart->baseLink(), col, ref_col});
-    }
+    // The node's point: none when the file's `indices` keep only a Cartesian task's orientation.
+    const auto point = p.taskNode(name)->trackedPoint();
+    if (point) tracked.push_back({name, point->link < 0, point->frame, col, ref_col});
   }
   // Contacts: mot sim's wrench columns, and the links whose boxes make the support polygon.
   struct ContactCols {

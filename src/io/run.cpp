@@ -17,10 +17,6 @@
 
 #include "mot/constraints/velocity/collision_damper.h"
 #include "mot/constraints/velocity/self_collision.h"
-#include "mot/tasks/velocity/cartesian.h"
-#include "mot/tasks/velocity/com.h"
-#include "mot/tasks/velocity/gaze.h"
-#include "mot/tasks/velocity/postural.h"
 
 namespace mot::io {
 
@@ -81,6 +77,8 @@ RunStatistics::RunStatistics(const LoadedProblem& p, const std::vector<std::stri
   nq_ = model.nq();
   q_min_ = model.qMin();
   q_max_ = model.qMax();
+  // The summary's collision section is about collision constraints as such (their d_s, their dropped pairs):
+  // the type tests here and below ask for exactly that, what no other constraint has.
   for (const auto& name : p.constraintNames())
     if (dynamic_cast<const constraints::velocity::CollisionDamper*>(p.constraint(name).get())) {
       dampers.push_back(name);

@@ -6,8 +6,6 @@
 #include <stdexcept>
 
 #include "mot/common/math.h"
-#include "mot/constraints/acceleration/torque_limits.h"
-#include "mot/tasks/acceleration/dynamic_feasibility.h"
 #include "node_walk.h"
 
 namespace mot::stack {
@@ -94,11 +92,8 @@ AutoStack::AutoStack(Stack stack) : stack_(std::move(stack)) {
   }
   if (qddot && wrenches) {
     bool tied = false;
-    for (const auto* t : collector.tasks)
-      tied = tied || dynamic_cast<const tasks::acceleration::DynamicFeasibility*>(t) != nullptr;
-    for (const auto* c : collector.constraints)
-      if (const auto* k = dynamic_cast<const constraints::acceleration::TorqueLimits*>(c))
-        tied = tied || !k->floatingBase();
+    for (const auto* t : collector.tasks) tied = tied || t->tiesDynamics();
+    for (const auto* c : collector.constraints) tied = tied || c->tiesDynamics();
     if (!tied)
       throw std::invalid_argument(
           "AutoStack: x " + describeBlocks(problem_.blocks) +

@@ -22,6 +22,8 @@ struct NodeWalk {
   void visit(const tasks::Task::Ptr& t) {
     if (!seen.insert(t.get()).second) return;
     const bool was = inner;
+    // The one type test of the stack: a Placed node is the stack's own (placed.h), and what it means for the
+    // walk (the columns change below it) is the stack's business, not a task's.
     inner = inner || dynamic_cast<const PlacedTask*>(t.get()) != nullptr;
     for (const auto& child : t->children()) visit(child);
     inner = was;
@@ -31,7 +33,7 @@ struct NodeWalk {
   void visit(const constraints::Constraint::Ptr& c) {
     if (!seen.insert(c.get()).second) return;
     const bool was = inner;
-    inner = inner || dynamic_cast<const PlacedConstraint*>(c.get()) != nullptr;
+    inner = inner || dynamic_cast<const PlacedConstraint*>(c.get()) != nullptr;  // as for a PlacedTask
     for (const auto& t : c->childTasks()) visit(t);
     for (const auto& child : c->childConstraints()) visit(child);
     inner = was;

@@ -1,5 +1,7 @@
 #include "mot/tasks/aggregated.h"
 
+#include <sstream>
+
 #include <stdexcept>
 
 namespace mot::tasks {
@@ -68,6 +70,17 @@ std::string Aggregated::rowLabel(int row) const {
     row -= t->rows();
   }
   return Task::rowLabel(row);
+}
+
+std::string Aggregated::expression(const std::function<std::string(const Task&)>& label) const {
+  if (tasks_.size() == 1) {
+    std::ostringstream w;
+    w << userWeight()(0, 0);
+    return w.str() + " * " + label(*tasks_[0]);
+  }
+  std::string out;
+  for (std::size_t i = 0; i < tasks_.size(); ++i) out += (i ? " + " : "") + label(*tasks_[i]);
+  return out;
 }
 
 void Aggregated::computeAB() {

@@ -1,5 +1,7 @@
 #include "mot/tasks/sub_task.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace mot::tasks {
@@ -38,6 +40,31 @@ SubTask::SubTask(Task::Ptr task, std::vector<int> rows, std::string name)
   }
   inner_weight_.setZero(this->rows(), this->rows());
   if (!child_[0]->blocks().empty()) setBlocks(child_[0]->blocks());
+  keeps_point_ = std::any_of(rows_.begin(), rows_.end(), [](int r) { return r < 3; });
+  error_.setZero(child_[0]->trackingError().size() > 0 ? this->rows() : 0);
+}
+
+Eigen::Ref<const Eigen::VectorXd> SubTask::trackingError() const {
+  const auto e = child_[0]->trackingError();
+  if (error_.size() == 0 || e.size() == 0) return Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
+  for (Eigen::Index i = 0; i < error_.size(); ++i) error_[i] = e[rows_[static_cast<std::size_t>(i)]];
+  return error_;
+}
+
+std::optional<TrackedPoint> SubTask::trackedPoint() const {
+  return keeps_point_ ? child_[0]->trackedPoint() : std::nullopt;
+}
+
+void SubTask::setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity,
+                                const Eigen::Vector3d& acceleration) {
+  if (!keeps_point_) Task::setPointReference(p, velocity, acceleration);  // throws
+  child_[0]->setPointReference(p, velocity, acceleration);
+}
+
+std::string SubTask::expression(const std::function<std::string(const Task&)>& label) const {
+  std::string rows;
+  for (std::size_t i = 0; i < rows_.size(); ++i) rows += (i ? ", " : "") + std::to_string(rows_[i]);
+  return label(*child_[0]) + " % [" + rows + "]";
 }
 
 std::string SubTask::rowLabel(int row) const {

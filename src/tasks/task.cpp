@@ -34,6 +34,28 @@ void Task::afterSolve(const Eigen::Ref<const Eigen::VectorXd>&) {}
 
 std::string Task::rowLabel(int row) const { return std::to_string(row); }
 
+Eigen::Ref<const Eigen::VectorXd> Task::trackingError() const {
+  return Eigen::Map<const Eigen::VectorXd>(nullptr, 0);
+}
+
+std::optional<TrackedPoint> Task::trackedPoint() const { return std::nullopt; }
+
+void Task::setPointReference(const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&) {
+  throw std::logic_error("task '" + name_ + "' has no point reference (a CoM or Cartesian task has one)");
+}
+
+Sensor Task::sensor() const { return {}; }
+
+void Task::setSensed(const Eigen::Ref<const Eigen::VectorXd>&) {
+  throw std::logic_error("task '" + name_ + "' reads no sensor");
+}
+
+std::vector<std::string> Task::signalNames() const { return {}; }
+
+void Task::signals(Eigen::Ref<Eigen::VectorXd>) const {}
+
+std::string Task::expression(const std::function<std::string(const Task&)>&) const { return name_; }
+
 void Task::update() {
   for (const Ptr& child : children()) child->update();
   updateNode();

@@ -77,6 +77,21 @@ class Constraint {
   /// (AccelerationLimits, JerkLimits). AutoStack::afterSolve() calls it once per cycle. Default: nothing.
   virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);
 
+  // ---- What logs and loops read of a constraint (the solve reads none of it; defaults: nothing) ----
+
+  /// What a log records of this constraint beyond its margin (a collision constraint's smallest distance, a
+  /// torque limit's load): the names once, then this cycle's values at x (this constraint's x; size of the
+  /// names). No allocation in signals().
+  virtual std::vector<std::string> signalNames() const;
+  virtual void signals(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// The links whose external wrenches this constraint reads (velocity::TorqueLimits), in order; the loop
+  /// sets wrench i each cycle with setExternalWrench (world axes, about the link's origin, N and N m).
+  virtual const std::vector<std::string>& externalWrenchLinks() const;
+  virtual void setExternalWrench(int i, const Eigen::Matrix<double, 6, 1>& wrench);
+  /// Whether this constraint ties q̈ and the contact wrenches by the equations of motion (a TorqueLimits on a
+  /// fixed base, whose torques are all actuated), as Task::tiesDynamics.
+  virtual bool tiesDynamics() const { return false; }
+
  protected:
   /// Shares the ownership of what this references (its model, its Contacts: mot/common/shared_owner.h), at
   /// construction, so that it cannot outlive them.

@@ -37,6 +37,13 @@ class PlacedTask : public tasks::Task {
   PlacedTask(tasks::Task::Ptr task, const Layout& layout);
   const std::vector<tasks::Task::Ptr>& children() const override { return child_; }
   const tasks::Task& inner() const { return *child_[0]; }
+  // Introspection (Task): the placed task's, whose rows these are.
+  std::string rowLabel(int row) const override { return child_[0]->rowLabel(row); }
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return child_[0]->trackingError(); }
+  std::optional<tasks::TrackedPoint> trackedPoint() const override { return child_[0]->trackedPoint(); }
+  std::string expression(const std::function<std::string(const tasks::Task&)>& label) const override {
+    return label(*child_[0]);
+  }
   /// Gives every task and constraint under it its own columns of x (no allocation).
   void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;
 

@@ -29,6 +29,8 @@ class Aggregated : public Task {
   const std::vector<Task::Ptr>& children() const override { return tasks_; }
   /// "<child>.<its row's label>".
   std::string rowLabel(int row) const override;
+  /// "a + b + …", or "w * a" for one weighted task (scale()).
+  std::string expression(const std::function<std::string(const Task&)>& label) const override;
 
   /// True when `+` may splice this Aggregated's children into a new one instead of nesting it.
   bool isFlattenable() const;

@@ -28,6 +28,14 @@ class SubTask : public Task {
   /// The selected row's label in the task it is taken from.
   std::string rowLabel(int row) const override;
 
+  // Introspection (Task): its rows of the task's error; the task's point while it keeps one of the point's
+  // rows (0–2), which then also takes the point's reference; "task % [rows]".
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override;
+  std::optional<TrackedPoint> trackedPoint() const override;
+  void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity,
+                         const Eigen::Vector3d& acceleration) override;
+  std::string expression(const std::function<std::string(const Task&)>& label) const override;
+
  protected:
   void computeAB() override;
 
@@ -35,6 +43,8 @@ class SubTask : public Task {
   std::vector<Task::Ptr> child_;  // exactly one
   std::vector<int> rows_;
   Eigen::MatrixXd inner_weight_;
+  bool keeps_point_ = false;                 // some row in 0–2
+  mutable Eigen::VectorXd error_;            // trackingError()'s rows, sized once
 };
 
 template <TaskPointer T>

@@ -19,13 +19,38 @@
 // for a whole hierarchy, AutoStack::update(), which updates every task and constraint exactly once).
 #include <Eigen/Core>
 #include <concepts>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mot/common/blocks.h"
 
 namespace mot::tasks {
+
+/// A point a task drives (a CoM, a point of a link): where it is and where it is asked to be, m, in `frame`
+/// (−1: the world; else the base link's id of a relative Cartesian task). The point's coordinates are the
+/// task's rows 0, 1, 2.
+struct TrackedPoint {
+  Eigen::Vector3d actual;
+  Eigen::Vector3d reference;
+  int frame = -1;
+  int link = -1;  ///< the link whose point it is; −1: the centre of mass
+};
+
+/// What a task reads each cycle besides the model's state; the loop feeds it with Task::setSensed().
+struct Sensor {
+  enum class Kind {
+    None,
+    ForceTorque,          ///< 6: the wrench [f; τ] at `link`'s force-torque sensor, in its frame (N, N m)
+    JointTorque,          ///< nv: what the joints' torque sensors read (N m)
+    ExternalJointTorque,  ///< nv: the estimate of the external torques, h − τ_measured (N m)
+  };
+  Kind kind = Kind::None;
+  int link = -1;     ///< ForceTorque: the sensor's link id
+  std::string link_name;
+};
 
 class Task {
  public:
@@ -90,6 +115,36 @@ class Task {
   /// failed solve). AutoStack::afterSolve() calls it once per cycle on every task of the stack; a task with
   /// memory (MinimumAcceleration) keeps what it needs for its next update. Default: nothing. No allocation.
   virtual void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x);
+
+  // ---- What logs, replays and problem files read of a task (the solve reads none of it) ----
+  // Defaults: nothing to report. The interfaces are generic so that mot/io never asks a task for its type.
+
+  /// The error e this task drives to zero, one entry per row (rows() of them): a tracking task's (Cartesian,
+  /// CoM, Postural, Gaze; a SubTask's are its rows of its task's, a placed task's its task's); empty for a
+  /// task without one (a regularization, a wrench). No allocation.
+  virtual Eigen::Ref<const Eigen::VectorXd> trackingError() const;
+  /// The point this task drives, for a task that drives one (CoM, Cartesian; a SubTask of one that keeps
+  /// some of rows 0–2), at the last update. No allocation.
+  virtual std::optional<TrackedPoint> trackedPoint() const;
+  /// Moves the reference of a task that has a trackedPoint(): position p (m), velocity (m/s) and, for the
+  /// acceleration family, acceleration (m/s²) feed-forwards, in the point's frame; a Cartesian task keeps
+  /// its orientation reference and asks for no angular velocity. Throws std::logic_error for other tasks.
+  virtual void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity,
+                                 const Eigen::Vector3d& acceleration);
+  /// The sensor this task reads each cycle (an admittance's), and the value read (its Sensor::Kind's size;
+  /// a task that reads none throws std::logic_error). No allocation.
+  virtual Sensor sensor() const;
+  virtual void setSensed(const Eigen::Ref<const Eigen::VectorXd>& value);
+  /// What a log records of this task beyond its cost, error and point (an admittance's wrench, or how far it
+  /// has yielded): the names once, then each cycle's values (size of the names). No allocation in signals().
+  virtual std::vector<std::string> signalNames() const;
+  virtual void signals(Eigen::Ref<Eigen::VectorXd> out) const;
+  /// Whether this task ties q̈ and the contact wrenches by the floating base's equations of motion
+  /// (acceleration::DynamicFeasibility): an inverse-dynamics stack needs one such task or constraint.
+  virtual bool tiesDynamics() const { return false; }
+  /// The expression this node stands for, its children written by `label` ("w * a", "a + b", "a % [0, 1]"
+  /// for the composites); name() for a leaf. Diagnostics and problem files' level labels.
+  virtual std::string expression(const std::function<std::string(const Task&)>& label) const;
 
  protected:
   /// Shares the ownership of what this references (its model, its Contacts: mot/common/shared_owner.h), at

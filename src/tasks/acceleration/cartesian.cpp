@@ -39,6 +39,16 @@ void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref, const model::V
   acc_ref_ = acceleration;
 }
 
+void Cartesian::setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity,
+                                  const Eigen::Vector3d& acceleration) {
+  Eigen::Isometry3d T = reference_;
+  T.translation() = p;
+  model::Vector6d twist = model::Vector6d::Zero(), rate = model::Vector6d::Zero();
+  twist.head<3>() = velocity;
+  rate.head<3>() = acceleration;
+  setReference(T, twist, rate);
+}
+
 void Cartesian::relativeState() {
   model_.getPose(link_, pose_);
   model_.getTwist(link_, twist_);

@@ -32,6 +32,14 @@ void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref, const model::V
   twist_ref_ = twist_ref;
 }
 
+void Cartesian::setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity, const Eigen::Vector3d&) {
+  Eigen::Isometry3d T = reference_;
+  T.translation() = p;
+  model::Vector6d twist = model::Vector6d::Zero();
+  twist.head<3>() = velocity;
+  setReference(T, twist);
+}
+
 void Cartesian::resetReference() {
   readPose(reference_);
   twist_ref_.setZero();

@@ -71,6 +71,17 @@ void CartesianAdmittance::setMeasuredWrench(const model::Vector6d& w_sensor) {
   w_meas_ = w_sensor;
 }
 
+void CartesianAdmittance::setSensed(const Eigen::Ref<const Eigen::VectorXd>& wrench) {
+  if (wrench.size() != 6)
+    throw std::invalid_argument("CartesianAdmittance '" + name() + "': a wrench has 6 entries, not " +
+                                std::to_string(wrench.size()));
+  setMeasuredWrench(wrench);
+}
+
+std::vector<std::string> CartesianAdmittance::signalNames() const {
+  return {"wrench_fx", "wrench_fy", "wrench_fz", "wrench_tx", "wrench_ty", "wrench_tz"};
+}
+
 void CartesianAdmittance::resetAdmittance() {
   w_filtered_.setZero();
   w_task_.setZero();

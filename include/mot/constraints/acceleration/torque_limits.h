@@ -36,6 +36,8 @@ class TorqueLimits : public Constraint {
   const Eigen::VectorXd& limits() const { return tau_max_; }
   /// Whether the model has a floating base (its six rows are not torques, DynamicFeasibility's business).
   bool floatingBase() const { return first_ > 0; }
+  /// On a fixed base every row is a joint's torque: bounding them ties q̈ and the wrenches (Constraint).
+  bool tiesDynamics() const override { return !floatingBase(); }
   std::string rowName(int row) const override;
 
  protected:

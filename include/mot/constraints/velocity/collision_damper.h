@@ -66,6 +66,11 @@ class CollisionDamper : public Constraint {
   std::string subjectName(int subject) const override;
   /// The last update's smallest distance (m; +∞ when every pair was culled beyond d_i) and its pair (−1).
   double minimumDistance() const { return min_distance_; }
+  /// Introspection (Constraint): logs minimumDistance() (m; < 0 penetrating).
+  std::vector<std::string> signalNames() const override { return {"distance"}; }
+  void signals(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd> out) const override {
+    out[0] = min_distance_;
+  }
   int closestPair() const { return closest_; }
   /// Pairs within d_i at the last update.
   int withinInfluence() const { return within_count_; }

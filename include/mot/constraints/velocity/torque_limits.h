@@ -58,15 +58,21 @@ class TorqueLimits : public Constraint {
   const Eigen::VectorXd& previousSolution() const { return previous_; }
   void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override { setPreviousSolution(x); }
 
-  const std::vector<std::string>& wrenchLinks() const { return wrench_names_; }
+  /// The links given as `wrench_links`.
+  const std::vector<std::string>& externalWrenchLinks() const override { return wrench_names_; }
   /// The wrench on wrench link i this cycle (world axes, about the link's origin). Finite, or throws.
-  void setExternalWrench(int i, const model::Vector6d& wrench);
+  void setExternalWrench(int i, const model::Vector6d& wrench) override;
 
   /// τ(v) (size nv; the floating base's entries 0) at the last update (kept up to date while inactive, so
   /// that a run without the constraint still measures its torques). No allocation.
   void torque(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> tau) const;
   /// max_i |τ_i(v)| / τ_max,i over the limited joints (1 = at a limit). No allocation.
   double load(const Eigen::Ref<const Eigen::VectorXd>& v) const;
+  /// Introspection (Constraint): logs its load at the applied v.
+  std::vector<std::string> signalNames() const override { return {"load"}; }
+  void signals(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const override {
+    out[0] = load(v);
+  }
 
  protected:
   void computeConstraint() override;

@@ -51,6 +51,15 @@ class Cartesian : public AccelerationTask {
   /// −1 for the world.
   int baseLink() const { return base_; }
 
+  // Introspection (Task): the error, the link and its reference in the base frame; trajectories move the
+  // reference's position.
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
+  std::optional<TrackedPoint> trackedPoint() const override {
+    return TrackedPoint{pose_.translation(), reference_.translation(), base_, link_};
+  }
+  void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity,
+                         const Eigen::Vector3d& acceleration) override;
+
  protected:
   void computeAB() override;
 

@@ -26,6 +26,8 @@ class DynamicFeasibility : public Task {
                      std::string name = "dynamics");
   /// The base coordinate of the row (the model's vNames(): "base_x" … "base_rz").
   std::string rowLabel(int row) const override;
+  /// Its rows are the floating base's equations of motion (Task).
+  bool tiesDynamics() const override { return true; }
 
  protected:
   void computeAB() override;

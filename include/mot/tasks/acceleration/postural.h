@@ -28,6 +28,8 @@ class Postural : public AccelerationTask {
   const Eigen::VectorXd& reference() const { return q_ref_; }
   /// difference(q_ref, q) of the task's rows at the last update.
   const Eigen::VectorXd& error() const { return error_; }
+  /// Introspection (Task): the error.
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
 
  protected:
   void computeAB() override;

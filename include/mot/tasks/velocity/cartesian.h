@@ -63,6 +63,14 @@ class Cartesian : public Task {
   /// -1 for the world.
   int baseLink() const { return base_; }
 
+  // Introspection (Task): the error, the point and the reference it tracked (commandedReference()), in the
+  // base frame; trajectories move reference()'s position.
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
+  std::optional<TrackedPoint> trackedPoint() const override {
+    return TrackedPoint{pose_.translation(), commanded_.translation(), base_, distal_};
+  }
+  void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity, const Eigen::Vector3d&) override;
+
  protected:
   void computeAB() override;
   /// For derived tasks that move the reference (CartesianAdmittance): before Cartesian::computeAB(), a

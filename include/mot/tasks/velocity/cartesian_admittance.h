@@ -69,6 +69,13 @@ class CartesianAdmittance : public Cartesian {
   const std::string& sensorName() const { return sensor_name_; }
   double dt() const { return dt_; }
 
+  // Introspection (Task): it reads the force-torque sensor at sensorLink() (setSensed = setMeasuredWrench)
+  // and logs the wrench it yields to (taskWrench(): wrench_fx … wrench_tz).
+  Sensor sensor() const override { return {Sensor::Kind::ForceTorque, sensor_, sensor_name_}; }
+  void setSensed(const Eigen::Ref<const Eigen::VectorXd>& wrench) override;
+  std::vector<std::string> signalNames() const override;
+  void signals(Eigen::Ref<Eigen::VectorXd> out) const override { out = w_task_; }
+
  protected:
   void computeAB() override;
 

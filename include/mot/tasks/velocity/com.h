@@ -30,6 +30,13 @@ class Com : public Task {
   const Eigen::Vector3d& actualPosition() const { return com_; }
   const Eigen::Vector3d& error() const { return error_; }
 
+  // Introspection (Task): the error, the CoM and its reference; trajectories move the reference.
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
+  std::optional<TrackedPoint> trackedPoint() const override { return TrackedPoint{com_, reference_, -1, -1}; }
+  void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity, const Eigen::Vector3d&) override {
+    setReference(p, velocity);
+  }
+
  protected:
   void computeAB() override;
 

@@ -33,6 +33,8 @@ class Gaze : public Task {
   /// s (link frame) and e at the last update.
   const Eigen::Vector3d& direction() const { return s_; }
   const Eigen::Vector3d& error() const { return error_; }
+  /// Introspection (Task): the error.
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
 
  protected:
   void computeAB() override;

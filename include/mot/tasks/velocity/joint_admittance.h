@@ -61,6 +61,15 @@ class JointAdmittance : public Postural {
   void resetAdmittance();
   double dt() const { return dt_; }
 
+  // Introspection (Task): it reads the joint torques or the external-torque estimate (measurement(); setSensed
+  // = setMeasuredTorque) and logs how far it has yielded (displacement: ‖δ‖).
+  Sensor sensor() const override {
+    return {measurement_ == Measurement::ExternalTorque ? Sensor::Kind::ExternalJointTorque : Sensor::Kind::JointTorque, -1, {}};
+  }
+  void setSensed(const Eigen::Ref<const Eigen::VectorXd>& tau) override { setMeasuredTorque(tau); }
+  std::vector<std::string> signalNames() const override { return {"displacement"}; }
+  void signals(Eigen::Ref<Eigen::VectorXd> out) const override { out[0] = delta_.norm(); }
+
  protected:
   void computeAB() override;
 

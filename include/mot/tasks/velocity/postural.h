@@ -36,6 +36,8 @@ class Postural : public Task {
   const Eigen::VectorXd& referenceVelocity() const { return v_ref_; }
   /// difference(q_ref, q) at the last update, the task's rows (nv, or the joints' nv − 6).
   const Eigen::VectorXd& error() const { return error_; }
+  /// Introspection (Task): the error.
+  Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
   /// The posture tracked at the last update: reference() moved by a derived task's displacement
   /// (JointAdmittance's), else reference() itself.
   const Eigen::VectorXd& commandedReference() const { return q_commanded_; }
