@@ -73,6 +73,8 @@ target_include_directories(mot PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(mot PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_options(mot PRIVATE -Wall -Wextra -Wpedantic)
+# The headers are C++20 (concepts, designated initializers): a project linking mot::mot compiles as C++20.
+target_compile_features(mot PUBLIC cxx_std_20)
 target_link_libraries(mot PRIVATE yaml-cpp PkgConfig::MATIO nlohmann_json::nlohmann_json fcl assimp::assimp)
 # libmot finds MuJoCo's library where the wheel put it (the project's .venv), built or installed.
 set_target_properties(mot PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 INSTALL_RPATH "${MOT_MUJOCO_LIBRARY_DIR}")

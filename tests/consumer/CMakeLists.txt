@@ -3,3 +3,8 @@ project(mot_consumer LANGUAGES CXX)
 find_package(mot REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE mot::mot)
+# The README's example, extracted from README.md as it is written (run_consumer.cmake).
+if(README_EXAMPLE)
+  add_executable(readme_example ${README_EXAMPLE})
+  target_link_libraries(readme_example PRIVATE mot::mot)
+endif()

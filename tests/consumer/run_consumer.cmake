@@ -3,12 +3,26 @@
 set(prefix ${MOT_BINARY_DIR}/consumer-test/prefix)
 set(build ${MOT_BINARY_DIR}/consumer-test/build)
 file(REMOVE_RECURSE ${MOT_BINARY_DIR}/consumer-test)
+
+# The README's C++ example is built and run as written: its first ```cpp block, a whole program.
+file(READ ${MOT_SOURCE_DIR}/README.md readme)
+string(FIND "${readme}" "```cpp\n" begin)
+if(begin LESS 0)
+  message(FATAL_ERROR "README.md has no ```cpp block")
+endif()
+math(EXPR begin "${begin} + 7")
+string(SUBSTRING "${readme}" ${begin} -1 readme)
+string(FIND "${readme}" "```" end)
+string(SUBSTRING "${readme}" 0 ${end} readme_example)
+set(readme_example_file ${MOT_BINARY_DIR}/consumer-test/readme_example.cpp)
+file(WRITE ${readme_example_file} "${readme_example}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${MOT_BINARY_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${build} -DCMAKE_PREFIX_PATH=${prefix}
-                        -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}" RESULT_VARIABLE rc)
+                        -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}"
+                        -DREADME_EXAMPLE=${readme_example_file} RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the consumer project failed: ${rc}")
 endif()
@@ -20,6 +34,13 @@ execute_process(COMMAND ${build}/consumer ${MOT_MODELS_DIR}/panda/panda.urdf RES
 message(STATUS "consumer printed: ${out}")
 if(rc OR NOT out MATCHES "nv=9")
   message(FATAL_ERROR "the consumer program failed (${rc}): ${out}")
+endif()
+# The README's squat: every cycle Optimal, the knee inside its limit (not a negative margin), the CoM held
+# above its reference by the knees' limit.
+execute_process(COMMAND ${build}/readme_example ${MOT_MODELS_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message(STATUS "the README's example printed: ${out}")
+if(rc OR NOT out MATCHES "^5000 of 5000 cycles Optimal; CoM 0\\.0[0-9]+ m above its reference; LKneeSag [0-9]")
+  message(FATAL_ERROR "the README's example failed or did not squat into its knee limit (${rc}): ${out}${err}")
 endif()
 
 # The installed `mot` runs from the prefix (install RPATH), finds its data files under <prefix>/share/mot (it
