@@ -43,6 +43,7 @@
 #include "mot/constraints/force/friction_cones.h"
 #include "mot/constraints/force/normal_torque.h"
 #include "mot/constraints/force/wrench_limits.h"
+#include "mot/constraints/limit_checks.h"
 #include "mot/constraints/sub_constraint.h"
 #include "mot/constraints/task_to_constraint.h"
 #include "mot/constraints/velocity/acceleration_limits.h"

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mot/common/shared_owner.h"
+#include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::acceleration {
 namespace {
@@ -52,13 +53,7 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, const Ei
 }
 
 void JointLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max) {
-  if (q_min.size() != model_.nq() || q_max.size() != model_.nq())
-    throw std::invalid_argument("acceleration::JointLimits '" + name() + "': limits must have size nq = " +
-                                std::to_string(model_.nq()));
-  for (int iq = model_.nq() - model_.nv() + first_; iq < model_.nq(); ++iq)
-    if (std::isnan(q_min[iq]) || std::isnan(q_max[iq]) || q_min[iq] > q_max[iq])
-      throw std::invalid_argument("acceleration::JointLimits '" + name() + "': limits of '" +
-                                  model_.jointNameOfV(iq - (model_.nq() - model_.nv())) + "' must be ordered and not NaN");
+  checkPositionLimits(model_, q_min, q_max, "acceleration::JointLimits '" + name() + "'");
   q_min_ = q_min;
   q_max_ = q_max;
 }

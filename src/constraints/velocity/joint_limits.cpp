@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mot/common/shared_owner.h"
+#include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::velocity {
 
@@ -22,9 +23,8 @@ JointLimits::JointLimits(const model::ModelInterface& model, double dt, double g
 }
 
 void JointLimits::setAccelerationLimits(const Eigen::Ref<const Eigen::VectorXd>& a_max) {
-  if (a_max.size() != model_.nv() || !(a_max.array() > 0).all() || a_max.hasNaN())
-    throw std::invalid_argument("JointLimits '" + name() + "': acceleration limits must have size nv = " +
-                                std::to_string(model_.nv()) + " and be > 0 (+inf for none)");
+  checkMagnitudeLimits(model_.vNames(), a_max, "JointLimits '" + name() + "'", "acceleration limit", true,
+                       model_.isFloatingBase() ? 6 : 0);
   a_max_ = a_max;
 }
 
@@ -45,8 +45,7 @@ void JointLimits::setAccelerationLimits(double a_max) {
 }
 
 void JointLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max) {
-  if (q_min.size() != model_.nq() || q_max.size() != model_.nq())
-    throw std::invalid_argument("JointLimits '" + name() + "': limits must have size nq = " + std::to_string(model_.nq()));
+  checkPositionLimits(model_, q_min, q_max, "JointLimits '" + name() + "'");
   q_min_ = q_min;
   q_max_ = q_max;
 }

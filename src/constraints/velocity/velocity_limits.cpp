@@ -2,19 +2,19 @@
 
 #include <stdexcept>
 
+#include "mot/constraints/limit_checks.h"
+
 namespace mot::constraints::velocity {
 
 VelocityLimits::VelocityLimits(const model::ModelInterface& model, double scale, std::string name)
-    : Constraint(std::move(name), model.nv(), 0, true) {
+    : Constraint(std::move(name), model.nv(), 0, true), v_names_(model.vNames()) {
   setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   if (!(scale > 0.0)) throw std::invalid_argument("VelocityLimits '" + this->name() + "': scale must be > 0");
   setLimits(scale * model.vMax());
 }
 
 void VelocityLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& v_max) {
-  if (v_max.size() != n() || (v_max.array() < 0).any())
-    throw std::invalid_argument("VelocityLimits '" + name() + "': limits must have size nv = " + std::to_string(n()) +
-                                " and be >= 0");
+  checkMagnitudeLimits(v_names_, v_max, "VelocityLimits '" + name() + "'", "velocity limit", false);
   v_max_ = v_max;
 }
 

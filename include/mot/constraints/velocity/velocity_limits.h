@@ -14,7 +14,7 @@ class VelocityLimits : public Constraint {
   using Ptr = std::shared_ptr<VelocityLimits>;
 
   explicit VelocityLimits(const model::ModelInterface& model, double scale = 1.0, std::string name = "velocity_limits");
-  /// Custom limits, size nv, ≥ 0 (+∞ for none).
+  /// Custom limits, size nv, ≥ 0 and not NaN (+∞ for none), or throws naming the coordinate.
   void setLimits(const Eigen::Ref<const Eigen::VectorXd>& v_max);
   const Eigen::VectorXd& limits() const { return v_max_; }
 
@@ -22,6 +22,7 @@ class VelocityLimits : public Constraint {
   void computeConstraint() override;
 
  private:
+  std::vector<std::string> v_names_;  // the model's, for the messages
   Eigen::VectorXd v_max_;
 };
 
