@@ -32,6 +32,7 @@
 #include "mot/tasks/velocity/minimum_acceleration.h"
 #include "mot/tasks/velocity/minimum_effort.h"
 #include "mot/tasks/velocity/minimum_velocity.h"
+#include "mot/tasks/velocity/momentum.h"
 #include "mot/tasks/velocity/postural.h"
 #include "mot/constraints/acceleration/joint_limits.h"
 #include "mot/constraints/acceleration/torque_limits.h"

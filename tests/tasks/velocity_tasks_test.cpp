@@ -248,6 +248,10 @@ TEST(VelocityTasks, MomentumTasksMatchTheModel) {
   });
   EXPECT_LT(maxAbs(linear.A() - model->getMass() * Jc), 1e-5);
   EXPECT_TRUE(angular.b().isZero(0.0));
+  // One task, two parts (momentum.h): the same class, rows named by their world axis.
+  EXPECT_EQ(angular.part(), tasks::velocity::Momentum::Part::Angular);
+  EXPECT_EQ(linear.part(), tasks::velocity::Momentum::Part::Linear);
+  EXPECT_EQ(linear.rowLabel(2), "z");
   angular.setReference(Eigen::Vector3d(1, 2, 3));
   angular.update();
   EXPECT_EQ(angular.b(), Eigen::Vector3d(1, 2, 3));
