@@ -60,6 +60,7 @@
 #include "mot/constraints/velocity/self_collision.h"
 #include "mot/constraints/velocity/torque_limits.h"
 #include "mot/constraints/velocity/velocity_limits.h"
+#include "mot/dynamics/equations_of_motion.h"
 #include "mot/dynamics/inverse_dynamics.h"
 #include "mot/stack/auto_stack.h"
 #include "mot/stack/diagnostics.h"

@@ -6,24 +6,33 @@
 #include "mot/common/shared_owner.h"
 
 namespace mot::dynamics {
+namespace {
+
+const force::Contacts* checkedContacts(const model::ModelInterface& model, const force::Contacts& contacts) {
+  if (&contacts.model() != &model)
+    throw std::invalid_argument("InverseDynamics: the contacts are built on another model");
+  return &contacts;
+}
+
+}  // namespace
 
 InverseDynamics::InverseDynamics(const model::ModelInterface& model)
-    : model_owner_(ownerOf(model, "InverseDynamics", "model")), model_(model), nu_(model.nu()) {
-  M_.setZero(model.nv(), model.nv());
-  J_.setZero(6, model.nv());
-  h_.setZero(model.nv());
+    : InverseDynamics(model, nullptr) {}
+
+InverseDynamics::InverseDynamics(const model::ModelInterface& model, const force::Contacts* contacts)
+    : model_owner_(ownerOf(model, "InverseDynamics", "model")),
+      contacts_owner_(contacts ? ownerOf(*contacts, "InverseDynamics", "contacts") : nullptr),
+      model_(model),
+      contacts_(contacts),
+      nu_(model.nu()),
+      eom_(model, contacts) {
   Mqdd_.setZero(model.nv());
   jtw_.setZero(model.nv());
   tau_full_.setZero(model.nv());
 }
 
 InverseDynamics::InverseDynamics(const model::ModelInterface& model, const force::Contacts& contacts)
-    : InverseDynamics(model) {
-  if (&contacts.model() != &model)
-    throw std::invalid_argument("InverseDynamics: the contacts are built on another model");
-  contacts_owner_ = ownerOf(contacts, "InverseDynamics", "contacts");
-  contacts_ = &contacts;
-}
+    : InverseDynamics(model, checkedContacts(model, contacts)) {}
 
 void InverseDynamics::compute(const Eigen::Ref<const Eigen::VectorXd>& qddot,
                               const Eigen::Ref<const Eigen::VectorXd>& wrenches) {
@@ -32,25 +41,19 @@ void InverseDynamics::compute(const Eigen::Ref<const Eigen::VectorXd>& qddot,
     throw std::invalid_argument("InverseDynamics::compute: q̈ must have size nv = " + std::to_string(model_.nv()) +
                                 " and the wrenches " + std::to_string(nw) + ", not " + std::to_string(qddot.size()) +
                                 " and " + std::to_string(wrenches.size()));
-  model_.getInertiaMatrix(M_);
-  model_.getNonlinearTerms(h_);
-  Mqdd_.noalias() = M_ * qddot;
-  jtw_.setZero();
-  if (contacts_) {
-    const int ws = contacts_->wrenchSize();
-    for (int i = 0; i < contacts_->size(); ++i) {
-      model_.getJacobian(contacts_->linkId(i), J_);
-      jtw_.noalias() += J_.topRows(ws).transpose() * wrenches.segment(contacts_->offset(i), ws);
-    }
-  }
-  // The joints' viscous damping (the model's D, e.g. the URDF's <dynamics damping>) resists the motion.
-  tau_full_ = Mqdd_ + h_ + model_.jointDamping().cwiseProduct(model_.getJointVelocity()) - jtw_;
+  eom_.update();  // bias = h + D v: the joints' viscous damping (the URDF's <dynamics damping>) resists the motion
+  Mqdd_.noalias() = eom_.M() * qddot;
+  if (nw > 0)
+    jtw_.noalias() = eom_.contactJacobianT() * wrenches;
+  else
+    jtw_.setZero();
+  tau_full_ = Mqdd_ + eom_.bias() - jtw_;
 }
 
 double InverseDynamics::relativeBaseResidual() const {
   const int nb = model_.nv() - nu_;
   if (nb == 0) return 0.0;
-  const double scale = std::max({1.0, Mqdd_.lpNorm<Eigen::Infinity>(), h_.lpNorm<Eigen::Infinity>(),
+  const double scale = std::max({1.0, Mqdd_.lpNorm<Eigen::Infinity>(), eom_.bias().lpNorm<Eigen::Infinity>(),
                                  jtw_.lpNorm<Eigen::Infinity>()});
   return tau_full_.head(nb).lpNorm<Eigen::Infinity>() / scale;
 }

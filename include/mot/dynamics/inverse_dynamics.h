@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <memory>
 
+#include "mot/dynamics/equations_of_motion.h"
 #include "mot/force/contacts.h"
 #include "mot/model/model_interface.h"
 
@@ -36,17 +37,19 @@ class InverseDynamics {
   auto torques() const { return tau_full_.tail(nu_); }
   /// The floating base's six rows of generalizedForces() (size 6; empty on a fixed base).
   auto baseResidual() const { return tau_full_.head(model_.nv() - nu_); }
-  /// ‖baseResidual‖∞ / max(1, ‖M q̈‖∞, ‖h‖∞, ‖Σ J_iᵀ w_i‖∞): how far x is from the dynamics, relative to the
+  /// ‖baseResidual‖∞ / max(1, ‖M q̈‖∞, ‖h + D v‖∞, ‖Σ J_iᵀ w_i‖∞): how far x is from the dynamics, relative to the
   /// size of its terms (0 on a fixed base).
   double relativeBaseResidual() const;
 
  private:
+  InverseDynamics(const model::ModelInterface& model, const force::Contacts* contacts);
+
   std::shared_ptr<const void> model_owner_, contacts_owner_;  // keep model_ and *contacts_ alive
   const model::ModelInterface& model_;
   const force::Contacts* contacts_ = nullptr;
   int nu_ = 0;
-  Eigen::MatrixXd M_, J_;
-  Eigen::VectorXd h_, Mqdd_, jtw_, tau_full_;
+  EquationsOfMotion eom_;
+  Eigen::VectorXd Mqdd_, jtw_, tau_full_;
 };
 
 }  // namespace mot::dynamics

@@ -35,7 +35,8 @@ TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Cont
       model_(model),
       contacts_(contacts),
       first_(model.isFloatingBase() ? 6 : 0),
-      scale_(scale) {
+      scale_(scale),
+      eom_(model, contacts) {
   keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
   if (contacts) keepAlive(ownerOf(*contacts, "constraint '" + this->name() + "'", "contacts"));
   if (!(scale > 0) || !std::isfinite(scale))
@@ -45,9 +46,6 @@ TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Cont
     for (auto& b : contacts->blocks()) blocks.push_back(b);
   setBlocks(std::move(blocks));
   tau_max_.setZero(model.nv());
-  h_.setZero(model.nv());
-  M_.setZero(model.nv(), model.nv());
-  J_.setZero(6, model.nv());
   for (int i = first_; from_urdf && i < model.nv(); ++i) {
     const double e = model.effortMax()[i];
     if (!(e > 0) || !std::isfinite(e))
@@ -77,20 +75,11 @@ std::string TorqueLimits::rowName(int row) const {
 
 void TorqueLimits::computeConstraint() {
   const int nv = model_.nv(), nu = rows();
-  model_.getInertiaMatrix(M_);
-  model_.getNonlinearTerms(h_);
-  A_.leftCols(nv) = M_.bottomRows(nu);
-  if (contacts_) {
-    const int ws = contacts_->wrenchSize();
-    for (int i = 0; i < contacts_->size(); ++i) {
-      model_.getJacobian(contacts_->linkId(i), J_);
-      A_.middleCols(nv + contacts_->offset(i), ws) = -J_.topRows(ws).rightCols(nu).transpose();
-    }
-  }
-  // The motors also overcome the joints' damping (mot/dynamics/inverse_dynamics.h): h + D v.
-  h_ += model_.jointDamping().cwiseProduct(model_.getJointVelocity());
-  lA_ = -tau_max_.tail(nu) - h_.tail(nu);
-  uA_ = tau_max_.tail(nu) - h_.tail(nu);
+  eom_.update();  // the motors also overcome the joints' damping: bias = h + D v
+  A_.leftCols(nv) = eom_.M().bottomRows(nu);
+  if (contacts_) A_.rightCols(contacts_->n()) = -eom_.contactJacobianT().bottomRows(nu);
+  lA_ = -tau_max_.tail(nu) - eom_.bias().tail(nu);
+  uA_ = tau_max_.tail(nu) - eom_.bias().tail(nu);
 }
 
 }  // namespace mot::constraints::acceleration

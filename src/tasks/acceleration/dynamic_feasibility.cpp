@@ -20,15 +20,12 @@ int checkedSize(const model::ModelInterface& model, const force::Contacts& conta
 
 DynamicFeasibility::DynamicFeasibility(const model::ModelInterface& model, const force::Contacts& contacts,
                                        std::string name)
-    : Task(name, 6, checkedSize(model, contacts, name)), model_(model), contacts_(contacts) {
+    : Task(name, 6, checkedSize(model, contacts, name)), model_(model), contacts_(contacts), eom_(model, &contacts) {
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
   keepAlive(ownerOf(contacts, "task '" + this->name() + "'", "contacts"));
   Blocks blocks{{kAccelerationBlock, model.nv()}};
   for (auto& b : contacts.blocks()) blocks.push_back(b);
   setBlocks(std::move(blocks));
-  M_.setZero(model.nv(), model.nv());
-  J_.setZero(6, model.nv());
-  h_.setZero(model.nv());
 }
 
 std::string DynamicFeasibility::rowLabel(int row) const {
@@ -37,16 +34,10 @@ std::string DynamicFeasibility::rowLabel(int row) const {
 }
 
 void DynamicFeasibility::computeAB() {
-  const int nv = model_.nv();
-  model_.getInertiaMatrix(M_);
-  model_.getNonlinearTerms(h_);
-  A_.leftCols(nv) = M_.topRows<6>();
-  const int ws = contacts_.wrenchSize();
-  for (int i = 0; i < contacts_.size(); ++i) {
-    model_.getJacobian(contacts_.linkId(i), J_);
-    A_.middleCols(nv + contacts_.offset(i), ws) = -J_.topRows(ws).leftCols<6>().transpose();
-  }
-  b_ = -h_.head<6>();
+  eom_.update();
+  A_.leftCols(model_.nv()) = eom_.M().topRows<6>();
+  A_.rightCols(contacts_.n()) = -eom_.contactJacobianT().topRows<6>();
+  b_ = -eom_.bias().head<6>();
 }
 
 }  // namespace mot::tasks::acceleration

@@ -11,6 +11,7 @@
 // "TorqueLimits[<joint>]". Rows may contradict others (gravity alone beyond τ_max): the solver then says
 // Infeasible. No allocation in update().
 #include "mot/constraints/constraint.h"
+#include "mot/dynamics/equations_of_motion.h"
 #include "mot/force/contacts.h"
 #include "mot/model/model_interface.h"
 
@@ -51,8 +52,8 @@ class TorqueLimits : public Constraint {
   const force::Contacts* contacts_;
   int first_;  // first actuated velocity coordinate (6 on a floating base)
   double scale_;
-  Eigen::VectorXd tau_max_, h_;
-  Eigen::MatrixXd M_, J_;
+  Eigen::VectorXd tau_max_;
+  dynamics::EquationsOfMotion eom_;
 };
 
 }  // namespace mot::constraints::acceleration
