@@ -65,7 +65,7 @@ find_package(assimp 5 REQUIRED)
 file(GLOB_RECURSE MOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(mot SHARED ${MOT_SOURCES})
 set(MOT_NUMERIC_SOURCES ${MOT_SOURCES})
-list(FILTER MOT_NUMERIC_SOURCES INCLUDE REGEX "/src/(qp|solvers|model|tasks|constraints|stack|force|collision)/")
+list(FILTER MOT_NUMERIC_SOURCES INCLUDE REGEX "/src/(qp|solvers|model|tasks|constraints|stack|force|collision|dynamics)/")
 set_source_files_properties(${MOT_NUMERIC_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 add_library(mot::mot ALIAS mot)
 target_include_directories(mot PUBLIC
