@@ -29,10 +29,10 @@ def run(seconds=5.0, offset=(0.2, 0.0, 0.1)):
         T = start.copy()
         T[:3, 3] += s * np.array(offset)
         palm.setReference(T, np.concatenate([ds * np.array(offset), np.zeros(3)]))
-        worst[0] = max(worst[0], np.linalg.norm(palm.actualPose()[:3, 3] - palm.reference()[:3, 3]))
+        worst[0] = max(worst[0], np.linalg.norm(palm.pose()[:3, 3] - palm.reference()[:3, 3]))
 
     sim, r = simulate(model, stack, q0, seconds, reach)
-    final = np.linalg.norm(palm.actualPose()[:3, 3] - (start[:3, 3] + np.array(offset)))
+    final = np.linalg.norm(palm.pose()[:3, 3] - (start[:3, 3] + np.array(offset)))
     return dict(r, model=model, sim=sim, palm_error=final, palm_worst=worst[0])
 
 

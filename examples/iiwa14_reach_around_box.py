@@ -58,7 +58,7 @@ def run(seconds=5.0, offset=(0.0, 0.5, 0.0), avoid=True):
         closest[0] = min(closest[0], dampers.minimumDistance())
 
     r = velocity_loop(model, sim, stack, solver, q0, seconds, DT, move)
-    final = np.linalg.norm(flange.actualPose()[:3, 3] - (start[:3, 3] + np.array(offset)))
+    final = np.linalg.norm(flange.pose()[:3, 3] - (start[:3, 3] + np.array(offset)))
     return dict(r, model=model, sim=sim, closest=closest[0], flange_error=final)
 
 

@@ -16,6 +16,7 @@
 #include "mot/tasks/acceleration/postural.h"
 #include "mot/tasks/aggregated.h"
 #include "mot/tasks/constant.h"
+#include "mot/tasks/frame_feature.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/force/wrench.h"
 #include "mot/tasks/force/wrenches.h"

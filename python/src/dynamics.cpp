@@ -106,7 +106,13 @@ void bindAccelerationTasks(py::module_ m) {
            },
            py::arg("pose"), py::arg("twist"), py::arg("acceleration"))
       .def("reference", [](const acc::Cartesian& t) { return toMatrix(t.reference()); })
-      .def("pose", [](const acc::Cartesian& t) { return toMatrix(t.pose()); }, "The link's pose in the base frame.")
+      .def("resetReference", &acc::Cartesian::resetReference)
+      .def("setOffset", &acc::Cartesian::setOffset, py::arg("offset"))
+      .def("offset", &acc::Cartesian::offset, kCopy)
+      .def("setBodyFrame", &acc::Cartesian::setBodyFrame, py::arg("body_frame"))
+      .def("isBodyFrame", &acc::Cartesian::isBodyFrame)
+      .def("pose", [](const acc::Cartesian& t) { return toMatrix(t.pose()); }, "The point frame's pose in the base frame.")
+      .def("link", &acc::Cartesian::link)
       .def("baseLink", &acc::Cartesian::baseLink, "−1 for the world.")
       .def("error", &acc::Cartesian::error, kCopy);
   py::class_<acc::Com, acc::AccelerationTask, acc::Com::Ptr>(m, "CoM")

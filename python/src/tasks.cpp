@@ -137,9 +137,9 @@ void bindVelocity(py::module_& m) {
       .def("offset", &Cartesian::offset, kCopy)
       .def("setBodyFrame", &Cartesian::setBodyFrame, py::arg("body_frame"))
       .def("isBodyFrame", &Cartesian::isBodyFrame)
-      .def("actualPose", [](const Cartesian& t) { return toMatrix(t.actualPose()); })
+      .def("pose", [](const Cartesian& t) { return toMatrix(t.pose()); }, "The point frame's pose in the base frame.")
       .def("error", &Cartesian::error, kCopy)
-      .def("distalLink", &Cartesian::distalLink)
+      .def("link", &Cartesian::link)
       .def("baseLink", &Cartesian::baseLink)
       .def("commandedReference", [](const Cartesian& t) { return toMatrix(t.commandedReference()); });
 

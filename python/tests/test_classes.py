@@ -28,9 +28,9 @@ def test_velocity_tasks(coman):
     cart.resetReference()
     cart.setOffset(np.array([0.0, 0.0, 0.1]))
     cart.setBodyFrame(True)
-    assert cart.isBodyFrame() and cart.distalLink() == sole and cart.baseLink() == -1
+    assert cart.isBodyFrame() and cart.link() == sole and cart.baseLink() == -1
     cart.update()
-    assert cart.actualPose().shape == (4, 4) and cart.offset()[2] == 0.1
+    assert cart.pose().shape == (4, 4) and cart.offset()[2] == 0.1
     assert tv.Cartesian("wrist", coman, "l_wrist", "Waist").baseLink() == coman.linkId("Waist")
 
     com = tv.Com(coman)

@@ -154,6 +154,24 @@ def test_acceleration_cartesian_relative_to_a_base_link(models_dir):
         acc.Cartesian("bad", model, "LSoftHand", "DWYTorsoo")
 
 
+def test_acceleration_cartesian_takes_the_velocity_options(models_dir):
+    """offset and body frame, as velocity.Cartesian's (mot/tasks/frame_feature.h): the same rows."""
+    model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
+    model.setJointPosition(standing(model))
+    model.update()
+    a = acc.Cartesian("tool", model, "LSoftHand", "DWYTorso")
+    v = mot.tasks.velocity.Cartesian("tool", model, "LSoftHand", "DWYTorso")
+    for t in (a, v):
+        t.setOffset([0.0, 0.0, 0.1])
+        t.resetReference()
+        t.setBodyFrame(True)
+        t.update()
+    assert a.isBodyFrame() and a.offset()[2] == 0.1 and a.link() == v.link()
+    np.testing.assert_allclose(a.A(), v.A(), atol=1e-14)
+    np.testing.assert_allclose(a.pose(), v.pose(), atol=1e-14)
+    np.testing.assert_allclose(a.error(), np.zeros(6), atol=1e-12)
+
+
 def torque_squat_in_python(model):
     """examples/torque_squat.yaml, written with the Python API."""
     contacts = mot.force.Contacts(model, ["l_sole", "r_sole"])

@@ -154,7 +154,9 @@ Eigen::Isometry3d cartesianReference(const Reader& r, Eigen::Isometry3d T) {
   return T;
 }
 
-void cartesianKeys(vt::Cartesian& t, const Reader& s) {
+// Velocity and acceleration Cartesian tasks alike (both on mot/tasks/frame_feature.h).
+template <class CartesianTask>
+void cartesianKeys(CartesianTask& t, const Reader& s) {
   if (s.has("offset")) {
     t.setOffset(vector3(s["offset"]));
     t.resetReference();  // the reference follows the point, not the link origin
@@ -844,13 +846,15 @@ const std::vector<TaskType>& accelerationTasks() {
       {"Cartesian", "mot/tasks/acceleration/cartesian.h",
        "J q̈ = ẍ_ref + K_d (ẋ_ref − J v) + K_p e − J̇ v, relative to base_link",
        withGains({{"link", "required: the controlled link"},
-        {"base_link", "the frame (default world)"},
+        {"base_link", "the frame the pose is taken in (default world)"},
+        {"offset", "[3] m: a point on the link instead of its origin (link frame)"},
+        {"body_frame", "bool (false): the rows in the link's axes"},
         {"reference", "{position: [3], orientation: [w, x, y, z]} in the base frame (default the current pose)"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
          auto t = attempt(s, [&] { return std::make_shared<at::Cartesian>(name, c.model, link, base); });
-         if (s.has("reference")) t->setReference(cartesianReference(s["reference"], t->reference()));
+         cartesianKeys(*t, s);
          accelerationGains(*t, s);
          return t;
        }},

@@ -14,6 +14,7 @@
 #include "mot/io/problem_file.h"
 #include "mot/io/run.h"
 #include "mot/solvers/ihqp.h"
+#include "mot/tasks/acceleration/cartesian.h"
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/postural.h"
 
@@ -205,7 +206,8 @@ TEST(IdYamlEquivalence, AccelerationKeysAndTheirErrors) {
   auto ok = mot::io::loadProblem(file(
       "id_gains.yaml",
       "variables: inverse_dynamics\ncontacts: {links: [l_sole, r_sole]}\n"
-      "tasks: {C: {type: CoM, kp: 49, kd: 3}, P: {type: Postural, kp: 16}, H: {type: Cartesian, link: l_wrist, base_link: Waist}}\n"
+      "tasks: {C: {type: CoM, kp: 49, kd: 3}, P: {type: Postural, kp: 16}, H: {type: Cartesian, link: l_wrist, base_link: Waist,"
+      " offset: [0, 0, 0.1], body_frame: true}}\n"
       "constraints: {D: {type: DynamicFeasibility}, J: {type: JointLimits, a_max: 20}, V: {type: VelocityLimits},"
       " T: {type: TorqueLimits, scale: 0.5}}\n"
       "stack: C / H / P << D << J << V << T\nrun: {dt: 0.002}\n"));
@@ -215,6 +217,13 @@ TEST(IdYamlEquivalence, AccelerationKeysAndTheirErrors) {
   EXPECT_EQ(com->kp(), 49.0);
   EXPECT_EQ(com->kd(), 3.0);
   EXPECT_EQ(posture->kd(), 8.0);  // 2 √16
+  // The Cartesian keys of both families (mot/tasks/frame_feature.h): the point, the rows' frame, and the
+  // reference on the point.
+  auto hand = std::dynamic_pointer_cast<mot::tasks::acceleration::Cartesian>(ok.task("H"));
+  ASSERT_TRUE(hand);
+  EXPECT_EQ(hand->offset(), Eigen::Vector3d(0, 0, 0.1));
+  EXPECT_TRUE(hand->isBodyFrame());
+  EXPECT_LT((hand->reference().translation() - hand->pose().translation()).norm(), 1e-12);
   ok.update();
   Eigen::VectorXd x;
   EXPECT_EQ(ok.solve(x), mot::solvers::Status::Optimal);

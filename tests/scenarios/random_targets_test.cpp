@@ -106,8 +106,8 @@ bool trial(const std::string& file, const std::vector<std::string>& cartesian, b
   for (const auto& name : cartesian) {
     const auto t = std::dynamic_pointer_cast<Cartesian>(p.task(name));
     const bool orientation_only = name == "Upright";
-    if (!orientation_only) position = std::max(position, (t->actualPose().translation() - t->reference().translation()).norm());
-    orientation = std::max(orientation, angle(t->actualPose(), t->reference()));
+    if (!orientation_only) position = std::max(position, (t->pose().translation() - t->reference().translation()).norm());
+    orientation = std::max(orientation, angle(t->pose(), t->reference()));
   }
   if (com) position = std::max(position, std::dynamic_pointer_cast<Com>(p.task("CoM"))->error().norm());
   alternations = meter.sustainedAlternations().sum();

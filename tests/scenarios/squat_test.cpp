@@ -37,7 +37,7 @@ Trace runSquat(double duration = 5.0) {
     trace.max_knee = std::max(trace.max_knee, q[knee]);
     trace.max_com_error = std::max(trace.max_com_error, p.com->error().norm());
     trace.final_com_error = p.com->error().norm();
-    trace.max_foot_drift = std::max(trace.max_foot_drift, (p.lfoot->actualPose().translation() - foot0).norm());
+    trace.max_foot_drift = std::max(trace.max_foot_drift, (p.lfoot->pose().translation() - foot0).norm());
     if (solver.solve(p.stack->problem(), v) != mot::solvers::Status::Optimal) ++trace.failures;
     p.model->integrate(q, v, SquatProblem::kDt, q);
   }

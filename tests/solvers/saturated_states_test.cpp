@@ -83,7 +83,7 @@ TEST(SaturatedStates, OptimalAnswersAreCertifiedByIndependentReferees) {
     model.getCOM(c);
     squat.com->setReference(c + 0.05 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
     for (auto* t : {squat.lwrist.get(), squat.rwrist.get()}) {
-      Eigen::Isometry3d T = t->actualPose();
+      Eigen::Isometry3d T = t->pose();
       T.translation() += 0.1 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
       t->setReference(T);
     }

@@ -66,10 +66,13 @@ TEST(AccelerationTasks, JdotVMatchesFiniteDifferences) {
     // Relative to a link: the relative J̇v (cartesian.h's formula) against the relative Jacobian's derivative.
     auto relative = std::make_shared<acc::Cartesian>("hand_in_torso", *s.model, "LSoftHand", "DWYTorso");
     auto foot_in_hand = std::make_shared<acc::Cartesian>("foot_in_hand", *s.model, "r_sole", "RSoftHand");
+    // A point off the link (frame_feature.h's point terms), relative to a moving link.
+    auto tool = std::make_shared<acc::Cartesian>("tool_in_torso", *s.model, "LSoftHand", "DWYTorso");
+    tool->setOffset(Eigen::Vector3d(0.03, -0.05, 0.12));
     auto com = std::make_shared<acc::Com>(*s.model);
     auto contact = std::make_shared<acc::Contact>(*s.model, "r_sole");
     auto point = std::make_shared<acc::Contact>(*s.model, "l_sole", mot::force::ContactType::Point);
-    for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), relative.get(), foot_in_hand.get(), com.get(),
+    for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), relative.get(), foot_in_hand.get(), tool.get(), com.get(),
                                                                              contact.get(), point.get()}) {
       // With K_p = K_d = 0 and no feed-forward, b = −J̇v.
       if (auto* a = dynamic_cast<acc::AccelerationTask*>(t)) a->setGains(0.0, 0.0);

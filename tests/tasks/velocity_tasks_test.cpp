@@ -78,7 +78,7 @@ TEST_P(CartesianJacobian, MatchesFiniteDifferencesAndVanishesAtReference) {
     }
     EXPECT_LT(maxAbs(task->A() - J), 1e-6) << c.link << " wrt " << c.base << " trial " << trial;
     EXPECT_LT(task->b().norm(), 1e-9);  // at the reference
-    EXPECT_TRUE(task->actualPose().isApprox(T, 1e-12));
+    EXPECT_TRUE(task->pose().isApprox(T, 1e-12));
 
     // Away from the reference: b = λ [p_ref − p ; log(R_ref Rᵀ)] (rotated into the link frame in body mode).
     const VectorXd q2 = mot::testing::randomConfiguration(*model, rng);

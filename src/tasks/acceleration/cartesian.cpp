@@ -7,18 +7,18 @@ namespace mot::tasks::acceleration {
 
 Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::string_view link,
                      std::string_view base_link)
-    : AccelerationTask(std::move(name), 6, model, 100.0),
-      link_(model.linkId(link)),
-      base_(base_link == "world" ? -1 : model.linkId(base_link)) {
+    : AccelerationTask(std::move(name), 6, model, 100.0), feature_(model, link, base_link) {
   twist_ref_.setZero();
   acc_ref_.setZero();
   error_.setZero();
-  twist_.setZero();
-  jdot_v_.setZero();
-  base_twist_.setZero();
-  base_jdot_v_.setZero();
-  relativeState();
-  reference_ = pose_;
+  feature_.update();  // pose() is the current one from construction on
+  reference_ = feature_.pose();
+}
+
+void Cartesian::resetReference() {
+  feature_.readPose(reference_);
+  twist_ref_.setZero();
+  acc_ref_.setZero();
 }
 
 void Cartesian::setReference(const Eigen::Isometry3d& base_T_ref) {
@@ -44,43 +44,30 @@ void Cartesian::setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3
   Eigen::Isometry3d T = reference_;
   T.translation() = p;
   model::Vector6d twist = model::Vector6d::Zero(), rate = model::Vector6d::Zero();
-  twist.head<3>() = velocity;
-  rate.head<3>() = acceleration;
+  // A trajectory's rates are base-frame; body-frame rows take them in the link's axes (at the last update).
+  const Eigen::Matrix3d Rt = feature_.rowRotation();
+  twist.head<3>() = Rt * velocity;
+  rate.head<3>() = Rt * acceleration;
   setReference(T, twist, rate);
 }
 
-void Cartesian::relativeState() {
-  model_.getPose(link_, pose_);
-  model_.getTwist(link_, twist_);
-  model_.getJdotTimesV(link_, jdot_v_);
-  if (base_ < 0) return;
-  // World quantities of both links, then the relative ones in the base frame (the header's formula).
-  model_.getPose(base_, base_pose_);
-  model_.getTwist(base_, base_twist_);
-  model_.getJdotTimesV(base_, base_jdot_v_);
-  const Eigen::Matrix3d Rb = base_pose_.linear();
-  const Eigen::Vector3d r = pose_.translation() - base_pose_.translation();
-  const Eigen::Vector3d r_dot = twist_.head<3>() - base_twist_.head<3>();
-  const Eigen::Vector3d wb = base_twist_.tail<3>(), w_rel = twist_.tail<3>() - wb;
-  const Eigen::Vector3d a = jdot_v_.head<3>() - base_jdot_v_.head<3>() - base_jdot_v_.tail<3>().cross(r) -
-                            2.0 * wb.cross(r_dot) + wb.cross(wb.cross(r));
-  const Eigen::Vector3d alpha = jdot_v_.tail<3>() - base_jdot_v_.tail<3>() - wb.cross(w_rel);
-  jdot_v_.head<3>().noalias() = Rb.transpose() * a;
-  jdot_v_.tail<3>().noalias() = Rb.transpose() * alpha;
-  twist_.head<3>().noalias() = Rb.transpose() * (r_dot - wb.cross(r));
-  twist_.tail<3>().noalias() = Rb.transpose() * w_rel;
-  pose_ = base_pose_.inverse(Eigen::Isometry) * pose_;
-}
-
 void Cartesian::computeAB() {
-  relativeState();
-  if (base_ < 0)
-    model_.getJacobian(link_, A_);
-  else
-    model_.getRelativeJacobian(link_, base_, A_);
-  error_.head<3>() = reference_.translation() - pose_.translation();
-  error_.tail<3>() = rotationLog(reference_.linear() * pose_.linear().transpose());
-  b_ = acc_ref_ + kd_ * (twist_ref_ - twist_) + kp_ * error_ - jdot_v_;
+  feature_.update();
+  feature_.updateRates();
+  const Eigen::Isometry3d& pose = feature_.pose();
+  error_.head<3>() = reference_.translation() - pose.translation();
+  error_.tail<3>() = rotationLog(reference_.linear() * pose.linear().transpose());
+  if (!feature_.isBodyFrame()) {
+    A_ = feature_.J();
+    b_ = acc_ref_ + kd_ * (twist_ref_ - feature_.twist()) + kp_ * error_ - feature_.jdotV();
+    return;
+  }
+  const Eigen::Matrix3d Rt = feature_.rowRotation();
+  A_.topRows<3>().noalias() = Rt * feature_.J().topRows<3>();
+  A_.bottomRows<3>().noalias() = Rt * feature_.J().bottomRows<3>();
+  const model::Vector6d base_rows = kp_ * error_ - kd_ * feature_.twist() - feature_.jdotV();
+  b_.head<3>() = acc_ref_.head<3>() + kd_ * twist_ref_.head<3>() + Rt * base_rows.head<3>();
+  b_.tail<3>() = acc_ref_.tail<3>() + kd_ * twist_ref_.tail<3>() + Rt * base_rows.tail<3>();
 }
 
 }  // namespace mot::tasks::acceleration

@@ -8,12 +8,10 @@ namespace mot::tasks::velocity {
 
 Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
                      std::string_view base_link)
-    : Task(std::move(name), 6, model.nv()), model_(model) {
+    : Task(std::move(name), 6, model.nv()), model_(model), feature_(model, distal_link, base_link) {
   setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
-  distal_ = model.linkId(distal_link);
-  base_ = base_link == "world" ? -1 : model.linkId(base_link);
-  J_.setZero(6, model.nv());
+  feature_.update();  // pose() is the current one from construction on
   resetReference();
 }
 
@@ -36,7 +34,8 @@ void Cartesian::setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3
   Eigen::Isometry3d T = reference_;
   T.translation() = p;
   model::Vector6d twist = model::Vector6d::Zero();
-  twist.head<3>() = velocity;
+  // A trajectory's velocity is base-frame; body-frame rows take it in the link's axes (at the last update).
+  twist.head<3>() = feature_.rowRotation() * velocity;
   setReference(T, twist);
 }
 
@@ -46,41 +45,26 @@ void Cartesian::resetReference() {
   commanded_ = reference_;
 }
 
-void Cartesian::setOffset(const Eigen::Vector3d& offset) { offset_ = offset; }
-
-void Cartesian::readPose(Eigen::Isometry3d& pose) const {
-  if (base_ < 0)
-    model_.getPose(distal_, pose);
-  else
-    model_.getPose(distal_, base_, pose);
-  pose.translation() += pose.linear() * offset_;
-}
-
 void Cartesian::computeAB() {
-  readPose(pose_);
-  if (base_ < 0)
-    model_.getJacobian(distal_, J_);
-  else
-    model_.getRelativeJacobian(distal_, base_, J_);
-  // Point p = p_link + R·offset: ṗ = v_link + ω × (R·offset) = v_link − [R·offset]× ω.
-  const Eigen::Vector3d r = pose_.linear() * offset_;
-  if (!offset_.isZero(0.0)) J_.topRows<3>().noalias() -= skew(r) * J_.bottomRows<3>();
+  feature_.update();
+  const Eigen::Isometry3d& pose = feature_.pose();
+  const Eigen::MatrixXd& J = feature_.J();
 
   commanded_ = reference_;
   if (!delta_.isZero(0.0)) {
     commanded_.translation() += delta_.head<3>();
     commanded_.linear() = rotationExp(delta_.tail<3>()) * reference_.linear();
   }
-  error_.head<3>() = commanded_.translation() - pose_.translation();
-  error_.tail<3>() = rotationLog(commanded_.linear() * pose_.linear().transpose());
+  error_.head<3>() = commanded_.translation() - pose.translation();
+  error_.tail<3>() = rotationLog(commanded_.linear() * pose.linear().transpose());
 
-  if (!body_frame_) {
-    A_ = J_;
+  if (!feature_.isBodyFrame()) {
+    A_ = J;
     b_ = twist_ref_ + delta_rate_ + lambda_ * error_;
   } else {
-    const Eigen::Matrix3d Rt = pose_.linear().transpose();
-    A_.topRows<3>().noalias() = Rt * J_.topRows<3>();
-    A_.bottomRows<3>().noalias() = Rt * J_.bottomRows<3>();
+    const Eigen::Matrix3d Rt = feature_.rowRotation();
+    A_.topRows<3>().noalias() = Rt * J.topRows<3>();
+    A_.bottomRows<3>().noalias() = Rt * J.bottomRows<3>();
     // The displacement's rate is in the base frame, the body-frame feed-forward in the link's.
     b_.head<3>() = twist_ref_.head<3>() + Rt * (delta_rate_.head<3>() + lambda_ * error_.head<3>());
     b_.tail<3>() = twist_ref_.tail<3>() + Rt * (delta_rate_.tail<3>() + lambda_ * error_.tail<3>());

@@ -1,25 +1,24 @@
 #pragma once
-// acceleration::Cartesian: the pose of a link, at acceleration level, relative to a base frame (the world, or
-// any link, as mot/tasks/velocity/cartesian.h).
+// acceleration::Cartesian: the pose of a point of a link, at acceleration level, relative to a base frame
+// (the world, or any link), with the options of mot/tasks/velocity/cartesian.h (base link, offset, body frame).
 //
 //     A = J                                                   6 x nv, rows [linear ; angular], base frame
 //     b = ẍ_ref + K_d (ẋ_ref − J v) + K_p e − J̇ v              [m/s² ; rad/s²]
 //     e = [ p_ref − p ; log(R_ref Rᵀ) ]                         as mot/tasks/velocity/cartesian.h
 //
-// p, R: the link origin's position and orientation in the base frame. ẋ_ref, ẍ_ref: feed-forward twist and
-// its rate (base frame). Gains: acceleration_task.h (default K_p = 100/s²). The reference starts at the
-// current pose, still.
-//  - World (the default): J the link's Jacobian, J̇v ModelInterface::getJdotTimesV (the classical
-//    acceleration at q̈ = 0).
-//  - A base link b (distal d): J = ModelInterface::getRelativeJacobian, whose rows are the base-frame
-//    ṗ = R_bᵀ(ṙ − ω_b × r) and ω = R_bᵀ(ω_d − ω_b), r = p_d − p_b (world). Differentiating them at q̈ = 0,
-//    with a_d, a_b, α_d, α_b the links' J̇v (world):
-//        J̇v = R_bᵀ [ a_d − a_b − α_b × r − 2 ω_b × ṙ + ω_b × (ω_b × r) ;  α_d − α_b − ω_b × (ω_d − ω_b) ]
-//    (tests/tasks/acceleration_tasks_test.cpp checks it by finite differences). Moving the base link does
-//    not change these rows: a hand relative to the pelvis.
+// p, R, J and J̇v are mot/tasks/frame_feature.h's (the point `offset` of the link, in the base frame; with a
+// base link, the relative rows, which moving the base link does not change: a hand relative to the pelvis).
+// ẋ_ref, ẍ_ref: feed-forward twist and its rate (base frame). Gains: acceleration_task.h (default
+// K_p = 100/s²). The reference starts at the current pose, still.
+//  - Body-frame option: the same equation's rows in the link's axes, A = blkdiag(Rᵀ, Rᵀ) J and
+//        b = ẍ_ref + K_d (ẋ_ref − blkdiag(Rᵀ, Rᵀ) J v) + blkdiag(Rᵀ, Rᵀ) (K_p e − J̇ v)
+//    with ẋ_ref, ẍ_ref given in the link's axes. All six rows ask what the base-frame ones ask; `%` then picks
+//    link axes (e.g. only the tool's z). (The rows are the link-axis components of the base-frame
+//    acceleration, not the derivative of the body twist, as velocity::Cartesian's are its components.)
 #include <string_view>
 
 #include "mot/tasks/acceleration/acceleration_task.h"
+#include "mot/tasks/frame_feature.h"
 
 namespace mot::tasks::acceleration {
 
@@ -43,19 +42,29 @@ class Cartesian : public AccelerationTask {
   void setReference(const Eigen::Isometry3d& base_T_ref, const model::Vector6d& twist,
                     const model::Vector6d& acceleration);
   const Eigen::Isometry3d& reference() const { return reference_; }
-  /// e at the last update.
+  /// Reference = current pose, still (reads the model as last updated).
+  void resetReference();
+
+  /// Point on the link (link frame, m) whose position is controlled. Default: the link origin. The
+  /// reference does not move: resetReference() puts it on the point.
+  void setOffset(const Eigen::Vector3d& offset) { feature_.setOffset(offset); }
+  const Eigen::Vector3d& offset() const { return feature_.offset(); }
+  void setBodyFrame(bool body_frame) { feature_.setBodyFrame(body_frame); }
+  bool isBodyFrame() const { return feature_.isBodyFrame(); }
+
+  /// e at the last update (base frame).
   const model::Vector6d& error() const { return error_; }
-  /// The link's pose in the base frame at the last update.
-  const Eigen::Isometry3d& pose() const { return pose_; }
-  int link() const { return link_; }
+  /// The point frame's pose in the base frame at the last update.
+  const Eigen::Isometry3d& pose() const { return feature_.pose(); }
+  int link() const { return feature_.link(); }
   /// −1 for the world.
-  int baseLink() const { return base_; }
+  int baseLink() const { return feature_.baseLink(); }
 
   // Introspection (Task): the error, the link and its reference in the base frame; trajectories move the
   // reference's position.
   Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
   std::optional<TrackedPoint> trackedPoint() const override {
-    return TrackedPoint{pose_.translation(), reference_.translation(), base_, link_};
+    return TrackedPoint{pose().translation(), reference_.translation(), baseLink(), link()};
   }
   void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity,
                          const Eigen::Vector3d& acceleration) override;
@@ -64,12 +73,9 @@ class Cartesian : public AccelerationTask {
   void computeAB() override;
 
  private:
-  // The base-frame pose, twist (= J v) and J̇v at the current state (the world's, or relative to base_).
-  void relativeState();
-
-  int link_, base_ = -1;
-  Eigen::Isometry3d reference_, pose_, base_pose_;
-  model::Vector6d twist_ref_, acc_ref_, error_, twist_, jdot_v_, base_twist_, base_jdot_v_;
+  FrameFeature feature_;
+  Eigen::Isometry3d reference_;
+  model::Vector6d twist_ref_, acc_ref_, error_;
 };
 
 }  // namespace mot::tasks::acceleration

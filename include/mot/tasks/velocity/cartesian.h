@@ -13,12 +13,13 @@
 //  - λ in 1/s (see mot/tasks/task.h). Default λ = 1.
 //  - Body-frame option: the rows (A, b, ξ_ref) are expressed in the distal link's frame instead:
 //    A = blkdiag(Rᵀ, Rᵀ) J,  b = ξ_ref + λ blkdiag(Rᵀ, Rᵀ) e.  Useful with `%` (e.g. only the link's z axis).
-// With a base link, J is the relative Jacobian (ModelInterface::getRelativeJacobian): moving the base link
-// (e.g. the floating base) does not change the relative pose rows.
+// p, R and J are mot/tasks/frame_feature.h's (the feature acceleration::Cartesian shares): with a base link
+// J is the relative Jacobian, and moving the base link (e.g. the floating base) does not change the rows.
 // The reference starts at the current pose: update the model before constructing the task.
 #include <string_view>
 
 #include "mot/model/model_interface.h"
+#include "mot/tasks/frame_feature.h"
 #include "mot/tasks/task.h"
 
 namespace mot::tasks::velocity {
@@ -51,23 +52,24 @@ class Cartesian : public Task {
   void resetReference();
 
   /// Point on the distal link (link frame, m) whose position is controlled. Default: the link origin.
-  void setOffset(const Eigen::Vector3d& offset);
-  const Eigen::Vector3d& offset() const { return offset_; }
-  void setBodyFrame(bool body_frame) { body_frame_ = body_frame; }
-  bool isBodyFrame() const { return body_frame_; }
+  void setOffset(const Eigen::Vector3d& offset) { feature_.setOffset(offset); }
+  const Eigen::Vector3d& offset() const { return feature_.offset(); }
+  void setBodyFrame(bool body_frame) { feature_.setBodyFrame(body_frame); }
+  bool isBodyFrame() const { return feature_.isBodyFrame(); }
 
   /// Pose of the point frame in the base frame and the error e (base frame), at the last update.
-  const Eigen::Isometry3d& actualPose() const { return pose_; }
+  const Eigen::Isometry3d& pose() const { return feature_.pose(); }
   const model::Vector6d& error() const { return error_; }
-  int distalLink() const { return distal_; }
+  /// The distal link.
+  int link() const { return feature_.link(); }
   /// -1 for the world.
-  int baseLink() const { return base_; }
+  int baseLink() const { return feature_.baseLink(); }
 
   // Introspection (Task): the error, the point and the reference it tracked (commandedReference()), in the
   // base frame; trajectories move reference()'s position.
   Eigen::Ref<const Eigen::VectorXd> trackingError() const override { return error_; }
   std::optional<TrackedPoint> trackedPoint() const override {
-    return TrackedPoint{pose_.translation(), commanded_.translation(), base_, distal_};
+    return TrackedPoint{pose().translation(), commanded_.translation(), baseLink(), link()};
   }
   void setPointReference(const Eigen::Vector3d& p, const Eigen::Vector3d& velocity, const Eigen::Vector3d&) override;
 
@@ -81,19 +83,16 @@ class Cartesian : public Task {
     delta_rate_ = rate;
   }
   /// Pose of the point frame in the base frame, as computeAB() reads it (for derived tasks, before it).
-  void readPose(Eigen::Isometry3d& pose) const;
+  void readPose(Eigen::Isometry3d& pose) const { feature_.readPose(pose); }
   const model::ModelInterface& model() const { return model_; }
 
  private:
   const model::ModelInterface& model_;
-  int distal_ = -1, base_ = -1;
-  Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
-  bool body_frame_ = false;
-  Eigen::Isometry3d reference_ = Eigen::Isometry3d::Identity(), pose_ = Eigen::Isometry3d::Identity();
+  FrameFeature feature_;
+  Eigen::Isometry3d reference_ = Eigen::Isometry3d::Identity();
   model::Vector6d twist_ref_ = model::Vector6d::Zero(), error_ = model::Vector6d::Zero();
   Eigen::Isometry3d commanded_ = Eigen::Isometry3d::Identity();
   model::Vector6d delta_ = model::Vector6d::Zero(), delta_rate_ = model::Vector6d::Zero();
-  Eigen::MatrixXd J_;  // 6 x nv
 };
 
 }  // namespace mot::tasks::velocity
