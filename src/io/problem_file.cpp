@@ -369,89 +369,120 @@ void readSim(const Reader& sim, const Reader& world, const model::ModelInterface
 
 }  // namespace
 
-LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides) {
-  auto file = std::make_shared<const std::string>(path);
-  std::ifstream in(path);
-  if (!in) throw FileError(path, 0, 0, "", "cannot read the problem file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string content = buffer.str();
-  YAML::Node document;
-  try {
-    document = YAML::Load(content);
-  } catch (const YAML::Exception& e) {
-    throw FileError(path, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
-  }
-  detail::refuseDuplicateKeys(path, document);
-  const Reader root(file, document);
-  root.checkKeys({"model", "variables", "contacts", "tasks", "constraints", "stack", "solver", "run", "sim", "world"},
-                 "a problem file");
+// Reads a problem file into a LoadedProblem, one section per member function, in the order the sections
+// depend on one another: model → contacts → variables → sim/world → tasks → constraints → stack → solver →
+// trajectories → external wrenches.
+class ProblemLoader {
+ public:
+  ProblemLoader(const std::string& path, const LoadOverrides& overrides, LoadedProblem& into)
+      : path_(path), overrides_(overrides), p_(into) {}
 
-  LoadedProblem p;
-  p.path_ = path;
-  p.run_ = readRun(root["run"]);
+  void load() {
+    const Reader root = readDocument();
+    root.checkKeys({"model", "variables", "contacts", "tasks", "constraints", "stack", "solver", "run", "sim", "world"},
+                   "a problem file");
+    p_.path_ = path_;
+    p_.run_ = readRun(root["run"]);
+    readModel(root.required("model"));
+    readContacts(root["contacts"]);
+    readVariables(root["variables"]);
+    // The simulator's sections first: the world's objects are also what CollisionAvoidance keeps away from.
+    readSim(root["sim"], root["world"], p_.model(), p_.run_.dt, p_.sim_);
+    detail::BuildContext context = buildContext(root["run"]);
+    readTasks(root.required("tasks"), context);
+    if (root.has("constraints")) readConstraints(root["constraints"], context);
+    readStack(overrides_.stack ? root["stack"] : root.required("stack"));
+    readSolver(root["solver"]);
+    const Reader run_node = root["run"];
+    if (run_node.has("trajectories")) readTrajectories(run_node["trajectories"]);
+    if (run_node.has("external_wrenches")) readExternalWrenches(run_node["external_wrenches"]);
+  }
+
+ private:
+  // The file's text (kept: a stack expression's error points into it) and its YAML, duplicate keys refused.
+  Reader readDocument() {
+    auto file = std::make_shared<const std::string>(path_);
+    std::ifstream in(path_);
+    if (!in) throw FileError(path_, 0, 0, "", "cannot read the problem file");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    content_ = buffer.str();
+    YAML::Node document;
+    try {
+      document = YAML::Load(content_);
+    } catch (const YAML::Exception& e) {
+      throw FileError(path_, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+    }
+    detail::refuseDuplicateKeys(path_, document);
+    return Reader(file, document);
+  }
 
   // ---- model and initial configuration ----
-  const Reader model_node = root.required("model");
-  model_node.checkKeys({"urdf", "mjcf", "srdf", "floating_base", "base", "initial_configuration"}, "the model section");
-  // The robot: a URDF (urdf:) or an MJCF file (mjcf:, MuJoCo 3), one of them.
-  if (model_node.has("urdf") == model_node.has("mjcf"))
-    model_node.fail("the model section names its robot file: urdf: FILE or mjcf: FILE (one of them)");
-  const Reader urdf = model_node.has("mjcf") ? model_node["mjcf"] : model_node["urdf"];
-  if (model_node.has("mjcf")) {
-    const std::string ext = std::filesystem::path(urdf.string()).extension().string();
-    if (ext != ".xml" && ext != ".mjcf") urdf.fail("an MJCF file ends in .xml");
-  }
-  const std::string urdf_path = resolvePath(path, urdf.string());
-  // The error_code overloads: the throwing ones throw filesystem_error on a name too long for the system
-  // (fuzz_problem_file found it), which is one more way for the file not to be found.
-  std::error_code no_file;
-  if (!std::filesystem::is_regular_file(urdf_path, no_file)) urdf.fail("model file not found: " + urdf_path);
-  model::LoadOptions options;
-  options.floating_base = model_node.boolean("floating_base", false);
-  if (model_node.has("base")) {
-    if (!model_node.has("mjcf")) model_node["base"].fail("base names an MJCF scene's robot body (mjcf: FILE)");
-    options.base = model_node["base"].string();
-  }
-  if (model_node.has("srdf")) {
-    const Reader srdf = model_node["srdf"];
-    options.srdf_path = resolvePath(path, srdf.string());
-    if (!std::filesystem::is_regular_file(options.srdf_path, no_file))
-      srdf.fail("SRDF file not found: " + options.srdf_path);
-  }
-  p.model_ = attempt(urdf, [&]() -> std::shared_ptr<model::ModelInterface> {
-    if (overrides.load_model) return overrides.load_model(urdf_path, options);  // a unique_ptr, now shared
-    return model::loadModel(urdf_path, options);
-  });
-  if (!p.model_) urdf.fail("the model loader returned no model");
-  p.model_path_ = urdf_path;
-  p.load_options_ = options;
-  auto& model = *p.model_;
-  p.q0_.resize(model.nq());
-  model.neutral(p.q0_);
-  if (model_node.has("initial_configuration")) {
-    const Reader ic = model_node["initial_configuration"];
-    ic.requireMap("the initial configuration (joint name: value)");
-    // A structured binding enters a lambda through an init-capture ([&, &joint = joint]): clang before 16 cannot
-    // capture one directly, and the fuzz preset builds with clang 14.
-    for (const auto& [joint, value] : ic.entries()) {
-      const int iq = attempt(value, [&, &joint = joint] { return model.jointIndexQ(joint); });
-      const int size = jointSize(model, joint, true);
-      if (size == 1)
-        p.q0_[iq] = value.number();
-      else
-        p.q0_.segment(iq, size) = value.vector(size);
+  void readModel(const Reader& model_node) {
+    const std::string& path = path_;
+    const LoadOverrides& overrides = overrides_;
+    LoadedProblem& p = p_;
+    model_node.checkKeys({"urdf", "mjcf", "srdf", "floating_base", "base", "initial_configuration"}, "the model section");
+    // The robot: a URDF (urdf:) or an MJCF file (mjcf:, MuJoCo 3), one of them.
+    if (model_node.has("urdf") == model_node.has("mjcf"))
+      model_node.fail("the model section names its robot file: urdf: FILE or mjcf: FILE (one of them)");
+    const Reader urdf = model_node.has("mjcf") ? model_node["mjcf"] : model_node["urdf"];
+    if (model_node.has("mjcf")) {
+      const std::string ext = std::filesystem::path(urdf.string()).extension().string();
+      if (ext != ".xml" && ext != ".mjcf") urdf.fail("an MJCF file ends in .xml");
     }
+    const std::string urdf_path = resolvePath(path, urdf.string());
+    // The error_code overloads: the throwing ones throw filesystem_error on a name too long for the system
+    // (fuzz_problem_file found it), which is one more way for the file not to be found.
+    std::error_code no_file;
+    if (!std::filesystem::is_regular_file(urdf_path, no_file)) urdf.fail("model file not found: " + urdf_path);
+    model::LoadOptions options;
+    options.floating_base = model_node.boolean("floating_base", false);
+    if (model_node.has("base")) {
+      if (!model_node.has("mjcf")) model_node["base"].fail("base names an MJCF scene's robot body (mjcf: FILE)");
+      options.base = model_node["base"].string();
+    }
+    if (model_node.has("srdf")) {
+      const Reader srdf = model_node["srdf"];
+      options.srdf_path = resolvePath(path, srdf.string());
+      if (!std::filesystem::is_regular_file(options.srdf_path, no_file))
+        srdf.fail("SRDF file not found: " + options.srdf_path);
+    }
+    p.model_ = attempt(urdf, [&]() -> std::shared_ptr<model::ModelInterface> {
+      if (overrides.load_model) return overrides.load_model(urdf_path, options);  // a unique_ptr, now shared
+      return model::loadModel(urdf_path, options);
+    });
+    if (!p.model_) urdf.fail("the model loader returned no model");
+    p.model_path_ = urdf_path;
+    p.load_options_ = options;
+    auto& model = *p.model_;
+    p.q0_.resize(model.nq());
+    model.neutral(p.q0_);
+    if (model_node.has("initial_configuration")) {
+      const Reader ic = model_node["initial_configuration"];
+      ic.requireMap("the initial configuration (joint name: value)");
+      // A structured binding enters a lambda through an init-capture ([&, &joint = joint]): clang before 16 cannot
+      // capture one directly, and the fuzz preset builds with clang 14.
+      for (const auto& [joint, value] : ic.entries()) {
+        const int iq = attempt(value, [&, &joint = joint] { return model.jointIndexQ(joint); });
+        const int size = jointSize(model, joint, true);
+        if (size == 1)
+          p.q0_[iq] = value.number();
+        else
+          p.q0_.segment(iq, size) = value.vector(size);
+      }
+    }
+    attempt(model_node, [&] {
+      model.setJointPosition(p.q0_);
+      return 0;
+    });
+    model.update();  // tasks take their initial references from this state
   }
-  attempt(model_node, [&] {
-    model.setJointPosition(p.q0_);
-    return 0;
-  });
-  model.update();  // tasks take their initial references from this state
 
   // ---- contacts: a force problem ----
-  if (root.has("contacts")) {
-    const Reader c = root["contacts"];
+  void readContacts(const Reader& c) {
+    if (!c.defined()) return;
+    auto& model = *p_.model_;
     c.checkKeys({"links", "type"}, "the contacts section");
     const Reader links_node = c.required("links");
     const std::vector<std::string> links = links_node.strings();
@@ -462,59 +493,87 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       const int i = attempt(t, [&] { return findNameOrThrow(t.string(), {"surface", "point"}, "contact type"); });
       type = i == 0 ? force::ContactType::Surface : force::ContactType::Point;
     }
-    p.contacts_ = attempt(c, [&] { return std::make_shared<force::Contacts>(model, links, type); });
+    p_.contacts_ = attempt(c, [&] { return std::make_shared<force::Contacts>(model, links, type); });
   }
 
   // ---- the variables: x's layout (mot/stack/layout.h), named or inferred from the contacts ----
-  p.variables_ = p.contacts_ ? Variables::Forces : Variables::Velocity;
-  if (root.has("variables")) {
-    const Reader v = root["variables"];
-    const int i = attempt(v, [&] {
-      return findNameOrThrow(v.string(), {"velocity", "forces", "inverse_dynamics"}, "variables (x's layout)");
-    });
-    p.variables_ = static_cast<Variables>(i);
-    if (p.variables_ != Variables::Velocity && !p.contacts_)
-      v.fail("variables: " + v.string() + " needs a contacts section (the wrench blocks' links)");
-    if (p.variables_ == Variables::Velocity && p.contacts_)
-      v.fail("variables: velocity takes no contacts section (x = v; contacts make x the wrenches)");
-  }
-  if (p.variables_ == Variables::InverseDynamics) p.layout_ = stack::Layout::inverseDynamics(model, *p.contacts_);
-  else if (p.variables_ == Variables::Forces) p.layout_ = stack::Layout::forces(*p.contacts_);
-  else p.layout_ = stack::Layout::velocity(model);
-  const bool place = p.variables_ == Variables::InverseDynamics;  // each task at its blocks' columns
-
-  // The simulator's sections first: the world's objects are also what CollisionAvoidance keeps away from.
-  readSim(root["sim"], root["world"], p.model(), p.run_.dt, p.sim_);
-
-  detail::BuildContext context{model, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && root["run"].has("dt"), {},
-                               p.model_path_, p.sim_.options.world};
-  context.acceleration = place;
-  context.earlier_constraint = [&p](const Reader& at) -> constraints::Constraint::Ptr {
-    const std::string name = at.string();
-    const auto it = std::find(p.constraint_names_.begin(), p.constraint_names_.end(), name);
-    if (it == p.constraint_names_.end()) {
-      if (p.constraint_names_.empty()) at.fail("unknown constraint '" + name + "': name a constraint defined above this one");
-      attempt(at, [&] { return findNameOrThrow(name, p.constraint_names_, "constraint (defined above this one)"); });
-      at.fail("unknown constraint '" + name + "'");
+  void readVariables(const Reader& v) {
+    LoadedProblem& p = p_;
+    auto& model = *p.model_;
+    p.variables_ = p.contacts_ ? Variables::Forces : Variables::Velocity;
+    if (v.defined()) {
+      const int i = attempt(v, [&] {
+        return findNameOrThrow(v.string(), {"velocity", "forces", "inverse_dynamics"}, "variables (x's layout)");
+      });
+      p.variables_ = static_cast<Variables>(i);
+      if (p.variables_ != Variables::Velocity && !p.contacts_)
+        v.fail("variables: " + v.string() + " needs a contacts section (the wrench blocks' links)");
+      if (p.variables_ == Variables::Velocity && p.contacts_)
+        v.fail("variables: velocity takes no contacts section (x = v; contacts make x the wrenches)");
     }
-    return p.constraints_[static_cast<std::size_t>(it - p.constraint_names_.begin())];
-  };
-  StackSymbols symbols;
-  std::map<const tasks::Task*, std::string> labels;
-  auto checkName = [&](const std::string& name, const Reader& at) {
+    if (p.variables_ == Variables::InverseDynamics)
+      p.layout_ = stack::Layout::inverseDynamics(model, *p.contacts_);
+    else if (p.variables_ == Variables::Forces)
+      p.layout_ = stack::Layout::forces(*p.contacts_);
+    else
+      p.layout_ = stack::Layout::velocity(model);
+  }
+
+  detail::BuildContext buildContext(const Reader& run_node) {
+    LoadedProblem& p = p_;
+    detail::BuildContext context{*p.model_, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && run_node.has("dt"),
+                                 {}, p.model_path_, p.sim_.options.world};
+    context.acceleration = p.variables_ == Variables::InverseDynamics;  // each task at its blocks' columns
+    context.earlier_constraint = [&p](const Reader& at) -> constraints::Constraint::Ptr {
+      const std::string name = at.string();
+      const auto it = std::find(p.constraint_names_.begin(), p.constraint_names_.end(), name);
+      if (it == p.constraint_names_.end()) {
+        if (p.constraint_names_.empty()) at.fail("unknown constraint '" + name + "': name a constraint defined above this one");
+        attempt(at, [&] { return findNameOrThrow(name, p.constraint_names_, "constraint (defined above this one)"); });
+        at.fail("unknown constraint '" + name + "'");
+      }
+      return p.constraints_[static_cast<std::size_t>(it - p.constraint_names_.begin())];
+    };
+    return context;
+  }
+
+  // Task and constraint names share one namespace, and each must be usable in a stack expression.
+  void checkName(const std::string& name, const Reader& at) const {
     if (!isIdentifier(name))
       at.fail("'" + name + "' cannot be used in a stack expression: names are letters, digits and '_', not "
                            "starting with a digit");
-    if (symbols.tasks.count(name) || symbols.constraints.count(name))
+    if (symbols_.tasks.count(name) || symbols_.constraints.count(name))
       at.fail("the name '" + name + "' is defined twice (task and constraint names share one namespace)");
-  };
+  }
 
   // ---- tasks ----
-  const Reader tasks_node = root.required("tasks");
-  tasks_node.requireMap("the tasks (name: {type: ..., ...})");
-  for (const auto& [name, spec] : tasks_node.entries()) {
-    checkName(name, spec);
-    tasks::Task::Ptr leaf = detail::buildTask(name, spec, context);
+  void readTasks(const Reader& tasks_node, const detail::BuildContext& context) {
+    tasks_node.requireMap("the tasks (name: {type: ..., ...})");
+    for (const auto& [name, spec] : tasks_node.entries()) {
+      checkName(name, spec);
+      tasks::Task::Ptr leaf = detail::buildTask(name, spec, context);
+      readTaskOptions(*leaf, spec, context);
+      tasks::Task::Ptr node = leaf;
+      if (spec.has("indices")) {
+        const Reader idx = spec["indices"];
+        const std::vector<int> rows = idx.integers();
+        node = attempt(idx, [&, &name = name] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
+      }
+      if (spec.has("weight")) applyWeight(*node, spec["weight"]);
+      node->setActive(spec.boolean("active", true));
+      if (context.acceleration) node = attempt(spec, [&] { return p_.layout_.place(node); });
+      symbols_.tasks.emplace(name, node);
+      labels_.emplace(node.get(), name);
+      p_.task_names_.push_back(name);
+      p_.tasks_.push_back(leaf);
+      p_.task_nodes_.push_back(node);
+    }
+  }
+
+  // The keys every task takes that its type's table does not: lambda, disabled_joints.
+  void readTaskOptions(tasks::Task& leaf, const Reader& spec, const detail::BuildContext& context) {
+    LoadedProblem& p = p_;
+    auto& model = *p.model_;
     if (spec.has("lambda")) {
       const Reader l = spec["lambda"];
       // λ scales a velocity task's error (b = ẋ_ref + λe); no other family reads it: refused, not ignored.
@@ -523,7 +582,7 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       if (p.contacts_ != nullptr) l.fail("lambda is a velocity task's gain: a force task has no error gain");
       const double lambda = l.number();
       attempt(l, [&] {
-        leaf->setLambda(lambda);
+        leaf.setLambda(lambda);
         return 0;
       });
     }
@@ -531,40 +590,25 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       const Reader dj = spec["disabled_joints"];
       // The mask is over the task's own columns: they are joints for a velocity task (x = v) and for a task
       // on q̈ alone (the acceleration family), not for the force family's or the dynamics' columns.
-      const Blocks& blocks = leaf->blocks();
+      const Blocks& blocks = leaf.blocks();
       const bool on_joints = p.contacts_ == nullptr ||
-                             (blocks.size() == 1 && blocks[0].name == kAccelerationBlock && leaf->n() == model.nv());
+                             (blocks.size() == 1 && blocks[0].name == kAccelerationBlock && leaf.n() == model.nv());
       if (!on_joints)
         dj.fail("disabled_joints applies to tasks on the joints (a velocity task's v, an acceleration task's "
                 "qddot); this task acts on " + describeBlocks(blocks));
-      std::vector<bool> mask(static_cast<std::size_t>(leaf->n()), true);
+      std::vector<bool> mask(static_cast<std::size_t>(leaf.n()), true);
       const std::vector<std::string> joints = dj.strings();
       for (std::size_t i = 0; i < joints.size(); ++i) {
         const int iv = attempt(dj[i], [&] { return model.jointIndexV(joints[i]); });
         const int size = jointSize(model, joints[i], false);
         for (int k = 0; k < size; ++k) mask[static_cast<std::size_t>(iv + k)] = false;
       }
-      leaf->setActiveJointsMask(mask);
+      leaf.setActiveJointsMask(mask);
     }
-    tasks::Task::Ptr node = leaf;
-    if (spec.has("indices")) {
-      const Reader idx = spec["indices"];
-      const std::vector<int> rows = idx.integers();
-      node = attempt(idx, [&, &name = name] { return std::make_shared<tasks::SubTask>(leaf, rows, name); });
-    }
-    if (spec.has("weight")) applyWeight(*node, spec["weight"]);
-    node->setActive(spec.boolean("active", true));
-    if (place) node = attempt(spec, [&] { return p.layout_.place(node); });
-    symbols.tasks.emplace(name, node);
-    labels.emplace(node.get(), name);
-    p.task_names_.push_back(name);
-    p.tasks_.push_back(leaf);
-    p.task_nodes_.push_back(node);
   }
 
   // ---- constraints ----
-  if (root.has("constraints")) {
-    const Reader constraints_node = root["constraints"];
+  void readConstraints(const Reader& constraints_node, const detail::BuildContext& context) {
     constraints_node.requireMap("the constraints (name: {type: ..., ...})");
     for (const auto& [name, spec] : constraints_node.entries()) {
       checkName(name, spec);
@@ -576,70 +620,77 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
         node = attempt(idx, [&, &name = name] { return std::make_shared<constraints::SubConstraint>(leaf, rows, name); });
       }
       node->setActive(spec.boolean("active", true));
-      if (place) node = attempt(spec, [&] { return p.layout_.place(node); });
-      symbols.constraints.emplace(name, node);
-      p.constraint_names_.push_back(name);
-      p.constraints_.push_back(leaf);
-      p.constraint_nodes_.push_back(node);
+      if (context.acceleration) node = attempt(spec, [&] { return p_.layout_.place(node); });
+      symbols_.constraints.emplace(name, node);
+      p_.constraint_names_.push_back(name);
+      p_.constraints_.push_back(leaf);
+      p_.constraint_nodes_.push_back(node);
     }
   }
 
   // ---- the stack ----
-  const Reader stack_node = overrides.stack ? root["stack"] : root.required("stack");
-  p.stack_expression_ = overrides.stack ? *overrides.stack : stack_node.string();
-  stack::Stack stack;
-  try {
-    stack = buildStack(p.stack_expression_, symbols);
-  } catch (const ExpressionError& e) {
-    // Point at the very character when the expression sits on one line of the file as written.
-    int column = stack_node.column();
-    const auto pos = static_cast<std::size_t>(std::max(stack_node.mark().pos, 0));
-    const bool quoted = pos < content.size() && (content[pos] == '"' || content[pos] == '\'');
-    if (!overrides.stack && content.compare(pos + (quoted ? 1 : 0), p.stack_expression_.size(), p.stack_expression_) == 0)
-      column += (quoted ? 1 : 0) + e.column() - 1;
-    const std::string where = overrides.stack ? "stack (from --stack)" : stack_node.key();
-    // The expression with a caret under the column; a long one only around it (60 characters each side).
-    const std::size_t at = static_cast<std::size_t>(std::max(e.column() - 1, 0));
-    const std::size_t from = at > 60 ? at - 60 : 0;
-    const std::string shown = (from > 0 ? "..." : "") + p.stack_expression_.substr(from, 120) +
-                              (from + 120 < p.stack_expression_.size() ? "..." : "");
-    throw FileError(path, overrides.stack ? 0 : stack_node.line(), overrides.stack ? 0 : column, where,
-                    "in the stack expression at column " + std::to_string(e.column()) + ": " + e.reason() + "\n    " +
-                        shown + "\n    " + std::string(at - from + (from > 0 ? 3 : 0), ' ') + "^");
+  void readStack(const Reader& stack_node) {
+    const std::string& path = path_;
+    const LoadOverrides& overrides = overrides_;
+    const std::string& content = content_;
+    LoadedProblem& p = p_;
+    p.stack_expression_ = overrides.stack ? *overrides.stack : stack_node.string();
+    stack::Stack stack;
+    try {
+      stack = buildStack(p.stack_expression_, symbols_);
+    } catch (const ExpressionError& e) {
+      // Point at the very character when the expression sits on one line of the file as written.
+      int column = stack_node.column();
+      const auto pos = static_cast<std::size_t>(std::max(stack_node.mark().pos, 0));
+      const bool quoted = pos < content.size() && (content[pos] == '"' || content[pos] == '\'');
+      if (!overrides.stack && content.compare(pos + (quoted ? 1 : 0), p.stack_expression_.size(), p.stack_expression_) == 0)
+        column += (quoted ? 1 : 0) + e.column() - 1;
+      const std::string where = overrides.stack ? "stack (from --stack)" : stack_node.key();
+      // The expression with a caret under the column; a long one only around it (60 characters each side).
+      const std::size_t at = static_cast<std::size_t>(std::max(e.column() - 1, 0));
+      const std::size_t from = at > 60 ? at - 60 : 0;
+      const std::string shown = (from > 0 ? "..." : "") + p.stack_expression_.substr(from, 120) +
+                                (from + 120 < p.stack_expression_.size() ? "..." : "");
+      throw FileError(path, overrides.stack ? 0 : stack_node.line(), overrides.stack ? 0 : column, where,
+                      "in the stack expression at column " + std::to_string(e.column()) + ": " + e.reason() + "\n    " +
+                          shown + "\n    " + std::string(at - from + (from > 0 ? 3 : 0), ' ') + "^");
+    }
+    // The constructor updates the stack once: problem() holds the file's first cycle.
+    p.auto_stack_ = attempt(stack_node, [&] { return std::make_unique<stack::AutoStack>(std::move(stack)); });
+    for (const auto& level : p.auto_stack_->stack().levels()) p.level_labels_.push_back(label(*level.task, labels_));
   }
-  // The constructor updates the stack once: problem() holds the file's first cycle.
-  p.auto_stack_ = attempt(stack_node, [&] { return std::make_unique<stack::AutoStack>(std::move(stack)); });
-  for (const auto& level : p.auto_stack_->stack().levels()) p.level_labels_.push_back(label(*level.task, labels));
 
   // ---- the solver ----
-  const Reader solver_node = root["solver"];
-  std::string file_type = solvers::solverNames().front();
-  if (solver_node.defined()) {
-    solver_node.requireMap("the solver section");
-    if (solver_node.has("type")) {
-      const Reader t = solver_node["type"];
-      file_type = attempt(t, [&] { return solvers::solverName(solvers::defaultSolverOptions(t.string())); });
+  void readSolver(const Reader& solver_node) {
+    const LoadOverrides& overrides = overrides_;
+    LoadedProblem& p = p_;
+    std::string file_type = solvers::solverNames().front();
+    if (solver_node.defined()) {
+      solver_node.requireMap("the solver section");
+      if (solver_node.has("type")) {
+        const Reader t = solver_node["type"];
+        file_type = attempt(t, [&] { return solvers::solverName(solvers::defaultSolverOptions(t.string())); });
+      }
     }
+    // The file's keys are checked against the file's type; an overridden type reads the keys it shares with it.
+    solvers::SolverOptions file_options = solvers::defaultSolverOptions(file_type);
+    std::visit(SolverKeys{solver_node, true}, file_options);
+    if (overrides.solver && *overrides.solver != file_type) {
+      p.solver_options_ = solvers::defaultSolverOptions(*overrides.solver);
+      std::visit(SolverKeys{solver_node, false}, p.solver_options_);
+    } else {
+      p.solver_options_ = file_options;
+    }
+    attempt(solver_node, [&] {
+      p.resetSolver();
+      return 0;
+    });
   }
-  // The file's keys are checked against the file's type; an overridden type reads the keys it shares with it.
-  solvers::SolverOptions file_options = solvers::defaultSolverOptions(file_type);
-  std::visit(SolverKeys{solver_node, true}, file_options);
-  if (overrides.solver && *overrides.solver != file_type) {
-    p.solver_options_ = solvers::defaultSolverOptions(*overrides.solver);
-    std::visit(SolverKeys{solver_node, false}, p.solver_options_);
-  } else {
-    p.solver_options_ = file_options;
-  }
-  auto& impl = *p.impl_;
-  attempt(solver_node, [&] {
-    p.resetSolver();
-    return 0;
-  });
 
   // ---- reference trajectories ----
-  const Reader run_node = root["run"];
-  if (run_node.has("trajectories")) {
-    const Reader list = run_node["trajectories"];
+  void readTrajectories(const Reader& list) {
+    LoadedProblem& p = p_;
+    auto& impl = *p.impl_;
     if (!list.isSequence()) list.fail("expected a list of trajectories");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const Reader r = list[i];
@@ -679,9 +730,10 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
   }
 
   // ---- external wrenches (the admittance tasks' measurements in mot run; applied forces in mot sim) ----
-  if (run_node.has("external_wrenches")) {
-    if (p.variables_ != Variables::Velocity) run_node["external_wrenches"].fail("external wrenches act on a velocity problem's robot");
-    const Reader list = run_node["external_wrenches"];
+  void readExternalWrenches(const Reader& list) {
+    LoadedProblem& p = p_;
+    auto& model = *p.model_;
+    if (p.variables_ != Variables::Velocity) list.fail("external wrenches act on a velocity problem's robot");
     if (!list.isSequence()) list.fail("expected a list of wrenches ({link, force, torque, start, duration})");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const Reader r = list[i];
@@ -698,6 +750,18 @@ LoadedProblem loadProblem(const std::string& path, const LoadOverrides& override
       p.run_.external_wrenches.push_back(w);
     }
   }
+
+  const std::string& path_;
+  const LoadOverrides& overrides_;
+  std::string content_;
+  LoadedProblem& p_;
+  StackSymbols symbols_;
+  std::map<const tasks::Task*, std::string> labels_;
+};
+
+LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides) {
+  LoadedProblem p;  // built in place: the tasks are made against its model, and it is returned unmoved
+  ProblemLoader(path, overrides, p).load();
   return p;
 }
 

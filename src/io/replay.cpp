@@ -219,158 +219,155 @@ void addWorld(json& data, const sim::World& world, bool floating_base, double gr
 
 std::string stemOf(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-}  // namespace
-
-std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptions& options) {
-  if (log.rows() == 0) throw std::invalid_argument("replay of " + p.path() + ": the log has no rows");
-  if (!(options.fps >= 1.0)) throw std::invalid_argument("replay: fps must be >= 1");
-  auto model = model::loadModel(p.modelPath(), p.loadOptions());
-  const Robot robot = describeRobot(p);
-  const int t_col = log.column("t");
-  const auto q_names = coordinateNames(*model, false);
-  std::vector<int> q_cols;
-  for (const auto& n : q_names) q_cols.push_back(log.column(n));
-
-  // Frames: the first row, then a row every 1/fps seconds, and the last row.
+// The rows drawn: the first, then one every 1/fps seconds, and the last.
+std::vector<int> frameRows(const Log& log, int t_col, double fps) {
   std::vector<int> rows{0};
   for (int r = 1; r < log.rows(); ++r)
-    if (log.at(r, t_col) - log.at(rows.back(), t_col) >= 1.0 / options.fps - 1e-9 || r == log.rows() - 1) rows.push_back(r);
+    if (log.at(r, t_col) - log.at(rows.back(), t_col) >= 1.0 / fps - 1e-9 || r == log.rows() - 1) rows.push_back(r);
+  return rows;
+}
 
-  json data;
-  data["title"] = options.title.empty() ? stemOf(p.path()) : options.title;
-  data["links"] = robot.links;
-  std::vector<int> joint_q;
-  data["joints"] = jointsJson(*model, robot, joint_q);
+// The support polygon's corners of one contact: the lowest face of its rigid group's boxes (corners within
+// 5 mm of the group's lowest), or its origin when it draws none. Returns that lowest height.
+double soleCorners(const Robot& robot, const Frame& f, const std::vector<int>& group, const Eigen::Isometry3d& T,
+                   std::vector<Eigen::Vector2d>& corners) {
+  std::vector<Eigen::Vector3d> pts;
+  for (const int g : group)
+    if (g >= 0)
+      for (const auto& [B, size] : robot.boxes[static_cast<std::size_t>(g)])
+        for (int n = 0; n < 8; ++n) {
+          const Eigen::Vector3d corner(n & 1 ? 0.5 : -0.5, n & 2 ? 0.5 : -0.5, n & 4 ? 0.5 : -0.5);
+          pts.push_back(f.T[static_cast<std::size_t>(g)] * B * corner.cwiseProduct(size));
+        }
+  if (pts.empty()) pts.push_back(T.translation());
+  double zmin = std::numeric_limits<double>::infinity();
+  for (const auto& pt : pts) zmin = std::min(zmin, pt.z());
+  for (const auto& pt : pts)
+    if (pt.z() < zmin + 5e-3) corners.emplace_back(pt.x(), pt.y());
+  return zmin;
+}
 
-  // Overlays from the tasks: CoM and Cartesian positions (columns <task>_x… and <task>_ref_x…).
+// What the replay draws over the robot, read from the log frame by frame: the tasks' points and their
+// references (columns <task>_x… and <task>_ref_x…), mot sim's contact wrenches and support polygon, the
+// force-torque sensors' wrenches.
+class Overlays {
+ public:
+  Overlays(const LoadedProblem& p, const Log& log, const Robot& robot) : log_(log), robot_(robot) {
+    for (const auto& name : p.taskNames()) {
+      const int col = log.find(name + "_x"), ref_col = log.find(name + "_ref_x");
+      if (col < 0) continue;
+      // The node's point: none when the file's `indices` keep only a Cartesian task's orientation.
+      const auto point = p.taskNode(name)->trackedPoint();
+      if (point) tracked_.push_back({name, point->link < 0, point->frame, col, ref_col});
+    }
+    for (const auto& link : p.sim().options.contact_links) {
+      const int d = drawnIndex(robot, link);
+      if (d < 0) continue;
+      contacts_.push_back({link, d, log.find(link + "_fx"), log.find(link + "_contact"), rigidGroup(robot, link)});
+    }
+    // Force-torque sensors (mot sim's ft_<link>_* columns): what the sensor's side pushes with, drawn like a
+    // contact's force but in no support polygon.
+    for (const auto& name : log.columns()) {
+      if (name.rfind("ft_", 0) != 0 || name.size() < 7 || name.compare(name.size() - 3, 3, "_fx") != 0) continue;
+      const std::string link = name.substr(3, name.size() - 6);
+      const int d = drawnIndex(robot, link);
+      if (d >= 0) sensors_.push_back({link, d, log.find(name), -1, {}});
+    }
+    target_pos_.assign(tracked_.size(), json::array());
+    target_ref_.assign(tracked_.size(), json::array());
+    wrench_point_.assign(contacts_.size(), json::array());
+    wrench_force_.assign(contacts_.size(), json::array());
+    sensor_point_.assign(sensors_.size(), json::array());
+    sensor_force_.assign(sensors_.size(), json::array());
+  }
+
+  /// Row r's overlays; `model` is at row r's configuration (f its poses).
+  void add(int r, const model::ModelInterface& model, const Frame& f) {
+    for (std::size_t k = 0; k < tracked_.size(); ++k) {
+      const auto& tr = tracked_[k];
+      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+      if (tr.base >= 0) model.getPose(tr.base, base);
+      auto read = [&](int col) {
+        return col < 0 ? Eigen::Vector3d::Constant(kNaN) : Eigen::Vector3d(base * vector3At(r, col));
+      };
+      (tr.com ? com_pos_ : target_pos_[k]).push_back(vec3(read(tr.col)));
+      (tr.com ? com_ref_ : target_ref_[k]).push_back(vec3(read(tr.ref_col)));
+    }
+    for (std::size_t k = 0; k < sensors_.size(); ++k) {
+      const Eigen::Isometry3d& T = f.T[static_cast<std::size_t>(sensors_[k].drawn)];
+      sensor_point_[k].push_back(vec3(T.translation()));
+      sensor_force_[k].push_back(vec3(T.linear() * vector3At(r, sensors_[k].fx)));
+    }
+    std::vector<Eigen::Vector2d> corners;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < contacts_.size(); ++k) {
+      const auto& c = contacts_[k];
+      const Eigen::Isometry3d& T = f.T[static_cast<std::size_t>(c.drawn)];
+      if (c.fx >= 0) {
+        wrench_point_[k].push_back(vec3(T.translation()));
+        wrench_force_[k].push_back(vec3(T.linear() * vector3At(r, c.fx)));
+      }
+      if (c.contact >= 0 && log_.at(r, c.contact) < 0.5) continue;  // lifted off: not in the support
+      lowest = std::min(lowest, soleCorners(robot_, f, c.group, T, corners));
+    }
+    if (!contacts_.empty()) {
+      json poly = json::array();
+      for (const auto& c : convexHull(corners)) poly.push_back({num(c.x()), num(c.y())});
+      support_.push_back(poly);
+      support_z_.push_back(num(std::isfinite(lowest) ? lowest : 0.0));
+    }
+  }
+
+  /// The overlays' keys: com, targets, wrenches, support, support_z.
+  void write(json& data) const {
+    for (std::size_t k = 0; k < tracked_.size(); ++k) {
+      if (tracked_[k].com)
+        data["com"] = {{"pos", com_pos_}, {"ref", com_ref_}};
+      else
+        data["targets"].push_back({{"name", tracked_[k].name}, {"pos", target_pos_[k]}, {"ref", target_ref_[k]}});
+    }
+    for (std::size_t k = 0; k < contacts_.size(); ++k)
+      if (contacts_[k].fx >= 0)
+        data["wrenches"].push_back({{"link", contacts_[k].link}, {"point", wrench_point_[k]}, {"force", wrench_force_[k]}});
+    for (std::size_t k = 0; k < sensors_.size(); ++k)
+      data["wrenches"].push_back({{"link", sensors_[k].link + " (force-torque sensor)"}, {"point", sensor_point_[k]},
+                                  {"force", sensor_force_[k]}});
+    if (!contacts_.empty()) {
+      data["support"] = support_;
+      data["support_z"] = support_z_;
+    }
+  }
+
+ private:
   struct Tracked {
     std::string name;
     bool com;
     int base;  // Cartesian: base link id, -1 world
     int col, ref_col;
   };
-  std::vector<Tracked> tracked;
-  for (const auto& name : p.taskNames()) {
-    const int col = log.find(name + "_x"), ref_col = log.find(name + "_ref_x");
-    if (col < 0) continue;
-    // The node's point: none when the file's `indices` keep only a Cartesian task's orientation.
-    const auto point = p.taskNode(name)->trackedPoint();
-    if (point) tracked.push_back({name, point->link < 0, point->frame, col, ref_col});
-  }
-  // Contacts: mot sim's wrench columns, and the links whose boxes make the support polygon.
+  // A contact (mot sim's wrench columns, and the links whose boxes make the support polygon) or a sensor.
   struct ContactCols {
     std::string link;
     int drawn, fx, contact;
     std::vector<int> group;
   };
-  std::vector<ContactCols> contacts;
-  for (const auto& link : p.sim().options.contact_links) {
-    const int d = drawnIndex(robot, link);
-    if (d < 0) continue;
-    contacts.push_back({link, d, log.find(link + "_fx"), log.find(link + "_contact"), rigidGroup(robot, link)});
-  }
-  // Force-torque sensors (mot sim's ft_<link>_* columns): what the sensor's side pushes with, drawn like a
-  // contact's force but in no support polygon.
-  std::vector<ContactCols> sensors;
-  for (const auto& name : log.columns()) {
-    if (name.rfind("ft_", 0) != 0 || name.size() < 7 || name.compare(name.size() - 3, 3, "_fx") != 0) continue;
-    const std::string link = name.substr(3, name.size() - 6);
-    const int d = drawnIndex(robot, link);
-    if (d >= 0) sensors.push_back({link, d, log.find(name), -1, {}});
+  Eigen::Vector3d vector3At(int r, int col) const {
+    return Eigen::Vector3d(log_.at(r, col), log_.at(r, col + 1), log_.at(r, col + 2));
   }
 
-  json t = json::array(), poses = json::array(), q = json::array(), com_pos = json::array(), com_ref = json::array();
-  json support = json::array(), support_z = json::array();
-  std::vector<json> target_pos(tracked.size(), json::array()), target_ref(tracked.size(), json::array());
-  std::vector<json> wrench_point(contacts.size(), json::array()), wrench_force(contacts.size(), json::array());
-  std::vector<json> sensor_point(sensors.size(), json::array()), sensor_force(sensors.size(), json::array());
-  Eigen::VectorXd qr(model->nq());
-  double ground_z = kNaN;
-  for (const int r : rows) {
-    for (int i = 0; i < model->nq(); ++i) qr[i] = log.at(r, q_cols[static_cast<std::size_t>(i)]);
-    if (!qr.allFinite()) continue;  // a diverged simulation's last row
-    const Frame f = poseFrame(*model, robot, qr);
-    if (!std::isfinite(ground_z)) ground_z = lowestPoint(robot, f);
-    t.push_back(num(log.at(r, t_col), 1e-6));
-    poses.push_back(f.poses);
-    json qj = json::array();
-    for (const int k : joint_q) qj.push_back(num(qr[k]));
-    q.push_back(qj);
-    for (std::size_t k = 0; k < tracked.size(); ++k) {
-      const auto& tr = tracked[k];
-      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-      if (tr.base >= 0) model->getPose(tr.base, base);
-      auto read = [&](int col) {
-        return col < 0 ? Eigen::Vector3d::Constant(kNaN)
-                       : Eigen::Vector3d(base * Eigen::Vector3d(log.at(r, col), log.at(r, col + 1), log.at(r, col + 2)));
-      };
-      (tr.com ? com_pos : target_pos[k]).push_back(vec3(read(tr.col)));
-      (tr.com ? com_ref : target_ref[k]).push_back(vec3(read(tr.ref_col)));
-    }
-    for (std::size_t k = 0; k < sensors.size(); ++k) {
-      const Eigen::Isometry3d& T = f.T[static_cast<std::size_t>(sensors[k].drawn)];
-      const int c = sensors[k].fx;
-      sensor_point[k].push_back(vec3(T.translation()));
-      sensor_force[k].push_back(vec3(T.linear() * Eigen::Vector3d(log.at(r, c), log.at(r, c + 1), log.at(r, c + 2))));
-    }
-    std::vector<Eigen::Vector2d> corners;
-    double lowest = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-      const auto& c = contacts[k];
-      const Eigen::Isometry3d& T = f.T[static_cast<std::size_t>(c.drawn)];
-      if (c.fx >= 0) {
-        const Eigen::Vector3d force(log.at(r, c.fx), log.at(r, c.fx + 1), log.at(r, c.fx + 2));
-        wrench_point[k].push_back(vec3(T.translation()));
-        wrench_force[k].push_back(vec3(T.linear() * force));
-      }
-      if (c.contact >= 0 && log.at(r, c.contact) < 0.5) continue;  // lifted off: not in the support
-      // The sole: the lowest face of the contact's boxes (corners within 5 mm of the group's lowest).
-      std::vector<Eigen::Vector3d> pts;
-      for (const int g : c.group)
-        if (g >= 0)
-          for (const auto& [B, size] : robot.boxes[static_cast<std::size_t>(g)])
-            for (int n = 0; n < 8; ++n) {
-              const Eigen::Vector3d corner(n & 1 ? 0.5 : -0.5, n & 2 ? 0.5 : -0.5, n & 4 ? 0.5 : -0.5);
-              pts.push_back(f.T[static_cast<std::size_t>(g)] * B * corner.cwiseProduct(size));
-            }
-      if (pts.empty()) pts.push_back(T.translation());
-      double zmin = std::numeric_limits<double>::infinity();
-      for (const auto& pt : pts) zmin = std::min(zmin, pt.z());
-      for (const auto& pt : pts)
-        if (pt.z() < zmin + 5e-3) corners.emplace_back(pt.x(), pt.y());
-      lowest = std::min(lowest, zmin);
-    }
-    if (!contacts.empty()) {
-      json poly = json::array();
-      for (const auto& c : convexHull(corners)) poly.push_back({num(c.x()), num(c.y())});
-      support.push_back(poly);
-      support_z.push_back(num(std::isfinite(lowest) ? lowest : 0.0));
-    }
-  }
-  data["t"] = t;
-  data["poses"] = poses;
-  data["q"] = q;
-  for (std::size_t k = 0; k < tracked.size(); ++k) {
-    if (tracked[k].com) {
-      data["com"] = {{"pos", com_pos}, {"ref", com_ref}};
-    } else {
-      data["targets"].push_back({{"name", tracked[k].name}, {"pos", target_pos[k]}, {"ref", target_ref[k]}});
-    }
-  }
-  for (std::size_t k = 0; k < contacts.size(); ++k)
-    if (contacts[k].fx >= 0)
-      data["wrenches"].push_back({{"link", contacts[k].link}, {"point", wrench_point[k]}, {"force", wrench_force[k]}});
-  for (std::size_t k = 0; k < sensors.size(); ++k)
-    data["wrenches"].push_back({{"link", sensors[k].link + " (force-torque sensor)"}, {"point", sensor_point[k]},
-                                {"force", sensor_force[k]}});
-  if (!contacts.empty()) {
-    data["support"] = support;
-    data["support_z"] = support_z;
-  }
-  const double sim_ground = options.ground_height;
-  addWorld(data, p.sim().options.world, p.model().isFloatingBase(), std::isfinite(sim_ground) ? sim_ground : ground_z);
+  const Log& log_;
+  const Robot& robot_;
+  std::vector<Tracked> tracked_;
+  std::vector<ContactCols> contacts_, sensors_;
+  json com_pos_ = json::array(), com_ref_ = json::array(), support_ = json::array(), support_z_ = json::array();
+  std::vector<json> target_pos_, target_ref_, wrench_point_, wrench_force_, sensor_point_, sensor_force_;
+};
 
-  // Plots, at most ~1500 points each.
+// The plots under the replay (at most ~1500 points each): the tasks' errors, and the chosen joints (or the
+// five that came closest to a limit, relative to their range) against their limits.
+json plotsJson(const LoadedProblem& p, const Log& log, const model::ModelInterface& model, const json& joints,
+               const std::vector<int>& joint_q, const std::vector<int>& q_cols, const ReplayOptions& options) {
+  const int t_col = log.column("t");
   const int stride = std::max(1, log.rows() / 1500);
   json pt = json::array();
   for (int r = 0; r < log.rows(); r += stride) pt.push_back(num(log.at(r, t_col), 1e-6));
@@ -384,34 +381,77 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
     if (const int col = log.find(name + "_error"); col >= 0) errors.push_back({{"name", name}, {"values", series(col, 1e-7)}});
   json plots = json::array();
   if (!errors.empty()) plots.push_back({{"title", "task errors"}, {"unit", ""}, {"t", pt}, {"series", errors}});
-  // Joints: the chosen ones, or the five that came closest to a limit (relative to their range).
   std::vector<std::string> chosen = options.joints;
   if (chosen.empty()) {
     std::vector<std::pair<double, std::string>> closest;
     for (std::size_t j = 0; j < joint_q.size(); ++j) {
       const int iq = joint_q[j];
-      const double lo = model->qMin()[iq], hi = model->qMax()[iq];
+      const double lo = model.qMin()[iq], hi = model.qMax()[iq];
       if (!std::isfinite(lo) || !std::isfinite(hi) || hi <= lo) continue;
       double m = std::numeric_limits<double>::infinity();
       for (int r = 0; r < log.rows(); ++r) {
         const double x = log.at(r, q_cols[static_cast<std::size_t>(iq)]);
         m = std::min(m, std::min(x - lo, hi - x) / (hi - lo));
       }
-      closest.emplace_back(m, data["joints"][j]["name"].get<std::string>());
+      closest.emplace_back(m, joints[j]["name"].get<std::string>());
     }
     std::sort(closest.begin(), closest.end());
     for (std::size_t k = 0; k < std::min<std::size_t>(5, closest.size()); ++k) chosen.push_back(closest[k].second);
   }
   json joint_series = json::array();
   for (const auto& name : chosen) {
-    const int iq = model->jointIndexQ(name);  // throws, with suggestions, on an unknown joint
+    const int iq = model.jointIndexQ(name);  // throws, with suggestions, on an unknown joint
     joint_series.push_back({{"name", name},
                             {"values", series(q_cols[static_cast<std::size_t>(iq)], 1e-5)},
-                            {"min", num(model->qMin()[iq])},
-                            {"max", num(model->qMax()[iq])}});
+                            {"min", num(model.qMin()[iq])},
+                            {"max", num(model.qMax()[iq])}});
   }
   if (!joint_series.empty()) plots.push_back({{"title", "joints (rad)"}, {"unit", "rad"}, {"t", pt}, {"series", joint_series}});
-  data["plots"] = plots;
+  return plots;
+}
+
+
+}  // namespace
+
+std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptions& options) {
+  if (log.rows() == 0) throw std::invalid_argument("replay of " + p.path() + ": the log has no rows");
+  if (!(options.fps >= 1.0)) throw std::invalid_argument("replay: fps must be >= 1");
+  auto model = model::loadModel(p.modelPath(), p.loadOptions());
+  const Robot robot = describeRobot(p);
+  const int t_col = log.column("t");
+  const auto q_names = coordinateNames(*model, false);
+  std::vector<int> q_cols;
+  for (const auto& n : q_names) q_cols.push_back(log.column(n));
+
+  json data;
+  data["title"] = options.title.empty() ? stemOf(p.path()) : options.title;
+  data["links"] = robot.links;
+  std::vector<int> joint_q;
+  data["joints"] = jointsJson(*model, robot, joint_q);
+
+  Overlays overlays(p, log, robot);
+  json t = json::array(), poses = json::array(), q = json::array();
+  Eigen::VectorXd qr(model->nq());
+  double ground_z = kNaN;
+  for (const int r : frameRows(log, t_col, options.fps)) {
+    for (int i = 0; i < model->nq(); ++i) qr[i] = log.at(r, q_cols[static_cast<std::size_t>(i)]);
+    if (!qr.allFinite()) continue;  // a diverged simulation's last row
+    const Frame f = poseFrame(*model, robot, qr);
+    if (!std::isfinite(ground_z)) ground_z = lowestPoint(robot, f);
+    t.push_back(num(log.at(r, t_col), 1e-6));
+    poses.push_back(f.poses);
+    json qj = json::array();
+    for (const int k : joint_q) qj.push_back(num(qr[k]));
+    q.push_back(qj);
+    overlays.add(r, *model, f);
+  }
+  data["t"] = t;
+  data["poses"] = poses;
+  data["q"] = q;
+  overlays.write(data);
+  const double sim_ground = options.ground_height;
+  addWorld(data, p.sim().options.world, p.model().isFloatingBase(), std::isfinite(sim_ground) ? sim_ground : ground_z);
+  data["plots"] = plotsJson(p, log, *model, data["joints"], joint_q, q_cols, options);
   return data.dump();
 }
 

@@ -20,6 +20,131 @@ namespace mot::io {
 
 using detail::elapsedUs;
 
+namespace {
+
+// sim::Options for p: the run's dt, and motors driven by torque for inverse dynamics.
+sim::Options simOptions(const LoadedProblem& p) {
+  const SimSettings& settings = p.sim();
+  sim::Options options = settings.options;
+  options.dt = p.run().dt;
+  // Inverse dynamics drives motors: the solution's τ each cycle, from the measured state.
+  if (p.isInverseDynamics()) {
+    if (settings.model_state == SimSettings::ModelState::Reference)
+      throw std::invalid_argument(p.path() + ": sim.model_state: reference is for velocity problems (an inverse-"
+                                             "dynamics controller works from the measured state)");
+    options.actuation = sim::Actuation::Torque;
+  }
+  return options;
+}
+
+// The simulator of p's robot and world; a contact link the scene cannot place is reported at its line of
+// the problem file.
+void buildSimulator(LoadedProblem& p, const sim::Options& options, std::optional<sim::Simulator>& built) {
+  try {
+    built.emplace(p.modelPath(), p.loadOptions(), options, p.model());
+  } catch (const sim::ContactLinkError& e) {
+    const SimSettings& settings = p.sim();
+    if (e.index() >= settings.contact_locations.size()) throw;
+    const SimSettings::Location& at = settings.contact_locations[e.index()];
+    std::string reason = e.what();
+    if (reason.rfind("sim: ", 0) == 0) reason = reason.substr(5);
+    throw FileError(p.path(), at.line, at.column, at.key, reason);
+  }
+}
+
+// The log's columns after the problem's own (problem_columns.h): the servo reference, the joint torques,
+// each contact's wrench, state and slip, the force-torque sensors, the physics step's time.
+struct SimColumns {
+  int ref = 0, tau = 0, contact = 0, ft = 0, sim = 0;
+  SimColumns(const model::ModelInterface& model, const std::vector<std::string>& contact_links,
+             const std::vector<std::string>& ft_sensors, std::vector<std::string>& columns) {
+    const int first_v = model.isFloatingBase() ? 6 : 0, first_q = model.isFloatingBase() ? 7 : 0;
+    const auto qnames = coordinateNames(model, false), vnames = coordinateNames(model, true);
+    ref = static_cast<int>(columns.size());
+    for (int i = first_q; i < model.nq(); ++i) columns.push_back("qref_" + qnames[static_cast<std::size_t>(i)].substr(2));
+    tau = static_cast<int>(columns.size());
+    for (int i = first_v; i < model.nv(); ++i) columns.push_back("tau_" + vnames[static_cast<std::size_t>(i)].substr(2));
+    contact = static_cast<int>(columns.size());
+    for (const auto& link : contact_links)
+      for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz", "_contact", "_slip_mm"}) columns.push_back(link + a);
+    ft = static_cast<int>(columns.size());
+    for (const auto& link : ft_sensors)
+      for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) columns.push_back("ft_" + link + a);
+    sim = static_cast<int>(columns.size());
+    columns.push_back("sim_us");
+  }
+};
+
+// Each contact's slip (mm, in the ground plane) since it last touched down, and the cycles a contact that
+// touched at the start spends off the ground; its wrench, state and slip into the log row.
+class ContactWatch {
+ public:
+  explicit ContactWatch(const sim::Simulator& simulator)
+      : start_(static_cast<std::size_t>(simulator.contacts())),
+        touching_(start_.size(), 0),
+        touched_at_start_(start_.size(), 0) {
+    for (std::size_t i = 0; i < start_.size(); ++i)
+      start_[i] = simulator.contactPose(static_cast<int>(i)).translation().head<2>();
+  }
+
+  void observe(int cycle, const sim::Simulator& simulator, int column, Eigen::VectorXd& row, SimResult& result) {
+    for (std::size_t si = 0; si < start_.size(); ++si) {
+      const int i = static_cast<int>(si), c = column + 8 * i;
+      row.segment<6>(c) = simulator.contactWrench(i);
+      const bool now = simulator.inContact(i);
+      if (cycle == 0) touched_at_start_[si] = now;
+      if (now && !touching_[si]) start_[si] = simulator.contactPose(i).translation().head<2>();
+      touching_[si] = now;
+      double slip = 0.0;
+      if (now) {
+        slip = 1e3 * (simulator.contactPose(i).translation().head<2>() - start_[si]).norm();
+        result.max_slip_mm[i] = std::max(result.max_slip_mm[i], slip);
+      } else if (touched_at_start_[si]) {
+        ++result.lift_off_cycles[i];
+      }
+      row[c + 6] = now ? 1.0 : 0.0;
+      row[c + 7] = slip;
+    }
+  }
+
+ private:
+  std::vector<Eigen::Vector2d> start_;
+  std::vector<char> touching_, touched_at_start_;
+};
+
+// A fall: the floating base below a fraction of its initial height above the ground, or tilted past a
+// limit from its initial z axis (sim.fall_height_ratio, sim.fall_tilt).
+class FallWatch {
+ public:
+  FallWatch(const sim::Simulator& simulator, bool floating_base) : floating_(floating_base) {
+    if (!floating_) return;
+    height0_ = simulator.q()[2] - simulator.groundHeight();
+    z0_ = baseZ(simulator.q());
+  }
+  /// Why the robot has fallen, or "" if it has not.
+  std::string check(const sim::Simulator& simulator, const SimSettings& settings) const {
+    if (!floating_) return "";
+    const double height = simulator.q()[2] - simulator.groundHeight();
+    const double tilt = std::acos(std::clamp(baseZ(simulator.q()).dot(z0_), -1.0, 1.0));
+    char why[160] = "";
+    if (height < settings.fall_height_ratio * height0_)
+      std::snprintf(why, sizeof why, "base %.3f m above the ground (started at %.3f m)", height, height0_);
+    else if (tilt > settings.fall_tilt)
+      std::snprintf(why, sizeof why, "base tilted %.2f rad", tilt);
+    return why;
+  }
+
+ private:
+  static Eigen::Vector3d baseZ(const Eigen::VectorXd& q) {
+    return Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix().col(2);
+  }
+  bool floating_;
+  double height0_ = 0.0;
+  Eigen::Vector3d z0_ = Eigen::Vector3d::UnitZ();
+};
+
+}  // namespace
+
 SimResult runSimulation(LoadedProblem& p, const std::function<void(int, int)>& progress) {
   RunOptions options;
   options.progress = progress;
@@ -32,28 +157,12 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
   const int nq = model.nq(), nv = model.nv();
   const int first_v = model.isFloatingBase() ? 6 : 0, first_q = model.isFloatingBase() ? 7 : 0;
   const SimSettings& settings = p.sim();
-  sim::Options options = settings.options;
-  options.dt = p.run().dt;
-  // Inverse dynamics drives motors: the solution's τ each cycle, from the measured state.
   const bool id = p.isInverseDynamics();
-  if (id) {
-    if (settings.model_state == SimSettings::ModelState::Reference)
-      throw std::invalid_argument(p.path() + ": sim.model_state: reference is for velocity problems (an inverse-"
-                                             "dynamics controller works from the measured state)");
-    options.actuation = sim::Actuation::Torque;
-  }
+  sim::Options options = simOptions(p);
   detail::Measurements measurements(p);
   options.ft_sensors = measurements.sensorLinks();  // the admittance tasks' sensors, in its order
   std::optional<sim::Simulator> built;
-  try {
-    built.emplace(p.modelPath(), p.loadOptions(), options, model);
-  } catch (const sim::ContactLinkError& e) {
-    if (e.index() >= settings.contact_locations.size()) throw;
-    const SimSettings::Location& at = settings.contact_locations[e.index()];
-    std::string reason = e.what();
-    if (reason.rfind("sim: ", 0) == 0) reason = reason.substr(5);
-    throw FileError(p.path(), at.line, at.column, at.key, reason);
-  }
+  buildSimulator(p, options, built);
   sim::Simulator& simulator = *built;
   simulator.reset(p.initialConfiguration());
 
@@ -66,20 +175,7 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
 
   std::vector<std::string> columns;
   const detail::ProblemColumns problem_columns(p, columns);
-  const int ref_col = static_cast<int>(columns.size());
-  const auto qnames = coordinateNames(model, false), vnames = coordinateNames(model, true);
-  for (int i = first_q; i < nq; ++i) columns.push_back("qref_" + qnames[static_cast<std::size_t>(i)].substr(2));
-  const int tau_col = static_cast<int>(columns.size());
-  for (int i = first_v; i < nv; ++i) columns.push_back("tau_" + vnames[static_cast<std::size_t>(i)].substr(2));
-  const int contact_col = static_cast<int>(columns.size());
-  for (const auto& link : result.contact_links) {
-    for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz", "_contact", "_slip_mm"}) columns.push_back(link + a);
-  }
-  const int ft_col = static_cast<int>(columns.size());
-  for (const auto& link : options.ft_sensors)
-    for (const char* a : {"_fx", "_fy", "_fz", "_tx", "_ty", "_tz"}) columns.push_back("ft_" + link + a);
-  const int sim_col = static_cast<int>(columns.size());
-  columns.push_back("sim_us");
+  const SimColumns col(model, result.contact_links, options.ft_sensors, columns);
 
   RunResult& run = result.run;
   run.cycles = p.run().cycles();
@@ -99,30 +195,20 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
     result.max_tracking.resize(0);  // no servo reference to track
   }
   TimeStats solve_times(run.cycles), cycle_times(run.cycles);
-  std::vector<Eigen::Vector2d> contact_start(static_cast<std::size_t>(nc), Eigen::Vector2d::Zero());
-  std::vector<char> touching(static_cast<std::size_t>(nc), 0), touched_at_start(static_cast<std::size_t>(nc), 0);
-  for (int i = 0; i < nc; ++i) {
-    contact_start[static_cast<std::size_t>(i)] = simulator.contactPose(i).translation().head<2>();
-  }
+  ContactWatch contacts(simulator);
+  const FallWatch falls(simulator, model.isFloatingBase());
   const double dt = options.dt;
-  // Fall detection: the base's height above the ground and its z axis, against their initial values.
-  const double base_height0 = model.isFloatingBase() ? simulator.q()[2] - simulator.groundHeight() : 0.0;
-  const Eigen::Vector3d base_z0 =
-      model.isFloatingBase()
-          ? Eigen::Vector3d(Eigen::Quaterniond(simulator.q()[3], simulator.q()[4], simulator.q()[5], simulator.q()[6])
-                                .toRotationMatrix()
-                                .col(2))
-          : Eigen::Vector3d(Eigen::Vector3d::UnitZ());
+  const bool measured = settings.model_state == SimSettings::ModelState::Measured;
 
   for (int k = 0; k < run.cycles; ++k) {
     const double t = k * dt;
     const auto c0 = std::chrono::steady_clock::now();
     // sense, update
-    q_model = settings.model_state == SimSettings::ModelState::Measured ? simulator.q() : q_ref;
+    q_model = measured ? simulator.q() : q_ref;
     v_measured = simulator.v();
     p.setTime(t);
     model.setJointPosition(q_model);
-    model.setJointVelocity(settings.model_state == SimSettings::ModelState::Measured ? v_measured : v);
+    model.setJointVelocity(measured ? v_measured : v);
     model.update();  // once per cycle: the sensors and the stack read the same state
     if (measurements.any())  // the sensors: force-torque at the admittance tasks' links, the servo torques
       measurements.readSimulator(simulator);
@@ -156,48 +242,22 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
 
     // log (the measured state at the start of the cycle: what the controller saw)
     problem_columns.fill(row, t, q_model, id ? v_measured : v, id ? x : v, solve);
-    if (!id) row.segment(ref_col, nq - first_q) = q_ref.tail(nq - first_q);  // (inverse dynamics: none, NaN)
-    row.segment(tau_col, nv - first_v) = simulator.jointTorque().tail(nv - first_v);
+    if (!id) row.segment(col.ref, nq - first_q) = q_ref.tail(nq - first_q);  // (inverse dynamics: none, NaN)
+    row.segment(col.tau, nv - first_v) = simulator.jointTorque().tail(nv - first_v);
     if (!id) {
       model.difference(q_ref, simulator.q(), tracking);
       for (int i = first_v; i < nv; ++i) result.max_tracking[i] = std::max(result.max_tracking[i], std::abs(tracking[i]));
     }
-    for (int i = 0; i < nc; ++i) {
-      const auto si = static_cast<std::size_t>(i);
-      const int c = contact_col + 8 * i;
-      row.segment<6>(c) = simulator.contactWrench(i);
-      const bool now = simulator.inContact(i);
-      if (k == 0) touched_at_start[si] = now;
-      if (now && !touching[si]) contact_start[si] = simulator.contactPose(i).translation().head<2>();
-      touching[si] = now;
-      double slip = 0.0;
-      if (now) {
-        slip = 1e3 * (simulator.contactPose(i).translation().head<2>() - contact_start[si]).norm();
-        result.max_slip_mm[i] = std::max(result.max_slip_mm[i], slip);
-      } else if (touched_at_start[si]) {
-        ++result.lift_off_cycles[i];
-      }
-      row[c + 6] = now ? 1.0 : 0.0;
-      row[c + 7] = slip;
-    }
-    for (int i = 0; i < simulator.forceTorqueSensors(); ++i) row.segment<6>(ft_col + 6 * i) = simulator.forceTorque(i);
-    row[sim_col] = sim_us;
+    contacts.observe(k, simulator, col.contact, row, result);
+    for (int i = 0; i < simulator.forceTorqueSensors(); ++i) row.segment<6>(col.ft + 6 * i) = simulator.forceTorque(i);
+    row[col.sim] = sim_us;
     recorder.append(k, row);
 
-    if (model.isFloatingBase() && !result.fell && result.error.empty()) {
-      const Eigen::VectorXd& qm = simulator.q();
-      const double height = qm[2] - simulator.groundHeight();
-      const Eigen::Vector3d z = Eigen::Quaterniond(qm[3], qm[4], qm[5], qm[6]).normalized().toRotationMatrix().col(2);
-      const double tilt = std::acos(std::clamp(z.dot(base_z0), -1.0, 1.0));
-      char why[160] = "";
-      if (height < settings.fall_height_ratio * base_height0)
-        std::snprintf(why, sizeof why, "base %.3f m above the ground (started at %.3f m)", height, base_height0);
-      else if (tilt > settings.fall_tilt)
-        std::snprintf(why, sizeof why, "base tilted %.2f rad", tilt);
-      if (why[0]) {
+    if (!result.fell && result.error.empty()) {
+      if (std::string why = falls.check(simulator, settings); !why.empty()) {
         result.fell = true;
         result.fall_time = simulator.time();
-        result.fall_reason = why;
+        result.fall_reason = std::move(why);
         stop = stop || settings.stop_on_fall;
       }
     }

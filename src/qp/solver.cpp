@@ -688,34 +688,78 @@ bool Solver::finalCheck(const Data& data) {
   return std::abs(gap) + margin <= settings_.optimality_tolerance;
 }
 
+// The dual active-set method (Goldfarb–Idnani), in its phases: keep or rebuild the factors and the
+// equalities (enterEqualities), a valid starting pair (startingPair), the skipped equalities' consistency
+// (inconsistent), then dual iterations on the most violated side (mostViolated, addViolated) until none
+// is left and the polished answer holds.
 Status Solver::run(const Data& data) {
-  const int n = n_, m = m_;
-  const int total = n + m;  // constraint index j: bounds first (if any), then rows
-  const double feas_tol = settings_.feasibility_tolerance;
-  const double dep_tol = settings_.dependency_tolerance;
-  const bool absolute = settings_.absolute_tolerances;  // the scan measures violations as the final check does
-  const int first = data.bounds ? 0 : n;
-  const bool warm = (settings_.warm_start || in_pass_) && have_warm_ && warm_n_ == n && warm_m_ == m &&
+  const int n = n_;
+  const bool warm = (settings_.warm_start || in_pass_) && have_warm_ && warm_n_ == n && warm_m_ == m_ &&
                     warm_bounds_ == static_cast<int>(data.bounds);
+  if (canReuseFactors(data, warm)) {
+    const int first = data.bounds ? 0 : n;
+    for (int j = first; j < n + m_; ++j)
+      if (state_[j] == kImplied) state_[j] = kFree;  // implied for the last solve's data only
+  } else if (const Status s = enterEqualities(data, warm); s != Status::Optimal) {
+    return s;
+  }
+  if (const Status s = startingPair(data); s != Status::Optimal) return s;
+  // With J implicit, an overflow in L⁻¹ shows here (prepareFactor checked J itself before).
+  if (!x_.head(n).allFinite()) return Status::NumericalFailure;
+  // A skipped equality depends on earlier ones: consistent or the problem is infeasible. The test is
+  // loose here because x can be huge while H is only semi-definite and few rows are active; the strict
+  // test is repeated at the solution.
+  if (inconsistent(data, 1e3)) return Status::Infeasible;
 
-  // Same H and A as the last Optimal solve, same equality pattern, every warm row still finite: its
-  // final factors (J or L with the reflectors, R) are those of exactly the block a warm start would enter
-  // now, so they, the active set and the skipped equalities are kept and only x, u are recomputed.
+  auto x = x_.head(n);
+  int refinements = 0, rescues = 0;
+  for (;;) {
+    const int p = mostViolated(data);
+    if (p < 0) {
+      // Converged: polish x and u, then look again (a polished x may reveal a violated row).
+      // A residual already at rounding level means the correction just applied changed nothing
+      // that a new scan could see; otherwise scan again (up to 4 corrections for semi-definite H).
+      const bool measured = refinements < 4;
+      const double residual = measured ? refine(data) : 0.0;
+      ++refinements;
+      if (residual > 1e-14) continue;
+      for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
+      if (!x.allFinite() || !u_.head(q_).allFinite()) return Status::NumericalFailure;
+      return inconsistent(data, 0.0) ? Status::Infeasible : Status::Optimal;
+    }
+    if (!j_ready_) {
+      bool changed = false;
+      if (!materializeJ(data, &changed)) return Status::NumericalFailure;
+      if (changed) {
+        if (const Status s = startingPair(data); s != Status::Optimal) return s;
+        continue;
+      }
+    }
+    if (const Status s = addViolated(data, p, rescues); s != Status::Optimal) return s;
+  }
+}
+
+// Same H and A as the last Optimal solve, same equality pattern, every warm row still finite: its
+// final factors (J or L with the reflectors, R) are those of exactly the block a warm start would enter
+// now, so they, the active set and the skipped equalities are kept and only x, u are recomputed.
+bool Solver::canReuseFactors(const Data& data, bool warm) const {
+  const int n = n_, first = data.bounds ? 0 : n;
   bool reuse = warm && same_factor_inputs_;
-  for (int j = first; j < total && reuse; ++j) {
+  for (int j = first; j < n + m_ && reuse; ++j) {
     const bool equality = data.lower(j, n) == data.upper(j, n);
     reuse = equality == (state_[j] == kEqualityActive || state_[j] == kSkipped);
   }
   for (int k = me_; k < q_ && reuse; ++k) reuse = std::isfinite(rhs(data, active_[k]));
-  if (reuse)
-    for (int j = first; j < total; ++j)
-      if (state_[j] == kImplied) state_[j] = kFree;  // implied for the last solve's data only
-  if (!reuse) {
+  return reuse;
+}
+
+// Factors H afresh and enters the equalities, then (warm) the last solution's active rows. A dependent
+// equality is skipped and checked for consistency later (inconsistent).
+Status Solver::enterEqualities(const Data& data, bool warm) {
+  const int n = n_, total = n + m_, first = data.bounds ? 0 : n;
   if (!prepareFactor(data)) return Status::NumericalFailure;
   for (int j = 0; j < total; ++j) state_[j] = kFree;
   q_ = 0;
-
-  // Equalities enter first; a dependent one is skipped and checked for consistency below.
   skipped_count_ = 0;
   // A warm start enters its block with J implicit (a QR of L⁻¹N, see addActiveBlock) and forms J only
   // if a dual step or a drop needs it. A cold start with equalities forms J = L⁻ᵀ now, as its dual
@@ -728,16 +772,9 @@ Status Solver::run(const Data& data) {
     bool changed = false;
     if (!materializeJ(data, &changed)) return Status::NumericalFailure;
   }
-  auto tryAdd = [&](int id) {
-    if (!j_ready_) return addActiveBlock(data, id, dep_tol);
-    computeD(data, id);
-    const double tail = d_.segment(q_, n - q_).norm();
-    if (q_ >= n || tail <= dep_tol * d_.head(n).norm() || tail == 0.0) return false;
-    return addActive(id);
-  };
   for (int j = first; j < total; ++j) {
     if (data.lower(j, n) != data.upper(j, n)) continue;
-    if (tryAdd(2 * j)) {
+    if (tryAdd(data, 2 * j)) {
       state_[j] = kEqualityActive;
     } else {
       state_[j] = kSkipped;
@@ -749,210 +786,210 @@ Status Solver::run(const Data& data) {
     for (int k = 0; k < warm_count_; ++k) {
       const int id = warm_[k], j = id >> 1;
       if (state_[j] != kFree || !std::isfinite(rhs(data, id))) continue;
-      if (tryAdd(id)) state_[j] = (id & 1) ? kUpperActive : kLowerActive;
+      if (tryAdd(data, id)) state_[j] = (id & 1) ? kUpperActive : kLowerActive;
     }
   }
-  }  // !reuse
-  // x and u for the active set as equalities; rows whose multipliers have the wrong sign (warm rows at
-  // new data) leave, most negative first, until (x, u) is a valid starting pair for the dual method.
-  auto startingPair = [&]() {
-    primalDualFromFactor(data);
-    while (q_ > me_) {
-      int worst = -1;
-      double most = 0.0;
-      for (int k = me_; k < q_; ++k)
-        if (u_[k] < most) {
-          most = u_[k];
-          worst = k;
-        }
-      if (worst < 0) break;
-      if (!j_ready_) {
-        bool changed = false;
-        if (!materializeJ(data, &changed)) return Status::NumericalFailure;
-        if (changed) {
-          primalDualFromFactor(data);
-          continue;
-        }
-      }
-      state_[active_[worst] >> 1] = kFree;
-      u_[q_] = 0.0;
-      removeActive(worst);
-      primalDualFromFactor(data);
-      if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
-    }
-    return Status::Optimal;
-  };
-  if (const Status s = startingPair(); s != Status::Optimal) return s;
-  // With J implicit, an overflow in L⁻¹ shows here (prepareFactor checked J itself before).
-  if (!x_.head(n).allFinite()) return Status::NumericalFailure;
-  // A skipped equality depends on earlier ones: consistent or the problem is infeasible. The test is
-  // loose here because x can be huge while H is only semi-definite and few rows are active; the strict
-  // test is repeated at the solution. Either allows the rounding that a_jᵀx carries at this x: the
-  // active rows it depends on are met to rounding of their own size, and the dot product adds its own,
-  // both about eps·Σ|a_ji x_i| (with ε-bounded H, x can reach 1e9 and that 1e-6: a duplicate read as
-  // inconsistent made a feasible problem Infeasible; tests/qp/fuzz_findings_test.cpp, FOUND 5).
-  // A normal that depends on the active ones is N r over their normals (r = R⁻¹d, in r_ after computeD and
-  // the triangular solve, as a dual step computes it): with the active rows at their sides its value is
-  // Σ r_k b_k. Whether b_p is within the tolerance of that value (`at_least`: or above it) is a question of
-  // the data, which x cannot answer once it is huge or carries amplified rounding (FOUND 7, 8).
-  auto impliedByActive = [&](double b, bool at_least) {
-    double value = 0.0, size = 0.0;
-    for (int i = 0; i < q_; ++i) {
-      const double term = r_[i] * rhs(data, active_[i]);
-      value += term;
-      size = std::max(size, std::abs(term));
-    }
-    const double tol = 10.0 * feas_tol * std::max({1.0, std::abs(b), size});
-    return at_least ? value >= b - tol : std::abs(value - b) <= tol;
-  };
-  auto inconsistent = [&](double scale_with_x) {
-    const auto xv = x_.head(n);
-    const double x_norm = xv.lpNorm<Eigen::Infinity>();
-    for (int k = 0; k < skipped_count_; ++k) {
-      const int j = skipped_[k];
-      const double b = data.lower(j, n);
-      const double value = normalDot(data, 2 * j, xv);
-      const double a_norm = j < n ? 1.0 : At_.col(j - n).head(n).lpNorm<Eigen::Infinity>();
-      const double scale = std::max({1.0, std::abs(b), scale_with_x * a_norm * x_norm});
-      const double magnitude = j < n ? std::abs(xv[j]) : At_.col(j - n).head(n).cwiseAbs().dot(xv.cwiseAbs());
-      const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * magnitude;
-      if (std::abs(value - b) <= 10.0 * feas_tol * scale + rounding) continue;
-      // At a huge x the active rows themselves are met only to a conditioning multiple of that rounding, and
-      // x says nothing: judge the data instead. The row is a_j = Σ r_k n_k over the active normals (r = R⁻¹d,
-      // as a dual step computes it), so it is consistent when b_j = Σ r_k b_k (FOUND 7).
-      if (!j_ready_ || q_ == 0) return true;
-      computeD(data, 2 * j);
-      const double tail = q_ < n ? d_.segment(q_, n - q_).norm() : 0.0;
-      if (!(tail <= dep_tol * d_.head(n).norm())) return true;
-      r_.head(q_) = d_.head(q_);
-      R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
-      if (!impliedByActive(b, false)) return true;
-    }
-    return false;
-  };
-  if (inconsistent(1e3)) return Status::Infeasible;
+  return Status::Optimal;
+}
 
-  // Dual iterations: pick the most violated side, step until it is active (full step) or a blocking
-  // row leaves (partial step); a dual step only (z = 0) when the new normal depends on the active ones.
-  auto x = x_.head(n);
-  int refinements = 0, rescues = 0;
-  for (;;) {
-    // A x from the caller's column-major A: a column-by-column product, which Eigen does several
-    // times faster at these sizes than the dot products of Aᵀ's columns.
-    if (m > 0) s_.head(m).noalias() = data.A * x;
-    int p = -1;
-    double worst = 0.0;
-    // A side violated by no more than a_jᵀx's rounding at this x (about eps·Σ|a_ji|·‖x‖∞ for the product
-    // and for the active rows it may depend on) is not chased: with ε-bounded H x can reach 1e9, where a
-    // row that depends on active ones reads violated by 1e-5, no step exists, and the dual method would
-    // call a feasible problem Infeasible (tests/qp/fuzz_findings_test.cpp, FOUND 6). Such a side is left
-    // to finalCheck, which checks every side of every answer.
-    const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * x.lpNorm<Eigen::Infinity>();
-    for (int j = first; j < total; ++j) {
-      if (state_[j] != kFree) continue;
-      const double value = j < n ? x[j] : s_[j - n];
-      const double lo = data.lower(j, n), hi = data.upper(j, n);
-      const double sl = absolute ? 1.0 : std::max(1.0, std::abs(lo)), su = absolute ? 1.0 : std::max(1.0, std::abs(hi));
-      const double vl = lo > -kInf ? (lo - value) / sl : 0.0;
-      const double vu = hi < kInf ? (value - hi) / su : 0.0;
-      if (std::max(vl, vu) <= feas_tol) continue;
-      const double allowance = rounding * (j < n ? 1.0 : row_abs_[j - n]);
-      if (vl > feas_tol && vl - allowance / sl > feas_tol && vl > worst) {
-        worst = vl;
-        p = 2 * j;
-      } else if (vu > feas_tol && vu - allowance / su > feas_tol && vu > worst) {
-        worst = vu;
-        p = 2 * j + 1;
+// Adds side `id` to the active set unless its normal depends on the active ones.
+bool Solver::tryAdd(const Data& data, int id) {
+  const int n = n_;
+  if (!j_ready_) return addActiveBlock(data, id, settings_.dependency_tolerance);
+  computeD(data, id);
+  const double tail = d_.segment(q_, n - q_).norm();
+  if (q_ >= n || tail <= settings_.dependency_tolerance * d_.head(n).norm() || tail == 0.0) return false;
+  return addActive(id);
+}
+
+// x and u for the active set as equalities; rows whose multipliers have the wrong sign (warm rows at
+// new data) leave, most negative first, until (x, u) is a valid starting pair for the dual method.
+Status Solver::startingPair(const Data& data) {
+  primalDualFromFactor(data);
+  while (q_ > me_) {
+    int worst = -1;
+    double most = 0.0;
+    for (int k = me_; k < q_; ++k)
+      if (u_[k] < most) {
+        most = u_[k];
+        worst = k;
       }
-    }
-    if (p < 0) {
-      // Converged: polish x and u, then look again (a polished x may reveal a violated row).
-      // A residual already at rounding level means the correction just applied changed nothing
-      // that a new scan could see; otherwise scan again (up to 4 corrections for semi-definite H).
-      const bool measured = refinements < 4;
-      const double residual = measured ? refine(data) : 0.0;
-      ++refinements;
-      if (residual > 1e-14) continue;
-      for (int k = me_; k < q_; ++k) u_[k] = std::max(u_[k], 0.0);
-      if (!x.allFinite() || !u_.head(q_).allFinite()) return Status::NumericalFailure;
-      return inconsistent(0.0) ? Status::Infeasible : Status::Optimal;
-    }
+    if (worst < 0) break;
     if (!j_ready_) {
       bool changed = false;
       if (!materializeJ(data, &changed)) return Status::NumericalFailure;
       if (changed) {
-        if (const Status s = startingPair(); s != Status::Optimal) return s;
+        primalDualFromFactor(data);
         continue;
       }
     }
-    const int jp = p >> 1;
-    const double bp = rhs(data, p);
+    state_[active_[worst] >> 1] = kFree;
     u_[q_] = 0.0;
-    for (;;) {
-      if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
-      computeD(data, p);
-      const double d_norm = d_.head(n).norm();
-      const double tail = q_ < n ? d_.segment(q_, n - q_).norm() : 0.0;
-      const bool dependent = q_ >= n || tail <= dep_tol * d_norm || tail == 0.0;
-      if (q_ > 0) {
-        r_.head(q_) = d_.head(q_);
-        R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
-      }
-      double t1 = kInf;
-      int block = -1;
-      for (int k = me_; k < q_; ++k)
-        if (r_[k] > 0.0) {
-          const double ratio = u_[k] / r_[k];
-          if (ratio < t1) {
-            t1 = ratio;
-            block = k;
-          }
+    removeActive(worst);
+    primalDualFromFactor(data);
+    if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
+  }
+  return Status::Optimal;
+}
+
+// A normal that depends on the active ones is N r over their normals (r = R⁻¹d, in r_ after computeD and
+// the triangular solve, as a dual step computes it): with the active rows at their sides its value is
+// Σ r_k b_k. Whether b is within the tolerance of that value (`at_least`: or above it) is a question of
+// the data, which x cannot answer once it is huge or carries amplified rounding (FOUND 7, 8).
+bool Solver::impliedByActive(const Data& data, double b, bool at_least) const {
+  double value = 0.0, size = 0.0;
+  for (int i = 0; i < q_; ++i) {
+    const double term = r_[i] * rhs(data, active_[i]);
+    value += term;
+    size = std::max(size, std::abs(term));
+  }
+  const double tol = 10.0 * settings_.feasibility_tolerance * std::max({1.0, std::abs(b), size});
+  return at_least ? value >= b - tol : std::abs(value - b) <= tol;
+}
+
+// Whether a skipped equality is violated. Either test allows the rounding that a_jᵀx carries at this x:
+// the active rows it depends on are met to rounding of their own size, and the dot product adds its own,
+// both about eps·Σ|a_ji x_i| (with ε-bounded H, x can reach 1e9 and that 1e-6: a duplicate read as
+// inconsistent made a feasible problem Infeasible; tests/qp/fuzz_findings_test.cpp, FOUND 5).
+bool Solver::inconsistent(const Data& data, double scale_with_x) {
+  const int n = n_;
+  const double feas_tol = settings_.feasibility_tolerance, dep_tol = settings_.dependency_tolerance;
+  const auto xv = x_.head(n);
+  const double x_norm = xv.lpNorm<Eigen::Infinity>();
+  for (int k = 0; k < skipped_count_; ++k) {
+    const int j = skipped_[k];
+    const double b = data.lower(j, n);
+    const double value = normalDot(data, 2 * j, xv);
+    const double a_norm = j < n ? 1.0 : At_.col(j - n).head(n).lpNorm<Eigen::Infinity>();
+    const double scale = std::max({1.0, std::abs(b), scale_with_x * a_norm * x_norm});
+    const double magnitude = j < n ? std::abs(xv[j]) : At_.col(j - n).head(n).cwiseAbs().dot(xv.cwiseAbs());
+    const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * magnitude;
+    if (std::abs(value - b) <= 10.0 * feas_tol * scale + rounding) continue;
+    // At a huge x the active rows themselves are met only to a conditioning multiple of that rounding, and
+    // x says nothing: judge the data instead. The row is a_j = Σ r_k n_k over the active normals (r = R⁻¹d,
+    // as a dual step computes it), so it is consistent when b_j = Σ r_k b_k (FOUND 7).
+    if (!j_ready_ || q_ == 0) return true;
+    computeD(data, 2 * j);
+    const double tail = q_ < n ? d_.segment(q_, n - q_).norm() : 0.0;
+    if (!(tail <= dep_tol * d_.head(n).norm())) return true;
+    r_.head(q_) = d_.head(q_);
+    R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+    if (!impliedByActive(data, b, false)) return true;
+  }
+  return false;
+}
+
+// The most violated free side at x (id 2j + side), −1 if none.
+int Solver::mostViolated(const Data& data) {
+  const int n = n_, m = m_, first = data.bounds ? 0 : n;
+  const double feas_tol = settings_.feasibility_tolerance;
+  const bool absolute = settings_.absolute_tolerances;  // the scan measures violations as the final check does
+  const auto x = x_.head(n);
+  // A x from the caller's column-major A: a column-by-column product, which Eigen does several
+  // times faster at these sizes than the dot products of Aᵀ's columns.
+  if (m > 0) s_.head(m).noalias() = data.A * x;
+  int p = -1;
+  double worst = 0.0;
+  // A side violated by no more than a_jᵀx's rounding at this x (about eps·Σ|a_ji|·‖x‖∞ for the product
+  // and for the active rows it may depend on) is not chased: with ε-bounded H x can reach 1e9, where a
+  // row that depends on active ones reads violated by 1e-5, no step exists, and the dual method would
+  // call a feasible problem Infeasible (tests/qp/fuzz_findings_test.cpp, FOUND 6). Such a side is left
+  // to finalCheck, which checks every side of every answer.
+  const double rounding = 4.0 * (n + 1) * std::numeric_limits<double>::epsilon() * x.lpNorm<Eigen::Infinity>();
+  for (int j = first; j < n + m; ++j) {
+    if (state_[j] != kFree) continue;
+    const double value = j < n ? x[j] : s_[j - n];
+    const double lo = data.lower(j, n), hi = data.upper(j, n);
+    const double sl = absolute ? 1.0 : std::max(1.0, std::abs(lo)), su = absolute ? 1.0 : std::max(1.0, std::abs(hi));
+    const double vl = lo > -kInf ? (lo - value) / sl : 0.0;
+    const double vu = hi < kInf ? (value - hi) / su : 0.0;
+    if (std::max(vl, vu) <= feas_tol) continue;
+    const double allowance = rounding * (j < n ? 1.0 : row_abs_[j - n]);
+    if (vl > feas_tol && vl - allowance / sl > feas_tol && vl > worst) {
+      worst = vl;
+      p = 2 * j;
+    } else if (vu > feas_tol && vu - allowance / su > feas_tol && vu > worst) {
+      worst = vu;
+      p = 2 * j + 1;
+    }
+  }
+  return p;
+}
+
+// Dual steps on side p until it is active (full step), a blocking row leaves (partial step, then again),
+// or p turns out implied or the problem infeasible; a dual step only (z = 0) when p's normal depends on
+// the active ones. Optimal: go on scanning.
+Status Solver::addViolated(const Data& data, int p, int& rescues) {
+  const int n = n_;
+  const double dep_tol = settings_.dependency_tolerance;
+  auto x = x_.head(n);
+  const int jp = p >> 1;
+  const double bp = rhs(data, p);
+  u_[q_] = 0.0;
+  for (;;) {
+    if (++iterations_ > settings_.max_iterations) return Status::IterationLimit;
+    computeD(data, p);
+    const double d_norm = d_.head(n).norm();
+    const double tail = q_ < n ? d_.segment(q_, n - q_).norm() : 0.0;
+    const bool dependent = q_ >= n || tail <= dep_tol * d_norm || tail == 0.0;
+    if (q_ > 0) {
+      r_.head(q_) = d_.head(q_);
+      R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+    }
+    double t1 = kInf;
+    int block = -1;
+    for (int k = me_; k < q_; ++k)
+      if (r_[k] > 0.0) {
+        const double ratio = u_[k] / r_[k];
+        if (ratio < t1) {
+          t1 = ratio;
+          block = k;
         }
-      double t2 = kInf;
-      if (!dependent) {
-        z_.head(n).noalias() = J_.block(0, q_, n, n - q_) * d_.segment(q_, n - q_);
-        const double sp = normalDot(data, p, x) - bp;
-        t2 = std::max(0.0, -sp / (tail * tail));
       }
-      const double t = std::min(t1, t2);
-      if (t == kInf) {
-        // Dual unbounded: no x meets the active rows and p — unless p's violation is rounding in x,
-        // which happens when H is only semi-definite (x = Jy with a large J). The data decide first:
-        // p's normal is N r over the active normals, so with the active rows at their sides its value is
-        // Σ r_k b_k; if that meets p, p is implied and x's reading is rounding (FOUND 8: an equality's
-        // copy with a one-sided row at the same value, read violated by 1e-7 at ‖x‖ = 9). Otherwise
-        // polish and look again before concluding; this drops p and restarts from the current active set.
-        if (dependent && impliedByActive(bp, true)) {
-          if (const Status s = startingPair(); s != Status::Optimal) return s;
-          state_[jp] = kImplied;
-          break;
-        }
-        if (rescues >= 2) return farkasProof(data, p) ? Status::Infeasible : Status::NumericalFailure;
-        ++rescues;
-        if (const Status s = startingPair(); s != Status::Optimal) return s;
-        refine(data);
-        break;
+    double t2 = kInf;
+    if (!dependent) {
+      z_.head(n).noalias() = J_.block(0, q_, n, n - q_) * d_.segment(q_, n - q_);
+      const double sp = normalDot(data, p, x) - bp;
+      t2 = std::max(0.0, -sp / (tail * tail));
+    }
+    const double t = std::min(t1, t2);
+    if (t == kInf) {
+      // Dual unbounded: no x meets the active rows and p — unless p's violation is rounding in x,
+      // which happens when H is only semi-definite (x = Jy with a large J). The data decide first:
+      // p's normal is N r over the active normals, so with the active rows at their sides its value is
+      // Σ r_k b_k; if that meets p, p is implied and x's reading is rounding (FOUND 8: an equality's
+      // copy with a one-sided row at the same value, read violated by 1e-7 at ‖x‖ = 9). Otherwise
+      // polish and look again before concluding; this drops p and restarts from the current active set.
+      if (dependent && impliedByActive(data, bp, true)) {
+        if (const Status s = startingPair(data); s != Status::Optimal) return s;
+        state_[jp] = kImplied;
+        return Status::Optimal;
       }
-      if (t2 == kInf) {
-        u_.head(q_) -= t * r_.head(q_);
-        u_[q_] += t;
-        state_[active_[block] >> 1] = kFree;
-        removeActive(block);
-        continue;
-      }
-      x += t * z_.head(n);
+      if (rescues >= 2) return farkasProof(data, p) ? Status::Infeasible : Status::NumericalFailure;
+      ++rescues;
+      if (const Status s = startingPair(data); s != Status::Optimal) return s;
+      refine(data);
+      return Status::Optimal;
+    }
+    if (t2 == kInf) {
       u_.head(q_) -= t * r_.head(q_);
       u_[q_] += t;
-      if (t2 <= t1) {
-        const double up = u_[q_];
-        addActive(p);
-        u_[q_ - 1] = up;
-        state_[jp] = (p & 1) ? kUpperActive : kLowerActive;
-        break;
-      }
       state_[active_[block] >> 1] = kFree;
       removeActive(block);
+      continue;
     }
+    x += t * z_.head(n);
+    u_.head(q_) -= t * r_.head(q_);
+    u_[q_] += t;
+    if (t2 <= t1) {
+      const double up = u_[q_];
+      addActive(p);
+      u_[q_ - 1] = up;
+      state_[jp] = (p & 1) ? kUpperActive : kLowerActive;
+      return Status::Optimal;
+    }
+    state_[active_[block] >> 1] = kFree;
+    removeActive(block);
   }
 }
 

@@ -105,13 +105,15 @@ bool Ihqp::dataValid(const Problem& p) const {
   return noNan(p.lower_bound) && noNan(p.upper_bound);
 }
 
+// Levels in priority order, each a QP over what the levels above left free (x = x̄ + Z y): its reduced
+// task (reduceTask), its cost (formCost), every constraint so far as rows in y (constraintRows), then x̄
+// moves by Z y and the level is frozen into Z (freezeLevel).
 Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   iterations_ = 0;
   failed_level_ = -1;
   std::fill(solved_.begin(), solved_.end(), 0);  // before any return: a rejected problem solved no level
   if (!shapeMatches(problem) || !dataValid(problem)) return Status::InvalidProblem;
   const int n = n_, levels = static_cast<int>(level_rows_.size());
-  const double lambda = options_.regularization;
   auto xbar = xbar_.head(n);
   xbar.setZero();
   int k = n;               // free dimension
@@ -123,128 +125,27 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   for (int i = 0; i <= levels; ++i) {
     const bool stage = i == levels;
     if (stage && (!options_.least_norm || k == 0 || levels == 0 || last_form_h)) break;
-    static const Level kNoLevel;
-    const Level& L = stage ? kNoLevel : problem.levels[i];
+    const Level* L = stage ? nullptr : &problem.levels[static_cast<std::size_t>(i)];
     const int r = stage ? 0 : level_rows_[i];
     qps_[i].settings() = options_.qp;
-
-    // Reduced task: M = F A Z, e = F (A x̄ − b).
-    auto M = M_.topLeftCorner(r, k);
-    auto e = e_.head(r);
-    if (!stage) {
-    auto& root = weights_[i];
-    if (!root.compute(L.W)) return Status::InvalidProblem;
-    if (r > 0) {
-      e.noalias() = L.A * xbar;
-      e -= L.b;
-      if (root.identity()) {
-        if (identity) M = L.A;
-        else sparse_->multiply(L.A, Z_.leftCols(k), M);
-      } else {
-        auto AZ = AZ_.topLeftCorner(r, k);
-        if (identity) AZ = L.A;
-        else sparse_->multiply(L.A, Z_.leftCols(k), AZ);
-        if (root.diagonal()) {  // row scaling, O(r·k) instead of O(r²·k)
-          M = root.d().head(r).asDiagonal() * AZ;
-          e.array() *= root.d().head(r).array();
-        } else {
-          M.noalias() = root.F() * AZ;
-          auto Fe = ew_.head(r);
-          Fe.noalias() = root.F() * e;
-          e = Fe;
-        }
-      }
-    }
-    }  // !stage
-    // H = MᵀM + λI. A level with fewer rows than freedom (the usual case) stays in least-squares form:
-    // the QP factors Mᵀ by QR, which also gives this level's null space below, instead of forming and
-    // factoring H. With at least as many rows as freedom (a posture at the bottom), the k x k H is the
-    // smaller object: it is formed, and the QR only made if a level below needs the null space.
+    if (L && !reduceTask(*L, i, k, identity)) return Status::InvalidProblem;
+    // A level with fewer rows than freedom (the usual case) stays in least-squares form: the QP factors Mᵀ
+    // by QR, which also gives this level's null space below, instead of forming and factoring H. With at
+    // least as many rows as freedom (a posture at the bottom), the k x k H is the smaller object: it is
+    // formed, and the QR only made if a level below needs the null space.
     const bool form_h = r >= k || stage;
-    if (form_h) {
-      auto H = H_.topLeftCorner(k, k);
-      H.setZero();
-      if (stage) H.diagonal().setOnes();  // ZᵀZ, Z orthonormal
-      else H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
-      H.diagonal().array() += lambda;
-      // As in least-squares form, the QP's ε is the least curvature: H already carries λ (and the stage
-      // H = I more), so only what ε asks beyond that is added.
-      const double least = stage ? 1.0 + lambda : lambda;
-      qps_[i].settings().regularization = std::max(0.0, options_.qp.regularization - least);
-    }
-    auto g = g_.head(k);
-    if (r > 0)
-      g.noalias() = M.transpose() * e;
-    else
-      g.setZero();
-    if (stage) {  // ½‖x̄ + Zy‖²: g = Zᵀx̄ (λ folded in: (1 + λ)·, the same minimiser)
-      if (identity) g = xbar;
-      else g.noalias() = Z_.leftCols(k).transpose() * xbar;
-      g *= 1.0 + lambda;
-    } else if (identity) {
-      g += lambda * xbar;
-      if (L.c.size() == n) g += L.c;
-    } else {
-      g.noalias() += lambda * Z_.leftCols(k).transpose() * xbar;
-      if (L.c.size() == n) g.noalias() += Z_.leftCols(k).transpose() * L.c;
-    }
-
-    // Constraint rows: global, then the local ones of levels 0…i, each as C Z y within sides − C x̄.
-    int row = 0;
-    // Rows the level above already had were met by x̄ only to the QP's feasibility tolerance; y = 0
-    // must stay feasible here, or a row whose direction is now frozen turns a 1e-9 slip into
-    // infeasibility. So their shifted sides are widened to contain 0 (by at most that tolerance).
-    auto addBlock = [&](const LinearConstraints& c, bool seen_above) {
-      const int cr = c.rows();
-      if (cr == 0) return;
-      auto block = C_.block(row, 0, cr, k);
-      if (identity) block = c.C;
-      else block.noalias() = c.C * Z_.leftCols(k);
-      // C x̄ goes into hi_ first, then the sides are formed in place.
-      hi_.segment(row, cr).noalias() = c.C * xbar;
-      for (int t = 0; t < cr; ++t) {
-        const double cx = hi_[row + t];
-        lo_[row + t] = c.lower[t] == -kInf ? -kInf : c.lower[t] - cx;
-        hi_[row + t] = c.upper[t] == kInf ? kInf : c.upper[t] - cx;
-        if (seen_above) {
-          lo_[row + t] = std::min(lo_[row + t], 0.0);
-          hi_[row + t] = std::max(hi_[row + t], 0.0);
-        }
-      }
-      row += cr;
-    };
-    addBlock(problem.global, i > 0);
-    for (int j = 0; j <= i && j < levels; ++j) addBlock(problem.levels[j].constraints, j < i);
-    Eigen::Index nb = 0;
-    bool bounds_only = false;
-    if (bounds_) {
-      auto shiftBounds = [&](Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) {
-        for (int t = 0; t < n; ++t) {
-          lo[t] = problem.lower_bound[t] == -kInf ? -kInf : problem.lower_bound[t] - xbar[t];
-          hi[t] = problem.upper_bound[t] == kInf ? kInf : problem.upper_bound[t] - xbar[t];
-          if (i > 0) {
-            lo[t] = std::min(lo[t], 0.0);
-            hi[t] = std::max(hi[t], 0.0);
-          }
-        }
-      };
-      if (identity) {
-        shiftBounds(lb_.head(n), ub_.head(n));
-        nb = n;
-      } else {
-        // Bounds as rows Z y: when they are the only rows, Z itself is the row block (no copy).
-        if (row == 0) bounds_only = true;
-        else C_.block(row, 0, n, k) = Z_.leftCols(k);
-        shiftBounds(lo_.segment(row, n), hi_.segment(row, n));
-        row += n;
-      }
-    }
-    const auto rows_block = bounds_only ? Z_.topLeftCorner(n, k) : C_.topLeftCorner(row, k);
+    formCost(L, i, r, k, identity, form_h);
+    const LevelRows rows = constraintRows(problem, i, k, identity);
+    const auto M = M_.topLeftCorner(r, k);
+    const auto g = g_.head(k);
+    const int m = rows.rows;
+    const auto rows_block = rows.bounds_only ? Z_.topLeftCorner(n, k) : C_.topLeftCorner(m, k);
+    const Eigen::Index nb = rows.bounds;
     const Status status =
-        form_h ? qps_[i].solve(H_.topLeftCorner(k, k), g, rows_block, lo_.head(row), hi_.head(row), lb_.head(nb),
+        form_h ? qps_[i].solve(H_.topLeftCorner(k, k), g, rows_block, lo_.head(m), hi_.head(m), lb_.head(nb),
                                ub_.head(nb))
-               : qps_[i].solveLeastSquares(M, lambda, g, rows_block, lo_.head(row), hi_.head(row), lb_.head(nb),
-                                           ub_.head(nb));
+               : qps_[i].solveLeastSquares(M, options_.regularization, g, rows_block, lo_.head(m), hi_.head(m),
+                                           lb_.head(nb), ub_.head(nb));
     iterations_ += qps_[i].iterations();
     // The stage only breaks ties: if its QP fails, x̄ still holds every level at its optimum.
     if (stage && status != Status::Optimal) break;
@@ -270,7 +171,7 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
     if ((i + 1 < levels || (options_.least_norm && !form_h)) && r > 0 && k > 0) {
       if (form_h) qr_.computeTranspose(M, 0.0);
       const qp::PivotedQr& qr = form_h ? qr_ : qps_[i].leastSquaresQr();
-      const int rank = qr.pivotsAbove(options_.rank_tolerance * weights_[i].norm() * L.A.norm());
+      const int rank = qr.pivotsAbove(options_.rank_tolerance * weights_[i].norm() * L->A.norm());
       if (rank > 0) {
         k = detail::freezeLevel(qr, rank, k, identity, Z_, Zs_, N_, work_);
         identity = false;
@@ -283,6 +184,131 @@ Status Ihqp::solve(const Problem& problem, Eigen::VectorXd& x) {
   x = xbar;
   solution_ = xbar;
   return Status::Optimal;
+}
+
+// Level i's reduced task in M_, e_: M = F A Z, e = F (A x̄ − b), F the weight's root (false: W is not
+// positive semi-definite).
+bool Ihqp::reduceTask(const Level& L, int i, int k, bool identity) {
+  const int r = level_rows_[i];
+  auto M = M_.topLeftCorner(r, k);
+  auto e = e_.head(r);
+  auto& root = weights_[i];
+  if (!root.compute(L.W)) return false;
+  if (r == 0) return true;
+  e.noalias() = L.A * xbar_.head(n_);
+  e -= L.b;
+  if (root.identity()) {
+    if (identity) M = L.A;
+    else sparse_->multiply(L.A, Z_.leftCols(k), M);
+    return true;
+  }
+  auto AZ = AZ_.topLeftCorner(r, k);
+  if (identity) AZ = L.A;
+  else sparse_->multiply(L.A, Z_.leftCols(k), AZ);
+  if (root.diagonal()) {  // row scaling, O(r·k) instead of O(r²·k)
+    M = root.d().head(r).asDiagonal() * AZ;
+    e.array() *= root.d().head(r).array();
+  } else {
+    M.noalias() = root.F() * AZ;
+    auto Fe = ew_.head(r);
+    Fe.noalias() = root.F() * e;
+    e = Fe;
+  }
+  return true;
+}
+
+// The QP's cost over y: H = MᵀM + λI (formed only when form_h) and g = Mᵀe + λ Zᵀx̄ + Zᵀc; for the
+// least-norm stage (L null), H = I and g = Zᵀx̄, both times (1 + λ).
+void Ihqp::formCost(const Level* L, int i, int r, int k, bool identity, bool form_h) {
+  const int n = n_;
+  const double lambda = options_.regularization;
+  const bool stage = L == nullptr;
+  const auto M = M_.topLeftCorner(r, k);
+  const auto e = e_.head(r);
+  const auto xbar = xbar_.head(n);
+  if (form_h) {
+    auto H = H_.topLeftCorner(k, k);
+    H.setZero();
+    if (stage) H.diagonal().setOnes();  // ZᵀZ, Z orthonormal
+    else H.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
+    H.diagonal().array() += lambda;
+    // As in least-squares form, the QP's ε is the least curvature: H already carries λ (and the stage
+    // H = I more), so only what ε asks beyond that is added.
+    const double least = stage ? 1.0 + lambda : lambda;
+    qps_[i].settings().regularization = std::max(0.0, options_.qp.regularization - least);
+  }
+  auto g = g_.head(k);
+  if (r > 0)
+    g.noalias() = M.transpose() * e;
+  else
+    g.setZero();
+  if (stage) {  // ½‖x̄ + Zy‖²: g = Zᵀx̄ (λ folded in: (1 + λ)·, the same minimiser)
+    if (identity) g = xbar;
+    else g.noalias() = Z_.leftCols(k).transpose() * xbar;
+    g *= 1.0 + lambda;
+  } else if (identity) {
+    g += lambda * xbar;
+    if (L->c.size() == n) g += L->c;
+  } else {
+    g.noalias() += lambda * Z_.leftCols(k).transpose() * xbar;
+    if (L->c.size() == n) g.noalias() += Z_.leftCols(k).transpose() * L->c;
+  }
+}
+
+// Constraint rows for level i (the stage: i == levels): global, then the local ones of levels 0…i, each
+// as C Z y within sides − C x̄, into C_, lo_, hi_; then the bounds, as bounds while Z = I (lb_, ub_) and as
+// rows Z y after.
+Ihqp::LevelRows Ihqp::constraintRows(const Problem& problem, int i, int k, bool identity) {
+  const int n = n_, levels = static_cast<int>(level_rows_.size());
+  const auto xbar = xbar_.head(n);
+  LevelRows out;
+  int& row = out.rows;
+  // Rows the level above already had were met by x̄ only to the QP's feasibility tolerance; y = 0
+  // must stay feasible here, or a row whose direction is now frozen turns a 1e-9 slip into
+  // infeasibility. So their shifted sides are widened to contain 0 (by at most that tolerance).
+  auto addBlock = [&](const LinearConstraints& c, bool seen_above) {
+    const int cr = c.rows();
+    if (cr == 0) return;
+    auto block = C_.block(row, 0, cr, k);
+    if (identity) block = c.C;
+    else block.noalias() = c.C * Z_.leftCols(k);
+    // C x̄ goes into hi_ first, then the sides are formed in place.
+    hi_.segment(row, cr).noalias() = c.C * xbar;
+    for (int t = 0; t < cr; ++t) {
+      const double cx = hi_[row + t];
+      lo_[row + t] = c.lower[t] == -kInf ? -kInf : c.lower[t] - cx;
+      hi_[row + t] = c.upper[t] == kInf ? kInf : c.upper[t] - cx;
+      if (seen_above) {
+        lo_[row + t] = std::min(lo_[row + t], 0.0);
+        hi_[row + t] = std::max(hi_[row + t], 0.0);
+      }
+    }
+    row += cr;
+  };
+  addBlock(problem.global, i > 0);
+  for (int j = 0; j <= i && j < levels; ++j) addBlock(problem.levels[static_cast<std::size_t>(j)].constraints, j < i);
+  if (!bounds_) return out;
+  auto shiftBounds = [&](Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) {
+    for (int t = 0; t < n; ++t) {
+      lo[t] = problem.lower_bound[t] == -kInf ? -kInf : problem.lower_bound[t] - xbar[t];
+      hi[t] = problem.upper_bound[t] == kInf ? kInf : problem.upper_bound[t] - xbar[t];
+      if (i > 0) {
+        lo[t] = std::min(lo[t], 0.0);
+        hi[t] = std::max(hi[t], 0.0);
+      }
+    }
+  };
+  if (identity) {
+    shiftBounds(lb_.head(n), ub_.head(n));
+    out.bounds = n;
+  } else {
+    // Bounds as rows Z y: when they are the only rows, Z itself is the row block (no copy).
+    if (row == 0) out.bounds_only = true;
+    else C_.block(row, 0, n, k) = Z_.leftCols(k);
+    shiftBounds(lo_.segment(row, n), hi_.segment(row, n));
+    row += n;
+  }
+  return out;
 }
 
 int Ihqp::levelMultiplierRows(int level) const {

@@ -231,6 +231,7 @@ class LoadedProblem {
 
  private:
   friend LoadedProblem loadProblem(const std::string& path, const LoadOverrides& overrides);
+  friend class ProblemLoader;  // problem_file.cpp: reads the file section by section into a LoadedProblem
   struct Impl;
   LoadedProblem();
 

@@ -148,6 +148,15 @@ class Solver {
                    const Eigen::Ref<const Eigen::VectorXd>& lA, const Eigen::Ref<const Eigen::VectorXd>& uA,
                    const Eigen::Ref<const Eigen::VectorXd>& l, const Eigen::Ref<const Eigen::VectorXd>& u);
   Status run(const Data& data);
+  // run()'s phases (solver.cpp says what each does).
+  bool canReuseFactors(const Data& data, bool warm) const;
+  Status enterEqualities(const Data& data, bool warm);
+  bool tryAdd(const Data& data, int id);
+  Status startingPair(const Data& data);
+  bool impliedByActive(const Data& data, double b, bool at_least) const;
+  bool inconsistent(const Data& data, double scale_with_x);
+  int mostViolated(const Data& data);
+  Status addViolated(const Data& data, int p, int& rescues);
   bool farkasProof(const Data& data, int p);  // fills the certificate of a dual-unbounded step on side p
   bool prepareFactor(const Data& data);  // Cholesky only; J is formed on demand (materializeJ)
   bool materializeJ(const Data& data, bool* changed);

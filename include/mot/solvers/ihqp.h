@@ -131,6 +131,15 @@ class Ihqp final : public HierarchicalSolver {
  private:
   bool shapeMatches(const Problem& problem) const;
   bool dataValid(const Problem& problem) const;
+  // solve()'s phases, one level at a time (ihqp.cpp says what each does).
+  struct LevelRows {
+    int rows = 0;              // constraint rows in C_, lo_, hi_
+    Eigen::Index bounds = 0;   // bounds in lb_, ub_ (n while Z = I, else 0)
+    bool bounds_only = false;  // the rows are the bounds alone, as Z y: Z_ is the row block
+  };
+  bool reduceTask(const Level& level, int i, int k, bool identity);
+  void formCost(const Level* level, int i, int r, int k, bool identity, bool form_h);
+  LevelRows constraintRows(const Problem& problem, int i, int k, bool identity);
 
   IhqpOptions options_;
   int n_ = 0;
