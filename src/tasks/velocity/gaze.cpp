@@ -1,7 +1,5 @@
 #include "mot/tasks/velocity/gaze.h"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "velocity_utils.h"
@@ -43,19 +41,7 @@ void Gaze::computeAB() {
   M_ -= J_.topRows<3>();
   const Eigen::Matrix3d P = (Eigen::Matrix3d::Identity() - s_ * s_.transpose()) * R.transpose() / d;
   A_.noalias() = P * M_;
-  // Geodesic error from s to the axis: angle θ along the tangent t ∝ a − (a·s) s.
-  const double c = std::clamp(axis_.dot(s_), -1.0, 1.0);
-  Eigen::Vector3d t = axis_ - c * s_;
-  const double tn = t.norm();
-  const double theta = std::acos(c);
-  if (tn > 1e-12) {
-    error_ = theta * t / tn;
-  } else if (c < 0) {  // opposite: any tangent direction works
-    t = s_.unitOrthogonal();
-    error_ = theta * t;
-  } else {
-    error_.setZero();
-  }
+  error_ = sphereError(s_, axis_);  // the geodesic error from s to the axis (mot/common/math.h)
   b_ = lambda_ * error_;
 }
 
