@@ -13,6 +13,7 @@
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/contact.h"
 #include "mot/tasks/acceleration/dynamic_feasibility.h"
+#include "mot/tasks/acceleration/gaze.h"
 #include "mot/tasks/acceleration/postural.h"
 #include "mot/tasks/aggregated.h"
 #include "mot/tasks/constant.h"

@@ -14,6 +14,7 @@
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/contact.h"
 #include "mot/tasks/acceleration/dynamic_feasibility.h"
+#include "mot/tasks/acceleration/gaze.h"
 #include "mot/tasks/acceleration/postural.h"
 
 namespace mot::python {
@@ -133,6 +134,19 @@ void bindAccelerationTasks(py::module_ m) {
              return std::make_shared<acc::Contact>(*model, link, type, std::move(name));
            }),
            py::arg("model"), py::arg("link"), py::arg("type") = force::ContactType::Surface, py::arg("name") = "");
+  py::class_<acc::Gaze, acc::AccelerationTask, acc::Gaze::Ptr>(m, "Gaze", "A link's axis pointed at a target (mot/tasks/acceleration/gaze.h).")
+      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const Eigen::Vector3d& axis) {
+             checkNotNull(model.get(), "acceleration.Gaze: model");
+             return std::make_shared<acc::Gaze>(std::move(name), *model, link, axis);
+           }),
+           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("axis") = Eigen::Vector3d::UnitX().eval())
+      .def("setTarget", &acc::Gaze::setTarget, py::arg("target"))
+      .def("target", &acc::Gaze::target, kCopy)
+      .def("axis", &acc::Gaze::axis, kCopy)
+      .def("direction", &acc::Gaze::direction, kCopy)
+      .def("directionRate", &acc::Gaze::directionRate, kCopy)
+      .def("error", &acc::Gaze::error, kCopy)
+      .def("link", &acc::Gaze::link);
   py::class_<acc::AngularMomentum, acc::AccelerationTask, acc::AngularMomentum::Ptr>(m, "AngularMomentum")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "acceleration.AngularMomentum: model");

@@ -239,3 +239,21 @@ def test_yaml_cpp_and_python_build_the_same_inverse_dynamics(models_dir):
         optimal += 1
         assert np.max(np.abs(x - x_file)) <= 1e-12 * max(1.0, np.max(np.abs(x)))
     assert optimal >= 5
+
+
+def test_acceleration_gaze(models_dir):
+    """acceleration.Gaze: the velocity Gaze's direction and rows, a PD law on the sphere (at rest b = kp e)."""
+    model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
+    model.setJointPosition(standing(model))
+    model.update()
+    a = acc.Gaze("look", model, "DWYTorso", [1.0, 0.0, 0.0])
+    v = mot.tasks.velocity.Gaze("look", model, "DWYTorso", [1.0, 0.0, 0.0])
+    target = model.getPose("DWYTorso")[:3, 3] + np.array([1.0, 0.5, 0.2])
+    for t in (a, v):
+        t.setTarget(target)
+        t.update()
+    np.testing.assert_allclose(a.A(), v.A(), atol=1e-12)
+    np.testing.assert_allclose(a.error(), v.error(), atol=1e-14)
+    np.testing.assert_allclose(a.b(), a.kp() * a.error(), atol=1e-12)
+    with pytest.raises(ValueError, match="axis"):
+        acc.Gaze("bad", model, "DWYTorso", [0.0, 0.0, 0.0])

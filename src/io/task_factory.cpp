@@ -32,6 +32,7 @@
 #include "mot/tasks/acceleration/com.h"
 #include "mot/tasks/acceleration/contact.h"
 #include "mot/tasks/acceleration/dynamic_feasibility.h"
+#include "mot/tasks/acceleration/gaze.h"
 #include "mot/tasks/acceleration/postural.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/force/wrench.h"
@@ -887,6 +888,19 @@ const std::vector<TaskType>& accelerationTasks() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          auto t = attempt(s, [&] { return std::make_shared<at::Contact>(c.model, link, c.contacts->type(), name); });
+         accelerationGains(*t, s);
+         return t;
+       }},
+      {"Gaze", "mot/tasks/acceleration/gaze.h",
+       "a link's axis pointed at a target: s̈ = K_p e − K_d ṡ (3 rows, rank 2)",
+       withGains({{"link", "required: the link (a camera)"},
+        {"axis", "[3] the link-frame axis (default x)"},
+        {"target", "[3] m, world (default 1 m along the axis)"}}),
+       [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
+         const std::string link = s.required("link").link(c.model);
+         const Eigen::Vector3d axis = s.has("axis") ? vector3(s["axis"]) : Eigen::Vector3d::UnitX();
+         auto t = attempt(s, [&] { return std::make_shared<at::Gaze>(name, c.model, link, axis); });
+         if (s.has("target")) t->setTarget(vector3(s["target"]));
          accelerationGains(*t, s);
          return t;
        }},

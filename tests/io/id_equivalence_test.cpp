@@ -184,7 +184,7 @@ TEST(IdYamlEquivalence, AccelerationKeysAndTheirErrors) {
   // A velocity-only type is not an acceleration task (suggestions from the acceleration family).
   expectFileError(
       file("id_velocity_type.yaml",
-           "variables: inverse_dynamics\ncontacts: {links: [l_sole]}\ntasks: {G: {type: Gaze, link: l_sole}}\nstack: G\n"),
+           "variables: inverse_dynamics\ncontacts: {links: [l_sole]}\ntasks: {G: {type: Manipulability}}\nstack: G\n"),
       {"tasks.G.type", "acceleration task"});
   // A contact on a link not in the model.
   expectFileError(
