@@ -21,8 +21,6 @@ using stack::Level;
 using stack::Stack;
 using tasks::Task;
 
-Constraint::Ptr toConstraint(const Task::Ptr& t) { return std::make_shared<constraints::TaskToConstraint>(t); }
-
 // The stack's tasks and constraints by address, to hand AutoStack's update order back as Python objects.
 struct Owners {
   std::unordered_map<const void*, Task::Ptr> tasks;
@@ -79,34 +77,19 @@ void bindLevelAndStack(py::module_& m) {
   py::implicitly_convertible<Task, Stack>();
   py::implicitly_convertible<Level, Stack>();
 
-  // `/`: every level of the left above every level of the right.
+  // `/` and `<<` are C++'s own operators (mot/stack/stack.h), for each pair of operand types Python can
+  // hold: `/` puts every level of the left above every level of the right; `<<` is local on a task or a
+  // Level (gives a Level) and global on a Stack (gives a Stack), and takes a task as a constraint.
   auto task_class = py::reinterpret_borrow<py::class_<Task, Task::Ptr>>(py::type::of<Task>());
-  const auto divide = [](Stack high, const Stack& low) { return high.append(low); };
-  task_class.def(
-      "__truediv__", [divide](const Task::Ptr& a, const Stack& b) { return divide(Stack(a), b); }, py::is_operator());
-  level.def(
-      "__truediv__", [divide](const Level& a, const Stack& b) { return divide(Stack(a), b); }, py::is_operator());
-  stack.def(
-      "__truediv__", [divide](const Stack& a, const Stack& b) { return divide(a, b); }, py::is_operator());
-
-  // `<<`: local on a task or a Level (gives a Level), global on a Stack (gives a Stack).
-  task_class
-      .def(
-          "__lshift__", [](const Task::Ptr& t, const Constraint::Ptr& c) { return Level{t, {}}.add(c); },
-          py::is_operator())
-      .def(
-          "__lshift__", [](const Task::Ptr& t, const Task::Ptr& c) { return Level{t, {}}.add(toConstraint(c)); },
-          py::is_operator());
-  level
-      .def(
-          "__lshift__", [](Level l, const Constraint::Ptr& c) { return l.add(c); }, py::is_operator())
-      .def(
-          "__lshift__", [](Level l, const Task::Ptr& c) { return l.add(toConstraint(c)); }, py::is_operator());
-  stack
-      .def(
-          "__lshift__", [](Stack s, const Constraint::Ptr& c) { return s.addGlobal(c); }, py::is_operator())
-      .def(
-          "__lshift__", [](Stack s, const Task::Ptr& c) { return s.addGlobal(toConstraint(c)); }, py::is_operator());
+  task_class.def("__truediv__", [](const Task::Ptr& a, const Stack& b) { return a / b; }, py::is_operator());
+  level.def("__truediv__", [](const Level& a, const Stack& b) { return a / b; }, py::is_operator());
+  stack.def("__truediv__", [](const Stack& a, const Stack& b) { return a / b; }, py::is_operator());
+  task_class.def("__lshift__", [](const Task::Ptr& t, const Constraint::Ptr& c) { return t << c; }, py::is_operator())
+      .def("__lshift__", [](const Task::Ptr& t, const Task::Ptr& c) { return t << c; }, py::is_operator());
+  level.def("__lshift__", [](const Level& l, const Constraint::Ptr& c) { return l << c; }, py::is_operator())
+      .def("__lshift__", [](const Level& l, const Task::Ptr& c) { return l << c; }, py::is_operator());
+  stack.def("__lshift__", [](const Stack& s, const Constraint::Ptr& c) { return s << c; }, py::is_operator())
+      .def("__lshift__", [](const Stack& s, const Task::Ptr& c) { return s << c; }, py::is_operator());
 }
 
 void bindAutoStack(py::module_& m) {
