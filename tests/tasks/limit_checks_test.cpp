@@ -5,6 +5,8 @@
 #include "common/test_utils.h"
 #include "tasks/stack_helpers.h"
 #include "mot/constraints/acceleration/joint_limits.h"
+#include "mot/constraints/acceleration/torque_limits.h"
+#include "mot/constraints/velocity/torque_limits.h"
 #include "mot/constraints/velocity/joint_limits.h"
 #include "mot/common/math.h"
 #include "mot/constraints/velocity/velocity_limits.h"
@@ -72,4 +74,26 @@ TEST(LimitChecks, MagnitudeLimitsRefuseNanAndNegativeByCoordinate) {
   a[0] = 0.0;      // the floating base's entry: ignored
   limits.setAccelerationLimits(a);
   expectInvalidArgument([&] { limits.setAccelerationLimits(-1.0); }, "must be > 0");
+}
+
+// Both families' TorqueLimits::setLimits: one check (> 0 per actuated joint, NaN refused by name, +∞ for none,
+// the floating base's entries ignored).
+TEST(LimitChecks, TorqueLimitsOfBothFamiliesAreCheckedTheSameWay) {
+  auto m = mot::testing::coman();
+  const int knee = m->jointIndexV("LKneeSag");
+  constraints::velocity::TorqueLimits velocity(*m, 1e-3, 1.0, {}, "vtau");
+  constraints::acceleration::TorqueLimits acceleration(*m, 1.0, "atau");
+  auto expectChecked = [&](auto& limits, const std::string& who) {
+    VectorXd tau = m->effortMax();
+    tau.head(6).setZero();  // the floating base's: ignored
+    tau[knee] = kInf;       // none
+    limits.setLimits(tau);
+    tau[knee] = std::numeric_limits<double>::quiet_NaN();
+    expectInvalidArgument([&] { limits.setLimits(tau); }, who + ": the torque limit of 'LKneeSag' must be > 0");
+    tau[knee] = 0.0;
+    expectInvalidArgument([&] { limits.setLimits(tau); }, "got 0");
+    expectInvalidArgument([&] { limits.setLimits(tau.head(3)); }, who + ": the torque limits must have size nv");
+  };
+  expectChecked(velocity, "velocity::TorqueLimits 'vtau'");
+  expectChecked(acceleration, "acceleration::TorqueLimits 'atau'");
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mot/common/shared_owner.h"
+#include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::acceleration {
 namespace {
@@ -57,13 +58,8 @@ TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Cont
 }
 
 void TorqueLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& tau_max) {
-  if (tau_max.size() != model_.nv())
-    throw std::invalid_argument("acceleration::TorqueLimits '" + name() + "': limits must have size nv = " +
-                                std::to_string(model_.nv()));
-  for (int i = first_; i < model_.nv(); ++i)
-    if (!(tau_max[i] > 0) || !std::isfinite(tau_max[i]))
-      throw std::invalid_argument("acceleration::TorqueLimits '" + name() + "': the limit of '" +
-                                  model_.jointNameOfV(i) + "' must be finite and > 0");
+  // The same validation as velocity::TorqueLimits' (mot/constraints/limit_checks.h).
+  checkMagnitudeLimits(model_.vNames(), tau_max, "acceleration::TorqueLimits '" + name() + "'", "torque limit", true, first_);
   tau_max_.setZero();
   tau_max_.tail(model_.nv() - first_) = scale_ * tau_max.tail(model_.nv() - first_);
 }

@@ -7,6 +7,7 @@
 
 #include "mot/common/math.h"
 #include "mot/common/shared_owner.h"
+#include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::velocity {
 
@@ -44,11 +45,8 @@ TorqueLimits::TorqueLimits(const model::ModelInterface& model, double dt, double
 }
 
 void TorqueLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& limits) {
-  if (limits.size() != model_.nv())
-    throw std::invalid_argument("TorqueLimits '" + name() + "': limits must have size nv = " + std::to_string(model_.nv()));
-  for (int i = first_; i < model_.nv(); ++i)
-    if (!(limits[i] > 0))
-      throw std::invalid_argument("TorqueLimits '" + name() + "': the limit of '" + model_.jointNameOfV(i) + "' must be > 0");
+  // The same validation as acceleration::TorqueLimits' (mot/constraints/limit_checks.h).
+  checkMagnitudeLimits(model_.vNames(), limits, "velocity::TorqueLimits '" + name() + "'", "torque limit", true, first_);
   limits_ = scale_ * limits;
   limits_.head(first_).setConstant(kInf);
 }

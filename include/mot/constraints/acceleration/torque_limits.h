@@ -30,8 +30,8 @@ class TorqueLimits : public Constraint {
   TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts,
                const Eigen::Ref<const Eigen::VectorXd>& tau_max, std::string name = "TorqueLimits");
 
-  /// τ_max per velocity coordinate (size nv; the floating base's six entries ignored), > 0 and finite on
-  /// every actuated joint, then times the scale.
+  /// τ_max per velocity coordinate (size nv; the floating base's six entries ignored), > 0 on every
+  /// actuated joint (+∞ = free), then times the scale; as velocity::TorqueLimits::setLimits (limit_checks.h).
   void setLimits(const Eigen::Ref<const Eigen::VectorXd>& tau_max);
   /// The limits in use (size nv, floating base: 0).
   const Eigen::VectorXd& limits() const { return tau_max_; }
