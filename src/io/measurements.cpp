@@ -4,6 +4,16 @@
 
 namespace mot::io::detail {
 
+namespace {
+
+// bias = h + D v, the torques the joints need at q̈ = 0 (mot/dynamics/equations_of_motion.h's), into `out`.
+void biasTorques(const model::ModelInterface& model, Eigen::VectorXd& out) {
+  model.getNonlinearTerms(out);
+  out += model.jointDamping().cwiseProduct(model.getJointVelocity());
+}
+
+}  // namespace
+
 Measurements::Measurements(LoadedProblem& p) : p_(p) {
   for (const auto& name : p.taskNames()) {
     auto* task = p.task(name).get();
@@ -74,8 +84,7 @@ void Measurements::readIdeal(double t) {
     model.getJacobian(wrench_links_[i], J_);
     tau_.noalias() += J_.transpose() * wrenches[i].wrench;
   }
-  model.getNonlinearTerms(h_);
-  h_ += model.jointDamping().cwiseProduct(model.getJointVelocity());
+  biasTorques(model, h_);
   h_ -= tau_;  // what ideal joint torque sensors read, holding the robot against the wrenches
   for (const auto& j : joint_) j.task->setSensed(j.external ? tau_ : h_);
 }
@@ -102,8 +111,7 @@ void Measurements::readSimulator(const sim::Simulator& simulator) {
     }
   for (const auto& c : cartesian_) c.task->setSensed(simulator.forceTorque(c.sensor_index));
   if (joint_.empty()) return;
-  p_.model().getNonlinearTerms(h_);
-  h_ += p_.model().jointDamping().cwiseProduct(p_.model().getJointVelocity());
+  biasTorques(p_.model(), h_);
   h_ -= simulator.jointTorque();  // the external-torque estimate, for the tasks that take one
   for (const auto& j : joint_) j.task->setSensed(j.external ? h_ : simulator.jointTorque());
 }
