@@ -150,3 +150,29 @@ TEST(FrameFeature, UnknownLinksAreNamed) {
   mot::testing::expectInvalidArgument([&] { FrameFeature(*model, "LSoftHnd"); }, "LSoftHand");
   mot::testing::expectInvalidArgument([&] { FrameFeature(*model, "LSoftHand", "DWYTorsoo"); }, "DWYTorso");
 }
+
+// A trajectory's rates are base-frame (Task::setPointReference); body-frame rows take them in the link's axes.
+TEST(FrameFeature, BodyFrameRowsTakeATrajectorysRatesInTheLinksAxes) {
+  std::mt19937 rng(37);
+  State s = randomState(rng);
+  s.v.setZero();
+  s.set(s.q);
+  namespace vt = mot::tasks::velocity;
+  namespace at = mot::tasks::acceleration;
+  const Eigen::Vector3d rate(0.1, -0.2, 0.3);
+  vt::Cartesian vel("v", *s.model, "LSoftHand", "DWYTorso");
+  at::Cartesian acc("a", *s.model, "LSoftHand", "DWYTorso");
+  vel.setBodyFrame(true);
+  acc.setBodyFrame(true);
+  vel.update();
+  acc.update();
+  const Eigen::Matrix3d Rt = vel.pose().linear().transpose();
+  vel.setLambda(0.0);
+  vel.setPointReference(vel.pose().translation(), rate, Eigen::Vector3d::Zero());
+  vel.update();
+  EXPECT_LT((vel.b().head<3>() - Rt * rate).norm(), 1e-12);  // b = ξ_ref (body) at λ = 0
+  acc.setGains(0.0, 0.0);
+  acc.setPointReference(acc.pose().translation(), Eigen::Vector3d::Zero(), rate);
+  acc.update();
+  EXPECT_LT((acc.b().head<3>() - Rt * rate).norm(), 1e-12);  // b = ẍ_ref (body) at rest, gains 0
+}
