@@ -90,4 +90,20 @@ std::string exampleText(const std::string& name, const std::vector<std::pair<std
   return text;
 }
 
+void RandomMotion::set(const Eigen::VectorXd& q_at) const {
+  model->setJointPosition(q_at);
+  model->setJointVelocity(v);
+  model->update();
+}
+
+RandomMotion randomComanMotion(std::mt19937& rng) {
+  RandomMotion s{mot::model::loadModel(modelPath("coman/coman_floating_base.urdf")), {}, {}};
+  s.q = randomConfiguration(*s.model, rng);
+  std::normal_distribution<double> n(0.0, 1.0);
+  s.v.resize(s.model->nv());
+  for (auto& x : s.v) x = n(rng);
+  s.set(s.q);
+  return s;
+}
+
 }  // namespace mot::testing

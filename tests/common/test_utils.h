@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -22,6 +23,16 @@ mot::model::LoadOptions loadOptions(bool floating_base, const std::string& srdf_
 /// A configuration drawn uniformly inside the joint limits (±π where unbounded), with a random base
 /// pose (position in a 1 m cube, uniform random unit quaternion) on a floating base.
 Eigen::VectorXd randomConfiguration(const mot::model::ModelInterface& model, std::mt19937& rng);
+
+/// A model at a state: the state set and the model updated by set(q) (v kept).
+struct RandomMotion {
+  std::shared_ptr<mot::model::ModelInterface> model;
+  Eigen::VectorXd q, v;
+  void set(const Eigen::VectorXd& q_at) const;
+};
+/// The floating-base COMAN at randomConfiguration() with v ~ N(0, 1) per coordinate, updated: the state the
+/// tasks' finite-difference tests differentiate along.
+RandomMotion randomComanMotion(std::mt19937& rng);
 
 /// The whole text of a file (empty if it cannot be read).
 std::string readText(const std::string& path);

@@ -19,25 +19,8 @@ namespace acc = mot::tasks::acceleration;
 
 namespace {
 
-struct State {
-  std::shared_ptr<mot::model::ModelInterface> model;
-  VectorXd q, v;
-  void set(const VectorXd& q_at) {
-    model->setJointPosition(q_at);
-    model->setJointVelocity(v);
-    model->update();
-  }
-};
-
-State randomState(std::mt19937& rng) {
-  State s{mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf")), {}, {}};
-  s.q = mot::testing::randomConfiguration(*s.model, rng);
-  std::normal_distribution<double> n(0.0, 1.0);
-  s.v.resize(s.model->nv());
-  for (auto& x : s.v) x = n(rng);
-  s.set(s.q);
-  return s;
-}
+using State = mot::testing::RandomMotion;
+State randomState(std::mt19937& rng) { return mot::testing::randomComanMotion(rng); }
 
 }  // namespace
 
@@ -109,17 +92,10 @@ TEST(AccelerationGaze, SameDirectionRowsAndErrorAsTheVelocityGazeAndAPdLaw) {
 // it, the robot standing. Stiff like the palm's task there (kp 400): the arm joints' friction (0.1 N m) is
 // not compensated, and it is what holds the last hundredths of a radian.
 TEST(AccelerationGaze, G1TurnsItsPalmToLookUnderTheTorqueStack) {
-  std::ifstream in(MOT_SOURCE_DIR "/examples/g1_torque_reach.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&text](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("../../shared/models/", mot::testing::modelPath(""));
-  replace("{type: Cartesian, link: left_palm, base_link: pelvis, kp: 400, indices: [0, 1, 2]}",
-          "{type: Gaze, link: left_palm, kp: 400, kd: 40, disabled_joints: [torso_joint]}");
-  replace("  duration: 5\n", "  duration: 2\n");
+  std::string text = mot::testing::exampleText(
+      "g1_torque_reach.yaml", {{"{type: Cartesian, link: left_palm, base_link: pelvis, kp: 400, indices: [0, 1, 2]}",
+                                "{type: Gaze, link: left_palm, kp: 400, kd: 40, disabled_joints: [torso_joint]}"},
+                               {"  duration: 5\n", "  duration: 2\n"}});
   text = text.substr(0, text.find("  trajectories:")) + text.substr(text.find("sim:"));
   const std::string path = ::testing::TempDir() + "g1_torque_palm_gaze.yaml";
   std::ofstream(path) << text;

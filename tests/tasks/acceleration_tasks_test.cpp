@@ -19,22 +19,8 @@ namespace acc = mot::tasks::acceleration;
 
 namespace {
 
-struct State {
-  std::shared_ptr<mot::model::ModelInterface> model;
-  VectorXd q, v;
-};
-
-State randomState(std::mt19937& rng) {
-  State s{mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf")), {}, {}};
-  s.q = mot::testing::randomConfiguration(*s.model, rng);
-  std::normal_distribution<double> n(0.0, 1.0);
-  s.v.resize(s.model->nv());
-  for (auto& x : s.v) x = n(rng);
-  s.model->setJointPosition(s.q);
-  s.model->setJointVelocity(s.v);
-  s.model->update();
-  return s;
-}
+using State = mot::testing::RandomMotion;
+State randomState(std::mt19937& rng) { return mot::testing::randomComanMotion(rng); }
 
 // (A(q ⊕ εv) − A(q ⊖ εv)) v / 2ε for a task whose A is its Jacobian: the J̇v of its rows.
 VectorXd finiteDifferenceJdotV(State& s, mot::tasks::Task& task) {

@@ -20,25 +20,8 @@ using mot::tasks::FrameFeature;
 
 namespace {
 
-struct State {
-  std::shared_ptr<mot::model::ModelInterface> model;
-  VectorXd q, v;
-  void set(const VectorXd& q_at) {
-    model->setJointPosition(q_at);
-    model->setJointVelocity(v);
-    model->update();
-  }
-};
-
-State randomState(std::mt19937& rng) {
-  State s{mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf")), {}, {}};
-  s.q = mot::testing::randomConfiguration(*s.model, rng);
-  std::normal_distribution<double> n(0.0, 1.0);
-  s.v.resize(s.model->nv());
-  for (auto& x : s.v) x = n(rng);
-  s.set(s.q);
-  return s;
-}
+using State = mot::testing::RandomMotion;
+State randomState(std::mt19937& rng) { return mot::testing::randomComanMotion(rng); }
 
 struct Case {
   const char* link;
