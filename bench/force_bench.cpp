@@ -19,10 +19,10 @@ namespace {
 void BM_TwoRocks_UpdateSolve(benchmark::State& state) {
   mot::testing::TwoRocksProblem rocks;
   const auto& contacts = *rocks.contacts;
-  auto com = std::make_shared<mot::tasks::force::Com>(contacts);
+  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
   auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
-      contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
-  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(contacts, 300.0);
+      rocks.contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
+  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(rocks.contacts, 300.0);
   mot::stack::AutoStack stack(com << (cones + limits));
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), mot::testing::TwoRocksProblem::solverOptions());

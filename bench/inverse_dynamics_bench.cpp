@@ -36,7 +36,7 @@ const std::vector<Sample>& trajectory() {
     const mot::sim::Options o = IdProblem::torqueSimOptions();
     mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
     sim.reset(p.model->getJointPosition());
-    mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+    mot::dynamics::InverseDynamics id(p.model, p.contacts);
     Eigen::Vector3d c0;
     p.model->getCOM(c0);
     p.stack->update();
@@ -89,7 +89,7 @@ void BM_IdCycle(benchmark::State& state) {
   IdProblem p;
   p.stack->update();
   mot::solvers::Ihqp solver(p.stack->problem(), IdProblem::solverOptions());
-  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  mot::dynamics::InverseDynamics id(p.model, p.contacts);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
   timeCycles(state, [&](const Sample& s) {
     sense(p, s, *p.stack);
@@ -117,7 +117,7 @@ BENCHMARK(BM_IdModelAndStackUpdate)->Unit(benchmark::kMicrosecond)->Iterations(9
 void BM_IdCycleDynamicsOnTop(benchmark::State& state) {
   IdProblem p;
   const auto& x = p.layout;
-  auto reg = std::make_shared<mot::tasks::force::Regularization>(*p.contacts, 1e-4);
+  auto reg = std::make_shared<mot::tasks::force::Regularization>(p.contacts, 1e-4);
   auto s = (x(p.dynamics) + x(p.left) + x(p.right)) / x(p.com) / (x(p.posture) + x(reg)) << x(p.torque_limits) << x(p.cop)
            << x(p.cones);
   mot::stack::AutoStack stack(s);

@@ -50,14 +50,14 @@ int run(const std::string& models, const std::string& csv_path, const char* labe
   model->update();
 
   using namespace mot::tasks::velocity;
-  auto lfoot = std::make_shared<Cartesian>("LFoot", *model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("RFoot", *model, "r_sole");
-  auto com = std::make_shared<Com>(*model);
-  auto lwrist = std::make_shared<Cartesian>("LWrist", *model, "l_wrist", "Waist");
-  auto rwrist = std::make_shared<Cartesian>("RWrist", *model, "r_wrist", "Waist");
-  auto posture = std::make_shared<Postural>(*model);
-  auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(*model, kDt);
-  auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model);
+  auto lfoot = std::make_shared<Cartesian>("LFoot", model, "l_sole");
+  auto rfoot = std::make_shared<Cartesian>("RFoot", model, "r_sole");
+  auto com = std::make_shared<Com>(model);
+  auto lwrist = std::make_shared<Cartesian>("LWrist", model, "l_wrist", "Waist");
+  auto rwrist = std::make_shared<Cartesian>("RWrist", model, "r_wrist", "Waist");
+  auto posture = std::make_shared<Postural>(model);
+  auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(model, kDt);
+  auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);
   for (auto* t : {lfoot.get(), rfoot.get(), lwrist.get(), rwrist.get()}) t->setLambda(50.0);
   com->setLambda(50.0);
   posture->setLambda(5.0);

@@ -72,17 +72,17 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
 
   // The problem: the layout of x, the tasks on their blocks, placed.
   // Shared: the force tasks and constraints keep it (and the model) alive.
-  auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
   const auto x = mot::stack::Layout::inverseDynamics(*model, *contacts);
-  auto left = std::make_shared<acc::Contact>(*model, "l_sole");
-  auto right = std::make_shared<acc::Contact>(*model, "r_sole");
-  auto com = std::make_shared<acc::Com>(*model);
-  auto posture = std::make_shared<acc::Postural>(*model);
-  auto wrenches = std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4);
-  auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(std::make_shared<acc::DynamicFeasibility>(*model, *contacts));
-  auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, *contacts);
-  auto cop = std::make_shared<force::CoP>(*contacts, force::Rectangle{-0.1, 0.1, -0.05, 0.05});
-  auto cones = std::make_shared<force::FrictionCones>(*contacts, run.rocks ? 0.5 : 0.8, force::ConeLinearization::Inscribed);
+  auto left = std::make_shared<acc::Contact>(model, "l_sole");
+  auto right = std::make_shared<acc::Contact>(model, "r_sole");
+  auto com = std::make_shared<acc::Com>(model);
+  auto posture = std::make_shared<acc::Postural>(model);
+  auto wrenches = std::make_shared<mot::tasks::force::Regularization>(contacts, 1e-4);
+  auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(std::make_shared<acc::DynamicFeasibility>(model, contacts));
+  auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(model, contacts);
+  auto cop = std::make_shared<force::CoP>(contacts, force::Rectangle{-0.1, 0.1, -0.05, 0.05});
+  auto cones = std::make_shared<force::FrictionCones>(contacts, run.rocks ? 0.5 : 0.8, force::ConeLinearization::Inscribed);
   // A squat's CoM is asked lower than the legs reach: without what `squat` adds, the CoM task alone at its
   // level folds the waist and pitches the pelvis (a fall). The pelvis's orientation joins the feet; the CoM
   // may use the legs only (not the waist or the arms); JointLimits stops the knees at their limit, 5 mrad
@@ -90,7 +90,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   const bool squat = run.drop > 0;
   auto feet = x(left) + x(right);
   if (squat) {
-    auto pelvis = std::make_shared<acc::Cartesian>("Upright", *model, "Waist");
+    auto pelvis = std::make_shared<acc::Cartesian>("Upright", model, "Waist");
     feet = feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}));
     std::vector<bool> legs(static_cast<std::size_t>(model->nv()), false);
     for (int i = 0; i < 6; ++i) legs[static_cast<std::size_t>(i)] = true;
@@ -101,7 +101,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   }
   auto s = feet / x(com) / (x(posture) + x(wrenches)) << x(dynamics);
   if (squat) {
-    auto limits = std::make_shared<mot::constraints::acceleration::JointLimits>(*model, 0.001, 20.0);
+    auto limits = std::make_shared<mot::constraints::acceleration::JointLimits>(model, 0.001, 20.0);
     VectorXd lo = model->qMin(), hi = model->qMax();
     lo.tail(model->nq() - 7).array() += 0.005;
     hi.tail(model->nq() - 7).array() -= 0.005;
@@ -133,7 +133,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   mot::sim::Simulator sim(urdf, {}, o, *model);
   sim.reset(q);
 
-  mot::dynamics::InverseDynamics id(*model, *contacts);
+  mot::dynamics::InverseDynamics id(model, contacts);
   mot::solvers::IhqpOptions options;
   options.regularization = 1e-12;  // forces of hundreds of newtons: keep λ‖x‖² out of their balance
   stack.update();

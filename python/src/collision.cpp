@@ -84,7 +84,7 @@ void bindCollision(py::module_& root) {
                        const std::vector<std::pair<std::string, std::string>>& keep, bool keep_all) {
              checkNotNull(model.get(), "SelfCollision: model");
              checkNotNull(geometry.get(), "SelfCollision: geometry");
-             return std::make_shared<vc::SelfCollision>(std::move(name), *model, *geometry, options(d_s, d_i, xi, max_rows),
+             return std::make_shared<vc::SelfCollision>(std::move(name), model, *geometry, options(d_s, d_i, xi, max_rows),
                                                  pairs.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(pairs),
                                                  keep.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(keep), keep_all);
            }),
@@ -110,7 +110,7 @@ void bindCollision(py::module_& root) {
                        const std::vector<std::string>& links, std::string name) {
              checkNotNull(model.get(), "CollisionAvoidance: model");
              checkNotNull(geometry.get(), "CollisionAvoidance: geometry");
-             return std::make_shared<vc::CollisionAvoidance>(std::move(name), *model, *geometry, std::move(obstacles),
+             return std::make_shared<vc::CollisionAvoidance>(std::move(name), model, *geometry, std::move(obstacles),
                                                       options(d_s, d_i, xi, max_rows), links);
            }),
            py::arg("model"), py::arg("geometry"), py::arg("obstacles"), py::arg("d_s") = 0.02, py::arg("d_i") = 0.10,

@@ -2,7 +2,7 @@
 // Shared by the binding files of the `mot` Python module (one file per area, mirroring include/mot/).
 //
 // Ownership: the C++ tasks, constraints and Contacts share the ownership of the model (and the Contacts) they
-// reference (mot/common/shared_owner.h); the Python objects hold the C++ ones by the same std::shared_ptr,
+// reference (mot/common/shared_ref.h); the Python objects hold the C++ ones by the same std::shared_ptr,
 // so a model dropped in Python lives as long as a task built on it, wherever that task ends up.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>

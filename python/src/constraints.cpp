@@ -117,14 +117,14 @@ void bindVelocity(py::module_& m) {
   cp.def(py::init([](std::string name, const ModelPtr& model, const std::string& link, MRef N, CRef d, double dt,
                      const std::string& base, double gain) {
            checkNotNull(model.get(), "CartesianPosition: model");
-           return std::make_shared<CartesianPosition>(std::move(name), *model, link, N, d, dt, base, gain);
+           return std::make_shared<CartesianPosition>(std::move(name), model, link, N, d, dt, base, gain);
          }),
          py::arg("name"), py::arg("model"), py::arg("link"), py::arg("N"), py::arg("d"), py::arg("dt"),
          py::arg("base_link") = "world", py::arg("gain") = 1.0)
       .def(py::init([](std::string name, const ModelPtr& model, CartesianPosition::CoM tag, MRef N, CRef d, double dt,
                        double gain) {
              checkNotNull(model.get(), "CartesianPosition: model");
-             return std::make_shared<CartesianPosition>(std::move(name), *model, tag, N, d, dt, gain);
+             return std::make_shared<CartesianPosition>(std::move(name), model, tag, N, d, dt, gain);
            }),
            py::arg("name"), py::arg("model"), py::arg("com"), py::arg("N"), py::arg("d"), py::arg("dt"),
            py::arg("gain") = 1.0)
@@ -134,7 +134,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const model::Vector6d& max,
                        const std::string& base) {
              checkNotNull(model.get(), "CartesianVelocity: model");
-             return std::make_shared<CartesianVelocity>(std::move(name), *model, link, max, base);
+             return std::make_shared<CartesianVelocity>(std::move(name), model, link, max, base);
            }),
            py::arg("name"), py::arg("model"), py::arg("link"), py::arg("twist_max"), py::arg("base_link") = "world")
       .def("setLimits", &CartesianVelocity::setLimits, py::arg("twist_max"));
@@ -142,7 +142,7 @@ void bindVelocity(py::module_& m) {
   py::class_<CoMVelocity, Constraint, CoMVelocity::Ptr>(m, "CoMVelocity")
       .def(py::init([](const ModelPtr& model, const Vector3d& max, std::string name) {
              checkNotNull(model.get(), "CoMVelocity: model");
-             return std::make_shared<CoMVelocity>(*model, max, std::move(name));
+             return std::make_shared<CoMVelocity>(model, max, std::move(name));
            }),
            py::arg("model"), py::arg("velocity_max"), py::arg("name") = "com_velocity")
       .def("setLimits", &CoMVelocity::setLimits, py::arg("velocity_max"));
@@ -151,14 +151,14 @@ void bindVelocity(py::module_& m) {
       .def(py::init([](const ModelPtr& model, const std::vector<std::string>& links, double dt, double margin,
                        double gain, std::string name) {
              checkNotNull(model.get(), "ConvexHull: model");
-             return std::make_shared<ConvexHull>(*model, links, dt, margin, gain, std::move(name));
+             return std::make_shared<ConvexHull>(model, links, dt, margin, gain, std::move(name));
            }),
            py::arg("model"), py::arg("links"), py::arg("dt"), py::arg("margin") = 0.0, py::arg("gain") = 1.0,
            py::arg("name") = "convex_hull")
       .def(py::init([](const ModelPtr& model, const std::vector<std::string>& links,
                        const std::vector<Vector3d>& points, double dt, double margin, double gain, std::string name) {
              checkNotNull(model.get(), "ConvexHull: model");
-             return std::make_shared<ConvexHull>(*model, links, points, dt, margin, gain, std::move(name));
+             return std::make_shared<ConvexHull>(model, links, points, dt, margin, gain, std::move(name));
            }),
            py::arg("model"), py::arg("links"), py::arg("points"), py::arg("dt"), py::arg("margin") = 0.0,
            py::arg("gain") = 1.0, py::arg("name") = "convex_hull")
@@ -177,7 +177,7 @@ void bindVelocity(py::module_& m) {
   py::class_<JointLimits, Constraint, JointLimits::Ptr>(m, "JointLimits")
       .def(py::init([](const ModelPtr& model, double dt, double gain, std::string name) {
              checkNotNull(model.get(), "JointLimits: model");
-             return std::make_shared<JointLimits>(*model, dt, gain, std::move(name));
+             return std::make_shared<JointLimits>(model, dt, gain, std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("gain") = 1.0, py::arg("name") = "joint_limits")
       .def("setLimits", &JointLimits::setLimits, py::arg("q_min"), py::arg("q_max"))
@@ -197,7 +197,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init([](const ModelPtr& model, double dt, double a_max, std::vector<Constraint::Ptr> within,
                        std::string name) {
              checkNotNull(model.get(), "AccelerationLimits: model");
-             return std::make_shared<AccelerationLimits>(*model, dt, a_max, std::move(within), std::move(name));
+             return std::make_shared<AccelerationLimits>(model, dt, a_max, std::move(within), std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("a_max"), py::arg("within") = std::vector<Constraint::Ptr>{},
            py::arg("name") = "acceleration_limits")
@@ -211,7 +211,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init([](const ModelPtr& model, double dt, double j_max, std::vector<Constraint::Ptr> within,
                        std::string name) {
              checkNotNull(model.get(), "JerkLimits: model");
-             return std::make_shared<JerkLimits>(*model, dt, j_max, std::move(within), std::move(name));
+             return std::make_shared<JerkLimits>(model, dt, j_max, std::move(within), std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("j_max"), py::arg("within") = std::vector<Constraint::Ptr>{},
            py::arg("name") = "jerk_limits")
@@ -222,7 +222,7 @@ void bindVelocity(py::module_& m) {
   py::class_<VelocityLimits, Constraint, VelocityLimits::Ptr>(m, "VelocityLimits")
       .def(py::init([](const ModelPtr& model, double scale, std::string name) {
              checkNotNull(model.get(), "VelocityLimits: model");
-             return std::make_shared<VelocityLimits>(*model, scale, std::move(name));
+             return std::make_shared<VelocityLimits>(model, scale, std::move(name));
            }),
            py::arg("model"), py::arg("scale") = 1.0, py::arg("name") = "velocity_limits")
       .def("setLimits", &VelocityLimits::setLimits, py::arg("v_max"))
@@ -234,7 +234,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init([](const ModelPtr& model, double dt, double scale, std::vector<std::string> links, std::string name,
                        bool require_urdf_limits) {
              checkNotNull(model.get(), "TorqueLimits: model");
-             return std::make_shared<TorqueLimits>(*model, dt, scale, std::move(links), std::move(name), require_urdf_limits);
+             return std::make_shared<TorqueLimits>(model, dt, scale, std::move(links), std::move(name), require_urdf_limits);
            }),
            py::arg("model"), py::arg("dt"), py::arg("scale") = 1.0, py::arg("wrench_links") = std::vector<std::string>{},
            py::arg("name") = "torque_limits", py::arg("require_urdf_limits") = true)
@@ -271,7 +271,7 @@ void bindForceConstraints(py::module_& m) {
   py::class_<CoP, Constraint, CoP::Ptr>(m, "CoP")
       .def(py::init([](const ContactsPtr& contacts, const Rectangle& r, std::string name) {
              checkNotNull(contacts.get(), "CoP: contacts");
-             return std::make_shared<CoP>(*contacts, r, std::move(name));
+             return std::make_shared<CoP>(contacts, r, std::move(name));
            }),
            py::arg("contacts"), py::arg("rectangle"), py::arg("name") = "cop")
       .def("setRectangle", &CoP::setRectangle, py::arg("link"), py::arg("rectangle"))
@@ -290,13 +290,13 @@ void bindForceConstraints(py::module_& m) {
   py::class_<FrictionCones, Constraint, FrictionCones::Ptr>(m, "FrictionCones")
       .def(py::init([](const ContactsPtr& contacts, double mu, ConeLinearization lin, double f_min, std::string name) {
              checkNotNull(contacts.get(), "FrictionCones: contacts");
-             return std::make_shared<FrictionCones>(*contacts, mu, lin, f_min, std::move(name));
+             return std::make_shared<FrictionCones>(contacts, mu, lin, f_min, std::move(name));
            }),
            py::arg("contacts"), py::arg("mu"), py::arg("linearization") = ConeLinearization::Inscribed,
            py::arg("min_normal_force") = 0.0, py::arg("name") = "friction_cones")
       .def(py::init([](const ContactsPtr& contacts, CRef mu, ConeLinearization lin, double f_min, std::string name) {
              checkNotNull(contacts.get(), "FrictionCones: contacts");
-             return std::make_shared<FrictionCones>(*contacts, mu, lin, f_min, std::move(name));
+             return std::make_shared<FrictionCones>(contacts, mu, lin, f_min, std::move(name));
            }),
            py::arg("contacts"), py::arg("mu"), py::arg("linearization") = ConeLinearization::Inscribed,
            py::arg("min_normal_force") = 0.0, py::arg("name") = "friction_cones")
@@ -318,7 +318,7 @@ void bindForceConstraints(py::module_& m) {
   py::class_<NormalTorque, Constraint, NormalTorque::Ptr>(m, "NormalTorque")
       .def(py::init([](const ContactsPtr& contacts, double X, double Y, double mu, std::string name) {
              checkNotNull(contacts.get(), "NormalTorque: contacts");
-             return std::make_shared<NormalTorque>(*contacts, X, Y, mu, std::move(name));
+             return std::make_shared<NormalTorque>(contacts, X, Y, mu, std::move(name));
            }),
            py::arg("contacts"), py::arg("half_length_x"), py::arg("half_length_y"), py::arg("mu"),
            py::arg("name") = "normal_torque");
@@ -326,12 +326,12 @@ void bindForceConstraints(py::module_& m) {
   py::class_<WrenchLimits, Constraint, WrenchLimits::Ptr>(m, "WrenchLimits")
       .def(py::init([](const ContactsPtr& contacts, double limit, std::string name) {
              checkNotNull(contacts.get(), "WrenchLimits: contacts");
-             return std::make_shared<WrenchLimits>(*contacts, limit, std::move(name));
+             return std::make_shared<WrenchLimits>(contacts, limit, std::move(name));
            }),
            py::arg("contacts"), py::arg("limit"), py::arg("name") = "wrench_limits")
       .def(py::init([](const ContactsPtr& contacts, CRef lower, CRef upper, std::string name) {
              checkNotNull(contacts.get(), "WrenchLimits: contacts");
-             return std::make_shared<WrenchLimits>(*contacts, lower, upper, std::move(name));
+             return std::make_shared<WrenchLimits>(contacts, lower, upper, std::move(name));
            }),
            py::arg("contacts"), py::arg("lower"), py::arg("upper"), py::arg("name") = "wrench_limits")
       .def("setLimits", &WrenchLimits::setLimits, py::arg("link"), py::arg("lower"), py::arg("upper"));

@@ -2,7 +2,7 @@
 // (Postural, Cartesian, CoM, Contact, AngularMomentum, DynamicFeasibility), mot.constraints.acceleration
 // (TorqueLimits, JointLimits, VelocityLimits) and
 // mot.dynamics.InverseDynamics. Each C++ object shares the ownership of its model and Contacts itself
-// (mot/common/shared_owner.h).
+// (mot/common/shared_ref.h).
 #include "common.h"
 #include "mot/constraints/acceleration/joint_limits.h"
 #include "mot/constraints/acceleration/torque_limits.h"
@@ -83,7 +83,7 @@ void bindAccelerationTasks(py::module_ m) {
              checkNotNull(model.get(), "acceleration.Postural: model");
              if (coordinates != "all" && coordinates != "joints")
                throw std::invalid_argument("acceleration.Postural: coordinates must be 'all' or 'joints', got '" + coordinates + "'");
-             return std::make_shared<acc::Postural>(*model, std::move(name),
+             return std::make_shared<acc::Postural>(model, std::move(name),
                                              coordinates == "all" ? acc::Postural::Coordinates::All
                                                                   : acc::Postural::Coordinates::Joints);
            }),
@@ -96,7 +96,7 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::Cartesian, acc::AccelerationTask, acc::Cartesian::Ptr>(m, "Cartesian")
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const std::string& base_link) {
              checkNotNull(model.get(), "acceleration.Cartesian: model");
-             return std::make_shared<acc::Cartesian>(std::move(name), *model, link, base_link);
+             return std::make_shared<acc::Cartesian>(std::move(name), model, link, base_link);
            }),
            py::arg("name"), py::arg("model"), py::arg("link"), py::arg("base_link") = "world")
       .def("setReference", [](acc::Cartesian& t, const Eigen::Matrix4d& T) { t.setReference(toIsometry(T, "acceleration.Cartesian.setReference")); },
@@ -119,7 +119,7 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::Com, acc::AccelerationTask, acc::Com::Ptr>(m, "CoM")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "acceleration.CoM: model");
-             return std::make_shared<acc::Com>(*model, std::move(name));
+             return std::make_shared<acc::Com>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "com")
       .def("setReference", py::overload_cast<const Eigen::Vector3d&>(&acc::Com::setReference), py::arg("position"))
@@ -131,13 +131,13 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::Contact, acc::AccelerationTask, acc::Contact::Ptr>(m, "Contact")
       .def(py::init([](const ModelPtr& model, const std::string& link, force::ContactType type, std::string name) {
              checkNotNull(model.get(), "acceleration.Contact: model");
-             return std::make_shared<acc::Contact>(*model, link, type, std::move(name));
+             return std::make_shared<acc::Contact>(model, link, type, std::move(name));
            }),
            py::arg("model"), py::arg("link"), py::arg("type") = force::ContactType::Surface, py::arg("name") = "");
   py::class_<acc::Gaze, acc::AccelerationTask, acc::Gaze::Ptr>(m, "Gaze", "A link's axis pointed at a target (mot/tasks/acceleration/gaze.h).")
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const Eigen::Vector3d& axis) {
              checkNotNull(model.get(), "acceleration.Gaze: model");
-             return std::make_shared<acc::Gaze>(std::move(name), *model, link, axis);
+             return std::make_shared<acc::Gaze>(std::move(name), model, link, axis);
            }),
            py::arg("name"), py::arg("model"), py::arg("link"), py::arg("axis") = Eigen::Vector3d::UnitX().eval())
       .def("setTarget", &acc::Gaze::setTarget, py::arg("target"))
@@ -150,7 +150,7 @@ void bindAccelerationTasks(py::module_ m) {
   py::class_<acc::AngularMomentum, acc::AccelerationTask, acc::AngularMomentum::Ptr>(m, "AngularMomentum")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "acceleration.AngularMomentum: model");
-             return std::make_shared<acc::AngularMomentum>(*model, std::move(name));
+             return std::make_shared<acc::AngularMomentum>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "angular_momentum")
       .def("setReference", &acc::AngularMomentum::setReference, py::arg("L_ref"),
@@ -160,7 +160,7 @@ void bindAccelerationTasks(py::module_ m) {
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts, std::string name) {
              checkNotNull(model.get(), "DynamicFeasibility: model");
              checkNotNull(contacts.get(), "DynamicFeasibility: contacts");
-             return std::make_shared<acc::DynamicFeasibility>(*model, *contacts, std::move(name));
+             return std::make_shared<acc::DynamicFeasibility>(model, contacts, std::move(name));
            }),
            py::arg("model"), py::arg("contacts"), py::arg("name") = "dynamics");
 }
@@ -172,7 +172,7 @@ void bindAccelerationConstraints(py::module_ m) {
       m, "JointLimits", "Position limits as viable bounds on q̈ (mot/constraints/acceleration/joint_limits.h).")
       .def(py::init([](const ModelPtr& model, double dt, double a_max, std::string name) {
              checkNotNull(model.get(), "acceleration.JointLimits: model");
-             return std::make_shared<JointLimits>(*model, dt, a_max, std::move(name));
+             return std::make_shared<JointLimits>(model, dt, a_max, std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("a_max"), py::arg("name") = "JointLimits")
       .def("accelerationLimits", &JointLimits::accelerationLimits, kCopy)
@@ -184,7 +184,7 @@ void bindAccelerationConstraints(py::module_ m) {
       m, "VelocityLimits", "Velocity limits as bounds on q̈ (mot/constraints/acceleration/velocity_limits.h).")
       .def(py::init([](const ModelPtr& model, double dt, double scale, std::string name) {
              checkNotNull(model.get(), "acceleration.VelocityLimits: model");
-             return std::make_shared<VelocityLimits>(*model, dt, scale, std::move(name));
+             return std::make_shared<VelocityLimits>(model, dt, scale, std::move(name));
            }),
            py::arg("model"), py::arg("dt"), py::arg("scale") = 1.0, py::arg("name") = "VelocityLimits");
   using constraints::acceleration::TorqueLimits;
@@ -192,8 +192,8 @@ void bindAccelerationConstraints(py::module_ m) {
       m, "TorqueLimits", "τ = S (M q̈ + h − Σ Jᵀw) within the effort limits (mot/constraints/acceleration/torque_limits.h).")
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts, double scale, std::string name) {
              checkNotNull(model.get(), "acceleration.TorqueLimits: model");
-             if (contacts) return std::make_shared<TorqueLimits>(*model, *contacts, scale, std::move(name));
-             return std::make_shared<TorqueLimits>(*model, scale, std::move(name));
+             if (contacts) return std::make_shared<TorqueLimits>(model, contacts, scale, std::move(name));
+             return std::make_shared<TorqueLimits>(model, scale, std::move(name));
            }),
            py::arg("model"), py::arg("contacts") = ContactsPtr(), py::arg("scale") = 1.0, py::arg("name") = "TorqueLimits")
       .def("setLimits", &TorqueLimits::setLimits, py::arg("tau_max"))
@@ -206,8 +206,8 @@ void bindInverseDynamics(py::module_ m) {
                                                               "τ = S (M q̈ + h − Σ Jᵀw) (mot/dynamics/inverse_dynamics.h).")
       .def(py::init([](const ModelPtr& model, const ContactsPtr& contacts) {
              checkNotNull(model.get(), "InverseDynamics: model");
-             if (contacts) return std::make_shared<InverseDynamics>(*model, *contacts);
-             return std::make_shared<InverseDynamics>(*model);
+             if (contacts) return std::make_shared<InverseDynamics>(model, contacts);
+             return std::make_shared<InverseDynamics>(model);
            }),
            py::arg("model"), py::arg("contacts") = ContactsPtr())
       .def("compute", &InverseDynamics::compute, py::arg("qddot"), py::arg("wrenches"))

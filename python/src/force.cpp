@@ -1,5 +1,5 @@
 // mot.force: Contacts, the force variables of a contact problem. A Contacts object shares its model's
-// ownership, and the force tasks/constraints built on it share the Contacts' (mot/common/shared_owner.h).
+// ownership, and the force tasks/constraints built on it share the Contacts' (mot/common/shared_ref.h).
 #include "common.h"
 
 namespace mot::python {
@@ -16,7 +16,7 @@ void bindForce(py::module_& root) {
                                     "x = [w_1; ...; w_k], w_i = [f_i; tau_i] (world frame) or f_i for point contacts.")
       .def(py::init([](const ModelPtr& model, std::vector<std::string> links, ContactType type) {
              checkNotNull(model.get(), "Contacts: model");
-             return std::make_shared<Contacts>(*model, std::move(links), type);
+             return std::make_shared<Contacts>(model, std::move(links), type);
            }),
            py::arg("model"), py::arg("links"), py::arg("type") = ContactType::Surface)
       .def("type", &Contacts::type)

@@ -38,11 +38,10 @@ void bindIo(py::module_& m) {
       io, "LoadedProblem",
       "A problem file built: model, contacts, tasks, constraints, stack, solver and run settings "
       "(mot/io/problem_file.h). Everything it hands out keeps it alive.")
-      .def("model", [](const ProblemPtr& p) { return into<model::ModelInterface>(p, &p->model()); })
+      // The model and contacts are shared, as the tasks built on them share them (mot/common/shared_ref.h).
+      .def("model", &io::LoadedProblem::modelPtr)
       .def("contacts",
-           [](const ProblemPtr& p) -> ContactsPtr {
-             return p->contacts() ? into(p, const_cast<force::Contacts*>(p->contacts())) : nullptr;
-           },
+           [](const ProblemPtr& p) -> ContactsPtr { return std::const_pointer_cast<force::Contacts>(p->contacts()); },
            "None for a velocity problem.")
       .def("layout", &io::LoadedProblem::layout, py::return_value_policy::reference_internal)
       .def("autoStack", [](const ProblemPtr& p) { return into(p, &p->autoStack()); })
@@ -50,7 +49,7 @@ void bindIo(py::module_& m) {
       .def("isForceProblem", &io::LoadedProblem::isForceProblem)
       .def("isInverseDynamics", &io::LoadedProblem::isInverseDynamics)
       .def("initialConfiguration", &io::LoadedProblem::initialConfiguration, py::return_value_policy::copy)
-      // A task or constraint holds its own model and contacts (mot/common/shared_owner.h): handed out as is.
+      // A task or constraint holds its own model and contacts (mot/common/shared_ref.h): handed out as is.
       .def("task", &io::LoadedProblem::task, py::arg("name"),
            "The task by its name in the file (not its `indices` selection).")
       .def("constraint", &io::LoadedProblem::constraint, py::arg("name"))

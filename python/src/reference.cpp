@@ -36,14 +36,14 @@ py::tuple squat(const std::string& models, const Eigen::Ref<const Eigen::VectorX
   model->update();
 
   using namespace mot::tasks::velocity;
-  auto lfoot = std::make_shared<Cartesian>("LFoot", *model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("RFoot", *model, "r_sole");
-  auto com = std::make_shared<Com>(*model);
-  auto lwrist = std::make_shared<Cartesian>("LWrist", *model, "l_wrist", "Waist");
-  auto rwrist = std::make_shared<Cartesian>("RWrist", *model, "r_wrist", "Waist");
-  auto posture = std::make_shared<Postural>(*model);
-  auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(*model, kDt);
-  auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model);
+  auto lfoot = std::make_shared<Cartesian>("LFoot", model, "l_sole");
+  auto rfoot = std::make_shared<Cartesian>("RFoot", model, "r_sole");
+  auto com = std::make_shared<Com>(model);
+  auto lwrist = std::make_shared<Cartesian>("LWrist", model, "l_wrist", "Waist");
+  auto rwrist = std::make_shared<Cartesian>("RWrist", model, "r_wrist", "Waist");
+  auto posture = std::make_shared<Postural>(model);
+  auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(model, kDt);
+  auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);
   for (auto* task : {lfoot.get(), rfoot.get(), lwrist.get(), rwrist.get()}) task->setLambda(50.0);
   com->setLambda(50.0);
   posture->setLambda(5.0);
@@ -78,10 +78,10 @@ Eigen::VectorXd twoRocks(const std::string& models) {
   model->update();
 
   using namespace mot::constraints::force;
-  auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
-  auto com = std::make_shared<mot::tasks::force::Com>(*contacts);
-  auto cones = std::make_shared<FrictionCones>(*contacts, 0.5, ConeLinearization::PerAxis);
-  auto limits = std::make_shared<WrenchLimits>(*contacts, 300.0);
+  auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
+  auto com = std::make_shared<mot::tasks::force::Com>(contacts);
+  auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
+  auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
   mot::stack::AutoStack with_cones(com << (cones + limits));
   with_cones.update();
   mot::solvers::IhqpOptions options;

@@ -117,7 +117,7 @@ void bindVelocity(py::module_& m) {
   py::class_<Cartesian, Task, Cartesian::Ptr>(m, "Cartesian")
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& distal, const std::string& base) {
              checkNotNull(model.get(), "Cartesian: model");
-             return std::make_shared<Cartesian>(std::move(name), *model, distal, base);
+             return std::make_shared<Cartesian>(std::move(name), model, distal, base);
            }),
            py::arg("name"), py::arg("model"), py::arg("distal_link"), py::arg("base_link") = "world")
       .def(
@@ -148,7 +148,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& distal, const std::string& sensor,
                        double dt, const std::string& base) {
              checkNotNull(model.get(), "CartesianAdmittance: model");
-             return std::make_shared<CartesianAdmittance>(std::move(name), *model, distal, sensor, dt, base);
+             return std::make_shared<CartesianAdmittance>(std::move(name), model, distal, sensor, dt, base);
            }),
            py::arg("name"), py::arg("model"), py::arg("distal_link"), py::arg("sensor_link"), py::arg("dt"),
            py::arg("base_link") = "world")
@@ -169,7 +169,7 @@ void bindVelocity(py::module_& m) {
   py::class_<Com, Task, Com::Ptr>(m, "Com")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "Com: model");
-             return std::make_shared<Com>(*model, std::move(name));
+             return std::make_shared<Com>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "com")
       .def("setReference", py::overload_cast<const Vector3d&>(&Com::setReference), py::arg("position"))
@@ -184,7 +184,7 @@ void bindVelocity(py::module_& m) {
   py::class_<Gaze, Task, Gaze::Ptr>(m, "Gaze")
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const Vector3d& axis) {
              checkNotNull(model.get(), "Gaze: model");
-             return std::make_shared<Gaze>(std::move(name), *model, link, axis);
+             return std::make_shared<Gaze>(std::move(name), model, link, axis);
            }),
            py::arg("name"), py::arg("model"), py::arg("link"), py::arg("axis") = Vector3d::UnitX())
       .def("setTarget", &Gaze::setTarget, py::arg("target_world"))
@@ -195,7 +195,7 @@ void bindVelocity(py::module_& m) {
   py::class_<LinearMomentum, Task, LinearMomentum::Ptr>(m, "LinearMomentum")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "LinearMomentum: model");
-             return std::make_shared<LinearMomentum>(*model, std::move(name));
+             return std::make_shared<LinearMomentum>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "linear_momentum")
       .def("setReference", &LinearMomentum::setReference, py::arg("P_ref"))
@@ -204,7 +204,7 @@ void bindVelocity(py::module_& m) {
   py::class_<AngularMomentum, Task, AngularMomentum::Ptr>(m, "AngularMomentum")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "AngularMomentum: model");
-             return std::make_shared<AngularMomentum>(*model, std::move(name));
+             return std::make_shared<AngularMomentum>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "angular_momentum")
       .def("setReference", &AngularMomentum::setReference, py::arg("L_ref"))
@@ -214,7 +214,7 @@ void bindVelocity(py::module_& m) {
                                                         "NOTE: update() perturbs and restores the model.")
       .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const std::string& base) {
              checkNotNull(model.get(), "Manipulability: model");
-             return std::make_shared<Manipulability>(std::move(name), *model, link, base);
+             return std::make_shared<Manipulability>(std::move(name), model, link, base);
            }),
            py::arg("name"), py::arg("model"), py::arg("link"), py::arg("base_link") = "world")
       .def("manipulability", &Manipulability::manipulability)
@@ -225,7 +225,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init<int, std::string>(), py::arg("n"), py::arg("name") = "minimum_acceleration")
       .def(py::init([](const ModelPtr& model, std::string name) {  // reads nv only: no reference kept
              checkNotNull(model.get(), "MinimumAcceleration: model");
-             return std::make_shared<MinimumAcceleration>(*model, std::move(name));
+             return std::make_shared<MinimumAcceleration>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "minimum_acceleration")
       .def("setPreviousSolution", &MinimumAcceleration::setPreviousSolution, py::arg("x"))
@@ -235,7 +235,7 @@ void bindVelocity(py::module_& m) {
                                                       "NOTE: update() perturbs and restores the model.")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "MinimumEffort: model");
-             return std::make_shared<MinimumEffort>(*model, std::move(name));
+             return std::make_shared<MinimumEffort>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "minimum_effort")
       .def("effort", &MinimumEffort::effort)
@@ -246,7 +246,7 @@ void bindVelocity(py::module_& m) {
       .def(py::init<int, std::string>(), py::arg("n"), py::arg("name") = "minimum_velocity")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "MinimumVelocity: model");
-             return std::make_shared<MinimumVelocity>(*model, std::move(name));
+             return std::make_shared<MinimumVelocity>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "minimum_velocity");
 
@@ -255,7 +255,7 @@ void bindVelocity(py::module_& m) {
              checkNotNull(model.get(), "Postural: model");
              if (coordinates != "all" && coordinates != "joints")
                throw std::invalid_argument("Postural: coordinates must be 'all' or 'joints', got '" + coordinates + "'");
-             return std::make_shared<Postural>(*model, std::move(name),
+             return std::make_shared<Postural>(model, std::move(name),
                                         coordinates == "joints" ? Postural::Coordinates::Joints : Postural::Coordinates::All);
            }),
            py::arg("model"), py::arg("name") = "postural", py::arg("coordinates") = "all",
@@ -280,7 +280,7 @@ void bindVelocity(py::module_& m) {
              if (measurement != "joint_torque" && measurement != "external_torque")
                throw std::invalid_argument("JointAdmittance: measurement must be 'joint_torque' or 'external_torque', got '" +
                                            measurement + "'");
-             return std::make_shared<JointAdmittance>(*model, dt, std::move(name),
+             return std::make_shared<JointAdmittance>(model, dt, std::move(name),
                  coordinates == "joints" ? Postural::Coordinates::Joints : Postural::Coordinates::All,
                  measurement == "joint_torque" ? JointAdmittance::Measurement::JointTorque
                                                : JointAdmittance::Measurement::ExternalTorque);
@@ -306,7 +306,7 @@ void bindForceTasks(py::module_& m) {
   py::class_<Com, Task, Com::Ptr>(m, "Com", "Centroidal dynamics the contact wrenches must realise.")
       .def(py::init([](const ContactsPtr& contacts, std::string name) {
              checkNotNull(contacts.get(), "force.Com: contacts");
-             return std::make_shared<Com>(*contacts, std::move(name));
+             return std::make_shared<Com>(contacts, std::move(name));
            }),
            py::arg("contacts"), py::arg("name") = "force_com")
       .def("setAccelerationReference", &Com::setAccelerationReference, py::arg("acceleration"))
@@ -318,7 +318,7 @@ void bindForceTasks(py::module_& m) {
   py::class_<Wrench, Task, Wrench::Ptr>(m, "Wrench")
       .def(py::init([](const ContactsPtr& contacts, const std::string& link, std::string name) {
              checkNotNull(contacts.get(), "force.Wrench: contacts");
-             return std::make_shared<Wrench>(*contacts, link, std::move(name));
+             return std::make_shared<Wrench>(contacts, link, std::move(name));
            }),
            py::arg("contacts"), py::arg("link"), py::arg("name") = "")
       .def("setReference", &Wrench::setReference, py::arg("wrench"))
@@ -327,7 +327,7 @@ void bindForceTasks(py::module_& m) {
   py::class_<Wrenches, Task, std::shared_ptr<Wrenches>>(m, "Wrenches")
       .def(py::init([](const ContactsPtr& contacts, std::string name) {
              checkNotNull(contacts.get(), "force.Wrenches: contacts");
-             return std::make_shared<Wrenches>(*contacts, std::move(name));
+             return std::make_shared<Wrenches>(contacts, std::move(name));
            }),
            py::arg("contacts"), py::arg("name") = "wrenches")
       .def("setReference", py::overload_cast<CRef>(&Wrenches::setReference), py::arg("wrenches"))
@@ -338,7 +338,7 @@ void bindForceTasks(py::module_& m) {
   py::class_<Regularization, Wrenches, std::shared_ptr<Regularization>>(m, "Regularization")
       .def(py::init([](const ContactsPtr& contacts, double weight, std::string name) {
              checkNotNull(contacts.get(), "force.Regularization: contacts");
-             return std::make_shared<Regularization>(*contacts, weight, std::move(name));
+             return std::make_shared<Regularization>(contacts, weight, std::move(name));
            }),
            py::arg("contacts"), py::arg("weight") = 1e-3, py::arg("name") = "wrench_regularization");
 }

@@ -3,36 +3,36 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::dynamics {
 namespace {
 
-const force::Contacts* checkedContacts(const model::ModelInterface& model, const force::Contacts& contacts) {
-  if (&contacts.model() != &model)
+std::shared_ptr<const force::Contacts> checkedContacts(const model::ModelInterface& model,
+                                                       const force::ContactsRef& contacts) {
+  if (&contacts->model() != &model)
     throw std::invalid_argument("InverseDynamics: the contacts are built on another model");
-  return &contacts;
+  return contacts.ptr();
 }
 
 }  // namespace
 
-InverseDynamics::InverseDynamics(const model::ModelInterface& model)
-    : InverseDynamics(model, nullptr) {}
+InverseDynamics::InverseDynamics(model::ModelRef model)
+    : InverseDynamics(model, nullptr, Checked{}) {}
 
-InverseDynamics::InverseDynamics(const model::ModelInterface& model, const force::Contacts* contacts)
-    : model_owner_(ownerOf(model, "InverseDynamics", "model")),
-      contacts_owner_(contacts ? ownerOf(*contacts, "InverseDynamics", "contacts") : nullptr),
+InverseDynamics::InverseDynamics(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts, Checked)
+    : model_owner_(model.ptr()),
+      contacts_owner_(contacts),
       model_(model),
-      contacts_(contacts),
-      nu_(model.nu()),
-      eom_(model, contacts) {
-  Mqdd_.setZero(model.nv());
-  jtw_.setZero(model.nv());
-  tau_full_.setZero(model.nv());
+      contacts_(contacts.get()),
+      nu_(model->nu()),
+      eom_(model, contacts.get()) {
+  Mqdd_.setZero(model->nv());
+  jtw_.setZero(model->nv());
+  tau_full_.setZero(model->nv());
 }
 
-InverseDynamics::InverseDynamics(const model::ModelInterface& model, const force::Contacts& contacts)
-    : InverseDynamics(model, checkedContacts(model, contacts)) {}
+InverseDynamics::InverseDynamics(model::ModelRef model, force::ContactsRef contacts)
+    : InverseDynamics(model, checkedContacts(model, contacts), Checked{}) {}
 
 void InverseDynamics::compute(const Eigen::Ref<const Eigen::VectorXd>& qddot,
                               const Eigen::Ref<const Eigen::VectorXd>& wrenches) {

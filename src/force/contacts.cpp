@@ -4,12 +4,11 @@
 #include <stdexcept>
 
 #include "mot/common/names.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::force {
 
-Contacts::Contacts(const model::ModelInterface& model, std::vector<std::string> links, ContactType type)
-    : model_owner_(ownerOf(model, "Contacts", "model")), model_(model), links_(std::move(links)), type_(type) {
+Contacts::Contacts(model::ModelRef model, std::vector<std::string> links, ContactType type)
+    : model_owner_(model.ptr()), model_(model), links_(std::move(links)), type_(type) {
   if (links_.empty()) throw std::invalid_argument("Contacts: no contact link given");
   for (std::size_t i = 0; i < links_.size(); ++i) {
     if (std::find(links_.begin(), links_.begin() + static_cast<std::ptrdiff_t>(i), links_[i]) !=

@@ -493,7 +493,7 @@ class ProblemLoader {
       const int i = attempt(t, [&] { return findNameOrThrow(t.string(), {"surface", "point"}, "contact type"); });
       type = i == 0 ? force::ContactType::Surface : force::ContactType::Point;
     }
-    p_.contacts_ = attempt(c, [&] { return std::make_shared<force::Contacts>(model, links, type); });
+    p_.contacts_ = attempt(c, [&] { return std::make_shared<force::Contacts>(p_.model_, links, type); });
   }
 
   // ---- the variables: x's layout (mot/stack/layout.h), named or inferred from the contacts ----
@@ -521,7 +521,7 @@ class ProblemLoader {
 
   detail::BuildContext buildContext(const Reader& run_node) {
     LoadedProblem& p = p_;
-    detail::BuildContext context{*p.model_, p.contacts_.get(), p.q0_, p.run_.dt, p.run_.present && run_node.has("dt"),
+    detail::BuildContext context{p.model_, p.contacts_, p.q0_, p.run_.dt, p.run_.present && run_node.has("dt"),
                                  {}, p.model_path_, p.sim_.options.world};
     context.acceleration = p.variables_ == Variables::InverseDynamics;  // each task at its blocks' columns
     context.earlier_constraint = [&p](const Reader& at) -> constraints::Constraint::Ptr {

@@ -456,7 +456,7 @@ std::string replayJson(const LoadedProblem& p, const Log& log, const ReplayOptio
 }
 
 std::string replayJsonForce(const LoadedProblem& p, const Eigen::VectorXd& x, const ReplayOptions& options) {
-  const auto* contacts = p.contacts();
+  const auto contacts = p.contacts();
   if (!contacts) throw std::invalid_argument("replayJsonForce: " + p.path() + " is not a force problem");
   if (x.size() != contacts->n())
     throw std::invalid_argument("replayJsonForce: the solution has " + std::to_string(x.size()) + " values, the contacts " +

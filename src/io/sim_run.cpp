@@ -191,7 +191,7 @@ SimResult runSimulation(LoadedProblem& p, const RunOptions& run_options) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(id ? p.autoStack().n() : 0), tau = Eigen::VectorXd::Zero(nv);
   std::optional<dynamics::InverseDynamics> inverse_dynamics;
   if (id) {
-    inverse_dynamics.emplace(model, *p.contacts());
+    inverse_dynamics.emplace(p.modelPtr(), p.contacts());
     result.max_tracking.resize(0);  // no servo reference to track
   }
   TimeStats solve_times(run.cycles), cycle_times(run.cycles);

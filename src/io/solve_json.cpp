@@ -55,7 +55,7 @@ Json wrenches(const LoadedProblem& p, const Eigen::VectorXd& x) {
 // The actuated joints' torques of an inverse-dynamics solution (mot/dynamics/inverse_dynamics.h), by joint.
 Json torques(const LoadedProblem& p, const Eigen::VectorXd& x) {
   if (x.size() != p.layout().n()) return nullptr;
-  dynamics::InverseDynamics id(p.model(), *p.contacts());
+  dynamics::InverseDynamics id(p.modelPtr(), p.contacts());
   const int nv = p.model().nv();
   id.compute(x.head(nv), x.tail(x.size() - nv));
   Json out = Json::object();

@@ -181,7 +181,7 @@ Eigen::VectorXd postureReference(const Reader& r, const BuildContext& c) {
   r.requireMap("a posture (joint name: value)");
   Eigen::VectorXd q = c.q0;
   for (const auto& [joint, value] : r.entries()) {
-    const int iq = attempt(value, [&, &joint = joint] { return c.model.jointIndexQ(joint); });
+    const int iq = attempt(value, [&, &joint = joint] { return c.model->jointIndexQ(joint); });
     q[iq] = value.number();
   }
   return q;
@@ -195,14 +195,14 @@ void posturalReference(vt::Postural& t, const Reader& s, const BuildContext& c) 
 // others the URDF's effort; every joint must end with one > 0. The floating base's entries are the URDF's.
 Eigen::VectorXd torqueLimits(const Reader& r, const BuildContext& c) {
   Eigen::VectorXd limits = jointValues(r, c.model, -1.0);
-  for (int i = 0; i < c.model.nv(); ++i)
+  for (int i = 0; i < c.model->nv(); ++i)
     if (limits[i] < 0) {
-      const double e = c.model.effortMax()[i];
+      const double e = c.model->effortMax()[i];
       limits[i] = std::isfinite(e) && e > 0 ? e : -1.0;
     }
-  for (int i = c.model.isFloatingBase() ? 6 : 0; i < c.model.nv(); ++i)
+  for (int i = c.model->isFloatingBase() ? 6 : 0; i < c.model->nv(); ++i)
     if (!(limits[i] > 0))
-      r.fail("joint '" + c.model.jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
+      r.fail("joint '" + c.model->jointNameOfV(i) + "' needs a torque limit > 0 (the URDF gives none)");
   return limits;
 }
 
@@ -306,7 +306,7 @@ const std::vector<TaskType>& velocityTasks() {
            return std::make_shared<vt::JointAdmittance>(c.model, dt, name, posturalCoordinates(s), measurement);
          });
          posturalReference(*t, s, c);
-         const int first = c.model.isFloatingBase() ? 6 : 0;
+         const int first = c.model->isFloatingBase() ? 6 : 0;
          // Per joint (or SRDF group), with `default`; the floating base's entries stay 0.
          auto joints = [&](const Reader& r) {
            Eigen::VectorXd x = jointValues(r, c.model, 0.0);
@@ -331,7 +331,7 @@ const std::vector<TaskType>& velocityTasks() {
              return 0;
            });
          if (s.has("torque_reference")) {
-           const Eigen::VectorXd tau_ref = s["torque_reference"].vector(c.model.nv());
+           const Eigen::VectorXd tau_ref = s["torque_reference"].vector(c.model->nv());
            attempt(s["torque_reference"], [&] {
              t->setTorqueReference(tau_ref);
              return 0;
@@ -415,12 +415,12 @@ const std::vector<TaskType>& forceTasks() {
         {"kd", "1/s (0)"},
         {"angular_momentum_rate", "[3] N m"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto t = std::make_shared<ft::Com>(*c.contacts, name);
+         auto t = std::make_shared<ft::Com>(c.contacts, name);
          if (s.has("acceleration_reference")) t->setAccelerationReference(vector3(s["acceleration_reference"]));
          if (s.has("reference") || s.has("velocity_reference")) {
            Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
            if (s.has("reference")) p = vector3(s["reference"]);
-           else c.model.getCOM(p);
+           else c.model->getCOM(p);
            if (s.has("velocity_reference")) v = vector3(s["velocity_reference"]);
            t->setReference(p, v);
          }
@@ -439,7 +439,7 @@ const std::vector<TaskType>& forceTasks() {
        {{"link", "required: a contact link"}, {"reference", "[6 | 3] N, N m (point contacts: 3)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const Reader link = s.required("link");
-         auto t = attempt(link, [&] { return std::make_shared<ft::Wrench>(*c.contacts, link.string(), name); });
+         auto t = attempt(link, [&] { return std::make_shared<ft::Wrench>(c.contacts, link.string(), name); });
          if (s.has("reference")) t->setReference(s["reference"].vector(c.contacts->wrenchSize()));
          return t;
        }},
@@ -447,7 +447,7 @@ const std::vector<TaskType>& forceTasks() {
        "every contact's wrench towards a reference",
        {{"reference", "[n] the stacked wrenches"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto t = std::make_shared<ft::Wrenches>(*c.contacts, name);
+         auto t = std::make_shared<ft::Wrenches>(c.contacts, name);
          if (s.has("reference")) t->setReference(s["reference"].vector(c.contacts->n()));
          return t;
        }},
@@ -455,7 +455,7 @@ const std::vector<TaskType>& forceTasks() {
        "½‖w‖²: the wrenches' tie-breaker (weight 1e-3 unless `weight` is given)",
        {},
        [](const std::string& name, const Reader&, const BuildContext& c) -> tasks::Task::Ptr {
-         return std::make_shared<ft::Regularization>(*c.contacts, 1e-3, name);
+         return std::make_shared<ft::Regularization>(c.contacts, 1e-3, name);
        }},
   };
   return types;
@@ -545,7 +545,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          // Default: every joint may reach its velocity limit in 0.2 s (COMAN: 4 rad/s → 20 rad/s²); the
          // floating base's v_max is +∞, so it stays free.
-         const Eigen::VectorXd a = s.has("a_max") ? perJoint(s["a_max"], c.model) : Eigen::VectorXd(5.0 * c.model.vMax());
+         const Eigen::VectorXd a = s.has("a_max") ? perJoint(s["a_max"], c.model) : Eigen::VectorXd(5.0 * c.model->vMax());
          return box<vc::AccelerationLimits>(name, s, c, "a_max", a);
        }},
       {"JerkLimits", "mot/constraints/velocity/jerk_limits.h",
@@ -563,7 +563,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
          auto k = attempt(s, [&] { return std::make_shared<vc::VelocityLimits>(c.model, s.number("scale", 1.0), name); });
          if (s.has("limits")) {
            const Reader r = s["limits"];
-           const Eigen::VectorXd v = r.vector(c.model.nv());
+           const Eigen::VectorXd v = r.vector(c.model->nv());
            attempt(r, [&] {
              k->setLimits(v);
              return 0;
@@ -773,10 +773,10 @@ const std::vector<ConstraintType>& forceConstraints() {
          const Reader mu = s.required("mu");
          if (mu.isSequence()) {
            const Eigen::VectorXd m = mu.vector(c.contacts->size());
-           return withNormal(attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); }));
+           return withNormal(attempt(s, [&] { return std::make_shared<fc::FrictionCones>(c.contacts, m, linearization, f_min, name); }));
          }
          const double m = mu.number();
-         return withNormal(attempt(s, [&] { return std::make_shared<fc::FrictionCones>(*c.contacts, m, linearization, f_min, name); }));
+         return withNormal(attempt(s, [&] { return std::make_shared<fc::FrictionCones>(c.contacts, m, linearization, f_min, name); }));
        }},
       {"WrenchLimits", "mot/constraints/force/wrench_limits.h",
        "each wrench within bounds",
@@ -785,11 +785,11 @@ const std::vector<ConstraintType>& forceConstraints() {
          if (s.has("limit")) {
            if (s.has("lower") || s.has("upper")) s["limit"].fail("give either 'limit' or 'lower' and 'upper'");
            const double limit = s["limit"].number();
-           return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(*c.contacts, limit, name); });
+           return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(c.contacts, limit, name); });
          }
          const Eigen::VectorXd lower = s.required("lower").vector(c.contacts->wrenchSize());
          const Eigen::VectorXd upper = s.required("upper").vector(c.contacts->wrenchSize());
-         return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(*c.contacts, lower, upper, name); });
+         return attempt(s, [&] { return std::make_shared<fc::WrenchLimits>(c.contacts, lower, upper, name); });
        }},
       {"CoP", "mot/constraints/force/cop.h",
        "each surface contact's centre of pressure inside its sole",
@@ -797,7 +797,7 @@ const std::vector<ConstraintType>& forceConstraints() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const Eigen::VectorXd r = s.required("rectangle").vector(4);
          const fc::Rectangle rectangle{r[0], r[1], r[2], r[3]};
-         return attempt(s, [&] { return std::make_shared<fc::CoP>(*c.contacts, rectangle, name); });
+         return attempt(s, [&] { return std::make_shared<fc::CoP>(c.contacts, rectangle, name); });
        }},
       {"NormalTorque", "mot/constraints/force/normal_torque.h",
        "the torque about each sole's normal within what friction holds",
@@ -805,7 +805,7 @@ const std::vector<ConstraintType>& forceConstraints() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          const double X = s.required("half_length_x").number(), Y = s.required("half_length_y").number(),
                       mu = s.required("mu").number();
-         return attempt(s, [&] { return std::make_shared<fc::NormalTorque>(*c.contacts, X, Y, mu, name); });
+         return attempt(s, [&] { return std::make_shared<fc::NormalTorque>(c.contacts, X, Y, mu, name); });
        }},
   };
   return types;
@@ -917,7 +917,7 @@ const std::vector<TaskType>& accelerationTasks() {
        "the floating-base rows of M q̈ + h = Σ Jᵢᵀ wᵢ, as a task",
        {},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         return attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, *c.contacts, name); });
+         return attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, c.contacts, name); });
        }},
       // The wrench tasks of the force family, on the wrench blocks.
       typeNamed(forceTasks(), "Wrench"),
@@ -934,7 +934,7 @@ const std::vector<ConstraintType>& accelerationConstraints() {
        {},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> constraints::Constraint::Ptr {
          // The floating-base rows of the equations of motion as equalities (the usual place of the dynamics).
-         auto dynamics = attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, *c.contacts, name); });
+         auto dynamics = attempt(s, [&] { return std::make_shared<at::DynamicFeasibility>(c.model, c.contacts, name); });
          return std::make_shared<constraints::TaskToConstraint>(dynamics);
        }},
       {"TorqueLimits", "mot/constraints/acceleration/torque_limits.h",
@@ -945,10 +945,10 @@ const std::vector<ConstraintType>& accelerationConstraints() {
          const double scale = s.number("scale", 1.0);
          if (!s.has("limits"))
            return attempt(s.has("scale") ? s["scale"] : s,
-                          [&] { return std::make_shared<ac::TorqueLimits>(c.model, *c.contacts, scale, name); });
+                          [&] { return std::make_shared<ac::TorqueLimits>(c.model, c.contacts, scale, name); });
          const Reader r = s["limits"];
          Eigen::VectorXd limits = torqueLimits(r, c);
-         if (c.model.isFloatingBase()) limits.head<6>().setZero();
+         if (c.model->isFloatingBase()) limits.head<6>().setZero();
          limits *= scale;  // the file's limits and the URDF's alike
          return attempt(r, [&] { return std::make_shared<ac::TorqueLimits>(c.model, c.contacts, limits, name); });
        }},

@@ -17,8 +17,8 @@
 namespace mot::io::detail {
 
 struct BuildContext {
-  model::ModelInterface& model;
-  const force::Contacts* contacts;  ///< null for a velocity problem
+  SharedRef<model::ModelInterface> model;
+  std::shared_ptr<const force::Contacts> contacts;  ///< null for a velocity problem
   const Eigen::VectorXd& q0;        ///< the initial configuration (the model's state while building)
   double dt;                        ///< run.dt, the default of the constraints that predict one period ahead
   bool has_dt;                      ///< whether the file gave run.dt

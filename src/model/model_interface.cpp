@@ -115,8 +115,8 @@ void ModelInterface::checkLink(int link, const char* what) const {
                                 std::to_string(link_names_.size()) + ")");
 }
 
-std::unique_ptr<ModelInterface> ModelInterface::clone() const {
-  std::unique_ptr<ModelInterface> copy = doClone();
+std::shared_ptr<ModelInterface> ModelInterface::clone() const {
+  std::shared_ptr<ModelInterface> copy = doClone();
   copy->q_min_ = q_min_;
   copy->q_max_ = q_max_;
   copy->v_max_ = v_max_;

@@ -37,12 +37,12 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   model->setJointPosition(q);
   model->setJointVelocity(Eigen::VectorXd::Zero(model->nv()));
   model->update();
-  contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
   layout = mot::stack::Layout::inverseDynamics(*model, *contacts);
 
-  left = std::make_shared<acc::Contact>(*model, "l_sole");
-  right = std::make_shared<acc::Contact>(*model, "r_sole");
-  com = std::make_shared<acc::Com>(*model);
+  left = std::make_shared<acc::Contact>(model, "l_sole");
+  right = std::make_shared<acc::Contact>(model, "r_sole");
+  com = std::make_shared<acc::Com>(model);
   com->setGains(o.com_kp);
   if (o.com_legs_only) {
     std::vector<bool> mask(static_cast<std::size_t>(model->nv()), false);
@@ -52,26 +52,26 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
         mask[static_cast<std::size_t>(model->jointIndexV(std::string(side) + joint))] = true;
     com->setActiveJointsMask(mask);
   }
-  posture = std::make_shared<acc::Postural>(*model);
+  posture = std::make_shared<acc::Postural>(model);
   posture->setGains(o.posture_kp);
-  dynamics = std::make_shared<acc::DynamicFeasibility>(*model, *contacts);
-  torque_limits = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model, *contacts);
-  cones = std::make_shared<mot::constraints::force::FrictionCones>(*contacts, o.mu, o.cone);
+  dynamics = std::make_shared<acc::DynamicFeasibility>(model, contacts);
+  torque_limits = std::make_shared<mot::constraints::acceleration::TorqueLimits>(model, contacts);
+  cones = std::make_shared<mot::constraints::force::FrictionCones>(contacts, o.mu, o.cone);
   cop = std::make_shared<mot::constraints::force::CoP>(
-      *contacts, mot::constraints::force::Rectangle{-o.foot_x / 2, o.foot_x / 2, -o.foot_y / 2, o.foot_y / 2});
-  auto regularization = std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4);
+      contacts, mot::constraints::force::Rectangle{-o.foot_x / 2, o.foot_x / 2, -o.foot_y / 2, o.foot_y / 2});
+  auto regularization = std::make_shared<mot::tasks::force::Regularization>(contacts, 1e-4);
 
   const auto& x = layout;
   auto feet = x(left) + x(right);
   if (o.upright) {
-    pelvis = std::make_shared<acc::Cartesian>("Upright", *model, "Waist");
+    pelvis = std::make_shared<acc::Cartesian>("Upright", model, "Waist");
     pelvis->setGains(o.com_kp);
     feet = feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}));
   }
   auto s = feet / x(com) / (x(posture) + x(regularization)) <<
            x(std::make_shared<mot::constraints::TaskToConstraint>(dynamics));
   if (o.joint_limits_a_max > 0) {
-    joint_limits = std::make_shared<mot::constraints::acceleration::JointLimits>(*model, 0.001, o.joint_limits_a_max);
+    joint_limits = std::make_shared<mot::constraints::acceleration::JointLimits>(model, 0.001, o.joint_limits_a_max);
     Eigen::VectorXd lo = model->qMin(), hi = model->qMax();
     lo.tail(model->nq() - 7).array() += o.joint_limits_margin;  // COMAN's ranges are all wider than 4 margins
     hi.tail(model->nq() - 7).array() -= o.joint_limits_margin;

@@ -15,8 +15,8 @@ KneeConflict::KneeConflict(double equality_fraction, double limit_scale)
   model->update();
   const int nv = model->nv(), knee = model->jointIndexV("LKneeSag");
   v_max = model->vMax()[knee];
-  auto posture = std::make_shared<mot::tasks::velocity::Postural>(*model);
-  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model, limit_scale, "VelocityLimits");
+  auto posture = std::make_shared<mot::tasks::velocity::Postural>(model);
+  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(model, limit_scale, "VelocityLimits");
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, nv);
   A(0, knee) = 1.0;
   const Eigen::VectorXd side = Eigen::VectorXd::Constant(1, equality_fraction * v_max);

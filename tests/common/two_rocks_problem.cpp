@@ -12,7 +12,7 @@ TwoRocksProblem::TwoRocksProblem(double left_roll, double right_roll) {
   q[model->jointIndexQ("RAnkLat")] = right_roll;
   model->setJointPosition(q);
   model->update();
-  contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
 }
 
 mot::solvers::IhqpOptions TwoRocksProblem::solverOptions() {

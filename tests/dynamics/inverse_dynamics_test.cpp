@@ -56,7 +56,7 @@ TEST(InverseDynamics, EverySolutionSatisfiesTheEquationsOfMotion) {
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 1.0);
   const VectorXd q0 = IdProblem::standingPose(*p.model);
-  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  mot::dynamics::InverseDynamics id(p.model, p.contacts);
   const int nv = p.model->nv();
   double worst_residual = 0, worst_load = 0;
   for (int trial = 0; trial < 25; ++trial) {
@@ -136,10 +136,10 @@ TEST(InverseDynamics, AtRestOnTheTwoRocksTheWrenchesAreThePapersForceSolution) {
   ASSERT_EQ(solver.solve(p.stack->problem(), x), Status::Optimal);
   const VectorXd w = x.tail(12);
 
-  auto com = std::make_shared<mot::tasks::force::Com>(*p.contacts);
+  auto com = std::make_shared<mot::tasks::force::Com>(p.contacts);
   auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
-      *p.contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
-  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(*p.contacts, 300.0);
+      p.contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
+  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(p.contacts, 300.0);
   mot::stack::AutoStack force(com << (cones + limits));
   force.update();
   mot::solvers::Ihqp force_solver(force.problem(), IdProblem::solverOptions());
@@ -177,32 +177,32 @@ TEST(InverseDynamics, BadInputIsNamed) {
   using mot::testing::expectInvalidArgument;
   namespace acc = mot::tasks::acceleration;
   IdProblem p;
-  expectInvalidArgument([&] { mot::force::Contacts(*p.model, {"l_sol"}); }, "l_sole");
-  expectInvalidArgument([&] { acc::Contact(*p.model, "r_sol"); }, "r_sole");
+  expectInvalidArgument([&] { mot::force::Contacts(p.model, {"l_sol"}); }, "l_sole");
+  expectInvalidArgument([&] { acc::Contact(p.model, "r_sol"); }, "r_sole");
   // An ID problem without its dynamics.
   const auto& x = p.layout;
-  auto reg = std::make_shared<mot::tasks::force::Regularization>(*p.contacts);
+  auto reg = std::make_shared<mot::tasks::force::Regularization>(p.contacts);
   expectInvalidArgument([&] { mot::stack::AutoStack(x(p.com) / (x(p.posture) + x(reg))); },
                         "without its dynamics");
   // A velocity task in an acceleration problem.
   auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
-  expectInvalidArgument([&] { x(std::make_shared<acc::Com>(*panda)); }, "qddot");
+  expectInvalidArgument([&] { x(std::make_shared<acc::Com>(panda)); }, "qddot");
   // A block the layout lacks.
-  const auto hands_owner = std::make_shared<mot::force::Contacts>(*p.model, std::vector<std::string>{"LSoftHand"});
+  const auto hands_owner = std::make_shared<mot::force::Contacts>(p.model, std::vector<std::string>{"LSoftHand"});
   const auto& hands = *hands_owner;
-  expectInvalidArgument([&] { x(std::make_shared<mot::tasks::force::Regularization>(hands)); }, "wrench:LSoftHand");
+  expectInvalidArgument([&] { x(std::make_shared<mot::tasks::force::Regularization>(hands_owner)); }, "wrench:LSoftHand");
   // DynamicFeasibility on a fixed base; contacts of another model.
-  expectInvalidArgument([&] { acc::DynamicFeasibility(*panda, mot::force::Contacts(*panda, {"panda_hand"})); },
+  expectInvalidArgument([&] { acc::DynamicFeasibility(panda, std::make_shared<mot::force::Contacts>(panda, std::vector<std::string>{"panda_hand"})); },
                         "fixed base");
-  expectInvalidArgument([&] { mot::dynamics::InverseDynamics(*panda, *p.contacts); }, "another model");
+  expectInvalidArgument([&] { mot::dynamics::InverseDynamics(panda, p.contacts); }, "another model");
   // Missing effort limits: named, unless given.
   const std::string mjcf = R"(<mujoco><worldbody><body name="a"><joint name="j" type="hinge"/>
       <geom type="sphere" size="0.1" mass="1"/></body></worldbody></mujoco>)";
   auto bare = mot::model::mujoco::MujocoModel::fromMjcfString(mjcf);
-  expectInvalidArgument([&] { mot::constraints::acceleration::TorqueLimits k{*bare}; }, "'j' has no effort limit");
-  mot::constraints::acceleration::TorqueLimits given(*bare, nullptr, VectorXd::Constant(1, 2.0));
+  expectInvalidArgument([&] { mot::constraints::acceleration::TorqueLimits k{bare}; }, "'j' has no effort limit");
+  mot::constraints::acceleration::TorqueLimits given(bare, nullptr, VectorXd::Constant(1, 2.0));
   EXPECT_EQ(given.limits()[0], 2.0);
-  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  mot::dynamics::InverseDynamics id(p.model, p.contacts);
   expectInvalidArgument([&] { id.compute(VectorXd::Zero(3), VectorXd::Zero(12)); }, "size nv");
 }
 

@@ -52,9 +52,9 @@ double coneViolation(const Contacts& contacts, const Eigen::VectorXd& x, double 
 
 TEST(TwoRocks, PaperFiguresWithFrictionCones) {
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
-  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, 0.5, ConeLinearization::PerAxis);
-  auto limits = std::make_shared<WrenchLimits>(*rocks.contacts, 300.0);
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5, ConeLinearization::PerAxis);
+  auto limits = std::make_shared<WrenchLimits>(rocks.contacts, 300.0);
   AutoStack stack(com << (cones + limits));
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), forceOptions());
@@ -87,7 +87,7 @@ TEST(TwoRocks, PaperFiguresWithFrictionCones) {
 
 TEST(TwoRocks, WithoutConesTheForcesLeaveTheCone) {
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
   AutoStack stack{mot::stack::Stack(com)};
   stack.update();
   mot::solvers::Ehqp solver(stack.problem());
@@ -109,8 +109,8 @@ TEST(TwoRocks, WithoutConesTheForcesLeaveTheCone) {
 
 TEST(TwoRocks, InscribedPyramidIsStricter) {
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
-  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, 0.5);  // default: inscribed, μ/√2
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5);  // default: inscribed, μ/√2
   EXPECT_EQ(cones->linearization(), ConeLinearization::Inscribed);
   AutoStack stack(com << cones);
   stack.update();
@@ -127,8 +127,8 @@ TEST(TwoRocks, ConesAboutAWorldNormalBoundTheWorldForces) {
   // Point feet whose frames turn with the leg: the cone about the ground's normal, not the link's z. On the
   // rocks the world-z pyramid admits the vertical minimum-norm forces that the soles' cones refuse.
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
-  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, 0.5);
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5);
   cones->setWorldNormal(Eigen::Vector3d(0, 0, 2));  // normalised
   AutoStack stack(com << cones);
   stack.update();
@@ -150,8 +150,8 @@ TEST(TwoRocks, UnreachableObjectiveLeavesAResidual) {
   // Both soles on one 45° slope: the net force must be vertical, which needs |f_t| = f_z in the sole frame.
   // As an objective, the CoM task then keeps a residual (the best the cones allow), reported by its cost.
   Rocks rocks(M_PI / 4, M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
-  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, 1.5, ConeLinearization::PerAxis);
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, 1.5, ConeLinearization::PerAxis);
   AutoStack stack(com << cones);
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), forceOptions());
@@ -168,9 +168,9 @@ TEST(TwoRocks, UnreachableObjectiveLeavesAResidual) {
 TEST(TwoRocks, InfeasibleAsHardConstraint) {
   // Gravity compensation as a hard constraint (stack << task): now the solver must say Infeasible.
   Rocks rocks(M_PI / 4, M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
-  auto regularization = std::make_shared<force_tasks::Regularization>(*rocks.contacts);
-  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, 1.5, ConeLinearization::PerAxis);
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto regularization = std::make_shared<force_tasks::Regularization>(rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, 1.5, ConeLinearization::PerAxis);
   AutoStack stack((mot::stack::Stack(regularization) << cones) << com);
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), forceOptions());
@@ -226,19 +226,19 @@ TEST_P(MultiContact, CentroidalEquationsAndConesHold) {
     }
     model->setJointPosition(q);
     model->update();
-    const auto contacts_owner = std::make_shared<Contacts>(*model, links);
+    const auto contacts_owner = std::make_shared<Contacts>(model, links);
     const auto& contacts = *contacts_owner;
-    auto com = std::make_shared<force_tasks::Com>(contacts);
+    auto com = std::make_shared<force_tasks::Com>(contacts_owner);
     const Eigen::Vector3d acceleration(0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng));
     const Eigen::Vector3d angular_rate(2 * u(rng), 2 * u(rng), 2 * u(rng));
     com->setAccelerationReference(acceleration);
     com->setAngularMomentumRateReference(angular_rate);
-    auto cones = std::make_shared<FrictionCones>(contacts, 0.8);
-    auto limits = std::make_shared<WrenchLimits>(contacts, 1000.0);
-    auto cop = std::make_shared<mot::constraints::force::CoP>(contacts, mot::constraints::force::Rectangle{-0.1, 0.1, -0.05, 0.05});
+    auto cones = std::make_shared<FrictionCones>(contacts_owner, 0.8);
+    auto limits = std::make_shared<WrenchLimits>(contacts_owner, 1000.0);
+    auto cop = std::make_shared<mot::constraints::force::CoP>(contacts_owner, mot::constraints::force::Rectangle{-0.1, 0.1, -0.05, 0.05});
     // the CoP rectangle binds the feet only: the hands get a generous one
     for (std::size_t i = 2; i < links.size(); ++i) cop->setRectangle(links[i], {-1, 1, -1, 1});
-    auto regularization = std::make_shared<force_tasks::Regularization>(contacts);
+    auto regularization = std::make_shared<force_tasks::Regularization>(contacts_owner);
     AutoStack stack((com / regularization) << (cones + limits + cop));
     stack.update();
     mot::solvers::Ihqp solver(stack.problem(), forceOptions());
@@ -266,7 +266,7 @@ INSTANTIATE_TEST_SUITE_P(Contacts, MultiContact, ::testing::Values(3, 4));
 
 TEST(ForceTasks, WrenchTracksItsReference) {
   Rocks rocks(0, 0);
-  auto wrench = std::make_shared<force_tasks::Wrench>(*rocks.contacts, "r_sole");
+  auto wrench = std::make_shared<force_tasks::Wrench>(rocks.contacts, "r_sole");
   Eigen::VectorXd reference(6);
   reference << 1, 2, 100, 0.1, -0.2, 0.3;
   wrench->setReference(reference);
@@ -276,18 +276,18 @@ TEST(ForceTasks, WrenchTracksItsReference) {
   EXPECT_NEAR(wrench->computeCost(x), 0.0, 1e-15);
   EXPECT_TRUE(wrench->A().middleCols(6, 6).isIdentity(0.0));
   EXPECT_TRUE(wrench->A().leftCols(6).isZero(0.0));
-  EXPECT_THROW(force_tasks::Wrench(*rocks.contacts, "r_sol"), std::invalid_argument);
+  EXPECT_THROW(force_tasks::Wrench(rocks.contacts, "r_sol"), std::invalid_argument);
 }
 
 TEST(ForceTasks, NormalTorqueBoundsTheYawTorque) {
   // Flat feet, a demanded yaw rate of the angular momentum larger than the feet can transmit.
   Rocks rocks(0, 0);
-  auto com = std::make_shared<force_tasks::Com>(*rocks.contacts);
+  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
   com->setAngularMomentumRateReference(Eigen::Vector3d(0, 0, 200));
   const double X = 0.1, Y = 0.05, mu = 0.5;
-  auto cones = std::make_shared<FrictionCones>(*rocks.contacts, mu, ConeLinearization::PerAxis);
-  auto cop = std::make_shared<mot::constraints::force::CoP>(*rocks.contacts, mot::constraints::force::Rectangle{-X, X, -Y, Y});
-  auto yaw = std::make_shared<mot::constraints::force::NormalTorque>(*rocks.contacts, X, Y, mu);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, mu, ConeLinearization::PerAxis);
+  auto cop = std::make_shared<mot::constraints::force::CoP>(rocks.contacts, mot::constraints::force::Rectangle{-X, X, -Y, Y});
+  auto yaw = std::make_shared<mot::constraints::force::NormalTorque>(rocks.contacts, X, Y, mu);
   AutoStack stack(com << (cones + cop + yaw));
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), forceOptions());

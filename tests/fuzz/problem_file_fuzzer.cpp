@@ -72,7 +72,7 @@ const std::string& inputPath() {
 }
 
 // The model of (path, options): a clone of the first load, or that load's error again.
-std::unique_ptr<mot::model::ModelInterface> cachedModel(const std::string& path, const mot::model::LoadOptions& options) {
+std::shared_ptr<mot::model::ModelInterface> cachedModel(const std::string& path, const mot::model::LoadOptions& options) {
   using Entry = std::variant<std::shared_ptr<mot::model::ModelInterface>, std::string>;
   static std::map<std::string, Entry> cache;
   const std::string key = path + '\n' + options.srdf_path + '\n' + (options.floating_base ? "1" : "0");

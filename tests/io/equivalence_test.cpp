@@ -109,10 +109,10 @@ TEST(YamlEquivalence, TwoRocksWrenchesMatchCpp) {
   auto& model = rocks.model;
   const Eigen::VectorXd q = model->getJointPosition();
   using namespace mot::constraints::force;
-  auto& contacts = *rocks.contacts;
-  auto com = std::make_shared<mot::tasks::force::Com>(contacts);
-  auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
-  auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
+  const auto& contacts = *rocks.contacts;
+  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
+  auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5, ConeLinearization::PerAxis);
+  auto limits = std::make_shared<WrenchLimits>(rocks.contacts, 300.0);
   mot::stack::AutoStack stack(com << (cones + limits));
   stack.update();
   mot::solvers::Ihqp ihqp(stack.problem(), mot::testing::TwoRocksProblem::solverOptions());
@@ -171,9 +171,9 @@ TEST(StackExpression, LocalAndGlobalConstraintsAsInCpp) {
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
   model->update();
   mot::io::StackSymbols s;
-  auto a = std::make_shared<mot::tasks::velocity::Com>(*model);
-  auto b = std::make_shared<mot::tasks::velocity::Postural>(*model);
-  auto c = std::make_shared<mot::constraints::velocity::VelocityLimits>(*model);
+  auto a = std::make_shared<mot::tasks::velocity::Com>(model);
+  auto b = std::make_shared<mot::tasks::velocity::Postural>(model);
+  auto c = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);
   s.tasks = {{"A", a}, {"B", b}};
   s.constraints = {{"C", c}};
   const auto global = mot::io::buildStack("A / B << C", s);

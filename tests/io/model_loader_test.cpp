@@ -36,7 +36,7 @@ TEST(ProblemFileModelLoader, CalledWithTheResolvedPathAndOptionsAndItsModelIsUse
 TEST(ProblemFileModelLoader, ANullModelIsAFileError) {
   mot::io::LoadOverrides overrides;
   overrides.load_model = [](const std::string&, const mot::model::LoadOptions&) {
-    return std::unique_ptr<mot::model::ModelInterface>();
+    return std::shared_ptr<mot::model::ModelInterface>();
   };
   EXPECT_THROW(mot::io::loadProblem(kExamples + "squat.yaml", overrides), mot::io::FileError);
 }

@@ -19,13 +19,13 @@ TEST(AdmittanceNoAlloc, UpdatesDoNotAllocate) {
   model->neutral(q);
   model->setJointPosition(q);
   model->update();
-  vt::CartesianAdmittance hand("hand", *model, "l_wrist", "l_arm_ft", 1e-3, "DWYTorso");
+  vt::CartesianAdmittance hand("hand", model, "l_wrist", "l_arm_ft", 1e-3, "DWYTorso");
   hand.setCompliance(mot::model::Vector6d::Constant(0.01));
   hand.setStiffness(mot::model::Vector6d::Constant(100));
-  vt::CartesianAdmittance body("body", *model, "l_wrist", "l_arm_ft", 1e-3);
+  vt::CartesianAdmittance body("body", model, "l_wrist", "l_arm_ft", 1e-3);
   body.setBodyFrame(true);
   body.setCompliance(mot::model::Vector6d::Constant(0.01));
-  vt::JointAdmittance arm(*model, 1e-3);
+  vt::JointAdmittance arm(model, 1e-3);
   Eigen::VectorXd compliance = Eigen::VectorXd::Constant(model->nv(), 0.01);
   compliance.head(6).setZero();  // the floating base has none
   arm.setCompliance(compliance);

@@ -19,7 +19,7 @@ TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
   const mot::sim::Options o = mot::testing::IdProblem::torqueSimOptions();
   mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
   sim.reset(p.model->getJointPosition());
-  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  mot::dynamics::InverseDynamics id(p.model, p.contacts);
   p.stack->update();
   mot::solvers::Ihqp solver(p.stack->problem(), mot::testing::IdProblem::solverOptions());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(p.layout.n());
@@ -50,7 +50,7 @@ TEST(IdCycleNoAlloc, SenseUpdateSolveTorquesAct) {
 
 TEST(IdCycleNoAlloc, AngularMomentumDifferencesOnItsOwnCopy) {
   mot::testing::IdProblem p;
-  mot::tasks::acceleration::AngularMomentum task(*p.model);
+  mot::tasks::acceleration::AngularMomentum task(p.model);
   Eigen::VectorXd v = Eigen::VectorXd::Constant(p.model->nv(), 0.1);
   p.model->setJointVelocity(v);
   p.model->update();
@@ -68,9 +68,9 @@ TEST(IdCycleNoAlloc, AngularMomentumDifferencesOnItsOwnCopy) {
 
 TEST(IdCycleNoAlloc, CartesianAndLimitsUpdate) {
   mot::testing::IdProblem p;
-  mot::tasks::acceleration::Cartesian hand("hand", *p.model, "LSoftHand");
-  mot::constraints::acceleration::JointLimits limits(*p.model, 1e-3, 10.0);
-  mot::constraints::acceleration::VelocityLimits speeds(*p.model, 1e-3);
+  mot::tasks::acceleration::Cartesian hand("hand", p.model, "LSoftHand");
+  mot::constraints::acceleration::JointLimits limits(p.model, 1e-3, 10.0);
+  mot::constraints::acceleration::VelocityLimits speeds(p.model, 1e-3);
   Eigen::VectorXd v = Eigen::VectorXd::Constant(p.model->nv(), 0.1);
   auto all = [&] {
     hand.update();

@@ -37,34 +37,34 @@ TEST(TasksNoAlloc, AutoStackUpdateOnComan) {
   using namespace mot::tasks::velocity;
   namespace cv = mot::constraints::velocity;
   const double dt = 0.01;
-  auto lfoot = std::make_shared<Cartesian>("lfoot", *model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("rfoot", *model, "r_sole");
+  auto lfoot = std::make_shared<Cartesian>("lfoot", model, "l_sole");
+  auto rfoot = std::make_shared<Cartesian>("rfoot", model, "r_sole");
   rfoot->setOffset(Eigen::Vector3d(0.01, 0, 0));
-  auto com = std::make_shared<Com>(*model);
-  auto lwrist = std::make_shared<Cartesian>("lwrist", *model, "l_wrist", "Waist");
+  auto com = std::make_shared<Com>(model);
+  auto lwrist = std::make_shared<Cartesian>("lwrist", model, "l_wrist", "Waist");
   lwrist->setBodyFrame(true);
-  auto rwrist = std::make_shared<Cartesian>("rwrist", *model, "r_wrist", "DWYTorso");
-  auto posture = std::make_shared<Postural>(*model);
+  auto rwrist = std::make_shared<Cartesian>("rwrist", model, "r_wrist", "DWYTorso");
+  auto posture = std::make_shared<Postural>(model);
   posture->setActiveJointsMask(std::vector<bool>(static_cast<std::size_t>(model->nv()), true));
-  auto gaze = std::make_shared<Gaze>("gaze", *model, "gaze");
-  auto angular = std::make_shared<AngularMomentum>(*model);
-  auto linear = std::make_shared<LinearMomentum>(*model);
-  auto minvel = std::make_shared<MinimumVelocity>(*model);
-  auto minacc = std::make_shared<MinimumAcceleration>(*model);
-  auto effort = std::make_shared<MinimumEffort>(*model);
-  auto manip = std::make_shared<Manipulability>("manip", *model, "l_wrist", "Waist");
-  auto jl = std::make_shared<cv::JointLimits>(*model, dt);
-  auto vl = std::make_shared<cv::VelocityLimits>(*model);
+  auto gaze = std::make_shared<Gaze>("gaze", model, "gaze");
+  auto angular = std::make_shared<AngularMomentum>(model);
+  auto linear = std::make_shared<LinearMomentum>(model);
+  auto minvel = std::make_shared<MinimumVelocity>(model);
+  auto minacc = std::make_shared<MinimumAcceleration>(model);
+  auto effort = std::make_shared<MinimumEffort>(model);
+  auto manip = std::make_shared<Manipulability>("manip", model, "l_wrist", "Waist");
+  auto jl = std::make_shared<cv::JointLimits>(model, dt);
+  auto vl = std::make_shared<cv::VelocityLimits>(model);
   model::Vector6d tmax = model::Vector6d::Constant(1.0);
-  auto cvel = std::make_shared<cv::CartesianVelocity>("cvel", *model, "l_wrist", tmax, "Waist");
-  auto comv = std::make_shared<cv::CoMVelocity>(*model, Eigen::Vector3d::Constant(0.1));
+  auto cvel = std::make_shared<cv::CartesianVelocity>("cvel", model, "l_wrist", tmax, "Waist");
+  auto comv = std::make_shared<cv::CoMVelocity>(model, Eigen::Vector3d::Constant(0.1));
   Eigen::MatrixXd N(1, 3);
   N << 0, 0, 1;
-  auto plane = std::make_shared<cv::CartesianPosition>("plane", *model, "l_wrist", N, VectorXd::Constant(1, 2.0), dt);
+  auto plane = std::make_shared<cv::CartesianPosition>("plane", model, "l_wrist", N, VectorXd::Constant(1, 2.0), dt);
   const std::vector<std::string> feet = {"l_foot_upper_right_link", "l_foot_upper_left_link", "l_foot_lower_right_link",
                                          "l_foot_lower_left_link",  "r_foot_upper_right_link", "r_foot_upper_left_link",
                                          "r_foot_lower_right_link", "r_foot_lower_left_link"};
-  auto hull = std::make_shared<cv::ConvexHull>(*model, feet, dt, 0.01);
+  auto hull = std::make_shared<cv::ConvexHull>(model, feet, dt, 0.01);
   auto stack = ((lfoot + rfoot) / (com << hull) / (0.5 * lwrist + rwrist % Rows{0, 1, 2}) / (gaze + angular + linear) /
                 (posture + effort + manip) / (minvel + 0.1 * minacc)) <<
                jl << vl << (cvel + comv) << plane << lfoot;

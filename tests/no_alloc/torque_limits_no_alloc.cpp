@@ -10,7 +10,7 @@ TEST(TorqueLimitsNoAlloc, UpdateDoesNotAllocate) {
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
   Eigen::VectorXd q(model->nq()), v = Eigen::VectorXd::Constant(model->nv(), 0.1), tau(model->nv());
   model->neutral(q);
-  mot::constraints::velocity::TorqueLimits k(*model, 1e-3, 0.5, {"l_sole", "r_sole"});
+  mot::constraints::velocity::TorqueLimits k(model, 1e-3, 0.5, {"l_sole", "r_sole"});
   mot::model::Vector6d w = mot::model::Vector6d::Zero();
   w[2] = 150.0;
   model->setJointPosition(q);

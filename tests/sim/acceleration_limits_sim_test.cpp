@@ -40,17 +40,17 @@ Result run(bool limits, double armature = 0.0) {
   model->update();
   const int j4 = model->jointIndexQ("panda_joint4");
   const double q_max = model->qMax()[j4];
-  auto posture = std::make_shared<acc::Postural>(*model);
+  auto posture = std::make_shared<acc::Postural>(model);
   posture->setGains(100.0);
   VectorXd ref = q0;
   ref[j4] = q_max + 0.5;  // past the limit: only the constraint can stop it
   posture->setReference(ref);
   const mot::stack::Layout x({{"qddot", model->nv()}});
-  auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(*model);
+  auto torques = std::make_shared<mot::constraints::acceleration::TorqueLimits>(model);
   auto s = x(posture) << x(torques);
   const double dt = 1e-3;
-  auto jl = std::make_shared<mot::constraints::acceleration::JointLimits>(*model, dt, 10.0);
-  auto vl = std::make_shared<mot::constraints::acceleration::VelocityLimits>(*model, dt);
+  auto jl = std::make_shared<mot::constraints::acceleration::JointLimits>(model, dt, 10.0);
+  auto vl = std::make_shared<mot::constraints::acceleration::VelocityLimits>(model, dt);
   if (limits) s = s << x(jl) << x(vl);
   mot::stack::AutoStack stack(s);
 
@@ -60,7 +60,7 @@ Result run(bool limits, double armature = 0.0) {
   o.armature = armature;
   mot::sim::Simulator sim(urdf, {}, o, *model);
   sim.reset(q0);
-  mot::dynamics::InverseDynamics id(*model);
+  mot::dynamics::InverseDynamics id(model);
   stack.update();
   mot::solvers::Ihqp solver(stack.problem());
   VectorXd sol = VectorXd::Zero(model->nv());

@@ -44,7 +44,7 @@ Measured run(IdProblem& p, double seconds, Drop com_drop, const mot::sim::Option
   mot::sim::Simulator sim(mot::testing::modelPath("coman/coman_floating_base.urdf"), {}, o, *p.model);
   const VectorXd q0 = p.model->getJointPosition();
   sim.reset(q0);
-  mot::dynamics::InverseDynamics id(*p.model, *p.contacts);
+  mot::dynamics::InverseDynamics id(p.model, p.contacts);
   const int nv = p.model->nv();
   Eigen::Vector3d c0;
   p.model->getCOM(c0);

@@ -31,7 +31,7 @@ struct PandaAdmittance {
     model->neutral(q);
     q[model->jointIndexQ("panda_joint4")] = -1.5;
     mot::testing::setState(*model, q);
-    task = std::make_shared<mot::tasks::velocity::CartesianAdmittance>("hand", *model, "panda_hand", "panda_hand", kDt);
+    task = std::make_shared<mot::tasks::velocity::CartesianAdmittance>("hand", model, "panda_hand", "panda_hand", kDt);
     Eigen::Matrix<double, 6, 1> C, w = Eigen::Matrix<double, 6, 1>::Zero();
     C << 0.002, 0.001, 0.003, 0.0, 0.0, 0.0;
     task->setCompliance(C);
@@ -77,7 +77,7 @@ TEST(Cycle, JointAdmittanceUpdatesArePureToo) {
   model->neutral(q);
   mot::testing::setState(*model, q);
   auto task = std::make_shared<mot::tasks::velocity::JointAdmittance>(
-      *model, 1e-3, "arm", mot::tasks::velocity::JointAdmittance::Coordinates::All,
+      model, 1e-3, "arm", mot::tasks::velocity::JointAdmittance::Coordinates::All,
       mot::tasks::velocity::JointAdmittance::Measurement::ExternalTorque);
   VectorXd c = VectorXd::Zero(model->nv()), tau = VectorXd::Zero(model->nv());
   c[1] = 0.05;

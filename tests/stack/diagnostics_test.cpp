@@ -61,8 +61,8 @@ TEST(Diagnostics, TwoRocksWithLittleFrictionOnOneSlopeNameTheCone) {
   // push against each other and even μ = 0.05 on both attains it.) As a hard constraint the same problem is
   // Infeasible, and the conflict names the cones and the centroidal rows.
   mot::testing::TwoRocksProblem rocks(M_PI / 4, M_PI / 4);
-  auto com = std::make_shared<mot::tasks::force::Com>(*rocks.contacts);
-  auto cones = std::make_shared<mot::constraints::force::FrictionCones>(*rocks.contacts, Eigen::Vector2d(0.05, 0.05),
+  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
+  auto cones = std::make_shared<mot::constraints::force::FrictionCones>(rocks.contacts, Eigen::Vector2d(0.05, 0.05),
                                                                         mot::constraints::force::ConeLinearization::PerAxis,
                                                                         0.0, "FrictionCones");
   {
@@ -82,7 +82,7 @@ TEST(Diagnostics, TwoRocksWithLittleFrictionOnOneSlopeNameTheCone) {
     EXPECT_TRUE(left && right) << mot::stack::describe(report);
     std::printf("%s", mot::stack::describe(report).c_str());
   }
-  auto regularization = std::make_shared<mot::tasks::force::Regularization>(*rocks.contacts);
+  auto regularization = std::make_shared<mot::tasks::force::Regularization>(rocks.contacts);
   AutoStack stack((mot::stack::Stack(regularization) << cones) << com);
   stack.update();
   mot::solvers::Ihqp solver(stack.problem(), rocks.solverOptions());

@@ -97,12 +97,12 @@ TEST(Layout, ConstraintsKeepTheirBoundsAtTheirColumns) {
   model->neutral(q);
   model->setJointPosition(q);
   model->update();
-  const auto contacts_owner = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+  const auto contacts_owner = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
   const auto& contacts = *contacts_owner;
   const auto x = Layout::inverseDynamics(*model, contacts);
   EXPECT_EQ(x.n(), model->nv() + 12);
   EXPECT_EQ(x.offset("wrench:r_sole"), model->nv() + 6);
-  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(contacts, -VectorXd::Constant(6, 100),
+  auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(contacts_owner, -VectorXd::Constant(6, 100),
                                                                        VectorXd::Constant(6, 100));
   auto placed = x(limits);
   placed->update();
@@ -113,10 +113,10 @@ TEST(Layout, ConstraintsKeepTheirBoundsAtTheirColumns) {
   // A force problem's layout is its tasks' own: no copy.
   const auto f = Layout::forces(contacts);
   EXPECT_EQ(f(limits).get(), limits.get());
-  auto w = std::make_shared<mot::tasks::force::Wrench>(contacts, "l_sole");
+  auto w = std::make_shared<mot::tasks::force::Wrench>(contacts_owner, "l_sole");
   EXPECT_EQ(f(w).get(), w.get());
   // A velocity task is on x = v: it fits a velocity layout only.
-  auto posture = std::make_shared<mot::tasks::velocity::Postural>(*model);
+  auto posture = std::make_shared<mot::tasks::velocity::Postural>(model);
   EXPECT_EQ(Layout::velocity(*model)(posture).get(), posture.get());
   expectInvalidArgument([&] { x(posture); }, "is a velocity task (x = v)");
   // Tasks on different blocks do not mix unplaced.
@@ -132,12 +132,12 @@ TEST(Layout, VelocityAndAccelerationFamiliesDoNotMix) {
   panda->neutral(q);
   panda->setJointPosition(q);
   panda->update();
-  auto acc_posture = std::make_shared<mot::tasks::acceleration::Postural>(*panda);
-  auto hand = std::make_shared<mot::tasks::velocity::Cartesian>("hand", *panda, "panda_hand");
+  auto acc_posture = std::make_shared<mot::tasks::acceleration::Postural>(panda);
+  auto hand = std::make_shared<mot::tasks::velocity::Cartesian>("hand", panda, "panda_hand");
   ASSERT_EQ(acc_posture->n(), hand->n());
   expectInvalidArgument([&] { mot::stack::AutoStack as(acc_posture / hand); },
                         "task 'hand' is on [v (9)], task 'postural' on [qddot (9)]: a velocity task or constraint");
-  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(*panda);
+  auto limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(panda);
   expectInvalidArgument([&] { mot::stack::AutoStack as(acc_posture << limits); }, "a velocity task or constraint");
   // Each family alone is fine.
   EXPECT_NO_THROW(mot::stack::AutoStack(hand << limits));

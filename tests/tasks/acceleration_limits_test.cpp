@@ -16,7 +16,7 @@ using mot::constraints::acceleration::VelocityLimits;
 TEST(AccelerationJointLimits, DrivenAtTheBoundTheJointStopsAtItsLimit) {
   auto model = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
   const double dt = 1e-3, a_max = 10.0;
-  JointLimits limits(*model, dt, a_max);
+  JointLimits limits(model, dt, a_max);
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
@@ -58,8 +58,8 @@ TEST(AccelerationJointLimits, DrivenAtTheBoundTheJointStopsAtItsLimit) {
 TEST(AccelerationJointLimits, PastTheLimitTheJointIsBroughtBackAtMostAtAmax) {
   auto model = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
   const double dt = 1e-3;
-  JointLimits limits(*model, dt, 10.0);
-  VelocityLimits speeds(*model, dt);
+  JointLimits limits(model, dt, 10.0);
+  VelocityLimits speeds(model, dt);
   VectorXd q = 0.5 * (model->qMin() + model->qMax()), v = VectorXd::Zero(model->nv());
   const int j = model->jointIndexQ("panda_joint4");
   q[j] = model->qMax()[j] + 0.01;  // measured 10 mrad past, at rest
@@ -75,15 +75,15 @@ TEST(AccelerationJointLimits, PastTheLimitTheJointIsBroughtBackAtMostAtAmax) {
   speeds.update();
   EXPECT_DOUBLE_EQ(limits.upperBound()[j], 0.0);  // may not accelerate outward, need not push harder
   EXPECT_NEAR(speeds.upperBound()[j], (model->vMax()[j] + 0.05) / dt, 1e-9);
-  mot::testing::expectInvalidArgument([&] { JointLimits(*model, 1e-3, -1.0); }, "a_max of 'panda_joint1'");
-  mot::testing::expectInvalidArgument([&] { VelocityLimits(*model, 1e-3, 2.0); }, "scale");
+  mot::testing::expectInvalidArgument([&] { JointLimits(model, 1e-3, -1.0); }, "a_max of 'panda_joint1'");
+  mot::testing::expectInvalidArgument([&] { VelocityLimits(model, 1e-3, 2.0); }, "scale");
 }
 
 TEST(AccelerationJointLimits, CustomLimitsAreTheOnesEnforced) {
   // Limits inside the URDF's (a margin): driven at its bound, the joint stops at the custom limit.
   auto model = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
   const double dt = 1e-3, a_max = 10.0, margin = 0.01;  // (the fingers' range is 4 cm)
-  JointLimits limits(*model, dt, a_max);
+  JointLimits limits(model, dt, a_max);
   limits.setLimits(model->qMin().array() + margin, model->qMax().array() - margin);
   VectorXd q = 0.5 * (model->qMin() + model->qMax()), v = VectorXd::Zero(model->nv());
   const int j = 3;

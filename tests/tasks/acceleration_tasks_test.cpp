@@ -48,16 +48,16 @@ TEST(AccelerationTasks, JdotVMatchesFiniteDifferences) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 8; ++trial) {
     State s = randomState(rng);
-    auto cart = std::make_shared<acc::Cartesian>("hand", *s.model, "LSoftHand");
+    auto cart = std::make_shared<acc::Cartesian>("hand", s.model, "LSoftHand");
     // Relative to a link: the relative J̇v (cartesian.h's formula) against the relative Jacobian's derivative.
-    auto relative = std::make_shared<acc::Cartesian>("hand_in_torso", *s.model, "LSoftHand", "DWYTorso");
-    auto foot_in_hand = std::make_shared<acc::Cartesian>("foot_in_hand", *s.model, "r_sole", "RSoftHand");
+    auto relative = std::make_shared<acc::Cartesian>("hand_in_torso", s.model, "LSoftHand", "DWYTorso");
+    auto foot_in_hand = std::make_shared<acc::Cartesian>("foot_in_hand", s.model, "r_sole", "RSoftHand");
     // A point off the link (frame_feature.h's point terms), relative to a moving link.
-    auto tool = std::make_shared<acc::Cartesian>("tool_in_torso", *s.model, "LSoftHand", "DWYTorso");
+    auto tool = std::make_shared<acc::Cartesian>("tool_in_torso", s.model, "LSoftHand", "DWYTorso");
     tool->setOffset(Eigen::Vector3d(0.03, -0.05, 0.12));
-    auto com = std::make_shared<acc::Com>(*s.model);
-    auto contact = std::make_shared<acc::Contact>(*s.model, "r_sole");
-    auto point = std::make_shared<acc::Contact>(*s.model, "l_sole", mot::force::ContactType::Point);
+    auto com = std::make_shared<acc::Com>(s.model);
+    auto contact = std::make_shared<acc::Contact>(s.model, "r_sole");
+    auto point = std::make_shared<acc::Contact>(s.model, "l_sole", mot::force::ContactType::Point);
     for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), relative.get(), foot_in_hand.get(), tool.get(), com.get(),
                                                                              contact.get(), point.get()}) {
       // With K_p = K_d = 0 and no feed-forward, b = −J̇v.
@@ -73,7 +73,7 @@ TEST(AccelerationTasks, JdotVMatchesFiniteDifferences) {
 TEST(AccelerationTasks, PdLawsAndBlocks) {
   std::mt19937 rng(5);
   State s = randomState(rng);
-  acc::Postural posture(*s.model);
+  acc::Postural posture(s.model);
   EXPECT_EQ(posture.rows(), s.model->nv() - 6);
   ASSERT_EQ(posture.blocks().size(), 1u);
   EXPECT_EQ(posture.blocks()[0].name, "qddot");
@@ -84,10 +84,10 @@ TEST(AccelerationTasks, PdLawsAndBlocks) {
   posture.update();
   const int knee = s.model->jointIndexV("LKneeSag") - 6;
   EXPECT_NEAR(posture.b()[knee], 50.0 * 0.1 - 3.0 * s.v[knee + 6], 1e-9);
-  EXPECT_NEAR(acc::Com(*s.model).kd(), 20.0, 1e-12);  // K_d = 2 √K_p by default
+  EXPECT_NEAR(acc::Com(s.model).kd(), 20.0, 1e-12);  // K_d = 2 √K_p by default
   mot::testing::expectInvalidArgument([&] { posture.setGains(-1.0); }, "gains");
 
-  acc::Com com(*s.model);
+  acc::Com com(s.model);
   com.setGains(0.0, 0.0);
   com.setReference(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 2, 3));
   com.update();
@@ -99,7 +99,7 @@ TEST(AccelerationTasks, PdLawsAndBlocks) {
 TEST(AccelerationTasks, CartesianRelativeToABaseLink) {
   std::mt19937 rng(11);
   State s = randomState(rng);
-  acc::Cartesian hand("hand", *s.model, "LSoftHand", "DWYTorso");
+  acc::Cartesian hand("hand", s.model, "LSoftHand", "DWYTorso");
   EXPECT_EQ(hand.baseLink(), s.model->linkId("DWYTorso"));
   // The pose is the base-frame one, and the reference starts there: e = 0.
   const Eigen::Isometry3d expected = s.model->getPose("DWYTorso").inverse() * s.model->getPose("LSoftHand");
@@ -132,15 +132,15 @@ TEST(AccelerationTasks, CartesianRelativeToABaseLink) {
   VectorXd v = VectorXd::Zero(s.model->nv());
   v.head<6>() << 0.3, -0.2, 0.1, 0.4, 0.5, -0.6;
   EXPECT_LT((hand.A() * v).norm(), 1e-12);
-  mot::testing::expectInvalidArgument([&] { acc::Cartesian("bad", *s.model, "LSoftHand", "DWYTorsoo"); }, "DWYTorso");
+  mot::testing::expectInvalidArgument([&] { acc::Cartesian("bad", s.model, "LSoftHand", "DWYTorsoo"); }, "DWYTorso");
 }
 
 TEST(AccelerationTasks, DynamicFeasibilityIsTheBaseRowsOfTheEquationsOfMotion) {
   std::mt19937 rng(9);
   State s = randomState(rng);
-  const auto contacts_owner = std::make_shared<mot::force::Contacts>(*s.model, std::vector<std::string>{"l_sole", "r_sole"});
+  const auto contacts_owner = std::make_shared<mot::force::Contacts>(s.model, std::vector<std::string>{"l_sole", "r_sole"});
   const auto& contacts = *contacts_owner;
-  acc::DynamicFeasibility dyn(*s.model, contacts);
+  acc::DynamicFeasibility dyn(s.model, contacts_owner);
   dyn.update();
   const int nv = s.model->nv();
   ASSERT_EQ(dyn.n(), nv + 12);
@@ -168,7 +168,7 @@ TEST(AccelerationTasks, AngularMomentumRateIsTheDerivativeOfTheMomentum) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 4; ++trial) {
     State s = randomState(rng);
-    acc::AngularMomentum task(*s.model);
+    acc::AngularMomentum task(s.model);
     task.setGains(0.0, 0.0);
     task.update();
     std::normal_distribution<double> n(0.0, 1.0);

@@ -48,38 +48,38 @@ TEST(FiniteReferences, EveryFamilyRefusesNanAndInfinityByName) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = p;
 
-    mot::tasks::velocity::Com vcom(*model, "vcom");
+    mot::tasks::velocity::Com vcom(model, "vcom");
     expectRefused([&] { vcom.setReference(p); }, "velocity::Com 'vcom'", "the position reference");
     expectRefused([&] { vcom.setReference(ok, p); }, "velocity::Com 'vcom'", "the velocity reference");
     EXPECT_TRUE(vcom.reference().allFinite());
 
-    mot::tasks::acceleration::Com acom(*model, "acom");
+    mot::tasks::acceleration::Com acom(model, "acom");
     expectRefused([&] { acom.setReference(p); }, "acceleration::Com 'acom'", "the position reference");
     expectRefused([&] { acom.setReference(ok, ok, p); }, "acceleration::Com 'acom'", "the acceleration reference");
 
-    auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
-    mot::tasks::force::Com fcom(*contacts, "fcom");
+    auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
+    mot::tasks::force::Com fcom(contacts, "fcom");
     expectRefused([&] { fcom.setReference(ok, p); }, "force::Com 'fcom'", "the velocity reference");
     expectRefused([&] { fcom.setAccelerationReference(p); }, "force::Com 'fcom'", "the acceleration reference");
     expectRefused([&] { fcom.setAngularMomentumRateReference(p); }, "force::Com 'fcom'",
                   "the angular momentum rate reference");
 
-    mot::tasks::velocity::Cartesian vcart("vhand", *model, "l_wrist");
+    mot::tasks::velocity::Cartesian vcart("vhand", model, "l_wrist");
     expectRefused([&] { vcart.setReference(T); }, "velocity::Cartesian 'vhand'", "the pose reference");
     expectRefused([&] { vcart.setReference(Eigen::Isometry3d::Identity(), w); }, "velocity::Cartesian 'vhand'",
                   "the twist reference");
-    mot::tasks::acceleration::Cartesian acart("ahand", *model, "l_wrist");
+    mot::tasks::acceleration::Cartesian acart("ahand", model, "l_wrist");
     expectRefused([&] { acart.setReference(T); }, "acceleration::Cartesian 'ahand'", "the pose reference");
     expectRefused([&] { acart.setReference(Eigen::Isometry3d::Identity(), Vector6d::Zero(), w); },
                   "acceleration::Cartesian 'ahand'", "the acceleration reference");
 
-    mot::tasks::velocity::AngularMomentum vL(*model, "vL");
+    mot::tasks::velocity::AngularMomentum vL(model, "vL");
     expectRefused([&] { vL.setReference(p); }, "velocity::AngularMomentum 'vL'", "the reference");
-    mot::tasks::acceleration::AngularMomentum aL(*model, "aL");
+    mot::tasks::acceleration::AngularMomentum aL(model, "aL");
     expectRefused([&] { aL.setReference(ok, p); }, "acceleration::AngularMomentum 'aL'", "the rate reference");
-    mot::tasks::velocity::LinearMomentum vP(*model, "vP");
+    mot::tasks::velocity::LinearMomentum vP(model, "vP");
     expectRefused([&] { vP.setReference(p); }, "velocity::LinearMomentum 'vP'", "the reference");
-    mot::tasks::velocity::Gaze gaze("look", *model, "l_wrist");
+    mot::tasks::velocity::Gaze gaze("look", model, "l_wrist");
     expectRefused([&] { gaze.setTarget(p); }, "velocity::Gaze 'look'", "the target");
   }
 }

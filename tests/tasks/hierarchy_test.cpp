@@ -100,11 +100,11 @@ TEST_P(CartesianConvergence, ReachesRandomReachableTargets) {
     VectorXd q = mot::testing::randomConfiguration(*model, rng);
     const VectorXd q_target = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q_target);
-    auto cart = std::make_shared<tasks::velocity::Cartesian>("ee", *model, c.link, c.base);
+    auto cart = std::make_shared<tasks::velocity::Cartesian>("ee", model, c.link, c.base);
     const Eigen::Isometry3d target = cart->reference();  // pose at another configuration: reachable
     setState(*model, q);
     cart->setLambda(0.5 / dt);
-    auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(*model);
+    auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(model);
     // No joint limits here: with them, a local method can be trapped against a limit on the way to a
     // target that is reachable only around it (the constrained case is exercised by the squat test).
     stack::AutoStack as(cart / reg);
@@ -142,14 +142,14 @@ TEST(Hierarchy, SquatStackRuns) {
   setState(*model, q);
   const double dt = 0.01;
   using namespace mot::tasks::velocity;
-  auto lfoot = std::make_shared<Cartesian>("lfoot", *model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("rfoot", *model, "r_sole");
-  auto com = std::make_shared<Com>(*model);
-  auto lwrist = std::make_shared<Cartesian>("lwrist", *model, "l_wrist", "DWYTorso");
-  auto rwrist = std::make_shared<Cartesian>("rwrist", *model, "r_wrist", "DWYTorso");
-  auto posture = std::make_shared<Postural>(*model);
-  auto joint_limits = std::make_shared<constraints::velocity::JointLimits>(*model, dt);
-  auto velocity_limits = std::make_shared<constraints::velocity::VelocityLimits>(*model);
+  auto lfoot = std::make_shared<Cartesian>("lfoot", model, "l_sole");
+  auto rfoot = std::make_shared<Cartesian>("rfoot", model, "r_sole");
+  auto com = std::make_shared<Com>(model);
+  auto lwrist = std::make_shared<Cartesian>("lwrist", model, "l_wrist", "DWYTorso");
+  auto rwrist = std::make_shared<Cartesian>("rwrist", model, "r_wrist", "DWYTorso");
+  auto posture = std::make_shared<Postural>(model);
+  auto joint_limits = std::make_shared<constraints::velocity::JointLimits>(model, dt);
+  auto velocity_limits = std::make_shared<constraints::velocity::VelocityLimits>(model);
   for (auto* t : std::initializer_list<tasks::Task*>{lfoot.get(), rfoot.get(), com.get(), lwrist.get(), rwrist.get()})
     t->setLambda(5.0);
   Eigen::Vector3d c0 = com->reference();

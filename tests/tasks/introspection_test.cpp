@@ -50,7 +50,7 @@ std::shared_ptr<model::ModelInterface> randomPanda(unsigned seed) {
 
 TEST(Introspection, TrackingTasksReportTheirErrorAndPoint) {
   auto m = randomPanda(3);
-  auto cart = std::make_shared<tasks::velocity::Cartesian>("hand", *m, "panda_link8");
+  auto cart = std::make_shared<tasks::velocity::Cartesian>("hand", m, "panda_link8");
   Eigen::Isometry3d T = m->getPose("panda_link8");
   T.translation() += Vector3d(0.1, -0.05, 0.02);
   cart->setReference(T);
@@ -63,7 +63,7 @@ TEST(Introspection, TrackingTasksReportTheirErrorAndPoint) {
   expectEqual(p->actual, m->getPose("panda_link8").translation(), "Cartesian point");
   expectEqual(p->reference, T.translation(), "Cartesian reference");
 
-  auto com = std::make_shared<tasks::velocity::Com>(*m);
+  auto com = std::make_shared<tasks::velocity::Com>(m);
   Vector3d c;
   m->getCOM(c);
   com->setReference(c + Vector3d(0, 0, 0.1));
@@ -73,25 +73,25 @@ TEST(Introspection, TrackingTasksReportTheirErrorAndPoint) {
   EXPECT_EQ(com->trackedPoint()->link, -1);
   expectEqual(com->trackedPoint()->actual, c, "CoM point");
 
-  auto posture = std::make_shared<tasks::velocity::Postural>(*m);
+  auto posture = std::make_shared<tasks::velocity::Postural>(m);
   posture->setReference(VectorXd::Zero(m->nq()));
   posture->update();
   expectEqual(posture->trackingError(), posture->error(), "Postural error");
   EXPECT_FALSE(posture->trackedPoint().has_value());
 
-  auto acc = std::make_shared<tasks::acceleration::Cartesian>("hand", *m, "panda_link8", "panda_link0");
+  auto acc = std::make_shared<tasks::acceleration::Cartesian>("hand", m, "panda_link8", "panda_link0");
   acc->update();
   expectEqual(acc->trackingError(), acc->error(), "acceleration Cartesian error");
   ASSERT_TRUE(acc->trackedPoint().has_value());
   EXPECT_EQ(acc->trackedPoint()->frame, m->linkId("panda_link0"));
-  auto acc_posture = std::make_shared<tasks::acceleration::Postural>(*m);
+  auto acc_posture = std::make_shared<tasks::acceleration::Postural>(m);
   acc_posture->update();
   expectEqual(acc_posture->trackingError(), acc_posture->error(), "acceleration Postural error");
 }
 
 TEST(Introspection, TasksWithoutAnErrorReportNothingAndRefuseAPointReference) {
   auto m = randomPanda(4);
-  auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(*m);
+  auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(m);
   reg->update();
   EXPECT_EQ(reg->trackingError().size(), 0);
   EXPECT_FALSE(reg->trackedPoint().has_value());
@@ -101,7 +101,7 @@ TEST(Introspection, TasksWithoutAnErrorReportNothingAndRefuseAPointReference) {
   EXPECT_EQ(reg->expression([](const tasks::Task& t) { return t.name(); }), reg->name());
   EXPECT_THROW(reg->setPointReference(Vector3d::Zero(), Vector3d::Zero(), Vector3d::Zero()), std::logic_error);
   EXPECT_THROW(reg->setSensed(VectorXd::Zero(6)), std::logic_error);
-  auto posture = std::make_shared<tasks::velocity::Postural>(*m);
+  auto posture = std::make_shared<tasks::velocity::Postural>(m);
   EXPECT_THROW(posture->setPointReference(Vector3d::Zero(), Vector3d::Zero(), Vector3d::Zero()), std::logic_error);
 }
 
@@ -110,7 +110,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
   auto m = randomPanda(5);
   const Vector3d p(0.3, -0.2, 0.5), v(0.1, 0.0, -0.2), a(1.0, 2.0, -0.5);
   {
-    tasks::velocity::Cartesian own("a", *m, "panda_link8"), generic("b", *m, "panda_link8");
+    tasks::velocity::Cartesian own("a", m, "panda_link8"), generic("b", m, "panda_link8");
     Eigen::Isometry3d T = own.reference();
     T.translation() = p;
     model::Vector6d twist;
@@ -122,7 +122,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
     expectEqual(generic.b(), own.b(), "velocity Cartesian b");
   }
   {
-    tasks::acceleration::Cartesian own("a", *m, "panda_link8"), generic("b", *m, "panda_link8");
+    tasks::acceleration::Cartesian own("a", m, "panda_link8"), generic("b", m, "panda_link8");
     Eigen::Isometry3d T = own.reference();
     T.translation() = p;
     model::Vector6d twist, acc;
@@ -135,7 +135,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
     expectEqual(generic.b(), own.b(), "acceleration Cartesian b");
   }
   {
-    tasks::velocity::Com own(*m), generic(*m);
+    tasks::velocity::Com own(m), generic(m);
     own.setReference(p, v);
     generic.setPointReference(p, v, a);
     own.update();
@@ -143,7 +143,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
     expectEqual(generic.b(), own.b(), "velocity CoM b");
   }
   {
-    tasks::acceleration::Com own(*m), generic(*m);
+    tasks::acceleration::Com own(m), generic(m);
     own.setReference(p, v, a);
     generic.setPointReference(p, v, a);
     own.update();
@@ -154,7 +154,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
 
 TEST(Introspection, SubTaskReportsItsRowsAndKeepsThePointOnlyWithAPositionRow) {
   auto m = randomPanda(6);
-  auto cart = std::make_shared<tasks::velocity::Cartesian>("hand", *m, "panda_link8");
+  auto cart = std::make_shared<tasks::velocity::Cartesian>("hand", m, "panda_link8");
   Eigen::Isometry3d T = m->getPose("panda_link8");
   T.translation() += Vector3d(0.1, 0.2, -0.1);
   T.linear() = T.linear() * Eigen::AngleAxisd(0.3, Vector3d::UnitX()).toRotationMatrix();
@@ -175,7 +175,7 @@ TEST(Introspection, SubTaskReportsItsRowsAndKeepsThePointOnlyWithAPositionRow) {
   auto label = [](const tasks::Task& t) { return t.name(); };
   EXPECT_EQ(position->expression(label), "hand % [2, 0]");
   // Composites: their children by the label, weights written out.
-  auto posture = std::make_shared<tasks::velocity::Postural>(*m);
+  auto posture = std::make_shared<tasks::velocity::Postural>(m);
   auto sum = 2.0 * position + posture;
   const std::string expr = sum->expression([](const tasks::Task& t) { return "<" + t.name() + ">"; });
   EXPECT_NE(expr.find('+'), std::string::npos) << expr;
@@ -187,7 +187,7 @@ TEST(Introspection, AdmittancesDeclareTheirSensorAndTakeItsReading) {
   VectorXd q0(m->nq());
   m->neutral(q0);
   setState(*m, q0);
-  tasks::velocity::CartesianAdmittance hand("hand", *m, "l_wrist", "l_arm_ft", 1e-3);
+  tasks::velocity::CartesianAdmittance hand("hand", m, "l_wrist", "l_arm_ft", 1e-3);
   const tasks::Sensor s = hand.sensor();
   EXPECT_EQ(s.kind, tasks::Sensor::Kind::ForceTorque);
   EXPECT_EQ(s.link, m->linkId("l_arm_ft"));
@@ -204,7 +204,7 @@ TEST(Introspection, AdmittancesDeclareTheirSensorAndTakeItsReading) {
   expectEqual(out, hand.taskWrench(), "admittance signals");
   expectEqual(hand.trackingError(), hand.error(), "admittance error");
 
-  tasks::velocity::JointAdmittance joints(*m, 1e-3, "joints", tasks::velocity::JointAdmittance::Coordinates::All,
+  tasks::velocity::JointAdmittance joints(m, 1e-3, "joints", tasks::velocity::JointAdmittance::Coordinates::All,
                                           tasks::velocity::JointAdmittance::Measurement::ExternalTorque);
   EXPECT_EQ(joints.sensor().kind, tasks::Sensor::Kind::ExternalJointTorque);
   VectorXd tau = VectorXd::Zero(m->nv());
@@ -221,7 +221,7 @@ TEST(Introspection, AdmittancesDeclareTheirSensorAndTakeItsReading) {
 
 TEST(Introspection, ConstraintsReportTheirSignalsAndWhetherTheyTieTheDynamics) {
   auto m = randomPanda(7);
-  constraints::velocity::TorqueLimits torque(*m, 1e-3, 1.0, {"panda_link8"});
+  constraints::velocity::TorqueLimits torque(m, 1e-3, 1.0, {"panda_link8"});
   ASSERT_EQ(torque.externalWrenchLinks(), std::vector<std::string>{"panda_link8"});
   model::Vector6d w = model::Vector6d::Zero();
   w[2] = -10;
@@ -234,7 +234,7 @@ TEST(Introspection, ConstraintsReportTheirSignalsAndWhetherTheyTieTheDynamics) {
   EXPECT_DOUBLE_EQ(out[0], torque.load(v));
   EXPECT_GT(out[0], 0.0);
 
-  constraints::velocity::JointLimits limits(*m, 1e-3);
+  constraints::velocity::JointLimits limits(m, 1e-3);
   EXPECT_TRUE(limits.signalNames().empty());
   EXPECT_TRUE(limits.externalWrenchLinks().empty());
   EXPECT_THROW(limits.setExternalWrench(0, w), std::logic_error);
@@ -242,12 +242,12 @@ TEST(Introspection, ConstraintsReportTheirSignalsAndWhetherTheyTieTheDynamics) {
 
   // Inverse dynamics: a fixed base's TorqueLimits ties q̈ and τ; a floating base's does not (its base rows
   // are unactuated: DynamicFeasibility does).
-  EXPECT_TRUE(constraints::acceleration::TorqueLimits(*m).tiesDynamics());
+  EXPECT_TRUE(constraints::acceleration::TorqueLimits(m).tiesDynamics());
   auto c = coman();
   VectorXd q0(c->nq());
   c->neutral(q0);
   setState(*c, q0);
-  EXPECT_FALSE(constraints::acceleration::TorqueLimits(*c).tiesDynamics());
-  const auto feet = std::make_shared<force::Contacts>(*c, std::vector<std::string>{"l_sole", "r_sole"});
-  EXPECT_TRUE(tasks::acceleration::DynamicFeasibility(*c, *feet).tiesDynamics());
+  EXPECT_FALSE(constraints::acceleration::TorqueLimits(c).tiesDynamics());
+  const auto feet = std::make_shared<force::Contacts>(c, std::vector<std::string>{"l_sole", "r_sole"});
+  EXPECT_TRUE(tasks::acceleration::DynamicFeasibility(c, feet).tiesDynamics());
 }

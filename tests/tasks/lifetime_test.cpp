@@ -1,8 +1,10 @@
-// Lifetimes (mot/common/shared_owner.h): tasks, constraints, Contacts and InverseDynamics share the ownership
+// Lifetimes (mot/common/shared_ref.h): tasks, constraints, Contacts and InverseDynamics share the ownership
 // of the model and Contacts they reference. A stack keeps working after the caller dropped its model and
-// contacts; everything is freed once the last user goes (no cycle); and a model or Contacts that no
-// std::shared_ptr owns is refused by name at construction instead of being referenced and left to dangle.
+// contacts; everything is freed once the last user goes (no cycle); a model or Contacts that no
+// std::shared_ptr owns does not compile, and a null one is refused by name at construction.
 #include <gtest/gtest.h>
+
+#include <type_traits>
 
 #include "common/test_utils.h"
 #include "mot/constraints/force/friction_cones.h"
@@ -32,17 +34,17 @@ TEST(Lifetimes, AStackOutlivesTheCallersModelAndContacts) {
     model->neutral(q);
     model->setJointPosition(q);
     model->update();
-    auto contacts = std::make_shared<mot::force::Contacts>(*model, std::vector<std::string>{"l_sole", "r_sole"});
+    auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
     model_alive = model;
     contacts_alive = contacts;
     const auto x = mot::stack::Layout::inverseDynamics(*model, *contacts);
-    com = std::make_shared<acc::Com>(*model);
+    com = std::make_shared<acc::Com>(model);
     auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(
-        std::make_shared<acc::DynamicFeasibility>(*model, *contacts));
+        std::make_shared<acc::DynamicFeasibility>(model, contacts));
     stack = std::make_unique<mot::stack::AutoStack>(
-        (x(std::make_shared<acc::Contact>(*model, "l_sole")) + x(std::make_shared<acc::Contact>(*model, "r_sole"))) /
-            (x(com) + x(std::make_shared<mot::tasks::force::Regularization>(*contacts, 1e-4))) << x(dynamics) <<
-        x(std::make_shared<mot::constraints::force::FrictionCones>(*contacts, 0.8)));
+        (x(std::make_shared<acc::Contact>(model, "l_sole")) + x(std::make_shared<acc::Contact>(model, "r_sole"))) /
+            (x(com) + x(std::make_shared<mot::tasks::force::Regularization>(contacts, 1e-4))) << x(dynamics) <<
+        x(std::make_shared<mot::constraints::force::FrictionCones>(contacts, 0.8)));
     stack->update();
     ASSERT_EQ(mot::solvers::Ihqp(stack->problem()).solve(stack->problem(), before), mot::solvers::Status::Optimal);
   }  // the caller's model and contacts go out of scope here
@@ -60,16 +62,25 @@ TEST(Lifetimes, AStackOutlivesTheCallersModelAndContacts) {
   EXPECT_TRUE(model_alive.expired());
 }
 
-TEST(Lifetimes, AModelOrContactsNoSharedPtrOwnsIsRefusedByName) {
+// Ownership is in the types (mot::SharedRef): what no std::shared_ptr owns does not compile.
+static_assert(!std::is_constructible_v<mot::tasks::velocity::Com, const mot::model::ModelInterface&>);
+static_assert(!std::is_constructible_v<mot::tasks::velocity::Com, mot::model::ModelInterface&>);
+static_assert(!std::is_constructible_v<mot::tasks::velocity::Com, const std::unique_ptr<mot::model::ModelInterface>&>);
+static_assert(!std::is_constructible_v<mot::force::Contacts, const mot::model::ModelInterface&, std::vector<std::string>>);
+static_assert(!std::is_constructible_v<mot::dynamics::InverseDynamics, const mot::model::ModelInterface&>);
+static_assert(!std::is_constructible_v<mot::constraints::force::FrictionCones, const mot::force::Contacts&, double>);
+static_assert(std::is_constructible_v<mot::tasks::velocity::Com, std::shared_ptr<mot::model::ModelInterface>>);
+static_assert(std::is_constructible_v<mot::constraints::force::FrictionCones, std::shared_ptr<mot::force::Contacts>, double>);
+
+TEST(Lifetimes, ANullModelOrContactsIsRefusedByName) {
+  const std::shared_ptr<mot::model::ModelInterface> none;
+  mot::testing::expectInvalidArgument([&] { mot::tasks::velocity::Com com(none); }, "a null std::shared_ptr");
+  mot::testing::expectInvalidArgument([&] { mot::force::Contacts c(none, {"l_sole"}); }, "model or Contacts");
+  mot::testing::expectInvalidArgument([&] { mot::dynamics::InverseDynamics id(none); }, "a null std::shared_ptr");
+  mot::testing::expectInvalidArgument(
+      [&] { mot::constraints::force::FrictionCones cones(std::shared_ptr<mot::force::Contacts>(), 0.5); },
+      "a null std::shared_ptr");
+  // A clone is owned like loadModel's model, so tasks take it.
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  const std::unique_ptr<mot::model::ModelInterface> unowned = model->clone();
-  mot::testing::expectInvalidArgument([&] { mot::tasks::velocity::Com com(*unowned); }, "task 'com': its model");
-  mot::testing::expectInvalidArgument([&] { mot::force::Contacts c(*unowned, {"l_sole"}); }, "Contacts: its model");
-  mot::testing::expectInvalidArgument([&] { mot::dynamics::InverseDynamics id(*unowned); }, "InverseDynamics");
-  const mot::force::Contacts on_the_stack(*model, {"l_sole"});
-  mot::testing::expectInvalidArgument([&] { mot::constraints::force::FrictionCones cones(on_the_stack, 0.5); },
-                                      "its contacts must be owned by a std::shared_ptr");
-  // A clone given an owner is a model like any other.
-  const std::shared_ptr<mot::model::ModelInterface> owned = model->clone();
-  EXPECT_NO_THROW(mot::tasks::velocity::Com com(*owned));
+  EXPECT_NO_THROW(mot::tasks::velocity::Com com(model->clone()));
 }

@@ -44,16 +44,16 @@ void expectPositionLimitsChecked(Limits& limits, const model::ModelInterface& m,
 
 TEST(LimitChecks, PositionLimitsOfBothFamiliesAreCheckedTheSameWay) {
   auto m = mot::testing::coman();
-  constraints::velocity::JointLimits velocity(*m, 1e-3, 1.0, "vlimits");
+  constraints::velocity::JointLimits velocity(m, 1e-3, 1.0, "vlimits");
   expectPositionLimitsChecked(velocity, *m, "JointLimits 'vlimits'");
-  constraints::acceleration::JointLimits acceleration(*m, 1e-3, 20.0, "alimits");
+  constraints::acceleration::JointLimits acceleration(m, 1e-3, 20.0, "alimits");
   expectPositionLimitsChecked(acceleration, *m, "acceleration::JointLimits 'alimits'");
 }
 
 TEST(LimitChecks, MagnitudeLimitsRefuseNanAndNegativeByCoordinate) {
   auto m = mot::testing::coman();
   const int knee = m->jointIndexV("LKneeSag");
-  constraints::velocity::VelocityLimits vmax(*m, 1.0, "vmax");
+  constraints::velocity::VelocityLimits vmax(m, 1.0, "vmax");
   VectorXd v = m->vMax();
   v[knee] = std::numeric_limits<double>::quiet_NaN();
   expectInvalidArgument([&] { vmax.setLimits(v); }, "VelocityLimits 'vmax': the velocity limit of 'LKneeSag' must be >= 0");
@@ -64,7 +64,7 @@ TEST(LimitChecks, MagnitudeLimitsRefuseNanAndNegativeByCoordinate) {
   vmax.setLimits(v);
   EXPECT_EQ(vmax.limits()[knee], 0.0);
 
-  constraints::velocity::JointLimits limits(*m, 1e-3, 1.0, "limits");
+  constraints::velocity::JointLimits limits(m, 1e-3, 1.0, "limits");
   VectorXd a = VectorXd::Constant(m->nv(), 20.0);
   a[knee] = 0.0;
   expectInvalidArgument([&] { limits.setAccelerationLimits(a); }, "JointLimits 'limits': the acceleration limit of 'LKneeSag' must be > 0");
@@ -81,8 +81,8 @@ TEST(LimitChecks, MagnitudeLimitsRefuseNanAndNegativeByCoordinate) {
 TEST(LimitChecks, TorqueLimitsOfBothFamiliesAreCheckedTheSameWay) {
   auto m = mot::testing::coman();
   const int knee = m->jointIndexV("LKneeSag");
-  constraints::velocity::TorqueLimits velocity(*m, 1e-3, 1.0, {}, "vtau");
-  constraints::acceleration::TorqueLimits acceleration(*m, 1.0, "atau");
+  constraints::velocity::TorqueLimits velocity(m, 1e-3, 1.0, {}, "vtau");
+  constraints::acceleration::TorqueLimits acceleration(m, 1.0, "atau");
   auto expectChecked = [&](auto& limits, const std::string& who) {
     VectorXd tau = m->effortMax();
     tau.head(6).setZero();  // the floating base's: ignored

@@ -43,7 +43,7 @@ TEST(MotionLimits, ViabilityBoundsAreTheBrakingFormulaAndConservative) {
   for (int trial = 0; trial < 50; ++trial) {
     VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    cv::JointLimits jl(*model, dt);
+    cv::JointLimits jl(model, dt);
     jl.setAccelerationLimits(a);
     jl.update();
     for (int i = 0; i < model->nv(); ++i) {
@@ -64,7 +64,7 @@ TEST(MotionLimits, PastALimitThePushBackIsGentle) {
   const int j = 3;
   q[j] = model->qMax()[j] + 0.005;  // 5 mrad past (a measured state)
   setState(*model, q);
-  cv::JointLimits plain(*model, 0.001), viable(*model, 0.001);
+  cv::JointLimits plain(model, 0.001), viable(model, 0.001);
   viable.setAccelerationLimits(20.0);
   plain.update();
   viable.update();
@@ -75,24 +75,24 @@ TEST(MotionLimits, PastALimitThePushBackIsGentle) {
 
 TEST(MotionLimits, BadInputIsNamed) {
   auto model = panda();
-  cv::JointLimits jl(*model, 0.01);
+  cv::JointLimits jl(model, 0.01);
   EXPECT_THROW(jl.setAccelerationLimits(0.0), std::invalid_argument);
   EXPECT_THROW(jl.setAccelerationLimits(VectorXd::Constant(3, 1.0)), std::invalid_argument);
-  auto limits = std::make_shared<cv::JointLimits>(*model, 0.01);
-  EXPECT_THROW(cv::AccelerationLimits(*model, 0.0, 10.0), std::invalid_argument);
-  EXPECT_THROW(cv::AccelerationLimits(*model, 0.01, -1.0), std::invalid_argument);
+  auto limits = std::make_shared<cv::JointLimits>(model, 0.01);
+  EXPECT_THROW(cv::AccelerationLimits(model, 0.0, 10.0), std::invalid_argument);
+  EXPECT_THROW(cv::AccelerationLimits(model, 0.01, -1.0), std::invalid_argument);
   auto other = coman();
-  auto foreign = std::make_shared<cv::JointLimits>(*other, 0.01);
+  auto foreign = std::make_shared<cv::JointLimits>(other, 0.01);
   try {
-    cv::AccelerationLimits bad(*model, 0.01, 10.0, {foreign});
+    cv::AccelerationLimits bad(model, 0.01, 10.0, {foreign});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("joint_limits"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("expected nv"), std::string::npos) << e.what();
   }
-  cv::AccelerationLimits acc(*model, 0.01, 10.0, {limits});
+  cv::AccelerationLimits acc(model, 0.01, 10.0, {limits});
   EXPECT_THROW(acc.setPreviousSolution(VectorXd::Constant(model->nv(), std::nan(""))), std::invalid_argument);
-  EXPECT_THROW(cv::JerkLimits(*model, 0.01, 0.0), std::invalid_argument);
+  EXPECT_THROW(cv::JerkLimits(model, 0.01, 0.0), std::invalid_argument);
 }
 
 TEST(MotionLimits, AccelerationAndJerkBoxesYieldToTheLimits) {
@@ -100,8 +100,8 @@ TEST(MotionLimits, AccelerationAndJerkBoxesYieldToTheLimits) {
   const double dt = 0.01;
   VectorXd q = 0.5 * (model->qMin() + model->qMax());
   setState(*model, q);
-  auto vl = std::make_shared<cv::VelocityLimits>(*model);
-  auto acc = std::make_shared<cv::AccelerationLimits>(*model, dt, 10.0, std::vector<constraints::Constraint::Ptr>{vl});
+  auto vl = std::make_shared<cv::VelocityLimits>(model);
+  auto acc = std::make_shared<cv::AccelerationLimits>(model, dt, 10.0, std::vector<constraints::Constraint::Ptr>{vl});
   VectorXd prev = VectorXd::Zero(model->nv());
   prev[0] = 0.5;
   prev[1] = model->vMax()[1] + 1.0;  // beyond the velocity limit: the box cannot meet it
@@ -118,7 +118,7 @@ TEST(MotionLimits, AccelerationAndJerkBoxesYieldToTheLimits) {
     EXPECT_LE(acc->upperBound()[i], vl->upperBound()[i]);
   }
   // Jerk: the box around 2 v1 − v2, half-width j·dt².
-  cv::JerkLimits jerk(*model, dt, 100.0, {acc});
+  cv::JerkLimits jerk(model, dt, 100.0, {acc});
   VectorXd v2 = VectorXd::Zero(model->nv()), v1 = VectorXd::Zero(model->nv());
   v1[0] = 0.45;
   v2[0] = 0.4;
@@ -144,11 +144,11 @@ TEST(MotionLimits, ViabilityAndAccelerationNeverContradictAlongAnIntegratedLoop)
       q[i] = std::clamp(q[i], model->qMin()[i] + margin, model->qMax()[i] - margin);
     }
     setState(*model, q);
-    auto jl = std::make_shared<cv::JointLimits>(*model, dt);
+    auto jl = std::make_shared<cv::JointLimits>(model, dt);
     jl->setAccelerationLimits(a);
-    auto vl = std::make_shared<cv::VelocityLimits>(*model);
-    auto acc = std::make_shared<cv::AccelerationLimits>(*model, dt, a, std::vector<constraints::Constraint::Ptr>{jl, vl});
-    auto posture = std::make_shared<tasks::velocity::Postural>(*model);
+    auto vl = std::make_shared<cv::VelocityLimits>(model);
+    auto acc = std::make_shared<cv::AccelerationLimits>(model, dt, a, std::vector<constraints::Constraint::Ptr>{jl, vl});
+    auto posture = std::make_shared<tasks::velocity::Postural>(model);
     posture->setLambda(20.0);
     stack::AutoStack stack(tasks::Task::Ptr(posture) << jl << vl << acc);
     solvers::Ihqp solver(stack.problem());
@@ -231,8 +231,8 @@ TEST(MotionLimits, FallbackWithoutAccelerationLimitsStopsInsideTheLimits) {
   VectorXd q = 0.5 * (model->qMin() + model->qMax());
   q[3] = model->qMax()[3] + 0.01;  // past a limit: the fallback must move it back in, not hold it out
   setState(*model, q);
-  auto jl = std::make_shared<cv::JointLimits>(*model, 0.01);
-  auto posture = std::make_shared<tasks::velocity::Postural>(*model);
+  auto jl = std::make_shared<cv::JointLimits>(model, 0.01);
+  auto posture = std::make_shared<tasks::velocity::Postural>(model);
   stack::AutoStack stack(tasks::Task::Ptr(posture) << jl);
   VectorXd x;  // no solution yet (a first solve that failed)
   EXPECT_TRUE(stack.afterSolve(solvers::Status::Infeasible, x));
@@ -248,8 +248,8 @@ TEST(MotionLimits, FallbackWithoutAccelerationLimitsStopsInsideTheLimits) {
 TEST(MotionLimits, AfterSolveFeedsMinimumAccelerationAndTheBoxes) {
   auto model = panda();
   setState(*model, 0.5 * (model->qMin() + model->qMax()));
-  auto smooth = std::make_shared<tasks::velocity::MinimumAcceleration>(*model);
-  auto acc = std::make_shared<cv::AccelerationLimits>(*model, 0.01, 10.0);
+  auto smooth = std::make_shared<tasks::velocity::MinimumAcceleration>(model);
+  auto acc = std::make_shared<cv::AccelerationLimits>(model, 0.01, 10.0);
   stack::AutoStack stack(tasks::Task::Ptr(smooth) << acc);
   VectorXd x = VectorXd::LinSpaced(model->nv(), -0.3, 0.3);
   EXPECT_FALSE(stack.afterSolve(solvers::Status::Optimal, x));

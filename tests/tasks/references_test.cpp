@@ -28,7 +28,7 @@ std::shared_ptr<mot::model::ModelInterface> coman() {
 
 TEST(References, APoseOnlyReferenceDropsTheFeedForward) {
   auto m = coman();
-  Cartesian hand("hand", *m, "l_wrist", "Waist");
+  Cartesian hand("hand", m, "l_wrist", "Waist");
   mot::model::Vector6d twist;
   twist << 0.1, 0, 0, 0, 0, 0.2;
   hand.setReference(hand.reference(), twist);
@@ -39,12 +39,12 @@ TEST(References, APoseOnlyReferenceDropsTheFeedForward) {
   hand.update();
   EXPECT_LT(hand.b().norm(), 1e-12);  // a reused task does not keep moving
 
-  Com com(*m);
+  Com com(m);
   com.setReference(com.reference(), Eigen::Vector3d(0, 0, -0.1));
   com.setReference(com.reference());
   EXPECT_EQ(com.referenceVelocity().norm(), 0.0);
 
-  Postural posture(*m);
+  Postural posture(m);
   posture.setReference(m->getJointPosition(), Eigen::VectorXd::Ones(m->nv()));
   posture.setReference(m->getJointPosition());
   EXPECT_EQ(posture.referenceVelocity().norm(), 0.0);
@@ -52,7 +52,7 @@ TEST(References, APoseOnlyReferenceDropsTheFeedForward) {
 
 TEST(References, PosturalJointsLeavesTheBaseFreeAndAllIsTheDefault) {
   auto m = coman();
-  Postural all(*m), joints(*m, "joints", Postural::Coordinates::Joints);
+  Postural all(m), joints(m, "joints", Postural::Coordinates::Joints);
   EXPECT_EQ(all.coordinates(), Postural::Coordinates::All);
   ASSERT_EQ(all.rows(), m->nv());
   ASSERT_EQ(joints.rows(), m->nv() - 6);
@@ -72,7 +72,7 @@ TEST(References, PosturalJointsLeavesTheBaseFreeAndAllIsTheDefault) {
   EXPECT_EQ(joints.error().size(), m->nv() - 6);
   // On a fixed base, both are the same task.
   auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
-  EXPECT_EQ(Postural(*panda, "p", Postural::Coordinates::Joints).rows(), panda->nv());
+  EXPECT_EQ(Postural(panda, "p", Postural::Coordinates::Joints).rows(), panda->nv());
 }
 
 TEST(References, PosturalCoordinatesFromYaml) {

@@ -34,7 +34,7 @@ TEST(TorqueLimits, RowsAreTheOnePeriodInverseDynamics) {
     model->setJointPosition(q);
     model->setJointVelocity(v_m);
     model->update();
-    TorqueLimits k(*model, dt, 0.5);
+    TorqueLimits k(model, dt, 0.5);
     k.setPreviousSolution(v_prev);
     k.update();
     MatrixXd M(nv, nv);
@@ -62,7 +62,7 @@ TEST(TorqueLimits, TheQpSolutionKeepsTheTorquesWithinTheLimits) {
   q[model->jointIndexQ("panda_joint4")] = -1.5;
   mot::testing::setState(*model, q);
   const int nv = model->nv();
-  auto k = std::make_shared<TorqueLimits>(*model, 1e-3, 0.3);
+  auto k = std::make_shared<TorqueLimits>(model, 1e-3, 0.3);
   k->update();
   solvers::Problem p;
   p.n = nv;
@@ -92,7 +92,7 @@ TEST(TorqueLimits, ExternalWrenchesAreWrenchesOnTheRobot) {
   q[model->jointIndexQ("panda_joint4")] = -1.5;
   mot::testing::setState(*model, q);
   const int nv = model->nv();
-  TorqueLimits k(*model, 1e-3, 1.0, {"panda_hand"});
+  TorqueLimits k(model, 1e-3, 1.0, {"panda_hand"});
   model::Vector6d w;
   w << 0, 0, -20, 0, 0, 0;
   k.setExternalWrench(0, w);
@@ -110,7 +110,7 @@ TEST(TorqueLimits, FloatingBaseConstrainsTheJointsOnly) {
   VectorXd q(model->nq());
   model->neutral(q);
   mot::testing::setState(*model, q);
-  TorqueLimits k(*model, 1e-3, 1.0, {"l_sole", "r_sole"});
+  TorqueLimits k(model, 1e-3, 1.0, {"l_sole", "r_sole"});
   EXPECT_EQ(k.rows(), model->nv() - 6);
   // Feet carrying the weight: the legs' torques are then those of a standing robot.
   model::Vector6d w = model::Vector6d::Zero();
@@ -126,10 +126,10 @@ TEST(TorqueLimits, FloatingBaseConstrainsTheJointsOnly) {
 
 TEST(TorqueLimits, BadInputIsNamed) {
   auto panda = mot::testing::panda();
-  expectInvalidArgument([&] { TorqueLimits(*panda, 0.0); }, "dt");
-  expectInvalidArgument([&] { TorqueLimits(*panda, 1e-3, -1.0); }, "scale");
-  expectInvalidArgument([&] { TorqueLimits(*panda, 1e-3, 1.0, {"panda_hnd"}); }, "panda_hand");
-  TorqueLimits k(*panda, 1e-3);
+  expectInvalidArgument([&] { TorqueLimits(panda, 0.0); }, "dt");
+  expectInvalidArgument([&] { TorqueLimits(panda, 1e-3, -1.0); }, "scale");
+  expectInvalidArgument([&] { TorqueLimits(panda, 1e-3, 1.0, {"panda_hnd"}); }, "panda_hand");
+  TorqueLimits k(panda, 1e-3);
   expectInvalidArgument([&] { k.setLimits(VectorXd::Ones(3)); }, "size nv");
   VectorXd bad = VectorXd::Ones(panda->nv());
   bad[2] = 0.0;
@@ -139,8 +139,8 @@ TEST(TorqueLimits, BadInputIsNamed) {
   const std::string mjcf = R"(<mujoco><worldbody><body name="a"><joint name="j" type="hinge"/>
       <geom type="sphere" size="0.1" mass="1"/></body></worldbody></mujoco>)";
   auto bare = model::mujoco::MujocoModel::fromMjcfString(mjcf);
-  expectInvalidArgument([&] { TorqueLimits(*bare, 1e-3); }, "'j' has no effort limit");
-  TorqueLimits given(*bare, 1e-3, 1.0, {}, "torque_limits", false);
+  expectInvalidArgument([&] { TorqueLimits(bare, 1e-3); }, "'j' has no effort limit");
+  TorqueLimits given(bare, 1e-3, 1.0, {}, "torque_limits", false);
   given.setLimits(VectorXd::Constant(1, 2.0));
   EXPECT_EQ(given.limits()[0], 2.0);
 }

@@ -37,7 +37,7 @@ TEST(VelocityConstraints, JointLimitsReachTheLimitInOneStep) {
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
     const double dt = 0.01;
-    cv::JointLimits jl(*model, dt);
+    cv::JointLimits jl(model, dt);
     jl.update();
     const int first = model->isFloatingBase() ? 6 : 0;
     for (int i = 0; i < first; ++i) {
@@ -54,18 +54,18 @@ TEST(VelocityConstraints, JointLimitsReachTheLimitInOneStep) {
       EXPECT_LE(jl.lowerBound()[i], 0.0);
       EXPECT_GE(jl.upperBound()[i], 0.0);
     }
-    cv::JointLimits half(*model, dt, 0.5);
+    cv::JointLimits half(model, dt, 0.5);
     half.update();
     EXPECT_LT((half.upperBound().tail(model->nv() - first) - 0.5 * jl.upperBound().tail(model->nv() - first)).norm(),
               1e-12);
-    EXPECT_THROW(cv::JointLimits(*model, 0.0), std::invalid_argument);
+    EXPECT_THROW(cv::JointLimits(model, 0.0), std::invalid_argument);
   }
 }
 
 TEST(VelocityConstraints, VelocityLimitsAreTheUrdfOnes) {
   auto model = coman();
   setState(*model, mot::testing::randomConfiguration(*model, *std::make_unique<std::mt19937>(21)));
-  cv::VelocityLimits vl(*model, 0.5);
+  cv::VelocityLimits vl(model, 0.5);
   vl.update();
   EXPECT_EQ(vl.upperBound(), 0.5 * model->vMax());
   EXPECT_EQ(vl.lowerBound(), -0.5 * model->vMax());
@@ -80,14 +80,14 @@ TEST(VelocityConstraints, CartesianAndComVelocityRows) {
   setState(*model, q);
   model::Vector6d lim;
   lim << 0.1, 0.2, 0.3, 1, 2, 3;
-  cv::CartesianVelocity cvel("wrist_vel", *model, "l_wrist", lim, "Waist");
+  cv::CartesianVelocity cvel("wrist_vel", model, "l_wrist", lim, "Waist");
   cvel.update();
   MatrixXd J(6, model->nv());
   model->getRelativeJacobian(model->linkId("l_wrist"), model->linkId("Waist"), J);
   EXPECT_EQ(cvel.A(), J);
   EXPECT_EQ(cvel.upperA(), VectorXd(lim));
   EXPECT_EQ(cvel.lowerA(), VectorXd(-lim));
-  cv::CoMVelocity comv(*model, Eigen::Vector3d(0.1, 0.1, 0.05));
+  cv::CoMVelocity comv(model, Eigen::Vector3d(0.1, 0.1, 0.05));
   comv.update();
   MatrixXd Jc(3, model->nv());
   model->getCOMJacobian(Jc);
@@ -109,7 +109,7 @@ TEST(VelocityConstraints, CartesianPositionStopsOnThePlane) {
   N << 1, 0, 0;
   VectorXd d(1);
   d << T.translation().x() + 0.01;
-  auto plane = std::make_shared<cv::CartesianPosition>("plane", *model, "panda_link8", N, d, dt);
+  auto plane = std::make_shared<cv::CartesianPosition>("plane", model, "panda_link8", N, d, dt);
   plane->update();
   MatrixXd J(6, model->nv());
   model->getJacobian(link, J);
@@ -122,7 +122,7 @@ TEST(VelocityConstraints, CartesianPositionStopsOnThePlane) {
   model->getCOM(c);
   VectorXd dc(1);
   dc << c.x() + 0.02;
-  cv::CartesianPosition com_plane("com_plane", *model, cv::CartesianPosition::CoM{}, N, dc, dt, 0.5);
+  cv::CartesianPosition com_plane("com_plane", model, cv::CartesianPosition::CoM{}, N, dc, dt, 0.5);
   com_plane.update();
   EXPECT_NEAR(com_plane.upperA()[0], 0.5 * 0.02 / dt, 1e-12);
 }
@@ -137,7 +137,7 @@ TEST(VelocityConstraints, ConvexHullOfTheFeetKeepsTheCoMInside) {
                                             "r_foot_upper_right_link", "r_foot_upper_left_link",
                                             "r_foot_lower_right_link", "r_foot_lower_left_link"};
   const double dt = 0.01, margin = 0.01;
-  auto hull = std::make_shared<cv::ConvexHull>(*model, corners, dt, margin);
+  auto hull = std::make_shared<cv::ConvexHull>(model, corners, dt, margin);
   hull->update();
   ASSERT_GE(hull->hullSize(), 4);
   EXPECT_EQ(hull->rows(), 8);
@@ -149,10 +149,10 @@ TEST(VelocityConstraints, ConvexHullOfTheFeetKeepsTheCoMInside) {
     EXPECT_GT(hull->upperA()[e], 0.0) << "CoM inside edge " << e;
   }
   // A CoM task pulling the CoM 1 m forward: the constrained step ends on the shrunk edge.
-  auto com = std::make_shared<tasks::velocity::Com>(*model);
+  auto com = std::make_shared<tasks::velocity::Com>(model);
   com->setLambda(1.0 / dt);
   com->setReference(c + Eigen::Vector3d(1.0, 0, 0));
-  auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(*model);
+  auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(model);
   reg->setWeight(1e-6);
   stack::AutoStack as((com + reg) << hull);
   const VectorXd v = mot::testing::solveLevel(as.problem(), 0);

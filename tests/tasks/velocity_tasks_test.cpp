@@ -54,7 +54,7 @@ TEST_P(CartesianJacobian, MatchesFiniteDifferencesAndVanishesAtReference) {
   for (int trial = 0; trial < 5; ++trial) {
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    auto task = std::make_shared<Cartesian>("cart", *model, c.link, c.base);
+    auto task = std::make_shared<Cartesian>("cart", model, c.link, c.base);
     task->setOffset(offset);
     task->setBodyFrame(c.body);
     task->setLambda(3.0);
@@ -109,7 +109,7 @@ TEST(VelocityTasks, CartesianUnknownLinkThrowsWithSuggestion) {
   auto model = panda();
   setState(*model, VectorXd::Zero(model->nq()));
   try {
-    Cartesian("c", *model, "panda_link88");
+    Cartesian("c", model, "panda_link88");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("panda_link8"), std::string::npos) << e.what();
@@ -122,7 +122,7 @@ TEST(VelocityTasks, ComMatchesFiniteDifferences) {
     std::mt19937 rng(8);
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    tasks::velocity::Com task(*model);
+    tasks::velocity::Com task(model);
     task.setLambda(2.0);
     task.update();
     const MatrixXd J = mot::testing::finiteDifference(*model, q, [](const model::ModelInterface& m) {
@@ -149,7 +149,7 @@ TEST(VelocityTasks, PosturalErrorOnTheManifold) {
     std::mt19937 rng(9);
     const VectorXd q_ref = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q_ref);
-    tasks::velocity::Postural task(*model);
+    tasks::velocity::Postural task(model);
     task.setLambda(4.0);
     task.update();
     EXPECT_TRUE(task.A().isIdentity(0.0));
@@ -197,7 +197,7 @@ TEST(VelocityTasks, GazeMatchesFiniteDifferences) {
   for (int trial = 0; trial < 3; ++trial) {
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    tasks::velocity::Gaze task("gaze", *model, "gaze", axis);
+    tasks::velocity::Gaze task("gaze", model, "gaze", axis);
     const Eigen::Vector3d target(1.5, 0.3, 0.8);
     task.setTarget(target);
     task.setLambda(2.0);
@@ -232,8 +232,8 @@ TEST(VelocityTasks, MomentumTasksMatchTheModel) {
   model->setJointPosition(q);
   model->setJointVelocity(v);
   model->update();
-  tasks::velocity::AngularMomentum angular(*model);
-  tasks::velocity::LinearMomentum linear(*model);
+  tasks::velocity::AngularMomentum angular(model);
+  tasks::velocity::LinearMomentum linear(model);
   angular.update();
   linear.update();
   model::Vector6d h;
@@ -259,16 +259,16 @@ TEST(VelocityTasks, MomentumTasksMatchTheModel) {
 
 // The finite-difference tasks read the model and never write it: they take it const, and evaluate the
 // perturbed configurations on a private clone.
-static_assert(std::is_constructible_v<tasks::velocity::MinimumEffort, const model::ModelInterface&>);
-static_assert(std::is_constructible_v<tasks::velocity::Manipulability, std::string, const model::ModelInterface&,
-                                      std::string_view>);
+static_assert(std::is_constructible_v<tasks::velocity::MinimumEffort, std::shared_ptr<const model::ModelInterface>>);
+static_assert(std::is_constructible_v<tasks::velocity::Manipulability, std::string,
+                                      std::shared_ptr<const model::ModelInterface>, std::string_view>);
 
 TEST(VelocityTasks, MinimumEffortGradientAndModelUntouched) {
   auto model = coman();
   std::mt19937 rng(12);
   const VectorXd q = mot::testing::randomConfiguration(*model, rng);
   setState(*model, q);
-  tasks::velocity::MinimumEffort task(*model);
+  tasks::velocity::MinimumEffort task(model);
   task.setLambda(0.5);
   task.update();
   // The model reads as before the update.
@@ -313,7 +313,7 @@ TEST(VelocityTasks, ManipulabilityGradient) {
   std::mt19937 rng(13);
   const VectorXd q = mot::testing::randomConfiguration(*model, rng);
   setState(*model, q);
-  tasks::velocity::Manipulability task("manip", *model, "panda_link8");
+  tasks::velocity::Manipulability task("manip", model, "panda_link8");
   task.update();
   const double f0 = task.manipulability();
   const MatrixXd G = mot::testing::finiteDifference(

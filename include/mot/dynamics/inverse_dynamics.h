@@ -23,9 +23,9 @@ namespace mot::dynamics {
 class InverseDynamics {
  public:
   /// No contacts: a fixed-base arm, or a robot in the air.
-  explicit InverseDynamics(const model::ModelInterface& model);
+  explicit InverseDynamics(model::ModelRef model);
   /// The contacts must be built on `model` (checked).
-  InverseDynamics(const model::ModelInterface& model, const force::Contacts& contacts);
+  InverseDynamics(model::ModelRef model, force::ContactsRef contacts);
 
   /// q̈ (size nv) and the stacked wrenches (size contacts.n(), empty without contacts). Throws
   /// std::invalid_argument on wrong sizes. No allocation.
@@ -42,7 +42,8 @@ class InverseDynamics {
   double relativeBaseResidual() const;
 
  private:
-  InverseDynamics(const model::ModelInterface& model, const force::Contacts* contacts);
+  struct Checked {};  // the contacts (null for none) are known to be built on the model
+  InverseDynamics(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts, Checked);
 
   std::shared_ptr<const void> model_owner_, contacts_owner_;  // keep model_ and *contacts_ alive
   const model::ModelInterface& model_;

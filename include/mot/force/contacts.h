@@ -25,12 +25,12 @@ enum class ContactType {
   Point,    ///< 3 variables per contact: force only
 };
 
-// Owned by a std::shared_ptr (std::make_shared<Contacts>(model, links)): the force tasks and constraints share
-// its ownership, as it shares its model's (mot/common/shared_owner.h).
-class Contacts : public std::enable_shared_from_this<Contacts> {
+// Owned by a std::shared_ptr (std::make_shared<Contacts>(model, links)): the force tasks and constraints take it
+// as a ContactsRef and share its ownership, as it shares its model's (mot/common/shared_ref.h).
+class Contacts {
  public:
   /// Throws std::invalid_argument for an unknown or repeated link, or no links.
-  Contacts(const model::ModelInterface& model, std::vector<std::string> links, ContactType type = ContactType::Surface);
+  Contacts(model::ModelRef model, std::vector<std::string> links, ContactType type = ContactType::Surface);
 
   const model::ModelInterface& model() const { return model_; }
   ContactType type() const { return type_; }
@@ -69,5 +69,8 @@ class Contacts : public std::enable_shared_from_this<Contacts> {
   std::vector<int> link_ids_;
   ContactType type_;
 };
+
+/// What force tasks and constraints take: Contacts that they share the ownership of, never null.
+using ContactsRef = SharedRef<const Contacts>;
 
 }  // namespace mot::force

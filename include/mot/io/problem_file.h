@@ -149,7 +149,7 @@ struct LoadOverrides {
   /// Loads the file's model: called with the resolved model path and options (default: model::loadModel). A
   /// caller that loads many files naming one model can return clones of a model it loaded once
   /// (ModelInterface::clone): the fuzzer does, as a MuJoCo compile per file would dominate its time.
-  std::function<std::unique_ptr<model::ModelInterface>(const std::string& path, const model::LoadOptions& options)>
+  std::function<std::shared_ptr<model::ModelInterface>(const std::string& path, const model::LoadOptions& options)>
       load_model;
 };
 
@@ -163,8 +163,10 @@ class LoadedProblem {
   const std::string& path() const { return path_; }
   model::ModelInterface& model() { return *model_; }
   const model::ModelInterface& model() const { return *model_; }
+  /// The model's shared ownership, for the tasks and constraints a caller adds on it.
+  const std::shared_ptr<model::ModelInterface>& modelPtr() const { return model_; }
   /// Null for a velocity problem.
-  const force::Contacts* contacts() const { return contacts_.get(); }
+  std::shared_ptr<const force::Contacts> contacts() const { return contacts_; }
   Variables variables() const { return variables_; }
   /// "velocity", "forces" or "inverse_dynamics", as the file's `variables:` names them.
   const char* variablesName() const;

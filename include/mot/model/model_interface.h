@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mot/common/shared_ref.h"
 #include "mot/model/srdf.h"
 
 namespace mot::model {
@@ -45,9 +46,9 @@ struct LoadOptions {
   std::string base;
 };
 
-// Owned by a std::shared_ptr (loadModel returns one): the tasks and constraints built on a model share its
-// ownership (mot/common/shared_owner.h), so none can outlive it.
-class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
+// Owned by a std::shared_ptr (loadModel returns one): the tasks and constraints built on a model take it as a
+// ModelRef and share its ownership (mot/common/shared_ref.h), so none can outlive it.
+class ModelInterface {
  public:
   virtual ~ModelInterface() = default;
   ModelInterface(const ModelInterface&) = delete;
@@ -165,8 +166,9 @@ class ModelInterface : public std::enable_shared_from_this<ModelInterface> {
 
   /// An independent copy of this model: the same robot, limits, SRDF and state (q, v; updated if this one is),
   /// without reading or compiling the file again (a MuJoCo compile costs milliseconds, a copy microseconds):
-  /// for a caller that needs many models of one file, e.g. the problem-file fuzzer, one per input.
-  std::unique_ptr<ModelInterface> clone() const;
+  /// for a caller that needs many models of one file, e.g. the problem-file fuzzer, one per input. Owned by a
+  /// shared_ptr, as loadModel's, so tasks take it.
+  std::shared_ptr<ModelInterface> clone() const;
 
   // ---- name-based conveniences (resolve the name on every call: not for the control loop) ----
   Eigen::Isometry3d getPose(std::string_view link) const;
@@ -242,6 +244,9 @@ Eigen::VectorXd vOf(const ModelInterface& model, const std::vector<std::pair<std
 /// The value of one named coordinate of q (qNames()) or of v (vNames()).
 double qAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& q, std::string_view name);
 double vAt(const ModelInterface& model, const Eigen::Ref<const Eigen::VectorXd>& v, std::string_view name);
+
+/// What tasks, constraints and Contacts take: a model that they share the ownership of, never null.
+using ModelRef = SharedRef<const ModelInterface>;
 
 /// Loads a model with the default backend (MuJoCo). `path` is a URDF (.urdf) or MJCF (.xml) file.
 std::shared_ptr<ModelInterface> loadModel(const std::string& path, const LoadOptions& options = {});

@@ -147,7 +147,7 @@ class Task {
   virtual std::string expression(const std::function<std::string(const Task&)>& label) const;
 
  protected:
-  /// Shares the ownership of what this references (its model, its Contacts: mot/common/shared_owner.h), at
+  /// Shares the ownership of what this references (its model, its Contacts: mot/common/shared_ref.h), at
   /// construction, so that it cannot outlive them.
   void keepAlive(std::shared_ptr<const void> owner) { owners_.push_back(std::move(owner)); }
 

@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 #include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::acceleration {
@@ -27,29 +26,29 @@ double viableUpper(double room, double v, double dt, double a_max) {
 
 }  // namespace
 
-JointLimits::JointLimits(const model::ModelInterface& model, double dt, double a_max, std::string name)
-    : JointLimits(model, dt, Eigen::VectorXd::Constant(model.nv(), a_max), std::move(name)) {}
+JointLimits::JointLimits(model::ModelRef model, double dt, double a_max, std::string name)
+    : JointLimits(model, dt, Eigen::VectorXd::Constant(model->nv(), a_max), std::move(name)) {}
 
-JointLimits::JointLimits(const model::ModelInterface& model, double dt, const Eigen::Ref<const Eigen::VectorXd>& a_max,
+JointLimits::JointLimits(model::ModelRef model, double dt, const Eigen::Ref<const Eigen::VectorXd>& a_max,
                          std::string name)
-    : Constraint(std::move(name), model.nv(), 0, true),
+    : Constraint(std::move(name), model->nv(), 0, true),
       model_(model),
       dt_(dt),
-      first_(model.isFloatingBase() ? 6 : 0),
+      first_(model->isFloatingBase() ? 6 : 0),
       a_max_(a_max),
-      q_min_(model.qMin()),
-      q_max_(model.qMax()) {
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
-  setBlocks({{kAccelerationBlock, model.nv()}});
+      q_min_(model->qMin()),
+      q_max_(model->qMax()) {
+  keepAlive(model.ptr());
+  setBlocks({{kAccelerationBlock, model->nv()}});
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("acceleration::JointLimits '" + this->name() + "': dt must be finite and > 0");
-  if (a_max.size() != model.nv())
+  if (a_max.size() != model->nv())
     throw std::invalid_argument("acceleration::JointLimits '" + this->name() + "': a_max must have size nv = " +
-                                std::to_string(model.nv()));
-  for (int i = first_; i < model.nv(); ++i)
+                                std::to_string(model->nv()));
+  for (int i = first_; i < model->nv(); ++i)
     if (!(a_max[i] > 0) || !std::isfinite(a_max[i]))
       throw std::invalid_argument("acceleration::JointLimits '" + this->name() + "': a_max of '" +
-                                  model.jointNameOfV(i) + "' must be finite and > 0");
+                                  model->jointNameOfV(i) + "' must be finite and > 0");
 }
 
 void JointLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max) {

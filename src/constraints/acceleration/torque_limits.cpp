@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 #include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::acceleration {
@@ -17,41 +16,41 @@ int variables(const model::ModelInterface& model, const force::Contacts* contact
 
 }  // namespace
 
-TorqueLimits::TorqueLimits(const model::ModelInterface& model, double scale, std::string name)
+TorqueLimits::TorqueLimits(model::ModelRef model, double scale, std::string name)
     : TorqueLimits(model, nullptr, scale, std::move(name), true) {}
 
-TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Contacts& contacts, double scale,
+TorqueLimits::TorqueLimits(model::ModelRef model, force::ContactsRef contacts, double scale,
                            std::string name)
-    : TorqueLimits(model, &contacts, scale, std::move(name), true) {}
+    : TorqueLimits(model, contacts.ptr(), scale, std::move(name), true) {}
 
-TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts,
+TorqueLimits::TorqueLimits(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts,
                            const Eigen::Ref<const Eigen::VectorXd>& tau_max, std::string name)
     : TorqueLimits(model, contacts, 1.0, std::move(name), false) {
   setLimits(tau_max);
 }
 
-TorqueLimits::TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts, double scale,
+TorqueLimits::TorqueLimits(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts, double scale,
                            std::string name, bool from_urdf)
-    : Constraint(std::move(name), variables(model, contacts), model.nu(), false),
+    : Constraint(std::move(name), variables(model, contacts.get()), model->nu(), false),
       model_(model),
-      contacts_(contacts),
-      first_(model.isFloatingBase() ? 6 : 0),
+      contacts_(contacts.get()),
+      first_(model->isFloatingBase() ? 6 : 0),
       scale_(scale),
-      eom_(model, contacts) {
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
-  if (contacts) keepAlive(ownerOf(*contacts, "constraint '" + this->name() + "'", "contacts"));
+      eom_(model, contacts.get()) {
+  keepAlive(model.ptr());
+  if (contacts) keepAlive(contacts);
   if (!(scale > 0) || !std::isfinite(scale))
     throw std::invalid_argument("acceleration::TorqueLimits '" + this->name() + "': scale must be finite and > 0");
-  Blocks blocks{{kAccelerationBlock, model.nv()}};
+  Blocks blocks{{kAccelerationBlock, model->nv()}};
   if (contacts)
     for (auto& b : contacts->blocks()) blocks.push_back(b);
   setBlocks(std::move(blocks));
-  tau_max_.setZero(model.nv());
-  for (int i = first_; from_urdf && i < model.nv(); ++i) {
-    const double e = model.effortMax()[i];
+  tau_max_.setZero(model->nv());
+  for (int i = first_; from_urdf && i < model->nv(); ++i) {
+    const double e = model->effortMax()[i];
     if (!(e > 0) || !std::isfinite(e))
       throw std::invalid_argument("acceleration::TorqueLimits '" + this->name() + "': joint '" +
-                                  model.jointNameOfV(i) + "' has no effort limit in the URDF; give limits with "
+                                  model->jointNameOfV(i) + "' has no effort limit in the URDF; give limits with "
                                   "setLimits() (or a TorqueLimits built from them)");
     tau_max_[i] = scale_ * e;
   }

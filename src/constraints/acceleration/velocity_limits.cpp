@@ -5,18 +5,17 @@
 #include <stdexcept>
 
 #include "mot/common/math.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::acceleration {
 
-VelocityLimits::VelocityLimits(const model::ModelInterface& model, double dt, double scale, std::string name)
-    : Constraint(std::move(name), model.nv(), 0, true),
+VelocityLimits::VelocityLimits(model::ModelRef model, double dt, double scale, std::string name)
+    : Constraint(std::move(name), model->nv(), 0, true),
       model_(model),
       dt_(dt),
-      first_(model.isFloatingBase() ? 6 : 0),
-      v_max_(scale * model.vMax()) {
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
-  setBlocks({{kAccelerationBlock, model.nv()}});
+      first_(model->isFloatingBase() ? 6 : 0),
+      v_max_(scale * model->vMax()) {
+  keepAlive(model.ptr());
+  setBlocks({{kAccelerationBlock, model->nv()}});
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("acceleration::VelocityLimits '" + this->name() + "': dt must be finite and > 0");
   if (!(scale > 0 && scale <= 1))

@@ -4,18 +4,17 @@
 #include <limits>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::force {
 
-CoP::CoP(const mot::force::Contacts& contacts, const Rectangle& rectangle, std::string name)
-    : Constraint(std::move(name), contacts.n(), 4 * contacts.size(), false), contacts_(contacts) {
-  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
-  setBlocks(contacts.blocks());
-  if (contacts.type() != mot::force::ContactType::Surface)
+CoP::CoP(mot::force::ContactsRef contacts, const Rectangle& rectangle, std::string name)
+    : Constraint(std::move(name), contacts->n(), 4 * contacts->size(), false), contacts_(contacts) {
+  keepAlive(contacts.ptr());
+  setBlocks(contacts->blocks());
+  if (contacts->type() != mot::force::ContactType::Surface)
     throw std::invalid_argument("force::CoP '" + this->name() + "': needs surface contacts (force and torque)");
-  rectangles_.assign(static_cast<std::size_t>(contacts.size()), rectangle);
-  for (int i = 0; i < contacts.size(); ++i) setRectangle(contacts.linkName(i), rectangle);
+  rectangles_.assign(static_cast<std::size_t>(contacts->size()), rectangle);
+  for (int i = 0; i < contacts->size(); ++i) setRectangle(contacts->linkName(i), rectangle);
 }
 
 void CoP::setRectangle(std::string_view link, const Rectangle& r) {

@@ -5,23 +5,22 @@
 #include <limits>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::force {
 
-FrictionCones::FrictionCones(const mot::force::Contacts& contacts, double mu, ConeLinearization linearization,
+FrictionCones::FrictionCones(mot::force::ContactsRef contacts, double mu, ConeLinearization linearization,
                              double min_normal_force, std::string name)
-    : FrictionCones(contacts, Eigen::VectorXd::Constant(contacts.size(), mu), linearization, min_normal_force,
+    : FrictionCones(contacts, Eigen::VectorXd::Constant(contacts->size(), mu), linearization, min_normal_force,
                     std::move(name)) {}
 
-FrictionCones::FrictionCones(const mot::force::Contacts& contacts, const Eigen::Ref<const Eigen::VectorXd>& mu,
+FrictionCones::FrictionCones(mot::force::ContactsRef contacts, const Eigen::Ref<const Eigen::VectorXd>& mu,
                              ConeLinearization linearization, double min_normal_force, std::string name)
-    : Constraint(std::move(name), contacts.n(), 5 * contacts.size(), false),
+    : Constraint(std::move(name), contacts->n(), 5 * contacts->size(), false),
       contacts_(contacts),
       linearization_(linearization),
       min_normal_force_(0) {
-  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
-  setBlocks(contacts.blocks());
+  keepAlive(contacts.ptr());
+  setBlocks(contacts->blocks());
   setFrictionCoefficient(mu);
   setMinimumNormalForce(min_normal_force);
 }

@@ -3,20 +3,19 @@
 #include <limits>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::force {
 
-NormalTorque::NormalTorque(const mot::force::Contacts& contacts, double half_length_x, double half_length_y, double mu,
+NormalTorque::NormalTorque(mot::force::ContactsRef contacts, double half_length_x, double half_length_y, double mu,
                            std::string name)
-    : Constraint(std::move(name), contacts.n(), 8 * contacts.size(), false),
+    : Constraint(std::move(name), contacts->n(), 8 * contacts->size(), false),
       contacts_(contacts),
       X_(half_length_x),
       Y_(half_length_y),
       mu_(mu) {
-  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
-  setBlocks(contacts.blocks());
-  if (contacts.type() != mot::force::ContactType::Surface)
+  keepAlive(contacts.ptr());
+  setBlocks(contacts->blocks());
+  if (contacts->type() != mot::force::ContactType::Surface)
     throw std::invalid_argument("force::NormalTorque '" + this->name() + "': needs surface contacts");
   if (!(X_ > 0) || !(Y_ > 0) || !(mu_ > 0))
     throw std::invalid_argument("force::NormalTorque '" + this->name() + "': X, Y and mu must be > 0");

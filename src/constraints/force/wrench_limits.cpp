@@ -2,23 +2,22 @@
 
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::force {
 
-WrenchLimits::WrenchLimits(const mot::force::Contacts& contacts, double limit, std::string name)
-    : WrenchLimits(contacts, Eigen::VectorXd::Constant(contacts.wrenchSize(), -limit),
-                   Eigen::VectorXd::Constant(contacts.wrenchSize(), limit), std::move(name)) {}
+WrenchLimits::WrenchLimits(mot::force::ContactsRef contacts, double limit, std::string name)
+    : WrenchLimits(contacts, Eigen::VectorXd::Constant(contacts->wrenchSize(), -limit),
+                   Eigen::VectorXd::Constant(contacts->wrenchSize(), limit), std::move(name)) {}
 
-WrenchLimits::WrenchLimits(const mot::force::Contacts& contacts, const Eigen::Ref<const Eigen::VectorXd>& lower,
+WrenchLimits::WrenchLimits(mot::force::ContactsRef contacts, const Eigen::Ref<const Eigen::VectorXd>& lower,
                            const Eigen::Ref<const Eigen::VectorXd>& upper, std::string name)
-    : Constraint(std::move(name), contacts.n(), 0, true),
+    : Constraint(std::move(name), contacts->n(), 0, true),
       contacts_(contacts),
-      lower_limits_(contacts.n()),
-      upper_limits_(contacts.n()) {
-  keepAlive(ownerOf(contacts, "constraint '" + this->name() + "'", "contacts"));
-  setBlocks(contacts.blocks());
-  for (int i = 0; i < contacts.size(); ++i) setLimits(contacts.linkName(i), lower, upper);
+      lower_limits_(contacts->n()),
+      upper_limits_(contacts->n()) {
+  keepAlive(contacts.ptr());
+  setBlocks(contacts->blocks());
+  for (int i = 0; i < contacts->size(); ++i) setLimits(contacts->linkName(i), lower, upper);
 }
 
 void WrenchLimits::setLimits(std::string_view link, const Eigen::Ref<const Eigen::VectorXd>& lower,

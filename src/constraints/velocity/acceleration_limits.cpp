@@ -4,7 +4,7 @@
 
 namespace mot::constraints::velocity {
 
-AccelerationLimits::AccelerationLimits(const model::ModelInterface& model, double dt, double a_max,
+AccelerationLimits::AccelerationLimits(model::ModelRef model, double dt, double a_max,
                                        std::vector<Constraint::Ptr> within, std::string name)
     : BoxWithin("AccelerationLimits", model, dt, a_max, std::move(within), std::move(name)) {
   previous_.setZero(n());

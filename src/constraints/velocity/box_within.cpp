@@ -7,10 +7,10 @@
 
 namespace mot::constraints::velocity {
 
-BoxWithin::BoxWithin(const char* kind, const model::ModelInterface& model, double dt, double limit,
+BoxWithin::BoxWithin(const char* kind, model::ModelRef model, double dt, double limit,
                      std::vector<Constraint::Ptr> within, std::string name)
-    : Constraint(std::move(name), model.nv(), 0, true), kind_(kind), dt_(dt), within_(std::move(within)) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
+    : Constraint(std::move(name), model->nv(), 0, true), kind_(kind), dt_(dt), within_(std::move(within)) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   if (!(dt > 0.0)) throw std::invalid_argument(who() + ": dt must be > 0");
   if (!(limit > 0.0)) throw std::invalid_argument(who() + ": the limit must be > 0");
   for (const auto& c : within_) {
@@ -23,7 +23,7 @@ BoxWithin::BoxWithin(const char* kind, const model::ModelInterface& model, doubl
                                   "' has no bounds to yield to (give JointLimits, VelocityLimits, ...)");
   }
   Eigen::VectorXd limits = Eigen::VectorXd::Constant(n(), limit);
-  if (model.isFloatingBase()) limits.head<6>().setConstant(std::numeric_limits<double>::infinity());
+  if (model->isFloatingBase()) limits.head<6>().setConstant(std::numeric_limits<double>::infinity());
   setLimits(limits);
 }
 

@@ -3,7 +3,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 namespace {
@@ -16,36 +15,36 @@ void check(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& N, 
 }
 }  // namespace
 
-CartesianPosition::CartesianPosition(std::string name, const model::ModelInterface& model, std::string_view link,
+CartesianPosition::CartesianPosition(std::string name, model::ModelRef model, std::string_view link,
                                      const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
                                      double dt, std::string_view base_link, double gain)
-    : Constraint(std::move(name), model.nv(), static_cast<int>(N.rows()), false), model_(model), dt_(dt), gain_(gain) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+    : Constraint(std::move(name), model->nv(), static_cast<int>(N.rows()), false), model_(model), dt_(dt), gain_(gain) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   check(this->name(), N, d, dt, gain);
-  link_ = model.linkId(link);
-  base_ = base_link == "world" ? -1 : model.linkId(base_link);
+  link_ = model->linkId(link);
+  base_ = base_link == "world" ? -1 : model->linkId(base_link);
   N_ = N;
   d_ = d;
-  J_.setZero(6, model.nv());
-  Jp_.setZero(3, model.nv());
+  J_.setZero(6, model->nv());
+  Jp_.setZero(3, model->nv());
 }
 
-CartesianPosition::CartesianPosition(std::string name, const model::ModelInterface& model, CoM,
+CartesianPosition::CartesianPosition(std::string name, model::ModelRef model, CoM,
                                      const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
                                      double dt, double gain)
-    : Constraint(std::move(name), model.nv(), static_cast<int>(N.rows()), false),
+    : Constraint(std::move(name), model->nv(), static_cast<int>(N.rows()), false),
       model_(model),
       com_(true),
       dt_(dt),
       gain_(gain) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   check(this->name(), N, d, dt, gain);
   N_ = N;
   d_ = d;
-  J_.setZero(6, model.nv());
-  Jp_.setZero(3, model.nv());
+  J_.setZero(6, model->nv());
+  Jp_.setZero(3, model->nv());
 }
 
 void CartesianPosition::setPlanes(const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d) {

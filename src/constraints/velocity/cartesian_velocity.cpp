@@ -2,17 +2,16 @@
 
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 
-CartesianVelocity::CartesianVelocity(std::string name, const model::ModelInterface& model, std::string_view link,
+CartesianVelocity::CartesianVelocity(std::string name, model::ModelRef model, std::string_view link,
                                      const model::Vector6d& twist_max, std::string_view base_link)
-    : Constraint(std::move(name), model.nv(), 6, false), model_(model) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
-  link_ = model.linkId(link);
-  base_ = base_link == "world" ? -1 : model.linkId(base_link);
+    : Constraint(std::move(name), model->nv(), 6, false), model_(model) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
+  link_ = model->linkId(link);
+  base_ = base_link == "world" ? -1 : model->linkId(base_link);
   setLimits(twist_max);
 }
 

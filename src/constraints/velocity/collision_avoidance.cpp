@@ -4,7 +4,7 @@
 
 namespace mot::constraints::velocity {
 
-CollisionAvoidance::CollisionAvoidance(std::string name, const model::ModelInterface& model,
+CollisionAvoidance::CollisionAvoidance(std::string name, model::ModelRef model,
                                        const collision::RobotGeometry& geometry, std::vector<collision::Shape> obstacles,
                                        const DamperOptions& options, const std::vector<std::string>& links)
     : CollisionDamper(name, model, build(name, model, geometry, std::move(obstacles), options, links), options) {}

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "mot/common/math.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 
@@ -40,15 +39,15 @@ void checkDamperOptions(const DamperOptions& o, const std::string& who) {
   if (o.max_rows < 1) throw std::invalid_argument(who + ": max_rows must be >= 1");
 }
 
-CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& model, Setup setup, const DamperOptions& options)
-    : Constraint(std::move(name), model.nv(), std::max(options.max_rows, 1), false),
+CollisionDamper::CollisionDamper(std::string name, model::ModelRef model, Setup setup, const DamperOptions& options)
+    : Constraint(std::move(name), model->nv(), std::max(options.max_rows, 1), false),
       model_(model),
       collider_(std::move(setup.collider)),
       shape_link_(std::move(setup.shape_link)),
       pairs_(std::move(setup.pairs)),
       options_(options) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   checkDamperOptions(options, "collision constraint '" + this->name() + "'");
   for (int s = 0; s < collider_.size(); ++s) bounding_.push_back(boundingRadius(collider_.shape(s)));
   std::unordered_map<std::string, int> subject_of_name;
@@ -62,15 +61,15 @@ CollisionDamper::CollisionDamper(std::string name, const model::ModelInterface& 
   order_.assign(pairs_.size(), 0);
   link_pose_.resize(static_cast<std::size_t>(collider_.size()));
   centre_.resize(static_cast<std::size_t>(collider_.size()));
-  slot_of_link_.assign(model.linkNames().size(), -1);
+  slot_of_link_.assign(model->linkNames().size(), -1);
   for (const int link : shape_link_)
     if (link >= 0 && slot_of_link_[static_cast<std::size_t>(link)] < 0) {
       slot_of_link_[static_cast<std::size_t>(link)] = static_cast<int>(slot_J_.size());
-      slot_J_.push_back(Eigen::MatrixXd::Zero(6, model.nv()));
+      slot_J_.push_back(Eigen::MatrixXd::Zero(6, model->nv()));
       slot_cycle_.push_back(-1);
     }
-  box_lo_.setZero(model.nv());
-  box_hi_.setZero(model.nv());
+  box_lo_.setZero(model->nv());
+  box_hi_.setZero(model->nv());
 
 }
 

@@ -2,14 +2,13 @@
 
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 
-CoMVelocity::CoMVelocity(const model::ModelInterface& model, const Eigen::Vector3d& velocity_max, std::string name)
-    : Constraint(std::move(name), model.nv(), 3, false), model_(model) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+CoMVelocity::CoMVelocity(model::ModelRef model, const Eigen::Vector3d& velocity_max, std::string name)
+    : Constraint(std::move(name), model->nv(), 3, false), model_(model) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   setLimits(velocity_max);
 }
 

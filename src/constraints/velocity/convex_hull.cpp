@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "mot/common/math.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::constraints::velocity {
 namespace {
@@ -14,30 +13,30 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 }
 }  // namespace
 
-ConvexHull::ConvexHull(const model::ModelInterface& model, const std::vector<std::string>& links, double dt,
+ConvexHull::ConvexHull(model::ModelRef model, const std::vector<std::string>& links, double dt,
                        double margin, double gain, std::string name)
     : ConvexHull(model, links, std::vector<Eigen::Vector3d>(links.size(), Eigen::Vector3d::Zero()), dt, margin, gain,
                  std::move(name)) {}
 
-ConvexHull::ConvexHull(const model::ModelInterface& model, const std::vector<std::string>& links,
+ConvexHull::ConvexHull(model::ModelRef model, const std::vector<std::string>& links,
                        const std::vector<Eigen::Vector3d>& points, double dt, double margin, double gain, std::string name)
-    : Constraint(std::move(name), model.nv(), static_cast<int>(links.size()), false),
+    : Constraint(std::move(name), model->nv(), static_cast<int>(links.size()), false),
       model_(model),
       points_(points),
       dt_(dt),
       margin_(margin),
       gain_(gain) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   if (links.size() != points.size())
     throw std::invalid_argument("ConvexHull '" + this->name() + "': one point per link");
   if (links.size() < 3) throw std::invalid_argument("ConvexHull '" + this->name() + "': needs at least 3 contact points");
   if (!(dt > 0.0) || !(gain > 0.0 && gain <= 1.0))
     throw std::invalid_argument("ConvexHull '" + this->name() + "': needs dt > 0 and gain in (0, 1]");
-  for (const auto& l : links) links_.push_back(model.linkId(l));
+  for (const auto& l : links) links_.push_back(model->linkId(l));
   xy_.resize(links.size());
   hull_.resize(2 * links.size());
-  Jcom_.setZero(3, model.nv());
+  Jcom_.setZero(3, model->nv());
 }
 
 void ConvexHull::computeConstraint() {

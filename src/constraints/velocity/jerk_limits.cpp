@@ -4,7 +4,7 @@
 
 namespace mot::constraints::velocity {
 
-JerkLimits::JerkLimits(const model::ModelInterface& model, double dt, double j_max, std::vector<Constraint::Ptr> within,
+JerkLimits::JerkLimits(model::ModelRef model, double dt, double j_max, std::vector<Constraint::Ptr> within,
                        std::string name)
     : BoxWithin("JerkLimits", model, dt, j_max, std::move(within), std::move(name)) {
   previous_.setZero(n());

@@ -5,21 +5,20 @@
 #include <limits>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 #include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::velocity {
 
-JointLimits::JointLimits(const model::ModelInterface& model, double dt, double gain, std::string name)
-    : Constraint(std::move(name), model.nv(), 0, true), model_(model), dt_(1.0), gain_(1.0) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+JointLimits::JointLimits(model::ModelRef model, double dt, double gain, std::string name)
+    : Constraint(std::move(name), model->nv(), 0, true), model_(model), dt_(1.0), gain_(1.0) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   setDt(dt);
   setGain(gain);
-  q_min_ = model.qMin();
-  q_max_ = model.qMax();
-  a_max_.setConstant(model.nv(), std::numeric_limits<double>::infinity());
-  q_cmd_ = model.getJointPosition();
+  q_min_ = model->qMin();
+  q_max_ = model->qMax();
+  a_max_.setConstant(model->nv(), std::numeric_limits<double>::infinity());
+  q_cmd_ = model->getJointPosition();
 }
 
 void JointLimits::setAccelerationLimits(const Eigen::Ref<const Eigen::VectorXd>& a_max) {

@@ -8,12 +8,12 @@
 
 namespace mot::constraints::velocity {
 
-SelfCollision::SelfCollision(std::string name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,
+SelfCollision::SelfCollision(std::string name, model::ModelRef model, const collision::RobotGeometry& geometry,
                              const DamperOptions& options, std::vector<std::pair<int, int>> link_pairs,
                              std::vector<std::pair<int, int>> keep, bool keep_all)
     : SelfCollision(name, model, build(name, model, geometry, options, std::move(link_pairs), keep, keep_all), options) {}
 
-SelfCollision::SelfCollision(std::string name, const model::ModelInterface& model, Built built, const DamperOptions& options)
+SelfCollision::SelfCollision(std::string name, model::ModelRef model, Built built, const DamperOptions& options)
     : CollisionDamper(std::move(name), model, std::move(built.setup), options),
       dropped_pairs_(std::move(built.dropped)),
       link_pairs_(built.link_pairs) {}

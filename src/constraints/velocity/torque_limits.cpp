@@ -6,33 +6,32 @@
 #include <stdexcept>
 
 #include "mot/common/math.h"
-#include "mot/common/shared_owner.h"
 #include "mot/constraints/limit_checks.h"
 
 namespace mot::constraints::velocity {
 
-TorqueLimits::TorqueLimits(const model::ModelInterface& model, double dt, double scale,
+TorqueLimits::TorqueLimits(model::ModelRef model, double dt, double scale,
                            std::vector<std::string> wrench_links, std::string name, bool require_urdf_limits)
-    : Constraint(std::move(name), model.nv(), model.nu(), false), model_(model), dt_(dt), scale_(scale) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "constraint '" + this->name() + "'", "model"));
+    : Constraint(std::move(name), model->nv(), model->nu(), false), model_(model), dt_(dt), scale_(scale) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   const std::string who = "TorqueLimits '" + this->name() + "': ";
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument(who + "dt must be finite and > 0");
   if (!(scale > 0) || !std::isfinite(scale)) throw std::invalid_argument(who + "scale must be finite and > 0");
-  first_ = model.isFloatingBase() ? 6 : 0;
-  const int nv = model.nv();
+  first_ = model->isFloatingBase() ? 6 : 0;
+  const int nv = model->nv();
   limits_ = Eigen::VectorXd::Constant(nv, kInf);
   for (int i = first_; i < nv; ++i) {
-    const double e = model.effortMax()[i];
+    const double e = model->effortMax()[i];
     if (std::isfinite(e) && e > 0)
       limits_[i] = e;
     else if (require_urdf_limits)
-      throw std::invalid_argument(who + "joint '" + model.jointNameOfV(i) +
+      throw std::invalid_argument(who + "joint '" + model->jointNameOfV(i) +
                                   "' has no effort limit in the model file: give the limits (setLimits, YAML `limits`)");
   }
   limits_ *= scale_;
   for (auto& link : wrench_links) {
-    wrench_links_.push_back(model.linkId(link));  // unknown names: suggestions
+    wrench_links_.push_back(model->linkId(link));  // unknown names: suggestions
     wrench_names_.push_back(link);
   }
   wrenches_.assign(wrench_links_.size(), model::Vector6d::Zero());

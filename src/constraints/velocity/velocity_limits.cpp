@@ -6,11 +6,11 @@
 
 namespace mot::constraints::velocity {
 
-VelocityLimits::VelocityLimits(const model::ModelInterface& model, double scale, std::string name)
-    : Constraint(std::move(name), model.nv(), 0, true), v_names_(model.vNames()) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
+VelocityLimits::VelocityLimits(model::ModelRef model, double scale, std::string name)
+    : Constraint(std::move(name), model->nv(), 0, true), v_names_(model->vNames()) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   if (!(scale > 0.0)) throw std::invalid_argument("VelocityLimits '" + this->name() + "': scale must be > 0");
-  setLimits(scale * model.vMax());
+  setLimits(scale * model->vMax());
 }
 
 void VelocityLimits::setLimits(const Eigen::Ref<const Eigen::VectorXd>& v_max) {

@@ -3,14 +3,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::acceleration {
 
-AccelerationTask::AccelerationTask(std::string name, int rows, const model::ModelInterface& model, double kp)
-    : Task(std::move(name), rows, model.nv()), model_(model) {
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
-  setBlocks({{kAccelerationBlock, model.nv()}});
+AccelerationTask::AccelerationTask(std::string name, int rows, model::ModelRef model, double kp)
+    : Task(std::move(name), rows, model->nv()), model_(model) {
+  keepAlive(model.ptr());
+  setBlocks({{kAccelerationBlock, model->nv()}});
   setGains(kp);
 }
 

@@ -6,11 +6,11 @@
 
 namespace mot::tasks::acceleration {
 
-AngularMomentum::AngularMomentum(const model::ModelInterface& model, std::string name)
-    : AccelerationTask(std::move(name), 3, model, 0.0), workspace_(model.clone()) {
+AngularMomentum::AngularMomentum(model::ModelRef model, std::string name)
+    : AccelerationTask(std::move(name), 3, model, 0.0), workspace_(model->clone()) {
   setGains(0.0, 10.0);
-  A_G_.setZero(6, model.nv());
-  q_.setZero(model.nq());
+  A_G_.setZero(6, model->nv());
+  q_.setZero(model->nq());
 }
 
 void AngularMomentum::setReference(const Eigen::Vector3d& L_ref, const Eigen::Vector3d& L_rate) {

@@ -5,7 +5,7 @@
 
 namespace mot::tasks::acceleration {
 
-Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::string_view link,
+Cartesian::Cartesian(std::string name, model::ModelRef model, std::string_view link,
                      std::string_view base_link)
     : AccelerationTask(std::move(name), 6, model, 100.0), feature_(model, link, base_link) {
   twist_ref_.setZero();

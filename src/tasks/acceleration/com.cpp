@@ -3,8 +3,8 @@
 
 namespace mot::tasks::acceleration {
 
-Com::Com(const model::ModelInterface& model, std::string name) : AccelerationTask(std::move(name), 3, model, 100.0) {
-  model.getCOM(reference_);
+Com::Com(model::ModelRef model, std::string name) : AccelerationTask(std::move(name), 3, model, 100.0) {
+  model->getCOM(reference_);
   velocity_ref_.setZero();
   acc_ref_.setZero();
   com_ = reference_;

@@ -2,12 +2,12 @@
 
 namespace mot::tasks::acceleration {
 
-Contact::Contact(const model::ModelInterface& model, std::string_view link, force::ContactType type, std::string name)
+Contact::Contact(model::ModelRef model, std::string_view link, force::ContactType type, std::string name)
     : AccelerationTask(name.empty() ? "contact_" + std::string(link) : std::move(name),
                        type == force::ContactType::Surface ? 6 : 3, model, 0.0),
-      link_(model.linkId(link)) {
+      link_(model->linkId(link)) {
   setGains(0.0, 0.0);
-  J_.setZero(6, model.nv());
+  J_.setZero(6, model->nv());
   twist_.setZero();
   jdot_v_.setZero();
 }

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::acceleration {
 namespace {
@@ -18,13 +17,13 @@ int checkedSize(const model::ModelInterface& model, const force::Contacts& conta
 
 }  // namespace
 
-DynamicFeasibility::DynamicFeasibility(const model::ModelInterface& model, const force::Contacts& contacts,
+DynamicFeasibility::DynamicFeasibility(model::ModelRef model, force::ContactsRef contacts,
                                        std::string name)
-    : Task(name, 6, checkedSize(model, contacts, name)), model_(model), contacts_(contacts), eom_(model, &contacts) {
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
-  keepAlive(ownerOf(contacts, "task '" + this->name() + "'", "contacts"));
-  Blocks blocks{{kAccelerationBlock, model.nv()}};
-  for (auto& b : contacts.blocks()) blocks.push_back(b);
+    : Task(name, 6, checkedSize(model, contacts, name)), model_(model), contacts_(contacts), eom_(model, contacts.ptr().get()) {
+  keepAlive(model.ptr());
+  keepAlive(contacts.ptr());
+  Blocks blocks{{kAccelerationBlock, model->nv()}};
+  for (auto& b : contacts->blocks()) blocks.push_back(b);
   setBlocks(std::move(blocks));
 }
 

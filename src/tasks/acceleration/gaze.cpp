@@ -6,8 +6,8 @@
 
 namespace mot::tasks::acceleration {
 
-Gaze::Gaze(std::string name, const model::ModelInterface& model, std::string_view link, const Eigen::Vector3d& axis)
-    : AccelerationTask(std::move(name), 3, model, 100.0), feature_(model, link), B_(Eigen::MatrixXd::Zero(3, model.nv())) {
+Gaze::Gaze(std::string name, model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis)
+    : AccelerationTask(std::move(name), 3, model, 100.0), feature_(model, link), B_(Eigen::MatrixXd::Zero(3, model->nv())) {
   if (!(axis.norm() > 0) || !axis.allFinite())
     throw std::invalid_argument("acceleration::Gaze '" + this->name() + "': the axis must be finite and non-zero");
   axis_ = axis.normalized();

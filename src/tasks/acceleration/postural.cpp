@@ -4,15 +4,15 @@
 
 namespace mot::tasks::acceleration {
 
-Postural::Postural(const model::ModelInterface& model, std::string name, Coordinates coordinates)
+Postural::Postural(model::ModelRef model, std::string name, Coordinates coordinates)
     : AccelerationTask(std::move(name),
-                       coordinates == Coordinates::Joints && model.isFloatingBase() ? model.nv() - 6 : model.nv(),
+                       coordinates == Coordinates::Joints && model->isFloatingBase() ? model->nv() - 6 : model->nv(),
                        model, 100.0) {
   A_.rightCols(rows()).setIdentity();
-  q_ref_ = model.getJointPosition();
-  v_ref_.setZero(model.nv());
-  a_ref_.setZero(model.nv());
-  difference_.setZero(model.nv());
+  q_ref_ = model->getJointPosition();
+  v_ref_.setZero(model->nv());
+  a_ref_.setZero(model->nv());
+  difference_.setZero(model->nv());
   error_.setZero(rows());
 }
 

@@ -4,14 +4,13 @@
 #include <stdexcept>
 
 #include "mot/common/math.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::force {
 
-Com::Com(const mot::force::Contacts& contacts, std::string name)
-    : Task(std::move(name), 6, contacts.n()), contacts_(contacts) {
-  keepAlive(ownerOf(contacts, "task '" + this->name() + "'", "contacts"));
-  setBlocks(contacts.blocks());
+Com::Com(mot::force::ContactsRef contacts, std::string name)
+    : Task(std::move(name), 6, contacts->n()), contacts_(contacts) {
+  keepAlive(contacts.ptr());
+  setBlocks(contacts->blocks());
 }
 
 void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {

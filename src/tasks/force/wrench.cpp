@@ -4,11 +4,11 @@
 
 namespace mot::tasks::force {
 
-Wrench::Wrench(const mot::force::Contacts& contacts, std::string_view link, std::string name)
-    : Task(name.empty() ? "wrench_" + std::string(link) : std::move(name), contacts.wrenchSize(), contacts.n()),
-      offset_(contacts.offset(contacts.index(link))),
-      reference_(Eigen::VectorXd::Zero(contacts.wrenchSize())) {
-  setBlocks(contacts.blocks());
+Wrench::Wrench(mot::force::ContactsRef contacts, std::string_view link, std::string name)
+    : Task(name.empty() ? "wrench_" + std::string(link) : std::move(name), contacts->wrenchSize(), contacts->n()),
+      offset_(contacts->offset(contacts->index(link))),
+      reference_(Eigen::VectorXd::Zero(contacts->wrenchSize())) {
+  setBlocks(contacts->blocks());
 }
 
 void Wrench::setReference(const Eigen::Ref<const Eigen::VectorXd>& wrench) {

@@ -2,14 +2,13 @@
 
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::force {
 
-Wrenches::Wrenches(const mot::force::Contacts& contacts, std::string name)
-    : Task(std::move(name), contacts.n(), contacts.n()), contacts_(contacts), reference_(Eigen::VectorXd::Zero(contacts.n())) {
-  keepAlive(ownerOf(contacts, "task '" + this->name() + "'", "contacts"));
-  setBlocks(contacts.blocks());
+Wrenches::Wrenches(mot::force::ContactsRef contacts, std::string name)
+    : Task(std::move(name), contacts->n(), contacts->n()), contacts_(contacts), reference_(Eigen::VectorXd::Zero(contacts->n())) {
+  keepAlive(contacts.ptr());
+  setBlocks(contacts->blocks());
 }
 
 void Wrenches::setReference(const Eigen::Ref<const Eigen::VectorXd>& wrenches) {
@@ -32,7 +31,7 @@ void Wrenches::computeAB() {
   b_ = reference_;
 }
 
-Regularization::Regularization(const mot::force::Contacts& contacts, double weight, std::string name)
+Regularization::Regularization(mot::force::ContactsRef contacts, double weight, std::string name)
     : Wrenches(contacts, std::move(name)) {
   setWeight(weight);
 }

@@ -2,15 +2,14 @@
 #include "mot/common/checks.h"
 
 #include "velocity_utils.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-Cartesian::Cartesian(std::string name, const model::ModelInterface& model, std::string_view distal_link,
+Cartesian::Cartesian(std::string name, model::ModelRef model, std::string_view distal_link,
                      std::string_view base_link)
-    : Task(std::move(name), 6, model.nv()), model_(model), feature_(model, distal_link, base_link) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
+    : Task(std::move(name), 6, model->nv()), model_(model), feature_(model, distal_link, base_link) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   feature_.update();  // pose() is the current one from construction on
   resetReference();
 }

@@ -23,13 +23,13 @@ Eigen::Matrix3d rotatedDiagonal(const Eigen::Matrix3d& R, const Eigen::Vector3d&
 
 }  // namespace
 
-CartesianAdmittance::CartesianAdmittance(std::string name, const model::ModelInterface& model,
+CartesianAdmittance::CartesianAdmittance(std::string name, model::ModelRef model,
                                          std::string_view distal_link, std::string_view sensor_link, double dt,
                                          std::string_view base_link)
     : Cartesian(std::move(name), model, distal_link, base_link), dt_(dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("CartesianAdmittance '" + this->name() + "': dt must be finite and > 0");
-  const auto& sensors = model.forceTorqueSensors();
+  const auto& sensors = model->forceTorqueSensors();
   if (!sensors.empty()) {
     try {
       findNameOrThrow(sensor_link, sensors, "force-torque sensor");
@@ -38,7 +38,7 @@ CartesianAdmittance::CartesianAdmittance(std::string name, const model::ModelInt
                                   " (the SRDF group force_torque_sensors)");
     }
   }
-  sensor_ = model.linkId(sensor_link);
+  sensor_ = model->linkId(sensor_link);
   sensor_name_ = std::string(sensor_link);
   setCutoffFrequency(cutoff_);
 }

@@ -1,13 +1,12 @@
 #include "mot/tasks/velocity/com.h"
 #include "mot/common/checks.h"
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-Com::Com(const model::ModelInterface& model, std::string name) : Task(std::move(name), 3, model.nv()), model_(model) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
+Com::Com(model::ModelRef model, std::string name) : Task(std::move(name), 3, model->nv()), model_(model) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   resetReference();
 }
 

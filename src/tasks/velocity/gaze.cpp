@@ -3,21 +3,20 @@
 #include <stdexcept>
 
 #include "velocity_utils.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-Gaze::Gaze(std::string name, const model::ModelInterface& model, std::string_view link, const Eigen::Vector3d& axis)
-    : Task(std::move(name), 3, model.nv()), model_(model) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
-  link_ = model.linkId(link);
+Gaze::Gaze(std::string name, model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis)
+    : Task(std::move(name), 3, model->nv()), model_(model) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
+  link_ = model->linkId(link);
   if (!(axis.norm() > 0)) throw std::invalid_argument("Gaze '" + this->name() + "': axis must be non-zero");
   axis_ = axis.normalized();
-  J_.setZero(6, model.nv());
-  M_.setZero(3, model.nv());
+  J_.setZero(6, model->nv());
+  M_.setZero(3, model->nv());
   Eigen::Isometry3d T;
-  model.getPose(link_, T);
+  model->getPose(link_, T);
   target_ = T * axis_;
 }
 

@@ -5,13 +5,13 @@
 
 namespace mot::tasks::velocity {
 
-JointAdmittance::JointAdmittance(const model::ModelInterface& model, double dt, std::string name,
+JointAdmittance::JointAdmittance(model::ModelRef model, double dt, std::string name,
                                  Coordinates coordinates, Measurement measurement)
     : Postural(model, std::move(name), coordinates), dt_(dt), measurement_(measurement) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("JointAdmittance '" + this->name() + "': dt must be finite and > 0");
-  first_ = model.isFloatingBase() ? 6 : 0;
-  const int nv = model.nv();
+  first_ = model->isFloatingBase() ? 6 : 0;
+  const int nv = model->nv();
   for (Eigen::VectorXd* x : {&c_joint_, &k_joint_, &tau_ref_, &tau_meas_, &tau_filtered_, &h_, &delta_, &rate_,
                               &committed_tau_filtered_, &committed_delta_})
     x->setZero(nv);

@@ -4,22 +4,21 @@
 #include <cmath>
 
 #include "velocity_utils.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-Manipulability::Manipulability(std::string name, const model::ModelInterface& model, std::string_view link,
+Manipulability::Manipulability(std::string name, model::ModelRef model, std::string_view link,
                                std::string_view base_link)
-    : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
-  link_ = model.linkId(link);
-  base_ = base_link == "world" ? -1 : model.linkId(base_link);
+    : Task(std::move(name), model->nv(), model->nv()), model_(model), workspace_(model->clone()) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
+  link_ = model->linkId(link);
+  base_ = base_link == "world" ? -1 : model->linkId(base_link);
   A_.setIdentity();
-  J_.setZero(6, model.nv());
-  gradient_.setZero(model.nv());
-  qp_.setZero(model.nq());
-  dv_.setZero(model.nv());
+  J_.setZero(6, model->nv());
+  gradient_.setZero(model->nv());
+  qp_.setZero(model->nq());
+  dv_.setZero(model->nv());
 }
 
 double Manipulability::manipulabilityOf(const model::ModelInterface& model) const {

@@ -3,25 +3,24 @@
 #include <cmath>
 
 #include "velocity_utils.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-MinimumEffort::MinimumEffort(const model::ModelInterface& model, std::string name)
-    : Task(std::move(name), model.nv(), model.nv()), model_(model), workspace_(model.clone()) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
+MinimumEffort::MinimumEffort(model::ModelRef model, std::string name)
+    : Task(std::move(name), model->nv(), model->nv()), model_(model), workspace_(model->clone()) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   A_.setIdentity();
-  const int first = model.isFloatingBase() ? 6 : 0;
-  inv_tau_max_.setZero(model.nv());
-  for (int i = first; i < model.nv(); ++i) {
-    const double t = model.effortMax()[i];
+  const int first = model->isFloatingBase() ? 6 : 0;
+  inv_tau_max_.setZero(model->nv());
+  for (int i = first; i < model->nv(); ++i) {
+    const double t = model->effortMax()[i];
     if (std::isfinite(t) && t > 0) inv_tau_max_[i] = 1.0 / t;
   }
-  g_.setZero(model.nv());
-  gradient_.setZero(model.nv());
-  qp_.setZero(model.nq());
-  dv_.setZero(model.nv());
+  g_.setZero(model->nv());
+  gradient_.setZero(model->nv());
+  qp_.setZero(model->nq());
+  dv_.setZero(model->nv());
 }
 
 double MinimumEffort::effortOf(const model::ModelInterface& model) const {

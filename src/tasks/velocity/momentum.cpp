@@ -1,15 +1,14 @@
 #include "mot/tasks/velocity/momentum.h"
 
 #include "mot/common/checks.h"
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-Momentum::Momentum(const model::ModelInterface& model, Part part, std::string name)
-    : Task(std::move(name), 3, model.nv()), model_(model), part_(part) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
-  AG_.setZero(6, model.nv());
+Momentum::Momentum(model::ModelRef model, Part part, std::string name)
+    : Task(std::move(name), 3, model->nv()), model_(model), part_(part) {
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
+  AG_.setZero(6, model->nv());
 }
 
 void Momentum::setReference(const Eigen::Vector3d& reference) {

@@ -2,25 +2,24 @@
 
 #include <stdexcept>
 
-#include "mot/common/shared_owner.h"
 
 namespace mot::tasks::velocity {
 
-Postural::Postural(const model::ModelInterface& model, std::string name, Coordinates coordinates)
-    : Task(std::move(name), coordinates == Coordinates::Joints && model.isFloatingBase() ? model.nv() - 6 : model.nv(),
-           model.nv()),
+Postural::Postural(model::ModelRef model, std::string name, Coordinates coordinates)
+    : Task(std::move(name), coordinates == Coordinates::Joints && model->isFloatingBase() ? model->nv() - 6 : model->nv(),
+           model->nv()),
       model_(model),
       coordinates_(coordinates) {
-  setBlocks({{kVelocityBlock, model.nv()}});  // x = v: mixing families is refused (AutoStack)
-  keepAlive(ownerOf(model, "task '" + this->name() + "'", "model"));
+  setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
+  keepAlive(model.ptr());
   A_.setZero();
   A_.rightCols(rows()).setIdentity();
-  q_ref_ = model.getJointPosition();
-  v_ref_.setZero(model.nv());
-  difference_.setZero(model.nv());
+  q_ref_ = model->getJointPosition();
+  v_ref_.setZero(model->nv());
+  difference_.setZero(model->nv());
   error_.setZero(rows());
-  delta_.setZero(model.nv());
-  delta_rate_.setZero(model.nv());
+  delta_.setZero(model->nv());
+  delta_rate_.setZero(model->nv());
   q_commanded_ = q_ref_;
 }
 

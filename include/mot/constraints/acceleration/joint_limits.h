@@ -35,9 +35,9 @@ class JointLimits : public Constraint {
   using Ptr = std::shared_ptr<JointLimits>;
 
   /// dt > 0 (s); a_max > 0 (rad/s², every joint). Throws std::invalid_argument otherwise.
-  JointLimits(const model::ModelInterface& model, double dt, double a_max, std::string name = "JointLimits");
+  JointLimits(model::ModelRef model, double dt, double a_max, std::string name = "JointLimits");
   /// a_max per velocity coordinate (size nv; the floating base's entries ignored).
-  JointLimits(const model::ModelInterface& model, double dt, const Eigen::Ref<const Eigen::VectorXd>& a_max,
+  JointLimits(model::ModelRef model, double dt, const Eigen::Ref<const Eigen::VectorXd>& a_max,
               std::string name = "JointLimits");
   const Eigen::VectorXd& accelerationLimits() const { return a_max_; }
   /// Custom limits (size nq, q_min ≤ q_max; the floating base's entries ignored), e.g. a margin inside the

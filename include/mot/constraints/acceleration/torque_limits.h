@@ -22,12 +22,12 @@ class TorqueLimits : public Constraint {
   using Ptr = std::shared_ptr<TorqueLimits>;
 
   /// Without contacts (a fixed-base arm, a robot in the air): x = qddot.
-  explicit TorqueLimits(const model::ModelInterface& model, double scale = 1.0, std::string name = "TorqueLimits");
+  explicit TorqueLimits(model::ModelRef model, double scale = 1.0, std::string name = "TorqueLimits");
   /// With contact wrenches: x = [qddot ; the contacts' wrenches]. The contacts must be built on `model`.
-  TorqueLimits(const model::ModelInterface& model, const force::Contacts& contacts, double scale = 1.0,
+  TorqueLimits(model::ModelRef model, force::ContactsRef contacts, double scale = 1.0,
                std::string name = "TorqueLimits");
   /// With the limits given (size nv, as setLimits), for a model whose URDF has none. `contacts` may be null.
-  TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts,
+  TorqueLimits(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts,
                const Eigen::Ref<const Eigen::VectorXd>& tau_max, std::string name = "TorqueLimits");
 
   /// τ_max per velocity coordinate (size nv; the floating base's six entries ignored), > 0 on every
@@ -45,7 +45,7 @@ class TorqueLimits : public Constraint {
   void computeConstraint() override;
 
  private:
-  TorqueLimits(const model::ModelInterface& model, const force::Contacts* contacts, double scale, std::string name,
+  TorqueLimits(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts, double scale, std::string name,
                bool from_urdf);
 
   const model::ModelInterface& model_;

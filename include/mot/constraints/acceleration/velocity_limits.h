@@ -16,7 +16,7 @@ class VelocityLimits : public Constraint {
   using Ptr = std::shared_ptr<VelocityLimits>;
 
   /// dt > 0 (s), 0 < scale ≤ 1. Throws std::invalid_argument otherwise.
-  VelocityLimits(const model::ModelInterface& model, double dt, double scale = 1.0, std::string name = "VelocityLimits");
+  VelocityLimits(model::ModelRef model, double dt, double scale = 1.0, std::string name = "VelocityLimits");
 
  protected:
   void computeConstraint() override;

@@ -20,7 +20,7 @@ class CoP : public Constraint {
   using Ptr = std::shared_ptr<CoP>;
 
   /// The same rectangle for every contact.
-  CoP(const mot::force::Contacts& contacts, const Rectangle& rectangle, std::string name = "cop");
+  CoP(mot::force::ContactsRef contacts, const Rectangle& rectangle, std::string name = "cop");
   void setRectangle(std::string_view link, const Rectangle& rectangle);
   const Rectangle& rectangle(int contact) const { return rectangles_[static_cast<std::size_t>(contact)]; }
   /// "<name>[<link>].<face>", e.g. "cop[l_sole].x_max".

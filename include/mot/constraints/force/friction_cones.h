@@ -23,10 +23,10 @@ class FrictionCones : public Constraint {
   using Ptr = std::shared_ptr<FrictionCones>;
 
   /// One μ (> 0) for every contact.
-  FrictionCones(const mot::force::Contacts& contacts, double mu, ConeLinearization linearization = ConeLinearization::Inscribed,
+  FrictionCones(mot::force::ContactsRef contacts, double mu, ConeLinearization linearization = ConeLinearization::Inscribed,
                 double min_normal_force = 0.0, std::string name = "friction_cones");
   /// One μ per contact.
-  FrictionCones(const mot::force::Contacts& contacts, const Eigen::Ref<const Eigen::VectorXd>& mu,
+  FrictionCones(mot::force::ContactsRef contacts, const Eigen::Ref<const Eigen::VectorXd>& mu,
                 ConeLinearization linearization = ConeLinearization::Inscribed, double min_normal_force = 0.0,
                 std::string name = "friction_cones");
 

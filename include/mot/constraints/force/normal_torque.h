@@ -20,7 +20,7 @@ class NormalTorque : public Constraint {
   using Ptr = std::shared_ptr<NormalTorque>;
 
   /// Half-sizes X, Y > 0 (m) and μ > 0, the same for every contact.
-  NormalTorque(const mot::force::Contacts& contacts, double half_length_x, double half_length_y, double mu,
+  NormalTorque(mot::force::ContactsRef contacts, double half_length_x, double half_length_y, double mu,
                std::string name = "normal_torque");
 
  protected:

@@ -12,9 +12,9 @@ class WrenchLimits : public Constraint {
   using Ptr = std::shared_ptr<WrenchLimits>;
 
   /// −limit ≤ every component ≤ limit (limit > 0).
-  WrenchLimits(const mot::force::Contacts& contacts, double limit, std::string name = "wrench_limits");
+  WrenchLimits(mot::force::ContactsRef contacts, double limit, std::string name = "wrench_limits");
   /// The same bounds (size 6 or 3) for every contact.
-  WrenchLimits(const mot::force::Contacts& contacts, const Eigen::Ref<const Eigen::VectorXd>& lower,
+  WrenchLimits(mot::force::ContactsRef contacts, const Eigen::Ref<const Eigen::VectorXd>& lower,
                const Eigen::Ref<const Eigen::VectorXd>& upper, std::string name = "wrench_limits");
 
   /// Bounds of one contact (size 6 or 3; lower ≤ upper).

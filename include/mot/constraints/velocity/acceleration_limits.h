@@ -31,7 +31,7 @@ class AccelerationLimits : public BoxWithin {
   /// a_max > 0 on every joint (the floating base free; setLimits() per coordinate). `within`: bound
   /// constraints of nv variables that this one yields to. Throws std::invalid_argument on dt ≤ 0, a_max ≤ 0,
   /// or a `within` of another size.
-  AccelerationLimits(const model::ModelInterface& model, double dt, double a_max,
+  AccelerationLimits(model::ModelRef model, double dt, double a_max,
                      std::vector<Constraint::Ptr> within = {}, std::string name = "acceleration_limits");
 
   void setPreviousSolution(const Eigen::Ref<const Eigen::VectorXd>& x);

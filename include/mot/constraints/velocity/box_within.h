@@ -28,7 +28,7 @@ class BoxWithin : public Constraint {
  protected:
   /// `kind` names the type in messages. Throws std::invalid_argument on dt ≤ 0, limit ≤ 0, or a `within`
   /// constraint that is null, has no bounds or another number of variables.
-  BoxWithin(const char* kind, const model::ModelInterface& model, double dt, double limit,
+  BoxWithin(const char* kind, model::ModelRef model, double dt, double limit,
             std::vector<Constraint::Ptr> within, std::string name);
   /// Sets the bounds to centre ± limits·scale, clamped within. No allocation.
   void computeBox(const Eigen::VectorXd& centre, double scale);

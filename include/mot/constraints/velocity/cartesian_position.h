@@ -18,10 +18,10 @@ class CartesianPosition : public Constraint {
   /// Tag selecting the CoM instead of a link.
   struct CoM {};
 
-  CartesianPosition(std::string name, const model::ModelInterface& model, std::string_view link,
+  CartesianPosition(std::string name, model::ModelRef model, std::string_view link,
                     const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d, double dt,
                     std::string_view base_link = "world", double gain = 1.0);
-  CartesianPosition(std::string name, const model::ModelInterface& model, CoM,
+  CartesianPosition(std::string name, model::ModelRef model, CoM,
                     const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d, double dt,
                     double gain = 1.0);
 

@@ -14,7 +14,7 @@ class CollisionAvoidance : public CollisionDamper {
  public:
   using Ptr = std::shared_ptr<CollisionAvoidance>;
 
-  CollisionAvoidance(std::string name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,
+  CollisionAvoidance(std::string name, model::ModelRef model, const collision::RobotGeometry& geometry,
                      std::vector<collision::Shape> obstacles, const DamperOptions& options = {},
                      const std::vector<std::string>& links = {});
 

@@ -102,7 +102,7 @@ class CollisionDamper : public Constraint {
     std::vector<int> shape_link;  // per shape: its model link id, −1 for an obstacle (its pose is the world's)
     std::vector<Pair> pairs;
   };
-  CollisionDamper(std::string name, const model::ModelInterface& model, Setup setup, const DamperOptions& options);
+  CollisionDamper(std::string name, model::ModelRef model, Setup setup, const DamperOptions& options);
   void computeConstraint() override;
   void whileInactive() override { measure(); }  // inactive (YAML active: false), it still reports distances
 

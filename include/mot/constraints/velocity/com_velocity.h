@@ -11,7 +11,7 @@ class CoMVelocity : public Constraint {
  public:
   using Ptr = std::shared_ptr<CoMVelocity>;
 
-  CoMVelocity(const model::ModelInterface& model, const Eigen::Vector3d& velocity_max, std::string name = "com_velocity");
+  CoMVelocity(model::ModelRef model, const Eigen::Vector3d& velocity_max, std::string name = "com_velocity");
   void setLimits(const Eigen::Vector3d& velocity_max);
 
  protected:

@@ -26,10 +26,10 @@ class ConvexHull : public Constraint {
   using Ptr = std::shared_ptr<ConvexHull>;
 
   /// Contact points: the origins of `links`.
-  ConvexHull(const model::ModelInterface& model, const std::vector<std::string>& links, double dt,
+  ConvexHull(model::ModelRef model, const std::vector<std::string>& links, double dt,
              double margin = 0.0, double gain = 1.0, std::string name = "convex_hull");
   /// Contact points: `points[i]` (link frame of `links[i]`, m).
-  ConvexHull(const model::ModelInterface& model, const std::vector<std::string>& links,
+  ConvexHull(model::ModelRef model, const std::vector<std::string>& links,
              const std::vector<Eigen::Vector3d>& points, double dt, double margin = 0.0, double gain = 1.0,
              std::string name = "convex_hull");
 

@@ -21,7 +21,7 @@ class JerkLimits : public BoxWithin {
 
   /// j_max > 0 on every joint (the floating base free; setLimits() per coordinate); `within` as
   /// AccelerationLimits'.
-  JerkLimits(const model::ModelInterface& model, double dt, double j_max, std::vector<Constraint::Ptr> within = {},
+  JerkLimits(model::ModelRef model, double dt, double j_max, std::vector<Constraint::Ptr> within = {},
              std::string name = "jerk_limits");
 
   void afterSolve(const Eigen::Ref<const Eigen::VectorXd>& x) override;

@@ -40,7 +40,7 @@ class JointLimits : public Constraint {
   static constexpr double kResyncDistance = 0.1;
 
   /// Limits from the model (URDF). Throws std::invalid_argument unless dt > 0 and 0 < gain ≤ 1.
-  JointLimits(const model::ModelInterface& model, double dt, double gain = 1.0, std::string name = "joint_limits");
+  JointLimits(model::ModelRef model, double dt, double gain = 1.0, std::string name = "joint_limits");
   /// Custom limits (size nq, q_min ≤ q_max, not NaN, ±∞ for none; the floating base's entries ignored):
   /// otherwise throws std::invalid_argument naming the coordinate (mot/constraints/limit_checks.h).
   void setLimits(const Eigen::Ref<const Eigen::VectorXd>& q_min, const Eigen::Ref<const Eigen::VectorXd>& q_max);

@@ -31,7 +31,7 @@ class SelfCollision : public CollisionDamper {
   /// The model must be updated (its current state decides droppedPairs()). `link_pairs` index
   /// geometry.links(); empty: geometry.selfCollisionPairs(model.srdf()). `keep`: pairs (indices as
   /// link_pairs) kept even when closer than d_s; `keep_all` keeps every pair.
-  SelfCollision(std::string name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,
+  SelfCollision(std::string name, model::ModelRef model, const collision::RobotGeometry& geometry,
                 const DamperOptions& options = {}, std::vector<std::pair<int, int>> link_pairs = {},
                 std::vector<std::pair<int, int>> keep = {}, bool keep_all = false);
   /// The link pairs left out because they were closer than d_s at construction.
@@ -50,7 +50,7 @@ class SelfCollision : public CollisionDamper {
   static Built build(const std::string& name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,
                      const DamperOptions& options, std::vector<std::pair<int, int>> link_pairs,
                      const std::vector<std::pair<int, int>>& keep, bool keep_all);
-  SelfCollision(std::string name, const model::ModelInterface& model, Built built, const DamperOptions& options);
+  SelfCollision(std::string name, model::ModelRef model, Built built, const DamperOptions& options);
 
   std::vector<DroppedPair> dropped_pairs_;
   int link_pairs_ = 0;

@@ -42,7 +42,7 @@ class TorqueLimits : public Constraint {
   /// dt > 0 (s); scale > 0 multiplies the limits; `wrench_links`: links whose external wrench is given
   /// each cycle. Throws std::invalid_argument naming the culprit (dt, scale, an unknown link, a joint
   /// without an effort limit: give them with setLimits()).
-  TorqueLimits(const model::ModelInterface& model, double dt, double scale = 1.0,
+  TorqueLimits(model::ModelRef model, double dt, double scale = 1.0,
                std::vector<std::string> wrench_links = {}, std::string name = "torque_limits",
                bool require_urdf_limits = true);
 

@@ -13,7 +13,7 @@ class VelocityLimits : public Constraint {
  public:
   using Ptr = std::shared_ptr<VelocityLimits>;
 
-  explicit VelocityLimits(const model::ModelInterface& model, double scale = 1.0, std::string name = "velocity_limits");
+  explicit VelocityLimits(model::ModelRef model, double scale = 1.0, std::string name = "velocity_limits");
   /// Custom limits, size nv, ≥ 0 and not NaN (+∞ for none), or throws naming the coordinate.
   void setLimits(const Eigen::Ref<const Eigen::VectorXd>& v_max);
   const Eigen::VectorXd& limits() const { return v_max_; }

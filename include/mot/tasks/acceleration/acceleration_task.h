@@ -21,7 +21,7 @@ class AccelerationTask : public Task {
   void setGains(double kp, double kd);
 
  protected:
-  AccelerationTask(std::string name, int rows, const model::ModelInterface& model, double kp);
+  AccelerationTask(std::string name, int rows, model::ModelRef model, double kp);
   const model::ModelInterface& model_;
   double kp_ = 0.0, kd_ = 0.0;
 };

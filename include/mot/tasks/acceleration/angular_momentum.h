@@ -19,7 +19,7 @@ class AngularMomentum : public AccelerationTask {
  public:
   using Ptr = std::shared_ptr<AngularMomentum>;
 
-  explicit AngularMomentum(const model::ModelInterface& model, std::string name = "angular_momentum");
+  explicit AngularMomentum(model::ModelRef model, std::string name = "angular_momentum");
 
   /// L_ref (kg m²/s) and its rate (N m), world-aligned.
   void setReference(const Eigen::Vector3d& L_ref, const Eigen::Vector3d& L_rate = Eigen::Vector3d::Zero());
@@ -30,7 +30,7 @@ class AngularMomentum : public AccelerationTask {
   void computeAB() override;
 
  private:
-  std::unique_ptr<model::ModelInterface> workspace_;
+  std::shared_ptr<model::ModelInterface> workspace_;
   Eigen::MatrixXd A_G_;  // 6 x nv
   Eigen::VectorXd q_;    // nq
   Eigen::Vector3d reference_ = Eigen::Vector3d::Zero(), rate_ = Eigen::Vector3d::Zero(), bias_ = Eigen::Vector3d::Zero();

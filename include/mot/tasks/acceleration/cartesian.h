@@ -28,7 +28,7 @@ class Cartesian : public AccelerationTask {
 
   /// Unknown links throw with the closest names. `base_link` = "world" for the world frame (whether or not
   /// the model has a link of that name).
-  Cartesian(std::string name, const model::ModelInterface& model, std::string_view link,
+  Cartesian(std::string name, model::ModelRef model, std::string_view link,
             std::string_view base_link = "world");
   /// "x", "y", "z", "rx", "ry", "rz" (the base frame's axes; the link's in body-frame mode).
   std::string rowLabel(int row) const override {

@@ -13,7 +13,7 @@ class Com : public AccelerationTask {
  public:
   using Ptr = std::shared_ptr<Com>;
 
-  explicit Com(const model::ModelInterface& model, std::string name = "com");
+  explicit Com(model::ModelRef model, std::string name = "com");
   /// "x", "y", "z" (world axes).
   std::string rowLabel(int row) const override { return row >= 0 && row < 3 ? std::string(1, "xyz"[row]) : Task::rowLabel(row); }
 

@@ -19,7 +19,7 @@ class Contact : public AccelerationTask {
   using Ptr = std::shared_ptr<Contact>;
 
   /// Unknown links throw with the closest names.
-  Contact(const model::ModelInterface& model, std::string_view link,
+  Contact(model::ModelRef model, std::string_view link,
           force::ContactType type = force::ContactType::Surface, std::string name = "");
   int link() const { return link_; }
 

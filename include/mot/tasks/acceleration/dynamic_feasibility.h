@@ -25,7 +25,7 @@ class DynamicFeasibility : public Task {
   using Ptr = std::shared_ptr<DynamicFeasibility>;
 
   /// The contacts must be built on `model` (checked).
-  DynamicFeasibility(const model::ModelInterface& model, const force::Contacts& contacts,
+  DynamicFeasibility(model::ModelRef model, force::ContactsRef contacts,
                      std::string name = "dynamics");
   /// The base coordinate of the row (the model's vNames(): "base_x" … "base_rz").
   std::string rowLabel(int row) const override;

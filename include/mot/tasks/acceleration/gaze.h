@@ -31,7 +31,7 @@ class Gaze : public AccelerationTask {
 
   /// `axis`: the gazing axis in the link frame (normalised here; default x, a camera's forward axis).
   /// Unknown links throw with the closest names; a zero axis throws.
-  Gaze(std::string name, const model::ModelInterface& model, std::string_view link,
+  Gaze(std::string name, model::ModelRef model, std::string_view link,
        const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX());
 
   /// Target point in the world frame (m), finite.

@@ -17,7 +17,7 @@ class Postural : public AccelerationTask {
   using Ptr = std::shared_ptr<Postural>;
   enum class Coordinates { All, Joints };
 
-  explicit Postural(const model::ModelInterface& model, std::string name = "postural",
+  explicit Postural(model::ModelRef model, std::string name = "postural",
                     Coordinates coordinates = Coordinates::Joints);
 
   /// q_ref (nq), held still. Throws on a wrong size or NaN.

@@ -24,7 +24,7 @@ class Com : public Task {
  public:
   using Ptr = std::shared_ptr<Com>;
 
-  explicit Com(const mot::force::Contacts& contacts, std::string name = "force_com");
+  explicit Com(mot::force::ContactsRef contacts, std::string name = "force_com");
 
   /// c̈_ref (m/s², world).
   void setAccelerationReference(const Eigen::Vector3d& acceleration) {

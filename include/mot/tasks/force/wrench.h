@@ -14,7 +14,7 @@ class Wrench : public Task {
   using Ptr = std::shared_ptr<Wrench>;
 
   /// `link` must be one of the contacts (throws otherwise).
-  Wrench(const mot::force::Contacts& contacts, std::string_view link, std::string name = "");
+  Wrench(mot::force::ContactsRef contacts, std::string_view link, std::string name = "");
 
   /// Size 6 (surface) or 3 (point), world frame.
   void setReference(const Eigen::Ref<const Eigen::VectorXd>& wrench);

@@ -14,7 +14,7 @@ class Wrenches : public Task {
  public:
   using Ptr = std::shared_ptr<Wrenches>;
 
-  explicit Wrenches(const mot::force::Contacts& contacts, std::string name = "wrenches");
+  explicit Wrenches(mot::force::ContactsRef contacts, std::string name = "wrenches");
 
   /// All references stacked (size n).
   void setReference(const Eigen::Ref<const Eigen::VectorXd>& wrenches);
@@ -34,7 +34,7 @@ class Wrenches : public Task {
 /// by default so that it only breaks ties.
 class Regularization : public Wrenches {
  public:
-  explicit Regularization(const mot::force::Contacts& contacts, double weight = 1e-3,
+  explicit Regularization(mot::force::ContactsRef contacts, double weight = 1e-3,
                           std::string name = "wrench_regularization");
 };
 

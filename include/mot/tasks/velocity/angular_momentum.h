@@ -10,7 +10,7 @@ class AngularMomentum : public Momentum {
  public:
   using Ptr = std::shared_ptr<AngularMomentum>;
 
-  explicit AngularMomentum(const model::ModelInterface& model, std::string name = "angular_momentum")
+  explicit AngularMomentum(model::ModelRef model, std::string name = "angular_momentum")
       : Momentum(model, Part::Angular, std::move(name)) {}
 };
 

@@ -21,7 +21,7 @@ class Gaze : public Task {
   using Ptr = std::shared_ptr<Gaze>;
 
   /// `axis`: the gazing axis in the link frame (normalised here; default x, a camera's forward axis).
-  Gaze(std::string name, const model::ModelInterface& model, std::string_view link,
+  Gaze(std::string name, model::ModelRef model, std::string_view link,
        const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX());
 
   /// Target point in the world frame (m). Starts 1 m ahead along the axis at construction.

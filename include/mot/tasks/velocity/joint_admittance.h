@@ -31,7 +31,7 @@ class JointAdmittance : public Postural {
   enum class Measurement { JointTorque, ExternalTorque };
 
   /// dt: the control period (s, > 0).
-  JointAdmittance(const model::ModelInterface& model, double dt, std::string name = "joint_admittance",
+  JointAdmittance(model::ModelRef model, double dt, std::string name = "joint_admittance",
                   Coordinates coordinates = Coordinates::All, Measurement measurement = Measurement::JointTorque);
 
   /// Compliance per velocity coordinate (size nv, ≥ 0, finite; the floating base's entries must be 0),

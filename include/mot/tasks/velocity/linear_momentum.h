@@ -9,7 +9,7 @@ class LinearMomentum : public Momentum {
  public:
   using Ptr = std::shared_ptr<LinearMomentum>;
 
-  explicit LinearMomentum(const model::ModelInterface& model, std::string name = "linear_momentum")
+  explicit LinearMomentum(model::ModelRef model, std::string name = "linear_momentum")
       : Momentum(model, Part::Linear, std::move(name)) {}
 };
 

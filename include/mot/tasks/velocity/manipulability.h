@@ -22,7 +22,7 @@ class Manipulability : public Task {
   using Ptr = std::shared_ptr<Manipulability>;
 
   /// `base_link` = "world" for the world-aligned Jacobian.
-  Manipulability(std::string name, const model::ModelInterface& model, std::string_view link,
+  Manipulability(std::string name, model::ModelRef model, std::string_view link,
                  std::string_view base_link = "world");
 
   /// f(q) at the model's current state.
@@ -37,7 +37,7 @@ class Manipulability : public Task {
   double manipulabilityOf(const model::ModelInterface& model) const;
 
   const model::ModelInterface& model_;
-  std::unique_ptr<model::ModelInterface> workspace_;  // the finite differences' private copy
+  std::shared_ptr<model::ModelInterface> workspace_;  // the finite differences' private copy
   int link_ = -1, base_ = -1;
   double eps_ = 1e-6;
   mutable Eigen::MatrixXd J_;

@@ -16,8 +16,8 @@ class MinimumAcceleration : public Task {
   using Ptr = std::shared_ptr<MinimumAcceleration>;
 
   explicit MinimumAcceleration(int n, std::string name = "minimum_acceleration");
-  explicit MinimumAcceleration(const model::ModelInterface& model, std::string name = "minimum_acceleration")
-      : MinimumAcceleration(model.nv(), std::move(name)) {}
+  explicit MinimumAcceleration(model::ModelRef model, std::string name = "minimum_acceleration")
+      : MinimumAcceleration(model->nv(), std::move(name)) {}
 
   /// Size n (throws otherwise). Takes effect at the next update(). The after-solve hook calls it.
   void setPreviousSolution(const Eigen::Ref<const Eigen::VectorXd>& x);

@@ -22,7 +22,7 @@ class MinimumEffort : public Task {
  public:
   using Ptr = std::shared_ptr<MinimumEffort>;
 
-  explicit MinimumEffort(const model::ModelInterface& model, std::string name = "minimum_effort");
+  explicit MinimumEffort(model::ModelRef model, std::string name = "minimum_effort");
 
   /// f(q) at the model's current state (updates nothing).
   double effort() const { return effortOf(model_); }
@@ -37,7 +37,7 @@ class MinimumEffort : public Task {
   double effortOf(const model::ModelInterface& model) const;
 
   const model::ModelInterface& model_;
-  std::unique_ptr<model::ModelInterface> workspace_;  // the finite differences' private copy
+  std::shared_ptr<model::ModelInterface> workspace_;  // the finite differences' private copy
   double eps_ = 1e-6;
   Eigen::VectorXd inv_tau_max_;  // 1/τmax (0 where unbounded or not actuated)
   mutable Eigen::VectorXd g_;

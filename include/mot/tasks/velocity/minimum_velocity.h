@@ -12,8 +12,8 @@ class MinimumVelocity : public Task {
   using Ptr = std::shared_ptr<MinimumVelocity>;
 
   explicit MinimumVelocity(int n, std::string name = "minimum_velocity");
-  explicit MinimumVelocity(const model::ModelInterface& model, std::string name = "minimum_velocity")
-      : MinimumVelocity(model.nv(), std::move(name)) {}
+  explicit MinimumVelocity(model::ModelRef model, std::string name = "minimum_velocity")
+      : MinimumVelocity(model->nv(), std::move(name)) {}
 
  protected:
   void computeAB() override;

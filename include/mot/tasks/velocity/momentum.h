@@ -17,7 +17,7 @@ class Momentum : public Task {
   using Ptr = std::shared_ptr<Momentum>;
   enum class Part { Linear, Angular };
 
-  Momentum(const model::ModelInterface& model, Part part, std::string name);
+  Momentum(model::ModelRef model, Part part, std::string name);
   Part part() const { return part_; }
 
   /// P_ref or L_ref (world axes). Finite, or throws std::invalid_argument naming the task.

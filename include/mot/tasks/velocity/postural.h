@@ -24,7 +24,7 @@ class Postural : public Task {
   using Ptr = std::shared_ptr<Postural>;
 
   enum class Coordinates { All, Joints };
-  explicit Postural(const model::ModelInterface& model, std::string name = "postural",
+  explicit Postural(model::ModelRef model, std::string name = "postural",
                     Coordinates coordinates = Coordinates::All);
   Coordinates coordinates() const { return coordinates_; }
 
