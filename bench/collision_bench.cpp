@@ -32,7 +32,7 @@ struct Scene {
 
 void BM_SelfCollisionUpdate(benchmark::State& state) {
   Scene s;
-  mot::constraints::velocity::SelfCollision self("self", s.model, *s.geometry);
+  mot::constraints::velocity::SelfCollision self(s.model, *s.geometry, {}, {}, {}, false, "self");
   std::vector<double> us;
   int k = 0;
   for (auto _ : state) {

@@ -19,7 +19,7 @@ namespace {
 void BM_TwoRocks_UpdateSolve(benchmark::State& state) {
   mot::testing::TwoRocksProblem rocks;
   const auto& contacts = *rocks.contacts;
-  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
+  auto com = std::make_shared<mot::tasks::force::CoM>(rocks.contacts);
   auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
       rocks.contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
   auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(rocks.contacts, 300.0);

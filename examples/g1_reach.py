@@ -17,7 +17,7 @@ def run(seconds=5.0, offset=(0.2, 0.0, 0.1)):
     q0 = bent(model)
     model.setJointPosition(q0)
     model.update()
-    palm = Cartesian("LPalm", model, "left_palm", "pelvis")
+    palm = Cartesian(model, "left_palm", "pelvis", name="LPalm")
     palm.setLambda(10.0)  # on the task itself: its row selection shares it
     hand = palm % [0, 1, 2]
     stack, _ = velocity_stack(model, hand)

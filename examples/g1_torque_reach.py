@@ -21,7 +21,7 @@ def run(seconds=5.0, offset=(0.2, 0.0, 0.1)):
     model.setJointVelocity(np.zeros(model.nv()))
     model.update()
     contacts = mot.force.Contacts(model, FEET)
-    palm = acc.Cartesian("LPalm", model, "left_palm", "pelvis")
+    palm = acc.Cartesian(model, "left_palm", "pelvis", name="LPalm")
     palm.setGains(400.0)  # stiff: the arm joints' friction (0.1 N m) is not compensated
     stack, _ = torque_stack(model, contacts, FEET, "pelvis", UPPER_BODY, cop=(-0.05, 0.12, -0.015, 0.015),
                             hand=palm % [0, 1, 2])

@@ -25,7 +25,7 @@ def run(seconds=5.0, offset=(0.0, 0.5, 0.0), avoid=True):
     box_pose = np.eye(4)
     box_pose[:3, 3] = [0.69, 0.25, 0.44]  # its top 1 cm below the flange
     box = mot.sim.Box("box", [0.12, 0.12, 0.12], box_pose)
-    flange = Cartesian("Flange", model, "attachment_site")
+    flange = Cartesian(model, "attachment_site", name="Flange")
     flange.setLambda(10.0)
     posture, smooth = Postural(model), MinimumAcceleration(model)
     posture.setLambda(1.0)

@@ -29,10 +29,10 @@ def velocity_stack(model, feet, upright_link, com_free=(), hand=None, a_max=20.0
     [hand] / (posture + smooth) << joint limits (viable at a_max, 0.02 rad inside, bounding the command) <<
     velocity limits << acceleration limits within them. `com_free`: joints the CoM level leaves alone."""
     from mot.constraints.velocity import AccelerationLimits, JointLimits, VelocityLimits
-    from mot.tasks.velocity import Cartesian, Com, MinimumAcceleration, Postural
-    soles = [Cartesian(link, model, link) for link in feet]
-    upright = Cartesian("Upright", model, upright_link)
-    com = Com(model)
+    from mot.tasks.velocity import Cartesian, CoM, MinimumAcceleration, Postural
+    soles = [Cartesian(model, link) for link in feet]
+    upright = Cartesian(model, upright_link, name="Upright")
+    com = CoM(model)
     mask = [True] * model.nv()
     for j in com_free:
         mask[model.jointIndexV(j)] = False
@@ -133,7 +133,7 @@ def torque_stack(model, contacts, feet, upright_link, com_free=(), cop=None, con
     tasks = [acc.Contact(model, link, contacts.type()) for link in feet]  # a point foot may turn
     if contact_rows is not None:
         tasks = [t % contact_rows for t in tasks]
-    pelvis, com, posture = acc.Cartesian("Upright", model, upright_link), acc.CoM(model), acc.Postural(model)
+    pelvis, com, posture = acc.Cartesian(model, upright_link, name="Upright"), acc.CoM(model), acc.Postural(model)
     mask = [True] * model.nv()
     for j in com_free:
         mask[model.jointIndexV(j)] = False

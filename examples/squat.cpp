@@ -50,11 +50,11 @@ int run(const std::string& models, const std::string& csv_path, const char* labe
   model->update();
 
   using namespace mot::tasks::velocity;
-  auto lfoot = std::make_shared<Cartesian>("LFoot", model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("RFoot", model, "r_sole");
-  auto com = std::make_shared<Com>(model);
-  auto lwrist = std::make_shared<Cartesian>("LWrist", model, "l_wrist", "Waist");
-  auto rwrist = std::make_shared<Cartesian>("RWrist", model, "r_wrist", "Waist");
+  auto lfoot = std::make_shared<Cartesian>(model, "l_sole", "world", "LFoot");
+  auto rfoot = std::make_shared<Cartesian>(model, "r_sole", "world", "RFoot");
+  auto com = std::make_shared<CoM>(model);
+  auto lwrist = std::make_shared<Cartesian>(model, "l_wrist", "Waist", "LWrist");
+  auto rwrist = std::make_shared<Cartesian>(model, "r_wrist", "Waist", "RWrist");
   auto posture = std::make_shared<Postural>(model);
   auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(model, kDt);
   auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);

@@ -76,7 +76,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   const auto x = mot::stack::Layout::inverseDynamics(*model, *contacts);
   auto left = std::make_shared<acc::Contact>(model, "l_sole");
   auto right = std::make_shared<acc::Contact>(model, "r_sole");
-  auto com = std::make_shared<acc::Com>(model);
+  auto com = std::make_shared<acc::CoM>(model);
   auto posture = std::make_shared<acc::Postural>(model);
   auto wrenches = std::make_shared<mot::tasks::force::Regularization>(contacts, 1e-4);
   auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(std::make_shared<acc::DynamicFeasibility>(model, contacts));
@@ -90,7 +90,7 @@ int simulate(const Run& run, const std::string& models, const std::string& out) 
   const bool squat = run.drop > 0;
   auto feet = x(left) + x(right);
   if (squat) {
-    auto pelvis = std::make_shared<acc::Cartesian>("Upright", model, "Waist");
+    auto pelvis = std::make_shared<acc::Cartesian>(model, "Waist", "world", "Upright");
     feet = feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}));
     std::vector<bool> legs(static_cast<std::size_t>(model->nv()), false);
     for (int i = 0; i < 6; ++i) legs[static_cast<std::size_t>(i)] = true;

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   using namespace mot::constraints::force;
   // Shared: the force tasks and constraints keep it (and the model) alive.
   auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
-  auto com = std::make_shared<mot::tasks::force::Com>(contacts);  // m(c̈ − g) = Σf, k̇ = 0
+  auto com = std::make_shared<mot::tasks::force::CoM>(contacts);  // m(c̈ − g) = Σf, k̇ = 0
   auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
   auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
 

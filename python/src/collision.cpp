@@ -84,9 +84,10 @@ void bindCollision(py::module_& root) {
                        const std::vector<std::pair<std::string, std::string>>& keep, bool keep_all) {
              checkNotNull(model.get(), "SelfCollision: model");
              checkNotNull(geometry.get(), "SelfCollision: geometry");
-             return std::make_shared<vc::SelfCollision>(std::move(name), model, *geometry, options(d_s, d_i, xi, max_rows),
-                                                 pairs.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(pairs),
-                                                 keep.empty() ? std::vector<std::pair<int, int>>{} : geometry->pairsOf(keep), keep_all);
+             using Pairs = std::vector<std::pair<int, int>>;
+             return std::make_shared<vc::SelfCollision>(
+                 model, *geometry, options(d_s, d_i, xi, max_rows), pairs.empty() ? Pairs{} : geometry->pairsOf(pairs),
+                 keep.empty() ? Pairs{} : geometry->pairsOf(keep), keep_all, std::move(name));
            }),
            py::arg("model"), py::arg("geometry"), py::arg("d_s") = 0.02, py::arg("d_i") = 0.10, py::arg("xi") = 0.2,
            py::arg("max_rows") = 32, py::arg("pairs") = std::vector<std::pair<std::string, std::string>>{},
@@ -110,8 +111,8 @@ void bindCollision(py::module_& root) {
                        const std::vector<std::string>& links, std::string name) {
              checkNotNull(model.get(), "CollisionAvoidance: model");
              checkNotNull(geometry.get(), "CollisionAvoidance: geometry");
-             return std::make_shared<vc::CollisionAvoidance>(std::move(name), model, *geometry, std::move(obstacles),
-                                                      options(d_s, d_i, xi, max_rows), links);
+             return std::make_shared<vc::CollisionAvoidance>(model, *geometry, std::move(obstacles),
+                                                             options(d_s, d_i, xi, max_rows), links, std::move(name));
            }),
            py::arg("model"), py::arg("geometry"), py::arg("obstacles"), py::arg("d_s") = 0.02, py::arg("d_i") = 0.10,
            py::arg("xi") = 0.2, py::arg("max_rows") = 32, py::arg("links") = std::vector<std::string>{},

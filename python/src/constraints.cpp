@@ -114,29 +114,29 @@ void bindVelocity(py::module_& m) {
   using namespace constraints::velocity;
   py::class_<CartesianPosition, Constraint, CartesianPosition::Ptr> cp(m, "CartesianPosition");
   py::class_<CartesianPosition::CoM>(cp, "CoM", "Tag: constrain the CoM instead of a link.").def(py::init<>());
-  cp.def(py::init([](std::string name, const ModelPtr& model, const std::string& link, MRef N, CRef d, double dt,
-                     const std::string& base, double gain) {
+  cp.def(py::init([](const ModelPtr& model, const std::string& link, MRef N, CRef d, double dt,
+                     const std::string& base, double gain, std::string name) {
            checkNotNull(model.get(), "CartesianPosition: model");
-           return std::make_shared<CartesianPosition>(std::move(name), model, link, N, d, dt, base, gain);
+           return std::make_shared<CartesianPosition>(model, link, N, d, dt, base, gain, std::move(name));
          }),
-         py::arg("name"), py::arg("model"), py::arg("link"), py::arg("N"), py::arg("d"), py::arg("dt"),
-         py::arg("base_link") = "world", py::arg("gain") = 1.0)
-      .def(py::init([](std::string name, const ModelPtr& model, CartesianPosition::CoM tag, MRef N, CRef d, double dt,
-                       double gain) {
+         py::arg("model"), py::arg("link"), py::arg("N"), py::arg("d"), py::arg("dt"),
+         py::arg("base_link") = "world", py::arg("gain") = 1.0, py::arg("name") = "")
+      .def(py::init([](const ModelPtr& model, CartesianPosition::CoM tag, MRef N, CRef d, double dt,
+                       double gain, std::string name) {
              checkNotNull(model.get(), "CartesianPosition: model");
-             return std::make_shared<CartesianPosition>(std::move(name), model, tag, N, d, dt, gain);
+             return std::make_shared<CartesianPosition>(model, tag, N, d, dt, gain, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("com"), py::arg("N"), py::arg("d"), py::arg("dt"),
-           py::arg("gain") = 1.0)
+           py::arg("model"), py::arg("com"), py::arg("N"), py::arg("d"), py::arg("dt"),
+           py::arg("gain") = 1.0, py::arg("name") = "com_position")
       .def("setPlanes", &CartesianPosition::setPlanes, py::arg("N"), py::arg("d"));
 
   py::class_<CartesianVelocity, Constraint, CartesianVelocity::Ptr>(m, "CartesianVelocity")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const model::Vector6d& max,
-                       const std::string& base) {
+      .def(py::init([](const ModelPtr& model, const std::string& link, const model::Vector6d& max,
+                       const std::string& base, std::string name) {
              checkNotNull(model.get(), "CartesianVelocity: model");
-             return std::make_shared<CartesianVelocity>(std::move(name), model, link, max, base);
+             return std::make_shared<CartesianVelocity>(model, link, max, base, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("twist_max"), py::arg("base_link") = "world")
+           py::arg("model"), py::arg("link"), py::arg("twist_max"), py::arg("base_link") = "world", py::arg("name") = "")
       .def("setLimits", &CartesianVelocity::setLimits, py::arg("twist_max"));
 
   py::class_<CoMVelocity, Constraint, CoMVelocity::Ptr>(m, "CoMVelocity")

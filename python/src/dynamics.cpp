@@ -94,11 +94,11 @@ void bindAccelerationTasks(py::module_ m) {
       .def("reference", &acc::Postural::reference, kCopy)
       .def("error", &acc::Postural::error, kCopy);
   py::class_<acc::Cartesian, acc::AccelerationTask, acc::Cartesian::Ptr>(m, "Cartesian")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const std::string& base_link) {
+      .def(py::init([](const ModelPtr& model, const std::string& link, const std::string& base_link, std::string name) {
              checkNotNull(model.get(), "acceleration.Cartesian: model");
-             return std::make_shared<acc::Cartesian>(std::move(name), model, link, base_link);
+             return std::make_shared<acc::Cartesian>(model, link, base_link, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("base_link") = "world")
+           py::arg("model"), py::arg("link"), py::arg("base_link") = "world", py::arg("name") = "")
       .def("setReference", [](acc::Cartesian& t, const Eigen::Matrix4d& T) { t.setReference(toIsometry(T, "acceleration.Cartesian.setReference")); },
            py::arg("pose"))
       .def("setReference",
@@ -116,18 +116,18 @@ void bindAccelerationTasks(py::module_ m) {
       .def("link", &acc::Cartesian::link)
       .def("baseLink", &acc::Cartesian::baseLink, "−1 for the world.")
       .def("error", &acc::Cartesian::error, kCopy);
-  py::class_<acc::Com, acc::AccelerationTask, acc::Com::Ptr>(m, "CoM")
+  py::class_<acc::CoM, acc::AccelerationTask, acc::CoM::Ptr>(m, "CoM")
       .def(py::init([](const ModelPtr& model, std::string name) {
              checkNotNull(model.get(), "acceleration.CoM: model");
-             return std::make_shared<acc::Com>(model, std::move(name));
+             return std::make_shared<acc::CoM>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "com")
-      .def("setReference", py::overload_cast<const Eigen::Vector3d&>(&acc::Com::setReference), py::arg("position"))
+      .def("setReference", py::overload_cast<const Eigen::Vector3d&>(&acc::CoM::setReference), py::arg("position"))
       .def("setReference",
-           py::overload_cast<const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&>(&acc::Com::setReference),
+           py::overload_cast<const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&>(&acc::CoM::setReference),
            py::arg("position"), py::arg("velocity"), py::arg("acceleration"))
-      .def("reference", &acc::Com::reference, kCopy)
-      .def("error", &acc::Com::error, kCopy);
+      .def("reference", &acc::CoM::reference, kCopy)
+      .def("error", &acc::CoM::error, kCopy);
   py::class_<acc::Contact, acc::AccelerationTask, acc::Contact::Ptr>(m, "Contact")
       .def(py::init([](const ModelPtr& model, const std::string& link, force::ContactType type, std::string name) {
              checkNotNull(model.get(), "acceleration.Contact: model");
@@ -135,11 +135,11 @@ void bindAccelerationTasks(py::module_ m) {
            }),
            py::arg("model"), py::arg("link"), py::arg("type") = force::ContactType::Surface, py::arg("name") = "");
   py::class_<acc::Gaze, acc::AccelerationTask, acc::Gaze::Ptr>(m, "Gaze", "A link's axis pointed at a target (mot/tasks/acceleration/gaze.h).")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const Eigen::Vector3d& axis) {
+      .def(py::init([](const ModelPtr& model, const std::string& link, const Eigen::Vector3d& axis, std::string name) {
              checkNotNull(model.get(), "acceleration.Gaze: model");
-             return std::make_shared<acc::Gaze>(std::move(name), model, link, axis);
+             return std::make_shared<acc::Gaze>(model, link, axis, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("axis") = Eigen::Vector3d::UnitX().eval())
+           py::arg("model"), py::arg("link"), py::arg("axis") = Eigen::Vector3d::UnitX().eval(), py::arg("name") = "")
       .def("setTarget", &acc::Gaze::setTarget, py::arg("target"))
       .def("target", &acc::Gaze::target, kCopy)
       .def("axis", &acc::Gaze::axis, kCopy)

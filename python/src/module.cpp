@@ -52,12 +52,5 @@ PYBIND11_MODULE(mot, m) {
   bindReference(m);
   bindSim(m);
   bindIo(m);
-  // The CoM tasks under both names: the C++ class's (Com) and the problem files' type (CoM).
-  for (const char* family : {"velocity", "force"}) {
-    py::module_ sub = m.attr("tasks").attr(family);
-    sub.attr("CoM") = sub.attr("Com");
-  }
-  py::module_ acceleration = m.attr("tasks").attr("acceleration");
-  acceleration.attr("Com") = acceleration.attr("CoM");
   calibrateTemporaries(m);
 }

@@ -36,11 +36,11 @@ py::tuple squat(const std::string& models, const Eigen::Ref<const Eigen::VectorX
   model->update();
 
   using namespace mot::tasks::velocity;
-  auto lfoot = std::make_shared<Cartesian>("LFoot", model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("RFoot", model, "r_sole");
-  auto com = std::make_shared<Com>(model);
-  auto lwrist = std::make_shared<Cartesian>("LWrist", model, "l_wrist", "Waist");
-  auto rwrist = std::make_shared<Cartesian>("RWrist", model, "r_wrist", "Waist");
+  auto lfoot = std::make_shared<Cartesian>(model, "l_sole", "world", "LFoot");
+  auto rfoot = std::make_shared<Cartesian>(model, "r_sole", "world", "RFoot");
+  auto com = std::make_shared<CoM>(model);
+  auto lwrist = std::make_shared<Cartesian>(model, "l_wrist", "Waist", "LWrist");
+  auto rwrist = std::make_shared<Cartesian>(model, "r_wrist", "Waist", "RWrist");
   auto posture = std::make_shared<Postural>(model);
   auto joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(model, kDt);
   auto velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);
@@ -79,7 +79,7 @@ Eigen::VectorXd twoRocks(const std::string& models) {
 
   using namespace mot::constraints::force;
   auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
-  auto com = std::make_shared<mot::tasks::force::Com>(contacts);
+  auto com = std::make_shared<mot::tasks::force::CoM>(contacts);
   auto cones = std::make_shared<FrictionCones>(contacts, 0.5, ConeLinearization::PerAxis);
   auto limits = std::make_shared<WrenchLimits>(contacts, 300.0);
   mot::stack::AutoStack with_cones(com << (cones + limits));

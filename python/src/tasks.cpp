@@ -115,11 +115,11 @@ void bindTaskBase(py::module_& m) {
 void bindVelocity(py::module_& m) {
   using namespace tasks::velocity;
   py::class_<Cartesian, Task, Cartesian::Ptr>(m, "Cartesian")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& distal, const std::string& base) {
+      .def(py::init([](const ModelPtr& model, const std::string& distal, const std::string& base, std::string name) {
              checkNotNull(model.get(), "Cartesian: model");
-             return std::make_shared<Cartesian>(std::move(name), model, distal, base);
+             return std::make_shared<Cartesian>(model, distal, base, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("distal_link"), py::arg("base_link") = "world")
+           py::arg("model"), py::arg("distal_link"), py::arg("base_link") = "world", py::arg("name") = "")
       .def(
           "setReference",
           [](Cartesian& t, const Eigen::Matrix4d& T) { t.setReference(toIsometry(T, "Cartesian.setReference")); },
@@ -145,13 +145,13 @@ void bindVelocity(py::module_& m) {
 
   py::class_<CartesianAdmittance, Cartesian, CartesianAdmittance::Ptr>(
       m, "CartesianAdmittance", "Cartesian whose reference yields to a force-torque sensor (mot/tasks/velocity/cartesian_admittance.h).")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& distal, const std::string& sensor,
-                       double dt, const std::string& base) {
+      .def(py::init([](const ModelPtr& model, const std::string& distal, const std::string& sensor,
+                       double dt, const std::string& base, std::string name) {
              checkNotNull(model.get(), "CartesianAdmittance: model");
-             return std::make_shared<CartesianAdmittance>(std::move(name), model, distal, sensor, dt, base);
+             return std::make_shared<CartesianAdmittance>(model, distal, sensor, dt, base, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("distal_link"), py::arg("sensor_link"), py::arg("dt"),
-           py::arg("base_link") = "world")
+           py::arg("model"), py::arg("distal_link"), py::arg("sensor_link"), py::arg("dt"),
+           py::arg("base_link") = "world", py::arg("name") = "")
       .def("setCompliance", &CartesianAdmittance::setCompliance, py::arg("compliance"))
       .def("compliance", &CartesianAdmittance::compliance, kCopy)
       .def("setStiffness", &CartesianAdmittance::setStiffness, py::arg("stiffness"))
@@ -166,27 +166,27 @@ void bindVelocity(py::module_& m) {
       .def("resetAdmittance", &CartesianAdmittance::resetAdmittance)
       .def("sensorName", &CartesianAdmittance::sensorName);
 
-  py::class_<Com, Task, Com::Ptr>(m, "Com")
+  py::class_<CoM, Task, CoM::Ptr>(m, "CoM")
       .def(py::init([](const ModelPtr& model, std::string name) {
-             checkNotNull(model.get(), "Com: model");
-             return std::make_shared<Com>(model, std::move(name));
+             checkNotNull(model.get(), "CoM: model");
+             return std::make_shared<CoM>(model, std::move(name));
            }),
            py::arg("model"), py::arg("name") = "com")
-      .def("setReference", py::overload_cast<const Vector3d&>(&Com::setReference), py::arg("position"))
-      .def("setReference", py::overload_cast<const Vector3d&, const Vector3d&>(&Com::setReference),
+      .def("setReference", py::overload_cast<const Vector3d&>(&CoM::setReference), py::arg("position"))
+      .def("setReference", py::overload_cast<const Vector3d&, const Vector3d&>(&CoM::setReference),
            py::arg("position"), py::arg("velocity"))
-      .def("reference", &Com::reference, kCopy)
-      .def("referenceVelocity", &Com::referenceVelocity, kCopy)
-      .def("resetReference", &Com::resetReference)
-      .def("actualPosition", &Com::actualPosition, kCopy)
-      .def("error", &Com::error, kCopy);
+      .def("reference", &CoM::reference, kCopy)
+      .def("referenceVelocity", &CoM::referenceVelocity, kCopy)
+      .def("resetReference", &CoM::resetReference)
+      .def("actualPosition", &CoM::actualPosition, kCopy)
+      .def("error", &CoM::error, kCopy);
 
   py::class_<Gaze, Task, Gaze::Ptr>(m, "Gaze")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const Vector3d& axis) {
+      .def(py::init([](const ModelPtr& model, const std::string& link, const Vector3d& axis, std::string name) {
              checkNotNull(model.get(), "Gaze: model");
-             return std::make_shared<Gaze>(std::move(name), model, link, axis);
+             return std::make_shared<Gaze>(model, link, axis, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("axis") = Vector3d::UnitX())
+           py::arg("model"), py::arg("link"), py::arg("axis") = Vector3d::UnitX(), py::arg("name") = "")
       .def("setTarget", &Gaze::setTarget, py::arg("target_world"))
       .def("target", &Gaze::target, kCopy)
       .def("direction", &Gaze::direction, kCopy)
@@ -212,11 +212,11 @@ void bindVelocity(py::module_& m) {
 
   py::class_<Manipulability, Task, Manipulability::Ptr>(m, "Manipulability",
                                                         "NOTE: update() perturbs and restores the model.")
-      .def(py::init([](std::string name, const ModelPtr& model, const std::string& link, const std::string& base) {
+      .def(py::init([](const ModelPtr& model, const std::string& link, const std::string& base, std::string name) {
              checkNotNull(model.get(), "Manipulability: model");
-             return std::make_shared<Manipulability>(std::move(name), model, link, base);
+             return std::make_shared<Manipulability>(model, link, base, std::move(name));
            }),
-           py::arg("name"), py::arg("model"), py::arg("link"), py::arg("base_link") = "world")
+           py::arg("model"), py::arg("link"), py::arg("base_link") = "world", py::arg("name") = "")
       .def("manipulability", &Manipulability::manipulability)
       .def("gradient", &Manipulability::gradient, kCopy)
       .def("setStep", &Manipulability::setStep, py::arg("eps"));
@@ -303,17 +303,17 @@ void bindVelocity(py::module_& m) {
 
 void bindForceTasks(py::module_& m) {
   using namespace tasks::force;
-  py::class_<Com, Task, Com::Ptr>(m, "Com", "Centroidal dynamics the contact wrenches must realise.")
+  py::class_<CoM, Task, CoM::Ptr>(m, "CoM", "Centroidal dynamics the contact wrenches must realise.")
       .def(py::init([](const ContactsPtr& contacts, std::string name) {
-             checkNotNull(contacts.get(), "force.Com: contacts");
-             return std::make_shared<Com>(contacts, std::move(name));
+             checkNotNull(contacts.get(), "force.CoM: contacts");
+             return std::make_shared<CoM>(contacts, std::move(name));
            }),
            py::arg("contacts"), py::arg("name") = "force_com")
-      .def("setAccelerationReference", &Com::setAccelerationReference, py::arg("acceleration"))
-      .def("setReference", &Com::setReference, py::arg("position"), py::arg("velocity") = Vector3d::Zero())
-      .def("setGains", &Com::setGains, py::arg("kp"), py::arg("kd"))
-      .def("setAngularMomentumRateReference", &Com::setAngularMomentumRateReference, py::arg("rate"))
-      .def("desiredAcceleration", &Com::desiredAcceleration, kCopy);
+      .def("setAccelerationReference", &CoM::setAccelerationReference, py::arg("acceleration"))
+      .def("setReference", &CoM::setReference, py::arg("position"), py::arg("velocity") = Vector3d::Zero())
+      .def("setGains", &CoM::setGains, py::arg("kp"), py::arg("kd"))
+      .def("setAngularMomentumRateReference", &CoM::setAngularMomentumRateReference, py::arg("rate"))
+      .def("desiredAcceleration", &CoM::desiredAcceleration, kCopy);
 
   py::class_<Wrench, Task, Wrench::Ptr>(m, "Wrench")
       .def(py::init([](const ContactsPtr& contacts, const std::string& link, std::string name) {

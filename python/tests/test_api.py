@@ -3,12 +3,12 @@ import numpy as np
 import pytest
 
 import mot
-from mot.tasks.velocity import Cartesian, Com, Postural
+from mot.tasks.velocity import Cartesian, CoM, Postural
 from mot.constraints.velocity import VelocityLimits
 
 
 def test_a_pose_only_reference_means_no_feed_forward(panda):
-    hand = Cartesian("hand", panda, "panda_hand")
+    hand = Cartesian(panda, "panda_hand", name="hand")
     target = hand.reference()
     hand.setReference(target, np.array([0.1, 0, 0, 0, 0, 0]))
     assert np.allclose(hand.referenceTwist(), [0.1, 0, 0, 0, 0, 0])
@@ -19,7 +19,7 @@ def test_a_pose_only_reference_means_no_feed_forward(panda):
 
 
 def test_com_and_posture_references_alike(coman):
-    com = Com(coman)
+    com = CoM(coman)
     com.setReference(com.reference(), np.array([0.0, 0.0, -0.1]))
     com.setReference(com.reference())
     assert np.allclose(com.referenceVelocity(), 0.0)
@@ -73,7 +73,7 @@ def test_postural_joints_only_leaves_the_base_free(coman):
 
 
 def test_readable_names_gain_and_global_constraints(panda):
-    hand = Cartesian("hand", panda, "panda_hand")
+    hand = Cartesian(panda, "panda_hand", name="hand")
     hand.gain = 3.0
     assert hand.gain == 3.0
     hand.setLambda(2.0)
@@ -117,7 +117,7 @@ def test_the_safe_pattern_brakes_on_a_failed_solve(panda):
     # hands back the last good solution, and afterSolve replaces it by the safe fallback (zero here: within
     # every bound), which is what the README's loop applies.
     posture = Postural(panda)
-    hand = Cartesian("hand", panda, "panda_hand")
+    hand = Cartesian(panda, "panda_hand", name="hand")
     stack = mot.stack.AutoStack((posture << VelocityLimits(panda)) << hand)
     solver = mot.solvers.Ihqp(stack)
     stack.update()
@@ -173,7 +173,7 @@ def test_admittance_from_python(models_dir):
     q = coman.neutral()
     coman.setJointPosition(q)
     coman.update()
-    hand = mot.tasks.velocity.CartesianAdmittance("hand", coman, "l_arm_ft", "l_arm_ft", 1e-3)
+    hand = mot.tasks.velocity.CartesianAdmittance(coman, "l_arm_ft", "l_arm_ft", 1e-3, name="hand")
     hand.setCompliance([0.002, 0.002, 0.002, 0, 0, 0])
     hand.setCutoffFrequency(float("inf"))
     hand.setLambda(0.0)
@@ -183,7 +183,7 @@ def test_admittance_from_python(models_dir):
     assert np.allclose(hand.b(), [0.02, 0, 0, 0, 0, 0], atol=1e-12)  # C·F, world axes
     assert np.allclose(hand.taskWrench()[:3], [10, 0, 0], atol=1e-12)
     with pytest.raises(ValueError, match="l_arm_ft"):
-        mot.tasks.velocity.CartesianAdmittance("bad", coman, "l_arm_ft", "l_arm_fx", 1e-3)
+        mot.tasks.velocity.CartesianAdmittance(coman, "l_arm_ft", "l_arm_fx", 1e-3, name="bad")
     with pytest.raises(ValueError, match="compliance"):
         hand.setCompliance([-1, 0, 0, 0, 0, 0])
 

@@ -11,7 +11,7 @@ from mot.tasks import velocity as tv, force as tf
 def test_velocity_tasks(coman):
     nv = coman.nv()
     sole = coman.linkId("l_sole")
-    cart = tv.Cartesian("foot", coman, "l_sole")
+    cart = tv.Cartesian(coman, "l_sole", name="foot")
     cart.update()
     np.testing.assert_allclose(cart.A(), coman.getJacobian(sole), atol=1e-12)
     np.testing.assert_allclose(cart.b(), np.zeros(6), atol=1e-12)
@@ -31,9 +31,9 @@ def test_velocity_tasks(coman):
     assert cart.isBodyFrame() and cart.link() == sole and cart.baseLink() == -1
     cart.update()
     assert cart.pose().shape == (4, 4) and cart.offset()[2] == 0.1
-    assert tv.Cartesian("wrist", coman, "l_wrist", "Waist").baseLink() == coman.linkId("Waist")
+    assert tv.Cartesian(coman, "l_wrist", "Waist", name="wrist").baseLink() == coman.linkId("Waist")
 
-    com = tv.Com(coman)
+    com = tv.CoM(coman)
     com.setReference(com.reference() + [0, 0, -0.01], np.array([0, 0, -0.5]))
     com.setLambda(10.0)
     com.update()
@@ -42,7 +42,7 @@ def test_velocity_tasks(coman):
     np.testing.assert_allclose(com.referenceVelocity(), [0, 0, -0.5])
     assert com.actualPosition().shape == (3,) and com.error()[2] == pytest.approx(-0.01)
 
-    gaze = tv.Gaze("gaze", coman, "gaze")
+    gaze = tv.Gaze(coman, "gaze")
     gaze.setTarget(coman.getPose("gaze")[:3, 3] + [0, 1, 0])
     gaze.update()
     assert gaze.A().shape == (3, nv) and np.linalg.norm(gaze.error()) > 0.1 and gaze.direction().shape == (3,)
@@ -70,7 +70,7 @@ def test_velocity_tasks(coman):
     effort = tv.MinimumEffort(coman)
     effort.update()
     assert effort.effort() > 0 and effort.gradient().shape == (nv,) and np.all(effort.gradient()[:6] == 0)
-    manip = tv.Manipulability("manip", coman, "l_wrist", "Waist")
+    manip = tv.Manipulability(coman, "l_wrist", "Waist", name="manip")
     manip.setStep(1e-6)
     manip.update()
     assert manip.manipulability() > 0 and manip.gradient().shape == (nv,)
@@ -109,7 +109,7 @@ def test_velocity_constraints(coman):
     np.testing.assert_array_equal(vl.limits(), np.ones(nv))
 
     twist_max = np.array([0.1, 0.1, 0.1, 1, 1, 1])
-    cvel = cv.CartesianVelocity("hand_vel", coman, "l_wrist", twist_max)
+    cvel = cv.CartesianVelocity(coman, "l_wrist", twist_max, name="hand_vel")
     cvel.update()
     np.testing.assert_allclose(cvel.A(), coman.getJacobian("l_wrist"), atol=1e-12)
     np.testing.assert_array_equal(cvel.upperA(), twist_max)
@@ -124,13 +124,13 @@ def test_velocity_constraints(coman):
     np.testing.assert_array_equal(comv.upperA(), [0.2, 0.2, 0.2])
 
     z = coman.getPose("l_wrist")[2, 3]
-    plane = cv.CartesianPosition("floor", coman, "l_wrist", np.array([[0, 0, -1.0]]), np.array([0.0]), dt)
+    plane = cv.CartesianPosition(coman, "l_wrist", np.array([[0, 0, -1.0]]), np.array([0.0]), dt, name="floor")
     plane.update()
     assert plane.rows() == 1 and plane.upperA()[0] == pytest.approx(z / dt)
     plane.setPlanes(np.array([[0, 0, 1.0]]), np.array([z + 0.1]))
     plane.update()
     assert plane.upperA()[0] == pytest.approx(0.1 / dt)
-    com_plane = cv.CartesianPosition("com_box", coman, cv.CartesianPosition.CoM(), np.eye(3), np.full(3, 10.0), dt)
+    com_plane = cv.CartesianPosition(coman, cv.CartesianPosition.CoM(), np.eye(3), np.full(3, 10.0), dt, name="com_box")
     com_plane.update()
     np.testing.assert_allclose(com_plane.A(), coman.getCOMJacobian(), atol=1e-12)
 
@@ -154,7 +154,7 @@ def test_force_tasks_and_constraints(coman):
     point = mot.force.Contacts(coman, ["l_sole", "r_sole"], mot.force.ContactType.Point)
     assert point.n() == 6
 
-    com = tf.Com(contacts)
+    com = tf.CoM(contacts)
     com.update()
     m_g = coman.getMass() * np.array([0, 0, 9.81])
     np.testing.assert_allclose(com.b()[:3], m_g, atol=1e-9)
@@ -315,3 +315,13 @@ def test_one_solver_interface_chosen_by_typed_options(coman):
         # Multipliers only where the solver has them (eHQP: none, it has no inequalities).
         assert solver.hasMultipliers() == (solver.name() == "iHQP")
         assert (solver.levelMultipliers(0) is None) == (solver.name() == "eHQP")
+
+
+def test_one_spelling_and_one_argument_order(coman):
+    """CoM is spelled one way (the problem files'), and every task takes the model first and its name last."""
+    for family in (tv, tf, mot.tasks.acceleration):
+        assert hasattr(family, "CoM") and not hasattr(family, "Com")
+    assert tv.Cartesian(coman, "l_sole").name() == "l_sole"
+    assert tv.Cartesian(coman, "l_wrist", "Waist", name="LWrist").name() == "LWrist"
+    assert mot.tasks.acceleration.Cartesian(coman, "l_sole").name() == "l_sole"
+    assert tv.CoM(coman).name() == "com"

@@ -51,7 +51,7 @@ def test_layout_places_blocks_and_names_errors(models_dir):
         x(mot.tasks.velocity.Postural(model))
     # A velocity task beside an acceleration one: refused by name (it was accepted, x meaning two things).
     with pytest.raises(ValueError, match="a velocity task or constraint"):
-        mot.stack.AutoStack(acc.Postural(model) / mot.tasks.velocity.Com(model))
+        mot.stack.AutoStack(acc.Postural(model) / mot.tasks.velocity.CoM(model))
     with pytest.raises(ValueError, match="without its dynamics"):
         mot.stack.AutoStack(x(acc.CoM(model)) / x(Regularization(contacts)))
 
@@ -138,11 +138,11 @@ def test_acceleration_limits_bound_qddot(panda):
 
 
 def test_acceleration_cartesian_relative_to_a_base_link(models_dir):
-    """acceleration.Cartesian(name, model, link, base_link): base-frame pose, and the floating base moves nothing."""
+    """acceleration.Cartesian(model, link, base_link, name=name): base-frame pose, and the floating base moves nothing."""
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     model.setJointPosition(standing(model))
     model.update()
-    hand = acc.Cartesian("hand", model, "LSoftHand", "DWYTorso")
+    hand = acc.Cartesian(model, "LSoftHand", "DWYTorso", name="hand")
     assert hand.baseLink() == model.linkId("DWYTorso")
     hand.update()
     expected = np.linalg.inv(model.getPose("DWYTorso")) @ model.getPose("LSoftHand")
@@ -151,7 +151,7 @@ def test_acceleration_cartesian_relative_to_a_base_link(models_dir):
     v[:6] = [0.3, -0.2, 0.1, 0.4, 0.5, -0.6]
     np.testing.assert_allclose(hand.A() @ v, np.zeros(6), atol=1e-12)
     with pytest.raises(ValueError, match="DWYTorso"):
-        acc.Cartesian("bad", model, "LSoftHand", "DWYTorsoo")
+        acc.Cartesian(model, "LSoftHand", "DWYTorsoo", name="bad")
 
 
 def test_acceleration_cartesian_takes_the_velocity_options(models_dir):
@@ -159,8 +159,8 @@ def test_acceleration_cartesian_takes_the_velocity_options(models_dir):
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     model.setJointPosition(standing(model))
     model.update()
-    a = acc.Cartesian("tool", model, "LSoftHand", "DWYTorso")
-    v = mot.tasks.velocity.Cartesian("tool", model, "LSoftHand", "DWYTorso")
+    a = acc.Cartesian(model, "LSoftHand", "DWYTorso", name="tool")
+    v = mot.tasks.velocity.Cartesian(model, "LSoftHand", "DWYTorso", name="tool")
     for t in (a, v):
         t.setOffset([0.0, 0.0, 0.1])
         t.resetReference()
@@ -180,7 +180,7 @@ def torque_squat_in_python(model):
     com.setGains(100.0)
     legs = {side + j for side in "LR" for j in ("HipSag", "HipLat", "HipYaw", "KneeSag", "AnkSag", "AnkLat")}
     com.setActiveJointsMask([i < 6 or model.jointNameOfV(i) in legs for i in range(model.nv())])
-    upright = acc.Cartesian("Upright", model, "Waist")
+    upright = acc.Cartesian(model, "Waist", name="Upright")
     upright.setGains(100.0)
     joint_limits = mot.constraints.acceleration.JointLimits(model, 0.001, 20.0)
     margin = np.r_[np.zeros(7), np.full(model.nq() - 7, 0.005)]
@@ -246,8 +246,8 @@ def test_acceleration_gaze(models_dir):
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     model.setJointPosition(standing(model))
     model.update()
-    a = acc.Gaze("look", model, "DWYTorso", [1.0, 0.0, 0.0])
-    v = mot.tasks.velocity.Gaze("look", model, "DWYTorso", [1.0, 0.0, 0.0])
+    a = acc.Gaze(model, "DWYTorso", [1.0, 0.0, 0.0], name="look")
+    v = mot.tasks.velocity.Gaze(model, "DWYTorso", [1.0, 0.0, 0.0], name="look")
     target = model.getPose("DWYTorso")[:3, 3] + np.array([1.0, 0.5, 0.2])
     for t in (a, v):
         t.setTarget(target)
@@ -256,4 +256,4 @@ def test_acceleration_gaze(models_dir):
     np.testing.assert_allclose(a.error(), v.error(), atol=1e-14)
     np.testing.assert_allclose(a.b(), a.kp() * a.error(), atol=1e-12)
     with pytest.raises(ValueError, match="axis"):
-        acc.Gaze("bad", model, "DWYTorso", [0.0, 0.0, 0.0])
+        acc.Gaze(model, "DWYTorso", [0.0, 0.0, 0.0], name="bad")

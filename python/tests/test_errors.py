@@ -11,7 +11,7 @@ from mot.tasks.velocity import Cartesian, Postural
 
 def test_unknown_link_suggests_close_names(panda):
     with pytest.raises(ValueError, match=r"panda_hnd.*did you mean.*'panda_hand'"):
-        Cartesian("ee", panda, "panda_hnd")
+        Cartesian(panda, "panda_hnd", name="ee")
     with pytest.raises(ValueError, match="panda_hand"):
         panda.linkId("panda_hand_")
     with pytest.raises(ValueError, match="did you mean"):
@@ -46,7 +46,7 @@ def test_nan_in_q_keeps_the_last_good_state(panda):
 def test_other_bad_input(models_dir, panda):
     with pytest.raises(ValueError):
         mot.model.loadModel(os.path.join(models_dir, "no_such_robot.urdf"))
-    task = Cartesian("ee", panda, "panda_hand")
+    task = Cartesian(panda, "panda_hand", name="ee")
     with pytest.raises(ValueError, match="homogeneous"):
         task.setReference(np.ones((4, 4)))
     with pytest.raises(ValueError):

@@ -18,7 +18,7 @@ def test_ik_loop_reaches_the_pose_of_another_configuration(panda):
     q = 0.5 * (model.qMin() + model.qMax())  # start mid-range, far from the target
     model.setJointPosition(q)
     model.update()
-    hand = Cartesian("hand", model, "panda_hand")
+    hand = Cartesian(model, "panda_hand", name="hand")
     posture = Postural(model)
     hand.setReference(target)
     hand.setLambda(20.0)

@@ -110,7 +110,7 @@ def test_autostack_step_advances_an_admittance_once_per_cycle(panda):
     import numpy as np
     from mot.tasks.velocity import CartesianAdmittance
 
-    hand = CartesianAdmittance("hand", panda, "panda_hand", "panda_hand", 1e-3)
+    hand = CartesianAdmittance(panda, "panda_hand", "panda_hand", 1e-3, name="hand")
     hand.setCompliance(np.array([0.01, 0, 0, 0, 0, 0]))
     hand.setCutoffFrequency(float("inf"))
     R = panda.getPose("panda_hand")[:3, :3]

@@ -148,10 +148,10 @@ def test_local_and_global_constraints():
 
 def test_the_readme_expression_builds_the_cpp_hierarchy(coman):
     from mot.constraints.velocity import JointLimits, VelocityLimits
-    from mot.tasks.velocity import Cartesian, Com, Postural
-    lfoot, rfoot = Cartesian("LFoot", coman, "l_sole"), Cartesian("RFoot", coman, "r_sole")
-    lwrist, rwrist = Cartesian("LWrist", coman, "l_wrist", "Waist"), Cartesian("RWrist", coman, "r_wrist", "Waist")
-    com, posture = Com(coman), Postural(coman)
+    from mot.tasks.velocity import Cartesian, CoM, Postural
+    lfoot, rfoot = Cartesian(coman, "l_sole", name="LFoot"), Cartesian(coman, "r_sole", name="RFoot")
+    lwrist, rwrist = Cartesian(coman, "l_wrist", "Waist", name="LWrist"), Cartesian(coman, "r_wrist", "Waist", name="RWrist")
+    com, posture = CoM(coman), Postural(coman)
     joint_limits, velocity_limits = JointLimits(coman, 0.001), VelocityLimits(coman)
     stack = ((lfoot + rfoot) / com / (lwrist + rwrist) / posture) << joint_limits << velocity_limits
     assert [l.task.name() for l in stack.levels()] == ["LFoot+RFoot", "com", "LWrist+RWrist", "postural"]
@@ -213,7 +213,7 @@ def test_tasks_keep_their_model_alive(models_dir):
         posture = mot.tasks.velocity.Postural(model)
         contacts = mot.force.Contacts(model, ["panda_leftfinger", "panda_rightfinger"])
         joint_limits = mot.constraints.velocity.JointLimits(model, 0.01)
-        return AutoStack(posture << joint_limits), mot.tasks.force.Com(contacts)  # both read the model
+        return AutoStack(posture << joint_limits), mot.tasks.force.CoM(contacts)  # both read the model
 
     auto, force_com = build()
     gc.collect()

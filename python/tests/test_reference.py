@@ -9,7 +9,7 @@ from conftest import bent_posture
 from mot.constraints.force import ConeLinearization, FrictionCones, WrenchLimits
 from mot.constraints.velocity import JointLimits, VelocityLimits
 from mot.solvers import Ihqp, IhqpOptions, Status
-from mot.tasks.velocity import Cartesian, Com, Postural
+from mot.tasks.velocity import Cartesian, CoM, Postural
 
 
 def ramp(t, ramp_time=4.0):
@@ -23,9 +23,9 @@ def squat_in_python(models_dir, q_state, t):
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     model.setJointPosition(bent_posture(model))
     model.update()
-    lfoot, rfoot = Cartesian("LFoot", model, "l_sole"), Cartesian("RFoot", model, "r_sole")
-    com = Com(model)
-    lwrist, rwrist = Cartesian("LWrist", model, "l_wrist", "Waist"), Cartesian("RWrist", model, "r_wrist", "Waist")
+    lfoot, rfoot = Cartesian(model, "l_sole", name="LFoot"), Cartesian(model, "r_sole", name="RFoot")
+    com = CoM(model)
+    lwrist, rwrist = Cartesian(model, "l_wrist", "Waist", name="LWrist"), Cartesian(model, "r_wrist", "Waist", name="RWrist")
     posture = Postural(model)
     joint_limits, velocity_limits = JointLimits(model, 0.001), VelocityLimits(model)
     for task in (lfoot, rfoot, lwrist, rwrist):
@@ -73,7 +73,7 @@ def test_two_rocks_matches_cpp(models_dir):
     model.setJointPosition(q)
     model.update()
     contacts = mot.force.Contacts(model, ["l_sole", "r_sole"])
-    com = mot.tasks.force.Com(contacts)
+    com = mot.tasks.force.CoM(contacts)
     cones = FrictionCones(contacts, 0.5, ConeLinearization.PerAxis)
     limits = WrenchLimits(contacts, 300.0)
     with_cones = mot.stack.AutoStack(com << (cones + limits))

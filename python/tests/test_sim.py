@@ -9,22 +9,22 @@ import pytest
 import mot
 from conftest import bent_posture
 from mot.constraints.velocity import AccelerationLimits, JointLimits, VelocityLimits
-from mot.tasks.velocity import Cartesian, Com, MinimumAcceleration, Postural
+from mot.tasks.velocity import Cartesian, CoM, MinimumAcceleration, Postural
 
 A_MAX, DT = 20.0, 0.001
 
 
 def robot_stack(model):
-    lfoot, rfoot = Cartesian("LFoot", model, "l_sole"), Cartesian("RFoot", model, "r_sole")
-    upright = Cartesian("Upright", model, "Waist") % [3, 4, 5]
-    com = Com(model)
+    lfoot, rfoot = Cartesian(model, "l_sole", name="LFoot"), Cartesian(model, "r_sole", name="RFoot")
+    upright = Cartesian(model, "Waist", name="Upright") % [3, 4, 5]
+    com = CoM(model)
     arms = [j for j in model.jointNames() if j[1:3] in ("Sh", "El", "Fo", "Wr")]
     mask = [True] * model.nv()
     for j in arms + ["WaistLat", "WaistSag", "WaistYaw"]:
         mask[model.jointIndexV(j)] = False
     com.setActiveJointsMask(mask)
-    lwrist = Cartesian("LWrist", model, "l_wrist", "Waist")
-    rwrist = Cartesian("RWrist", model, "r_wrist", "Waist")
+    lwrist = Cartesian(model, "l_wrist", "Waist", name="LWrist")
+    rwrist = Cartesian(model, "r_wrist", "Waist", name="RWrist")
     posture, smooth = Postural(model), MinimumAcceleration(model)
     smooth.setWeight(1e-2)
     for t in (lfoot, rfoot, com, lwrist, rwrist):

@@ -219,7 +219,7 @@ const std::vector<TaskType>& velocityTasks() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
-         auto t = attempt(s, [&] { return std::make_shared<vt::Cartesian>(name, c.model, link, base); });
+         auto t = attempt(s, [&] { return std::make_shared<vt::Cartesian>(c.model, link, base, name); });
          cartesianKeys(*t, s);
          return t;
        }},
@@ -243,7 +243,7 @@ const std::vector<TaskType>& velocityTasks() {
          const std::string sensor_link = sensor.link(c.model);
          const double dt = dtOf(s, c);
          auto t = attempt(sensor, [&] {
-           return std::make_shared<vt::CartesianAdmittance>(name, c.model, link, sensor_link, dt, base);
+           return std::make_shared<vt::CartesianAdmittance>(c.model, link, sensor_link, dt, base, name);
          });
          cartesianKeys(*t, s);
          const Reader compliance = s.required("compliance");
@@ -269,7 +269,7 @@ const std::vector<TaskType>& velocityTasks() {
        "the centre of mass (3 rows, world)",
        {{"reference", "[3] m, world (default the current CoM)"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto t = std::make_shared<vt::Com>(c.model, name);
+         auto t = std::make_shared<vt::CoM>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          return t;
        }},
@@ -347,7 +347,7 @@ const std::vector<TaskType>& velocityTasks() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const Eigen::Vector3d axis = s.has("axis") ? vector3(s["axis"]) : Eigen::Vector3d::UnitX();
-         auto t = attempt(s, [&] { return std::make_shared<vt::Gaze>(name, c.model, link, axis); });
+         auto t = attempt(s, [&] { return std::make_shared<vt::Gaze>(c.model, link, axis, name); });
          if (s.has("target")) t->setTarget(vector3(s["target"]));
          return t;
        }},
@@ -375,7 +375,7 @@ const std::vector<TaskType>& velocityTasks() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
-         auto t = attempt(s, [&] { return std::make_shared<vt::Manipulability>(name, c.model, link, base); });
+         auto t = attempt(s, [&] { return std::make_shared<vt::Manipulability>(c.model, link, base, name); });
          if (s.has("step")) t->setStep(s["step"].number());
          return t;
        }},
@@ -415,7 +415,7 @@ const std::vector<TaskType>& forceTasks() {
         {"kd", "1/s (0)"},
         {"angular_momentum_rate", "[3] N m"}},
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto t = std::make_shared<ft::Com>(c.contacts, name);
+         auto t = std::make_shared<ft::CoM>(c.contacts, name);
          if (s.has("acceleration_reference")) t->setAccelerationReference(vector3(s["acceleration_reference"]));
          if (s.has("reference") || s.has("velocity_reference")) {
            Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
@@ -616,13 +616,13 @@ const std::vector<ConstraintType>& velocityConstraints() {
          if (s.boolean("com", false)) {
            if (s.has("link")) s["link"].fail("give either 'link' or 'com: true', not both");
            return attempt(s, [&] {
-             return std::make_shared<vc::CartesianPosition>(name, c.model, vc::CartesianPosition::CoM{}, N, d, dt, gain);
+             return std::make_shared<vc::CartesianPosition>(c.model, vc::CartesianPosition::CoM{}, N, d, dt, gain, name);
            });
          }
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
          return attempt(s, [&] {
-           return std::make_shared<vc::CartesianPosition>(name, c.model, link, N, d, dt, base, gain);
+           return std::make_shared<vc::CartesianPosition>(c.model, link, N, d, dt, base, gain, name);
          });
        }},
       {"CartesianVelocity", "mot/constraints/velocity/cartesian_velocity.h",
@@ -634,7 +634,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
          const model::Vector6d limits = s.required("limits").vector(6);
-         return attempt(s, [&] { return std::make_shared<vc::CartesianVelocity>(name, c.model, link, limits, base); });
+         return attempt(s, [&] { return std::make_shared<vc::CartesianVelocity>(c.model, link, limits, base, name); });
        }},
       {"CoMVelocity", "mot/constraints/velocity/com_velocity.h",
        "the CoM's velocity within limits",
@@ -699,7 +699,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
            }
          }
          auto k = attempt(s, [&] {
-           return std::make_shared<vc::SelfCollision>(name, c.model, *geometry, damperOptions(s), pairs, keep, keep_all);
+           return std::make_shared<vc::SelfCollision>(c.model, *geometry, damperOptions(s), pairs, keep, keep_all, name);
          });
          yieldTo(*k, s, c);
          return k;
@@ -733,7 +733,7 @@ const std::vector<ConstraintType>& velocityConstraints() {
          }
          if (obstacles.empty()) s.fail("CollisionAvoidance needs obstacles: the world section has no boxes or planes");
          auto k = attempt(s, [&] {
-           return std::make_shared<vc::CollisionAvoidance>(name, c.model, *geometry, obstacles, damperOptions(s), links);
+           return std::make_shared<vc::CollisionAvoidance>(c.model, *geometry, obstacles, damperOptions(s), links, name);
          });
          yieldTo(*k, s, c);
          return k;
@@ -854,7 +854,7 @@ const std::vector<TaskType>& accelerationTasks() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const std::string base = s.has("base_link") ? s["base_link"].link(c.model) : "world";
-         auto t = attempt(s, [&] { return std::make_shared<at::Cartesian>(name, c.model, link, base); });
+         auto t = attempt(s, [&] { return std::make_shared<at::Cartesian>(c.model, link, base, name); });
          cartesianKeys(*t, s);
          accelerationGains(*t, s);
          return t;
@@ -863,7 +863,7 @@ const std::vector<TaskType>& accelerationTasks() {
        "the CoM's acceleration, PD towards its reference",
        withGains({{"reference", "[3] m, world (default the current CoM)"}}),
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
-         auto t = std::make_shared<at::Com>(c.model, name);
+         auto t = std::make_shared<at::CoM>(c.model, name);
          if (s.has("reference")) t->setReference(vector3(s["reference"]));
          accelerationGains(*t, s);
          return t;
@@ -899,7 +899,7 @@ const std::vector<TaskType>& accelerationTasks() {
        [](const std::string& name, const Reader& s, const BuildContext& c) -> tasks::Task::Ptr {
          const std::string link = s.required("link").link(c.model);
          const Eigen::Vector3d axis = s.has("axis") ? vector3(s["axis"]) : Eigen::Vector3d::UnitX();
-         auto t = attempt(s, [&] { return std::make_shared<at::Gaze>(name, c.model, link, axis); });
+         auto t = attempt(s, [&] { return std::make_shared<at::Gaze>(c.model, link, axis, name); });
          if (s.has("target")) t->setTarget(vector3(s["target"]));
          accelerationGains(*t, s);
          return t;

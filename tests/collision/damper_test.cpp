@@ -77,7 +77,7 @@ TEST(CollisionDamper, RowsAreTheDistanceRateByFiniteDifferences) {
   vc::DamperOptions o;
   o.d_i = 0.5;  // many pairs in range
   o.max_rows = 8;
-  vc::SelfCollision self("self", r.model, g, o);
+  vc::SelfCollision self(r.model, g, o, {}, {}, false, "self");
   std::mt19937 rng(4);
   std::normal_distribution<double> normal;
   const Eigen::VectorXd q0 = r.model->getJointPosition();
@@ -116,7 +116,7 @@ TEST(CollisionDamper, RowsAreTheDistanceRateByFiniteDifferences) {
 double driveInto(const std::shared_ptr<mot::model::ModelInterface>& model, const std::string& link, const Eigen::Vector3d& target,
                  const mot::constraints::Constraint::Ptr& guard, vc::CollisionDamper& meter, int cycles, int* failures = nullptr) {
   const double dt = 1e-3;
-  auto reach = std::make_shared<mot::tasks::velocity::Cartesian>("reach", model, link);
+  auto reach = std::make_shared<mot::tasks::velocity::Cartesian>(model, link, "world", "reach");
   Eigen::Isometry3d T = reach->reference();
   T.translation() = target;
   reach->setReference(T);
@@ -151,8 +151,8 @@ TEST(SelfCollision, AWristDrivenThroughTheTrunkStopsAtTheSafetyDistance) {
   for (const bool guarded : {false, true}) {
     auto r = coman();
     RobotGeometry g(*r.model, r.urdf);
-    auto guard = std::make_shared<vc::SelfCollision>("self", r.model, g, o);
-    vc::SelfCollision meter("meter", r.model, g, o);
+    auto guard = std::make_shared<vc::SelfCollision>(r.model, g, o, std::vector<std::pair<int, int>>{}, std::vector<std::pair<int, int>>{}, false, "self");
+    vc::SelfCollision meter(r.model, g, o, {}, {}, false, "meter");
     const Eigen::Vector3d target = r.model->getPose("torso").translation() + Eigen::Vector3d(0.0, -0.05, 0.0);
     const double d = driveInto(r.model, "l_wrist", target, guarded ? guard : nullptr, meter, 3000, guarded ? &failures : nullptr);
     (guarded ? with : without) = d;
@@ -173,7 +173,7 @@ TEST(SelfCollision, PairsCloserThanTheSafetyDistanceAreDroppedByNameWithTheirDis
   o.d_s = 0.08;  // wider than most clearances of COMAN's fitted capsules at this posture
   o.d_i = 0.2;
   ::testing::internal::CaptureStderr();
-  vc::SelfCollision k("wide", r.model, g, o);
+  vc::SelfCollision k(r.model, g, o, {}, {}, false, "wide");
   const std::string err = ::testing::internal::GetCapturedStderr();
   ASSERT_FALSE(k.droppedPairs().empty());
   EXPECT_EQ(k.candidatePairs(), static_cast<int>(g.selfCollisionPairs(r.model->srdf()).size()));
@@ -203,10 +203,10 @@ TEST(SelfCollision, PairsCloserThanTheSafetyDistanceAreDroppedByNameWithTheirDis
   // Kept by name, or all of them.
   const auto& first = k.droppedPairs().front().links;
   const auto slash = first.find('/');
-  vc::SelfCollision one("one", r.model, g, o, {}, g.pairsOf({{first.substr(0, slash), first.substr(slash + 1)}}));
+  vc::SelfCollision one(r.model, g, o, {}, g.pairsOf({{first.substr(0, slash), first.substr(slash + 1)}}), false, "one");
   EXPECT_EQ(one.droppedPairs().size() + 1, k.droppedPairs().size());
   EXPECT_EQ(one.linkPairs(), k.linkPairs() + 1);
-  vc::SelfCollision all("all", r.model, g, o, {}, {}, true);
+  vc::SelfCollision all(r.model, g, o, {}, {}, true, "all");
   EXPECT_TRUE(all.droppedPairs().empty());
   EXPECT_EQ(all.linkPairs(), k.candidatePairs());
 }
@@ -231,8 +231,8 @@ TEST(CollisionAvoidance, AHandDrivenIntoATableStopsAboveIt) {
   for (const bool guarded : {false, true}) {
     panda->setJointPosition(q);
     panda->update();
-    auto guard = std::make_shared<vc::CollisionAvoidance>("table", panda, g, std::vector{table}, o, links);
-    vc::CollisionAvoidance meter("meter", panda, g, std::vector{table}, o, links);
+    auto guard = std::make_shared<vc::CollisionAvoidance>(panda, g, std::vector{table}, o, links, "table");
+    vc::CollisionAvoidance meter(panda, g, std::vector{table}, o, links, "meter");
     meter.update();
     EXPECT_GT(meter.minimumDistance(), o.d_i) << "the hand starts clear of the table";
     const double d = driveInto(panda, "panda_hand", hand - Eigen::Vector3d(0, 0, 0.45), guarded ? guard : nullptr, meter, 3000,
@@ -250,10 +250,10 @@ TEST(CollisionDamper, BadInputIsNamed) {
   RobotGeometry g(*r.model, r.urdf);
   for (const auto& o : {vc::DamperOptions{-0.01, 0.1, 0.2, 16}, vc::DamperOptions{0.05, 0.05, 0.2, 16},
                         vc::DamperOptions{0.02, 0.1, 0.0, 16}, vc::DamperOptions{0.02, 0.1, 0.2, 0}})
-    EXPECT_THROW(vc::SelfCollision("self", r.model, g, o), std::invalid_argument);
-  EXPECT_THROW(vc::CollisionAvoidance("env", r.model, g, {}, {}), std::invalid_argument);  // no obstacles
+    EXPECT_THROW(vc::SelfCollision(r.model, g, o, {}, {}, false, "self"), std::invalid_argument);
+  EXPECT_THROW(vc::CollisionAvoidance(r.model, g, {}, {}, {}, "env"), std::invalid_argument);  // no obstacles
   try {
-    vc::CollisionAvoidance("env", r.model, g, {mot::collision::Shape::sphere(0.1)}, {}, {"LForarm"});
+    vc::CollisionAvoidance(r.model, g, {mot::collision::Shape::sphere(0.1)}, {}, {"LForarm"}, "env");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("LForearm"), std::string::npos) << e.what();

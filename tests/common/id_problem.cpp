@@ -42,7 +42,7 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
 
   left = std::make_shared<acc::Contact>(model, "l_sole");
   right = std::make_shared<acc::Contact>(model, "r_sole");
-  com = std::make_shared<acc::Com>(model);
+  com = std::make_shared<acc::CoM>(model);
   com->setGains(o.com_kp);
   if (o.com_legs_only) {
     std::vector<bool> mask(static_cast<std::size_t>(model->nv()), false);
@@ -64,7 +64,7 @@ IdProblem::IdProblem(const Options& o, const Eigen::VectorXd& q0) {
   const auto& x = layout;
   auto feet = x(left) + x(right);
   if (o.upright) {
-    pelvis = std::make_shared<acc::Cartesian>("Upright", model, "Waist");
+    pelvis = std::make_shared<acc::Cartesian>(model, "Waist", "world", "Upright");
     pelvis->setGains(o.com_kp);
     feet = feet + x(std::make_shared<mot::tasks::SubTask>(pelvis, std::vector<int>{3, 4, 5}));
   }

@@ -65,7 +65,7 @@ struct IdProblem {
   std::shared_ptr<mot::force::Contacts> contacts;
   mot::stack::Layout layout;
   std::shared_ptr<mot::tasks::acceleration::Contact> left, right;
-  std::shared_ptr<mot::tasks::acceleration::Com> com;
+  std::shared_ptr<mot::tasks::acceleration::CoM> com;
   std::shared_ptr<mot::tasks::acceleration::Cartesian> pelvis;  ///< only with Options::upright
   std::shared_ptr<mot::tasks::acceleration::Postural> posture;
   std::shared_ptr<mot::tasks::acceleration::DynamicFeasibility> dynamics;

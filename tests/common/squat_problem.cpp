@@ -16,11 +16,11 @@ SquatProblem::SquatProblem(const std::string& models_dir) {
   for (const char* ankle : {"LAnkSag", "RAnkSag"}) q0[model->jointIndexQ(ankle)] = -0.5;
   model->setJointPosition(q0);
   model->update();
-  lfoot = std::make_shared<Cartesian>("LFoot", model, "l_sole");
-  rfoot = std::make_shared<Cartesian>("RFoot", model, "r_sole");
-  com = std::make_shared<Com>(model);
-  lwrist = std::make_shared<Cartesian>("LWrist", model, "l_wrist", "Waist");
-  rwrist = std::make_shared<Cartesian>("RWrist", model, "r_wrist", "Waist");
+  lfoot = std::make_shared<Cartesian>(model, "l_sole", "world", "LFoot");
+  rfoot = std::make_shared<Cartesian>(model, "r_sole", "world", "RFoot");
+  com = std::make_shared<CoM>(model);
+  lwrist = std::make_shared<Cartesian>(model, "l_wrist", "Waist", "LWrist");
+  rwrist = std::make_shared<Cartesian>(model, "r_wrist", "Waist", "RWrist");
   posture = std::make_shared<Postural>(model);
   joint_limits = std::make_shared<mot::constraints::velocity::JointLimits>(model, kDt);
   velocity_limits = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);

@@ -21,7 +21,7 @@ struct SquatProblem {
   std::shared_ptr<mot::model::ModelInterface> model;
   Eigen::VectorXd q0;  ///< the crouched start (knees 1 rad)
   std::shared_ptr<mot::tasks::velocity::Cartesian> lfoot, rfoot, lwrist, rwrist;
-  std::shared_ptr<mot::tasks::velocity::Com> com;
+  std::shared_ptr<mot::tasks::velocity::CoM> com;
   std::shared_ptr<mot::tasks::velocity::Postural> posture;
   std::shared_ptr<mot::constraints::velocity::JointLimits> joint_limits;
   std::shared_ptr<mot::constraints::velocity::VelocityLimits> velocity_limits;

@@ -136,7 +136,7 @@ TEST(InverseDynamics, AtRestOnTheTwoRocksTheWrenchesAreThePapersForceSolution) {
   ASSERT_EQ(solver.solve(p.stack->problem(), x), Status::Optimal);
   const VectorXd w = x.tail(12);
 
-  auto com = std::make_shared<mot::tasks::force::Com>(p.contacts);
+  auto com = std::make_shared<mot::tasks::force::CoM>(p.contacts);
   auto cones = std::make_shared<mot::constraints::force::FrictionCones>(
       p.contacts, 0.5, mot::constraints::force::ConeLinearization::PerAxis);
   auto limits = std::make_shared<mot::constraints::force::WrenchLimits>(p.contacts, 300.0);
@@ -186,7 +186,7 @@ TEST(InverseDynamics, BadInputIsNamed) {
                         "without its dynamics");
   // A velocity task in an acceleration problem.
   auto panda = mot::model::loadModel(mot::testing::modelPath("panda/panda.urdf"));
-  expectInvalidArgument([&] { x(std::make_shared<acc::Com>(panda)); }, "qddot");
+  expectInvalidArgument([&] { x(std::make_shared<acc::CoM>(panda)); }, "qddot");
   // A block the layout lacks.
   const auto hands_owner = std::make_shared<mot::force::Contacts>(p.model, std::vector<std::string>{"LSoftHand"});
   const auto& hands = *hands_owner;

@@ -87,7 +87,7 @@ mot::solvers::Problem mirrored(const mot::solvers::Problem& p, const Eigen::Matr
 
 Answer solveRocks(double slope, double mu, ConeLinearization cone, Eigen::VectorXd* mirror_answer) {
   Rocks rocks(slope, -slope);
-  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
+  auto com = std::make_shared<mot::tasks::force::CoM>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, mu, cone);
   auto limits = std::make_shared<WrenchLimits>(rocks.contacts, 300.0);
   AutoStack stack(com << (cones + limits));

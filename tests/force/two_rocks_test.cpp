@@ -52,7 +52,7 @@ double coneViolation(const Contacts& contacts, const Eigen::VectorXd& x, double 
 
 TEST(TwoRocks, PaperFiguresWithFrictionCones) {
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5, ConeLinearization::PerAxis);
   auto limits = std::make_shared<WrenchLimits>(rocks.contacts, 300.0);
   AutoStack stack(com << (cones + limits));
@@ -87,7 +87,7 @@ TEST(TwoRocks, PaperFiguresWithFrictionCones) {
 
 TEST(TwoRocks, WithoutConesTheForcesLeaveTheCone) {
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   AutoStack stack{mot::stack::Stack(com)};
   stack.update();
   mot::solvers::Ehqp solver(stack.problem());
@@ -109,7 +109,7 @@ TEST(TwoRocks, WithoutConesTheForcesLeaveTheCone) {
 
 TEST(TwoRocks, InscribedPyramidIsStricter) {
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5);  // default: inscribed, μ/√2
   EXPECT_EQ(cones->linearization(), ConeLinearization::Inscribed);
   AutoStack stack(com << cones);
@@ -127,7 +127,7 @@ TEST(TwoRocks, ConesAboutAWorldNormalBoundTheWorldForces) {
   // Point feet whose frames turn with the leg: the cone about the ground's normal, not the link's z. On the
   // rocks the world-z pyramid admits the vertical minimum-norm forces that the soles' cones refuse.
   Rocks rocks(M_PI / 4, -M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5);
   cones->setWorldNormal(Eigen::Vector3d(0, 0, 2));  // normalised
   AutoStack stack(com << cones);
@@ -150,7 +150,7 @@ TEST(TwoRocks, UnreachableObjectiveLeavesAResidual) {
   // Both soles on one 45° slope: the net force must be vertical, which needs |f_t| = f_z in the sole frame.
   // As an objective, the CoM task then keeps a residual (the best the cones allow), reported by its cost.
   Rocks rocks(M_PI / 4, M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, 1.5, ConeLinearization::PerAxis);
   AutoStack stack(com << cones);
   stack.update();
@@ -168,7 +168,7 @@ TEST(TwoRocks, UnreachableObjectiveLeavesAResidual) {
 TEST(TwoRocks, InfeasibleAsHardConstraint) {
   // Gravity compensation as a hard constraint (stack << task): now the solver must say Infeasible.
   Rocks rocks(M_PI / 4, M_PI / 4);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   auto regularization = std::make_shared<force_tasks::Regularization>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, 1.5, ConeLinearization::PerAxis);
   AutoStack stack((mot::stack::Stack(regularization) << cones) << com);
@@ -187,7 +187,7 @@ TEST(TwoRocks, InfeasibleAsHardConstraint) {
   EXPECT_EQ(solver.solution(), good);
 }
 
-// Centroidal equations evaluated independently of force::Com's matrix.
+// Centroidal equations evaluated independently of force::CoM's matrix.
 Eigen::Matrix<double, 6, 1> centroidalWrench(const Contacts& contacts, const Eigen::VectorXd& x) {
   const auto& model = contacts.model();
   Eigen::Vector3d c;
@@ -228,7 +228,7 @@ TEST_P(MultiContact, CentroidalEquationsAndConesHold) {
     model->update();
     const auto contacts_owner = std::make_shared<Contacts>(model, links);
     const auto& contacts = *contacts_owner;
-    auto com = std::make_shared<force_tasks::Com>(contacts_owner);
+    auto com = std::make_shared<force_tasks::CoM>(contacts_owner);
     const Eigen::Vector3d acceleration(0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng));
     const Eigen::Vector3d angular_rate(2 * u(rng), 2 * u(rng), 2 * u(rng));
     com->setAccelerationReference(acceleration);
@@ -282,7 +282,7 @@ TEST(ForceTasks, WrenchTracksItsReference) {
 TEST(ForceTasks, NormalTorqueBoundsTheYawTorque) {
   // Flat feet, a demanded yaw rate of the angular momentum larger than the feet can transmit.
   Rocks rocks(0, 0);
-  auto com = std::make_shared<force_tasks::Com>(rocks.contacts);
+  auto com = std::make_shared<force_tasks::CoM>(rocks.contacts);
   com->setAngularMomentumRateReference(Eigen::Vector3d(0, 0, 200));
   const double X = 0.1, Y = 0.05, mu = 0.5;
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, mu, ConeLinearization::PerAxis);

@@ -86,7 +86,7 @@ TEST(YamlEquivalence, SquatEhqpMatchesCppAt20RandomConfigurations) {
 TEST(YamlEquivalence, SquatRampReproducesTheMinimumJerkReference) {
   auto p = mot::io::loadProblem(kExamples + "squat_paper.yaml");
   ASSERT_EQ(p.run().cycles(), 5001);
-  auto com = std::dynamic_pointer_cast<mot::tasks::velocity::Com>(p.task("CoM"));
+  auto com = std::dynamic_pointer_cast<mot::tasks::velocity::CoM>(p.task("CoM"));
   ASSERT_TRUE(com);
   const Eigen::Vector3d c0 = com->reference();
   for (const double t : {0.0, 1.0, 2.0, 3.3, 4.0, 4.5}) {
@@ -110,7 +110,7 @@ TEST(YamlEquivalence, TwoRocksWrenchesMatchCpp) {
   const Eigen::VectorXd q = model->getJointPosition();
   using namespace mot::constraints::force;
   const auto& contacts = *rocks.contacts;
-  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
+  auto com = std::make_shared<mot::tasks::force::CoM>(rocks.contacts);
   auto cones = std::make_shared<FrictionCones>(rocks.contacts, 0.5, ConeLinearization::PerAxis);
   auto limits = std::make_shared<WrenchLimits>(rocks.contacts, 300.0);
   mot::stack::AutoStack stack(com << (cones + limits));
@@ -171,7 +171,7 @@ TEST(StackExpression, LocalAndGlobalConstraintsAsInCpp) {
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
   model->update();
   mot::io::StackSymbols s;
-  auto a = std::make_shared<mot::tasks::velocity::Com>(model);
+  auto a = std::make_shared<mot::tasks::velocity::CoM>(model);
   auto b = std::make_shared<mot::tasks::velocity::Postural>(model);
   auto c = std::make_shared<mot::constraints::velocity::VelocityLimits>(model);
   s.tasks = {{"A", a}, {"B", b}};

@@ -95,7 +95,7 @@ TEST(IdYamlEquivalence, TheFileBuildsTheCppProblemToTheLastBit) {
 
 TEST(IdYamlEquivalence, TheCoMRampFeedsPositionVelocityAndAcceleration) {
   auto p = mot::io::loadProblem(kFile);
-  auto com = std::dynamic_pointer_cast<mot::tasks::acceleration::Com>(p.task("CoM"));
+  auto com = std::dynamic_pointer_cast<mot::tasks::acceleration::CoM>(p.task("CoM"));
   ASSERT_TRUE(com);
   p.setTime(0.0);
   const Eigen::Vector3d c0 = com->reference();

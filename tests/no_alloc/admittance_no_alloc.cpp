@@ -19,10 +19,10 @@ TEST(AdmittanceNoAlloc, UpdatesDoNotAllocate) {
   model->neutral(q);
   model->setJointPosition(q);
   model->update();
-  vt::CartesianAdmittance hand("hand", model, "l_wrist", "l_arm_ft", 1e-3, "DWYTorso");
+  vt::CartesianAdmittance hand(model, "l_wrist", "l_arm_ft", 1e-3, "DWYTorso", "hand");
   hand.setCompliance(mot::model::Vector6d::Constant(0.01));
   hand.setStiffness(mot::model::Vector6d::Constant(100));
-  vt::CartesianAdmittance body("body", model, "l_wrist", "l_arm_ft", 1e-3);
+  vt::CartesianAdmittance body(model, "l_wrist", "l_arm_ft", 1e-3, "world", "body");
   body.setBodyFrame(true);
   body.setCompliance(mot::model::Vector6d::Constant(0.01));
   vt::JointAdmittance arm(model, 1e-3);

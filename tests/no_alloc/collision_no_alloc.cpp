@@ -35,7 +35,7 @@ TEST(CollisionNoAlloc, SelfCollisionUpdateDoesNotAllocate) {
   }
   vc::DamperOptions o;
   o.d_i = 0.3;  // many pairs within reach, many rows filled
-  vc::SelfCollision self("self", model, geometry, o, round);
+  vc::SelfCollision self(model, geometry, o, round, {}, false, "self");
   self.update();
   for (int cycle = 0; cycle < 5; ++cycle) {
     q[model->jointIndexQ("LElbj")] += 0.05;
@@ -59,7 +59,7 @@ TEST(CollisionNoAlloc, WhatFclAllocatesPerBoxQuery) {
   pose.translation() = model->getPose("panda_hand").translation() - Eigen::Vector3d(0, 0, 0.2);
   vc::DamperOptions o;
   o.d_i = 0.5;
-  vc::CollisionAvoidance table("table", model, geometry, {mot::collision::Shape::box(Eigen::Vector3d(0.6, 0.6, 0.05), pose)}, o);
+  vc::CollisionAvoidance table(model, geometry, {mot::collision::Shape::box(Eigen::Vector3d(0.6, 0.6, 0.05), pose)}, o, {}, "table");
   table.update();
   AllocationCounter counter;
   table.update();

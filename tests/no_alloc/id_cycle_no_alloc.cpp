@@ -68,7 +68,7 @@ TEST(IdCycleNoAlloc, AngularMomentumDifferencesOnItsOwnCopy) {
 
 TEST(IdCycleNoAlloc, CartesianAndLimitsUpdate) {
   mot::testing::IdProblem p;
-  mot::tasks::acceleration::Cartesian hand("hand", p.model, "LSoftHand");
+  mot::tasks::acceleration::Cartesian hand(p.model, "LSoftHand", "world", "hand");
   mot::constraints::acceleration::JointLimits limits(p.model, 1e-3, 10.0);
   mot::constraints::acceleration::VelocityLimits speeds(p.model, 1e-3);
   Eigen::VectorXd v = Eigen::VectorXd::Constant(p.model->nv(), 0.1);

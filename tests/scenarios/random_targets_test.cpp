@@ -28,7 +28,7 @@
 namespace {
 
 using mot::tasks::velocity::Cartesian;
-using mot::tasks::velocity::Com;
+using mot::tasks::velocity::CoM;
 
 constexpr int kCycles = 1000;
 
@@ -88,7 +88,7 @@ bool trial(const std::string& file, const std::vector<std::string>& cartesian, b
     auto t = std::dynamic_pointer_cast<Cartesian>(p.task(name));
     t->resetReference();  // the pose at q_target, zero feed-forward
   }
-  if (com) std::dynamic_pointer_cast<Com>(p.task("CoM"))->resetReference();
+  if (com) std::dynamic_pointer_cast<CoM>(p.task("CoM"))->resetReference();
   Eigen::VectorXd q = q_start, v = Eigen::VectorXd::Zero(m.nv());
   const int first = m.isFloatingBase() ? 6 : 0;
   mot::io::SmoothnessMeter meter(first, m.nv() - first, 1e-3);
@@ -109,7 +109,7 @@ bool trial(const std::string& file, const std::vector<std::string>& cartesian, b
     if (!orientation_only) position = std::max(position, (t->pose().translation() - t->reference().translation()).norm());
     orientation = std::max(orientation, angle(t->pose(), t->reference()));
   }
-  if (com) position = std::max(position, std::dynamic_pointer_cast<Com>(p.task("CoM"))->error().norm());
+  if (com) position = std::max(position, std::dynamic_pointer_cast<CoM>(p.task("CoM"))->error().norm());
   alternations = meter.sustainedAlternations().sum();
   blips += meter.alternations().sum();
   const bool ok = position <= 1e-3 && orientation <= 1e-3;

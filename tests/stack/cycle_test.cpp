@@ -31,7 +31,7 @@ struct PandaAdmittance {
     model->neutral(q);
     q[model->jointIndexQ("panda_joint4")] = -1.5;
     mot::testing::setState(*model, q);
-    task = std::make_shared<mot::tasks::velocity::CartesianAdmittance>("hand", model, "panda_hand", "panda_hand", kDt);
+    task = std::make_shared<mot::tasks::velocity::CartesianAdmittance>(model, "panda_hand", "panda_hand", kDt, "world", "hand");
     Eigen::Matrix<double, 6, 1> C, w = Eigen::Matrix<double, 6, 1>::Zero();
     C << 0.002, 0.001, 0.003, 0.0, 0.0, 0.0;
     task->setCompliance(C);

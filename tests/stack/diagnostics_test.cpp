@@ -61,7 +61,7 @@ TEST(Diagnostics, TwoRocksWithLittleFrictionOnOneSlopeNameTheCone) {
   // push against each other and even μ = 0.05 on both attains it.) As a hard constraint the same problem is
   // Infeasible, and the conflict names the cones and the centroidal rows.
   mot::testing::TwoRocksProblem rocks(M_PI / 4, M_PI / 4);
-  auto com = std::make_shared<mot::tasks::force::Com>(rocks.contacts);
+  auto com = std::make_shared<mot::tasks::force::CoM>(rocks.contacts);
   auto cones = std::make_shared<mot::constraints::force::FrictionCones>(rocks.contacts, Eigen::Vector2d(0.05, 0.05),
                                                                         mot::constraints::force::ConeLinearization::PerAxis,
                                                                         0.0, "FrictionCones");

@@ -133,7 +133,7 @@ TEST(Layout, VelocityAndAccelerationFamiliesDoNotMix) {
   panda->setJointPosition(q);
   panda->update();
   auto acc_posture = std::make_shared<mot::tasks::acceleration::Postural>(panda);
-  auto hand = std::make_shared<mot::tasks::velocity::Cartesian>("hand", panda, "panda_hand");
+  auto hand = std::make_shared<mot::tasks::velocity::Cartesian>(panda, "panda_hand", "world", "hand");
   ASSERT_EQ(acc_posture->n(), hand->n());
   expectInvalidArgument([&] { mot::stack::AutoStack as(acc_posture / hand); },
                         "task 'hand' is on [v (9)], task 'postural' on [qddot (9)]: a velocity task or constraint");

@@ -34,7 +34,7 @@ TEST(AccelerationGaze, DirectionRateOfChangeMatchesFiniteDifferences) {
     s.model->integrate(s.q, s.v, eps, qp);
     s.model->integrate(s.q, s.v, -eps, qm);
     for (const char* link : {"LSoftHand", "DWYTorso", "r_sole"}) {
-      acc::Gaze gaze("look", s.model, link, Eigen::Vector3d(0.3, -1.0, 0.5));
+      acc::Gaze gaze(s.model, link, Eigen::Vector3d(0.3, -1.0, 0.5), "look");
       gaze.setTarget(Eigen::Vector3d(u(rng), u(rng), 1.0 + u(rng)));
       gaze.setGains(0.0, 0.0);  // b = −c, the s̈ of q̈ = 0
       s.set(qp);
@@ -62,8 +62,8 @@ TEST(AccelerationGaze, SameDirectionRowsAndErrorAsTheVelocityGazeAndAPdLaw) {
   std::mt19937 rng(31);
   State s = randomState(rng);
   const Eigen::Vector3d axis(0.0, 0.0, 1.0), target(0.8, -0.4, 1.3);
-  acc::Gaze a("a", s.model, "LSoftHand", axis);
-  mot::tasks::velocity::Gaze v("v", s.model, "LSoftHand", axis);
+  acc::Gaze a(s.model, "LSoftHand", axis, "a");
+  mot::tasks::velocity::Gaze v(s.model, "LSoftHand", axis, "v");
   a.setTarget(target);
   v.setTarget(target);
   a.update();
@@ -79,11 +79,11 @@ TEST(AccelerationGaze, SameDirectionRowsAndErrorAsTheVelocityGazeAndAPdLaw) {
   a.update();
   EXPECT_LT((a.b() - 25.0 * a.error()).norm(), 1e-12);
   // The default target is 1 m along the axis: no error. Bad input is named.
-  acc::Gaze still("still", s.model, "DWYTorso");
+  acc::Gaze still(s.model, "DWYTorso", Eigen::Vector3d::UnitX(), "still");
   still.update();
   EXPECT_LT(still.error().norm(), 1e-12);
-  mot::testing::expectInvalidArgument([&] { acc::Gaze("bad", s.model, "DWYTorso", Eigen::Vector3d::Zero()); }, "axis");
-  mot::testing::expectInvalidArgument([&] { acc::Gaze("bad", s.model, "DWYTorsoo"); }, "DWYTorso");
+  mot::testing::expectInvalidArgument([&] { acc::Gaze(s.model, "DWYTorso", Eigen::Vector3d::Zero(), "bad"); }, "axis");
+  mot::testing::expectInvalidArgument([&] { acc::Gaze(s.model, "DWYTorsoo", Eigen::Vector3d::UnitX(), "bad"); }, "DWYTorso");
   mot::testing::expectInvalidArgument([&] { still.setTarget(Eigen::Vector3d(0, NAN, 0)); }, "target");
 }
 

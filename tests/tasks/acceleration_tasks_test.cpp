@@ -48,14 +48,14 @@ TEST(AccelerationTasks, JdotVMatchesFiniteDifferences) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 8; ++trial) {
     State s = randomState(rng);
-    auto cart = std::make_shared<acc::Cartesian>("hand", s.model, "LSoftHand");
+    auto cart = std::make_shared<acc::Cartesian>(s.model, "LSoftHand", "world", "hand");
     // Relative to a link: the relative J̇v (cartesian.h's formula) against the relative Jacobian's derivative.
-    auto relative = std::make_shared<acc::Cartesian>("hand_in_torso", s.model, "LSoftHand", "DWYTorso");
-    auto foot_in_hand = std::make_shared<acc::Cartesian>("foot_in_hand", s.model, "r_sole", "RSoftHand");
+    auto relative = std::make_shared<acc::Cartesian>(s.model, "LSoftHand", "DWYTorso", "hand_in_torso");
+    auto foot_in_hand = std::make_shared<acc::Cartesian>(s.model, "r_sole", "RSoftHand", "foot_in_hand");
     // A point off the link (frame_feature.h's point terms), relative to a moving link.
-    auto tool = std::make_shared<acc::Cartesian>("tool_in_torso", s.model, "LSoftHand", "DWYTorso");
+    auto tool = std::make_shared<acc::Cartesian>(s.model, "LSoftHand", "DWYTorso", "tool_in_torso");
     tool->setOffset(Eigen::Vector3d(0.03, -0.05, 0.12));
-    auto com = std::make_shared<acc::Com>(s.model);
+    auto com = std::make_shared<acc::CoM>(s.model);
     auto contact = std::make_shared<acc::Contact>(s.model, "r_sole");
     auto point = std::make_shared<acc::Contact>(s.model, "l_sole", mot::force::ContactType::Point);
     for (mot::tasks::Task* t : std::initializer_list<mot::tasks::Task*>{cart.get(), relative.get(), foot_in_hand.get(), tool.get(), com.get(),
@@ -84,10 +84,10 @@ TEST(AccelerationTasks, PdLawsAndBlocks) {
   posture.update();
   const int knee = s.model->jointIndexV("LKneeSag") - 6;
   EXPECT_NEAR(posture.b()[knee], 50.0 * 0.1 - 3.0 * s.v[knee + 6], 1e-9);
-  EXPECT_NEAR(acc::Com(s.model).kd(), 20.0, 1e-12);  // K_d = 2 √K_p by default
+  EXPECT_NEAR(acc::CoM(s.model).kd(), 20.0, 1e-12);  // K_d = 2 √K_p by default
   mot::testing::expectInvalidArgument([&] { posture.setGains(-1.0); }, "gains");
 
-  acc::Com com(s.model);
+  acc::CoM com(s.model);
   com.setGains(0.0, 0.0);
   com.setReference(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 2, 3));
   com.update();
@@ -99,7 +99,7 @@ TEST(AccelerationTasks, PdLawsAndBlocks) {
 TEST(AccelerationTasks, CartesianRelativeToABaseLink) {
   std::mt19937 rng(11);
   State s = randomState(rng);
-  acc::Cartesian hand("hand", s.model, "LSoftHand", "DWYTorso");
+  acc::Cartesian hand(s.model, "LSoftHand", "DWYTorso", "hand");
   EXPECT_EQ(hand.baseLink(), s.model->linkId("DWYTorso"));
   // The pose is the base-frame one, and the reference starts there: e = 0.
   const Eigen::Isometry3d expected = s.model->getPose("DWYTorso").inverse() * s.model->getPose("LSoftHand");
@@ -132,7 +132,7 @@ TEST(AccelerationTasks, CartesianRelativeToABaseLink) {
   VectorXd v = VectorXd::Zero(s.model->nv());
   v.head<6>() << 0.3, -0.2, 0.1, 0.4, 0.5, -0.6;
   EXPECT_LT((hand.A() * v).norm(), 1e-12);
-  mot::testing::expectInvalidArgument([&] { acc::Cartesian("bad", s.model, "LSoftHand", "DWYTorsoo"); }, "DWYTorso");
+  mot::testing::expectInvalidArgument([&] { acc::Cartesian(s.model, "LSoftHand", "DWYTorsoo", "bad"); }, "DWYTorso");
 }
 
 TEST(AccelerationTasks, DynamicFeasibilityIsTheBaseRowsOfTheEquationsOfMotion) {

@@ -57,7 +57,7 @@ TEST(Admittance, CartesianJacobianMatchesFiniteDifferences) {
   for (int trial = 0; trial < 3; ++trial) {
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    CartesianAdmittance task("hand", model, "l_wrist", "l_arm_ft", 1e-3);
+    CartesianAdmittance task(model, "l_wrist", "l_arm_ft", 1e-3, "world", "hand");
     task.setCompliance(Vector6d::Constant(0.01));
     task.setMeasuredWrench(vec6(3, -2, 5, 0.1, 0.2, -0.3));
     task.update();
@@ -77,7 +77,7 @@ TEST(Admittance, ConstantForceMovesTheReferenceAtComplianceTimesForce) {
   q[model->jointIndexQ("panda_joint4")] = -1.5;
   setState(*model, q);
   const double dt = 1e-3;
-  CartesianAdmittance task("hand", model, "panda_hand", "panda_hand", dt);
+  CartesianAdmittance task(model, "panda_hand", "panda_hand", dt, "world", "hand");
   const Vector6d C = vec6(0.002, 0.001, 0.003, 0.05, 0.0, 0.0);
   task.setCompliance(C);
   task.setCutoffFrequency(kInf);  // no filter: the law alone
@@ -110,7 +110,7 @@ TEST(Admittance, StiffnessSettlesAtForceOverStiffnessAndReturns) {
   q[model->jointIndexQ("panda_joint4")] = -1.5;
   setState(*model, q);
   const double dt = 1e-3;
-  CartesianAdmittance task("hand", model, "panda_hand", "panda_hand", dt);
+  CartesianAdmittance task(model, "panda_hand", "panda_hand", dt, "world", "hand");
   task.setCompliance(Vector6d::Constant(0.01));
   task.setStiffness(vec6(500, 250, 1000, 10, 10, 10));
   task.setCutoffFrequency(kInf);
@@ -140,7 +140,7 @@ TEST(Admittance, WrenchMovedFromTheSensorToTheTaskPointAndFiltered) {
   const VectorXd q = mot::testing::randomConfiguration(*model, rng);
   setState(*model, q);
   const double dt = 1e-3;
-  CartesianAdmittance task("hand", model, "l_wrist", "l_arm_ft", dt, "DWYTorso");
+  CartesianAdmittance task(model, "l_wrist", "l_arm_ft", dt, "DWYTorso", "hand");
   task.setCompliance(Vector6d::Constant(1e-3));
   task.setCutoffFrequency(5.0);
   const Vector6d w = vec6(1, 2, 3, 0.4, -0.5, 0.6);  // sensor frame, at its origin
@@ -166,7 +166,7 @@ TEST(Admittance, BodyFrameCompliesAlongTheLinkAxes) {
   q[model->jointIndexQ("panda_joint4")] = -1.5;
   q[model->jointIndexQ("panda_joint7")] = 0.7;
   setState(*model, q);
-  CartesianAdmittance task("hand", model, "panda_hand", "panda_hand", 1e-3);
+  CartesianAdmittance task(model, "panda_hand", "panda_hand", 1e-3, "world", "hand");
   task.setBodyFrame(true);
   task.setCompliance(vec6(0, 0, 0.01, 0, 0, 0));  // along the hand's own z only
   task.setCutoffFrequency(kInf);
@@ -227,11 +227,11 @@ TEST(Admittance, JointAdmittanceYieldsToTheExternalTorque) {
 
 TEST(Admittance, BadInputIsNamed) {
   auto m = coman();
-  expectInvalidArgument([&] { CartesianAdmittance("a", m, "l_wrist", "l_arm_fx", 1e-3); }, "l_arm_ft");  // suggestion
-  expectInvalidArgument([&] { CartesianAdmittance("a", m, "l_wrist", "LForearm", 1e-3); }, "force_torque_sensors");
-  expectInvalidArgument([&] { CartesianAdmittance("a", m, "l_wrst", "l_arm_ft", 1e-3); }, "l_wrist");
-  expectInvalidArgument([&] { CartesianAdmittance("a", m, "l_wrist", "l_arm_ft", 0.0); }, "dt");
-  CartesianAdmittance a("a", m, "l_wrist", "l_arm_ft", 1e-3);
+  expectInvalidArgument([&] { CartesianAdmittance(m, "l_wrist", "l_arm_fx", 1e-3, "world", "a"); }, "l_arm_ft");  // suggestion
+  expectInvalidArgument([&] { CartesianAdmittance(m, "l_wrist", "LForearm", 1e-3, "world", "a"); }, "force_torque_sensors");
+  expectInvalidArgument([&] { CartesianAdmittance(m, "l_wrst", "l_arm_ft", 1e-3, "world", "a"); }, "l_wrist");
+  expectInvalidArgument([&] { CartesianAdmittance(m, "l_wrist", "l_arm_ft", 0.0, "world", "a"); }, "dt");
+  CartesianAdmittance a(m, "l_wrist", "l_arm_ft", 1e-3, "world", "a");
   expectInvalidArgument([&] { a.setCompliance(Vector6d::Constant(-1)); }, "compliance");
   expectInvalidArgument([&] { a.setStiffness(Vector6d::Constant(std::nan(""))); }, "stiffness");
   expectInvalidArgument([&] { a.setCutoffFrequency(0); }, "cut-off");

@@ -1,4 +1,4 @@
-// Every reference setter of the Com, Cartesian, momentum and gaze tasks (all families) refuses NaN and ±∞ by
+// Every reference setter of the CoM, Cartesian, momentum and gaze tasks (all families) refuses NaN and ±∞ by
 // the task's name and the reference's, and keeps its last good reference: a NaN used to reach the solve,
 // which could only answer InvalidProblem with no culprit.
 #include <gtest/gtest.h>
@@ -48,27 +48,27 @@ TEST(FiniteReferences, EveryFamilyRefusesNanAndInfinityByName) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = p;
 
-    mot::tasks::velocity::Com vcom(model, "vcom");
-    expectRefused([&] { vcom.setReference(p); }, "velocity::Com 'vcom'", "the position reference");
-    expectRefused([&] { vcom.setReference(ok, p); }, "velocity::Com 'vcom'", "the velocity reference");
+    mot::tasks::velocity::CoM vcom(model, "vcom");
+    expectRefused([&] { vcom.setReference(p); }, "velocity::CoM 'vcom'", "the position reference");
+    expectRefused([&] { vcom.setReference(ok, p); }, "velocity::CoM 'vcom'", "the velocity reference");
     EXPECT_TRUE(vcom.reference().allFinite());
 
-    mot::tasks::acceleration::Com acom(model, "acom");
-    expectRefused([&] { acom.setReference(p); }, "acceleration::Com 'acom'", "the position reference");
-    expectRefused([&] { acom.setReference(ok, ok, p); }, "acceleration::Com 'acom'", "the acceleration reference");
+    mot::tasks::acceleration::CoM acom(model, "acom");
+    expectRefused([&] { acom.setReference(p); }, "acceleration::CoM 'acom'", "the position reference");
+    expectRefused([&] { acom.setReference(ok, ok, p); }, "acceleration::CoM 'acom'", "the acceleration reference");
 
     auto contacts = std::make_shared<mot::force::Contacts>(model, std::vector<std::string>{"l_sole", "r_sole"});
-    mot::tasks::force::Com fcom(contacts, "fcom");
-    expectRefused([&] { fcom.setReference(ok, p); }, "force::Com 'fcom'", "the velocity reference");
-    expectRefused([&] { fcom.setAccelerationReference(p); }, "force::Com 'fcom'", "the acceleration reference");
-    expectRefused([&] { fcom.setAngularMomentumRateReference(p); }, "force::Com 'fcom'",
+    mot::tasks::force::CoM fcom(contacts, "fcom");
+    expectRefused([&] { fcom.setReference(ok, p); }, "force::CoM 'fcom'", "the velocity reference");
+    expectRefused([&] { fcom.setAccelerationReference(p); }, "force::CoM 'fcom'", "the acceleration reference");
+    expectRefused([&] { fcom.setAngularMomentumRateReference(p); }, "force::CoM 'fcom'",
                   "the angular momentum rate reference");
 
-    mot::tasks::velocity::Cartesian vcart("vhand", model, "l_wrist");
+    mot::tasks::velocity::Cartesian vcart(model, "l_wrist", "world", "vhand");
     expectRefused([&] { vcart.setReference(T); }, "velocity::Cartesian 'vhand'", "the pose reference");
     expectRefused([&] { vcart.setReference(Eigen::Isometry3d::Identity(), w); }, "velocity::Cartesian 'vhand'",
                   "the twist reference");
-    mot::tasks::acceleration::Cartesian acart("ahand", model, "l_wrist");
+    mot::tasks::acceleration::Cartesian acart(model, "l_wrist", "world", "ahand");
     expectRefused([&] { acart.setReference(T); }, "acceleration::Cartesian 'ahand'", "the pose reference");
     expectRefused([&] { acart.setReference(Eigen::Isometry3d::Identity(), Vector6d::Zero(), w); },
                   "acceleration::Cartesian 'ahand'", "the acceleration reference");
@@ -79,7 +79,7 @@ TEST(FiniteReferences, EveryFamilyRefusesNanAndInfinityByName) {
     expectRefused([&] { aL.setReference(ok, p); }, "acceleration::AngularMomentum 'aL'", "the rate reference");
     mot::tasks::velocity::LinearMomentum vP(model, "vP");
     expectRefused([&] { vP.setReference(p); }, "velocity::LinearMomentum 'vP'", "the reference");
-    mot::tasks::velocity::Gaze gaze("look", model, "l_wrist");
+    mot::tasks::velocity::Gaze gaze(model, "l_wrist", Eigen::Vector3d::UnitX(), "look");
     expectRefused([&] { gaze.setTarget(p); }, "velocity::Gaze 'look'", "the target");
   }
 }

@@ -87,8 +87,8 @@ TEST(FrameFeature, BothCartesianFamiliesShareItsRowsAndOptions) {
   namespace at = mot::tasks::acceleration;
   const Eigen::Vector3d offset(0.02, 0.0, -0.08);
   for (const Case& c : kCases) {
-    vt::Cartesian vel("v", s.model, c.link, c.base);
-    at::Cartesian acc("a", s.model, c.link, c.base);
+    vt::Cartesian vel(s.model, c.link, c.base, "v");
+    at::Cartesian acc(s.model, c.link, c.base, "a");
     vel.setOffset(offset);
     acc.setOffset(offset);
     vel.resetReference();
@@ -143,8 +143,8 @@ TEST(FrameFeature, BodyFrameRowsTakeATrajectorysRatesInTheLinksAxes) {
   namespace vt = mot::tasks::velocity;
   namespace at = mot::tasks::acceleration;
   const Eigen::Vector3d rate(0.1, -0.2, 0.3);
-  vt::Cartesian vel("v", s.model, "LSoftHand", "DWYTorso");
-  at::Cartesian acc("a", s.model, "LSoftHand", "DWYTorso");
+  vt::Cartesian vel(s.model, "LSoftHand", "DWYTorso", "v");
+  at::Cartesian acc(s.model, "LSoftHand", "DWYTorso", "a");
   vel.setBodyFrame(true);
   acc.setBodyFrame(true);
   vel.update();

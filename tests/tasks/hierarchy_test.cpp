@@ -100,7 +100,7 @@ TEST_P(CartesianConvergence, ReachesRandomReachableTargets) {
     VectorXd q = mot::testing::randomConfiguration(*model, rng);
     const VectorXd q_target = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q_target);
-    auto cart = std::make_shared<tasks::velocity::Cartesian>("ee", model, c.link, c.base);
+    auto cart = std::make_shared<tasks::velocity::Cartesian>(model, c.link, c.base, "ee");
     const Eigen::Isometry3d target = cart->reference();  // pose at another configuration: reachable
     setState(*model, q);
     cart->setLambda(0.5 / dt);
@@ -142,11 +142,11 @@ TEST(Hierarchy, SquatStackRuns) {
   setState(*model, q);
   const double dt = 0.01;
   using namespace mot::tasks::velocity;
-  auto lfoot = std::make_shared<Cartesian>("lfoot", model, "l_sole");
-  auto rfoot = std::make_shared<Cartesian>("rfoot", model, "r_sole");
-  auto com = std::make_shared<Com>(model);
-  auto lwrist = std::make_shared<Cartesian>("lwrist", model, "l_wrist", "DWYTorso");
-  auto rwrist = std::make_shared<Cartesian>("rwrist", model, "r_wrist", "DWYTorso");
+  auto lfoot = std::make_shared<Cartesian>(model, "l_sole", "world", "lfoot");
+  auto rfoot = std::make_shared<Cartesian>(model, "r_sole", "world", "rfoot");
+  auto com = std::make_shared<CoM>(model);
+  auto lwrist = std::make_shared<Cartesian>(model, "l_wrist", "DWYTorso", "lwrist");
+  auto rwrist = std::make_shared<Cartesian>(model, "r_wrist", "DWYTorso", "rwrist");
   auto posture = std::make_shared<Postural>(model);
   auto joint_limits = std::make_shared<constraints::velocity::JointLimits>(model, dt);
   auto velocity_limits = std::make_shared<constraints::velocity::VelocityLimits>(model);

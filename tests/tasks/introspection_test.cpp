@@ -50,7 +50,7 @@ std::shared_ptr<model::ModelInterface> randomPanda(unsigned seed) {
 
 TEST(Introspection, TrackingTasksReportTheirErrorAndPoint) {
   auto m = randomPanda(3);
-  auto cart = std::make_shared<tasks::velocity::Cartesian>("hand", m, "panda_link8");
+  auto cart = std::make_shared<tasks::velocity::Cartesian>(m, "panda_link8", "world", "hand");
   Eigen::Isometry3d T = m->getPose("panda_link8");
   T.translation() += Vector3d(0.1, -0.05, 0.02);
   cart->setReference(T);
@@ -63,7 +63,7 @@ TEST(Introspection, TrackingTasksReportTheirErrorAndPoint) {
   expectEqual(p->actual, m->getPose("panda_link8").translation(), "Cartesian point");
   expectEqual(p->reference, T.translation(), "Cartesian reference");
 
-  auto com = std::make_shared<tasks::velocity::Com>(m);
+  auto com = std::make_shared<tasks::velocity::CoM>(m);
   Vector3d c;
   m->getCOM(c);
   com->setReference(c + Vector3d(0, 0, 0.1));
@@ -79,7 +79,7 @@ TEST(Introspection, TrackingTasksReportTheirErrorAndPoint) {
   expectEqual(posture->trackingError(), posture->error(), "Postural error");
   EXPECT_FALSE(posture->trackedPoint().has_value());
 
-  auto acc = std::make_shared<tasks::acceleration::Cartesian>("hand", m, "panda_link8", "panda_link0");
+  auto acc = std::make_shared<tasks::acceleration::Cartesian>(m, "panda_link8", "panda_link0", "hand");
   acc->update();
   expectEqual(acc->trackingError(), acc->error(), "acceleration Cartesian error");
   ASSERT_TRUE(acc->trackedPoint().has_value());
@@ -110,7 +110,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
   auto m = randomPanda(5);
   const Vector3d p(0.3, -0.2, 0.5), v(0.1, 0.0, -0.2), a(1.0, 2.0, -0.5);
   {
-    tasks::velocity::Cartesian own("a", m, "panda_link8"), generic("b", m, "panda_link8");
+    tasks::velocity::Cartesian own(m, "panda_link8", "world", "a"), generic(m, "panda_link8", "world", "b");
     Eigen::Isometry3d T = own.reference();
     T.translation() = p;
     model::Vector6d twist;
@@ -122,7 +122,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
     expectEqual(generic.b(), own.b(), "velocity Cartesian b");
   }
   {
-    tasks::acceleration::Cartesian own("a", m, "panda_link8"), generic("b", m, "panda_link8");
+    tasks::acceleration::Cartesian own(m, "panda_link8", "world", "a"), generic(m, "panda_link8", "world", "b");
     Eigen::Isometry3d T = own.reference();
     T.translation() = p;
     model::Vector6d twist, acc;
@@ -135,7 +135,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
     expectEqual(generic.b(), own.b(), "acceleration Cartesian b");
   }
   {
-    tasks::velocity::Com own(m), generic(m);
+    tasks::velocity::CoM own(m), generic(m);
     own.setReference(p, v);
     generic.setPointReference(p, v, a);
     own.update();
@@ -143,7 +143,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
     expectEqual(generic.b(), own.b(), "velocity CoM b");
   }
   {
-    tasks::acceleration::Com own(m), generic(m);
+    tasks::acceleration::CoM own(m), generic(m);
     own.setReference(p, v, a);
     generic.setPointReference(p, v, a);
     own.update();
@@ -154,7 +154,7 @@ TEST(Introspection, PointReferenceEqualsTheTasksOwnReference) {
 
 TEST(Introspection, SubTaskReportsItsRowsAndKeepsThePointOnlyWithAPositionRow) {
   auto m = randomPanda(6);
-  auto cart = std::make_shared<tasks::velocity::Cartesian>("hand", m, "panda_link8");
+  auto cart = std::make_shared<tasks::velocity::Cartesian>(m, "panda_link8", "world", "hand");
   Eigen::Isometry3d T = m->getPose("panda_link8");
   T.translation() += Vector3d(0.1, 0.2, -0.1);
   T.linear() = T.linear() * Eigen::AngleAxisd(0.3, Vector3d::UnitX()).toRotationMatrix();
@@ -187,7 +187,7 @@ TEST(Introspection, AdmittancesDeclareTheirSensorAndTakeItsReading) {
   VectorXd q0(m->nq());
   m->neutral(q0);
   setState(*m, q0);
-  tasks::velocity::CartesianAdmittance hand("hand", m, "l_wrist", "l_arm_ft", 1e-3);
+  tasks::velocity::CartesianAdmittance hand(m, "l_wrist", "l_arm_ft", 1e-3, "world", "hand");
   const tasks::Sensor s = hand.sensor();
   EXPECT_EQ(s.kind, tasks::Sensor::Kind::ForceTorque);
   EXPECT_EQ(s.link, m->linkId("l_arm_ft"));

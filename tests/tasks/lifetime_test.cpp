@@ -26,7 +26,7 @@ TEST(Lifetimes, AStackOutlivesTheCallersModelAndContacts) {
   std::weak_ptr<mot::model::ModelInterface> model_alive;
   std::weak_ptr<mot::force::Contacts> contacts_alive;
   std::unique_ptr<mot::stack::AutoStack> stack;
-  std::shared_ptr<acc::Com> com;
+  std::shared_ptr<acc::CoM> com;
   Eigen::VectorXd before;
   {
     auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
@@ -38,7 +38,7 @@ TEST(Lifetimes, AStackOutlivesTheCallersModelAndContacts) {
     model_alive = model;
     contacts_alive = contacts;
     const auto x = mot::stack::Layout::inverseDynamics(*model, *contacts);
-    com = std::make_shared<acc::Com>(model);
+    com = std::make_shared<acc::CoM>(model);
     auto dynamics = std::make_shared<mot::constraints::TaskToConstraint>(
         std::make_shared<acc::DynamicFeasibility>(model, contacts));
     stack = std::make_unique<mot::stack::AutoStack>(
@@ -63,18 +63,18 @@ TEST(Lifetimes, AStackOutlivesTheCallersModelAndContacts) {
 }
 
 // Ownership is in the types (mot::SharedRef): what no std::shared_ptr owns does not compile.
-static_assert(!std::is_constructible_v<mot::tasks::velocity::Com, const mot::model::ModelInterface&>);
-static_assert(!std::is_constructible_v<mot::tasks::velocity::Com, mot::model::ModelInterface&>);
-static_assert(!std::is_constructible_v<mot::tasks::velocity::Com, const std::unique_ptr<mot::model::ModelInterface>&>);
+static_assert(!std::is_constructible_v<mot::tasks::velocity::CoM, const mot::model::ModelInterface&>);
+static_assert(!std::is_constructible_v<mot::tasks::velocity::CoM, mot::model::ModelInterface&>);
+static_assert(!std::is_constructible_v<mot::tasks::velocity::CoM, const std::unique_ptr<mot::model::ModelInterface>&>);
 static_assert(!std::is_constructible_v<mot::force::Contacts, const mot::model::ModelInterface&, std::vector<std::string>>);
 static_assert(!std::is_constructible_v<mot::dynamics::InverseDynamics, const mot::model::ModelInterface&>);
 static_assert(!std::is_constructible_v<mot::constraints::force::FrictionCones, const mot::force::Contacts&, double>);
-static_assert(std::is_constructible_v<mot::tasks::velocity::Com, std::shared_ptr<mot::model::ModelInterface>>);
+static_assert(std::is_constructible_v<mot::tasks::velocity::CoM, std::shared_ptr<mot::model::ModelInterface>>);
 static_assert(std::is_constructible_v<mot::constraints::force::FrictionCones, std::shared_ptr<mot::force::Contacts>, double>);
 
 TEST(Lifetimes, ANullModelOrContactsIsRefusedByName) {
   const std::shared_ptr<mot::model::ModelInterface> none;
-  mot::testing::expectInvalidArgument([&] { mot::tasks::velocity::Com com(none); }, "a null std::shared_ptr");
+  mot::testing::expectInvalidArgument([&] { mot::tasks::velocity::CoM com(none); }, "a null std::shared_ptr");
   mot::testing::expectInvalidArgument([&] { mot::force::Contacts c(none, {"l_sole"}); }, "model or Contacts");
   mot::testing::expectInvalidArgument([&] { mot::dynamics::InverseDynamics id(none); }, "a null std::shared_ptr");
   mot::testing::expectInvalidArgument(
@@ -82,5 +82,5 @@ TEST(Lifetimes, ANullModelOrContactsIsRefusedByName) {
       "a null std::shared_ptr");
   // A clone is owned like loadModel's model, so tasks take it.
   auto model = mot::model::loadModel(mot::testing::modelPath("coman/coman_floating_base.urdf"));
-  EXPECT_NO_THROW(mot::tasks::velocity::Com com(model->clone()));
+  EXPECT_NO_THROW(mot::tasks::velocity::CoM com(model->clone()));
 }

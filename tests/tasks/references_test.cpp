@@ -13,7 +13,7 @@
 namespace {
 
 using mot::tasks::velocity::Cartesian;
-using mot::tasks::velocity::Com;
+using mot::tasks::velocity::CoM;
 using mot::tasks::velocity::Postural;
 
 std::shared_ptr<mot::model::ModelInterface> coman() {
@@ -28,7 +28,7 @@ std::shared_ptr<mot::model::ModelInterface> coman() {
 
 TEST(References, APoseOnlyReferenceDropsTheFeedForward) {
   auto m = coman();
-  Cartesian hand("hand", m, "l_wrist", "Waist");
+  Cartesian hand(m, "l_wrist", "Waist", "hand");
   mot::model::Vector6d twist;
   twist << 0.1, 0, 0, 0, 0, 0.2;
   hand.setReference(hand.reference(), twist);
@@ -39,7 +39,7 @@ TEST(References, APoseOnlyReferenceDropsTheFeedForward) {
   hand.update();
   EXPECT_LT(hand.b().norm(), 1e-12);  // a reused task does not keep moving
 
-  Com com(m);
+  CoM com(m);
   com.setReference(com.reference(), Eigen::Vector3d(0, 0, -0.1));
   com.setReference(com.reference());
   EXPECT_EQ(com.referenceVelocity().norm(), 0.0);

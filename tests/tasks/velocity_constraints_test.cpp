@@ -80,7 +80,7 @@ TEST(VelocityConstraints, CartesianAndComVelocityRows) {
   setState(*model, q);
   model::Vector6d lim;
   lim << 0.1, 0.2, 0.3, 1, 2, 3;
-  cv::CartesianVelocity cvel("wrist_vel", model, "l_wrist", lim, "Waist");
+  cv::CartesianVelocity cvel(model, "l_wrist", lim, "Waist", "wrist_vel");
   cvel.update();
   MatrixXd J(6, model->nv());
   model->getRelativeJacobian(model->linkId("l_wrist"), model->linkId("Waist"), J);
@@ -109,7 +109,7 @@ TEST(VelocityConstraints, CartesianPositionStopsOnThePlane) {
   N << 1, 0, 0;
   VectorXd d(1);
   d << T.translation().x() + 0.01;
-  auto plane = std::make_shared<cv::CartesianPosition>("plane", model, "panda_link8", N, d, dt);
+  auto plane = std::make_shared<cv::CartesianPosition>(model, "panda_link8", N, d, dt, "world", 1.0, "plane");
   plane->update();
   MatrixXd J(6, model->nv());
   model->getJacobian(link, J);
@@ -122,7 +122,7 @@ TEST(VelocityConstraints, CartesianPositionStopsOnThePlane) {
   model->getCOM(c);
   VectorXd dc(1);
   dc << c.x() + 0.02;
-  cv::CartesianPosition com_plane("com_plane", model, cv::CartesianPosition::CoM{}, N, dc, dt, 0.5);
+  cv::CartesianPosition com_plane(model, cv::CartesianPosition::CoM{}, N, dc, dt, 0.5, "com_plane");
   com_plane.update();
   EXPECT_NEAR(com_plane.upperA()[0], 0.5 * 0.02 / dt, 1e-12);
 }
@@ -149,7 +149,7 @@ TEST(VelocityConstraints, ConvexHullOfTheFeetKeepsTheCoMInside) {
     EXPECT_GT(hull->upperA()[e], 0.0) << "CoM inside edge " << e;
   }
   // A CoM task pulling the CoM 1 m forward: the constrained step ends on the shrunk edge.
-  auto com = std::make_shared<tasks::velocity::Com>(model);
+  auto com = std::make_shared<tasks::velocity::CoM>(model);
   com->setLambda(1.0 / dt);
   com->setReference(c + Eigen::Vector3d(1.0, 0, 0));
   auto reg = std::make_shared<tasks::velocity::MinimumVelocity>(model);

@@ -54,7 +54,7 @@ TEST_P(CartesianJacobian, MatchesFiniteDifferencesAndVanishesAtReference) {
   for (int trial = 0; trial < 5; ++trial) {
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    auto task = std::make_shared<Cartesian>("cart", model, c.link, c.base);
+    auto task = std::make_shared<Cartesian>(model, c.link, c.base, "cart");
     task->setOffset(offset);
     task->setBodyFrame(c.body);
     task->setLambda(3.0);
@@ -109,7 +109,7 @@ TEST(VelocityTasks, CartesianUnknownLinkThrowsWithSuggestion) {
   auto model = panda();
   setState(*model, VectorXd::Zero(model->nq()));
   try {
-    Cartesian("c", model, "panda_link88");
+    Cartesian(model, "panda_link88", "world", "c");
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("panda_link8"), std::string::npos) << e.what();
@@ -122,7 +122,7 @@ TEST(VelocityTasks, ComMatchesFiniteDifferences) {
     std::mt19937 rng(8);
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    tasks::velocity::Com task(model);
+    tasks::velocity::CoM task(model);
     task.setLambda(2.0);
     task.update();
     const MatrixXd J = mot::testing::finiteDifference(*model, q, [](const model::ModelInterface& m) {
@@ -197,7 +197,7 @@ TEST(VelocityTasks, GazeMatchesFiniteDifferences) {
   for (int trial = 0; trial < 3; ++trial) {
     const VectorXd q = mot::testing::randomConfiguration(*model, rng);
     setState(*model, q);
-    tasks::velocity::Gaze task("gaze", model, "gaze", axis);
+    tasks::velocity::Gaze task(model, "gaze", axis);
     const Eigen::Vector3d target(1.5, 0.3, 0.8);
     task.setTarget(target);
     task.setLambda(2.0);
@@ -260,8 +260,8 @@ TEST(VelocityTasks, MomentumTasksMatchTheModel) {
 // The finite-difference tasks read the model and never write it: they take it const, and evaluate the
 // perturbed configurations on a private clone.
 static_assert(std::is_constructible_v<tasks::velocity::MinimumEffort, std::shared_ptr<const model::ModelInterface>>);
-static_assert(std::is_constructible_v<tasks::velocity::Manipulability, std::string,
-                                      std::shared_ptr<const model::ModelInterface>, std::string_view>);
+static_assert(std::is_constructible_v<tasks::velocity::Manipulability, std::shared_ptr<const model::ModelInterface>,
+                                      std::string_view>);
 
 TEST(VelocityTasks, MinimumEffortGradientAndModelUntouched) {
   auto model = coman();
@@ -313,7 +313,7 @@ TEST(VelocityTasks, ManipulabilityGradient) {
   std::mt19937 rng(13);
   const VectorXd q = mot::testing::randomConfiguration(*model, rng);
   setState(*model, q);
-  tasks::velocity::Manipulability task("manip", model, "panda_link8");
+  tasks::velocity::Manipulability task(model, "panda_link8", "world", "manip");
   task.update();
   const double f0 = task.manipulability();
   const MatrixXd G = mot::testing::finiteDifference(
@@ -325,4 +325,17 @@ TEST(VelocityTasks, ManipulabilityGradient) {
   model->integrate(q, task.b(), 1e-3, q_next);
   setState(*model, q_next);
   EXPECT_GT(task.manipulability(), f0);
+}
+
+// One argument order (README, "Constructors"): the model first, the name last with a default, the link's name
+// for a link's task and the type's otherwise.
+TEST(VelocityTasks, ConstructorsTakeTheModelFirstAndNameLastWithADefault) {
+  auto model = panda();
+  setState(*model, VectorXd::Zero(model->nq()));
+  EXPECT_EQ(Cartesian(model, "panda_hand").name(), "panda_hand");
+  EXPECT_EQ(Cartesian(model, "panda_hand", "panda_link0", "hand").name(), "hand");
+  EXPECT_EQ(tasks::velocity::Gaze(model, "panda_hand").name(), "panda_hand");
+  EXPECT_EQ(tasks::velocity::Manipulability(model, "panda_hand").name(), "panda_hand");
+  EXPECT_EQ(tasks::velocity::CoM(model).name(), "com");
+  EXPECT_EQ(tasks::velocity::Postural(model).name(), "postural");
 }

@@ -8,7 +8,7 @@
 namespace mot {
 
 /// Throws std::invalid_argument("<type> '<name>': <what> is not finite: <x>") when x holds a NaN or an
-/// infinity, e.g. "velocity::Com 'com': the position reference is not finite: [0.1 nan 0.3]". Allocates only
+/// infinity, e.g. "velocity::CoM 'com': the position reference is not finite: [0.1 nan 0.3]". Allocates only
 /// to throw: setters called every cycle stay allocation-free.
 template <class Derived>
 void requireFinite(const Eigen::DenseBase<Derived>& x, const char* type, const std::string& name, const char* what) {

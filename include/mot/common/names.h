@@ -7,6 +7,12 @@
 
 namespace mot {
 
+/// A link task's or constraint's name: `name`, or the link's when `name` is empty (the default of their
+/// constructors, which take the model first and the name last).
+inline std::string orLinkName(std::string name, std::string_view link) {
+  return name.empty() ? std::string(link) : name;
+}
+
 /// Levenshtein distance between two strings (case-sensitive).
 std::size_t editDistance(std::string_view a, std::string_view b);
 

@@ -1,4 +1,5 @@
 #include "mot/constraints/velocity/cartesian_position.h"
+#include "mot/common/names.h"
 
 #include <limits>
 #include <stdexcept>
@@ -15,10 +16,13 @@ void check(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& N, 
 }
 }  // namespace
 
-CartesianPosition::CartesianPosition(std::string name, model::ModelRef model, std::string_view link,
+CartesianPosition::CartesianPosition(model::ModelRef model, std::string_view link,
                                      const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
-                                     double dt, std::string_view base_link, double gain)
-    : Constraint(std::move(name), model->nv(), static_cast<int>(N.rows()), false), model_(model), dt_(dt), gain_(gain) {
+                                     double dt, std::string_view base_link, double gain, std::string name)
+    : Constraint(orLinkName(std::move(name), link), model->nv(), static_cast<int>(N.rows()), false),
+      model_(model),
+      dt_(dt),
+      gain_(gain) {
   setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(model.ptr());
   check(this->name(), N, d, dt, gain);
@@ -30,9 +34,9 @@ CartesianPosition::CartesianPosition(std::string name, model::ModelRef model, st
   Jp_.setZero(3, model->nv());
 }
 
-CartesianPosition::CartesianPosition(std::string name, model::ModelRef model, CoM,
-                                     const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,
-                                     double dt, double gain)
+CartesianPosition::CartesianPosition(model::ModelRef model, CoM, const Eigen::Ref<const Eigen::MatrixXd>& N,
+                                     const Eigen::Ref<const Eigen::VectorXd>& d, double dt, double gain,
+                                     std::string name)
     : Constraint(std::move(name), model->nv(), static_cast<int>(N.rows()), false),
       model_(model),
       com_(true),

@@ -1,13 +1,14 @@
 #include "mot/constraints/velocity/cartesian_velocity.h"
+#include "mot/common/names.h"
 
 #include <stdexcept>
 
 
 namespace mot::constraints::velocity {
 
-CartesianVelocity::CartesianVelocity(std::string name, model::ModelRef model, std::string_view link,
-                                     const model::Vector6d& twist_max, std::string_view base_link)
-    : Constraint(std::move(name), model->nv(), 6, false), model_(model) {
+CartesianVelocity::CartesianVelocity(model::ModelRef model, std::string_view link, const model::Vector6d& twist_max,
+                                     std::string_view base_link, std::string name)
+    : Constraint(orLinkName(std::move(name), link), model->nv(), 6, false), model_(model) {
   setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(model.ptr());
   link_ = model->linkId(link);

@@ -4,9 +4,9 @@
 
 namespace mot::constraints::velocity {
 
-CollisionAvoidance::CollisionAvoidance(std::string name, model::ModelRef model,
-                                       const collision::RobotGeometry& geometry, std::vector<collision::Shape> obstacles,
-                                       const DamperOptions& options, const std::vector<std::string>& links)
+CollisionAvoidance::CollisionAvoidance(model::ModelRef model, const collision::RobotGeometry& geometry,
+                                       std::vector<collision::Shape> obstacles, const DamperOptions& options,
+                                       const std::vector<std::string>& links, std::string name)
     : CollisionDamper(name, model, build(name, model, geometry, std::move(obstacles), options, links), options) {}
 
 // The links' shapes first (each carried by its link), then the obstacles (carried by the world); one pair per

@@ -8,9 +8,9 @@
 
 namespace mot::constraints::velocity {
 
-SelfCollision::SelfCollision(std::string name, model::ModelRef model, const collision::RobotGeometry& geometry,
+SelfCollision::SelfCollision(model::ModelRef model, const collision::RobotGeometry& geometry,
                              const DamperOptions& options, std::vector<std::pair<int, int>> link_pairs,
-                             std::vector<std::pair<int, int>> keep, bool keep_all)
+                             std::vector<std::pair<int, int>> keep, bool keep_all, std::string name)
     : SelfCollision(name, model, build(name, model, geometry, options, std::move(link_pairs), keep, keep_all), options) {}
 
 SelfCollision::SelfCollision(std::string name, model::ModelRef model, Built built, const DamperOptions& options)

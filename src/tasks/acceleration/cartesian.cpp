@@ -1,13 +1,13 @@
 #include "mot/tasks/acceleration/cartesian.h"
+#include "mot/common/names.h"
 #include "mot/common/checks.h"
 
 #include "mot/common/math.h"
 
 namespace mot::tasks::acceleration {
 
-Cartesian::Cartesian(std::string name, model::ModelRef model, std::string_view link,
-                     std::string_view base_link)
-    : AccelerationTask(std::move(name), 6, model, 100.0), feature_(model, link, base_link) {
+Cartesian::Cartesian(model::ModelRef model, std::string_view link, std::string_view base_link, std::string name)
+    : AccelerationTask(orLinkName(std::move(name), link), 6, model, 100.0), feature_(model, link, base_link) {
   twist_ref_.setZero();
   acc_ref_.setZero();
   error_.setZero();

@@ -3,7 +3,7 @@
 
 namespace mot::tasks::acceleration {
 
-Com::Com(model::ModelRef model, std::string name) : AccelerationTask(std::move(name), 3, model, 100.0) {
+CoM::CoM(model::ModelRef model, std::string name) : AccelerationTask(std::move(name), 3, model, 100.0) {
   model->getCOM(reference_);
   velocity_ref_.setZero();
   acc_ref_.setZero();
@@ -13,11 +13,11 @@ Com::Com(model::ModelRef model, std::string name) : AccelerationTask(std::move(n
   error_.setZero();
 }
 
-void Com::setReference(const Eigen::Vector3d& position) { setReference(position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()); }
+void CoM::setReference(const Eigen::Vector3d& position) { setReference(position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()); }
 
-void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+void CoM::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                        const Eigen::Vector3d& acceleration) {
-  const char* const who = "acceleration::Com";
+  const char* const who = "acceleration::CoM";
   requireFinite(position, who, name(), "the position reference");
   requireFinite(velocity, who, name(), "the velocity reference");
   requireFinite(acceleration, who, name(), "the acceleration reference");
@@ -26,7 +26,7 @@ void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& v
   acc_ref_ = acceleration;
 }
 
-void Com::computeAB() {
+void CoM::computeAB() {
   model_.getCOM(com_);
   model_.getCOMJacobian(A_);
   model_.getCOMVelocity(com_velocity_);

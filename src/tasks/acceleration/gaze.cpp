@@ -2,12 +2,15 @@
 
 #include <stdexcept>
 
+#include "mot/common/names.h"
 #include "mot/common/math.h"
 
 namespace mot::tasks::acceleration {
 
-Gaze::Gaze(std::string name, model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis)
-    : AccelerationTask(std::move(name), 3, model, 100.0), feature_(model, link), B_(Eigen::MatrixXd::Zero(3, model->nv())) {
+Gaze::Gaze(model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis, std::string name)
+    : AccelerationTask(orLinkName(std::move(name), link), 3, model, 100.0),
+      feature_(model, link),
+      B_(Eigen::MatrixXd::Zero(3, model->nv())) {
   if (!(axis.norm() > 0) || !axis.allFinite())
     throw std::invalid_argument("acceleration::Gaze '" + this->name() + "': the axis must be finite and non-zero");
   axis_ = axis.normalized();

@@ -7,26 +7,26 @@
 
 namespace mot::tasks::force {
 
-Com::Com(mot::force::ContactsRef contacts, std::string name)
+CoM::CoM(mot::force::ContactsRef contacts, std::string name)
     : Task(std::move(name), 6, contacts->n()), contacts_(contacts) {
   keepAlive(contacts.ptr());
   setBlocks(contacts->blocks());
 }
 
-void Com::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
-  requireFinite(position, "force::Com", name(), "the position reference");
-  requireFinite(velocity, "force::Com", name(), "the velocity reference");
+void CoM::setReference(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  requireFinite(position, "force::CoM", name(), "the position reference");
+  requireFinite(velocity, "force::CoM", name(), "the velocity reference");
   position_ref_ = position;
   velocity_ref_ = velocity;
 }
 
-void Com::setGains(double kp, double kd) {
-  if (!(kp >= 0) || !(kd >= 0)) throw std::invalid_argument("force::Com '" + name() + "': gains must be >= 0");
+void CoM::setGains(double kp, double kd) {
+  if (!(kp >= 0) || !(kd >= 0)) throw std::invalid_argument("force::CoM '" + name() + "': gains must be >= 0");
   kp_ = kp;
   kd_ = kd;
 }
 
-void Com::computeAB() {
+void CoM::computeAB() {
   const auto& model = contacts_.model();
   Eigen::Vector3d c, c_dot;
   model.getCOM(c);

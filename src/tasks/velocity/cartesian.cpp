@@ -1,13 +1,16 @@
 #include "mot/tasks/velocity/cartesian.h"
+#include "mot/common/names.h"
 #include "mot/common/checks.h"
 
 #include "velocity_utils.h"
 
 namespace mot::tasks::velocity {
 
-Cartesian::Cartesian(std::string name, model::ModelRef model, std::string_view distal_link,
-                     std::string_view base_link)
-    : Task(std::move(name), 6, model->nv()), model_(model), feature_(model, distal_link, base_link) {
+Cartesian::Cartesian(model::ModelRef model, std::string_view distal_link, std::string_view base_link,
+                     std::string name)
+    : Task(orLinkName(std::move(name), distal_link), 6, model->nv()),
+      model_(model),
+      feature_(model, distal_link, base_link) {
   setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(model.ptr());
   feature_.update();  // pose() is the current one from construction on

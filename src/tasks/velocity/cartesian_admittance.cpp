@@ -23,10 +23,10 @@ Eigen::Matrix3d rotatedDiagonal(const Eigen::Matrix3d& R, const Eigen::Vector3d&
 
 }  // namespace
 
-CartesianAdmittance::CartesianAdmittance(std::string name, model::ModelRef model,
-                                         std::string_view distal_link, std::string_view sensor_link, double dt,
-                                         std::string_view base_link)
-    : Cartesian(std::move(name), model, distal_link, base_link), dt_(dt) {
+CartesianAdmittance::CartesianAdmittance(model::ModelRef model, std::string_view distal_link,
+                                         std::string_view sensor_link, double dt, std::string_view base_link,
+                                         std::string name)
+    : Cartesian(model, distal_link, base_link, std::move(name)), dt_(dt) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("CartesianAdmittance '" + this->name() + "': dt must be finite and > 0");
   const auto& sensors = model->forceTorqueSensors();

@@ -1,4 +1,5 @@
 #include "mot/tasks/velocity/gaze.h"
+#include "mot/common/names.h"
 
 #include <stdexcept>
 
@@ -6,8 +7,8 @@
 
 namespace mot::tasks::velocity {
 
-Gaze::Gaze(std::string name, model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis)
-    : Task(std::move(name), 3, model->nv()), model_(model) {
+Gaze::Gaze(model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis, std::string name)
+    : Task(orLinkName(std::move(name), link), 3, model->nv()), model_(model) {
   setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(model.ptr());
   link_ = model->linkId(link);

@@ -1,4 +1,5 @@
 #include "mot/tasks/velocity/manipulability.h"
+#include "mot/common/names.h"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -7,9 +8,9 @@
 
 namespace mot::tasks::velocity {
 
-Manipulability::Manipulability(std::string name, model::ModelRef model, std::string_view link,
-                               std::string_view base_link)
-    : Task(std::move(name), model->nv(), model->nv()), model_(model), workspace_(model->clone()) {
+Manipulability::Manipulability(model::ModelRef model, std::string_view link, std::string_view base_link,
+                               std::string name)
+    : Task(orLinkName(std::move(name), link), model->nv(), model->nv()), model_(model), workspace_(model->clone()) {
   setBlocks({{kVelocityBlock, model->nv()}});  // x = v: mixing families is refused (AutoStack)
   keepAlive(model.ptr());
   link_ = model->linkId(link);

@@ -18,12 +18,13 @@ class CartesianPosition : public Constraint {
   /// Tag selecting the CoM instead of a link.
   struct CoM {};
 
-  CartesianPosition(std::string name, model::ModelRef model, std::string_view link,
-                    const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d, double dt,
-                    std::string_view base_link = "world", double gain = 1.0);
-  CartesianPosition(std::string name, model::ModelRef model, CoM,
-                    const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d, double dt,
-                    double gain = 1.0);
+  /// `name`: empty for the link's name.
+  CartesianPosition(model::ModelRef model, std::string_view link, const Eigen::Ref<const Eigen::MatrixXd>& N,
+                    const Eigen::Ref<const Eigen::VectorXd>& d, double dt, std::string_view base_link = "world",
+                    double gain = 1.0, std::string name = "");
+  CartesianPosition(model::ModelRef model, CoM, const Eigen::Ref<const Eigen::MatrixXd>& N,
+                    const Eigen::Ref<const Eigen::VectorXd>& d, double dt, double gain = 1.0,
+                    std::string name = "com_position");
 
   /// Same k as at construction.
   void setPlanes(const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d);

@@ -16,8 +16,9 @@ class CartesianVelocity : public Constraint {
   using Ptr = std::shared_ptr<CartesianVelocity>;
 
   /// ξ_max: [linear ×3 ; angular ×3], ≥ 0 (+∞ for none). `base_link` = "world" for the world.
-  CartesianVelocity(std::string name, model::ModelRef model, std::string_view link,
-                    const model::Vector6d& twist_max, std::string_view base_link = "world");
+  /// `name`: empty for the link's name.
+  CartesianVelocity(model::ModelRef model, std::string_view link, const model::Vector6d& twist_max,
+                    std::string_view base_link = "world", std::string name = "");
   void setLimits(const model::Vector6d& twist_max);
 
  protected:

@@ -14,9 +14,9 @@ class CollisionAvoidance : public CollisionDamper {
  public:
   using Ptr = std::shared_ptr<CollisionAvoidance>;
 
-  CollisionAvoidance(std::string name, model::ModelRef model, const collision::RobotGeometry& geometry,
+  CollisionAvoidance(model::ModelRef model, const collision::RobotGeometry& geometry,
                      std::vector<collision::Shape> obstacles, const DamperOptions& options = {},
-                     const std::vector<std::string>& links = {});
+                     const std::vector<std::string>& links = {}, std::string name = "collision_avoidance");
 
  private:
   static Setup build(const std::string& name, const model::ModelInterface& model, const collision::RobotGeometry& geometry,

@@ -31,9 +31,9 @@ class SelfCollision : public CollisionDamper {
   /// The model must be updated (its current state decides droppedPairs()). `link_pairs` index
   /// geometry.links(); empty: geometry.selfCollisionPairs(model.srdf()). `keep`: pairs (indices as
   /// link_pairs) kept even when closer than d_s; `keep_all` keeps every pair.
-  SelfCollision(std::string name, model::ModelRef model, const collision::RobotGeometry& geometry,
-                const DamperOptions& options = {}, std::vector<std::pair<int, int>> link_pairs = {},
-                std::vector<std::pair<int, int>> keep = {}, bool keep_all = false);
+  SelfCollision(model::ModelRef model, const collision::RobotGeometry& geometry, const DamperOptions& options = {},
+                std::vector<std::pair<int, int>> link_pairs = {}, std::vector<std::pair<int, int>> keep = {},
+                bool keep_all = false, std::string name = "self_collision");
   /// The link pairs left out because they were closer than d_s at construction.
   const std::vector<DroppedPair>& droppedPairs() const { return dropped_pairs_; }
   /// Link pairs considered (kept + dropped).

@@ -1,5 +1,5 @@
 #pragma once
-// acceleration::Com: the centre of mass, at acceleration level (world frame).
+// acceleration::CoM: the centre of mass, at acceleration level (world frame).
 //
 //     A = J_com                                                 3 x nv
 //     b = c̈_ref + K_d (ċ_ref − J_com v) + K_p (c_ref − c) − J̇_com v     m/s²
@@ -9,11 +9,11 @@
 
 namespace mot::tasks::acceleration {
 
-class Com : public AccelerationTask {
+class CoM : public AccelerationTask {
  public:
-  using Ptr = std::shared_ptr<Com>;
+  using Ptr = std::shared_ptr<CoM>;
 
-  explicit Com(model::ModelRef model, std::string name = "com");
+  explicit CoM(model::ModelRef model, std::string name = "com");
   /// "x", "y", "z" (world axes).
   std::string rowLabel(int row) const override { return row >= 0 && row < 3 ? std::string(1, "xyz"[row]) : Task::rowLabel(row); }
 

@@ -31,8 +31,9 @@ class Gaze : public AccelerationTask {
 
   /// `axis`: the gazing axis in the link frame (normalised here; default x, a camera's forward axis).
   /// Unknown links throw with the closest names; a zero axis throws.
-  Gaze(std::string name, model::ModelRef model, std::string_view link,
-       const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX());
+  /// `name`: empty for the link's name.
+  Gaze(model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX(),
+       std::string name = "");
 
   /// Target point in the world frame (m), finite.
   void setTarget(const Eigen::Vector3d& target_world) {

@@ -1,5 +1,5 @@
 #pragma once
-// force::Com: the centroidal dynamics the contact wrenches must realise (x = the stacked contact wrenches of
+// force::CoM: the centroidal dynamics the contact wrenches must realise (x = the stacked contact wrenches of
 // mot/force/contacts.h, world frame).
 //
 //     m (c̈_d − g) = Σ_i f_i                               (N)
@@ -20,15 +20,15 @@
 
 namespace mot::tasks::force {
 
-class Com : public Task {
+class CoM : public Task {
  public:
-  using Ptr = std::shared_ptr<Com>;
+  using Ptr = std::shared_ptr<CoM>;
 
-  explicit Com(mot::force::ContactsRef contacts, std::string name = "force_com");
+  explicit CoM(mot::force::ContactsRef contacts, std::string name = "force_com");
 
   /// c̈_ref (m/s², world).
   void setAccelerationReference(const Eigen::Vector3d& acceleration) {
-    requireFinite(acceleration, "force::Com", name(), "the acceleration reference");
+    requireFinite(acceleration, "force::CoM", name(), "the acceleration reference");
     acceleration_ref_ = acceleration;
   }
   /// c_ref (m) and ċ_ref (m/s) tracked with the gains below.
@@ -37,7 +37,7 @@ class Com : public Task {
   void setGains(double kp, double kd);
   /// k̇_d (N m, world).
   void setAngularMomentumRateReference(const Eigen::Vector3d& rate) {
-    requireFinite(rate, "force::Com", name(), "the angular momentum rate reference");
+    requireFinite(rate, "force::CoM", name(), "the angular momentum rate reference");
     angular_rate_ref_ = rate;
   }
   /// The desired CoM acceleration of the last update.

@@ -30,8 +30,9 @@ class Cartesian : public Task {
 
   /// `base_link` = "world" for the world frame (whether or not the model has a link of that name).
   /// Names resolved here (unknown names throw std::invalid_argument with suggestions).
-  Cartesian(std::string name, model::ModelRef model, std::string_view distal_link,
-            std::string_view base_link = "world");
+  /// `name`: empty for the link's name.
+  Cartesian(model::ModelRef model, std::string_view distal_link, std::string_view base_link = "world",
+            std::string name = "");
   /// "x", "y", "z", "rx", "ry", "rz" (the base frame's axes; the link's in body-frame mode).
   std::string rowLabel(int row) const override {
     static const char* const kAxes[6] = {"x", "y", "z", "rx", "ry", "rz"};

@@ -37,8 +37,8 @@ class CartesianAdmittance : public Cartesian {
   using Ptr = std::shared_ptr<CartesianAdmittance>;
 
   /// dt: the control period (s, > 0). Unknown links throw std::invalid_argument with suggestions.
-  CartesianAdmittance(std::string name, model::ModelRef model, std::string_view distal_link,
-                      std::string_view sensor_link, double dt, std::string_view base_link = "world");
+  CartesianAdmittance(model::ModelRef model, std::string_view distal_link, std::string_view sensor_link, double dt,
+                      std::string_view base_link = "world", std::string name = "");
 
   /// C per axis (≥ 0, finite), m/(N s) and rad/(N m s). Default 0: a plain Cartesian task.
   void setCompliance(const model::Vector6d& compliance);

@@ -10,11 +10,11 @@
 
 namespace mot::tasks::velocity {
 
-class Com : public Task {
+class CoM : public Task {
  public:
-  using Ptr = std::shared_ptr<Com>;
+  using Ptr = std::shared_ptr<CoM>;
 
-  explicit Com(model::ModelRef model, std::string name = "com");
+  explicit CoM(model::ModelRef model, std::string name = "com");
   /// "x", "y", "z" (world axes).
   std::string rowLabel(int row) const override { return row >= 0 && row < 3 ? std::string(1, "xyz"[row]) : Task::rowLabel(row); }
 

@@ -21,8 +21,9 @@ class Gaze : public Task {
   using Ptr = std::shared_ptr<Gaze>;
 
   /// `axis`: the gazing axis in the link frame (normalised here; default x, a camera's forward axis).
-  Gaze(std::string name, model::ModelRef model, std::string_view link,
-       const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX());
+  /// `name`: empty for the link's name.
+  Gaze(model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitX(),
+       std::string name = "");
 
   /// Target point in the world frame (m). Starts 1 m ahead along the axis at construction.
   void setTarget(const Eigen::Vector3d& target_world) {

@@ -22,8 +22,9 @@ class Manipulability : public Task {
   using Ptr = std::shared_ptr<Manipulability>;
 
   /// `base_link` = "world" for the world-aligned Jacobian.
-  Manipulability(std::string name, model::ModelRef model, std::string_view link,
-                 std::string_view base_link = "world");
+  /// `name`: empty for the link's name.
+  Manipulability(model::ModelRef model, std::string_view link, std::string_view base_link = "world",
+                 std::string name = "");
 
   /// f(q) at the model's current state.
   double manipulability() const { return manipulabilityOf(model_); }
