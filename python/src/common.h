@@ -45,26 +45,6 @@ inline Eigen::Isometry3d toIsometry(const Eigen::Matrix4d& M, const char* what) 
   return T;
 }
 
-/// C++'s `a + b` splices an Aggregated operand that is a temporary (held by nobody else). In Python every
-/// operand is held by its wrapper; an operand is a temporary when its wrapper is referenced only by the
-/// expression being evaluated. The reference counts a temporary has inside `__add__` are measured once at
-/// import (calibrateTemporaries() in module.cpp) rather than assumed, as they depend on the interpreter.
-struct TemporaryProbe {
-  bool calibrating = false;
-  Py_ssize_t lhs = -1, rhs = -1;  // reference count of a temporary left / right operand inside __add__
-};
-TemporaryProbe& temporaryProbe();
-/// `owner_count`: the C++ object's use_count that means "only this wrapper (and the caller's copy) hold it".
-inline bool isTemporary(py::handle h, bool left, long use_count, long owner_count) {
-  const auto& probe = temporaryProbe();
-  const Py_ssize_t expected = left ? probe.lhs : probe.rhs;
-  return expected > 0 && Py_REFCNT(h.ptr()) <= expected && use_count == owner_count;
-}
-inline void recordTemporary(py::handle h, bool left) {
-  auto& probe = temporaryProbe();
-  (left ? probe.lhs : probe.rhs) = Py_REFCNT(h.ptr());
-}
-
 void bindModel(py::module_& m);
 void bindForce(py::module_& m);
 void bindSim(py::module_& m);

@@ -34,24 +34,11 @@ using MRef = const Eigen::Ref<const MatrixXd>&;
 constexpr auto kView = py::return_value_policy::reference_internal;
 constexpr auto kCopy = py::return_value_policy::copy;
 
-// `c1 + c2` as in C++: a temporary active Aggregated operand is spliced, the same constraint is kept once.
-py::object add(py::object self, py::object other) {
+// `c1 + c2` is C++'s aggregate(c1, c2) (the same constraint twice kept once). Python holds both operands,
+// so none is a temporary to splice: `c1 + c2 + c3` nests; Aggregated([c1, c2, c3]) is the flat one.
+py::object add(const py::object& self, const py::object& other) {
   if (!py::isinstance<Constraint>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
-  const auto a = self.cast<Constraint::Ptr>(), b = other.cast<Constraint::Ptr>();
-  std::vector<Constraint::Ptr> children;
-  const auto keep = [&children](const Constraint::Ptr& c) {
-    if (std::find(children.begin(), children.end(), c) == children.end()) children.push_back(c);
-  };
-  const auto put = [&](const py::object& h, const Constraint::Ptr& c, bool left) {
-    auto* agg = dynamic_cast<constraints::Aggregated*>(c.get());
-    if (agg && agg->isActive() && isTemporary(h, left, c.use_count(), 2))
-      for (const auto& child : agg->childConstraints()) keep(child);
-    else
-      keep(c);
-  };
-  put(self, a, true);
-  put(other, b, false);
-  return py::cast(std::make_shared<constraints::Aggregated>(std::move(children)));
+  return py::cast(constraints::aggregate(self.cast<Constraint::Ptr>(), other.cast<Constraint::Ptr>()));
 }
 
 void bindBase(py::module_& m) {

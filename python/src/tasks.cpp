@@ -36,24 +36,11 @@ constexpr auto kCopy = py::return_value_policy::copy;
 
 py::object notImplemented() { return py::reinterpret_borrow<py::object>(Py_NotImplemented); }
 
-// `a + b` with C++'s semantics: a temporary, flattenable Aggregated operand is spliced (so a + b + c is one
-// Aggregated of three), a named one is kept as a child.
-py::object add(py::object self, py::object other) {
+// `a + b` is C++'s aggregate(a, b). Python holds both operands, so none is a temporary to splice: `a + b + c`
+// nests (the same A, b, W as a flat sum); Aggregated([a, b, c]) is the flat one.
+py::object add(const py::object& self, const py::object& other) {
   if (!py::isinstance<Task>(other)) return notImplemented();
-  const auto a = self.cast<Task::Ptr>(), b = other.cast<Task::Ptr>();
-  std::vector<Task::Ptr> children;
-  const auto put = [&](const py::object& h, const Task::Ptr& t, bool left) {
-    auto* agg = dynamic_cast<tasks::Aggregated*>(t.get());
-    if (agg && temporaryProbe().calibrating) recordTemporary(h, left);
-    // use_count 2: the wrapper's holder and our copy above; nobody else (no stack, no other Aggregated).
-    if (agg && agg->isFlattenable() && isTemporary(h, left, t.use_count(), 2))
-      children.insert(children.end(), agg->children().begin(), agg->children().end());
-    else
-      children.push_back(t);
-  };
-  put(self, a, true);
-  put(other, b, false);
-  return py::cast(std::make_shared<tasks::Aggregated>(std::move(children)));
+  return py::cast(tasks::aggregate(self.cast<Task::Ptr>(), other.cast<Task::Ptr>()));
 }
 
 void bindTaskBase(py::module_& m) {

@@ -90,21 +90,24 @@ def test_subtask_selects_rows():
     assert (a % range(2)).rows() == 2
 
 
-def test_plus_flattens_temporaries_like_cpp():
+def test_plus_is_cpps_aggregate_and_nests():
+    """`+` binds C++'s aggregate(a, b). Python holds both operands, so none is a temporary to splice:
+    `a + b + c` nests, with the flat sum's A, b, W; Aggregated([a, b, c]) is the flat one."""
     rng = np.random.default_rng(14)
     a, b, c = (random_task(rng, n, 2) for n in "abc")
-    flat = a + b + c
+    nested, flat = a + b + c, Aggregated([a, b, c])
     assert [t.name() for t in flat.children()] == ["a", "b", "c"]
-    assert [t.name() for t in (a + (b + c)).children()] == ["a", "b", "c"]
-    named = a + b          # a named Aggregated is kept as a child: changing it later still acts
-    nested = named + c
     assert [t.name() for t in nested.children()] == ["a+b", "c"]
-    assert nested.children()[0] is named
-    # a weighted view is never spliced (its weight would be lost); the unit-weight temporary around it is
-    assert [t.name() for t in (2.0 * a + b + c).children()] == ["2.000000*a", "b", "c"]
+    for t in (nested, flat):
+        t.update()
+    for get in ("A", "b", "W"):
+        np.testing.assert_allclose(getattr(nested, get)(), getattr(flat, get)(), atol=0)
+    named = a + b          # an operand is kept as a child: changing it later still acts
+    later = named + c
+    assert later.children()[0] is named
     named.setWeight(4.0)
-    nested.update()
-    np.testing.assert_allclose(nested.W(), np.diag([4.0] * 4 + [1.0] * 2))
+    later.update()
+    np.testing.assert_allclose(later.W(), np.diag([4.0] * 4 + [1.0] * 2))
 
 
 def test_constraint_sum_intersects_bounds_and_deduplicates():
