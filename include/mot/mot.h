@@ -18,6 +18,7 @@
 #include "mot/tasks/aggregated.h"
 #include "mot/tasks/constant.h"
 #include "mot/tasks/frame_feature.h"
+#include "mot/tasks/gaze_rows.h"
 #include "mot/tasks/force/com.h"
 #include "mot/tasks/force/wrench.h"
 #include "mot/tasks/force/wrenches.h"

@@ -85,6 +85,12 @@ TEST(AccelerationGaze, SameDirectionRowsAndErrorAsTheVelocityGazeAndAPdLaw) {
   mot::testing::expectInvalidArgument([&] { acc::Gaze(s.model, "DWYTorso", Eigen::Vector3d::Zero(), "bad"); }, "axis");
   mot::testing::expectInvalidArgument([&] { acc::Gaze(s.model, "DWYTorsoo", Eigen::Vector3d::UnitX(), "bad"); }, "DWYTorso");
   mot::testing::expectInvalidArgument([&] { still.setTarget(Eigen::Vector3d(0, NAN, 0)); }, "target");
+  // The velocity twin checks its axis alike (both read one FrameFeature and one GazeRows).
+  mot::testing::expectInvalidArgument(
+      [&] { mot::tasks::velocity::Gaze(s.model, "DWYTorso", Eigen::Vector3d(NAN, 0, 0), "bad"); },
+      "velocity::Gaze 'bad': the axis");
+  mot::testing::expectInvalidArgument(
+      [&] { mot::tasks::velocity::Gaze(s.model, "DWYTorso", Eigen::Vector3d::Zero()); }, "DWYTorso': the axis");
 }
 
 // The torque stack of examples/g1_torque_reach.yaml with the palm's position level replaced by a gaze of the

@@ -5,6 +5,8 @@
 #include "mot/common/names.h"
 #include "mot/common/math.h"
 
+#include "mot/tasks/gaze_rows.h"
+
 namespace mot::tasks::acceleration {
 
 Gaze::Gaze(model::ModelRef model, std::string_view link, const Eigen::Vector3d& axis, std::string name)
@@ -21,11 +23,7 @@ Gaze::Gaze(model::ModelRef model, std::string_view link, const Eigen::Vector3d& 
 void Gaze::computeAB() {
   feature_.update();
   feature_.updateRates();
-  const Eigen::Isometry3d& T = feature_.pose();
-  const Eigen::Matrix3d Rt = T.linear().transpose();
-  const Eigen::Vector3d u = target_ - T.translation();
-  const double d = u.norm();
-  if (!(d > 1e-9)) {  // the target at the link origin: no direction
+  if (!rows_.compute(feature_.pose(), feature_.J(), target_, B_, A_)) {  // the target at the link origin
     A_.setZero();
     b_.setZero();
     s_ = axis_;
@@ -33,14 +31,11 @@ void Gaze::computeAB() {
     error_.setZero();
     return;
   }
-  const Eigen::MatrixXd& J = feature_.J();
-  const Eigen::Vector3d w = Rt * u;
-  s_ = w / d;
-  // B = Rᵀ (−J_p + [u]× J_ω), A = (I − s sᵀ) B / ‖w‖.
-  B_.noalias() = (Rt * skew(u)) * J.bottomRows<3>();
-  B_.noalias() -= Rt * J.topRows<3>();
-  const Eigen::Matrix3d P = (Eigen::Matrix3d::Identity() - s_ * s_.transpose()) / d;
-  A_.noalias() = P * B_;
+  const Eigen::Matrix3d Rt = feature_.pose().linear().transpose();
+  const Eigen::Vector3d& u = rows_.u;
+  const Eigen::Matrix3d& P = rows_.P;
+  const double d = rows_.d;
+  s_ = rows_.s;
   // The rates (the header's c), from the link's twist and J̇v.
   const Eigen::Vector3d p_dot = feature_.twist().head<3>(), omega = feature_.twist().tail<3>();
   const Eigen::Vector3d a = feature_.jdotV().head<3>(), alpha = feature_.jdotV().tail<3>();

@@ -22,6 +22,7 @@
 #include "mot/common/checks.h"
 #include "mot/tasks/acceleration/acceleration_task.h"
 #include "mot/tasks/frame_feature.h"
+#include "mot/tasks/gaze_rows.h"
 
 namespace mot::tasks::acceleration {
 
@@ -56,6 +57,7 @@ class Gaze : public AccelerationTask {
 
  private:
   FrameFeature feature_;
+  GazeRows rows_;  // s and its Jacobian, shared with velocity::Gaze (mot/tasks/gaze_rows.h)
   Eigen::Vector3d axis_, target_, s_ = Eigen::Vector3d::Zero(), error_ = Eigen::Vector3d::Zero(),
                                   s_dot_ = Eigen::Vector3d::Zero();
   Eigen::MatrixXd B_;  // 3 x nv

@@ -12,6 +12,8 @@
 #include <string_view>
 
 #include "mot/model/model_interface.h"
+#include "mot/tasks/frame_feature.h"
+#include "mot/tasks/gaze_rows.h"
 #include "mot/tasks/task.h"
 
 namespace mot::tasks::velocity {
@@ -41,11 +43,11 @@ class Gaze : public Task {
   void computeAB() override;
 
  private:
-  const model::ModelInterface& model_;
-  int link_ = -1;
+  FrameFeature feature_;  // the link's pose and J (mot/tasks/frame_feature.h)
+  GazeRows rows_;          // s and its Jacobian, shared with acceleration::Gaze (mot/tasks/gaze_rows.h)
   Eigen::Vector3d axis_, target_ = Eigen::Vector3d::Zero(), s_ = Eigen::Vector3d::Zero(),
                          error_ = Eigen::Vector3d::Zero();
-  Eigen::MatrixXd J_, M_;  // 6 x nv, 3 x nv
+  Eigen::MatrixXd B_;  // 3 x nv
 };
 
 }  // namespace mot::tasks::velocity
