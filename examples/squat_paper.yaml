@@ -1,4 +1,4 @@
-# The founding paper's whole-body velocity IK (its Listing 1), exactly as examples/squat.cpp: COMAN (floating base) squats 0.2 m.
+# The founding paper's whole-body velocity IK (its Listing 1), exactly as examples/squat_paper.cpp: COMAN (floating base) squats 0.2 m.
 # Feet fixed in the world, CoM lowered 0.2 m over 4 s by a minimum-jerk ramp (then held 1 s), wrists kept
 # w.r.t. the Waist, posture last, joint position and velocity limits on every level; 1 kHz.
 #

@@ -6,8 +6,9 @@ find_package(ALGLIB REQUIRED)  # independent QP solver, tests only
 
 set(MOT_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/models" CACHE PATH "Robot models used by the tests")
 
-add_library(mot_test_common STATIC common/test_utils.cpp common/finite_difference.cpp common/qp_reference.cpp common/squat_problem.cpp common/two_rocks_problem.cpp common/hierarchy_reference.cpp common/qp_suite.cpp common/knee_conflict.cpp common/id_problem.cpp)
-target_include_directories(mot_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${ALGLIB_INCLUDE_DIRS})
+add_library(mot_test_common STATIC common/test_utils.cpp common/finite_difference.cpp common/qp_reference.cpp common/two_rocks_problem.cpp common/hierarchy_reference.cpp common/qp_suite.cpp common/knee_conflict.cpp common/id_problem.cpp)
+target_include_directories(mot_test_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples
+                           ${ALGLIB_INCLUDE_DIRS})
 target_link_libraries(mot_test_common PUBLIC mot mujoco::mujoco tinyxml2::tinyxml2 GTest::gtest ${ALGLIB_LIB})
 target_compile_definitions(mot_test_common PUBLIC MOT_MODELS_DIR="${MOT_MODELS_DIR}"
   MOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOT_BINARY_DIR="${PROJECT_BINARY_DIR}")

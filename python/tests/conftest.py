@@ -25,7 +25,7 @@ def panda(models_dir):
 
 @pytest.fixture
 def coman(models_dir):
-    """COMAN, floating base, in the bent posture of examples/squat.cpp, updated."""
+    """COMAN, floating base, in the bent posture of examples/squat_paper.cpp, updated."""
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     model.setJointPosition(bent_posture(model))
     model.update()

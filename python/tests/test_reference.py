@@ -1,5 +1,6 @@
-# The founding paper's two problems built with the Python API give the C++ solution (computed in C++ by
-# mot._reference_*_solution, which follow examples/squat.cpp and examples/two_rocks.cpp) to 1e-12.
+# The founding paper's two problems built with the Python API give the C++ solution to 1e-12: the squat's
+# problem file (examples/squat_paper.yaml, held equal to examples/squat_paper.cpp's stack by
+# tests/io/equivalence_test.cpp) and the rocks' mot._reference_two_rocks_solution (examples/two_rocks.cpp in C++).
 import os
 
 import numpy as np
@@ -12,8 +13,11 @@ from mot.solvers import Ihqp, IhqpOptions, Status
 from mot.tasks.velocity import Cartesian, CoM, Postural
 
 
+SQUAT_PAPER = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "squat_paper.yaml")
+
+
 def ramp(t, ramp_time=4.0):
-    """examples/squat.cpp's minimum-jerk ramp, same expressions."""
+    """examples/squat_paper.cpp's minimum-jerk ramp, same expressions."""
     s = min(max(t / ramp_time, 0.0), 1.0)
     rate = (30 * s * s - 60 * s * s * s + 30 * s * s * s * s) / ramp_time if t < ramp_time else 0.0
     return 10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s, rate
@@ -44,6 +48,17 @@ def squat_in_python(models_dir, q_state, t):
     return solver.solve(stack.problem())
 
 
+def squat_from_file(q_state, t):
+    """examples/squat_paper.yaml loaded, the CoM reference of time t set, one solve at q_state: (status, v)."""
+    problem = mot.io.loadProblem(SQUAT_PAPER)
+    com = problem.task("CoM")
+    s, rate = ramp(t)
+    com.setReference(com.reference() - np.array([0, 0, 0.2 * s]), np.array([0, 0, -0.2 * rate]))
+    problem.model().setJointPosition(q_state)
+    problem.update()
+    return problem.solve()
+
+
 def test_squat_matches_cpp_at_20_random_configurations(models_dir):
     model = mot.model.loadModel(os.path.join(models_dir, "coman", "coman_floating_base.urdf"))
     rng = np.random.default_rng(20)
@@ -57,7 +72,7 @@ def test_squat_matches_cpp_at_20_random_configurations(models_dir):
         quat = q[3:7] + rng.normal(scale=0.02, size=4)
         q[3:7] = quat / np.linalg.norm(quat)
         t = rng.uniform(0.0, 0.5)
-        status_cpp, v_cpp = mot._reference_squat_solution(models_dir, q, t)
+        status_cpp, v_cpp = squat_from_file(q, t)
         status_py, v_py = squat_in_python(models_dir, q, t)
         assert status_py == status_cpp
         np.testing.assert_allclose(v_py, v_cpp, rtol=0, atol=1e-12)

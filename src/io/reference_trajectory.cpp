@@ -11,7 +11,7 @@ double Ramp::evaluate(double t, double& rate) const {
     rate = elapsed >= 0 && elapsed < duration ? 1.0 / duration : 0.0;
     return s;
   }
-  // Written term by term as in examples/squat.cpp, so that a file reproduces that program bit for bit.
+  // Written term by term as in examples/squat_paper.cpp, so that a file reproduces that program bit for bit.
   rate = elapsed < duration ? (30 * s * s - 60 * s * s * s + 30 * s * s * s * s) / duration : 0.0;
   return 10 * s * s * s - 15 * s * s * s * s + 6 * s * s * s * s * s;
 }

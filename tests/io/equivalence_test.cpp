@@ -1,5 +1,5 @@
 // The paper's two problems written as YAML (examples/*.yaml) build the same problems as the C++ programs
-// (examples/squat.cpp, examples/two_rocks.cpp): same solutions to 1e-12. Plus the stack expression grammar.
+// (examples/squat_paper.cpp, examples/two_rocks.cpp): same solutions to 1e-12. Plus the stack expression grammar.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,7 +26,7 @@ namespace {
 
 const std::string kExamples = std::string(MOT_SOURCE_DIR) + "/examples/";
 
-// examples/squat.cpp's problem, built in C++ (tests/common/squat_problem.h).
+// examples/squat_paper.cpp's problem, built in C++ (tests/common/squat_problem.h).
 using CppSquat = mot::testing::SquatProblem;
 
 template <class Solver>

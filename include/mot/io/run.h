@@ -14,7 +14,7 @@
 // v ← v + q̈ dt, logged (the costs, margins and violation are at x).
 // With admittance tasks, each cycle first gives them ideal sensors' readings of run.external_wrenches (the
 // wrenches on a CartesianAdmittance's sensor link, in its frame; τ = h − Σ Jᵀ w for a JointAdmittance).
-// (the loop of examples/squat.cpp). v is what was applied: the solution, or the fallback. Columns of the
+// (the loop of examples/squat_paper.cpp). v is what was applied: the solution, or the fallback. Columns of the
 // log, in this order:
 //     t                      s
 //     q_<coordinate>         nq coordinates, named as model.qNames() (the floating base: q_base_x … q_base_qz)
