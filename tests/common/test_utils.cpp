@@ -96,6 +96,12 @@ void RandomMotion::set(const Eigen::VectorXd& q_at) const {
   model->update();
 }
 
+Eigen::VectorXd RandomMotion::along(double t) const {
+  Eigen::VectorXd out(q.size());
+  model->integrate(q, v, t, out);
+  return out;
+}
+
 RandomMotion randomComanMotion(std::mt19937& rng) {
   RandomMotion s{mot::model::loadModel(modelPath("coman/coman_floating_base.urdf")), {}, {}};
   s.q = randomConfiguration(*s.model, rng);

@@ -29,6 +29,8 @@ struct RandomMotion {
   std::shared_ptr<mot::model::ModelInterface> model;
   Eigen::VectorXd q, v;
   void set(const Eigen::VectorXd& q_at) const;
+  /// q ⊕ v t on the model's manifold: the configurations a central difference along v steps to (t = ±eps).
+  Eigen::VectorXd along(double t) const;
 };
 /// The floating-base COMAN at randomConfiguration() with v ~ N(0, 1) per coordinate, updated: the state the
 /// tasks' finite-difference tests differentiate along.

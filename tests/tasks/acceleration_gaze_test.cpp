@@ -30,9 +30,7 @@ TEST(AccelerationGaze, DirectionRateOfChangeMatchesFiniteDifferences) {
   const double eps = 1e-6;
   for (int trial = 0; trial < 6; ++trial) {
     State s = randomState(rng);
-    VectorXd qp(s.model->nq()), qm(s.model->nq());
-    s.model->integrate(s.q, s.v, eps, qp);
-    s.model->integrate(s.q, s.v, -eps, qm);
+    const VectorXd qp = s.along(eps), qm = s.along(-eps);
     for (const char* link : {"LSoftHand", "DWYTorso", "r_sole"}) {
       acc::Gaze gaze(s.model, link, Eigen::Vector3d(0.3, -1.0, 0.5), "look");
       gaze.setTarget(Eigen::Vector3d(u(rng), u(rng), 1.0 + u(rng)));

@@ -25,9 +25,7 @@ State randomState(std::mt19937& rng) { return mot::testing::randomComanMotion(rn
 // (A(q ⊕ εv) − A(q ⊖ εv)) v / 2ε for a task whose A is its Jacobian: the J̇v of its rows.
 VectorXd finiteDifferenceJdotV(State& s, mot::tasks::Task& task) {
   const double eps = 1e-6;
-  VectorXd qp(s.model->nq()), qm(s.model->nq());
-  s.model->integrate(s.q, s.v, eps, qp);
-  s.model->integrate(s.q, s.v, -eps, qm);
+  const VectorXd qp = s.along(eps), qm = s.along(-eps);
   s.model->setJointPosition(qp);
   s.model->update();
   task.update();

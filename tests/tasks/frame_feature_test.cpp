@@ -43,9 +43,7 @@ TEST(FrameFeature, JacobianTwistAndJdotVMatchFiniteDifferences) {
   const double eps = 1e-6;
   for (int trial = 0; trial < 6; ++trial) {
     State s = randomState(rng);
-    VectorXd qp(s.model->nq()), qm(s.model->nq());
-    s.model->integrate(s.q, s.v, eps, qp);
-    s.model->integrate(s.q, s.v, -eps, qm);
+    const VectorXd qp = s.along(eps), qm = s.along(-eps);
     for (const Case& c : kCases) {
       FrameFeature f(*s.model, c.link, c.base);
       f.setOffset(c.offset);
