@@ -4,7 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace mot::constraints::force {
 
 CoP::CoP(mot::force::ContactsRef contacts, const Rectangle& rectangle, std::string name)

@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace mot::constraints::force {
 
 FrictionCones::FrictionCones(mot::force::ContactsRef contacts, double mu, ConeLinearization linearization,

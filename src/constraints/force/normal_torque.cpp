@@ -3,7 +3,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace mot::constraints::force {
 
 NormalTorque::NormalTorque(mot::force::ContactsRef contacts, double half_length_x, double half_length_y, double mu,

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace mot::constraints::force {
 
 WrenchLimits::WrenchLimits(mot::force::ContactsRef contacts, double limit, std::string name)

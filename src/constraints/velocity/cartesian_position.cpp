@@ -4,7 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace mot::constraints::velocity {
 namespace {
 void check(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& d,

@@ -3,7 +3,6 @@
 
 #include <stdexcept>
 
-
 namespace mot::constraints::velocity {
 
 CartesianVelocity::CartesianVelocity(model::ModelRef model, std::string_view link, const model::Vector6d& twist_max,

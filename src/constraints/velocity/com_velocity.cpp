@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace mot::constraints::velocity {
 
 CoMVelocity::CoMVelocity(model::ModelRef model, const Eigen::Vector3d& velocity_max, std::string name)

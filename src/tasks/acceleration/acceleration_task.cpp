@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace mot::tasks::acceleration {
 
 AccelerationTask::AccelerationTask(std::string name, int rows, model::ModelRef model, double kp)

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace mot::tasks::force {
 
 Wrenches::Wrenches(mot::force::ContactsRef contacts, std::string name)

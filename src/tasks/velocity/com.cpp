@@ -1,7 +1,6 @@
 #include "mot/tasks/velocity/com.h"
 #include "mot/common/checks.h"
 
-
 namespace mot::tasks::velocity {
 
 CoM::CoM(model::ModelRef model, std::string name) : Task(std::move(name), 3, model->nv()), model_(model) {

@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace mot::tasks::velocity {
 
 Postural::Postural(model::ModelRef model, std::string name, Coordinates coordinates)
