@@ -16,15 +16,16 @@ struct GazeRows {
   Eigen::Vector3d u = Eigen::Vector3d::Zero(), s = Eigen::Vector3d::UnitX();
   double d = 0.0;
   Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d Rt = Eigen::Matrix3d::Identity();  ///< Rᵀ, the link's rotation transposed
 
-  /// Fills u, d, s, P, B (3 x nv) and A = P B. Returns false, with only u and d written, when the target is at
+  /// Fills u, d, Rt, s, P, B (3 x nv) and A = P B. Returns false, with only u and d written, when the target is at
   /// the link origin: the direction is then undefined.
   bool compute(const Eigen::Isometry3d& T, const Eigen::MatrixXd& J, const Eigen::Vector3d& target, Eigen::MatrixXd& B,
                Eigen::Ref<Eigen::MatrixXd> A) {
     u = target - T.translation();
     d = u.norm();
     if (!(d > 1e-9)) return false;
-    const Eigen::Matrix3d Rt = T.linear().transpose();
+    Rt = T.linear().transpose();
     s = Rt * u / d;
     B.noalias() = (Rt * skew(u)) * J.bottomRows<3>();
     B.noalias() -= Rt * J.topRows<3>();

@@ -31,7 +31,7 @@ void Gaze::computeAB() {
     error_.setZero();
     return;
   }
-  const Eigen::Matrix3d Rt = feature_.pose().linear().transpose();
+  const Eigen::Matrix3d& Rt = rows_.Rt;
   const Eigen::Vector3d& u = rows_.u;
   const Eigen::Matrix3d& P = rows_.P;
   const double d = rows_.d;
