@@ -19,10 +19,8 @@ InverseDynamics::InverseDynamics(model::ModelRef model)
     : InverseDynamics(model, nullptr, Checked{}) {}
 
 InverseDynamics::InverseDynamics(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts, Checked)
-    : model_owner_(model.ptr()),
-      contacts_owner_(contacts),
-      model_(model),
-      contacts_(contacts.get()),
+    : model_(model),
+      contacts_(contacts),
       nu_(model->nu()),
       eom_(model, contacts.get()) {
   Mqdd_.setZero(model->nv());
@@ -36,8 +34,8 @@ InverseDynamics::InverseDynamics(model::ModelRef model, force::ContactsRef conta
 void InverseDynamics::compute(const Eigen::Ref<const Eigen::VectorXd>& qddot,
                               const Eigen::Ref<const Eigen::VectorXd>& wrenches) {
   const int nw = contacts_ ? contacts_->n() : 0;
-  if (qddot.size() != model_.nv() || wrenches.size() != nw)
-    throw std::invalid_argument("InverseDynamics::compute: q̈ must have size nv = " + std::to_string(model_.nv()) +
+  if (qddot.size() != model_->nv() || wrenches.size() != nw)
+    throw std::invalid_argument("InverseDynamics::compute: q̈ must have size nv = " + std::to_string(model_->nv()) +
                                 " and the wrenches " + std::to_string(nw) + ", not " + std::to_string(qddot.size()) +
                                 " and " + std::to_string(wrenches.size()));
   eom_.update();  // bias = h + D v: the joints' viscous damping (the URDF's <dynamics damping>) resists the motion
@@ -50,7 +48,7 @@ void InverseDynamics::compute(const Eigen::Ref<const Eigen::VectorXd>& qddot,
 }
 
 double InverseDynamics::relativeBaseResidual() const {
-  const int nb = model_.nv() - nu_;
+  const int nb = model_->nv() - nu_;
   if (nb == 0) return 0.0;
   const double scale = std::max({1.0, Mqdd_.lpNorm<Eigen::Infinity>(), eom_.bias().lpNorm<Eigen::Infinity>(),
                                  jtw_.lpNorm<Eigen::Infinity>()});

@@ -8,13 +8,13 @@
 namespace mot::force {
 
 Contacts::Contacts(model::ModelRef model, std::vector<std::string> links, ContactType type)
-    : model_owner_(model.ptr()), model_(model), links_(std::move(links)), type_(type) {
+    : model_(std::move(model)), links_(std::move(links)), type_(type) {
   if (links_.empty()) throw std::invalid_argument("Contacts: no contact link given");
   for (std::size_t i = 0; i < links_.size(); ++i) {
     if (std::find(links_.begin(), links_.begin() + static_cast<std::ptrdiff_t>(i), links_[i]) !=
         links_.begin() + static_cast<std::ptrdiff_t>(i))
       throw std::invalid_argument("Contacts: link '" + links_[i] + "' is given twice");
-    link_ids_.push_back(model_.linkId(links_[i]));
+    link_ids_.push_back(model_->linkId(links_[i]));
   }
 }
 

@@ -36,7 +36,7 @@ class InverseDynamics {
   /// The actuated joints' torques, S·generalizedForces() (size nu).
   auto torques() const { return tau_full_.tail(nu_); }
   /// The floating base's six rows of generalizedForces() (size 6; empty on a fixed base).
-  auto baseResidual() const { return tau_full_.head(model_.nv() - nu_); }
+  auto baseResidual() const { return tau_full_.head(model_->nv() - nu_); }
   /// ‖baseResidual‖∞ / max(1, ‖M q̈‖∞, ‖h + D v‖∞, ‖Σ J_iᵀ w_i‖∞): how far x is from the dynamics, relative to the
   /// size of its terms (0 on a fixed base).
   double relativeBaseResidual() const;
@@ -45,9 +45,8 @@ class InverseDynamics {
   struct Checked {};  // the contacts (null for none) are known to be built on the model
   InverseDynamics(model::ModelRef model, std::shared_ptr<const force::Contacts> contacts, Checked);
 
-  std::shared_ptr<const void> model_owner_, contacts_owner_;  // keep model_ and *contacts_ alive
-  const model::ModelInterface& model_;
-  const force::Contacts* contacts_ = nullptr;
+  model::ModelRef model_;                           // shares the model's ownership
+  std::shared_ptr<const force::Contacts> contacts_;  // null for none; shares their ownership
   int nu_ = 0;
   EquationsOfMotion eom_;
   Eigen::VectorXd Mqdd_, jtw_, tau_full_;

@@ -32,7 +32,7 @@ class Contacts {
   /// Throws std::invalid_argument for an unknown or repeated link, or no links.
   Contacts(model::ModelRef model, std::vector<std::string> links, ContactType type = ContactType::Surface);
 
-  const model::ModelInterface& model() const { return model_; }
+  const model::ModelInterface& model() const { return *model_; }
   ContactType type() const { return type_; }
   /// Number of contacts.
   int size() const { return static_cast<int>(links_.size()); }
@@ -51,7 +51,7 @@ class Contacts {
   int index(std::string_view link) const;
 
   /// World pose of contact i's frame, from the model's last update.
-  void pose(int i, Eigen::Isometry3d& world_T_contact) const { model_.getPose(linkId(i), world_T_contact); }
+  void pose(int i, Eigen::Isometry3d& world_T_contact) const { model_->getPose(linkId(i), world_T_contact); }
 
   /// Writes into `row` (size n, zeroed elsewhere) the row that applies `local_row` to contact i's wrench
   /// expressed in its own frame: local_rowᵀ [R_iᵀ f_i ; R_iᵀ τ_i] = rowᵀ x. `local_row` has wrenchSize()
@@ -63,8 +63,7 @@ class Contacts {
   Eigen::VectorXd localWrench(const Eigen::Ref<const Eigen::VectorXd>& x, int i) const;
 
  private:
-  std::shared_ptr<const model::ModelInterface> model_owner_;  // keeps model_ alive
-  const model::ModelInterface& model_;
+  model::ModelRef model_;  // shares the model's ownership
   std::vector<std::string> links_;
   std::vector<int> link_ids_;
   ContactType type_;
